@@ -1,0 +1,171 @@
+#include "cli/commands.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <future>
+#include <iostream>
+
+#include "cli/provenance.h"
+#include "optimizer/gait_file.h"
+#include "optimizer/optimizer.h"
+
+namespace gaitopt::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Refuses an output path whose directory is missing or not writable, before any work is done.
+void CheckWritable(const std::string& path) {
+  if (path.empty()) return;
+  if (fs::is_directory(path)) throw UsageError(path + ": output path is a directory");
+  const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  if (!fs::is_directory(dir)) throw UsageError(path + ": directory " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0) throw UsageError(path + ": directory " + dir.string() + " is not writable");
+}
+
+void CheckSolveArgs(const std::vector<int>& knots, int starts) {
+  if (knots.empty()) throw UsageError("--knots: at least one grid size is needed");
+  for (int n : knots) {
+    if (n < 2) throw UsageError("--knots: N = " + std::to_string(n) + " must be at least 2");
+    if (n > 4096) throw UsageError("--knots: N = " + std::to_string(n) + " is above the supported 4096");
+  }
+  if (starts < 1) throw UsageError("--starts = " + std::to_string(starts) + ": must be at least 1");
+}
+
+GaitProblem ProblemFrom(const OptimizeArgs& a) {
+  GaitProblem p;
+  p.speed = a.speed;
+  p.step_length = a.step;
+  p.intervals = a.knots.empty() ? 2 : a.knots.front();
+  p.force_max = a.force_max;
+  p.force_min = a.force_min;
+  p.min_stance = a.min_stance;
+  try {
+    for (int n : a.knots) {
+      p.intervals = n;
+      ValidateProblem(p);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--") + e.what());
+  }
+  return p;
+}
+
+SolveOptions SolveOptionsFrom(const std::vector<int>& knots, int starts, std::uint64_t seed) {
+  SolveOptions o;
+  o.intervals = knots;
+  o.starts = starts;
+  o.seed = seed;
+  return o;
+}
+
+nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o) {
+  return {{"speed", p.speed},
+          {"step", p.step_length},
+          {"knots", o.intervals},
+          {"starts", o.starts},
+          {"seed", o.seed},
+          {"force_max", p.force_max},
+          {"force_min", p.force_min},
+          {"min_stance", p.min_stance},
+          {"smoothing", p.smoothing},
+          {"feasibility_tol", o.feasibility_tol},
+          {"ftol_rel", o.ftol_rel},
+          {"xtol_rel", o.xtol_rel}};
+}
+
+int ExitStatus(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::kConverged: return kExitOk;
+    case SolveStatus::kInfeasible: return kExitInfeasible;
+    case SolveStatus::kFailed: return kExitFailed;
+  }
+  return kExitFailed;
+}
+
+void PrintSummary(const OptimizeResult& r, std::ostream& os) {
+  const GaitProblem& p = r.problem;
+  const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
+  int iterations = 0;
+  for (const SolveRecord& s : r.solves) iterations += s.evaluations;
+  const SolveRecord* finest = r.best_per_grid.back() >= 0 ? &r.solves[r.best_per_grid.back()] : nullptr;
+  char line[256];
+  const auto out = [&](const char* fmt, auto... args) {
+    std::snprintf(line, sizeof line, fmt, args...);
+    os << line << "\n";
+  };
+  out("V = %g, D = %g, N = %d (finest), %zu solves", p.speed, p.step_length, p.intervals, r.solves.size());
+  out("  status            %s%s%s", SolveStatusName(r.status), finest ? "  (nlopt: " : "",
+      finest ? (finest->nlopt_result + ")").c_str() : "");
+  out("  max violation     %.3g", r.max_violation);
+  if (r.status == SolveStatus::kConverged) {
+    out("  gait              %s  (flight %.3f, stance on arc %.3f, %d force pulse(s))", GaitLabelName(r.features.label),
+        r.features.flight_fraction, r.features.pendular_fraction, r.features.force_pulses);
+    out("  cost C            %.6f  (positive work %.6f, negative work %.6f)", r.trajectory.cost,
+        r.trajectory.positive_work, r.trajectory.negative_work);
+    if (r.cost_extrapolated) out("  C_inf (1/N)       %.6f", *r.cost_extrapolated);
+    if (r.cost_extrapolated_quadratic) out("  C_inf (1/N, 1/N2) %.6f", *r.cost_extrapolated_quadratic);
+  } else {
+    out("  cost C            none: the solve did not converge to a feasible gait");
+  }
+  out("  analytic walking  %.6f  (%s)", walk.cost, walk.feasible ? "feasible" : "infeasible: leg would pull");
+  out("  analytic running  %.6f", ImpulsiveRunCost(p.speed, p.step_length));
+  out("  iterations        %d  (objective evaluations, all solves)", iterations);
+  out("  time              %.3f s", r.seconds);
+}
+
+}  // namespace
+
+int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
+  CheckSolveArgs(args.knots, args.starts);
+  const GaitProblem problem = ProblemFrom(args);
+  CheckWritable(args.output);
+  const SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
+
+  const OptimizeResult result = Optimize(problem, options);
+  if (!args.output.empty()) {
+    const GaitFile file = MakeGaitFile(result, MakeProvenance(command_line, OptionsJson(problem, result.options)));
+    WriteFileAtomically(args.output, GaitFileToJson(file).dump(1) + "\n");
+  }
+  if (!args.quiet || result.status != SolveStatus::kConverged) PrintSummary(result, std::cout);
+  return ExitStatus(result.status);
+}
+
+int RunMainJob(const RunArgs& args, const std::string& command_line) {
+  CheckSolveArgs(args.knots, args.starts);
+  std::error_code ec;
+  fs::create_directories(args.out_dir, ec);
+  if (ec || !fs::is_directory(args.out_dir)) throw UsageError(args.out_dir + ": cannot create output directory");
+  CheckWritable((fs::path(args.out_dir) / "walking.json").string());
+
+  // The three canonical gaits, one point well inside each region of the paper's Fig. 3.
+  struct Canonical {
+    const char* name;
+    double speed, step;
+  };
+  const Canonical gaits[] = {{"walking", 0.5, 0.5}, {"pendular_running", 0.7, 1.0}, {"impulsive_running", 1.5, 0.5}};
+  const SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
+  std::vector<std::future<OptimizeResult>> jobs;
+  for (const Canonical& c : gaits) {
+    GaitProblem p;
+    p.speed = c.speed;
+    p.step_length = c.step;
+    jobs.push_back(std::async(std::launch::async, [p, options] { return Optimize(p, options); }));
+  }
+  int status = kExitOk;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const OptimizeResult r = jobs[i].get();
+    const std::string path = (fs::path(args.out_dir) / (std::string(gaits[i].name) + ".json")).string();
+    const GaitFile file = MakeGaitFile(r, MakeProvenance(command_line, OptionsJson(r.problem, r.options)));
+    WriteFileAtomically(path, GaitFileToJson(file).dump(1) + "\n");
+    std::cout << "[" << i + 1 << "/" << jobs.size() << "] " << gaits[i].name << " -> " << path << "\n";
+    PrintSummary(r, std::cout);
+    if (r.status != SolveStatus::kConverged) status = std::max(status, ExitStatus(r.status));
+  }
+  return status;
+}
+
+}  // namespace gaitopt::cli

@@ -1,0 +1,48 @@
+// The subcommands of gaitopt. Each returns the process exit status (see kExit*).
+#ifndef GAITOPT_CLI_COMMANDS_H_
+#define GAITOPT_CLI_COMMANDS_H_
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gaitopt::cli {
+
+// Exit statuses, stable for scripts.
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;    // an unexpected error inside gaitopt
+constexpr int kExitUsage = 2;       // bad input: flags, values, files
+constexpr int kExitInfeasible = 3;  // the solver ended at a point violating the constraints
+constexpr int kExitFailed = 4;      // the solver failed or did not terminate
+
+// Bad input: reported as one line, exit status kExitUsage.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct OptimizeArgs {
+  double speed = 0;
+  double step = 0;
+  std::vector<int> knots = {8, 16, 32};
+  int starts = 4;
+  std::uint64_t seed = 1;
+  double force_max = 1000.0;
+  double force_min = 0.0;
+  double min_stance = 1e-3;
+  std::string output;  // empty: no file
+  bool quiet = false;
+};
+int RunOptimize(const OptimizeArgs& args, const std::string& command_line);
+
+struct RunArgs {
+  std::string out_dir = "gaitopt-out";
+  std::vector<int> knots = {8, 16, 32};
+  int starts = 4;
+  std::uint64_t seed = 1;
+};
+int RunMainJob(const RunArgs& args, const std::string& command_line);
+
+}  // namespace gaitopt::cli
+
+#endif  // GAITOPT_CLI_COMMANDS_H_

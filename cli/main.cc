@@ -1,0 +1,69 @@
+// gaitopt: optimise, then simulate, then render the gaits of Srinivasan & Ruina (Nature 2006).
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "cli/commands.h"
+
+namespace {
+
+std::string CommandLine(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace gaitopt::cli;
+  CLI::App app{"gaitopt: least-work periodic gaits of a point mass on a massless telescoping leg\n"
+               "(Srinivasan & Ruina, Nature 2006). Units: m = g = l_max = 1."};
+  app.require_subcommand(1);
+
+  OptimizeArgs opt;
+  CLI::App* optimize = app.add_subcommand("optimize", "Find the least-work periodic gait at speed V and step length D");
+  optimize->add_option("--speed", opt.speed, "Dimensionless speed V = v / sqrt(g l_max)")->required();
+  optimize->add_option("--step", opt.step, "Dimensionless step length D = d / l_max, in (0, 2)")->required();
+  optimize->add_option("--knots", opt.knots, "Grid sizes N, comma separated, solved coarse to fine")
+      ->delimiter(',')
+      ->capture_default_str();
+  optimize->add_option("--starts", opt.starts, "Seeded starts per grid: walking, running, then random")
+      ->capture_default_str();
+  optimize->add_option("--seed", opt.seed, "Seed of the random starts")->capture_default_str();
+  optimize->add_option("--force-max", opt.force_max, "Upper bound F_max on the leg force [body weights]")
+      ->capture_default_str();
+  optimize->add_option("--force-min", opt.force_min, "Lower bound F_min on the leg force (< 0 allows tension)")
+      ->capture_default_str();
+  optimize->add_option("--min-stance", opt.min_stance, "Lower bound epsilon on the stance time")->capture_default_str();
+  optimize->add_option("-o,--output", opt.output, "Write the gait file (JSON) here");
+  optimize->add_flag("-q,--quiet", opt.quiet, "Print nothing on success");
+
+  RunArgs run;
+  CLI::App* run_cmd = app.add_subcommand("run", "The main job: optimise the three canonical gaits into DIR");
+  run_cmd->add_option("--out", run.out_dir, "Output directory (created if missing)")->capture_default_str();
+  run_cmd->add_option("--knots", run.knots, "Grid sizes N, comma separated")->delimiter(',')->capture_default_str();
+  run_cmd->add_option("--starts", run.starts, "Seeded starts per grid")->capture_default_str();
+  run_cmd->add_option("--seed", run.seed, "Seed of the random starts")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "gaitopt: error: " << e.what() << " (see --help)\n";
+    return kExitUsage;
+  }
+
+  const std::string command_line = CommandLine(argc, argv);
+  try {
+    if (*optimize) return RunOptimize(opt, command_line);
+    if (*run_cmd) return RunMainJob(run, command_line);
+  } catch (const UsageError& e) {
+    std::cerr << "gaitopt: error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "gaitopt: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  return kExitInternal;
+}

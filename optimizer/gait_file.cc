@@ -1,0 +1,245 @@
+#include "optimizer/gait_file.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace gaitopt {
+namespace {
+
+using nlohmann::json;
+
+// Stored knots must match the trajectory recomputed from z to this (absolute) tolerance.
+constexpr double kKnotTolerance = 1e-9;
+
+json OptionalNumber(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+[[noreturn]] void Fail(const std::string& what) { throw std::runtime_error("gait file: " + what); }
+
+const json& Field(const json& object, const char* key, const std::string& where) {
+  if (!object.is_object() || !object.contains(key)) Fail("missing field '" + where + key + "'");
+  return object.at(key);
+}
+
+double Number(const json& object, const char* key, const std::string& where = "") {
+  const json& v = Field(object, key, where);
+  if (!v.is_number()) Fail("field '" + where + key + "' is not a number");
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) Fail("field '" + where + key + "' is not finite");
+  return d;
+}
+
+std::optional<double> OptionalNumberField(const json& object, const char* key) {
+  const json& v = Field(object, key, "");
+  if (v.is_null()) return std::nullopt;
+  return Number(object, key);
+}
+
+std::string String(const json& object, const char* key, const std::string& where = "") {
+  const json& v = Field(object, key, where);
+  if (!v.is_string()) Fail("field '" + where + key + "' is not a string");
+  return v.get<std::string>();
+}
+
+std::vector<double> Numbers(const json& object, const char* key, const std::string& where, size_t size) {
+  const json& v = Field(object, key, where);
+  if (!v.is_array() || v.size() != size) {
+    Fail("field '" + where + key + "' is not an array of " + std::to_string(size) + " numbers");
+  }
+  std::vector<double> out;
+  for (const json& e : v) {
+    if (!e.is_number() || !std::isfinite(e.get<double>())) Fail("field '" + where + key + "' has a non-finite entry");
+    out.push_back(e.get<double>());
+  }
+  return out;
+}
+
+json StateJson(const MassState& s) { return {{"x", s.x}, {"y", s.y}, {"xdot", s.xdot}, {"ydot", s.ydot}}; }
+
+}  // namespace
+
+GaitFile MakeGaitFile(const OptimizeResult& result, json provenance) {
+  GaitFile g;
+  g.problem = result.problem;
+  g.gait = result.features.label;
+  g.status = result.status;
+  g.decision = result.z;
+  g.cost = result.trajectory.cost;
+  g.cost_extrapolated = result.cost_extrapolated;
+  g.cost_extrapolated_quadratic = result.cost_extrapolated_quadratic;
+  g.max_violation = result.max_violation;
+  g.trajectory = result.trajectory;
+  g.features = result.features;
+  for (const SolveRecord& r : result.solves) {
+    g.solves.push_back({{"knots", r.intervals},
+                        {"start", StartKindName(r.start)},
+                        {"start_index", r.start_index},
+                        {"status", SolveStatusName(r.status)},
+                        {"nlopt_result", r.nlopt_result},
+                        {"cost", r.cost},
+                        {"smoothed_cost", r.smoothed_cost},
+                        {"violation", r.max_violation},
+                        {"iterations", r.evaluations},
+                        {"seconds", r.seconds}});
+  }
+  g.provenance = std::move(provenance);
+  return g;
+}
+
+json GaitFileToJson(const GaitFile& g) {
+  const GaitProblem& p = g.problem;
+  const GaitTrajectory& t = g.trajectory;
+  json knots = {{"t", t.time}, {"F", t.leg_force}, {"leg_length", t.leg_length}, {"leg_speed", t.leg_speed}};
+  for (const char* key : {"x", "y", "xdot", "ydot"}) knots[key] = json::array();
+  for (const MassState& s : t.knots) {
+    knots["x"].push_back(s.x);
+    knots["y"].push_back(s.y);
+    knots["xdot"].push_back(s.xdot);
+    knots["ydot"].push_back(s.ydot);
+  }
+  knots["stance_time"] = t.stance_time;
+  knots["flight_time"] = t.flight_time;
+  const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
+  return {
+      {"schema", kGaitSchema},
+      {"speed", p.speed},
+      {"step", p.step_length},
+      {"gait", GaitLabelName(g.gait)},
+      {"status", SolveStatusName(g.status)},
+      {"cost", g.cost},
+      {"cost_extrapolated", OptionalNumber(g.cost_extrapolated)},
+      {"cost_extrapolated_quadratic", OptionalNumber(g.cost_extrapolated_quadratic)},
+      {"max_violation", g.max_violation},
+      {"positive_work", t.positive_work},
+      {"negative_work", t.negative_work},
+      {"analytic",
+       {{"walking", {{"cost", walk.cost}, {"feasible", walk.feasible}, {"pushoff_speed", walk.pushoff_speed}}},
+        {"impulsive_running", {{"cost", ImpulsiveRunCost(p.speed, p.step_length)}}}}},
+      {"features",
+       {{"flight_fraction", g.features.flight_fraction},
+        {"stance_fraction", g.features.stance_fraction},
+        {"pendular_fraction", g.features.pendular_fraction},
+        {"peak_force", g.features.peak_force},
+        {"force_pulses", g.features.force_pulses}}},
+      {"problem",
+       {{"knots", p.intervals},
+        {"force_max", p.force_max},
+        {"force_min", p.force_min},
+        {"min_stance", p.min_stance},
+        {"smoothing", p.smoothing}}},
+      {"decision", std::vector<double>(g.decision.data(), g.decision.data() + g.decision.size())},
+      {"knots", knots},
+      {"takeoff", StateJson(t.takeoff)},
+      {"touchdown_next", StateJson(t.touchdown_next)},
+      {"solves", g.solves},
+      {"provenance", g.provenance},
+  };
+}
+
+GaitFile GaitFileFromJson(const json& j) {
+  if (!j.is_object()) Fail("top level is not a JSON object");
+  const std::string schema = String(j, "schema");
+  if (schema != kGaitSchema) Fail("schema '" + schema + "' is not the supported '" + kGaitSchema + "'");
+  GaitFile g;
+  g.problem.speed = Number(j, "speed");
+  g.problem.step_length = Number(j, "step");
+  const json& problem = Field(j, "problem", "");
+  const double knots = Number(problem, "knots", "problem.");
+  if (knots != std::floor(knots) || knots < 2 || knots > 1e6) Fail("field 'problem.knots' is not an integer >= 2");
+  g.problem.intervals = static_cast<int>(knots);
+  g.problem.force_max = Number(problem, "force_max", "problem.");
+  g.problem.force_min = Number(problem, "force_min", "problem.");
+  g.problem.min_stance = Number(problem, "min_stance", "problem.");
+  g.problem.smoothing = Number(problem, "smoothing", "problem.");
+  try {
+    ValidateProblem(g.problem);
+  } catch (const std::invalid_argument& e) {
+    Fail(e.what());
+  }
+  const auto gait = ParseGaitLabel(String(j, "gait"));
+  if (!gait) Fail("field 'gait' is not one of walking, impulsive_running, pendular_running, other");
+  g.gait = *gait;
+  const auto status = ParseSolveStatus(String(j, "status"));
+  if (!status) Fail("field 'status' is not one of converged, infeasible, failed");
+  g.status = *status;
+  g.cost = Number(j, "cost");
+  g.cost_extrapolated = OptionalNumberField(j, "cost_extrapolated");
+  g.cost_extrapolated_quadratic = OptionalNumberField(j, "cost_extrapolated_quadratic");
+  g.max_violation = Number(j, "max_violation");
+  const std::vector<double> z = Numbers(j, "decision", "", DecisionLayout::size(g.problem.intervals));
+  g.decision = Eigen::Map<const Eigen::VectorXd>(z.data(), z.size());
+  if (g.decision[DecisionLayout::stance_time(g.problem.intervals)] <= 0) Fail("stance time in 'decision' is not positive");
+
+  // The trajectory is a function of z: recompute it, and insist that the stored knots agree.
+  g.trajectory = EvaluateGait(g.problem, g.decision);
+  g.features = ClassifyGait(g.problem, g.trajectory);
+  const json& k = Field(j, "knots", "");
+  const size_t n = g.problem.intervals + 1;
+  const auto check = [&](const char* key, const auto& value_of) {
+    const std::vector<double> stored = Numbers(k, key, "knots.", n);
+    for (size_t i = 0; i < n; ++i) {
+      if (std::abs(stored[i] - value_of(i)) > kKnotTolerance * (1.0 + std::abs(stored[i]))) {
+        Fail("knots." + std::string(key) + "[" + std::to_string(i) + "] does not match the trajectory of 'decision'");
+      }
+    }
+  };
+  const GaitTrajectory& t = g.trajectory;
+  check("t", [&](size_t i) { return t.time[i]; });
+  check("x", [&](size_t i) { return t.knots[i].x; });
+  check("y", [&](size_t i) { return t.knots[i].y; });
+  check("xdot", [&](size_t i) { return t.knots[i].xdot; });
+  check("ydot", [&](size_t i) { return t.knots[i].ydot; });
+  check("F", [&](size_t i) { return t.leg_force[i]; });
+  check("leg_length", [&](size_t i) { return t.leg_length[i]; });
+  if (std::abs(Number(k, "flight_time", "knots.") - t.flight_time) > kKnotTolerance) {
+    Fail("knots.flight_time does not match D/V - tau_s");
+  }
+  const json& solves = Field(j, "solves", "");
+  if (!solves.is_array()) Fail("field 'solves' is not an array");
+  g.solves = solves;
+  const json& provenance = Field(j, "provenance", "");
+  if (!provenance.is_object()) Fail("field 'provenance' is not an object");
+  g.provenance = provenance;
+  return g;
+}
+
+GaitFile ReadGaitFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open gait file");
+  json j;
+  try {
+    in >> j;
+  } catch (const json::exception& e) {
+    throw std::runtime_error(path + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+  try {
+    return GaitFileFromJson(j);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(path + ": cannot write (directory missing or not writable)");
+    out << content;
+    out.flush();
+    if (!out) {
+      out.close();
+      std::remove(tmp.c_str());
+      throw std::runtime_error(path + ": write failed");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot rename the temporary file into place");
+  }
+}
+
+}  // namespace gaitopt

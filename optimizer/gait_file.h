@@ -1,0 +1,53 @@
+// The gait file: a JSON document holding one optimised gait, what produced it, and how well it
+// converged. Every later stage (simulation, rendering, figures) reads this file, so its keys are a
+// public interface; docs/gait-file.md lists them.
+#ifndef GAITOPT_OPTIMIZER_GAIT_FILE_H_
+#define GAITOPT_OPTIMIZER_GAIT_FILE_H_
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "optimizer/optimizer.h"
+
+namespace gaitopt {
+
+// Version of the gait-file layout; a reader refuses any other.
+inline constexpr const char* kGaitSchema = "gaitopt.gait/1";
+
+// What a gait file holds, in memory.
+struct GaitFile {
+  GaitProblem problem;     // V, D, bounds and the finest N
+  GaitLabel gait = GaitLabel::kOther;
+  SolveStatus status = SolveStatus::kFailed;
+  Eigen::VectorXd decision;  // z at the finest N, reproduces the trajectory exactly
+  double cost = 0;           // exact C at the finest N
+  std::optional<double> cost_extrapolated;
+  std::optional<double> cost_extrapolated_quadratic;
+  double max_violation = 0;
+  GaitTrajectory trajectory;
+  GaitFeatures features;
+  nlohmann::json solves = nlohmann::json::array();  // one object per grid and start
+  nlohmann::json provenance = nlohmann::json::object();
+};
+
+// Collects an optimisation result and its provenance into a gait file.
+GaitFile MakeGaitFile(const OptimizeResult& result, nlohmann::json provenance);
+
+// Serialises `gait` (key by key as in docs/gait-file.md).
+nlohmann::json GaitFileToJson(const GaitFile& gait);
+
+// Parses and checks a gait file; throws std::runtime_error naming the first missing, mistyped or
+// non-finite field, or a schema other than kGaitSchema. The trajectory is recomputed from z and
+// must match the stored knots.
+GaitFile GaitFileFromJson(const nlohmann::json& json);
+
+// Reads `path`; throws std::runtime_error with the path and the problem.
+GaitFile ReadGaitFile(const std::string& path);
+
+// Writes `content` to `path` through a temporary file in the same directory and a rename, so a
+// failure never leaves a partial file; throws std::runtime_error naming the path.
+void WriteFileAtomically(const std::string& path, const std::string& content);
+
+}  // namespace gaitopt
+
+#endif  // GAITOPT_OPTIMIZER_GAIT_FILE_H_

@@ -1,0 +1,211 @@
+// gaitopt optimizer: the transcription of Srinivasan & Ruina (Nature 2006, Methods) and its solution.
+//
+// Units. Everything is dimensionless with m = g = l_max = 1: lengths in leg lengths, times in
+// sqrt(l_max/g), forces in body weights, work in m g l_max. The stance foot is at x_c = 0, y is
+// height above the ground, x points in the direction of travel.
+//
+// The model is a point mass on a massless telescoping leg: during stance (paper eq. 1)
+//   x'' = F x / l,   y'' = -1 + F y / l,   l = sqrt(x^2 + y^2),
+// during flight (eq. 2) x'' = 0, y'' = -1. The cost (eq. 3) is C = (1/D) * integral of [F l']^+ dt.
+#ifndef GAITOPT_OPTIMIZER_OPTIMIZER_H_
+#define GAITOPT_OPTIMIZER_OPTIMIZER_H_
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gaitopt {
+
+// The fixed data of one optimal-control problem: what does not change during a solve.
+struct GaitProblem {
+  double speed = 0.5;          // V = average forward speed.
+  double step_length = 0.5;    // D = distance between successive foot contacts.
+  int intervals = 16;          // N = number of grid intervals over the stance (N + 1 force knots).
+  double force_max = 1000.0;   // F_max, upper bound on every knot force [body weights].
+  double force_min = 0.0;      // F_min, lower bound on every knot force (< 0 allows leg tension).
+  double min_stance = 1e-3;    // epsilon, lower bound on the stance time tau_s.
+  double smoothing = 0.01;     // delta = smoothing * h in the smoothed positive part (docs/transcription.md).
+
+  // Step period D / V, the upper bound of tau_s (no flight).
+  double step_time() const { return step_length / speed; }
+};
+
+// Throws std::invalid_argument, naming the field and its value, if `problem` is not well posed.
+void ValidateProblem(const GaitProblem& problem);
+
+// Layout of the decision vector z = (X0, Xdot0, Y0, Ydot0, F_0 .. F_N, tau_s), as in the paper.
+struct DecisionLayout {
+  static constexpr int kX0 = 0;
+  static constexpr int kXdot0 = 1;
+  static constexpr int kY0 = 2;
+  static constexpr int kYdot0 = 3;
+  static constexpr int kForce0 = 4;
+  static int size(int intervals) { return intervals + 6; }
+  static int stance_time(int intervals) { return intervals + 5; }
+};
+
+// Mass state (x, y, xdot, ydot) relative to the stance foot.
+struct MassState {
+  double x = 0, y = 0, xdot = 0, ydot = 0;
+};
+
+// Smoothed cost, constraints and their exact gradients at one decision vector.
+// Equalities (4): periodicity x_f - x_0 - D, y_f - y_0, xdot_f - xdot_0, ydot_f - ydot_0.
+// Inequalities (N + 1): leg length L(tau_i) - 1 <= 0 at every knot.
+struct TranscriptionValues {
+  double cost = 0;                   // smoothed C
+  Eigen::RowVectorXd cost_gradient;  // dC/dz
+  Eigen::VectorXd equality;          // size 4
+  Eigen::MatrixXd equality_jacobian;  // 4 x n
+  Eigen::VectorXd inequality;         // size N + 1
+  Eigen::MatrixXd inequality_jacobian;  // (N + 1) x n
+};
+
+// The paper's transcription: stance integrated knot to knot with forward sensitivities, ballistic
+// flight in closed form. Owns its integration workspace; one instance per thread.
+class Transcription {
+ public:
+  explicit Transcription(const GaitProblem& problem);
+  ~Transcription();
+  Transcription(const Transcription&) = delete;
+  Transcription& operator=(const Transcription&) = delete;
+
+  const GaitProblem& problem() const;
+  int num_variables() const;
+  // Simple bounds on z: the paper's epsilon <= tau_s <= D/V and F_min <= F_i <= F_max, plus a box
+  // on the initial state wide enough never to bind at an optimum (docs/transcription.md).
+  Eigen::VectorXd lower_bounds() const;
+  Eigen::VectorXd upper_bounds() const;
+
+  // Evaluates everything at z; a repeated call with the same z returns the cached values.
+  const TranscriptionValues& Evaluate(const Eigen::Ref<const Eigen::VectorXd>& z);
+  // Worst violation of constraints and bounds at z (equality |.|, inequality and bounds positive part).
+  double MaxViolation(const Eigen::Ref<const Eigen::VectorXd>& z);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// A gait evaluated exactly: the unsmoothed cost with the work integral split at every zero of the
+// leg power, and the states at every knot.
+struct GaitTrajectory {
+  std::vector<double> time;           // tau_i = i h, i = 0..N
+  std::vector<MassState> knots;        // state at tau_i
+  std::vector<double> leg_force;       // F_i
+  std::vector<double> leg_length;      // L(tau_i)
+  std::vector<double> leg_speed;       // L'(tau_i)
+  double stance_time = 0;              // tau_s
+  double flight_time = 0;              // D/V - tau_s
+  MassState takeoff;                   // state at the end of stance
+  MassState touchdown_next;            // state after the flight, relative to the same foot
+  double positive_work = 0;            // integral of [F l']^+
+  double negative_work = 0;            // integral of [F l']^- (<= 0)
+  double cost = 0;                     // C = positive_work / D
+};
+
+// Integrates the gait z of `problem` exactly (tolerance 1e-12 per interval).
+GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z);
+
+// Gait labels, in the paper's terms.
+enum class GaitLabel { kWalking, kImpulsiveRunning, kPendularRunning, kOther };
+const char* GaitLabelName(GaitLabel label);
+std::optional<GaitLabel> ParseGaitLabel(const std::string& name);
+
+// Features a classification rests on, all measured on the finest-grid trajectory.
+struct GaitFeatures {
+  double flight_fraction = 0;     // t_f / (D/V)
+  double stance_fraction = 0;     // tau_s / (D/V)
+  double pendular_fraction = 0;   // fraction of stance time with |L'| < tolerance and L > 0.99
+  double peak_force = 0;          // max F_i
+  int force_pulses = 0;           // maximal runs of knots with F_i above 5% of the peak
+  GaitLabel label = GaitLabel::kOther;
+};
+GaitFeatures ClassifyGait(const GaitProblem& problem, const GaitTrajectory& trajectory);
+
+// Analytic costs of the collisional gaits (docs/collisional.md).
+struct CollisionalWalk {
+  double cost = 0;          // C_walk = D V_I^2 / (8 - 2 D^2)
+  double pushoff_speed = 0; // V_I, speed just before push-off
+  double half_angle = 0;    // phi, asin(D/2)
+  bool feasible = false;    // leg force >= 0 on the whole arc: V_I^2 <= cos(phi)
+};
+CollisionalWalk InvertedPendulumWalk(double speed, double step_length);
+// C_run = D / (8 V^2).
+double ImpulsiveRunCost(double speed, double step_length);
+
+// Outcome of one NLopt solve.
+enum class SolveStatus { kConverged, kInfeasible, kFailed };
+const char* SolveStatusName(SolveStatus status);
+std::optional<SolveStatus> ParseSolveStatus(const std::string& name);
+
+enum class StartKind { kWalking, kRunning, kRandom, kWarm };
+const char* StartKindName(StartKind kind);
+
+// Options of the multi-start, multi-grid solve.
+struct SolveOptions {
+  std::vector<int> intervals = {8, 16, 32};  // grid sizes N, solved in increasing order
+  int starts = 4;              // K seeded starts per grid: walking-like, running-like, then random
+  std::uint64_t seed = 1;      // seed of the random starts
+  double feasibility_tol = 1e-7;  // max violation above which a result is labelled infeasible
+  int max_evaluations = 0;     // per solve; 0 means 300 + 40 N
+  double ftol_rel = 1e-12;
+  double xtol_rel = 1e-10;
+};
+
+// Record of one solve: one grid, one start.
+struct SolveRecord {
+  int intervals = 0;
+  StartKind start = StartKind::kRandom;
+  int start_index = 0;
+  SolveStatus status = SolveStatus::kFailed;
+  std::string nlopt_result;  // NLopt's own result code, or the exception text
+  double cost = 0;           // exact C at the returned point
+  double smoothed_cost = 0;  // the objective NLopt minimised
+  double max_violation = 0;
+  int evaluations = 0;       // objective evaluations (SLSQP iterations plus line-search trials)
+  double seconds = 0;
+  Eigen::VectorXd z;
+};
+
+// Result of the whole multi-grid solve.
+struct OptimizeResult {
+  GaitProblem problem;               // at the finest grid
+  SolveOptions options;
+  std::vector<SolveRecord> solves;   // every start on every grid
+  std::vector<int> best_per_grid;    // index into solves of the best feasible solve per grid, -1 if none
+  SolveStatus status = SolveStatus::kFailed;  // of the finest grid's best
+  Eigen::VectorXd z;                 // finest grid's best point
+  GaitTrajectory trajectory;         // of z
+  GaitFeatures features;
+  double max_violation = 0;
+  std::optional<double> cost_extrapolated;            // linear fit C = C_inf + a/N on the two finest
+  std::optional<double> cost_extrapolated_quadratic;  // C = C_inf + a/N + b/N^2 on the three finest
+  double seconds = 0;
+};
+
+// Start points for a grid of N intervals.
+Eigen::VectorXd WalkingStart(const GaitProblem& problem);
+Eigen::VectorXd RunningStart(const GaitProblem& problem);
+Eigen::VectorXd RandomStart(const GaitProblem& problem, std::uint64_t seed, int index);
+// Resamples z from its grid onto `problem`'s grid, interpolating the piecewise-linear force.
+Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, const GaitProblem& problem);
+
+// One SLSQP solve from z0 on problem's grid.
+SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,
+                      const SolveOptions& options);
+
+// Multi-start on each grid of options.intervals, each grid also warm-started from the previous
+// grid's best, then Richardson extrapolation in 1/N. `base` gives V, D and the bounds.
+OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options);
+
+// Richardson extrapolation of C(N) to 1/N -> 0, fitting C_inf + sum_k a_k N^-k through the
+// last `order + 1` points (order 1: linear, 2: quadratic).
+double ExtrapolateCost(const std::vector<int>& intervals, const std::vector<double>& costs, int order);
+
+}  // namespace gaitopt
+
+#endif  // GAITOPT_OPTIMIZER_OPTIMIZER_H_

@@ -1,0 +1,331 @@
+// NLopt SLSQP on the transcription: start points, one solve, multi-start over a sequence of grids,
+// and Richardson extrapolation in 1/N (Methods, "Numerical solution of the optimal control problem").
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlopt.hpp>
+#include <random>
+#include <stdexcept>
+
+#include "optimizer/optimizer.h"
+
+namespace gaitopt {
+namespace {
+
+using L = DecisionLayout;
+
+// Uniform double in [lo, hi) from the top 53 bits, so the starts do not depend on how a standard
+// library implements its distributions.
+double Uniform(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+struct Callbacks {
+  Transcription* transcription;
+  int evaluations = 0;
+
+  static double Objective(unsigned n, const double* x, double* grad, void* data) {
+    auto* self = static_cast<Callbacks*>(data);
+    const TranscriptionValues& v = self->transcription->Evaluate(Eigen::Map<const Eigen::VectorXd>(x, n));
+    ++self->evaluations;
+    if (grad) Eigen::Map<Eigen::RowVectorXd>(grad, n) = v.cost_gradient;
+    return v.cost;
+  }
+
+  // NLopt wants vector-constraint Jacobians row major: grad[i n + j] = dc_i/dz_j.
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+  static void Equality(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+    auto* self = static_cast<Callbacks*>(data);
+    const TranscriptionValues& v = self->transcription->Evaluate(Eigen::Map<const Eigen::VectorXd>(x, n));
+    Eigen::Map<Eigen::VectorXd>(result, m) = v.equality;
+    if (grad) Eigen::Map<RowMajor>(grad, m, n) = v.equality_jacobian;
+  }
+
+  static void Inequality(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+    auto* self = static_cast<Callbacks*>(data);
+    const TranscriptionValues& v = self->transcription->Evaluate(Eigen::Map<const Eigen::VectorXd>(x, n));
+    Eigen::Map<Eigen::VectorXd>(result, m) = v.inequality;
+    if (grad) Eigen::Map<RowMajor>(grad, m, n) = v.inequality_jacobian;
+  }
+};
+
+const char* NloptResultName(nlopt::result r) {
+  switch (r) {
+    case nlopt::FAILURE: return "failure";
+    case nlopt::INVALID_ARGS: return "invalid_args";
+    case nlopt::OUT_OF_MEMORY: return "out_of_memory";
+    case nlopt::ROUNDOFF_LIMITED: return "roundoff_limited";
+    case nlopt::FORCED_STOP: return "forced_stop";
+    case nlopt::SUCCESS: return "success";
+    case nlopt::STOPVAL_REACHED: return "stopval_reached";
+    case nlopt::FTOL_REACHED: return "ftol_reached";
+    case nlopt::XTOL_REACHED: return "xtol_reached";
+    case nlopt::MAXEVAL_REACHED: return "maxeval_reached";
+    case nlopt::MAXTIME_REACHED: return "maxtime_reached";
+    default: return "unknown";
+  }
+}
+
+// A result NLopt calls converged. ROUNDOFF_LIMITED is SLSQP's usual ending near a collisional
+// optimum, where the smoothed cost is flat to rounding; the point is kept and judged by its violation.
+bool Terminated(nlopt::result r) {
+  return r == nlopt::SUCCESS || r == nlopt::FTOL_REACHED || r == nlopt::XTOL_REACHED ||
+         r == nlopt::STOPVAL_REACHED || r == nlopt::ROUNDOFF_LIMITED;
+}
+
+}  // namespace
+
+const char* SolveStatusName(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kConverged: return "converged";
+    case SolveStatus::kInfeasible: return "infeasible";
+    case SolveStatus::kFailed: return "failed";
+  }
+  return "failed";
+}
+
+std::optional<SolveStatus> ParseSolveStatus(const std::string& name) {
+  for (SolveStatus s : {SolveStatus::kConverged, SolveStatus::kInfeasible, SolveStatus::kFailed}) {
+    if (name == SolveStatusName(s)) return s;
+  }
+  return std::nullopt;
+}
+
+const char* StartKindName(StartKind kind) {
+  switch (kind) {
+    case StartKind::kWalking: return "walking";
+    case StartKind::kRunning: return "running";
+    case StartKind::kRandom: return "random";
+    case StartKind::kWarm: return "warm";
+  }
+  return "random";
+}
+
+Eigen::VectorXd WalkingStart(const GaitProblem& p) {
+  // A circular arc from -phi to +phi over the whole period, at speed V along the arc, with the
+  // quasi-static leg force cos(theta) - V^2 (no flight: tau_s = D/V).
+  const int n = p.intervals;
+  const double phi = std::asin(0.5 * p.step_length);
+  Eigen::VectorXd z(L::size(n));
+  z[L::kX0] = -std::sin(phi);
+  z[L::kY0] = std::cos(phi);
+  z[L::kXdot0] = p.speed * std::cos(phi);
+  z[L::kYdot0] = p.speed * std::sin(phi);
+  for (int i = 0; i <= n; ++i) {
+    const double theta = -phi + 2.0 * phi * i / n;
+    z[L::kForce0 + i] = std::clamp(std::cos(theta) - p.speed * p.speed, p.force_min, p.force_max);
+  }
+  z[L::stance_time(n)] = p.step_time();
+  return z;
+}
+
+Eigen::VectorXd RunningStart(const GaitProblem& p) {
+  // A bounce: stance of 30% of the period centred under the foot, symmetric flight, and a
+  // half-sine force whose impulse carries the weight over the whole period.
+  const int n = p.intervals;
+  const double period = p.step_time();
+  const double stance = std::max(0.3 * period, 2.0 * p.min_stance);
+  const double flight = period - stance;
+  Eigen::VectorXd z(L::size(n));
+  z[L::kX0] = -std::min(0.5 * p.speed * stance, 0.9);
+  z[L::kY0] = 0.95 * std::sqrt(1.0 - z[L::kX0] * z[L::kX0]);
+  z[L::kXdot0] = p.speed;
+  z[L::kYdot0] = -0.5 * flight;
+  const double amplitude = 0.5 * M_PI * period / stance;
+  for (int i = 0; i <= n; ++i) {
+    z[L::kForce0 + i] = std::clamp(amplitude * std::sin(M_PI * i / n), p.force_min, p.force_max);
+  }
+  z[L::stance_time(n)] = stance;
+  return z;
+}
+
+Eigen::VectorXd RandomStart(const GaitProblem& p, std::uint64_t seed, int index) {
+  std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                         static_cast<std::uint32_t>(index)};
+  std::mt19937_64 rng(sequence);
+  const int n = p.intervals;
+  const double period = p.step_time();
+  Eigen::VectorXd z(L::size(n));
+  z[L::kX0] = Uniform(rng, -0.6, 0.0);
+  z[L::kY0] = Uniform(rng, 0.7, 1.0) * std::sqrt(1.0 - z[L::kX0] * z[L::kX0]);
+  z[L::kXdot0] = Uniform(rng, 0.5, 1.5) * p.speed;
+  z[L::kYdot0] = Uniform(rng, -0.5, 0.5);
+  const double stance = std::max(Uniform(rng, 0.1, 1.0) * period, p.min_stance);
+  const double mean_force = period / stance;
+  for (int i = 0; i <= n; ++i) {
+    z[L::kForce0 + i] = std::clamp(Uniform(rng, 0.0, 2.0 * mean_force), p.force_min, p.force_max);
+  }
+  z[L::stance_time(n)] = stance;
+  return z;
+}
+
+Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, const GaitProblem& p) {
+  const int from = static_cast<int>(z.size()) - 6;
+  if (from < 1) throw std::invalid_argument("decision vector too short to resample");
+  const int to = p.intervals;
+  Eigen::VectorXd out(L::size(to));
+  out.head<4>() = z.head<4>();
+  for (int j = 0; j <= to; ++j) {
+    const double s = static_cast<double>(j) * from / to;  // position on the old grid
+    const int k = std::min(static_cast<int>(s), from - 1);
+    const double frac = s - k;
+    out[L::kForce0 + j] = (1.0 - frac) * z[L::kForce0 + k] + frac * z[L::kForce0 + k + 1];
+  }
+  out[L::stance_time(to)] = z[L::stance_time(from)];
+  return out;
+}
+
+SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,
+                      const SolveOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Transcription transcription(problem);
+  const int n = transcription.num_variables();
+  if (z0.size() != n) throw std::invalid_argument("start point size does not match N");
+  const Eigen::VectorXd lb = transcription.lower_bounds(), ub = transcription.upper_bounds();
+
+  SolveRecord record;
+  record.intervals = problem.intervals;
+  Callbacks callbacks{&transcription};
+  nlopt::opt opt(nlopt::LD_SLSQP, n);
+  opt.set_lower_bounds(std::vector<double>(lb.data(), lb.data() + n));
+  opt.set_upper_bounds(std::vector<double>(ub.data(), ub.data() + n));
+  opt.set_min_objective(&Callbacks::Objective, &callbacks);
+  opt.add_equality_mconstraint(&Callbacks::Equality, &callbacks, std::vector<double>(4, 1e-10));
+  opt.add_inequality_mconstraint(&Callbacks::Inequality, &callbacks,
+                                 std::vector<double>(problem.intervals + 1, 1e-10));
+  opt.set_ftol_rel(options.ftol_rel);
+  opt.set_xtol_rel(options.xtol_rel);
+  opt.set_maxeval(options.max_evaluations > 0 ? options.max_evaluations : 300 + 40 * problem.intervals);
+
+  std::vector<double> x(n);
+  for (int i = 0; i < n; ++i) x[i] = std::clamp(z0[i], lb[i], ub[i]);
+  nlopt::result result = nlopt::FAILURE;
+  double value = 0;
+  try {
+    result = opt.optimize(x, value);
+    record.nlopt_result = NloptResultName(result);
+  } catch (const nlopt::roundoff_limited&) {
+    // NLopt 2.7.1 throws this after x has been updated: the point is still the solver's best.
+    result = nlopt::ROUNDOFF_LIMITED;
+    record.nlopt_result = NloptResultName(result);
+  } catch (const std::exception& e) {
+    result = nlopt::FAILURE;
+    record.nlopt_result = std::string("exception: ") + e.what();
+  }
+  record.z = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+  record.evaluations = callbacks.evaluations;
+  record.smoothed_cost = transcription.Evaluate(record.z).cost;
+  record.max_violation = transcription.MaxViolation(record.z);
+  record.cost = EvaluateGait(problem, record.z).cost;
+  // NLopt 2.7.1 can report success at an infeasible point: judge feasibility ourselves.
+  const bool finite = std::isfinite(record.cost) && std::isfinite(record.max_violation);
+  if (!finite || !Terminated(result)) {
+    record.status = SolveStatus::kFailed;
+  } else if (record.max_violation > options.feasibility_tol) {
+    record.status = SolveStatus::kInfeasible;
+  } else {
+    record.status = SolveStatus::kConverged;
+  }
+  record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return record;
+}
+
+double ExtrapolateCost(const std::vector<int>& intervals, const std::vector<double>& costs, int order) {
+  const int points = order + 1;
+  if (order < 1 || intervals.size() != costs.size() || static_cast<int>(costs.size()) < points) {
+    throw std::invalid_argument("extrapolation needs order + 1 grid sizes with a cost each");
+  }
+  // Solve C(N_i) = C_inf + sum_k a_k N_i^-k through the last `points` grids.
+  Eigen::MatrixXd a(points, points);
+  Eigen::VectorXd b(points);
+  const int first = static_cast<int>(costs.size()) - points;
+  for (int i = 0; i < points; ++i) {
+    const double inv = 1.0 / intervals[first + i];
+    for (int k = 0; k < points; ++k) a(i, k) = std::pow(inv, k);
+    b[i] = costs[first + i];
+  }
+  return a.fullPivLu().solve(b)[0];
+}
+
+OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (options.intervals.empty()) throw std::invalid_argument("knots: at least one grid size is needed");
+  if (options.starts < 1) throw std::invalid_argument("starts = " + std::to_string(options.starts) + ": must be >= 1");
+  std::vector<int> grids = options.intervals;
+  std::sort(grids.begin(), grids.end());
+  grids.erase(std::unique(grids.begin(), grids.end()), grids.end());
+  for (int n : grids) {
+    GaitProblem p = base;
+    p.intervals = n;
+    ValidateProblem(p);
+  }
+
+  OptimizeResult out;
+  out.options = options;
+  out.options.intervals = grids;
+  std::vector<int> converged_grids;
+  std::vector<double> converged_costs;
+  int previous_best = -1;
+  size_t finest_first = 0;  // first solve of the current (in the end, the finest) grid
+  for (int n : grids) {
+    GaitProblem p = base;
+    p.intervals = n;
+    std::vector<std::pair<StartKind, Eigen::VectorXd>> starts;
+    for (int k = 0; k < options.starts; ++k) {
+      if (k == 0) starts.emplace_back(StartKind::kWalking, WalkingStart(p));
+      else if (k == 1) starts.emplace_back(StartKind::kRunning, RunningStart(p));
+      else starts.emplace_back(StartKind::kRandom, RandomStart(p, options.seed, k));
+    }
+    if (previous_best >= 0) starts.emplace_back(StartKind::kWarm, ResampleDecision(out.solves[previous_best].z, p));
+
+    const size_t first = out.solves.size();
+    finest_first = first;
+    for (size_t k = 0; k < starts.size(); ++k) {
+      SolveRecord r = SolveFrom(p, starts[k].second, options);
+      r.start = starts[k].first;
+      r.start_index = static_cast<int>(k);
+      out.solves.push_back(std::move(r));
+    }
+    // Best: the cheapest converged solve; failing that, the least infeasible one.
+    int best = -1;
+    for (size_t i = first; i < out.solves.size(); ++i) {
+      const SolveRecord& r = out.solves[i];
+      if (r.status != SolveStatus::kConverged) continue;
+      if (best < 0 || r.cost < out.solves[best].cost) best = static_cast<int>(i);
+    }
+    out.best_per_grid.push_back(best);
+    if (best >= 0) {
+      converged_grids.push_back(n);
+      converged_costs.push_back(out.solves[best].cost);
+      previous_best = best;
+    }
+  }
+  // The finest grid decides the result.
+  int final_index = out.best_per_grid.back();
+  if (final_index < 0) {
+    final_index = static_cast<int>(finest_first);
+    for (size_t i = finest_first; i < out.solves.size(); ++i) {
+      if (out.solves[i].max_violation < out.solves[final_index].max_violation) final_index = static_cast<int>(i);
+    }
+  }
+  const SolveRecord& final_solve = out.solves[final_index];
+  out.problem = base;
+  out.problem.intervals = grids.back();
+  out.status = final_solve.status;
+  out.z = final_solve.z;
+  out.max_violation = final_solve.max_violation;
+  out.trajectory = EvaluateGait(out.problem, out.z);
+  out.features = ClassifyGait(out.problem, out.trajectory);
+  if (out.status == SolveStatus::kConverged && converged_grids.back() == grids.back()) {
+    if (converged_grids.size() >= 2) out.cost_extrapolated = ExtrapolateCost(converged_grids, converged_costs, 1);
+    if (converged_grids.size() >= 3) {
+      out.cost_extrapolated_quadratic = ExtrapolateCost(converged_grids, converged_costs, 2);
+    }
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace gaitopt

@@ -1,0 +1,233 @@
+// The transcription of the Methods: decision vector, bounds, smoothed cost, periodicity and
+// leg-length constraints, with gradients chained interval by interval (docs/transcription.md).
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+#include "optimizer/optimizer.h"
+#include "optimizer/stance.h"
+
+namespace gaitopt {
+namespace {
+
+using L = DecisionLayout;
+
+// Box on the initial state. It only keeps SLSQP's line search away from absurd points: a periodic
+// gait with L <= 1 has |X0| <= 1, 0 < Y0 <= 1, and velocities of order V + sqrt(D/V).
+constexpr double kPositionBox = 1.0;
+double VelocityBox(const GaitProblem& p) { return 10.0 * (1.0 + p.speed + p.step_time()); }
+
+template <class T>
+void Require(bool ok, const char* name, T value, const char* what) {
+  if (ok) return;
+  std::ostringstream msg;
+  msg << name << " = " << value << ": " << what;
+  throw std::invalid_argument(msg.str());
+}
+
+}  // namespace
+
+void ValidateProblem(const GaitProblem& p) {
+  Require(std::isfinite(p.speed) && p.speed > 0, "speed", p.speed, "must be finite and positive");
+  Require(std::isfinite(p.step_length) && p.step_length > 0 && p.step_length < 2, "step", p.step_length,
+          "must lie in (0, 2): a leg of length 1 spans at most 2");
+  Require(p.intervals >= 2, "knots", p.intervals, "must be at least 2");
+  Require(std::isfinite(p.force_max) && p.force_max > 0, "force-max", p.force_max, "must be finite and positive");
+  Require(std::isfinite(p.force_min) && p.force_min < p.force_max, "force-min", p.force_min,
+          "must be finite and below force-max");
+  Require(std::isfinite(p.min_stance) && p.min_stance > 0 && p.min_stance < p.step_time(), "min-stance",
+          p.min_stance, "must be positive and below the step period D/V");
+  Require(std::isfinite(p.smoothing) && p.smoothing >= 0, "smoothing", p.smoothing,
+          "must be finite and non-negative");
+}
+
+struct Transcription::Impl {
+  GaitProblem problem;
+  int n = 0;
+  Eigen::VectorXd cached_z;
+  bool cached = false;
+  TranscriptionValues values;
+  // Workspace: sensitivity of the state at the current knot to z (rows x, y, xdot, ydot) and of
+  // the smoothed work; allocated once.
+  Eigen::Matrix<double, 4, Eigen::Dynamic> state_jacobian, next_jacobian;
+  Eigen::RowVectorXd work_gradient;
+  stance::SensitivityState ode{};
+
+  void Compute(const Eigen::Ref<const Eigen::VectorXd>& z);
+};
+
+void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
+  const int intervals = problem.intervals;
+  const int it = L::stance_time(intervals);
+  const double stance_time = z[it];
+  const double h = stance_time / intervals;
+
+  double u[4] = {z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
+  state_jacobian.setZero();
+  state_jacobian(0, L::kX0) = 1;
+  state_jacobian(1, L::kY0) = 1;
+  state_jacobian(2, L::kXdot0) = 1;
+  state_jacobian(3, L::kYdot0) = 1;
+  work_gradient.setZero();
+  double work = 0;
+
+  const auto leg_length_row = [&](int knot) {
+    const double leg = std::hypot(u[0], u[1]);
+    values.inequality[knot] = leg - 1.0;
+    values.inequality_jacobian.row(knot) =
+        (u[0] / leg) * state_jacobian.row(0) + (u[1] / leg) * state_jacobian.row(1);
+  };
+  leg_length_row(0);
+
+  stance::IntervalParams params;
+  params.h = h;
+  params.delta_per_h = problem.smoothing;
+  params.delta = problem.smoothing * h;
+  for (int k = 0; k < intervals; ++k) {
+    params.force_a = z[L::kForce0 + k];
+    params.force_b = z[L::kForce0 + k + 1];
+    for (int i = 0; i < 4; ++i) ode[i] = u[i];
+    stance::IntegrateWithSensitivities(params, ode);
+
+    // Chain rule: d(u_{k+1})/dz = S_u du_k/dz + S_Fa e_{F_k} + S_Fb e_{F_k+1} + S_h (1/N) e_{tau_s}.
+    const Eigen::Map<const Eigen::Matrix<double, 4, stance::kColumns>> s(&ode[5]);
+    const Eigen::Map<const Eigen::Matrix<double, 1, stance::kColumns>> s_w(&ode[5 + 4 * stance::kColumns]);
+    next_jacobian.noalias() = s.leftCols<4>() * state_jacobian;
+    next_jacobian.col(L::kForce0 + k) += s.col(4);
+    next_jacobian.col(L::kForce0 + k + 1) += s.col(5);
+    next_jacobian.col(it) += s.col(6) / intervals;
+    work_gradient.noalias() += s_w.leftCols<4>() * state_jacobian;
+    work_gradient[L::kForce0 + k] += s_w[4];
+    work_gradient[L::kForce0 + k + 1] += s_w[5];
+    work_gradient[it] += s_w[6] / intervals;
+    state_jacobian.swap(next_jacobian);
+    work += ode[4];
+    for (int i = 0; i < 4; ++i) u[i] = ode[i];
+    leg_length_row(k + 1);
+  }
+
+  values.cost = work / problem.step_length;
+  values.cost_gradient = work_gradient / problem.step_length;
+
+  // Ballistic flight (eq. 2) for t_f = D/V - tau_s, then periodicity; dt_f/dtau_s = -1.
+  const double tf = problem.step_time() - stance_time;
+  const double x_f = u[0] + u[2] * tf;
+  const double y_f = u[1] + u[3] * tf - 0.5 * tf * tf;
+  const double xdot_f = u[2];
+  const double ydot_f = u[3] - tf;
+  values.equality << x_f - z[L::kX0] - problem.step_length, y_f - z[L::kY0], xdot_f - z[L::kXdot0],
+      ydot_f - z[L::kYdot0];
+  auto& jac = values.equality_jacobian;
+  jac.row(0) = state_jacobian.row(0) + tf * state_jacobian.row(2);
+  jac(0, it) -= u[2];
+  jac(0, L::kX0) -= 1;
+  jac.row(1) = state_jacobian.row(1) + tf * state_jacobian.row(3);
+  jac(1, it) -= u[3] - tf;
+  jac(1, L::kY0) -= 1;
+  jac.row(2) = state_jacobian.row(2);
+  jac(2, L::kXdot0) -= 1;
+  jac.row(3) = state_jacobian.row(3);
+  jac(3, it) += 1;
+  jac(3, L::kYdot0) -= 1;
+}
+
+Transcription::Transcription(const GaitProblem& problem) : impl_(std::make_unique<Impl>()) {
+  ValidateProblem(problem);
+  Impl& m = *impl_;
+  m.problem = problem;
+  m.n = L::size(problem.intervals);
+  m.cached_z.resize(m.n);
+  m.values.cost_gradient.resize(m.n);
+  m.values.equality.resize(4);
+  m.values.equality_jacobian.resize(4, m.n);
+  m.values.inequality.resize(problem.intervals + 1);
+  m.values.inequality_jacobian.resize(problem.intervals + 1, m.n);
+  m.state_jacobian.resize(4, m.n);
+  m.next_jacobian.resize(4, m.n);
+  m.work_gradient.resize(m.n);
+}
+
+Transcription::~Transcription() = default;
+
+const GaitProblem& Transcription::problem() const { return impl_->problem; }
+int Transcription::num_variables() const { return impl_->n; }
+
+Eigen::VectorXd Transcription::lower_bounds() const {
+  const GaitProblem& p = impl_->problem;
+  Eigen::VectorXd lb(impl_->n);
+  lb[L::kX0] = -kPositionBox;
+  lb[L::kY0] = 0.0;
+  lb[L::kXdot0] = -VelocityBox(p);
+  lb[L::kYdot0] = -VelocityBox(p);
+  lb.segment(L::kForce0, p.intervals + 1).setConstant(p.force_min);
+  lb[L::stance_time(p.intervals)] = p.min_stance;
+  return lb;
+}
+
+Eigen::VectorXd Transcription::upper_bounds() const {
+  const GaitProblem& p = impl_->problem;
+  Eigen::VectorXd ub(impl_->n);
+  ub[L::kX0] = kPositionBox;
+  ub[L::kY0] = kPositionBox;
+  ub[L::kXdot0] = VelocityBox(p);
+  ub[L::kYdot0] = VelocityBox(p);
+  ub.segment(L::kForce0, p.intervals + 1).setConstant(p.force_max);
+  ub[L::stance_time(p.intervals)] = p.step_time();
+  return ub;
+}
+
+const TranscriptionValues& Transcription::Evaluate(const Eigen::Ref<const Eigen::VectorXd>& z) {
+  Impl& m = *impl_;
+  if (z.size() != m.n) {
+    throw std::invalid_argument("decision vector has " + std::to_string(z.size()) + " entries, expected " +
+                                std::to_string(m.n));
+  }
+  if (m.cached && std::memcmp(z.data(), m.cached_z.data(), sizeof(double) * m.n) == 0) return m.values;
+  m.Compute(z);
+  m.cached_z = z;
+  m.cached = true;
+  return m.values;
+}
+
+double Transcription::MaxViolation(const Eigen::Ref<const Eigen::VectorXd>& z) {
+  const TranscriptionValues& v = Evaluate(z);
+  double worst = v.equality.cwiseAbs().maxCoeff();
+  worst = std::max(worst, v.inequality.maxCoeff());
+  worst = std::max(worst, (lower_bounds() - z).maxCoeff());
+  worst = std::max(worst, (z - upper_bounds()).maxCoeff());
+  return std::max(worst, 0.0);
+}
+
+GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z) {
+  ValidateProblem(problem);
+  const int intervals = problem.intervals;
+  if (z.size() != L::size(intervals)) throw std::invalid_argument("decision vector size does not match N");
+  GaitTrajectory g;
+  g.stance_time = z[L::stance_time(intervals)];
+  g.flight_time = problem.step_time() - g.stance_time;
+  const double h = g.stance_time / intervals;
+  std::array<double, 4> u = {z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
+  const auto record = [&](int knot) {
+    const double leg = std::hypot(u[0], u[1]);
+    g.time.push_back(knot * h);
+    g.knots.push_back({u[0], u[1], u[2], u[3]});
+    g.leg_force.push_back(z[L::kForce0 + knot]);
+    g.leg_length.push_back(leg);
+    g.leg_speed.push_back((u[0] * u[2] + u[1] * u[3]) / leg);
+  };
+  record(0);
+  for (int k = 0; k < intervals; ++k) {
+    const stance::ExactWork w = stance::IntegrateExact(z[L::kForce0 + k], z[L::kForce0 + k + 1], h, u);
+    g.positive_work += w.positive;
+    g.negative_work += w.negative;
+    record(k + 1);
+  }
+  g.takeoff = g.knots.back();
+  const double tf = g.flight_time;
+  g.touchdown_next = {u[0] + u[2] * tf, u[1] + u[3] * tf - 0.5 * tf * tf, u[2], u[3] - tf};
+  g.cost = g.positive_work / problem.step_length;
+  return g;
+}
+
+}  // namespace gaitopt
