@@ -1,0 +1,2 @@
+add_executable(optimizer_bench optimizer_bench.cc)
+target_link_libraries(optimizer_bench PRIVATE optimizer benchmark::benchmark gaitopt_warnings)

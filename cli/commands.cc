@@ -91,15 +91,15 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
   int iterations = 0;
   for (const SolveRecord& s : r.solves) iterations += s.evaluations;
-  const SolveRecord* finest = r.best_per_grid.back() >= 0 ? &r.solves[r.best_per_grid.back()] : nullptr;
+  const SolveRecord& reported = r.solves[r.solve_index];
   char line[256];
   const auto out = [&](const char* fmt, auto... args) {
     std::snprintf(line, sizeof line, fmt, args...);
     os << line << "\n";
   };
   out("V = %g, D = %g, N = %d (finest), %zu solves", p.speed, p.step_length, p.intervals, r.solves.size());
-  out("  status            %s%s%s", SolveStatusName(r.status), finest ? "  (nlopt: " : "",
-      finest ? (finest->nlopt_result + ")").c_str() : "");
+  out("  status            %s  (nlopt: %s, start %s)", SolveStatusName(r.status), reported.nlopt_result.c_str(),
+      StartKindName(reported.start));
   out("  max violation     %.3g", r.max_violation);
   if (r.status == SolveStatus::kConverged) {
     out("  gait              %s  (flight %.3f, stance on arc %.3f, %d force pulse(s))", GaitLabelName(r.features.label),

@@ -177,8 +177,9 @@ struct OptimizeResult {
   SolveOptions options;
   std::vector<SolveRecord> solves;   // every start on every grid
   std::vector<int> best_per_grid;    // index into solves of the best feasible solve per grid, -1 if none
-  SolveStatus status = SolveStatus::kFailed;  // of the finest grid's best
-  Eigen::VectorXd z;                 // finest grid's best point
+  int solve_index = -1;              // index into solves of the reported solve (finest grid)
+  SolveStatus status = SolveStatus::kFailed;  // of the reported solve
+  Eigen::VectorXd z;                 // the reported solve's point
   GaitTrajectory trajectory;         // of z
   GaitFeatures features;
   double max_violation = 0;

@@ -313,6 +313,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   const SolveRecord& final_solve = out.solves[final_index];
   out.problem = base;
   out.problem.intervals = grids.back();
+  out.solve_index = final_index;
   out.status = final_solve.status;
   out.z = final_solve.z;
   out.max_violation = final_solve.max_violation;

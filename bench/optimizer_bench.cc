@@ -1,0 +1,79 @@
+// Speed of the optimiser: one single-start SLSQP solve per grid size and one full gradient.
+// Run: ./build/bench/optimizer_bench   (figures in README, "Performance")
+#include <benchmark/benchmark.h>
+
+#include "optimizer/optimizer.h"
+
+namespace gaitopt {
+namespace {
+
+GaitProblem Walking(int intervals) {
+  GaitProblem p;
+  p.speed = 0.5;
+  p.step_length = 0.5;
+  p.intervals = intervals;
+  return p;
+}
+
+// One solve from the walking-like start at (V, D) = (0.5, 0.5).
+void BM_SolveWalking(benchmark::State& state) {
+  const GaitProblem p = Walking(static_cast<int>(state.range(0)));
+  const Eigen::VectorXd z0 = WalkingStart(p);
+  const SolveOptions options;
+  int evaluations = 0;
+  for (auto _ : state) {
+    const SolveRecord r = SolveFrom(p, z0, options);
+    if (r.status != SolveStatus::kConverged) state.SkipWithError("solve did not converge");
+    evaluations = r.evaluations;
+  }
+  state.counters["evaluations"] = evaluations;
+}
+BENCHMARK(BM_SolveWalking)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+
+// One solve from the walking-like start at (V, D) = (0.7, 1.0), the pendular run.
+void BM_SolvePendular(benchmark::State& state) {
+  GaitProblem p = Walking(static_cast<int>(state.range(0)));
+  p.speed = 0.7;
+  p.step_length = 1.0;
+  const Eigen::VectorXd z0 = WalkingStart(p);
+  const SolveOptions options;
+  for (auto _ : state) benchmark::DoNotOptimize(SolveFrom(p, z0, options));
+}
+BENCHMARK(BM_SolvePendular)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
+
+// Cost, constraints and their full Jacobian at a fresh point (cache defeated), N = 32.
+void BM_Gradient(benchmark::State& state) {
+  const GaitProblem p = Walking(static_cast<int>(state.range(0)));
+  Transcription t(p);
+  Eigen::VectorXd z = RandomStart(p, 1, 0);
+  for (auto _ : state) {
+    z[DecisionLayout::kForce0] += 1e-9;
+    benchmark::DoNotOptimize(t.Evaluate(z).cost);
+  }
+}
+BENCHMARK(BM_Gradient)->Arg(32)->Unit(benchmark::kMicrosecond);
+
+// The same at the walking optimum, where the force has its sharp collisional peaks.
+void BM_GradientAtOptimum(benchmark::State& state) {
+  const GaitProblem p = Walking(static_cast<int>(state.range(0)));
+  Eigen::VectorXd z = SolveFrom(p, WalkingStart(p), SolveOptions()).z;
+  Transcription t(p);
+  for (auto _ : state) {
+    z[DecisionLayout::kForce0] += 1e-12;
+    benchmark::DoNotOptimize(t.Evaluate(z).cost);
+  }
+}
+BENCHMARK(BM_GradientAtOptimum)->Arg(32)->Unit(benchmark::kMicrosecond);
+
+// The exact, unsmoothed evaluation with the work split at zeros of the power, N = 32.
+void BM_ExactCost(benchmark::State& state) {
+  const GaitProblem p = Walking(static_cast<int>(state.range(0)));
+  const Eigen::VectorXd z = RandomStart(p, 1, 0);
+  for (auto _ : state) benchmark::DoNotOptimize(EvaluateGait(p, z).cost);
+}
+BENCHMARK(BM_ExactCost)->Arg(32)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace gaitopt
+
+BENCHMARK_MAIN();

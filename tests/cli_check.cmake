@@ -1,0 +1,31 @@
+# Runs GAITOPT with ARGS in an empty WORK_DIR and checks, as a user would see it:
+#   the exit status is EXPECT_STATUS; stderr (status 2) or stdout matches EXPECT_REGEX;
+#   bad input (status 2) prints exactly one line and leaves no file behind;
+#   EXPECT_FILE, if set, exists afterwards.
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+execute_process(COMMAND ${GAITOPT} ${ARGS} WORKING_DIRECTORY ${WORK_DIR}
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+if(NOT status STREQUAL "${EXPECT_STATUS}")
+  message(FATAL_ERROR "exit status ${status}, expected ${EXPECT_STATUS}\nstdout: ${out}\nstderr: ${err}")
+endif()
+if(EXPECT_STATUS STREQUAL "2")
+  set(text "${err}")
+  string(REGEX MATCHALL "\n" newlines "${err}")
+  list(LENGTH newlines lines)
+  if(NOT lines EQUAL 1)
+    message(FATAL_ERROR "bad input must give one line on stderr, got ${lines}:\n${err}")
+  endif()
+  file(GLOB_RECURSE left ${WORK_DIR}/*)
+  if(left)
+    message(FATAL_ERROR "bad input left files behind: ${left}")
+  endif()
+else()
+  set(text "${out}")
+endif()
+if(NOT text MATCHES "${EXPECT_REGEX}")
+  message(FATAL_ERROR "output does not match '${EXPECT_REGEX}':\n${text}")
+endif()
+if(EXPECT_FILE AND NOT EXISTS ${WORK_DIR}/${EXPECT_FILE})
+  message(FATAL_ERROR "expected file ${EXPECT_FILE} was not written")
+endif()

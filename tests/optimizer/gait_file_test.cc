@@ -1,0 +1,99 @@
+// The gait file: a lossless round trip, and clear refusals of damaged files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "optimizer/gait_file.h"
+
+namespace gaitopt {
+namespace {
+
+using nlohmann::json;
+
+class GaitFileTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    GaitProblem p;
+    p.speed = 0.6;
+    p.step_length = 0.6;
+    SolveOptions o;
+    o.intervals = {6, 12};
+    o.starts = 2;
+    result_ = new OptimizeResult(Optimize(p, o));
+  }
+  static void TearDownTestSuite() { delete result_; }
+
+  static json Document() { return GaitFileToJson(MakeGaitFile(*result_, {{"test", true}})); }
+
+  static std::string ErrorOf(const json& j) {
+    try {
+      GaitFileFromJson(j);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  static OptimizeResult* result_;
+};
+OptimizeResult* GaitFileTest::result_ = nullptr;
+
+TEST_F(GaitFileTest, RoundTripIsLossless) {
+  const json original = Document();
+  const GaitFile parsed = GaitFileFromJson(json::parse(original.dump()));
+  EXPECT_EQ(GaitFileToJson(parsed), original);
+  EXPECT_EQ(parsed.decision, result_->z);
+  EXPECT_EQ(parsed.cost, result_->trajectory.cost);
+  EXPECT_EQ(parsed.gait, result_->features.label);
+}
+
+TEST_F(GaitFileTest, HasThePublicKeys) {
+  const json j = Document();
+  for (const char* key : {"schema", "speed", "step", "gait", "cost", "cost_extrapolated", "status", "max_violation",
+                          "solves", "knots", "provenance"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  for (const char* key : {"t", "x", "y", "xdot", "ydot", "F", "leg_length", "flight_time"}) {
+    EXPECT_TRUE(j["knots"].contains(key)) << key;
+  }
+  EXPECT_EQ(j["solves"].size(), result_->solves.size());
+  for (const char* key : {"knots", "start", "status", "cost", "violation", "iterations", "seconds"}) {
+    EXPECT_TRUE(j["solves"][0].contains(key)) << key;
+  }
+}
+
+TEST_F(GaitFileTest, RefusesAnotherSchema) {
+  json j = Document();
+  j["schema"] = "gaitopt.gait/0";
+  EXPECT_NE(ErrorOf(j).find("schema"), std::string::npos);
+}
+
+TEST_F(GaitFileTest, RefusesMissingAndNonFiniteFields) {
+  json missing = Document();
+  missing.erase("speed");
+  EXPECT_NE(ErrorOf(missing).find("missing field 'speed'"), std::string::npos);
+  json nan = Document();
+  nan["decision"][2] = std::nan("");  // serialised as null
+  EXPECT_NE(ErrorOf(json::parse(nan.dump())).find("decision"), std::string::npos);
+  json text = Document();
+  text["step"] = "half";
+  EXPECT_NE(ErrorOf(text).find("'step' is not a number"), std::string::npos);
+}
+
+TEST_F(GaitFileTest, RefusesKnotsThatDisagreeWithTheDecisionVector) {
+  json j = Document();
+  j["knots"]["y"][3] = j["knots"]["y"][3].get<double>() + 1e-6;
+  EXPECT_NE(ErrorOf(j).find("knots.y[3]"), std::string::npos);
+}
+
+TEST_F(GaitFileTest, ReadsWhatWasWrittenAtomically) {
+  const std::string path = ::testing::TempDir() + "gait_file_test.json";
+  WriteFileAtomically(path, Document().dump());
+  EXPECT_EQ(GaitFileToJson(ReadGaitFile(path)), Document());
+  EXPECT_THROW(WriteFileAtomically("/nonexistent-dir/x.json", "{}"), std::runtime_error);
+  EXPECT_THROW(ReadGaitFile("/nonexistent-dir/x.json"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace gaitopt

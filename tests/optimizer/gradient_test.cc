@@ -1,0 +1,68 @@
+// Exact gradients of the transcription against central finite differences.
+#include <gtest/gtest.h>
+
+#include "optimizer/optimizer.h"
+
+namespace gaitopt {
+namespace {
+
+// Central differences with step 1e-6 carry truncation error ~1e-12 |f'''| and rounding of the
+// 1e-12 integration tolerance over 2e-6, ~1e-7 relative: the gradient must agree to 1e-6.
+constexpr double kStep = 1e-6;
+constexpr double kRelativeTolerance = 1e-6;
+
+// Rows of all functions (cost, equalities, inequalities) stacked, one row per function.
+Eigen::MatrixXd Jacobian(Transcription& t, const Eigen::VectorXd& z) {
+  const TranscriptionValues& v = t.Evaluate(z);
+  Eigen::MatrixXd j(1 + v.equality.size() + v.inequality.size(), z.size());
+  j << v.cost_gradient, v.equality_jacobian, v.inequality_jacobian;
+  return j;
+}
+
+Eigen::VectorXd Values(Transcription& t, const Eigen::VectorXd& z) {
+  const TranscriptionValues& v = t.Evaluate(z);
+  Eigen::VectorXd out(1 + v.equality.size() + v.inequality.size());
+  out << v.cost, v.equality, v.inequality;
+  return out;
+}
+
+void CheckGradient(const GaitProblem& problem, const Eigen::VectorXd& z) {
+  Transcription t(problem);
+  const Eigen::MatrixXd exact = Jacobian(t, z);
+  Eigen::MatrixXd fd(exact.rows(), exact.cols());
+  for (int j = 0; j < z.size(); ++j) {
+    Eigen::VectorXd plus = z, minus = z;
+    plus[j] += kStep;
+    minus[j] -= kStep;
+    fd.col(j) = (Values(t, plus) - Values(t, minus)) / (2 * kStep);
+  }
+  for (int i = 0; i < exact.rows(); ++i) {
+    const double scale = std::max(1.0, fd.row(i).cwiseAbs().maxCoeff());
+    const double error = (exact.row(i) - fd.row(i)).cwiseAbs().maxCoeff() / scale;
+    EXPECT_LT(error, kRelativeTolerance) << "row " << i << " of " << exact.rows() << ", N = " << problem.intervals;
+  }
+}
+
+class GradientTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(GradientTest, MatchesCentralDifferencesAtRandomPoints) {
+  GaitProblem p;
+  p.speed = 0.7;
+  p.step_length = 0.8;
+  p.intervals = GetParam();
+  for (int index = 0; index < 3; ++index) CheckGradient(p, RandomStart(p, 12345, index));
+}
+
+TEST_P(GradientTest, MatchesCentralDifferencesAtTheStarts) {
+  GaitProblem p;
+  p.speed = 1.1;
+  p.step_length = 0.5;
+  p.intervals = GetParam();
+  CheckGradient(p, WalkingStart(p));
+  CheckGradient(p, RunningStart(p));
+}
+
+INSTANTIATE_TEST_SUITE_P(Grids, GradientTest, ::testing::Values(8, 32));
+
+}  // namespace
+}  // namespace gaitopt

@@ -1,0 +1,118 @@
+// Accuracy of the stance integration against closed forms and the energy balance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "optimizer/optimizer.h"
+
+namespace gaitopt {
+namespace {
+
+using L = DecisionLayout;
+
+// Error allowed over the whole stance; the adaptive stepper runs at 1e-12 per interval.
+constexpr double kTolerance = 1e-10;
+
+Eigen::VectorXd Decision(const GaitProblem& p, const MassState& s0, double stance_time,
+                         const std::vector<double>& forces) {
+  Eigen::VectorXd z(L::size(p.intervals));
+  z[L::kX0] = s0.x;
+  z[L::kXdot0] = s0.xdot;
+  z[L::kY0] = s0.y;
+  z[L::kYdot0] = s0.ydot;
+  for (int i = 0; i <= p.intervals; ++i) z[L::kForce0 + i] = forces[i];
+  z[L::stance_time(p.intervals)] = stance_time;
+  return z;
+}
+
+GaitProblem Problem(int intervals) {
+  GaitProblem p;
+  p.speed = 0.8;
+  p.step_length = 0.9;
+  p.intervals = intervals;
+  return p;
+}
+
+TEST(StanceTest, ZeroForceIsTheBallisticParabola) {
+  const GaitProblem p = Problem(8);
+  const MassState s0{-0.3, 0.9, 0.8, 0.4};
+  const double stance_time = 0.9;
+  const GaitTrajectory g = EvaluateGait(p, Decision(p, s0, stance_time, std::vector<double>(9, 0.0)));
+  for (int i = 0; i <= p.intervals; ++i) {
+    const double t = g.time[i];
+    EXPECT_NEAR(g.knots[i].x, s0.x + s0.xdot * t, kTolerance);
+    EXPECT_NEAR(g.knots[i].y, s0.y + s0.ydot * t - 0.5 * t * t, kTolerance);
+    EXPECT_NEAR(g.knots[i].xdot, s0.xdot, kTolerance);
+    EXPECT_NEAR(g.knots[i].ydot, s0.ydot - t, kTolerance);
+  }
+  EXPECT_EQ(g.positive_work, 0.0);
+  EXPECT_EQ(g.negative_work, 0.0);
+}
+
+TEST(StanceTest, VerticalBounceUnderLinearForceIsACubic) {
+  // Above the foot (x = 0) eq. (1) is y'' = F(t) - 1; with F linear on each interval y is a cubic,
+  // integrated here knot by knot in closed form.
+  const GaitProblem p = Problem(6);
+  const std::vector<double> forces = {0.0, 3.0, 7.5, 2.0, 4.0, 1.0, 0.5};
+  const MassState s0{0.0, 0.95, 0.0, -0.6};
+  const double stance_time = 0.6, h = stance_time / p.intervals;
+  const GaitTrajectory g = EvaluateGait(p, Decision(p, s0, stance_time, forces));
+  double y = s0.y, v = s0.ydot;
+  for (int k = 0; k < p.intervals; ++k) {
+    const double a = forces[k] - 1.0, slope = (forces[k + 1] - forces[k]) / h;
+    y += v * h + 0.5 * a * h * h + slope * h * h * h / 6.0;
+    v += a * h + 0.5 * slope * h * h;
+    EXPECT_NEAR(g.knots[k + 1].y, y, kTolerance) << "knot " << k + 1;
+    EXPECT_NEAR(g.knots[k + 1].ydot, v, kTolerance) << "knot " << k + 1;
+    EXPECT_NEAR(g.knots[k + 1].x, 0.0, kTolerance);
+  }
+}
+
+TEST(StanceTest, NetLegWorkEqualsTheChangeInMechanicalEnergy) {
+  // Work-energy theorem: the leg is the only non-conservative force, so W+ + W- = dE with
+  // E = (xdot^2 + ydot^2) / 2 + y. The split of W at zeros of the power must not lose any work.
+  for (int index = 0; index < 5; ++index) {
+    const GaitProblem p = Problem(16);
+    const Eigen::VectorXd z = RandomStart(p, 7, index);
+    const GaitTrajectory g = EvaluateGait(p, z);
+    const auto energy = [](const MassState& s) { return 0.5 * (s.xdot * s.xdot + s.ydot * s.ydot) + s.y; };
+    const double change = energy(g.takeoff) - energy(g.knots.front());
+    EXPECT_NEAR(g.positive_work + g.negative_work, change, kTolerance) << "start " << index;
+    EXPECT_GE(g.positive_work, 0.0);
+    EXPECT_LE(g.negative_work, 0.0);
+  }
+}
+
+TEST(StanceTest, SensitivityPathAgreesWithTheExactPath) {
+  // The transcription integrates the same state with its sensitivities appended; the periodicity
+  // residual it reports must be the one the exact trajectory gives.
+  const GaitProblem p = Problem(16);
+  const Eigen::VectorXd z = RandomStart(p, 3, 0);
+  const GaitTrajectory g = EvaluateGait(p, z);
+  Transcription t(p);
+  const TranscriptionValues& v = t.Evaluate(z);
+  EXPECT_NEAR(v.equality[0], g.touchdown_next.x - z[L::kX0] - p.step_length, kTolerance);
+  EXPECT_NEAR(v.equality[1], g.touchdown_next.y - z[L::kY0], kTolerance);
+  EXPECT_NEAR(v.equality[2], g.touchdown_next.xdot - z[L::kXdot0], kTolerance);
+  EXPECT_NEAR(v.equality[3], g.touchdown_next.ydot - z[L::kYdot0], kTolerance);
+  for (int i = 0; i <= p.intervals; ++i) EXPECT_NEAR(v.inequality[i], g.leg_length[i] - 1.0, kTolerance);
+}
+
+TEST(StanceTest, SmoothedCostBracketsTheExactCost) {
+  // s(p) = (p + sqrt(p^2 + delta^2) - delta) / 2 satisfies [p]^+ - delta/2 <= s(p) <= [p]^+, so
+  // C - delta tau_s / (2 D) <= C_smooth <= C.
+  const GaitProblem p = Problem(16);
+  for (int index = 0; index < 3; ++index) {
+    const Eigen::VectorXd z = RandomStart(p, 11, index);
+    const double stance_time = z[L::stance_time(p.intervals)];
+    const double delta = p.smoothing * stance_time / p.intervals;
+    const double exact = EvaluateGait(p, z).cost;
+    Transcription t(p);
+    const double smooth = t.Evaluate(z).cost;
+    EXPECT_LE(smooth, exact + kTolerance);
+    EXPECT_GE(smooth, exact - 0.5 * delta * stance_time / p.step_length - kTolerance);
+  }
+}
+
+}  // namespace
+}  // namespace gaitopt
