@@ -88,6 +88,28 @@ struct ExactRhs {
   }
 };
 
+// Step-size control: the state and the work at kTolerance, the sensitivities at a looser
+// kSensitivityTolerance. Controlling all 40 components at 1e-12 costs three times as many steps
+// for gradients far more accurate than SLSQP can use; the gradient test checks 1e-6 relative.
+constexpr double kSensitivityTolerance = 1e-9;
+
+struct StateErrorChecker {
+  using value_type = double;
+  using algebra_type = odeint::array_algebra;
+  using operations_type = odeint::default_operations;
+
+  template <class State, class Deriv, class Err, class Time>
+  double error(algebra_type&, const State& x_old, const Deriv& dxdt_old, Err& x_err, Time dt) const {
+    double worst = 0;
+    for (size_t i = 0; i < x_old.size(); ++i) {
+      const double tol = i < 5 ? kTolerance : kSensitivityTolerance;
+      const double scale = tol * (1.0 + std::abs(x_old[i]) + std::abs(dt) * std::abs(dxdt_old[i]));
+      worst = std::max(worst, std::abs(x_err[i]) / scale);
+    }
+    return worst;
+  }
+};
+
 template <class State, class Rhs>
 void IntegrateTo(const Rhs& rhs, State& y, double from, double to) {
   auto stepper = odeint::make_controlled(kTolerance, kTolerance, odeint::runge_kutta_dopri5<State>());
@@ -99,7 +121,9 @@ void IntegrateTo(const Rhs& rhs, State& y, double from, double to) {
 void IntegrateWithSensitivities(const IntervalParams& params, SensitivityState& y) {
   for (int i = 4; i < kSensitivityState; ++i) y[i] = 0.0;
   for (int j = 0; j < 4; ++j) y[5 + 4 * j + j] = 1.0;
-  IntegrateTo(SensitivityRhs{params}, y, 0.0, 1.0);
+  using Stepper = odeint::runge_kutta_dopri5<SensitivityState>;
+  odeint::controlled_runge_kutta<Stepper, StateErrorChecker> stepper{StateErrorChecker()};
+  odeint::integrate_adaptive(stepper, SensitivityRhs{params}, y, 0.0, 1.0, kFirstStep);
 }
 
 ExactWork IntegrateExact(double force_a, double force_b, double h, std::array<double, 4>& u) {
