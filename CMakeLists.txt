@@ -16,6 +16,12 @@ find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(mujoco 2.2 REQUIRED)
+# Debian's mujocoConfig.cmake (2.2.2-3) lists /usr/include/libqhull_r/, which the package does not
+# install, among the target's include directories; CMake then refuses to generate. Drop it.
+get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER _mujoco_includes EXCLUDE REGEX "libqhull_r")
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_includes}")
 
 # Our own code is warning-free at these levels; third-party headers come in as SYSTEM.
 add_library(gaitopt_warnings INTERFACE)
@@ -30,6 +36,7 @@ add_custom_target(gaitopt_build_info
   COMMENT "Recording the git revision")
 
 add_subdirectory(optimizer)
+add_subdirectory(sim)
 add_subdirectory(cli)
 
 include(CTest)

@@ -11,6 +11,7 @@
 #include "cli/provenance.h"
 #include "optimizer/gait_file.h"
 #include "optimizer/optimizer.h"
+#include "sim/sim.h"
 
 namespace gaitopt::cli {
 namespace {
@@ -117,12 +118,113 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   out("  time              %.3f s", r.seconds);
 }
 
+nlohmann::json StateJson(const MassState& s) {
+  return {{"x", s.x}, {"y", s.y}, {"xdot", s.xdot}, {"ydot", s.ydot}};
+}
+
+nlohmann::json ReplayJson(const sim::ReplayReport& r, const sim::ReplayOptions& o) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const sim::StepReport& s : r.steps) {
+    steps.push_back({{"periodicity_residual", s.periodicity_residual},
+                     {"positive_work", s.positive_work},
+                     {"negative_work", s.negative_work},
+                     {"cost", s.cost},
+                     {"max_leg_length", s.max_leg_length},
+                     {"min_leg_force", s.min_leg_force},
+                     {"touchdown", StateJson(s.touchdown)},
+                     {"next_touchdown", StateJson(s.next_touchdown)}});
+  }
+  nlohmann::json multipliers = nlohmann::json::array();
+  for (const auto& mu : r.floquet_multipliers) {
+    multipliers.push_back({{"re", mu.real()}, {"im", mu.imag()}, {"abs", std::abs(mu)}});
+  }
+  return {{"schema", "gaitopt.replay/1"},
+          {"timestep", o.timestep},
+          {"timestep_count", r.timestep_count},
+          {"periodicity_residual", r.periodicity_residual},
+          {"cost_mujoco", r.cost_mujoco},
+          {"cost_optimizer", r.cost_optimizer},
+          {"work_relative_error", r.work_relative_error},
+          {"max_leg_length", r.max_leg_length},
+          {"min_leg_force", r.min_leg_force},
+          {"floquet_multipliers", multipliers},
+          {"warnings", r.warnings},
+          {"steps", steps}};
+}
+
+void PrintReplay(const sim::ReplayReport& r, std::ostream& os) {
+  char line[256];
+  const auto out = [&](const char* fmt, auto... args) {
+    std::snprintf(line, sizeof line, fmt, args...);
+    os << line << "\n";
+  };
+  out("MuJoCo replay, %zu step(s), %d RK4 steps in the first", r.steps.size(), r.timestep_count);
+  out("  periodicity residual  %.3g  (first step; last step %.3g)", r.periodicity_residual,
+      r.steps.back().periodicity_residual);
+  out("  cost MuJoCo           %.9f  (optimizer %.9f, relative error %.2g)", r.cost_mujoco, r.cost_optimizer,
+      r.work_relative_error);
+  out("  max leg length        %.9f", r.max_leg_length);
+  out("  min leg force         %.6g", r.min_leg_force);
+  std::string mu;
+  for (const auto& m : r.floquet_multipliers) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s%.4g%+.4gi", mu.empty() ? "" : ", ", m.real(), m.imag());
+    mu += buf;
+  }
+  if (!mu.empty()) out("  Floquet multipliers   %s  (first: free horizontal position)", mu.c_str());
+  out("  MuJoCo warnings       %d", r.warnings);
+}
+
+std::unique_ptr<sim::Model> LoadModel(const std::string& path) {
+  try {
+    return std::make_unique<sim::Model>(path.empty() ? sim::Model::DefaultPath() : path);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+}
+
 }  // namespace
+
+int RunSimulate(const SimulateArgs& args, const std::string& command_line) {
+  if (args.steps < 1) throw UsageError("--steps = " + std::to_string(args.steps) + ": must be at least 1");
+  if (!(args.timestep > 0) || !std::isfinite(args.timestep) || args.timestep > 0.1) {
+    throw UsageError("--timestep = " + std::to_string(args.timestep) + ": must be in (0, 0.1]");
+  }
+  CheckWritable(args.output);
+  GaitFile gait;
+  try {
+    gait = ReadGaitFile(args.gait_file);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  const auto model = LoadModel(args.model);
+  sim::ReplayOptions options;
+  options.steps = args.steps;
+  options.timestep = args.timestep;
+  const sim::ReplayReport report = sim::Replay(*model, gait.problem, gait.decision, options);
+  if (!args.output.empty()) {
+    nlohmann::json j = ReplayJson(report, options);
+    j["gait_file"] = args.gait_file;
+    j["gait"] = GaitLabelName(gait.gait);
+    j["speed"] = gait.problem.speed;
+    j["step"] = gait.problem.step_length;
+    j["provenance"] = MakeProvenance(command_line, {{"steps", args.steps},
+                                                    {"timestep", args.timestep},
+                                                    {"model", args.model.empty() ? sim::Model::DefaultPath() : args.model},
+                                                    {"gait_provenance", gait.provenance}});
+    WriteFileAtomically(args.output, j.dump(1) + "\n");
+  }
+  PrintReplay(report, std::cout);
+  return kExitOk;
+}
 
 int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
   CheckSolveArgs(args.knots, args.starts);
   const GaitProblem problem = ProblemFrom(args);
   CheckWritable(args.output);
+  if (!args.report.empty() && !args.simulate) throw UsageError("--report needs --simulate");
+  CheckWritable(args.report);
+  const auto model = args.simulate ? LoadModel("") : nullptr;
   const SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
 
   const OptimizeResult result = Optimize(problem, options);
@@ -131,6 +233,19 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
     WriteFileAtomically(args.output, GaitFileToJson(file).dump(1) + "\n");
   }
   if (!args.quiet || result.status != SolveStatus::kConverged) PrintSummary(result, std::cout);
+  if (args.simulate && result.status == SolveStatus::kConverged) {
+    const sim::ReplayOptions replay_options;
+    const sim::ReplayReport report = sim::Replay(*model, result.problem, result.z, replay_options);
+    if (!args.report.empty()) {
+      nlohmann::json j = ReplayJson(report, replay_options);
+      j["gait"] = GaitLabelName(result.features.label);
+      j["speed"] = problem.speed;
+      j["step"] = problem.step_length;
+      j["provenance"] = MakeProvenance(command_line, OptionsJson(problem, result.options));
+      WriteFileAtomically(args.report, j.dump(1) + "\n");
+    }
+    PrintReplay(report, std::cout);
+  }
   return ExitStatus(result.status);
 }
 

@@ -32,8 +32,19 @@ struct OptimizeArgs {
   double min_stance = 1e-3;
   std::string output;  // empty: no file
   bool quiet = false;
+  bool simulate = false;      // replay the result in MuJoCo straight away
+  std::string report;         // with simulate: write the replay report here
 };
 int RunOptimize(const OptimizeArgs& args, const std::string& command_line);
+
+struct SimulateArgs {
+  std::string gait_file;
+  int steps = 1;
+  double timestep = 1e-3;
+  std::string model;   // empty: the shipped models/point_mass_leg.xml
+  std::string output;  // empty: no report file
+};
+int RunSimulate(const SimulateArgs& args, const std::string& command_line);
 
 struct RunArgs {
   std::string out_dir = "gaitopt-out";

@@ -38,6 +38,17 @@ int main(int argc, char** argv) {
   optimize->add_option("--min-stance", opt.min_stance, "Lower bound epsilon on the stance time")->capture_default_str();
   optimize->add_option("-o,--output", opt.output, "Write the gait file (JSON) here");
   optimize->add_flag("-q,--quiet", opt.quiet, "Print nothing on success");
+  optimize->add_flag("--simulate", opt.simulate, "Replay the optimised gait in MuJoCo and print the check");
+  optimize->add_option("--report", opt.report, "With --simulate: write the replay report (JSON) here");
+
+  SimulateArgs sim;
+  CLI::App* simulate = app.add_subcommand("simulate", "Replay a gait file in MuJoCo: periodicity, work, Floquet multipliers");
+  simulate->add_option("gait", sim.gait_file, "Gait file written by 'gaitopt optimize -o'")->required();
+  simulate->add_option("--steps", sim.steps, "Gait steps replayed open loop")->capture_default_str();
+  simulate->add_option("--timestep", sim.timestep, "Largest RK4 step (each grid interval gets a whole number)")
+      ->capture_default_str();
+  simulate->add_option("--model", sim.model, "MJCF model (default: the shipped models/point_mass_leg.xml)");
+  simulate->add_option("-o,--output", sim.output, "Write the replay report (JSON) here");
 
   RunArgs run;
   CLI::App* run_cmd = app.add_subcommand("run", "The main job: optimise the three canonical gaits into DIR");
@@ -57,6 +68,7 @@ int main(int argc, char** argv) {
   const std::string command_line = CommandLine(argc, argv);
   try {
     if (*optimize) return RunOptimize(opt, command_line);
+    if (*simulate) return RunSimulate(sim, command_line);
     if (*run_cmd) return RunMainJob(run, command_line);
   } catch (const UsageError& e) {
     std::cerr << "gaitopt: error: " << e.what() << "\n";

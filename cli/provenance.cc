@@ -6,6 +6,7 @@
 #include <nlopt.hpp>
 
 #include "build_info.h"
+#include "sim/sim.h"
 
 namespace gaitopt::cli {
 
@@ -22,6 +23,7 @@ nlohmann::json LibraryVersions() {
       {"boost", dotted(BOOST_VERSION / 100000, BOOST_VERSION / 100 % 1000, BOOST_VERSION % 100)},
       {"nlohmann_json", dotted(NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH)},
       {"cli11", CLI11_VERSION},
+      {"mujoco", sim::MujocoVersion()},
       {"compiler", GAITOPT_COMPILER},
   };
 }

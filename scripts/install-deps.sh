@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   cmake g++ git pkg-config
-  libeigen3-dev libnlopt-cxx-dev libboost-dev
+  libeigen3-dev libnlopt-cxx-dev libboost-dev libmujoco-dev
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -1,0 +1,90 @@
+// gaitopt sim: replays an optimised gait in MuJoCo 2.2.2, an engine independent of the optimiser's
+// integrator, and measures periodicity, work and the stability of the step-to-step map.
+// Units m = g = l_max = 1; x forward, y up (MuJoCo's z); positions relative to the stance foot.
+#ifndef GAITOPT_SIM_SIM_H_
+#define GAITOPT_SIM_SIM_H_
+
+#include <complex>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "optimizer/optimizer.h"
+
+struct mjModel_;
+struct mjData_;
+
+namespace gaitopt::sim {
+
+// The MJCF point mass with its tendon leg (models/point_mass_leg.xml), loaded and owned.
+class Model {
+ public:
+  // Loads and checks the MJCF at `path`; throws std::runtime_error with MuJoCo's message.
+  explicit Model(const std::string& path);
+  ~Model();
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+
+  // Path of the model shipped with gaitopt.
+  static std::string DefaultPath();
+
+  mjModel_* model() const { return model_.get(); }
+  mjData_* data() const { return data_.get(); }
+
+ private:
+  struct ModelDeleter {
+    void operator()(mjModel_* m) const;
+  };
+  struct DataDeleter {
+    void operator()(mjData_* d) const;
+  };
+  std::unique_ptr<mjModel_, ModelDeleter> model_;
+  std::unique_ptr<mjData_, DataDeleter> data_;
+};
+
+struct ReplayOptions {
+  double timestep = 1e-3;  // upper bound on the RK4 step; each grid interval gets a whole number of steps
+  int steps = 1;           // number of gait steps replayed open loop
+  bool floquet = true;     // also compute the Floquet multipliers of the step-to-step map
+  double floquet_perturbation = 1e-6;  // central-difference step on the touchdown state
+};
+
+// Figures of one replayed step, all measured inside MuJoCo.
+struct StepReport {
+  MassState touchdown;   // state at the start of the step, relative to its foot
+  MassState next_touchdown;  // state at the end of the step, relative to the next foot (x_c + D)
+  double periodicity_residual = 0;  // max |next_touchdown - touchdown| over the four components
+  double positive_work = 0;         // integral of [F l']^+ (actuator act, RK4 inside MuJoCo)
+  double negative_work = 0;
+  double cost = 0;                  // positive_work / D
+  double max_leg_length = 0;        // over the stance, at every MuJoCo step
+  double min_leg_force = 0;
+};
+
+struct ReplayReport {
+  std::vector<StepReport> steps;
+  std::vector<MassState> stance_knots;  // first step: MuJoCo's state at every grid knot
+  double periodicity_residual = 0;      // of the first step
+  double cost_mujoco = 0;               // of the first step
+  double cost_optimizer = 0;            // EvaluateGait's exact cost of the same z
+  double work_relative_error = 0;       // |cost_mujoco - cost_optimizer| / cost_optimizer
+  double max_leg_length = 0;            // over all steps
+  double min_leg_force = 0;             // over all steps
+  // Eigenvalues of d(next touchdown)/d(touchdown) in (x, y, xdot, ydot) with the next foot placed
+  // at the body's nominal offset; the first is the trivial 1 of the free horizontal position.
+  std::vector<std::complex<double>> floquet_multipliers;
+  int warnings = 0;                     // MuJoCo warnings raised during the replay
+  int timestep_count = 0;               // MuJoCo steps in the first gait step
+};
+
+// Replays gait z of `problem`: stance with the knot forces, flight with F = 0, the foot moved at
+// each touchdown to the gait's touchdown geometry.
+ReplayReport Replay(const Model& model, const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
+                    const ReplayOptions& options);
+
+// MuJoCo's version string, e.g. "2.2.2".
+std::string MujocoVersion();
+
+}  // namespace gaitopt::sim
+
+#endif  // GAITOPT_SIM_SIM_H_
