@@ -12,8 +12,8 @@ constexpr double kNoFlight = 1e-3;
 // A stance at most this many times epsilon, or this fraction of the period, is an impulse.
 constexpr double kImpulsiveStanceFactor = 2.0;
 constexpr double kImpulsiveStanceFraction = 0.02;
-// A knot is on a pendulum arc when the leg is fully extended and hardly changes length.
-constexpr double kExtended = 0.99;
+// A knot is on a pendulum arc when the leg hardly changes length. The arc's length is not 1 at
+// finite N: the heel-strike interval compresses the leg a little first (L = 0.978 at N = 8).
 constexpr double kPendularLegSpeed = 0.02;
 // Pendular running needs at least this fraction of its stance on the arc.
 constexpr double kPendularFraction = 0.25;
@@ -45,9 +45,7 @@ GaitFeatures ClassifyGait(const GaitProblem& problem, const GaitTrajectory& g) {
   f.flight_fraction = g.flight_time / period;
   f.stance_fraction = g.stance_time / period;
   const int intervals = static_cast<int>(g.leg_force.size()) - 1;
-  const auto on_arc = [&](int i) {
-    return g.leg_length[i] > kExtended && std::abs(g.leg_speed[i]) < kPendularLegSpeed;
-  };
+  const auto on_arc = [&](int i) { return std::abs(g.leg_speed[i]) < kPendularLegSpeed; };
   int arc_intervals = 0;
   for (int k = 0; k < intervals; ++k) arc_intervals += on_arc(k) && on_arc(k + 1);
   f.pendular_fraction = intervals > 0 ? static_cast<double>(arc_intervals) / intervals : 0.0;

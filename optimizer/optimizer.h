@@ -119,7 +119,7 @@ std::optional<GaitLabel> ParseGaitLabel(const std::string& name);
 struct GaitFeatures {
   double flight_fraction = 0;     // t_f / (D/V)
   double stance_fraction = 0;     // tau_s / (D/V)
-  double pendular_fraction = 0;   // fraction of stance time with |L'| < tolerance and L > 0.99
+  double pendular_fraction = 0;   // fraction of stance intervals with |L'| < 0.02 at both knots
   double peak_force = 0;          // max F_i
   int force_pulses = 0;           // maximal runs of knots with F_i above 5% of the peak
   GaitLabel label = GaitLabel::kOther;

@@ -203,7 +203,13 @@ Model::Model(const std::string& path) {
   InstallHandlers();
   char error[1000] = "";
   mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
-  if (!m) throw std::runtime_error(path + ": cannot load MJCF: " + (error[0] ? error : "unknown error"));
+  if (!m) {
+    // MuJoCo's parser messages span several lines; keep the error to one.
+    std::string message = error[0] ? error : "unknown error";
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    while (!message.empty() && message.back() == ' ') message.pop_back();
+    throw std::runtime_error(path + ": cannot load MJCF: " + message);
+  }
   model_.reset(m);
   data_.reset(mj_makeData(m));
   try {

@@ -7,6 +7,10 @@ foreach(name stance_test gradient_test collisional_test solve_test gait_file_tes
   gtest_discover_tests(optimizer_${name} DISCOVERY_TIMEOUT 30)
 endforeach()
 
+add_executable(sim_replay_test sim/replay_test.cc)
+target_link_libraries(sim_replay_test PRIVATE sim GTest::gtest_main gaitopt_warnings)
+gtest_discover_tests(sim_replay_test DISCOVERY_TIMEOUT 30)
+
 # The CLI as a user runs it: exit status, the one-line error, and no file left behind.
 function(gaitopt_cli_test name expect_status expect_regex)
   add_test(NAME cli.${name}
@@ -38,3 +42,27 @@ set(GAITOPT_EXPECT_FILE gait.json)
 gaitopt_cli_test(small_solve 0 "status +converged" optimize --speed 0.5 --step 0.5 --knots 6 --starts 1 -o gait.json)
 set(GAITOPT_EXPECT_FILE "")
 gaitopt_cli_test(infeasible_bound 3 "status +infeasible.*cost C +none" optimize --speed 0.5 --step 0.5 --knots 8 --starts 2 --force-max 0.5)
+
+# simulate: a gait file made once by the CLI itself, then the bad inputs around it.
+set(fixture_gait ${CMAKE_CURRENT_BINARY_DIR}/fixture/gait.json)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fixture)
+add_test(NAME cli.make_fixture_gait
+         COMMAND $<TARGET_FILE:gaitopt> optimize --speed 0.5 --step 0.5 --knots 8 --starts 1 -q -o ${fixture_gait})
+set_tests_properties(cli.make_fixture_gait PROPERTIES FIXTURES_SETUP gait_file)
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(GAITOPT_EXPECT_FILE report.json)
+gaitopt_cli_test(simulate_ok 0 "periodicity residual +[0-9.e-]+" simulate ${fixture_gait} --steps 2 -o report.json)
+set(GAITOPT_EXPECT_FILE "")
+gaitopt_cli_test(simulate_missing_model 2 "cannot load MJCF" simulate ${fixture_gait} --model /nonexistent/m.xml -o report.json)
+gaitopt_cli_test(simulate_malformed_model 2 "malformed.xml: cannot load MJCF" simulate ${fixture_gait} --model ${data}/malformed.xml -o report.json)
+gaitopt_cli_test(simulate_negative_steps 2 "steps = -3" simulate ${fixture_gait} --steps -3 -o report.json)
+gaitopt_cli_test(simulate_bad_timestep 2 "timestep" simulate ${fixture_gait} --timestep 0 -o report.json)
+gaitopt_cli_test(simulate_other_schema 2 "schema 'gaitopt.gait/0'" simulate ${data}/other_schema.json -o report.json)
+gaitopt_cli_test(simulate_missing_field 2 "missing field 'speed'" simulate ${data}/missing_speed.json -o report.json)
+gaitopt_cli_test(simulate_nan_field 2 "'speed' is not a number" simulate ${data}/nan_speed.json -o report.json)
+gaitopt_cli_test(simulate_missing_gait 2 "cannot open gait file" simulate /nonexistent/gait.json -o report.json)
+set_tests_properties(cli.simulate_ok cli.simulate_missing_model cli.simulate_malformed_model cli.simulate_negative_steps
+                     cli.simulate_bad_timestep PROPERTIES FIXTURES_REQUIRED gait_file)
+set(GAITOPT_EXPECT_FILE report.json)
+gaitopt_cli_test(optimize_simulate 0 "gait +walking.*periodicity residual" optimize --speed 0.5 --step 0.5 --knots 8 --starts 1 --simulate --report report.json)
+set(GAITOPT_EXPECT_FILE "")
