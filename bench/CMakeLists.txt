@@ -1,2 +1,5 @@
 add_executable(optimizer_bench optimizer_bench.cc)
 target_link_libraries(optimizer_bench PRIVATE optimizer benchmark::benchmark gaitopt_warnings)
+
+add_executable(sim_bench sim_bench.cc)
+target_link_libraries(sim_bench PRIVATE sim benchmark::benchmark gaitopt_warnings)
