@@ -270,15 +270,28 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     p.step_length = c.step;
     jobs.push_back(std::async(std::launch::async, [p, options] { return Optimize(p, options); }));
   }
+  const auto model = LoadModel("");
   int status = kExitOk;
   for (size_t i = 0; i < jobs.size(); ++i) {
     const OptimizeResult r = jobs[i].get();
-    const std::string path = (fs::path(args.out_dir) / (std::string(gaits[i].name) + ".json")).string();
-    const GaitFile file = MakeGaitFile(r, MakeProvenance(command_line, OptionsJson(r.problem, r.options)));
-    WriteFileAtomically(path, GaitFileToJson(file).dump(1) + "\n");
-    std::cout << "[" << i + 1 << "/" << jobs.size() << "] " << gaits[i].name << " -> " << path << "\n";
+    const fs::path base = fs::path(args.out_dir) / gaits[i].name;
+    const nlohmann::json provenance = MakeProvenance(command_line, OptionsJson(r.problem, r.options));
+    WriteFileAtomically(base.string() + ".json", GaitFileToJson(MakeGaitFile(r, provenance)).dump(1) + "\n");
+    std::cout << "[" << i + 1 << "/" << jobs.size() << "] " << gaits[i].name << " -> " << base.string() << ".json\n";
     PrintSummary(r, std::cout);
-    if (r.status != SolveStatus::kConverged) status = std::max(status, ExitStatus(r.status));
+    if (r.status != SolveStatus::kConverged) {
+      status = std::max(status, ExitStatus(r.status));
+      continue;
+    }
+    const sim::ReplayOptions replay_options;
+    const sim::ReplayReport replay = sim::Replay(*model, r.problem, r.z, replay_options);
+    nlohmann::json j = ReplayJson(replay, replay_options);
+    j["gait"] = GaitLabelName(r.features.label);
+    j["speed"] = r.problem.speed;
+    j["step"] = r.problem.step_length;
+    j["provenance"] = provenance;
+    WriteFileAtomically(base.string() + ".replay.json", j.dump(1) + "\n");
+    PrintReplay(replay, std::cout);
   }
   return status;
 }

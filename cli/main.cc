@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   simulate->add_option("-o,--output", sim.output, "Write the replay report (JSON) here");
 
   RunArgs run;
-  CLI::App* run_cmd = app.add_subcommand("run", "The main job: optimise the three canonical gaits into DIR");
+  CLI::App* run_cmd = app.add_subcommand("run", "The main job: optimise the three canonical gaits and replay each in MuJoCo, into DIR");
   run_cmd->add_option("--out", run.out_dir, "Output directory (created if missing)")->capture_default_str();
   run_cmd->add_option("--knots", run.knots, "Grid sizes N, comma separated")->delimiter(',')->capture_default_str();
   run_cmd->add_option("--starts", run.starts, "Seeded starts per grid")->capture_default_str();

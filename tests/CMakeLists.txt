@@ -66,3 +66,6 @@ set_tests_properties(cli.simulate_ok cli.simulate_missing_model cli.simulate_mal
 set(GAITOPT_EXPECT_FILE report.json)
 gaitopt_cli_test(optimize_simulate 0 "gait +walking.*periodicity residual" optimize --speed 0.5 --step 0.5 --knots 8 --starts 1 --simulate --report report.json)
 set(GAITOPT_EXPECT_FILE "")
+set(GAITOPT_EXPECT_FILE out/pendular_running.replay.json)
+gaitopt_cli_test(run_tiny 0 "impulsive_running.*periodicity residual" run --out out --knots 6 --starts 1)
+set(GAITOPT_EXPECT_FILE "")
