@@ -24,7 +24,8 @@ void CheckWritable(const std::string& path) {
   if (fs::is_directory(path)) throw UsageError(path + ": output path is a directory");
   const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
   if (!fs::is_directory(dir)) throw UsageError(path + ": directory " + dir.string() + " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) throw UsageError(path + ": directory " + dir.string() + " is not writable");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw UsageError(path + ": directory " + dir.string() + " is not writable");
 }
 
 void CheckSolveArgs(const std::vector<int>& knots, int starts) {
@@ -64,18 +65,12 @@ SolveOptions SolveOptionsFrom(const std::vector<int>& knots, int starts, std::ui
 }
 
 nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o) {
-  return {{"speed", p.speed},
-          {"step", p.step_length},
-          {"knots", o.intervals},
-          {"starts", o.starts},
-          {"seed", o.seed},
-          {"force_max", p.force_max},
-          {"force_min", p.force_min},
-          {"min_stance", p.min_stance},
-          {"smoothing", p.smoothing},
-          {"feasibility_tol", o.feasibility_tol},
-          {"ftol_rel", o.ftol_rel},
-          {"xtol_rel", o.xtol_rel}};
+  return {{"speed", p.speed},         {"step", p.step_length},
+          {"knots", o.intervals},     {"starts", o.starts},
+          {"seed", o.seed},           {"force_max", p.force_max},
+          {"force_min", p.force_min}, {"min_stance", p.min_stance},
+          {"smoothing", p.smoothing}, {"feasibility_tol", o.feasibility_tol},
+          {"ftol_rel", o.ftol_rel},   {"xtol_rel", o.xtol_rel}};
 }
 
 int ExitStatus(SolveStatus s) {
@@ -99,12 +94,13 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     os << line << "\n";
   };
   out("V = %g, D = %g, N = %d (finest), %zu solves", p.speed, p.step_length, p.intervals, r.solves.size());
-  out("  status            %s  (nlopt: %s, start %s)", SolveStatusName(r.status), reported.nlopt_result.c_str(),
-      StartKindName(reported.start));
+  out("  status            %s  (nlopt: %s, start %s)", SolveStatusName(r.status),
+      reported.nlopt_result.c_str(), StartKindName(reported.start));
   out("  max violation     %.3g", r.max_violation);
   if (r.status == SolveStatus::kConverged) {
-    out("  gait              %s  (flight %.3f, stance on arc %.3f, %d force pulse(s))", GaitLabelName(r.features.label),
-        r.features.flight_fraction, r.features.pendular_fraction, r.features.force_pulses);
+    out("  gait              %s  (flight %.3f, stance on arc %.3f, %d force pulse(s))",
+        GaitLabelName(r.features.label), r.features.flight_fraction, r.features.pendular_fraction,
+        r.features.force_pulses);
     out("  cost C            %.6f  (positive work %.6f, negative work %.6f)", r.trajectory.cost,
         r.trajectory.positive_work, r.trajectory.negative_work);
     if (r.cost_extrapolated) out("  C_inf (1/N)       %.6f", *r.cost_extrapolated);
@@ -208,10 +204,11 @@ int RunSimulate(const SimulateArgs& args, const std::string& command_line) {
     j["gait"] = GaitLabelName(gait.gait);
     j["speed"] = gait.problem.speed;
     j["step"] = gait.problem.step_length;
-    j["provenance"] = MakeProvenance(command_line, {{"steps", args.steps},
-                                                    {"timestep", args.timestep},
-                                                    {"model", args.model.empty() ? sim::Model::DefaultPath() : args.model},
-                                                    {"gait_provenance", gait.provenance}});
+    j["provenance"] =
+        MakeProvenance(command_line, {{"steps", args.steps},
+                                      {"timestep", args.timestep},
+                                      {"model", args.model.empty() ? sim::Model::DefaultPath() : args.model},
+                                      {"gait_provenance", gait.provenance}});
     WriteFileAtomically(args.output, j.dump(1) + "\n");
   }
   PrintReplay(report, std::cout);
@@ -229,7 +226,8 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
 
   const OptimizeResult result = Optimize(problem, options);
   if (!args.output.empty()) {
-    const GaitFile file = MakeGaitFile(result, MakeProvenance(command_line, OptionsJson(problem, result.options)));
+    const GaitFile file =
+        MakeGaitFile(result, MakeProvenance(command_line, OptionsJson(problem, result.options)));
     WriteFileAtomically(args.output, GaitFileToJson(file).dump(1) + "\n");
   }
   if (!args.quiet || result.status != SolveStatus::kConverged) PrintSummary(result, std::cout);
@@ -253,7 +251,8 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
   CheckSolveArgs(args.knots, args.starts);
   std::error_code ec;
   fs::create_directories(args.out_dir, ec);
-  if (ec || !fs::is_directory(args.out_dir)) throw UsageError(args.out_dir + ": cannot create output directory");
+  if (ec || !fs::is_directory(args.out_dir))
+    throw UsageError(args.out_dir + ": cannot create output directory");
   CheckWritable((fs::path(args.out_dir) / "walking.json").string());
 
   // The three canonical gaits, one point well inside each region of the paper's Fig. 3.
@@ -261,7 +260,8 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     const char* name;
     double speed, step;
   };
-  const Canonical gaits[] = {{"walking", 0.5, 0.5}, {"pendular_running", 0.7, 1.0}, {"impulsive_running", 1.5, 0.5}};
+  const Canonical gaits[] = {
+      {"walking", 0.5, 0.5}, {"pendular_running", 0.7, 1.0}, {"impulsive_running", 1.5, 0.5}};
   const SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
   std::vector<std::future<OptimizeResult>> jobs;
   for (const Canonical& c : gaits) {
@@ -277,7 +277,8 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     const fs::path base = fs::path(args.out_dir) / gaits[i].name;
     const nlohmann::json provenance = MakeProvenance(command_line, OptionsJson(r.problem, r.options));
     WriteFileAtomically(base.string() + ".json", GaitFileToJson(MakeGaitFile(r, provenance)).dump(1) + "\n");
-    std::cout << "[" << i + 1 << "/" << jobs.size() << "] " << gaits[i].name << " -> " << base.string() << ".json\n";
+    std::cout << "[" << i + 1 << "/" << jobs.size() << "] " << gaits[i].name << " -> " << base.string()
+              << ".json\n";
     PrintSummary(r, std::cout);
     if (r.status != SolveStatus::kConverged) {
       status = std::max(status, ExitStatus(r.status));

@@ -32,8 +32,8 @@ struct OptimizeArgs {
   double min_stance = 1e-3;
   std::string output;  // empty: no file
   bool quiet = false;
-  bool simulate = false;      // replay the result in MuJoCo straight away
-  std::string report;         // with simulate: write the replay report here
+  bool simulate = false;  // replay the result in MuJoCo straight away
+  std::string report;     // with simulate: write the replay report here
 };
 int RunOptimize(const OptimizeArgs& args, const std::string& command_line);
 

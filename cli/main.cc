@@ -17,12 +17,14 @@ std::string CommandLine(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace gaitopt::cli;
-  CLI::App app{"gaitopt: least-work periodic gaits of a point mass on a massless telescoping leg\n"
-               "(Srinivasan & Ruina, Nature 2006). Units: m = g = l_max = 1."};
+  CLI::App app{
+      "gaitopt: least-work periodic gaits of a point mass on a massless telescoping leg\n"
+      "(Srinivasan & Ruina, Nature 2006). Units: m = g = l_max = 1."};
   app.require_subcommand(1);
 
   OptimizeArgs opt;
-  CLI::App* optimize = app.add_subcommand("optimize", "Find the least-work periodic gait at speed V and step length D");
+  CLI::App* optimize =
+      app.add_subcommand("optimize", "Find the least-work periodic gait at speed V and step length D");
   optimize->add_option("--speed", opt.speed, "Dimensionless speed V = v / sqrt(g l_max)")->required();
   optimize->add_option("--step", opt.step, "Dimensionless step length D = d / l_max, in (0, 2)")->required();
   optimize->add_option("--knots", opt.knots, "Grid sizes N, comma separated, solved coarse to fine")
@@ -33,27 +35,34 @@ int main(int argc, char** argv) {
   optimize->add_option("--seed", opt.seed, "Seed of the random starts")->capture_default_str();
   optimize->add_option("--force-max", opt.force_max, "Upper bound F_max on the leg force [body weights]")
       ->capture_default_str();
-  optimize->add_option("--force-min", opt.force_min, "Lower bound F_min on the leg force (< 0 allows tension)")
+  optimize
+      ->add_option("--force-min", opt.force_min, "Lower bound F_min on the leg force (< 0 allows tension)")
       ->capture_default_str();
-  optimize->add_option("--min-stance", opt.min_stance, "Lower bound epsilon on the stance time")->capture_default_str();
+  optimize->add_option("--min-stance", opt.min_stance, "Lower bound epsilon on the stance time")
+      ->capture_default_str();
   optimize->add_option("-o,--output", opt.output, "Write the gait file (JSON) here");
   optimize->add_flag("-q,--quiet", opt.quiet, "Print nothing on success");
   optimize->add_flag("--simulate", opt.simulate, "Replay the optimised gait in MuJoCo and print the check");
   optimize->add_option("--report", opt.report, "With --simulate: write the replay report (JSON) here");
 
   SimulateArgs sim;
-  CLI::App* simulate = app.add_subcommand("simulate", "Replay a gait file in MuJoCo: periodicity, work, Floquet multipliers");
+  CLI::App* simulate =
+      app.add_subcommand("simulate", "Replay a gait file in MuJoCo: periodicity, work, Floquet multipliers");
   simulate->add_option("gait", sim.gait_file, "Gait file written by 'gaitopt optimize -o'")->required();
   simulate->add_option("--steps", sim.steps, "Gait steps replayed open loop")->capture_default_str();
-  simulate->add_option("--timestep", sim.timestep, "Largest RK4 step (each grid interval gets a whole number)")
+  simulate
+      ->add_option("--timestep", sim.timestep, "Largest RK4 step (each grid interval gets a whole number)")
       ->capture_default_str();
   simulate->add_option("--model", sim.model, "MJCF model (default: the shipped models/point_mass_leg.xml)");
   simulate->add_option("-o,--output", sim.output, "Write the replay report (JSON) here");
 
   RunArgs run;
-  CLI::App* run_cmd = app.add_subcommand("run", "The main job: optimise the three canonical gaits and replay each in MuJoCo, into DIR");
+  CLI::App* run_cmd = app.add_subcommand(
+      "run", "The main job: optimise the three canonical gaits and replay each in MuJoCo, into DIR");
   run_cmd->add_option("--out", run.out_dir, "Output directory (created if missing)")->capture_default_str();
-  run_cmd->add_option("--knots", run.knots, "Grid sizes N, comma separated")->delimiter(',')->capture_default_str();
+  run_cmd->add_option("--knots", run.knots, "Grid sizes N, comma separated")
+      ->delimiter(',')
+      ->capture_default_str();
   run_cmd->add_option("--starts", run.starts, "Seeded starts per grid")->capture_default_str();
   run_cmd->add_option("--seed", run.seed, "Seed of the random starts")->capture_default_str();
 

@@ -33,7 +33,8 @@ const char* GaitLabelName(GaitLabel label) {
 }
 
 std::optional<GaitLabel> ParseGaitLabel(const std::string& name) {
-  for (GaitLabel l : {GaitLabel::kWalking, GaitLabel::kImpulsiveRunning, GaitLabel::kPendularRunning, GaitLabel::kOther}) {
+  for (GaitLabel l :
+       {GaitLabel::kWalking, GaitLabel::kImpulsiveRunning, GaitLabel::kPendularRunning, GaitLabel::kOther}) {
     if (name == GaitLabelName(l)) return l;
   }
   return std::nullopt;

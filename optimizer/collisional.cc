@@ -29,14 +29,16 @@ CollisionalWalk InvertedPendulumWalk(double speed, double step_length) {
   walk.half_angle = std::asin(0.5 * step_length);
   const double period = step_length / speed;
   // T decreases monotonically in the top speed; solve T = D/V in log(top speed^2).
-  const auto residual = [&](double log_top2) { return ArcTime(std::exp(log_top2), walk.half_angle) - period; };
+  const auto residual = [&](double log_top2) {
+    return ArcTime(std::exp(log_top2), walk.half_angle) - period;
+  };
   // Below top speed^2 = e^-30 the modulus k rounds towards 1; that bounds V from below by about D/30.
   double lo = -30.0, hi = 0.0;
   if (residual(lo) < 0) throw std::invalid_argument("inverted-pendulum walk: speed below the arc-time range");
   while (residual(hi) > 0) hi += 2.0;
   std::uintmax_t iterations = 200;
-  const auto root = boost::math::tools::toms748_solve(residual, lo, hi, boost::math::tools::eps_tolerance<double>(52),
-                                                      iterations);
+  const auto root = boost::math::tools::toms748_solve(
+      residual, lo, hi, boost::math::tools::eps_tolerance<double>(52), iterations);
   const double top2 = std::exp(0.5 * (root.first + root.second));
   // Energy: V_I^2 + 2 cos(phi) = top^2 + 2.
   const double cos_phi = std::cos(walk.half_angle);
@@ -46,6 +48,8 @@ CollisionalWalk InvertedPendulumWalk(double speed, double step_length) {
   return walk;
 }
 
-double ImpulsiveRunCost(double speed, double step_length) { return step_length / (8.0 * speed * speed); }
+double ImpulsiveRunCost(double speed, double step_length) {
+  return step_length / (8.0 * speed * speed);
+}
 
 }  // namespace gaitopt

@@ -16,9 +16,13 @@ using nlohmann::json;
 // Stored knots must match the trajectory recomputed from z to this (absolute) tolerance.
 constexpr double kKnotTolerance = 1e-9;
 
-json OptionalNumber(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json OptionalNumber(const std::optional<double>& v) {
+  return v ? json(*v) : json(nullptr);
+}
 
-[[noreturn]] void Fail(const std::string& what) { throw std::runtime_error("gait file: " + what); }
+[[noreturn]] void Fail(const std::string& what) {
+  throw std::runtime_error("gait file: " + what);
+}
 
 const json& Field(const json& object, const char* key, const std::string& where) {
   if (!object.is_object() || !object.contains(key)) Fail("missing field '" + where + key + "'");
@@ -52,13 +56,16 @@ std::vector<double> Numbers(const json& object, const char* key, const std::stri
   }
   std::vector<double> out;
   for (const json& e : v) {
-    if (!e.is_number() || !std::isfinite(e.get<double>())) Fail("field '" + where + key + "' has a non-finite entry");
+    if (!e.is_number() || !std::isfinite(e.get<double>()))
+      Fail("field '" + where + key + "' has a non-finite entry");
     out.push_back(e.get<double>());
   }
   return out;
 }
 
-json StateJson(const MassState& s) { return {{"x", s.x}, {"y", s.y}, {"xdot", s.xdot}, {"ydot", s.ydot}}; }
+json StateJson(const MassState& s) {
+  return {{"x", s.x}, {"y", s.y}, {"xdot", s.xdot}, {"ydot", s.ydot}};
+}
 
 }  // namespace
 
@@ -117,7 +124,8 @@ json GaitFileToJson(const GaitFile& g) {
       {"positive_work", t.positive_work},
       {"negative_work", t.negative_work},
       {"analytic",
-       {{"walking", {{"cost", walk.cost}, {"feasible", walk.feasible}, {"pushoff_speed", walk.pushoff_speed}}},
+       {{"walking",
+         {{"cost", walk.cost}, {"feasible", walk.feasible}, {"pushoff_speed", walk.pushoff_speed}}},
         {"impulsive_running", {{"cost", ImpulsiveRunCost(p.speed, p.step_length)}}}}},
       {"features",
        {{"flight_fraction", g.features.flight_fraction},
@@ -149,7 +157,8 @@ GaitFile GaitFileFromJson(const json& j) {
   g.problem.step_length = Number(j, "step");
   const json& problem = Field(j, "problem", "");
   const double knots = Number(problem, "knots", "problem.");
-  if (knots != std::floor(knots) || knots < 2 || knots > 1e6) Fail("field 'problem.knots' is not an integer >= 2");
+  if (knots != std::floor(knots) || knots < 2 || knots > 1e6)
+    Fail("field 'problem.knots' is not an integer >= 2");
   g.problem.intervals = static_cast<int>(knots);
   g.problem.force_max = Number(problem, "force_max", "problem.");
   g.problem.force_min = Number(problem, "force_min", "problem.");
@@ -172,7 +181,8 @@ GaitFile GaitFileFromJson(const json& j) {
   g.max_violation = Number(j, "max_violation");
   const std::vector<double> z = Numbers(j, "decision", "", DecisionLayout::size(g.problem.intervals));
   g.decision = Eigen::Map<const Eigen::VectorXd>(z.data(), z.size());
-  if (g.decision[DecisionLayout::stance_time(g.problem.intervals)] <= 0) Fail("stance time in 'decision' is not positive");
+  if (g.decision[DecisionLayout::stance_time(g.problem.intervals)] <= 0)
+    Fail("stance time in 'decision' is not positive");
 
   // The trajectory is a function of z: recompute it, and insist that the stored knots agree.
   g.trajectory = EvaluateGait(g.problem, g.decision);
@@ -183,7 +193,8 @@ GaitFile GaitFileFromJson(const json& j) {
     const std::vector<double> stored = Numbers(k, key, "knots.", n);
     for (size_t i = 0; i < n; ++i) {
       if (std::abs(stored[i] - value_of(i)) > kKnotTolerance * (1.0 + std::abs(stored[i]))) {
-        Fail("knots." + std::string(key) + "[" + std::to_string(i) + "] does not match the trajectory of 'decision'");
+        Fail("knots." + std::string(key) + "[" + std::to_string(i) +
+             "] does not match the trajectory of 'decision'");
       }
     }
   };

@@ -16,7 +16,7 @@ inline constexpr const char* kGaitSchema = "gaitopt.gait/1";
 
 // What a gait file holds, in memory.
 struct GaitFile {
-  GaitProblem problem;     // V, D, bounds and the finest N
+  GaitProblem problem;  // V, D, bounds and the finest N
   GaitLabel gait = GaitLabel::kOther;
   SolveStatus status = SolveStatus::kFailed;
   Eigen::VectorXd decision;  // z at the finest N, reproduces the trajectory exactly

@@ -21,13 +21,13 @@ namespace gaitopt {
 
 // The fixed data of one optimal-control problem: what does not change during a solve.
 struct GaitProblem {
-  double speed = 0.5;          // V = average forward speed.
-  double step_length = 0.5;    // D = distance between successive foot contacts.
-  int intervals = 16;          // N = number of grid intervals over the stance (N + 1 force knots).
-  double force_max = 1000.0;   // F_max, upper bound on every knot force [body weights].
-  double force_min = 0.0;      // F_min, lower bound on every knot force (< 0 allows leg tension).
-  double min_stance = 1e-3;    // epsilon, lower bound on the stance time tau_s.
-  double smoothing = 0.01;     // delta = smoothing * h in the smoothed positive part (docs/transcription.md).
+  double speed = 0.5;         // V = average forward speed.
+  double step_length = 0.5;   // D = distance between successive foot contacts.
+  int intervals = 16;         // N = number of grid intervals over the stance (N + 1 force knots).
+  double force_max = 1000.0;  // F_max, upper bound on every knot force [body weights].
+  double force_min = 0.0;     // F_min, lower bound on every knot force (< 0 allows leg tension).
+  double min_stance = 1e-3;   // epsilon, lower bound on the stance time tau_s.
+  double smoothing = 0.01;    // delta = smoothing * h in the smoothed positive part (docs/transcription.md).
 
   // Step period D / V, the upper bound of tau_s (no flight).
   double step_time() const { return step_length / speed; }
@@ -56,11 +56,11 @@ struct MassState {
 // Equalities (4): periodicity x_f - x_0 - D, y_f - y_0, xdot_f - xdot_0, ydot_f - ydot_0.
 // Inequalities (N + 1): leg length L(tau_i) - 1 <= 0 at every knot.
 struct TranscriptionValues {
-  double cost = 0;                   // smoothed C
-  Eigen::RowVectorXd cost_gradient;  // dC/dz
-  Eigen::VectorXd equality;          // size 4
-  Eigen::MatrixXd equality_jacobian;  // 4 x n
-  Eigen::VectorXd inequality;         // size N + 1
+  double cost = 0;                      // smoothed C
+  Eigen::RowVectorXd cost_gradient;     // dC/dz
+  Eigen::VectorXd equality;             // size 4
+  Eigen::MatrixXd equality_jacobian;    // 4 x n
+  Eigen::VectorXd inequality;           // size N + 1
   Eigen::MatrixXd inequality_jacobian;  // (N + 1) x n
 };
 
@@ -93,18 +93,18 @@ class Transcription {
 // A gait evaluated exactly: the unsmoothed cost with the work integral split at every zero of the
 // leg power, and the states at every knot.
 struct GaitTrajectory {
-  std::vector<double> time;           // tau_i = i h, i = 0..N
-  std::vector<MassState> knots;        // state at tau_i
-  std::vector<double> leg_force;       // F_i
-  std::vector<double> leg_length;      // L(tau_i)
-  std::vector<double> leg_speed;       // L'(tau_i)
-  double stance_time = 0;              // tau_s
-  double flight_time = 0;              // D/V - tau_s
-  MassState takeoff;                   // state at the end of stance
-  MassState touchdown_next;            // state after the flight, relative to the same foot
-  double positive_work = 0;            // integral of [F l']^+
-  double negative_work = 0;            // integral of [F l']^- (<= 0)
-  double cost = 0;                     // C = positive_work / D
+  std::vector<double> time;        // tau_i = i h, i = 0..N
+  std::vector<MassState> knots;    // state at tau_i
+  std::vector<double> leg_force;   // F_i
+  std::vector<double> leg_length;  // L(tau_i)
+  std::vector<double> leg_speed;   // L'(tau_i)
+  double stance_time = 0;          // tau_s
+  double flight_time = 0;          // D/V - tau_s
+  MassState takeoff;               // state at the end of stance
+  MassState touchdown_next;        // state after the flight, relative to the same foot
+  double positive_work = 0;        // integral of [F l']^+
+  double negative_work = 0;        // integral of [F l']^- (<= 0)
+  double cost = 0;                 // C = positive_work / D
 };
 
 // Integrates the gait z of `problem` exactly (tolerance 1e-12 per interval).
@@ -117,21 +117,21 @@ std::optional<GaitLabel> ParseGaitLabel(const std::string& name);
 
 // Features a classification rests on, all measured on the finest-grid trajectory.
 struct GaitFeatures {
-  double flight_fraction = 0;     // t_f / (D/V)
-  double stance_fraction = 0;     // tau_s / (D/V)
-  double pendular_fraction = 0;   // fraction of stance intervals with |L'| < 0.02 at both knots
-  double peak_force = 0;          // max F_i
-  int force_pulses = 0;           // maximal runs of knots with F_i above 5% of the peak
+  double flight_fraction = 0;    // t_f / (D/V)
+  double stance_fraction = 0;    // tau_s / (D/V)
+  double pendular_fraction = 0;  // fraction of stance intervals with |L'| < 0.02 at both knots
+  double peak_force = 0;         // max F_i
+  int force_pulses = 0;          // maximal runs of knots with F_i above 5% of the peak
   GaitLabel label = GaitLabel::kOther;
 };
 GaitFeatures ClassifyGait(const GaitProblem& problem, const GaitTrajectory& trajectory);
 
 // Analytic costs of the collisional gaits (docs/collisional.md).
 struct CollisionalWalk {
-  double cost = 0;          // C_walk = D V_I^2 / (8 - 2 D^2)
-  double pushoff_speed = 0; // V_I, speed just before push-off
-  double half_angle = 0;    // phi, asin(D/2)
-  bool feasible = false;    // leg force >= 0 on the whole arc: V_I^2 <= cos(phi)
+  double cost = 0;           // C_walk = D V_I^2 / (8 - 2 D^2)
+  double pushoff_speed = 0;  // V_I, speed just before push-off
+  double half_angle = 0;     // phi, asin(D/2)
+  bool feasible = false;     // leg force >= 0 on the whole arc: V_I^2 <= cos(phi)
 };
 CollisionalWalk InvertedPendulumWalk(double speed, double step_length);
 // C_run = D / (8 V^2).
@@ -148,10 +148,10 @@ const char* StartKindName(StartKind kind);
 // Options of the multi-start, multi-grid solve.
 struct SolveOptions {
   std::vector<int> intervals = {8, 16, 32};  // grid sizes N, solved in increasing order
-  int starts = 4;              // K seeded starts per grid: walking-like, running-like, then random
-  std::uint64_t seed = 1;      // seed of the random starts
+  int starts = 4;                 // K seeded starts per grid: walking-like, running-like, then random
+  std::uint64_t seed = 1;         // seed of the random starts
   double feasibility_tol = 1e-7;  // max violation above which a result is labelled infeasible
-  int max_evaluations = 0;     // per solve; 0 means 300 + 40 N
+  int max_evaluations = 0;        // per solve; 0 means 300 + 40 N
   double ftol_rel = 1e-12;
   double xtol_rel = 1e-10;
 };
@@ -166,21 +166,21 @@ struct SolveRecord {
   double cost = 0;           // exact C at the returned point
   double smoothed_cost = 0;  // the objective NLopt minimised
   double max_violation = 0;
-  int evaluations = 0;       // objective evaluations (SLSQP iterations plus line-search trials)
+  int evaluations = 0;  // objective evaluations (SLSQP iterations plus line-search trials)
   double seconds = 0;
   Eigen::VectorXd z;
 };
 
 // Result of the whole multi-grid solve.
 struct OptimizeResult {
-  GaitProblem problem;               // at the finest grid
+  GaitProblem problem;  // at the finest grid
   SolveOptions options;
-  std::vector<SolveRecord> solves;   // every start on every grid
-  std::vector<int> best_per_grid;    // index into solves of the best feasible solve per grid, -1 if none
-  int solve_index = -1;              // index into solves of the reported solve (finest grid)
+  std::vector<SolveRecord> solves;  // every start on every grid
+  std::vector<int> best_per_grid;   // index into solves of the best feasible solve per grid, -1 if none
+  int solve_index = -1;             // index into solves of the reported solve (finest grid)
   SolveStatus status = SolveStatus::kFailed;  // of the reported solve
-  Eigen::VectorXd z;                 // the reported solve's point
-  GaitTrajectory trajectory;         // of z
+  Eigen::VectorXd z;                          // the reported solve's point
+  GaitTrajectory trajectory;                  // of z
   GaitFeatures features;
   double max_violation = 0;
   std::optional<double> cost_extrapolated;            // linear fit C = C_inf + a/N on the two finest

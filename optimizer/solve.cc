@@ -252,7 +252,8 @@ double ExtrapolateCost(const std::vector<int>& intervals, const std::vector<doub
 OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (options.intervals.empty()) throw std::invalid_argument("knots: at least one grid size is needed");
-  if (options.starts < 1) throw std::invalid_argument("starts = " + std::to_string(options.starts) + ": must be >= 1");
+  if (options.starts < 1)
+    throw std::invalid_argument("starts = " + std::to_string(options.starts) + ": must be >= 1");
   std::vector<int> grids = options.intervals;
   std::sort(grids.begin(), grids.end());
   grids.erase(std::unique(grids.begin(), grids.end()), grids.end());
@@ -274,11 +275,15 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     p.intervals = n;
     std::vector<std::pair<StartKind, Eigen::VectorXd>> starts;
     for (int k = 0; k < options.starts; ++k) {
-      if (k == 0) starts.emplace_back(StartKind::kWalking, WalkingStart(p));
-      else if (k == 1) starts.emplace_back(StartKind::kRunning, RunningStart(p));
-      else starts.emplace_back(StartKind::kRandom, RandomStart(p, options.seed, k));
+      if (k == 0)
+        starts.emplace_back(StartKind::kWalking, WalkingStart(p));
+      else if (k == 1)
+        starts.emplace_back(StartKind::kRunning, RunningStart(p));
+      else
+        starts.emplace_back(StartKind::kRandom, RandomStart(p, options.seed, k));
     }
-    if (previous_best >= 0) starts.emplace_back(StartKind::kWarm, ResampleDecision(out.solves[previous_best].z, p));
+    if (previous_best >= 0)
+      starts.emplace_back(StartKind::kWarm, ResampleDecision(out.solves[previous_best].z, p));
 
     const size_t first = out.solves.size();
     finest_first = first;
@@ -307,7 +312,8 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   if (final_index < 0) {
     final_index = static_cast<int>(finest_first);
     for (size_t i = finest_first; i < out.solves.size(); ++i) {
-      if (out.solves[i].max_violation < out.solves[final_index].max_violation) final_index = static_cast<int>(i);
+      if (out.solves[i].max_violation < out.solves[final_index].max_violation)
+        final_index = static_cast<int>(i);
     }
   }
   const SolveRecord& final_solve = out.solves[final_index];
@@ -320,7 +326,8 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   out.trajectory = EvaluateGait(out.problem, out.z);
   out.features = ClassifyGait(out.problem, out.trajectory);
   if (out.status == SolveStatus::kConverged && converged_grids.back() == grids.back()) {
-    if (converged_grids.size() >= 2) out.cost_extrapolated = ExtrapolateCost(converged_grids, converged_costs, 1);
+    if (converged_grids.size() >= 2)
+      out.cost_extrapolated = ExtrapolateCost(converged_grids, converged_costs, 1);
     if (converged_grids.size() >= 3) {
       out.cost_extrapolated_quadratic = ExtrapolateCost(converged_grids, converged_costs, 2);
     }

@@ -151,9 +151,9 @@ ExactWork IntegrateExact(double force_a, double force_b, double h, std::array<do
       };
       const auto power_at = [&](double s) { return rhs.Power(state_at(s), s); };
       std::uintmax_t iterations = 60;
-      const auto bracket = boost::math::tools::toms748_solve(power_at, sigma_start, sigma, power, power_end,
-                                                             boost::math::tools::eps_tolerance<double>(40),
-                                                             iterations);
+      const auto bracket =
+          boost::math::tools::toms748_solve(power_at, sigma_start, sigma, power, power_end,
+                                            boost::math::tools::eps_tolerance<double>(40), iterations);
       const double root = 0.5 * (bracket.first + bracket.second);
       const double w_root = state_at(root)[4];
       add(w_root - start[4], power);

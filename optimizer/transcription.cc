@@ -16,7 +16,9 @@ using L = DecisionLayout;
 // Box on the initial state. It only keeps SLSQP's line search away from absurd points: a periodic
 // gait with L <= 1 has |X0| <= 1, 0 < Y0 <= 1, and velocities of order V + sqrt(D/V).
 constexpr double kPositionBox = 1.0;
-double VelocityBox(const GaitProblem& p) { return 10.0 * (1.0 + p.speed + p.step_time()); }
+double VelocityBox(const GaitProblem& p) {
+  return 10.0 * (1.0 + p.speed + p.step_time());
+}
 
 template <class T>
 void Require(bool ok, const char* name, T value, const char* what) {
@@ -33,7 +35,8 @@ void ValidateProblem(const GaitProblem& p) {
   Require(std::isfinite(p.step_length) && p.step_length > 0 && p.step_length < 2, "step", p.step_length,
           "must lie in (0, 2): a leg of length 1 spans at most 2");
   Require(p.intervals >= 2, "knots", p.intervals, "must be at least 2");
-  Require(std::isfinite(p.force_max) && p.force_max > 0, "force-max", p.force_max, "must be finite and positive");
+  Require(std::isfinite(p.force_max) && p.force_max > 0, "force-max", p.force_max,
+          "must be finite and positive");
   Require(std::isfinite(p.force_min) && p.force_min < p.force_max, "force-min", p.force_min,
           "must be finite and below force-max");
   Require(std::isfinite(p.min_stance) && p.min_stance > 0 && p.min_stance < p.step_time(), "min-stance",
@@ -150,8 +153,12 @@ Transcription::Transcription(const GaitProblem& problem) : impl_(std::make_uniqu
 
 Transcription::~Transcription() = default;
 
-const GaitProblem& Transcription::problem() const { return impl_->problem; }
-int Transcription::num_variables() const { return impl_->n; }
+const GaitProblem& Transcription::problem() const {
+  return impl_->problem;
+}
+int Transcription::num_variables() const {
+  return impl_->n;
+}
 
 Eigen::VectorXd Transcription::lower_bounds() const {
   const GaitProblem& p = impl_->problem;

@@ -20,11 +20,17 @@ std::atomic<int> warning_count{0};
 
 // MuJoCo's default handlers write MUJOCO_LOG.TXT and wait for Enter: errors become exceptions
 // (MuJoCo is built with unwind tables on Debian), warnings are counted.
-void ThrowError(const char* message) { throw std::runtime_error(std::string("MuJoCo: ") + message); }
-void CountWarning(const char*) { ++warning_count; }
+void ThrowError(const char* message) {
+  throw std::runtime_error(std::string("MuJoCo: ") + message);
+}
+void CountWarning(const char*) {
+  ++warning_count;
+}
 
 // MuJoCo 2.2 keeps activations for the last na actuators only (those with dynamics).
-int ActAddress(const mjModel* m, int id) { return id - (m->nu - m->na); }
+int ActAddress(const mjModel* m, int id) {
+  return id - (m->nu - m->na);
+}
 
 // The work actuator: act' = F l', F the leg actuator's act and l' its velocity, evaluated by RK4 at
 // every stage. A pure function of (m, d), so it is safe as a process-wide callback.
@@ -42,7 +48,7 @@ void InstallHandlers() {
 struct Layout {
   int qx, qy, vx, vy;  // qpos / qvel addresses of the slide joints
   int mocap;           // mocap index of the foot
-  int force, work;  // act addresses of the leg force and the net leg work
+  int force, work;     // act addresses of the leg force and the net leg work
 };
 
 int Id(const mjModel* m, mjtObj type, const char* name, const char* what) {
@@ -60,12 +66,15 @@ Layout LayoutOf(const mjModel* m) {
   l.vy = m->jnt_dofadr[jy];
   l.mocap = m->body_mocapid[Id(m, mjOBJ_BODY, "foot", "body")];
   if (l.mocap < 0) throw std::runtime_error("model body 'foot' is not a mocap body");
-  if (Id(m, mjOBJ_ACTUATOR, "leg", "actuator") != 0) throw std::runtime_error("actuator 'leg' must be the first");
-  if (m->actuator_dyntype[0] != mjDYN_INTEGRATOR) throw std::runtime_error("actuator 'leg' must be an integrator");
+  if (Id(m, mjOBJ_ACTUATOR, "leg", "actuator") != 0)
+    throw std::runtime_error("actuator 'leg' must be the first");
+  if (m->actuator_dyntype[0] != mjDYN_INTEGRATOR)
+    throw std::runtime_error("actuator 'leg' must be an integrator");
   if (m->na != m->nu) throw std::runtime_error("every actuator must have dynamics (an activation)");
   l.force = ActAddress(m, 0);
   const int work = Id(m, mjOBJ_ACTUATOR, "leg_work", "actuator");
-  if (m->actuator_dyntype[work] != mjDYN_USER) throw std::runtime_error("actuator 'leg_work' must have dyntype 'user'");
+  if (m->actuator_dyntype[work] != mjDYN_USER)
+    throw std::runtime_error("actuator 'leg_work' must have dyntype 'user'");
   l.work = ActAddress(m, work);
   if (m->opt.gravity[0] != 0 || m->opt.gravity[1] != 0 || m->opt.gravity[2] != -1) {
     throw std::runtime_error("model gravity must be (0, 0, -1) for the units m = g = l_max = 1");
@@ -112,8 +121,8 @@ struct StepOutcome {
 // One gait step from `touchdown` (relative to the foot at foot_x): stance with the knot forces of
 // z, then flight with F = 0. `knots`, if given, receives the state at every grid knot.
 StepOutcome SimulateStep(mjModel* m, mjData* d, const Layout& l, const GaitProblem& p,
-                         const Eigen::Ref<const Eigen::VectorXd>& z, const MassState& touchdown, double foot_x,
-                         double max_step, std::vector<MassState>* knots) {
+                         const Eigen::Ref<const Eigen::VectorXd>& z, const MassState& touchdown,
+                         double foot_x, double max_step, std::vector<MassState>* knots) {
   const int n = p.intervals;
   const double stance_time = z[L::stance_time(n)];
   const double h = stance_time / n;
@@ -175,10 +184,9 @@ StepOutcome SimulateStep(mjModel* m, mjData* d, const Layout& l, const GaitProbl
   out.end_x = d->qpos[l.qx];
   for (int i = 0; i < mjNWARNING; ++i) out.warnings += d->warning[i].number;
   r.next_touchdown = relative(foot_x + p.step_length);
-  r.periodicity_residual = std::max({std::abs(r.next_touchdown.x - touchdown.x),
-                                     std::abs(r.next_touchdown.y - touchdown.y),
-                                     std::abs(r.next_touchdown.xdot - touchdown.xdot),
-                                     std::abs(r.next_touchdown.ydot - touchdown.ydot)});
+  r.periodicity_residual = std::max(
+      {std::abs(r.next_touchdown.x - touchdown.x), std::abs(r.next_touchdown.y - touchdown.y),
+       std::abs(r.next_touchdown.xdot - touchdown.xdot), std::abs(r.next_touchdown.ydot - touchdown.ydot)});
   return out;
 }
 
@@ -196,8 +204,12 @@ Eigen::Vector4d StepMap(mjModel* m, mjData* d, const Layout& l, const GaitProble
 
 }  // namespace
 
-void Model::ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
-void Model::DataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
+void Model::ModelDeleter::operator()(mjModel_* m) const {
+  mj_deleteModel(m);
+}
+void Model::DataDeleter::operator()(mjData_* d) const {
+  mj_deleteData(d);
+}
 
 Model::Model(const std::string& path) {
   InstallHandlers();
@@ -221,14 +233,19 @@ Model::Model(const std::string& path) {
 
 Model::~Model() = default;
 
-std::string Model::DefaultPath() { return GAITOPT_MODEL_DIR "/point_mass_leg.xml"; }
+std::string Model::DefaultPath() {
+  return GAITOPT_MODEL_DIR "/point_mass_leg.xml";
+}
 
-std::string MujocoVersion() { return mj_versionString(); }
+std::string MujocoVersion() {
+  return mj_versionString();
+}
 
-ReplayReport Replay(const Model& model, const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
-                    const ReplayOptions& options) {
+ReplayReport Replay(const Model& model, const GaitProblem& problem,
+                    const Eigen::Ref<const Eigen::VectorXd>& z, const ReplayOptions& options) {
   ValidateProblem(problem);
-  if (z.size() != L::size(problem.intervals)) throw std::invalid_argument("decision vector size does not match N");
+  if (z.size() != L::size(problem.intervals))
+    throw std::invalid_argument("decision vector size does not match N");
   if (!(options.timestep > 0) || !std::isfinite(options.timestep)) {
     throw std::invalid_argument("timestep must be finite and positive");
   }
@@ -250,7 +267,8 @@ ReplayReport Replay(const Model& model, const GaitProblem& problem, const Eigen:
     report.steps.push_back(o.report);
     // Next foot at the same position relative to the body as at the start.
     foot = o.end_x - z[L::kX0];
-    touchdown = {z[L::kX0], o.report.next_touchdown.y, o.report.next_touchdown.xdot, o.report.next_touchdown.ydot};
+    touchdown = {z[L::kX0], o.report.next_touchdown.y, o.report.next_touchdown.xdot,
+                 o.report.next_touchdown.ydot};
   }
   const StepReport& first = report.steps.front();
   report.periodicity_residual = first.periodicity_residual;
@@ -281,9 +299,8 @@ ReplayReport Replay(const Model& model, const GaitProblem& problem, const Eigen:
     std::vector<std::complex<double>> mu(eig.eigenvalues().data(), eig.eigenvalues().data() + 4);
     // Trivial multiplier first (closest to 1), the rest by decreasing modulus.
     std::sort(mu.begin(), mu.end(), [](auto a, auto b) { return std::abs(a) > std::abs(b); });
-    const auto trivial = std::min_element(mu.begin(), mu.end(), [](auto a, auto b) {
-      return std::abs(a - 1.0) < std::abs(b - 1.0);
-    });
+    const auto trivial = std::min_element(
+        mu.begin(), mu.end(), [](auto a, auto b) { return std::abs(a - 1.0) < std::abs(b - 1.0); });
     std::rotate(mu.begin(), trivial, trivial + 1);
     report.floquet_multipliers = mu;
   }

@@ -51,13 +51,13 @@ struct ReplayOptions {
 
 // Figures of one replayed step, all measured inside MuJoCo.
 struct StepReport {
-  MassState touchdown;   // state at the start of the step, relative to its foot
-  MassState next_touchdown;  // state at the end of the step, relative to the next foot (x_c + D)
+  MassState touchdown;              // state at the start of the step, relative to its foot
+  MassState next_touchdown;         // state at the end of the step, relative to the next foot (x_c + D)
   double periodicity_residual = 0;  // max |next_touchdown - touchdown| over the four components
   double positive_work = 0;         // integral of [F l']^+ (actuator act, RK4 inside MuJoCo)
   double negative_work = 0;
-  double cost = 0;                  // positive_work / D
-  double max_leg_length = 0;        // over the stance, at every MuJoCo step
+  double cost = 0;            // positive_work / D
+  double max_leg_length = 0;  // over the stance, at every MuJoCo step
   double min_leg_force = 0;
 };
 
@@ -73,14 +73,14 @@ struct ReplayReport {
   // Eigenvalues of d(next touchdown)/d(touchdown) in (x, y, xdot, ydot) with the next foot placed
   // at the body's nominal offset; the first is the trivial 1 of the free horizontal position.
   std::vector<std::complex<double>> floquet_multipliers;
-  int warnings = 0;                     // MuJoCo warnings raised during the replay
-  int timestep_count = 0;               // MuJoCo steps in the first gait step
+  int warnings = 0;        // MuJoCo warnings raised during the replay
+  int timestep_count = 0;  // MuJoCo steps in the first gait step
 };
 
 // Replays gait z of `problem`: stance with the knot forces, flight with F = 0, the foot moved at
 // each touchdown to the gait's touchdown geometry.
-ReplayReport Replay(const Model& model, const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
-                    const ReplayOptions& options);
+ReplayReport Replay(const Model& model, const GaitProblem& problem,
+                    const Eigen::Ref<const Eigen::VectorXd>& z, const ReplayOptions& options);
 
 // MuJoCo's version string, e.g. "2.2.2".
 std::string MujocoVersion();

@@ -18,7 +18,8 @@ TEST(CollisionalTest, ArcTimeOfTheWalkIsThePeriodByQuadrature) {
       const CollisionalWalk walk = InvertedPendulumWalk(speed, step);
       const double phi = walk.half_angle, vi2 = walk.pushoff_speed * walk.pushoff_speed;
       const double time = quadrature.integrate(
-          [&](double theta) { return 1.0 / std::sqrt(vi2 + 2.0 * (std::cos(phi) - std::cos(theta))); }, -phi, phi);
+          [&](double theta) { return 1.0 / std::sqrt(vi2 + 2.0 * (std::cos(phi) - std::cos(theta))); }, -phi,
+          phi);
       EXPECT_NEAR(time, step / speed, 1e-10 * step / speed) << "V = " << speed << ", D = " << step;
     }
   }

@@ -39,7 +39,8 @@ void CheckGradient(const GaitProblem& problem, const Eigen::VectorXd& z) {
   for (int i = 0; i < exact.rows(); ++i) {
     const double scale = std::max(1.0, fd.row(i).cwiseAbs().maxCoeff());
     const double error = (exact.row(i) - fd.row(i)).cwiseAbs().maxCoeff() / scale;
-    EXPECT_LT(error, kRelativeTolerance) << "row " << i << " of " << exact.rows() << ", N = " << problem.intervals;
+    EXPECT_LT(error, kRelativeTolerance)
+        << "row " << i << " of " << exact.rows() << ", N = " << problem.intervals;
   }
 }
 

@@ -53,8 +53,8 @@ TEST(SolveTest, IntermediateSpeedLongStepsRunPendularly) {
   const OptimizeResult r = Solve(0.7, 1.0);
   ASSERT_EQ(r.status, SolveStatus::kConverged);
   EXPECT_EQ(r.features.label, GaitLabel::kPendularRunning);
-  EXPECT_GT(r.features.flight_fraction, 0.05);    // a flight phase
-  EXPECT_GT(r.features.pendular_fraction, 0.5);   // and a pendulum phase
+  EXPECT_GT(r.features.flight_fraction, 0.05);   // a flight phase
+  EXPECT_GT(r.features.pendular_fraction, 0.5);  // and a pendulum phase
   // Cheaper than both collisional extremes at this point.
   EXPECT_LT(*r.cost_extrapolated, InvertedPendulumWalk(0.7, 1.0).cost);
   EXPECT_LT(*r.cost_extrapolated, ImpulsiveRunCost(0.7, 1.0));
