@@ -137,6 +137,55 @@ CollisionalWalk InvertedPendulumWalk(double speed, double step_length);
 // C_run = D / (8 V^2).
 double ImpulsiveRunCost(double speed, double step_length);
 
+// One member of the pendular-running family (docs/collisional.md, P1-P4): heel strike at -phi, a
+// constant-length arc to +phi, push-off along the leg, a ballistic flight landing at -phi on the
+// next foot. phi = 0 is impulsive running; 2 sin(phi) = D is inverted-pendulum walking.
+struct PendularRun {
+  double angle = 0;            // phi [rad], in [0, asin(D/2)]
+  double cost = 0;             // C = J^2 / (2 D)
+  double arc_speed = 0;        // u, speed on the arc at +-phi
+  double takeoff_xdot = 0;     // flight velocity (constant horizontal part)
+  double takeoff_ydot = 0;     // vertical take-off speed, t_f / 2
+  double pushoff_impulse = 0;  // J, radial velocity added at push-off (= removed at heel strike)
+  double arc_time = 0;
+  double flight_time = 0;
+  double flight_fraction = 0;  // t_f / (D/V)
+  bool feasible = false;       // leg force >= 0 on the arc (u^2 <= cos phi), or phi = 0
+};
+PendularRun PendularRunAt(double speed, double step_length, double angle);
+// The cheapest feasible member over phi in [0, asin(D/2)].
+PendularRun OptimalPendularRun(double speed, double step_length);
+
+// Flat (level) walking at the highest constant height h = sqrt(1 - D^2/4) allowed by L <= 1:
+// C_flat = D / (8 h), independent of V (docs/collisional.md, F1-F3; the paper's D/(8 sqrt(1-D^2))
+// is inconsistent with its Fig. 4b).
+struct FlatWalk {
+  double cost = 0;
+  double height = 0;
+  bool feasible = true;  // the leg force l/h is always compressive
+};
+FlatWalk FlatWalking(double speed, double step_length);
+
+// All collisional gaits at one (V, D), and the cheapest feasible among walking, pendular running
+// and impulsive running.
+struct CollisionalGaits {
+  CollisionalWalk walking;
+  double impulsive_running = 0;
+  PendularRun pendular_running;  // the optimum over phi
+  FlatWalk flat_walking;
+  GaitLabel optimal = GaitLabel::kOther;
+};
+CollisionalGaits Collisional(double speed, double step_length);
+
+// Boundaries of the analytic gait map at one step length, as speeds V; empty where none exists
+// in the speed range searched (docs/collisional.md, "Boundaries").
+struct GaitBoundaries {
+  std::optional<double> walk_to_pendular;       // walking stops being optimal
+  std::optional<double> pendular_to_impulsive;  // the optimal pendular arc shrinks to nothing
+  std::optional<double> walk_feasibility;       // V_I^2 = cos(phi): compression-only walking ends
+};
+GaitBoundaries AnalyticBoundaries(double step_length);
+
 // Outcome of one NLopt solve.
 enum class SolveStatus { kConverged, kInfeasible, kFailed };
 const char* SolveStatusName(SolveStatus status);
