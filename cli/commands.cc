@@ -18,25 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Refuses an output path whose directory is missing or not writable, before any work is done.
-void CheckWritable(const std::string& path) {
-  if (path.empty()) return;
-  if (fs::is_directory(path)) throw UsageError(path + ": output path is a directory");
-  const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
-  if (!fs::is_directory(dir)) throw UsageError(path + ": directory " + dir.string() + " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw UsageError(path + ": directory " + dir.string() + " is not writable");
-}
-
-void CheckSolveArgs(const std::vector<int>& knots, int starts) {
-  if (knots.empty()) throw UsageError("--knots: at least one grid size is needed");
-  for (int n : knots) {
-    if (n < 2) throw UsageError("--knots: N = " + std::to_string(n) + " must be at least 2");
-    if (n > 4096) throw UsageError("--knots: N = " + std::to_string(n) + " is above the supported 4096");
-  }
-  if (starts < 1) throw UsageError("--starts = " + std::to_string(starts) + ": must be at least 1");
-}
-
 GaitProblem ProblemFrom(const OptimizeArgs& a) {
   GaitProblem p;
   p.speed = a.speed;
@@ -181,6 +162,25 @@ std::unique_ptr<sim::Model> LoadModel(const std::string& path) {
 
 }  // namespace
 
+// Refuses an output path whose directory is missing or not writable, before any work is done.
+void CheckWritable(const std::string& path) {
+  if (path.empty()) return;
+  if (fs::is_directory(path)) throw UsageError(path + ": output path is a directory");
+  const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  if (!fs::is_directory(dir)) throw UsageError(path + ": directory " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw UsageError(path + ": directory " + dir.string() + " is not writable");
+}
+
+void CheckSolveArgs(const std::vector<int>& knots, int starts) {
+  if (knots.empty()) throw UsageError("--knots: at least one grid size is needed");
+  for (int n : knots) {
+    if (n < 2) throw UsageError("--knots: N = " + std::to_string(n) + " must be at least 2");
+    if (n > 4096) throw UsageError("--knots: N = " + std::to_string(n) + " is above the supported 4096");
+  }
+  if (starts < 1) throw UsageError("--starts = " + std::to_string(starts) + ": must be at least 1");
+}
+
 int RunSimulate(const SimulateArgs& args, const std::string& command_line) {
   if (args.steps < 1) throw UsageError("--steps = " + std::to_string(args.steps) + ": must be at least 1");
   if (!(args.timestep > 0) || !std::isfinite(args.timestep) || args.timestep > 0.1) {
@@ -222,7 +222,9 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
   if (!args.report.empty() && !args.simulate) throw UsageError("--report needs --simulate");
   CheckWritable(args.report);
   const auto model = args.simulate ? LoadModel("") : nullptr;
-  const SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
+  if (args.max_evaluations < 0) throw UsageError("--max-evaluations must be >= 0");
+  SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
+  options.max_evaluations = args.max_evaluations;
 
   const OptimizeResult result = Optimize(problem, options);
   if (!args.output.empty()) {

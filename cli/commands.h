@@ -21,6 +21,11 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Refuses an output path whose directory is missing or not writable, before any work is done.
+void CheckWritable(const std::string& path);
+// Refuses grid sizes below 2 (or absurdly large) and fewer than one start.
+void CheckSolveArgs(const std::vector<int>& knots, int starts);
+
 struct OptimizeArgs {
   double speed = 0;
   double step = 0;
@@ -30,6 +35,7 @@ struct OptimizeArgs {
   double force_max = 1000.0;
   double force_min = 0.0;
   double min_stance = 1e-3;
+  int max_evaluations = 0;  // per solve; 0: 300 + 40 N
   std::string output;  // empty: no file
   bool quiet = false;
   bool simulate = false;  // replay the result in MuJoCo straight away
@@ -45,6 +51,32 @@ struct SimulateArgs {
   std::string output;  // empty: no report file
 };
 int RunSimulate(const SimulateArgs& args, const std::string& command_line);
+
+struct CollisionalArgs {
+  double speed = 0;
+  double step = 0;
+};
+int RunCollisional(const CollisionalArgs& args);
+
+struct BoundariesArgs {
+  std::string steps = "0.05:1.9:186";
+  std::string output;  // empty: standard output
+  int jobs = 0;        // 0: all cores
+};
+int RunBoundaries(const BoundariesArgs& args);
+
+struct MapArgs {
+  std::string speeds = "0.1:2.0:24";
+  std::string steps = "0.1:1.9:24";
+  std::string curve_steps = "0.5,1.0";  // Fig. 4: cost against V at these D
+  std::vector<int> knots = {8, 16, 32};
+  int starts = 2;
+  std::uint64_t seed = 1;
+  int jobs = 0;  // 0: all cores
+  std::string out_dir = "gaitopt-map";
+  bool figures = true;
+};
+int RunMap(const MapArgs& args, const std::string& command_line);
 
 struct RunArgs {
   std::string out_dir = "gaitopt-out";

@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   optimize->add_option("--min-stance", opt.min_stance, "Lower bound epsilon on the stance time")
       ->capture_default_str();
+  optimize->add_option("--max-evaluations", opt.max_evaluations, "Objective evaluations per solve (0: 300 + 40 N)")
+      ->capture_default_str();
   optimize->add_option("-o,--output", opt.output, "Write the gait file (JSON) here");
   optimize->add_flag("-q,--quiet", opt.quiet, "Print nothing on success");
   optimize->add_flag("--simulate", opt.simulate, "Replay the optimised gait in MuJoCo and print the check");
@@ -55,6 +57,31 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   simulate->add_option("--model", sim.model, "MJCF model (default: the shipped models/point_mass_leg.xml)");
   simulate->add_option("-o,--output", sim.output, "Write the replay report (JSON) here");
+
+  CollisionalArgs col;
+  CLI::App* collisional =
+      app.add_subcommand("collisional", "Analytic costs of the collisional gaits at (V, D), as JSON");
+  collisional->add_option("--speed", col.speed, "Dimensionless speed V")->required();
+  collisional->add_option("--step", col.step, "Dimensionless step length D, in (0, 2)")->required();
+
+  BoundariesArgs bounds;
+  CLI::App* boundaries = app.add_subcommand("boundaries", "Analytic gait-map boundaries (V at each D), as CSV");
+  boundaries->add_option("--steps", bounds.steps, "Step lengths: start:stop:count or a,b,c")->capture_default_str();
+  boundaries->add_option("-o,--output", bounds.output, "Write the CSV here (default: standard output)");
+  boundaries->add_option("--jobs", bounds.jobs, "Worker threads (0: all cores)")->capture_default_str();
+
+  MapArgs map;
+  CLI::App* map_cmd = app.add_subcommand("map", "Sweep the optimiser over (V, D), compare with the analytic map, draw Fig. 3 and 4");
+  map_cmd->add_option("--speeds", map.speeds, "Speeds: start:stop:count (ends included) or a,b,c")->capture_default_str();
+  map_cmd->add_option("--steps", map.steps, "Step lengths: start:stop:count or a,b,c")->capture_default_str();
+  map_cmd->add_option("--curve-steps", map.curve_steps, "Step lengths of the Fig. 4 cost curves ('' for none)")
+      ->capture_default_str();
+  map_cmd->add_option("--knots", map.knots, "Grid sizes N, comma separated")->delimiter(',')->capture_default_str();
+  map_cmd->add_option("--starts", map.starts, "Seeded starts on the coarsest grid of each cell")->capture_default_str();
+  map_cmd->add_option("--seed", map.seed, "Seed of the random starts")->capture_default_str();
+  map_cmd->add_option("--jobs", map.jobs, "Worker threads (0: all cores)")->capture_default_str();
+  map_cmd->add_option("--out", map.out_dir, "Output directory; an unfinished map there is resumed")->capture_default_str();
+  map_cmd->add_flag("!--no-figures", map.figures, "Skip the PNG figures");
 
   RunArgs run;
   CLI::App* run_cmd = app.add_subcommand(
@@ -78,6 +105,9 @@ int main(int argc, char** argv) {
   try {
     if (*optimize) return RunOptimize(opt, command_line);
     if (*simulate) return RunSimulate(sim, command_line);
+    if (*collisional) return RunCollisional(col);
+    if (*boundaries) return RunBoundaries(bounds);
+    if (*map_cmd) return RunMap(map, command_line);
     if (*run_cmd) return RunMainJob(run, command_line);
   } catch (const UsageError& e) {
     std::cerr << "gaitopt: error: " << e.what() << "\n";

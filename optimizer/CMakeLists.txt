@@ -5,8 +5,9 @@ add_library(optimizer
   gait_file.cc
   solve.cc
   stance.cc
+  sweep.cc
   transcription.cc)
 target_include_directories(optimizer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(optimizer
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE NLopt::nlopt Boost::headers gaitopt_warnings)
+  PRIVATE NLopt::nlopt Boost::headers Threads::Threads gaitopt_warnings)

@@ -191,7 +191,7 @@ enum class SolveStatus { kConverged, kInfeasible, kFailed };
 const char* SolveStatusName(SolveStatus status);
 std::optional<SolveStatus> ParseSolveStatus(const std::string& name);
 
-enum class StartKind { kWalking, kRunning, kRandom, kWarm };
+enum class StartKind { kWalking, kRunning, kRandom, kWarm, kNeighbour };
 const char* StartKindName(StartKind kind);
 
 // Options of the multi-start, multi-grid solve.
@@ -201,8 +201,13 @@ struct SolveOptions {
   std::uint64_t seed = 1;         // seed of the random starts
   double feasibility_tol = 1e-7;  // max violation above which a result is labelled infeasible
   int max_evaluations = 0;        // per solve; 0 means 300 + 40 N
-  double ftol_rel = 1e-12;
+  double ftol_rel = 1e-10;
   double xtol_rel = 1e-10;
+  // Seeded starts on every grid (true), or on the coarsest only, the finer grids then starting from
+  // the previous grid's best and the extra starts (a continuation in N, as the map uses).
+  bool starts_on_every_grid = true;
+  // Further starts, e.g. a solved neighbour's decision vector, of any grid; resampled onto each grid.
+  std::vector<Eigen::VectorXd> extra_starts;
 };
 
 // Record of one solve: one grid, one start.

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <array>
+#include <boost/numeric/odeint.hpp>
 #include <nlopt.hpp>
 #include <random>
 #include <stdexcept>
@@ -99,23 +101,39 @@ const char* StartKindName(StartKind kind) {
     case StartKind::kRunning: return "running";
     case StartKind::kRandom: return "random";
     case StartKind::kWarm: return "warm";
+    case StartKind::kNeighbour: return "neighbour";
   }
   return "random";
 }
 
 Eigen::VectorXd WalkingStart(const GaitProblem& p) {
-  // A circular arc from -phi to +phi over the whole period, at speed V along the arc, with the
-  // quasi-static leg force cos(theta) - V^2 (no flight: tau_s = D/V).
+  // The rigid-leg arc from -phi to +phi of the collisional walk, which fills the period
+  // (tau_s = D/V): the pendulum theta'' = sin(theta) from theta = -phi at V_I, with the leg force of
+  // the radial balance, F = 3 cos(theta) - 2 cos(phi) - V_I^2, at every knot. The collisions are
+  // left out, so the start is not periodic: the solver has to find push-off and heel strike. At a
+  // slow walk the arc creeps over the top for most of the period, which a guess linear in time
+  // misses badly enough for SLSQP to fail.
   const int n = p.intervals;
   const double phi = std::asin(0.5 * p.step_length);
+  const double vi = InvertedPendulumWalk(p.speed, p.step_length).pushoff_speed;
   Eigen::VectorXd z(L::size(n));
   z[L::kX0] = -std::sin(phi);
   z[L::kY0] = std::cos(phi);
-  z[L::kXdot0] = p.speed * std::cos(phi);
-  z[L::kYdot0] = p.speed * std::sin(phi);
+  z[L::kXdot0] = vi * std::cos(phi);
+  z[L::kYdot0] = vi * std::sin(phi);
+  using Pendulum = std::array<double, 2>;
+  Pendulum arc = {-phi, vi};
+  const double h = p.step_time() / n;
+  auto stepper = boost::numeric::odeint::make_controlled(1e-10, 1e-10,
+                                                         boost::numeric::odeint::runge_kutta_dopri5<Pendulum>());
   for (int i = 0; i <= n; ++i) {
-    const double theta = -phi + 2.0 * phi * i / n;
-    z[L::kForce0 + i] = std::clamp(std::cos(theta) - p.speed * p.speed, p.force_min, p.force_max);
+    if (i > 0) {
+      boost::numeric::odeint::integrate_adaptive(
+          stepper, [](const Pendulum& s, Pendulum& ds, double) { ds = {s[1], std::sin(s[0])}; }, arc, (i - 1) * h,
+          i * h, 0.1 * h);
+    }
+    const double force = 3.0 * std::cos(arc[0]) - 2.0 * std::cos(phi) - vi * vi;
+    z[L::kForce0 + i] = std::clamp(force, p.force_min, p.force_max);
   }
   z[L::stance_time(n)] = p.step_time();
   return z;
@@ -274,7 +292,8 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     GaitProblem p = base;
     p.intervals = n;
     std::vector<std::pair<StartKind, Eigen::VectorXd>> starts;
-    for (int k = 0; k < options.starts; ++k) {
+    const bool seeded = options.starts_on_every_grid || n == grids.front() || previous_best < 0;
+    for (int k = 0; seeded && k < options.starts; ++k) {
       if (k == 0)
         starts.emplace_back(StartKind::kWalking, WalkingStart(p));
       else if (k == 1)
@@ -284,6 +303,10 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     }
     if (previous_best >= 0)
       starts.emplace_back(StartKind::kWarm, ResampleDecision(out.solves[previous_best].z, p));
+    for (const Eigen::VectorXd& extra : options.extra_starts) {
+      starts.emplace_back(StartKind::kNeighbour, ResampleDecision(extra, p));
+    }
+    if (starts.empty()) starts.emplace_back(StartKind::kWalking, WalkingStart(p));
 
     const size_t first = out.solves.size();
     finest_first = first;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <boost/math/quadrature/tanh_sinh.hpp>
+#include <boost/numeric/odeint.hpp>
 #include <cmath>
 
 #include "optimizer/optimizer.h"
@@ -48,6 +49,111 @@ TEST(CollisionalTest, RunCostIsTheVerticalKineticEnergyPerDistance) {
     const double step = 0.6, vy = step / (2 * speed);
     EXPECT_NEAR(ImpulsiveRunCost(speed, step), 0.5 * vy * vy / step, 1e-15);
   }
+}
+
+TEST(CollisionalTest, PendularFamilyEndsAreImpulsiveRunningAndWalking) {
+  for (double speed : {0.4, 0.8, 1.3}) {
+    for (double step : {0.3, 0.9, 1.5}) {
+      const PendularRun run = PendularRunAt(speed, step, 0.0);
+      const PendularRun walk = PendularRunAt(speed, step, std::asin(0.5 * step));
+      EXPECT_NEAR(run.cost / ImpulsiveRunCost(speed, step), 1.0, 1e-14) << speed << " " << step;
+      EXPECT_NEAR(walk.cost / InvertedPendulumWalk(speed, step).cost, 1.0, 1e-12) << speed << " " << step;
+      EXPECT_NEAR(walk.flight_time, 0.0, 1e-14);
+      EXPECT_NEAR(run.arc_time, 0.0, 1e-14);
+    }
+  }
+}
+
+TEST(CollisionalTest, PendularRunIsPeriodic) {
+  // Arc and flight fill the period; the flight is symmetric and lands on -phi of the next foot.
+  const double speed = 0.7, step = 1.0;
+  const PendularRun r = PendularRunAt(speed, step, 0.35);
+  EXPECT_NEAR(r.arc_time + r.flight_time, step / speed, 1e-12);
+  EXPECT_NEAR(r.takeoff_xdot * r.flight_time, step - 2 * std::sin(0.35), 1e-12);
+  EXPECT_NEAR(r.arc_speed, r.takeoff_xdot * std::cos(0.35) - r.takeoff_ydot * std::sin(0.35), 1e-12);
+}
+
+TEST(CollisionalTest, OptimalPendularRunIsNoWorseThanItsLimits) {
+  for (double speed : {0.5, 0.8, 0.95, 1.1}) {
+    for (double step : {0.5, 1.0}) {
+      const CollisionalGaits g = Collisional(speed, step);
+      EXPECT_LE(g.pendular_running.cost, g.impulsive_running * (1 + 1e-12));
+      if (g.walking.feasible) {
+        EXPECT_LE(g.pendular_running.cost, g.walking.cost * (1 + 1e-12));
+      }
+    }
+  }
+  EXPECT_EQ(Collisional(0.5, 0.5).optimal, GaitLabel::kWalking);
+  EXPECT_EQ(Collisional(0.7, 1.0).optimal, GaitLabel::kPendularRunning);
+  EXPECT_EQ(Collisional(1.5, 0.5).optimal, GaitLabel::kImpulsiveRunning);
+}
+
+TEST(CollisionalTest, FlatWalkCostMatchesASimulationOfTheLevelGait) {
+  // Integrate eq. (1) with the leg force F = l / h that holds the height at h (vertical balance),
+  // from x = -D/2 to +D/2, and accumulate [F l']^+. The flat-walk cost must be D / (8 h).
+  namespace odeint = boost::numeric::odeint;
+  for (double step : {0.5, 1.0, 1.6}) {
+    const FlatWalk flat = FlatWalking(0.8, step);
+    const double h = flat.height, omega = 1 / std::sqrt(h), v_mid = 0.6;
+    // x'' = x / h: x = (v_mid / omega) sinh(omega t), so x = +-D/2 at t = +-asinh(omega D / (2 v_mid)) / omega.
+    const double t_half = std::asinh(omega * step / (2 * v_mid)) / omega;
+    using State = std::array<double, 5>;  // x, y, xdot, ydot, positive work
+    State y = {-0.5 * step, h, v_mid * std::cosh(omega * t_half), 0.0, 0.0};
+    const auto rhs = [h](const State& s, State& ds, double) {
+      const double l = std::hypot(s[0], s[1]), force = l / h;
+      const double power = force * (s[0] * s[2] + s[1] * s[3]) / l;
+      ds = {s[2], s[3], force * s[0] / l, -1 + force * s[1] / l, std::max(power, 0.0)};
+    };
+    odeint::integrate_adaptive(odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>()), rhs, y,
+                               -t_half, t_half, 1e-3);
+    EXPECT_NEAR(y[0], 0.5 * step, 1e-9);
+    EXPECT_NEAR(y[1], h, 1e-9);
+    EXPECT_NEAR(y[4] / step, flat.cost, 1e-9) << "D = " << step;
+    EXPECT_NEAR(std::hypot(0.5 * step, h), 1.0, 1e-15);  // the leg is at full length at transfer
+  }
+  // The paper's printed D / (8 sqrt(1 - D^2)) would be infinite at D = 1, where its Fig. 4b draws
+  // a finite flat-walk cost below walking and running (docs/collisional.md, F4).
+  EXPECT_TRUE(std::isfinite(FlatWalking(0.8, 1.0).cost));
+}
+
+// Least leg force along the walking arc, by integrating the inverted pendulum theta'' = sin(theta)
+// from -phi at speed V_I and taking F = cos(theta) - theta'^2 (radial balance) at every step.
+double MinimumArcForce(double speed, double step) {
+  namespace odeint = boost::numeric::odeint;
+  const CollisionalWalk walk = InvertedPendulumWalk(speed, step);
+  using State = std::array<double, 2>;
+  State y = {-walk.half_angle, walk.pushoff_speed};
+  double least = std::cos(y[0]) - y[1] * y[1];
+  auto stepper = odeint::make_dense_output(1e-12, 1e-12, odeint::runge_kutta_dopri5<State>());
+  stepper.initialize(y, 0.0, 1e-3);
+  while (stepper.current_state()[0] < walk.half_angle) {
+    stepper.do_step([](const State& s, State& ds, double) { ds = {s[1], std::sin(s[0])}; });
+    const State& s = stepper.current_state();
+    if (s[0] <= walk.half_angle) least = std::min(least, std::cos(s[0]) - s[1] * s[1]);
+  }
+  return least;
+}
+
+TEST(CollisionalTest, WalkFeasibilityBoundaryIsWhereTheLegForceReachesZero) {
+  for (double step : {0.3, 0.8, 1.2}) {
+    const std::optional<double> v = AnalyticBoundaries(step).walk_feasibility;
+    ASSERT_TRUE(v.has_value()) << step;
+    EXPECT_GT(MinimumArcForce(*v * (1 - 1e-4), step), 0.0) << "D = " << step;
+    EXPECT_LT(MinimumArcForce(*v * (1 + 1e-4), step), 0.0) << "D = " << step;
+  }
+  // V = 1 for small D; no compression-only walk at all beyond D = 2 sqrt(5) / 3 = 1.4907.
+  EXPECT_NEAR(*AnalyticBoundaries(0.05).walk_feasibility, 1.0, 2e-3);
+  EXPECT_TRUE(AnalyticBoundaries(1.48).walk_feasibility.has_value());
+  EXPECT_FALSE(AnalyticBoundaries(1.50).walk_feasibility.has_value());
+}
+
+TEST(CollisionalTest, BoundariesSeparateTheAnalyticLabels) {
+  const GaitBoundaries b = AnalyticBoundaries(1.0);
+  ASSERT_TRUE(b.walk_to_pendular && b.pendular_to_impulsive);
+  EXPECT_EQ(Collisional(*b.walk_to_pendular * 0.999, 1.0).optimal, GaitLabel::kWalking);
+  EXPECT_EQ(Collisional(*b.walk_to_pendular * 1.001, 1.0).optimal, GaitLabel::kPendularRunning);
+  EXPECT_EQ(Collisional(*b.pendular_to_impulsive * 0.999, 1.0).optimal, GaitLabel::kPendularRunning);
+  EXPECT_EQ(Collisional(*b.pendular_to_impulsive * 1.001, 1.0).optimal, GaitLabel::kImpulsiveRunning);
 }
 
 TEST(CollisionalTest, RejectsImpossibleGeometry) {

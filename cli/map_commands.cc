@@ -1,0 +1,322 @@
+// The gait map: analytic collisional gaits and boundaries, the optimiser's sweep, and the figures.
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <future>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "cli/commands.h"
+#include "cli/provenance.h"
+#include "cli/ranges.h"
+#include "optimizer/gait_file.h"
+#include "optimizer/optimizer.h"
+#include "optimizer/sweep.h"
+
+namespace gaitopt::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+std::string Num(const std::optional<double>& v) { return v ? Num(*v) : ""; }
+
+int Jobs(int requested) {
+  if (requested < 0) throw UsageError("--jobs = " + std::to_string(requested) + ": must be >= 0 (0: all cores)");
+  return requested > 0 ? requested : std::max(1u, std::thread::hardware_concurrency());
+}
+
+void CheckSpeeds(const std::vector<double>& v, const char* name) {
+  for (double x : v) {
+    if (!(x > 0)) throw UsageError(std::string(name) + ": speed " + Num(x) + " must be positive");
+  }
+}
+void CheckSteps(const std::vector<double>& v, const char* name) {
+  for (double x : v) {
+    if (!(x > 0 && x < 2)) throw UsageError(std::string(name) + ": step " + Num(x) + " must lie in (0, 2)");
+  }
+}
+
+nlohmann::json CollisionalJson(const CollisionalGaits& g) {
+  const PendularRun& p = g.pendular_running;
+  return {{"walking",
+           {{"cost", g.walking.cost},
+            {"feasible", g.walking.feasible},
+            {"pushoff_speed", g.walking.pushoff_speed},
+            {"angle", g.walking.half_angle}}},
+          {"impulsive_running", {{"cost", g.impulsive_running}, {"feasible", true}}},
+          {"pendular_running",
+           {{"cost", p.cost},
+            {"feasible", p.feasible},
+            {"angle", p.angle},
+            {"flight_fraction", p.flight_fraction},
+            {"arc_speed", p.arc_speed},
+            {"pushoff_impulse", p.pushoff_impulse}}},
+          {"flat_walking", {{"cost", g.flat_walking.cost}, {"feasible", g.flat_walking.feasible},
+                            {"height", g.flat_walking.height}}},
+          {"optimal", GaitLabelName(g.optimal)}};
+}
+
+// Boundaries on every step length, in parallel, in order.
+std::vector<GaitBoundaries> Boundaries(const std::vector<double>& steps, int jobs) {
+  std::vector<GaitBoundaries> out(steps.size());
+  std::atomic<size_t> next{0};
+  std::vector<std::thread> threads;
+  for (int j = 0; j < jobs; ++j) {
+    threads.emplace_back([&] {
+      for (size_t i = next++; i < steps.size(); i = next++) out[i] = AnalyticBoundaries(steps[i]);
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  return out;
+}
+
+std::string BoundariesCsv(const std::vector<double>& steps, const std::vector<GaitBoundaries>& b) {
+  std::ostringstream csv;
+  csv << "step,walk_to_pendular,pendular_to_impulsive,walk_feasibility\n";
+  for (size_t i = 0; i < steps.size(); ++i) {
+    csv << Num(steps[i]) << "," << Num(b[i].walk_to_pendular) << "," << Num(b[i].pendular_to_impulsive) << ","
+        << Num(b[i].walk_feasibility) << "\n";
+  }
+  return csv.str();
+}
+
+// Progress on stderr: a bar redrawn in place on a terminal, a plain line every 10% otherwise.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(std::string what) : what_(std::move(what)), tty_(::isatty(STDERR_FILENO)) {}
+
+  void operator()(const SweepProgress& p) {
+    const int fresh = p.done - p.resumed, left = p.total - p.done;
+    const double eta = fresh > 0 ? p.seconds / fresh * left : 0.0;
+    char line[160];
+    if (tty_) {
+      const int width = 30, filled = p.total ? width * p.done / p.total : width;
+      std::snprintf(line, sizeof line, "\r%s [%-*s] %d/%d cells, %d not converged, ETA %.0f s ", what_.c_str(), width,
+                    std::string(filled, '#').c_str(), p.done, p.total, p.failed, eta);
+      std::cerr << line << (p.done == p.total ? "\n" : "") << std::flush;
+    } else if (p.done == p.total || p.done * 10 / p.total != last_decile_) {
+      last_decile_ = p.done * 10 / p.total;
+      std::snprintf(line, sizeof line, "%s: %d/%d cells, %d not converged, %.0f s elapsed, ETA %.0f s", what_.c_str(),
+                    p.done, p.total, p.failed, p.seconds, eta);
+      std::cerr << line << "\n";
+    }
+  }
+
+ private:
+  std::string what_;
+  bool tty_;
+  int last_decile_ = -1;
+};
+
+// The default figures script, next to the sources.
+std::string FiguresScript() { return GAITOPT_SCRIPTS_DIR "/figures.py"; }
+
+}  // namespace
+
+int RunCollisional(const CollisionalArgs& args) {
+  if (!(std::isfinite(args.speed) && args.speed > 0)) throw UsageError("--speed = " + Num(args.speed) + ": must be finite and positive");
+  if (!(args.step > 0 && args.step < 2)) throw UsageError("--step = " + Num(args.step) + ": must lie in (0, 2)");
+  if (args.speed < args.step / 25) throw UsageError("--speed: the arc-time solution needs V > D/25");
+  nlohmann::json j = CollisionalJson(Collisional(args.speed, args.step));
+  j["speed"] = args.speed;
+  j["step"] = args.step;
+  std::cout << j.dump(2) << "\n";
+  return kExitOk;
+}
+
+int RunBoundaries(const BoundariesArgs& args) {
+  const std::vector<double> steps = ParseValues("--steps", args.steps);
+  CheckSteps(steps, "--steps");
+  CheckWritable(args.output);
+  const std::string csv = BoundariesCsv(steps, Boundaries(steps, Jobs(args.jobs)));
+  if (args.output.empty()) {
+    std::cout << csv;
+  } else {
+    WriteFileAtomically(args.output, csv);
+  }
+  return kExitOk;
+}
+
+int RunMap(const MapArgs& args, const std::string& command_line) {
+  const std::vector<double> speeds = ParseValues("--speeds", args.speeds);
+  const std::vector<double> steps = ParseValues("--steps", args.steps);
+  const std::vector<double> curve_steps = args.curve_steps.empty() ? std::vector<double>{}
+                                                                   : ParseValues("--curve-steps", args.curve_steps);
+  CheckSpeeds(speeds, "--speeds");
+  CheckSteps(steps, "--steps");
+  CheckSteps(curve_steps, "--curve-steps");
+  for (double v : speeds) {
+    for (double d : steps) {
+      if (v < d / 25) throw UsageError("--speeds: V = " + Num(v) + " is below D/25 for D = " + Num(d));
+    }
+  }
+  CheckSolveArgs(args.knots, args.starts);
+  const int jobs = Jobs(args.jobs);
+  std::error_code ec;
+  fs::create_directories(args.out_dir, ec);
+  if (ec || !fs::is_directory(args.out_dir)) throw UsageError(args.out_dir + ": cannot create output directory");
+  CheckWritable((fs::path(args.out_dir) / "map.csv").string());
+  const auto path = [&](const char* name) { return (fs::path(args.out_dir) / name).string(); };
+
+  SweepSpec spec;
+  spec.speeds = speeds;
+  spec.steps = steps;
+  spec.solve.intervals = args.knots;
+  spec.solve.starts = args.starts;
+  spec.solve.seed = args.seed;
+  spec.solve.starts_on_every_grid = false;
+  spec.jobs = jobs;
+  spec.cells_path = path("cells.jsonl");
+  std::vector<SweepCell> cells;
+  std::vector<SweepCell> curve_cells;
+  try {
+    cells = RunSweep(spec, ProgressPrinter("map"));
+    if (!curve_steps.empty()) {
+      SweepSpec curves = spec;
+      curves.steps = curve_steps;
+      curves.cells_path = path("fig4_cells.jsonl");
+      curve_cells = RunSweep(curves, ProgressPrinter("fig4"));
+    }
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+
+  // The analytic side, cell by cell, and the comparison.
+  std::vector<CollisionalGaits> analytic(cells.size());
+  {
+    std::atomic<size_t> next{0};
+    std::vector<std::thread> threads;
+    for (int j = 0; j < jobs; ++j) {
+      threads.emplace_back([&] {
+        for (size_t i = next++; i < cells.size(); i = next++) analytic[i] = Collisional(cells[i].speed, cells[i].step);
+      });
+    }
+    for (std::thread& t : threads) t.join();
+  }
+  const int ns = static_cast<int>(speeds.size());
+  const auto label_at = [&](int chain, int i) { return analytic[chain * ns + i].optimal; };
+  std::ostringstream csv;
+  csv << "speed,step,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,walking_cost,walking_feasible,"
+         "impulsive_running_cost,pendular_running_cost,pendular_running_angle,flat_walking_cost,analytic_cost,"
+         "analytic_label,status,max_violation,iterations,seconds\n";
+  int agree = 0, converged = 0, disagree_inside = 0;
+  double worst_linear = 0, worst_quadratic = 0;
+  int compared = 0;
+  nlohmann::json disagreements = nlohmann::json::array();
+  for (size_t k = 0; k < cells.size(); ++k) {
+    const SweepCell& c = cells[k];
+    const CollisionalGaits& a = analytic[k];
+    const bool ok = c.status == SolveStatus::kConverged;
+    csv << Num(c.speed) << "," << Num(c.step) << "," << (ok ? GaitLabelName(c.gait) : "") << ","
+        << (ok ? Num(c.cost) : "") << "," << Num(ok ? c.cost_extrapolated : std::nullopt) << ","
+        << Num(ok ? c.cost_extrapolated_quadratic : std::nullopt) << "," << Num(a.walking.cost) << ","
+        << (a.walking.feasible ? "true" : "false") << "," << Num(a.impulsive_running) << ","
+        << Num(a.pendular_running.cost) << "," << Num(a.pendular_running.angle) << "," << Num(a.flat_walking.cost)
+        << "," << Num(a.pendular_running.cost) << "," << GaitLabelName(a.optimal) << "," << SolveStatusName(c.status)
+        << "," << Num(c.max_violation) << "," << c.iterations << "," << Num(c.seconds) << "\n";
+    converged += ok;
+    if (ok && c.gait == a.optimal) {
+      ++agree;
+      if ((a.optimal == GaitLabel::kWalking || a.optimal == GaitLabel::kPendularRunning) &&
+          c.cost_extrapolated && c.cost_extrapolated_quadratic) {
+        ++compared;
+        const double truth = a.pendular_running.cost;
+        worst_linear = std::max(worst_linear, std::abs(*c.cost_extrapolated / truth - 1));
+        worst_quadratic = std::max(worst_quadratic, std::abs(*c.cost_extrapolated_quadratic / truth - 1));
+      }
+    } else {
+      // Next to a boundary: a grid neighbour (8-neighbourhood) has another analytic label.
+      bool next_to_boundary = false;
+      for (int dc = -1; dc <= 1; ++dc) {
+        for (int di = -1; di <= 1; ++di) {
+          const int cc = c.chain + dc, ii = c.speed_index + di;
+          if (cc >= 0 && cc < static_cast<int>(steps.size()) && ii >= 0 && ii < ns &&
+              label_at(cc, ii) != a.optimal) {
+            next_to_boundary = true;
+          }
+        }
+      }
+      disagree_inside += !next_to_boundary;
+      disagreements.push_back({{"speed", c.speed},
+                               {"step", c.step},
+                               {"direct", ok ? GaitLabelName(c.gait) : SolveStatusName(c.status)},
+                               {"analytic", GaitLabelName(a.optimal)},
+                               {"next_to_boundary", next_to_boundary}});
+    }
+  }
+  WriteFileAtomically(path("map.csv"), csv.str());
+
+  std::vector<double> fine_steps;
+  for (int i = 0; i < 186; ++i) fine_steps.push_back(0.05 + (1.9 - 0.05) * i / 185);
+  WriteFileAtomically(path("boundaries.csv"), BoundariesCsv(fine_steps, Boundaries(fine_steps, jobs)));
+
+  // Fig. 4: analytic cost curves on a fine speed list, and the optimiser's points.
+  std::ostringstream curves, points;
+  curves << "step,speed,walking,walking_feasible,impulsive_running,pendular_running,flat_walking\n";
+  for (double d : curve_steps) {
+    for (int i = 0; i <= 380; ++i) {
+      const double v = std::max(0.1, d / 25) + (2.0 - std::max(0.1, d / 25)) * i / 380;
+      const CollisionalGaits g = Collisional(v, d);
+      curves << Num(d) << "," << Num(v) << "," << Num(g.walking.cost) << "," << (g.walking.feasible ? "true" : "false")
+             << "," << Num(g.impulsive_running) << "," << Num(g.pendular_running.cost) << ","
+             << Num(g.flat_walking.cost) << "\n";
+    }
+  }
+  points << "step,speed,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,status\n";
+  for (const SweepCell& c : curve_cells) {
+    const bool ok = c.status == SolveStatus::kConverged;
+    points << Num(c.step) << "," << Num(c.speed) << "," << (ok ? GaitLabelName(c.gait) : "") << ","
+           << (ok ? Num(c.cost) : "") << "," << Num(ok ? c.cost_extrapolated : std::nullopt) << ","
+           << Num(ok ? c.cost_extrapolated_quadratic : std::nullopt) << "," << SolveStatusName(c.status) << "\n";
+  }
+  WriteFileAtomically(path("fig4_curves.csv"), curves.str());
+  WriteFileAtomically(path("fig4_points.csv"), points.str());
+
+  const int total = static_cast<int>(cells.size());
+  nlohmann::json summary = {{"cells", total},
+                            {"converged", converged},
+                            {"label_agreement", static_cast<double>(agree) / total},
+                            {"disagreements_not_next_to_boundary", disagree_inside},
+                            {"disagreements", disagreements},
+                            {"cost_cells_compared", compared},
+                            {"worst_relative_cost_error_linear", worst_linear},
+                            {"worst_relative_cost_error_quadratic", worst_quadratic},
+                            {"provenance",
+                             MakeProvenance(command_line, {{"speeds", speeds},
+                                                           {"steps", steps},
+                                                           {"curve_steps", curve_steps},
+                                                           {"knots", args.knots},
+                                                           {"starts", args.starts},
+                                                           {"seed", args.seed}})}};
+  WriteFileAtomically(path("summary.json"), summary.dump(1) + "\n");
+  std::printf("map: %d cells, %d converged; labels agree with the analytic map on %.1f%% (%d disagreements, %d "
+              "not next to a boundary)\n",
+              total, converged, 100.0 * agree / total, total - agree, disagree_inside);
+  std::printf("     extrapolated cost vs analytic optimum on %d walking/pendular cells: worst %.2g (linear), "
+              "%.2g (quadratic)\n",
+              compared, worst_linear, worst_quadratic);
+  std::printf("     wrote %s/{map.csv, boundaries.csv, fig4_curves.csv, fig4_points.csv, summary.json}\n",
+              args.out_dir.c_str());
+
+  if (args.figures) {
+    const std::string command = std::string(GAITOPT_PYTHON) + " '" + FiguresScript() + "' '" + args.out_dir + "'";
+    if (std::system(command.c_str()) != 0) {
+      std::cerr << "gaitopt: error: the figures script failed (" << command << "); needs python3-matplotlib\n";
+      return kExitInternal;
+    }
+    std::printf("     wrote %s/{fig3_map.png, fig4_costs.png}\n", args.out_dir.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace gaitopt::cli

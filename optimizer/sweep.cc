@@ -1,0 +1,206 @@
+#include "optimizer/sweep.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <thread>
+
+namespace gaitopt {
+namespace {
+
+using nlohmann::json;
+
+json OptionalJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+std::optional<double> OptionalFrom(const json& j) {
+  return j.is_null() ? std::nullopt : std::optional<double>(j.get<double>());
+}
+
+// Everything a cell's result depends on: a file written under other options cannot be resumed.
+json Header(const SweepSpec& s) {
+  return {{"sweep", "gaitopt.sweep/1"},
+          {"speeds", s.speeds},
+          {"steps", s.steps},
+          {"knots", s.solve.intervals},
+          {"starts", s.solve.starts},
+          {"seed", s.solve.seed},
+          {"starts_on_every_grid", s.solve.starts_on_every_grid},
+          {"force_max", s.base.force_max},
+          {"force_min", s.base.force_min},
+          {"min_stance", s.base.min_stance},
+          {"smoothing", s.base.smoothing}};
+}
+
+json CellJson(const SweepCell& c) {
+  return {{"chain", c.chain},
+          {"speed_index", c.speed_index},
+          {"speed", c.speed},
+          {"step", c.step},
+          {"gait", GaitLabelName(c.gait)},
+          {"status", SolveStatusName(c.status)},
+          {"cost", c.cost},
+          {"cost_extrapolated", OptionalJson(c.cost_extrapolated)},
+          {"cost_extrapolated_quadratic", OptionalJson(c.cost_extrapolated_quadratic)},
+          {"max_violation", c.max_violation},
+          {"iterations", c.iterations},
+          {"seconds", c.seconds},
+          {"decision", std::vector<double>(c.decision.data(), c.decision.data() + c.decision.size())}};
+}
+
+SweepCell CellFrom(const json& j) {
+  SweepCell c;
+  c.chain = j.at("chain").get<int>();
+  c.speed_index = j.at("speed_index").get<int>();
+  c.speed = j.at("speed").get<double>();
+  c.step = j.at("step").get<double>();
+  c.gait = ParseGaitLabel(j.at("gait").get<std::string>()).value_or(GaitLabel::kOther);
+  c.status = ParseSolveStatus(j.at("status").get<std::string>()).value_or(SolveStatus::kFailed);
+  c.cost = j.at("cost").get<double>();
+  c.cost_extrapolated = OptionalFrom(j.at("cost_extrapolated"));
+  c.cost_extrapolated_quadratic = OptionalFrom(j.at("cost_extrapolated_quadratic"));
+  c.max_violation = j.at("max_violation").get<double>();
+  c.iterations = j.at("iterations").get<int>();
+  c.seconds = j.at("seconds").get<double>();
+  const std::vector<double> z = j.at("decision").get<std::vector<double>>();
+  c.decision = Eigen::Map<const Eigen::VectorXd>(z.data(), z.size());
+  return c;
+}
+
+// Reads the finished cells of a previous run. A last line cut short by a kill is dropped (and cut
+// from the file, so that appending starts on a fresh line); damage anywhere else is an error.
+std::map<std::pair<int, int>, SweepCell> ReadCells(const SweepSpec& spec) {
+  std::map<std::pair<int, int>, SweepCell> cells;
+  std::ifstream in(spec.cells_path);
+  if (!in) return cells;
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  in.close();
+  if (lines.empty()) return cells;
+  const auto fail = [&](const std::string& what) { throw std::runtime_error(spec.cells_path + ": " + what); };
+  json header;
+  try {
+    header = json::parse(lines[0]);
+  } catch (const json::exception&) {
+    fail("first line is not a sweep header");
+  }
+  if (header != Header(spec)) fail("holds a sweep of other options (speeds, steps, knots, starts, seed or bounds)");
+  std::uintmax_t good_bytes = lines[0].size() + 1;
+  for (size_t i = 1; i < lines.size(); ++i) {
+    try {
+      const SweepCell c = CellFrom(json::parse(lines[i]));
+      if (c.chain < 0 || c.chain >= static_cast<int>(spec.steps.size()) || c.speed_index < 0 ||
+          c.speed_index >= static_cast<int>(spec.speeds.size())) {
+        fail("line " + std::to_string(i + 1) + " names a cell outside the grid");
+      }
+      cells.emplace(std::make_pair(c.chain, c.speed_index), c);
+      good_bytes += lines[i].size() + 1;
+    } catch (const json::exception&) {
+      if (i + 1 != lines.size()) fail("line " + std::to_string(i + 1) + " is damaged");
+      std::filesystem::resize_file(spec.cells_path, good_bytes);
+    }
+  }
+  return cells;
+}
+
+// A neighbour's solution at speed `from` as a start at speed `to`: the stance keeps its share of
+// the period and the initial velocity scales with the speed (exact for the kinematics of a
+// time-scaled copy; gravity makes it only a guess).
+Eigen::VectorXd ScaleToSpeed(Eigen::VectorXd z, double from, double to) {
+  const int n = static_cast<int>(z.size()) - 6;
+  z[DecisionLayout::stance_time(n)] *= from / to;
+  z[DecisionLayout::kXdot0] *= to / from;
+  z[DecisionLayout::kYdot0] *= to / from;
+  return z;
+}
+
+}  // namespace
+
+std::vector<SweepCell> RunSweep(const SweepSpec& spec, const std::function<void(const SweepProgress&)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (spec.speeds.empty() || spec.steps.empty()) throw std::invalid_argument("sweep: no cells");
+  const int chains = static_cast<int>(spec.steps.size());
+  const int per_chain = static_cast<int>(spec.speeds.size());
+  std::map<std::pair<int, int>, SweepCell> done = ReadCells(spec);
+
+  std::ofstream out(spec.cells_path, std::ios::app);
+  if (!out) throw std::runtime_error(spec.cells_path + ": cannot write");
+  if (std::filesystem::file_size(spec.cells_path) == 0) out << Header(spec).dump() << "\n" << std::flush;
+
+  std::mutex mutex;
+  SweepProgress state;
+  state.total = chains * per_chain;
+  state.done = state.resumed = static_cast<int>(done.size());
+  for (const auto& [key, c] : done) state.failed += c.status != SolveStatus::kConverged;
+
+  std::atomic<int> next_chain{0};
+  std::exception_ptr error;
+  const auto worker = [&] {
+    try {
+      for (int chain = next_chain++; chain < chains; chain = next_chain++) {
+        std::optional<Eigen::VectorXd> neighbour;
+        double neighbour_speed = 0;
+        for (int i = 0; i < per_chain; ++i) {
+          SweepCell cell;
+          bool cached = false;
+          {
+            std::lock_guard<std::mutex> lock(mutex);
+            const auto it = done.find({chain, i});
+            if (it != done.end()) cell = it->second, cached = true;
+          }
+          if (!cached) {
+            GaitProblem p = spec.base;
+            p.speed = spec.speeds[i];
+            p.step_length = spec.steps[chain];
+            SolveOptions o = spec.solve;
+            // Cell seeds differ, and depend only on the cell.
+            o.seed = spec.solve.seed * 1000003u + static_cast<std::uint64_t>(chain) * 1009u + i;
+            if (neighbour) o.extra_starts.push_back(ScaleToSpeed(*neighbour, neighbour_speed, p.speed));
+            const OptimizeResult r = Optimize(p, o);
+            cell.chain = chain;
+            cell.speed_index = i;
+            cell.speed = p.speed;
+            cell.step = p.step_length;
+            cell.gait = r.features.label;
+            cell.status = r.status;
+            cell.cost = r.trajectory.cost;
+            cell.cost_extrapolated = r.cost_extrapolated;
+            cell.cost_extrapolated_quadratic = r.cost_extrapolated_quadratic;
+            cell.max_violation = r.max_violation;
+            for (const SolveRecord& s : r.solves) cell.iterations += s.evaluations;
+            cell.seconds = r.seconds;
+            cell.decision = r.z;
+            std::lock_guard<std::mutex> lock(mutex);
+            out << CellJson(cell).dump() << "\n" << std::flush;
+            if (!out) throw std::runtime_error(spec.cells_path + ": write failed");
+            done.emplace(std::make_pair(chain, i), cell);
+            ++state.done;
+            state.failed += cell.status != SolveStatus::kConverged;
+            state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            if (progress) progress(state);
+          }
+          if (cell.status == SolveStatus::kConverged) neighbour = cell.decision, neighbour_speed = cell.speed;
+        }
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      next_chain = chains;
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < std::max(1, std::min(spec.jobs, chains)); ++j) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+
+  std::vector<SweepCell> cells;
+  for (auto& [key, c] : done) cells.push_back(std::move(c));
+  return cells;
+}
+
+}  // namespace gaitopt

@@ -1,0 +1,56 @@
+// A sweep of the optimiser over a grid of (V, D): parallel over step lengths, resumable from a
+// JSON Lines file in which every finished cell is written at once.
+#ifndef GAITOPT_OPTIMIZER_SWEEP_H_
+#define GAITOPT_OPTIMIZER_SWEEP_H_
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "optimizer/optimizer.h"
+
+namespace gaitopt {
+
+// What to sweep. Each step length is a chain solved in increasing speed, every cell also started
+// from its slower neighbour's solution (scaled to the new speed); chains run in parallel. A cell depends only on its chain
+// predecessor, so the result does not depend on the number of jobs.
+struct SweepSpec {
+  std::vector<double> speeds;
+  std::vector<double> steps;
+  GaitProblem base;     // bounds; speed, step and N are set per cell
+  SolveOptions solve;   // grids and starts of each cell
+  int jobs = 1;         // worker threads
+  std::string cells_path;  // JSON Lines file: read to resume, appended as cells finish
+};
+
+// One finished cell.
+struct SweepCell {
+  int chain = 0;        // index into steps
+  int speed_index = 0;  // index into speeds
+  double speed = 0, step = 0;
+  GaitLabel gait = GaitLabel::kOther;
+  SolveStatus status = SolveStatus::kFailed;
+  double cost = 0;  // exact C at the finest N (meaningful only when converged)
+  std::optional<double> cost_extrapolated;
+  std::optional<double> cost_extrapolated_quadratic;
+  double max_violation = 0;
+  int iterations = 0;  // objective evaluations, all solves of the cell
+  double seconds = 0;
+  Eigen::VectorXd decision;  // finest-grid z
+};
+
+struct SweepProgress {
+  int done = 0, total = 0, failed = 0;  // failed: not converged
+  int resumed = 0;                      // cells read back from cells_path
+  double seconds = 0;                   // since this run started
+};
+
+// Runs (or resumes) the sweep; returns every cell, ordered by chain then speed. `progress` is
+// called after each cell, from worker threads but never concurrently. Throws std::runtime_error
+// if cells_path holds a sweep of other options or is damaged other than in its last line.
+std::vector<SweepCell> RunSweep(const SweepSpec& spec, const std::function<void(const SweepProgress&)>& progress);
+
+}  // namespace gaitopt
+
+#endif  // GAITOPT_OPTIMIZER_SWEEP_H_
