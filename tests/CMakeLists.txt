@@ -69,3 +69,22 @@ set(GAITOPT_EXPECT_FILE "")
 set(GAITOPT_EXPECT_FILE out/pendular_running.replay.json)
 gaitopt_cli_test(run_tiny 0 "impulsive_running.*periodicity residual" run --out out --knots 6 --starts 1)
 set(GAITOPT_EXPECT_FILE "")
+
+# The map: analytic subcommands, bad ranges, and a kill-and-resume run.
+gaitopt_cli_test(collisional_keys 0 "flat_walking.*impulsive_running.*optimal.*pendular_running.*flight_fraction.*walking"
+                 collisional --speed 0.7 --step 1.0)
+gaitopt_cli_test(collisional_bad_step 2 "step = 2" collisional --speed 0.7 --step 2)
+gaitopt_cli_test(boundaries_list 0 "step,walk_to_pendular,pendular_to_impulsive,walk_feasibility\n0.5,0.86[0-9]+,1.00[0-9]+,0.95[0-9]+\n1,0.43[0-9]+,"
+                 boundaries --steps 0.5,1.0)
+gaitopt_cli_test(map_stop_below_start 2 "--speeds: stop 0 is below start 1" map --speeds 1:0:5 --out m)
+gaitopt_cli_test(map_zero_cells 2 "zero cells" map --steps 0.5:1:0 --out m)
+gaitopt_cli_test(map_not_a_number 2 "'fast' is not a finite number" map --speeds fast,1 --out m)
+gaitopt_cli_test(map_bad_range_form 2 "not start:stop:count" map --speeds 0.1:1 --out m)
+gaitopt_cli_test(map_step_out_of_range 2 "step 2.5 must lie in" map --steps 0.5,2.5 --out m)
+gaitopt_cli_test(boundaries_bad 2 "count '0'" boundaries --steps 0.5:1:0 -o b.csv)
+add_test(NAME cli.map_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map_resume_test.sh $<TARGET_FILE:gaitopt>
+                                          ${CMAKE_CURRENT_BINARY_DIR}/map_resume)
+set(GAITOPT_EXPECT_FILE m/fig4_costs.png)
+gaitopt_cli_test(map_tiny_with_figures 0 "labels agree.*fig3_map.png"
+                 map --speeds 0.5,1.5 --steps 0.5,1.0 --curve-steps 0.5 --knots 6 --starts 1 --out m)
+set(GAITOPT_EXPECT_FILE "")
