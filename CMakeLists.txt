@@ -37,6 +37,7 @@ add_custom_target(gaitopt_build_info
 
 add_subdirectory(optimizer)
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(cli)
 
 include(CTest)

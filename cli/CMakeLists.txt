@@ -7,4 +7,4 @@ add_dependencies(gaitopt gaitopt_build_info)
 target_include_directories(gaitopt PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(gaitopt PRIVATE GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
   GAITOPT_PYTHON="${GAITOPT_PYTHON}")
-target_link_libraries(gaitopt PRIVATE optimizer sim CLI11::CLI11 NLopt::nlopt Boost::headers Threads::Threads gaitopt_warnings)
+target_link_libraries(gaitopt PRIVATE optimizer sim render CLI11::CLI11 NLopt::nlopt Boost::headers Threads::Threads gaitopt_warnings)

@@ -11,6 +11,7 @@
 #include "cli/provenance.h"
 #include "optimizer/gait_file.h"
 #include "optimizer/optimizer.h"
+#include "render/render.h"
 #include "sim/sim.h"
 
 namespace gaitopt::cli {
@@ -179,6 +180,40 @@ void CheckSolveArgs(const std::vector<int>& knots, int starts) {
     if (n > 4096) throw UsageError("--knots: N = " + std::to_string(n) + " is above the supported 4096");
   }
   if (starts < 1) throw UsageError("--starts = " + std::to_string(starts) + ": must be at least 1");
+}
+
+int RunRender(const RenderArgs& args) {
+  if (args.steps < 1) throw UsageError("--steps = " + std::to_string(args.steps) + ": must be at least 1");
+  CheckWritable(args.output);
+  CheckWritable(args.still);
+  if (render::FindOnPath("ffmpeg").empty()) throw UsageError("ffmpeg not found on PATH (Debian package ffmpeg)");
+  GaitFile gait;
+  try {
+    gait = ReadGaitFile(args.gait_file);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  const auto model = LoadModel(args.model);
+  const render::Caption caption{GaitLabelName(gait.gait), gait.problem.speed, gait.problem.step_length, gait.cost};
+  render::VideoOptions video;
+  video.width = args.width;
+  video.height = args.height;
+  video.fps = args.fps;
+  video.slowmo = args.slowmo;
+  video.steps = args.steps;
+  video.follow = args.camera == "follow";
+  int frames = 0;
+  try {
+    frames = render::RenderVideo(*model, gait.problem, gait.decision, caption, video, args.output);
+    if (!args.still.empty()) {
+      render::RenderStill(*model, gait.problem, gait.decision, caption, render::StillOptions(), args.still);
+    }
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  std::cout << args.output << ": " << frames << " frames, " << args.width << "x" << args.height << " at " << args.fps
+            << " fps" << (args.still.empty() ? "" : ", still " + args.still) << "\n";
+  return kExitOk;
 }
 
 int RunSimulate(const SimulateArgs& args, const std::string& command_line) {

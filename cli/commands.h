@@ -52,6 +52,19 @@ struct SimulateArgs {
 };
 int RunSimulate(const SimulateArgs& args, const std::string& command_line);
 
+struct RenderArgs {
+  std::string gait_file;
+  std::string output;  // MP4
+  std::string still;   // PNG, optional
+  int steps = 3;
+  int width = 640, height = 480;
+  int fps = 30;
+  double slowmo = 1.0;
+  std::string camera = "follow";
+  std::string model;
+};
+int RunRender(const RenderArgs& args);
+
 struct CollisionalArgs {
   double speed = 0;
   double step = 0;

@@ -58,6 +58,22 @@ int main(int argc, char** argv) {
   simulate->add_option("--model", sim.model, "MJCF model (default: the shipped models/point_mass_leg.xml)");
   simulate->add_option("-o,--output", sim.output, "Write the replay report (JSON) here");
 
+  RenderArgs ren;
+  CLI::App* render = app.add_subcommand("render", "Render a gait file off-screen to an MP4 (and a stroboscopic PNG)");
+  render->add_option("gait", ren.gait_file, "Gait file written by 'gaitopt optimize -o'")->required();
+  render->add_option("-o,--output", ren.output, "MP4 to write")->required();
+  render->add_option("--still", ren.still, "Also write a stroboscopic PNG of two steps here");
+  render->add_option("--steps", ren.steps, "Gait steps shown")->capture_default_str();
+  render->add_option("--width", ren.width, "Frame width [pixels, even]")->capture_default_str();
+  render->add_option("--height", ren.height, "Frame height [pixels, even]")->capture_default_str();
+  render->add_option("--fps", ren.fps, "Frames per second")->capture_default_str();
+  render->add_option("--slowmo", ren.slowmo, "Video seconds per dimensionless time unit sqrt(l_max/g)")
+      ->capture_default_str();
+  render->add_option("--camera", ren.camera, "follow (the mass) or fixed (all steps in view)")
+      ->check(CLI::IsMember({"follow", "fixed"}))
+      ->capture_default_str();
+  render->add_option("--model", ren.model, "MJCF model (default: the shipped models/point_mass_leg.xml)");
+
   CollisionalArgs col;
   CLI::App* collisional =
       app.add_subcommand("collisional", "Analytic costs of the collisional gaits at (V, D), as JSON");
@@ -105,6 +121,7 @@ int main(int argc, char** argv) {
   try {
     if (*optimize) return RunOptimize(opt, command_line);
     if (*simulate) return RunSimulate(sim, command_line);
+    if (*render) return RunRender(ren);
     if (*collisional) return RunCollisional(col);
     if (*boundaries) return RunBoundaries(bounds);
     if (*map_cmd) return RunMap(map, command_line);

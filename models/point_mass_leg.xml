@@ -16,8 +16,10 @@
     <global offwidth="1280" offheight="720"/>
   </visual>
   <asset>
-    <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.84 0.86" rgb2="0.72 0.74 0.77" width="256" height="256"/>
-    <material name="grid" texture="grid" texrepeat="8 8" reflectance="0"/>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.84 0.86" rgb2="0.72 0.74 0.77" width="256" height="256"
+             mark="edge" markrgb="0.55 0.57 0.6"/>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.62 0.72 0.84" rgb2="0.97 0.97 0.98" width="256" height="256"/>
+    <material name="grid" texture="grid" texrepeat="4 4" texuniform="true" reflectance="0"/>
   </asset>
 
   <worldbody>

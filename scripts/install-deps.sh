@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   cmake g++ git pkg-config
-  libeigen3-dev libnlopt-cxx-dev libboost-dev libmujoco-dev
+  libeigen3-dev libnlopt-cxx-dev libboost-dev libmujoco-dev libosmesa6-dev ffmpeg
   libcli11-dev nlohmann-json3-dev python3 python3-matplotlib
   libgtest-dev libgmock-dev libbenchmark-dev
 )

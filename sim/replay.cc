@@ -122,7 +122,8 @@ struct StepOutcome {
 // z, then flight with F = 0. `knots`, if given, receives the state at every grid knot.
 StepOutcome SimulateStep(mjModel* m, mjData* d, const Layout& l, const GaitProblem& p,
                          const Eigen::Ref<const Eigen::VectorXd>& z, const MassState& touchdown,
-                         double foot_x, double max_step, std::vector<MassState>* knots) {
+                         double foot_x, double max_step, std::vector<MassState>* knots,
+                         std::vector<TrajectorySample>* samples = nullptr, double time_offset = 0) {
   const int n = p.intervals;
   const double stance_time = z[L::stance_time(n)];
   const double h = stance_time / n;
@@ -152,7 +153,14 @@ StepOutcome SimulateStep(mjModel* m, mjData* d, const Layout& l, const GaitProbl
     return d->act[l.force] * (x * d->qvel[l.vx] + y * d->qvel[l.vy]) / std::hypot(x, y);
   };
   double power = power_now(), work = 0;
+  const auto sample = [&](bool stance) {
+    if (samples) {
+      samples->push_back({time_offset + d->time, d->qpos[l.qx], d->qpos[l.qy], foot_x, stance, d->act[l.force]});
+    }
+  };
+  sample(true);
   const auto track = [&] {
+    sample(true);
     r.max_leg_length = std::max(r.max_leg_length, std::hypot(d->qpos[l.qx] - foot_x, d->qpos[l.qy]));
     r.min_leg_force = std::min(r.min_leg_force, d->act[l.force]);
     // Split the step's net work (exact to RK4 order) at a sign change of the power. The zero is
@@ -179,7 +187,7 @@ StepOutcome SimulateStep(mjModel* m, mjData* d, const Layout& l, const GaitProbl
   if (flight_time > 1e-12) {
     d->act[l.force] = 0;
     d->ctrl[0] = 0;
-    out.timesteps += Advance(m, d, flight_time, max_step, [] {});
+    out.timesteps += Advance(m, d, flight_time, max_step, [&] { sample(false); });
   }
   out.end_x = d->qpos[l.qx];
   for (int i = 0; i < mjNWARNING; ++i) out.warnings += d->warning[i].number;
@@ -239,6 +247,25 @@ std::string Model::DefaultPath() {
 
 std::string MujocoVersion() {
   return mj_versionString();
+}
+
+std::vector<TrajectorySample> SampleGait(const Model& model, const GaitProblem& problem,
+                                         const Eigen::Ref<const Eigen::VectorXd>& z, int steps, double timestep) {
+  ValidateProblem(problem);
+  if (z.size() != L::size(problem.intervals)) throw std::invalid_argument("decision vector size does not match N");
+  if (steps < 1) throw std::invalid_argument("steps must be at least 1");
+  mjModel* m = model.model();
+  mjData* d = model.data();
+  const Layout l = LayoutOf(m);
+  const double saved_timestep = m->opt.timestep;
+  const MassState touchdown{z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
+  std::vector<TrajectorySample> samples;
+  for (int k = 0; k < steps; ++k) {
+    SimulateStep(m, d, l, problem, z, touchdown, k * problem.step_length, timestep, nullptr, &samples,
+                 k * problem.step_time());
+  }
+  m->opt.timestep = saved_timestep;
+  return samples;
 }
 
 ReplayReport Replay(const Model& model, const GaitProblem& problem,

@@ -82,6 +82,20 @@ struct ReplayReport {
 ReplayReport Replay(const Model& model, const GaitProblem& problem,
                     const Eigen::Ref<const Eigen::VectorXd>& z, const ReplayOptions& options);
 
+// The mass and leg at one instant of a replay, in world coordinates (the first foot at x = 0).
+struct TrajectorySample {
+  double time = 0;
+  double x = 0, y = 0;  // mass
+  double foot_x = 0;    // current (stance) or last foot
+  bool stance = false;
+  double leg_force = 0;
+};
+
+// MuJoCo's states at every RK4 step of `steps` gait steps, each started from the periodic touchdown
+// state with its foot at k D (so that unstable gaits do not drift in a picture), for rendering.
+std::vector<TrajectorySample> SampleGait(const Model& model, const GaitProblem& problem,
+                                         const Eigen::Ref<const Eigen::VectorXd>& z, int steps, double timestep);
+
 // MuJoCo's version string, e.g. "2.2.2".
 std::string MujocoVersion();
 

@@ -1,0 +1,7 @@
+# Off-screen rendering (OSMesa + MuJoCo's renderer) and video encoding (ffmpeg, run as a program).
+# libmujoco resolves OpenGL at run time, so OSMesa is linked explicitly.
+find_library(OSMESA_LIBRARY NAMES OSMesa REQUIRED)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+add_library(render encoder.cc gl_context.cc renderer.cc)
+target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${OSMESA_INCLUDE_DIR})
+target_link_libraries(render PUBLIC sim PRIVATE mujoco::mujoco ${OSMESA_LIBRARY} gaitopt_warnings)

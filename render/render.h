@@ -1,0 +1,52 @@
+// gaitopt render: off-screen pictures of a gait with MuJoCo's renderer in an OSMesa context (no
+// display, no GPU), encoded by ffmpeg: an MP4 of a few steps and a stroboscopic still.
+// Units m = g = l_max = 1; the side view shows the sagittal plane, x to the right, y up.
+#ifndef GAITOPT_RENDER_RENDER_H_
+#define GAITOPT_RENDER_RENDER_H_
+
+#include <string>
+
+#include "optimizer/optimizer.h"
+#include "sim/sim.h"
+
+namespace gaitopt::render {
+
+// Full path of `program` found on PATH, or "" when it is not there.
+std::string FindOnPath(const std::string& program);
+
+// Text of the overlay, and the gait it names.
+struct Caption {
+  std::string gait;  // label, e.g. "pendular_running"
+  double speed = 0, step = 0, cost = 0;
+};
+
+struct VideoOptions {
+  int width = 640, height = 480;  // pixels, even (H.264 yuv420p); at most the model's offscreen buffer
+  int fps = 30;
+  // Video seconds per unit of dimensionless time sqrt(l_max/g) (0.32 s for a 1 m leg), so 1 plays a
+  // walking step at V = D = 0.5 in one second; frames are 1 / (fps slowmo) apart in simulated time.
+  double slowmo = 1.0;
+  int steps = 3;        // gait steps shown
+  bool follow = true;   // camera follows the mass; false: a fixed camera framing all steps
+};
+
+struct StillOptions {
+  int width = 1280, height = 480;
+  int steps = 2;       // gait steps spread over the picture
+  int instances = 11;  // evenly spaced instants drawn
+};
+
+// Renders the gait z of `problem` to an H.264 MP4 at `path` (through a temporary file and a rename,
+// so a failure leaves nothing behind) and returns the number of frames. Throws std::runtime_error
+// naming the problem (ffmpeg missing, size too large, ffmpeg failing, path not writable).
+int RenderVideo(const sim::Model& model, const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
+                const Caption& caption, const VideoOptions& options, const std::string& path);
+
+// Renders a stroboscopic PNG: the mass and leg at evenly spaced instants over `steps` steps in one
+// picture, with the trace of the centre of mass (like the paper's Fig. 1 b-d).
+void RenderStill(const sim::Model& model, const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
+                 const Caption& caption, const StillOptions& options, const std::string& path);
+
+}  // namespace gaitopt::render
+
+#endif  // GAITOPT_RENDER_RENDER_H_
