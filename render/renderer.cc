@@ -65,7 +65,8 @@ class Renderer {
     camera_.azimuth = 90;  // looking along +y: x to the right, z (our y) up
     camera_.elevation = -4;
     mjr_defaultContext(&context_);
-    mjr_makeContext(m, &context_, mjFONTSCALE_100);
+    // Small frames get the small font, so that the overlay does not cover the gait.
+    mjr_makeContext(m, &context_, height < 360 ? mjFONTSCALE_50 : mjFONTSCALE_100);
     mjr_setBuffer(mjFB_OFFSCREEN, &context_);
     if (context_.currentBuffer != mjFB_OFFSCREEN) {
       mjr_freeContext(&context_);
@@ -116,7 +117,7 @@ class Renderer {
   const std::vector<unsigned char>& Draw(const std::string& labels, const std::string& values) {
     mjr_render(viewport_, &scene_, &context_);
     if (!labels.empty()) {
-      mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport_, labels.c_str(), values.c_str(), &context_);
+      mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport_, labels.c_str(), values.c_str(), &context_);
     }
     mjr_readPixels(rgb_.data(), nullptr, viewport_, &context_);
     return rgb_;

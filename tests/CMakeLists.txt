@@ -11,11 +11,15 @@ add_executable(sim_replay_test sim/replay_test.cc)
 target_link_libraries(sim_replay_test PRIVATE sim GTest::gtest_main gaitopt_warnings)
 gtest_discover_tests(sim_replay_test DISCOVERY_TIMEOUT 30)
 
+add_executable(render_test render/render_test.cc)
+target_link_libraries(render_test PRIVATE render GTest::gtest_main gaitopt_warnings)
+gtest_discover_tests(render_test DISCOVERY_TIMEOUT 30)
+
 # The CLI as a user runs it: exit status, the one-line error, and no file left behind.
 function(gaitopt_cli_test name expect_status expect_regex)
   add_test(NAME cli.${name}
            COMMAND ${CMAKE_COMMAND} -DGAITOPT=$<TARGET_FILE:gaitopt> -DEXPECT_STATUS=${expect_status}
-                   -DEXPECT_FILE=${GAITOPT_EXPECT_FILE}
+                   -DEXPECT_FILE=${GAITOPT_EXPECT_FILE} -DENV_PATH=${GAITOPT_ENV_PATH}
                    "-DEXPECT_REGEX=${expect_regex}" -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli/${name}
                    "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake)
 endfunction()
@@ -88,3 +92,18 @@ set(GAITOPT_EXPECT_FILE m/fig4_costs.png)
 gaitopt_cli_test(map_tiny_with_figures 0 "labels agree.*fig3_map.png"
                  map --speeds 0.5,1.5 --steps 0.5,1.0 --curve-steps 0.5 --knots 6 --starts 1 --out m)
 set(GAITOPT_EXPECT_FILE "")
+
+# render: a short clip, and the bad inputs.
+set(GAITOPT_EXPECT_FILE walk.png)
+gaitopt_cli_test(render_ok 0 "walk.mp4: 31 frames, 320x240" render ${fixture_gait} -o walk.mp4 --still walk.png
+                 --steps 1 --width 320 --height 240 --fps 30)
+set(GAITOPT_EXPECT_FILE "")
+gaitopt_cli_test(render_bad_output 2 "does not exist" render ${fixture_gait} -o missing/dir/walk.mp4)
+gaitopt_cli_test(render_bad_gait 2 "cannot open gait file" render /nonexistent/gait.json -o walk.mp4)
+gaitopt_cli_test(render_other_schema 2 "schema" render ${data}/other_schema.json -o walk.mp4)
+gaitopt_cli_test(render_odd_size 2 "must be even" render ${fixture_gait} -o walk.mp4 --width 321)
+set(GAITOPT_ENV_PATH /nonexistent)
+gaitopt_cli_test(render_no_ffmpeg 2 "ffmpeg not found on PATH" render ${fixture_gait} -o walk.mp4)
+set(GAITOPT_ENV_PATH "")
+set_tests_properties(cli.render_ok cli.render_bad_output cli.render_odd_size cli.render_no_ffmpeg
+                     PROPERTIES FIXTURES_REQUIRED gait_file)

@@ -1,10 +1,14 @@
 # Runs GAITOPT with ARGS in an empty WORK_DIR and checks, as a user would see it:
 #   the exit status is EXPECT_STATUS; stderr (status 2) or stdout matches EXPECT_REGEX;
 #   bad input (status 2) prints exactly one line and leaves no file behind;
-#   EXPECT_FILE, if set, exists afterwards.
+#   EXPECT_FILE, if set, exists afterwards; ENV_PATH, if set, replaces PATH.
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
-execute_process(COMMAND ${GAITOPT} ${ARGS} WORKING_DIRECTORY ${WORK_DIR}
+set(launcher "")
+if(ENV_PATH)
+  set(launcher ${CMAKE_COMMAND} -E env PATH=${ENV_PATH})
+endif()
+execute_process(COMMAND ${launcher} ${GAITOPT} ${ARGS} WORKING_DIRECTORY ${WORK_DIR}
                 RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
 if(NOT status STREQUAL "${EXPECT_STATUS}")
   message(FATAL_ERROR "exit status ${status}, expected ${EXPECT_STATUS}\nstdout: ${out}\nstderr: ${err}")
