@@ -93,6 +93,20 @@ GaitFile MakeGaitFile(const OptimizeResult& result, json provenance) {
                         {"iterations", r.evaluations},
                         {"seconds", r.seconds}});
   }
+  for (size_t k = 0; k < result.best_per_grid.size(); ++k) {
+    if (result.best_per_grid[k] < 0) continue;
+    const SolveRecord& r = result.solves[result.best_per_grid[k]];
+    GaitProblem p = result.problem;
+    p.intervals = r.intervals;
+    const GaitTrajectory t = EvaluateGait(p, r.z);
+    g.grid_solutions.push_back({{"knots", r.intervals},
+                                {"cost", t.cost},
+                                {"stance_time", t.stance_time},
+                                {"flight_time", t.flight_time},
+                                {"t", t.time},
+                                {"F", t.leg_force},
+                                {"leg_length", t.leg_length}});
+  }
   g.provenance = std::move(provenance);
   return g;
 }
@@ -144,6 +158,7 @@ json GaitFileToJson(const GaitFile& g) {
       {"takeoff", StateJson(t.takeoff)},
       {"touchdown_next", StateJson(t.touchdown_next)},
       {"solves", g.solves},
+      {"grid_solutions", g.grid_solutions},
       {"provenance", g.provenance},
   };
 }
@@ -212,6 +227,10 @@ GaitFile GaitFileFromJson(const json& j) {
   const json& solves = Field(j, "solves", "");
   if (!solves.is_array()) Fail("field 'solves' is not an array");
   g.solves = solves;
+  if (j.contains("grid_solutions")) {
+    if (!j["grid_solutions"].is_array()) Fail("field 'grid_solutions' is not an array");
+    g.grid_solutions = j["grid_solutions"];
+  }
   const json& provenance = Field(j, "provenance", "");
   if (!provenance.is_object()) Fail("field 'provenance' is not an object");
   g.provenance = provenance;

@@ -27,6 +27,9 @@ struct GaitFile {
   GaitTrajectory trajectory;
   GaitFeatures features;
   nlohmann::json solves = nlohmann::json::array();  // one object per grid and start
+  // The best converged solve of every grid: knots, cost, and t, F, leg_length at its knots
+  // (for convergence plots such as the paper's Fig. 2).
+  nlohmann::json grid_solutions = nlohmann::json::array();
   nlohmann::json provenance = nlohmann::json::object();
 };
 
