@@ -2,12 +2,16 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <cstdio>
 #include <filesystem>
 #include <future>
 #include <iostream>
 
+#include "build_info.h"
 #include "cli/provenance.h"
 #include "optimizer/gait_file.h"
 #include "optimizer/optimizer.h"
@@ -286,19 +290,26 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
 
 int RunMainJob(const RunArgs& args, const std::string& command_line) {
   CheckSolveArgs(args.knots, args.starts);
+  if (args.video_steps < 1) throw UsageError("--video-steps must be at least 1");
+  if (render::FindOnPath("ffmpeg").empty()) throw UsageError("ffmpeg not found on PATH (Debian package ffmpeg)");
   std::error_code ec;
   fs::create_directories(args.out_dir, ec);
-  if (ec || !fs::is_directory(args.out_dir))
-    throw UsageError(args.out_dir + ": cannot create output directory");
-  CheckWritable((fs::path(args.out_dir) / "walking.json").string());
+  if (ec || !fs::is_directory(args.out_dir)) throw UsageError(args.out_dir + ": cannot create output directory");
+  CheckWritable((fs::path(args.out_dir) / "report.md").string());
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto stage = [&](int k, const std::string& what) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("[stage %d/6, %.0f s] %s\n", k, s, what.c_str());
+    std::fflush(stdout);
+  };
 
   // The three canonical gaits, one point well inside each region of the paper's Fig. 3.
   struct Canonical {
     const char* name;
     double speed, step;
   };
-  const Canonical gaits[] = {
-      {"walking", 0.5, 0.5}, {"pendular_running", 0.7, 1.0}, {"impulsive_running", 1.5, 0.5}};
+  const Canonical gaits[] = {{"walking", 0.5, 0.5}, {"pendular_running", 0.7, 1.0}, {"impulsive_running", 1.5, 0.5}};
+  stage(1, "optimising the walk, the pendular run and the impulsive run");
   const SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
   std::vector<std::future<OptimizeResult>> jobs;
   for (const Canonical& c : gaits) {
@@ -307,30 +318,136 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     p.step_length = c.step;
     jobs.push_back(std::async(std::launch::async, [p, options] { return Optimize(p, options); }));
   }
-  const auto model = LoadModel("");
+  std::vector<OptimizeResult> results;
   int status = kExitOk;
   for (size_t i = 0; i < jobs.size(); ++i) {
-    const OptimizeResult r = jobs[i].get();
+    results.push_back(jobs[i].get());
+    const OptimizeResult& r = results.back();
     const fs::path base = fs::path(args.out_dir) / gaits[i].name;
     const nlohmann::json provenance = MakeProvenance(command_line, OptionsJson(r.problem, r.options));
     WriteFileAtomically(base.string() + ".json", GaitFileToJson(MakeGaitFile(r, provenance)).dump(1) + "\n");
-    std::cout << "[" << i + 1 << "/" << jobs.size() << "] " << gaits[i].name << " -> " << base.string()
-              << ".json\n";
+    std::cout << gaits[i].name << " -> " << base.string() << ".json\n";
     PrintSummary(r, std::cout);
-    if (r.status != SolveStatus::kConverged) {
-      status = std::max(status, ExitStatus(r.status));
-      continue;
-    }
+    if (r.status != SolveStatus::kConverged) status = std::max(status, ExitStatus(r.status));
+  }
+
+  stage(2, "replaying each gait in MuJoCo");
+  const auto model = LoadModel("");
+  std::vector<std::optional<sim::ReplayReport>> replays(results.size());
+  for (size_t i = 0; i < results.size(); ++i) {
+    const OptimizeResult& r = results[i];
+    if (r.status != SolveStatus::kConverged) continue;
     const sim::ReplayOptions replay_options;
-    const sim::ReplayReport replay = sim::Replay(*model, r.problem, r.z, replay_options);
-    nlohmann::json j = ReplayJson(replay, replay_options);
+    replays[i] = sim::Replay(*model, r.problem, r.z, replay_options);
+    nlohmann::json j = ReplayJson(*replays[i], replay_options);
     j["gait"] = GaitLabelName(r.features.label);
     j["speed"] = r.problem.speed;
     j["step"] = r.problem.step_length;
-    j["provenance"] = provenance;
-    WriteFileAtomically(base.string() + ".replay.json", j.dump(1) + "\n");
-    PrintReplay(replay, std::cout);
+    j["provenance"] = MakeProvenance(command_line, OptionsJson(r.problem, r.options));
+    WriteFileAtomically((fs::path(args.out_dir) / gaits[i].name).string() + ".replay.json", j.dump(1) + "\n");
+    std::cout << gaits[i].name << ":\n";
+    PrintReplay(*replays[i], std::cout);
   }
+
+  stage(3, "rendering videos and stills");
+  render::VideoOptions video;
+  video.width = args.width;
+  video.height = args.height;
+  video.fps = args.fps;
+  video.steps = args.video_steps;
+  for (size_t i = 0; i < results.size(); ++i) {
+    const OptimizeResult& r = results[i];
+    if (r.status != SolveStatus::kConverged) continue;
+    const std::string base = (fs::path(args.out_dir) / gaits[i].name).string();
+    const render::Caption caption{GaitLabelName(r.features.label), r.problem.speed, r.problem.step_length,
+                                  r.trajectory.cost};
+    try {
+      const int frames = render::RenderVideo(*model, r.problem, r.z, caption, video, base + ".mp4");
+      render::StillOptions still;
+      still.width = std::min(2 * args.width, 1280);
+      still.height = args.height;
+      render::RenderStill(*model, r.problem, r.z, caption, still, base + ".png");
+      std::cout << base << ".mp4: " << frames << " frames; " << base << ".png\n";
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
+    }
+  }
+
+  stage(4, "the Fig. 2 force and length profiles");
+  const auto path = [&](const std::string& name) { return (fs::path(args.out_dir) / name).string(); };
+  const std::string fig2 = std::string(GAITOPT_PYTHON) + " '" + GAITOPT_SCRIPTS_DIR "/fig2_profiles.py' '" +
+                           path("fig2_profiles.png") + "' '" + path("walking.json") + "' '" +
+                           path("impulsive_running.json") + "' '" + path("pendular_running.json") + "'";
+  if (std::system(fig2.c_str()) != 0) throw std::runtime_error("the Fig. 2 script failed: " + fig2);
+
+  stage(5, args.map ? "the coarse gait map, Fig. 3 and Fig. 4" : "the map is skipped (--no-map)");
+  nlohmann::json map_summary;
+  if (args.map) {
+    MapArgs map;
+    map.speeds = args.map_speeds;
+    map.steps = args.map_steps;
+    map.knots = args.knots;
+    map.seed = args.seed;
+    map.out_dir = path("map");
+    const int map_status = RunMap(map, command_line);
+    if (map_status != kExitOk) return map_status;
+    std::ifstream in(path("map/summary.json"));
+    in >> map_summary;
+  }
+
+  stage(6, "writing the report");
+  std::ostringstream md;
+  md << "# gaitopt run\n\n"
+     << "Srinivasan & Ruina (Nature 2006): least-work gaits of a point mass on a massless leg. Units m = g = l_max = 1.\n\n"
+     << "Command: `" << command_line << "`; git revision `" << GAITOPT_GIT_REVISION << "`; versions: "
+     << LibraryVersions().dump() << "\n\n"
+     << "## The canonical gaits\n\n"
+     << "| gait (V, D) | found | status | C at N = " << results.front().problem.intervals
+     << " | C∞ (quadratic in 1/N) | analytic optimum | MuJoCo C | periodicity residual | Floquet multipliers "
+        "(first: free position) | video | still | files |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  char buf[512];
+  const auto fmt = [](const char* f, double v) {
+    char out[64];
+    std::snprintf(out, sizeof out, f, v);
+    return std::string(out);
+  };
+  for (size_t i = 0; i < results.size(); ++i) {
+    const OptimizeResult& r = results[i];
+    const CollisionalGaits a = Collisional(r.problem.speed, r.problem.step_length);
+    const bool ok = r.status == SolveStatus::kConverged;
+    std::string mu = "–";
+    if (replays[i]) {
+      mu.clear();
+      for (const auto& m : replays[i]->floquet_multipliers) {
+        std::snprintf(buf, sizeof buf, "%s%.3g", mu.empty() ? "" : ", ", std::abs(m));
+        mu += buf;
+      }
+    }
+    std::snprintf(buf, sizeof buf, "| %s (%g, %g) | %s | %s | %s | %s | %.6f (%s) | %s | %s | %s | %s | %s | [gait](%s.json), [replay](%s.replay.json) |\n",
+                  gaits[i].name, r.problem.speed, r.problem.step_length, ok ? GaitLabelName(r.features.label) : "–",
+                  SolveStatusName(r.status), ok ? fmt("%.6f", r.trajectory.cost).c_str() : "–",
+                  ok && r.cost_extrapolated_quadratic ? fmt("%.6f", *r.cost_extrapolated_quadratic).c_str() : "–",
+                  a.pendular_running.cost, GaitLabelName(a.optimal),
+                  replays[i] ? fmt("%.6f", replays[i]->cost_mujoco).c_str() : "–",
+                  replays[i] ? fmt("%.1e", replays[i]->periodicity_residual).c_str() : "–", mu.c_str(),
+                  ok ? ("[mp4](" + std::string(gaits[i].name) + ".mp4)").c_str() : "–",
+                  ok ? ("![](" + std::string(gaits[i].name) + ".png)").c_str() : "–", gaits[i].name, gaits[i].name);
+    md << buf;
+  }
+  md << "\n## Figures\n\n![Fig. 2: force and leg length](fig2_profiles.png)\n\n";
+  if (args.map) {
+    std::snprintf(buf, sizeof buf,
+                  "Map (%s × %s): %d cells, optimised labels agree with the analytic labels on %.1f%%; extrapolated "
+                  "cost against the analytic optimum, worst %.2g (quadratic fit). Data: [map.csv](map/map.csv), "
+                  "[boundaries.csv](map/boundaries.csv), [summary.json](map/summary.json).\n\n",
+                  args.map_speeds.c_str(), args.map_steps.c_str(), map_summary.value("cells", 0),
+                  100 * map_summary.value("label_agreement", 0.0),
+                  map_summary.value("worst_relative_cost_error_quadratic", 0.0));
+    md << buf << "![Fig. 3: gait map](map/fig3_map.png)\n\n![Fig. 4: cost against speed](map/fig4_costs.png)\n";
+  }
+  WriteFileAtomically(path("report.md"), md.str());
+  std::cout << "report: " << path("report.md") << "\n";
   return status;
 }
 

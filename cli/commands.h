@@ -96,6 +96,11 @@ struct RunArgs {
   std::vector<int> knots = {8, 16, 32};
   int starts = 4;
   std::uint64_t seed = 1;
+  std::string map_speeds = "0.2:1.8:9";  // the coarse map of the main job
+  std::string map_steps = "0.2:1.8:9";
+  bool map = true;
+  int width = 640, height = 480, fps = 30;
+  int video_steps = 3;
 };
 int RunMainJob(const RunArgs& args, const std::string& command_line);
 

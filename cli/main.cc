@@ -101,13 +101,20 @@ int main(int argc, char** argv) {
 
   RunArgs run;
   CLI::App* run_cmd = app.add_subcommand(
-      "run", "The main job: optimise the three canonical gaits and replay each in MuJoCo, into DIR");
+      "run", "The main job: optimise, simulate and render the three canonical gaits, the map and the figures, with DIR/report.md");
   run_cmd->add_option("--out", run.out_dir, "Output directory (created if missing)")->capture_default_str();
   run_cmd->add_option("--knots", run.knots, "Grid sizes N, comma separated")
       ->delimiter(',')
       ->capture_default_str();
   run_cmd->add_option("--starts", run.starts, "Seeded starts per grid")->capture_default_str();
   run_cmd->add_option("--seed", run.seed, "Seed of the random starts")->capture_default_str();
+  run_cmd->add_option("--map-speeds", run.map_speeds, "Speeds of the coarse map")->capture_default_str();
+  run_cmd->add_option("--map-steps", run.map_steps, "Step lengths of the coarse map")->capture_default_str();
+  run_cmd->add_flag("!--no-map", run.map, "Skip the map and Fig. 3 and 4");
+  run_cmd->add_option("--width", run.width, "Video width [pixels, even]")->capture_default_str();
+  run_cmd->add_option("--height", run.height, "Video height [pixels, even]")->capture_default_str();
+  run_cmd->add_option("--fps", run.fps, "Video frames per second")->capture_default_str();
+  run_cmd->add_option("--video-steps", run.video_steps, "Gait steps per video")->capture_default_str();
 
   try {
     app.parse(argc, argv);

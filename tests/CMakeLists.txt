@@ -70,8 +70,6 @@ set_tests_properties(cli.simulate_ok cli.simulate_missing_model cli.simulate_mal
 set(GAITOPT_EXPECT_FILE report.json)
 gaitopt_cli_test(optimize_simulate 0 "gait +walking.*periodicity residual" optimize --speed 0.5 --step 0.5 --knots 8 --starts 1 --simulate --report report.json)
 set(GAITOPT_EXPECT_FILE "")
-set(GAITOPT_EXPECT_FILE out/pendular_running.replay.json)
-gaitopt_cli_test(run_tiny 0 "impulsive_running.*periodicity residual" run --out out --knots 6 --starts 1)
 set(GAITOPT_EXPECT_FILE "")
 
 # The map: analytic subcommands, bad ranges, and a kill-and-resume run.
@@ -107,3 +105,5 @@ gaitopt_cli_test(render_no_ffmpeg 2 "ffmpeg not found on PATH" render ${fixture_
 set(GAITOPT_ENV_PATH "")
 set_tests_properties(cli.render_ok cli.render_bad_output cli.render_odd_size cli.render_no_ffmpeg
                      PROPERTIES FIXTURES_REQUIRED gait_file)
+add_test(NAME cli.run_tiny_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_report_test.sh $<TARGET_FILE:gaitopt>
+                                          ${CMAKE_CURRENT_BINARY_DIR}/run_tiny_report)

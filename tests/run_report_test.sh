@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# `gaitopt run` on a tiny configuration: it must succeed, and every file its report links to must
+# exist and be non-empty.
+set -euo pipefail
+gaitopt=$1
+work=$2
+rm -rf "$work"
+"$gaitopt" run --out "$work" --knots 6 --starts 1 --map-speeds 0.5,1.5 --map-steps 0.5,1.0 \
+  --width 320 --height 240 --fps 10 --video-steps 1 > "$work.log" 2>&1 || { cat "$work.log"; exit 1; }
+links=$(grep -o '](\([^)]*\))' "$work/report.md" | sed 's/^](//; s/)$//' | sort -u)
+count=0
+for link in $links; do
+  [ -s "$work/$link" ] || { echo "FAIL: report links to $link, which is missing or empty"; exit 1; }
+  count=$((count + 1))
+done
+[ "$count" -ge 14 ] || { echo "FAIL: only $count links in the report"; exit 1; }
+for stage in 1 2 3 4 5 6; do
+  grep -q "\[stage $stage/6" "$work.log" || { echo "FAIL: no progress line for stage $stage"; exit 1; }
+done
+echo "run: $count linked files present"
