@@ -16,7 +16,7 @@ pid=$!
 lines=0
 while [ "$lines" -lt 4 ] && kill -0 "$pid" 2>/dev/null; do
   sleep 0.01
-  lines=$(cat "$work/b/cells.jsonl" 2>/dev/null | wc -l)
+  if [ -f "$work/b/cells.jsonl" ]; then lines=$(wc -l < "$work/b/cells.jsonl"); fi
 done
 kill -9 "$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
