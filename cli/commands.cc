@@ -4,12 +4,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <future>
 #include <iostream>
+#include <sstream>
 
 #include "build_info.h"
 #include "cli/provenance.h"
@@ -104,7 +104,8 @@ nlohmann::json StateJson(const MassState& s) {
   return {{"x", s.x}, {"y", s.y}, {"xdot", s.xdot}, {"ydot", s.ydot}};
 }
 
-nlohmann::json ReplayJson(const sim::ReplayReport& r, const sim::ReplayOptions& o) {
+nlohmann::json ReplayJson(const sim::ReplayReport& r, const sim::ReplayOptions& o, GaitLabel gait,
+                          const GaitProblem& problem, nlohmann::json provenance) {
   nlohmann::json steps = nlohmann::json::array();
   for (const sim::StepReport& s : r.steps) {
     steps.push_back({{"periodicity_residual", s.periodicity_residual},
@@ -131,7 +132,11 @@ nlohmann::json ReplayJson(const sim::ReplayReport& r, const sim::ReplayOptions& 
           {"min_leg_force", r.min_leg_force},
           {"floquet_multipliers", multipliers},
           {"warnings", r.warnings},
-          {"steps", steps}};
+          {"steps", steps},
+          {"gait", GaitLabelName(gait)},
+          {"speed", problem.speed},
+          {"step", problem.step_length},
+          {"provenance", std::move(provenance)}};
 }
 
 void PrintReplay(const sim::ReplayReport& r, std::ostream& os) {
@@ -155,6 +160,15 @@ void PrintReplay(const sim::ReplayReport& r, std::ostream& os) {
   }
   if (!mu.empty()) out("  Floquet multipliers   %s  (first: free horizontal position)", mu.c_str());
   out("  MuJoCo warnings       %d", r.warnings);
+}
+
+// Reads a gait file; a file that cannot be used is bad input.
+GaitFile ReadGait(const std::string& path) {
+  try {
+    return ReadGaitFile(path);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
 }
 
 std::unique_ptr<sim::Model> LoadModel(const std::string& path) {
@@ -190,15 +204,12 @@ int RunRender(const RenderArgs& args) {
   if (args.steps < 1) throw UsageError("--steps = " + std::to_string(args.steps) + ": must be at least 1");
   CheckWritable(args.output);
   CheckWritable(args.still);
-  if (render::FindOnPath("ffmpeg").empty()) throw UsageError("ffmpeg not found on PATH (Debian package ffmpeg)");
-  GaitFile gait;
-  try {
-    gait = ReadGaitFile(args.gait_file);
-  } catch (const std::runtime_error& e) {
-    throw UsageError(e.what());
-  }
+  if (render::FindOnPath("ffmpeg").empty())
+    throw UsageError("ffmpeg not found on PATH (Debian package ffmpeg)");
+  const GaitFile gait = ReadGait(args.gait_file);
   const auto model = LoadModel(args.model);
-  const render::Caption caption{GaitLabelName(gait.gait), gait.problem.speed, gait.problem.step_length, gait.cost};
+  const render::Caption caption{GaitLabelName(gait.gait), gait.problem.speed, gait.problem.step_length,
+                                gait.cost};
   render::VideoOptions video;
   video.width = args.width;
   video.height = args.height;
@@ -215,8 +226,8 @@ int RunRender(const RenderArgs& args) {
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
-  std::cout << args.output << ": " << frames << " frames, " << args.width << "x" << args.height << " at " << args.fps
-            << " fps" << (args.still.empty() ? "" : ", still " + args.still) << "\n";
+  std::cout << args.output << ": " << frames << " frames, " << args.width << "x" << args.height << " at "
+            << args.fps << " fps" << (args.still.empty() ? "" : ", still " + args.still) << "\n";
   return kExitOk;
 }
 
@@ -226,28 +237,20 @@ int RunSimulate(const SimulateArgs& args, const std::string& command_line) {
     throw UsageError("--timestep = " + std::to_string(args.timestep) + ": must be in (0, 0.1]");
   }
   CheckWritable(args.output);
-  GaitFile gait;
-  try {
-    gait = ReadGaitFile(args.gait_file);
-  } catch (const std::runtime_error& e) {
-    throw UsageError(e.what());
-  }
+  const GaitFile gait = ReadGait(args.gait_file);
   const auto model = LoadModel(args.model);
   sim::ReplayOptions options;
   options.steps = args.steps;
   options.timestep = args.timestep;
   const sim::ReplayReport report = sim::Replay(*model, gait.problem, gait.decision, options);
   if (!args.output.empty()) {
-    nlohmann::json j = ReplayJson(report, options);
-    j["gait_file"] = args.gait_file;
-    j["gait"] = GaitLabelName(gait.gait);
-    j["speed"] = gait.problem.speed;
-    j["step"] = gait.problem.step_length;
-    j["provenance"] =
+    nlohmann::json j = ReplayJson(
+        report, options, gait.gait, gait.problem,
         MakeProvenance(command_line, {{"steps", args.steps},
                                       {"timestep", args.timestep},
                                       {"model", args.model.empty() ? sim::Model::DefaultPath() : args.model},
-                                      {"gait_provenance", gait.provenance}});
+                                      {"gait_provenance", gait.provenance}}));
+    j["gait_file"] = args.gait_file;
     WriteFileAtomically(args.output, j.dump(1) + "\n");
   }
   PrintReplay(report, std::cout);
@@ -276,11 +279,8 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
     const sim::ReplayOptions replay_options;
     const sim::ReplayReport report = sim::Replay(*model, result.problem, result.z, replay_options);
     if (!args.report.empty()) {
-      nlohmann::json j = ReplayJson(report, replay_options);
-      j["gait"] = GaitLabelName(result.features.label);
-      j["speed"] = problem.speed;
-      j["step"] = problem.step_length;
-      j["provenance"] = MakeProvenance(command_line, OptionsJson(problem, result.options));
+      const nlohmann::json j = ReplayJson(report, replay_options, result.features.label, problem,
+                                          MakeProvenance(command_line, OptionsJson(problem, result.options)));
       WriteFileAtomically(args.report, j.dump(1) + "\n");
     }
     PrintReplay(report, std::cout);
@@ -291,10 +291,12 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
 int RunMainJob(const RunArgs& args, const std::string& command_line) {
   CheckSolveArgs(args.knots, args.starts);
   if (args.video_steps < 1) throw UsageError("--video-steps must be at least 1");
-  if (render::FindOnPath("ffmpeg").empty()) throw UsageError("ffmpeg not found on PATH (Debian package ffmpeg)");
+  if (render::FindOnPath("ffmpeg").empty())
+    throw UsageError("ffmpeg not found on PATH (Debian package ffmpeg)");
   std::error_code ec;
   fs::create_directories(args.out_dir, ec);
-  if (ec || !fs::is_directory(args.out_dir)) throw UsageError(args.out_dir + ": cannot create output directory");
+  if (ec || !fs::is_directory(args.out_dir))
+    throw UsageError(args.out_dir + ": cannot create output directory");
   CheckWritable((fs::path(args.out_dir) / "report.md").string());
   const auto t0 = std::chrono::steady_clock::now();
   const auto stage = [&](int k, const std::string& what) {
@@ -308,7 +310,8 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     const char* name;
     double speed, step;
   };
-  const Canonical gaits[] = {{"walking", 0.5, 0.5}, {"pendular_running", 0.7, 1.0}, {"impulsive_running", 1.5, 0.5}};
+  const Canonical gaits[] = {
+      {"walking", 0.5, 0.5}, {"pendular_running", 0.7, 1.0}, {"impulsive_running", 1.5, 0.5}};
   stage(1, "optimising the walk, the pendular run and the impulsive run");
   const SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
   std::vector<std::future<OptimizeResult>> jobs;
@@ -339,11 +342,8 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     if (r.status != SolveStatus::kConverged) continue;
     const sim::ReplayOptions replay_options;
     replays[i] = sim::Replay(*model, r.problem, r.z, replay_options);
-    nlohmann::json j = ReplayJson(*replays[i], replay_options);
-    j["gait"] = GaitLabelName(r.features.label);
-    j["speed"] = r.problem.speed;
-    j["step"] = r.problem.step_length;
-    j["provenance"] = MakeProvenance(command_line, OptionsJson(r.problem, r.options));
+    const nlohmann::json j = ReplayJson(*replays[i], replay_options, r.features.label, r.problem,
+                                        MakeProvenance(command_line, OptionsJson(r.problem, r.options)));
     WriteFileAtomically((fs::path(args.out_dir) / gaits[i].name).string() + ".replay.json", j.dump(1) + "\n");
     std::cout << gaits[i].name << ":\n";
     PrintReplay(*replays[i], std::cout);
@@ -398,9 +398,10 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
   stage(6, "writing the report");
   std::ostringstream md;
   md << "# gaitopt run\n\n"
-     << "Srinivasan & Ruina (Nature 2006): least-work gaits of a point mass on a massless leg. Units m = g = l_max = 1.\n\n"
-     << "Command: `" << command_line << "`; git revision `" << GAITOPT_GIT_REVISION << "`; versions: "
-     << LibraryVersions().dump() << "\n\n"
+     << "Srinivasan & Ruina (Nature 2006): least-work gaits of a point mass on a massless leg. Units m = g = "
+        "l_max = 1.\n\n"
+     << "Command: `" << command_line << "`; git revision `" << GAITOPT_GIT_REVISION
+     << "`; versions: " << LibraryVersions().dump() << "\n\n"
      << "## The canonical gaits\n\n"
      << "| gait (V, D) | found | status | C at N = " << results.front().problem.intervals
      << " | C∞ (quadratic in 1/N) | analytic optimum | MuJoCo C | periodicity residual | Floquet multipliers "
@@ -424,27 +425,32 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
         mu += buf;
       }
     }
-    std::snprintf(buf, sizeof buf, "| %s (%g, %g) | %s | %s | %s | %s | %.6f (%s) | %s | %s | %s | %s | %s | [gait](%s.json), [replay](%s.replay.json) |\n",
-                  gaits[i].name, r.problem.speed, r.problem.step_length, ok ? GaitLabelName(r.features.label) : "–",
-                  SolveStatusName(r.status), ok ? fmt("%.6f", r.trajectory.cost).c_str() : "–",
-                  ok && r.cost_extrapolated_quadratic ? fmt("%.6f", *r.cost_extrapolated_quadratic).c_str() : "–",
-                  a.pendular_running.cost, GaitLabelName(a.optimal),
-                  replays[i] ? fmt("%.6f", replays[i]->cost_mujoco).c_str() : "–",
-                  replays[i] ? fmt("%.1e", replays[i]->periodicity_residual).c_str() : "–", mu.c_str(),
-                  ok ? ("[mp4](" + std::string(gaits[i].name) + ".mp4)").c_str() : "–",
-                  ok ? ("![](" + std::string(gaits[i].name) + ".png)").c_str() : "–", gaits[i].name, gaits[i].name);
+    std::snprintf(
+        buf, sizeof buf,
+        "| %s (%g, %g) | %s | %s | %s | %s | %.6f (%s) | %s | %s | %s | %s | %s | [gait](%s.json), "
+        "[replay](%s.replay.json) |\n",
+        gaits[i].name, r.problem.speed, r.problem.step_length, ok ? GaitLabelName(r.features.label) : "–",
+        SolveStatusName(r.status), ok ? fmt("%.6f", r.trajectory.cost).c_str() : "–",
+        ok && r.cost_extrapolated_quadratic ? fmt("%.6f", *r.cost_extrapolated_quadratic).c_str() : "–",
+        a.pendular_running.cost, GaitLabelName(a.optimal),
+        replays[i] ? fmt("%.6f", replays[i]->cost_mujoco).c_str() : "–",
+        replays[i] ? fmt("%.1e", replays[i]->periodicity_residual).c_str() : "–", mu.c_str(),
+        ok ? ("[mp4](" + std::string(gaits[i].name) + ".mp4)").c_str() : "–",
+        ok ? ("![](" + std::string(gaits[i].name) + ".png)").c_str() : "–", gaits[i].name, gaits[i].name);
     md << buf;
   }
   md << "\n## Figures\n\n![Fig. 2: force and leg length](fig2_profiles.png)\n\n";
   if (args.map) {
-    std::snprintf(buf, sizeof buf,
-                  "Map (%s × %s): %d cells, optimised labels agree with the analytic labels on %.1f%%; extrapolated "
-                  "cost against the analytic optimum, worst %.2g (quadratic fit). Data: [map.csv](map/map.csv), "
-                  "[boundaries.csv](map/boundaries.csv), [summary.json](map/summary.json).\n\n",
-                  args.map_speeds.c_str(), args.map_steps.c_str(), map_summary.value("cells", 0),
-                  100 * map_summary.value("label_agreement", 0.0),
-                  map_summary.value("worst_relative_cost_error_quadratic", 0.0));
-    md << buf << "![Fig. 3: gait map](map/fig3_map.png)\n\n![Fig. 4: cost against speed](map/fig4_costs.png)\n";
+    std::snprintf(
+        buf, sizeof buf,
+        "Map (%s × %s): %d cells, optimised labels agree with the analytic labels on %.1f%%; extrapolated "
+        "cost against the analytic optimum, worst %.2g (quadratic fit). Data: [map.csv](map/map.csv), "
+        "[boundaries.csv](map/boundaries.csv), [summary.json](map/summary.json).\n\n",
+        args.map_speeds.c_str(), args.map_steps.c_str(), map_summary.value("cells", 0),
+        100 * map_summary.value("label_agreement", 0.0),
+        map_summary.value("worst_relative_cost_error_quadratic", 0.0));
+    md << buf
+       << "![Fig. 3: gait map](map/fig3_map.png)\n\n![Fig. 4: cost against speed](map/fig4_costs.png)\n";
   }
   WriteFileAtomically(path("report.md"), md.str());
   std::cout << "report: " << path("report.md") << "\n";

@@ -36,7 +36,7 @@ struct OptimizeArgs {
   double force_min = 0.0;
   double min_stance = 1e-3;
   int max_evaluations = 0;  // per solve; 0: 300 + 40 N
-  std::string output;  // empty: no file
+  std::string output;       // empty: no file
   bool quiet = false;
   bool simulate = false;  // replay the result in MuJoCo straight away
   std::string report;     // with simulate: write the replay report here

@@ -40,7 +40,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   optimize->add_option("--min-stance", opt.min_stance, "Lower bound epsilon on the stance time")
       ->capture_default_str();
-  optimize->add_option("--max-evaluations", opt.max_evaluations, "Objective evaluations per solve (0: 300 + 40 N)")
+  optimize
+      ->add_option("--max-evaluations", opt.max_evaluations,
+                   "Objective evaluations per solve (0: 300 + 40 N)")
       ->capture_default_str();
   optimize->add_option("-o,--output", opt.output, "Write the gait file (JSON) here");
   optimize->add_flag("-q,--quiet", opt.quiet, "Print nothing on success");
@@ -59,7 +61,8 @@ int main(int argc, char** argv) {
   simulate->add_option("-o,--output", sim.output, "Write the replay report (JSON) here");
 
   RenderArgs ren;
-  CLI::App* render = app.add_subcommand("render", "Render a gait file off-screen to an MP4 (and a stroboscopic PNG)");
+  CLI::App* render =
+      app.add_subcommand("render", "Render a gait file off-screen to an MP4 (and a stroboscopic PNG)");
   render->add_option("gait", ren.gait_file, "Gait file written by 'gaitopt optimize -o'")->required();
   render->add_option("-o,--output", ren.output, "MP4 to write")->required();
   render->add_option("--still", ren.still, "Also write a stroboscopic PNG of two steps here");
@@ -81,27 +84,37 @@ int main(int argc, char** argv) {
   collisional->add_option("--step", col.step, "Dimensionless step length D, in (0, 2)")->required();
 
   BoundariesArgs bounds;
-  CLI::App* boundaries = app.add_subcommand("boundaries", "Analytic gait-map boundaries (V at each D), as CSV");
-  boundaries->add_option("--steps", bounds.steps, "Step lengths: start:stop:count or a,b,c")->capture_default_str();
+  CLI::App* boundaries =
+      app.add_subcommand("boundaries", "Analytic gait-map boundaries (V at each D), as CSV");
+  boundaries->add_option("--steps", bounds.steps, "Step lengths: start:stop:count or a,b,c")
+      ->capture_default_str();
   boundaries->add_option("-o,--output", bounds.output, "Write the CSV here (default: standard output)");
   boundaries->add_option("--jobs", bounds.jobs, "Worker threads (0: all cores)")->capture_default_str();
 
   MapArgs map;
-  CLI::App* map_cmd = app.add_subcommand("map", "Sweep the optimiser over (V, D), compare with the analytic map, draw Fig. 3 and 4");
-  map_cmd->add_option("--speeds", map.speeds, "Speeds: start:stop:count (ends included) or a,b,c")->capture_default_str();
-  map_cmd->add_option("--steps", map.steps, "Step lengths: start:stop:count or a,b,c")->capture_default_str();
-  map_cmd->add_option("--curve-steps", map.curve_steps, "Step lengths of the Fig. 4 cost curves ('' for none)")
+  CLI::App* map_cmd = app.add_subcommand(
+      "map", "Sweep the optimiser over (V, D), compare with the analytic map, draw Fig. 3 and 4");
+  map_cmd->add_option("--speeds", map.speeds, "Speeds: start:stop:count (ends included) or a,b,c")
       ->capture_default_str();
-  map_cmd->add_option("--knots", map.knots, "Grid sizes N, comma separated")->delimiter(',')->capture_default_str();
-  map_cmd->add_option("--starts", map.starts, "Seeded starts on the coarsest grid of each cell")->capture_default_str();
+  map_cmd->add_option("--steps", map.steps, "Step lengths: start:stop:count or a,b,c")->capture_default_str();
+  map_cmd
+      ->add_option("--curve-steps", map.curve_steps, "Step lengths of the Fig. 4 cost curves ('' for none)")
+      ->capture_default_str();
+  map_cmd->add_option("--knots", map.knots, "Grid sizes N, comma separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  map_cmd->add_option("--starts", map.starts, "Seeded starts on the coarsest grid of each cell")
+      ->capture_default_str();
   map_cmd->add_option("--seed", map.seed, "Seed of the random starts")->capture_default_str();
   map_cmd->add_option("--jobs", map.jobs, "Worker threads (0: all cores)")->capture_default_str();
-  map_cmd->add_option("--out", map.out_dir, "Output directory; an unfinished map there is resumed")->capture_default_str();
+  map_cmd->add_option("--out", map.out_dir, "Output directory; an unfinished map there is resumed")
+      ->capture_default_str();
   map_cmd->add_flag("!--no-figures", map.figures, "Skip the PNG figures");
 
   RunArgs run;
-  CLI::App* run_cmd = app.add_subcommand(
-      "run", "The main job: optimise, simulate and render the three canonical gaits, the map and the figures, with DIR/report.md");
+  CLI::App* run_cmd = app.add_subcommand("run",
+                                         "The main job: optimise, simulate and render the three canonical "
+                                         "gaits, the map and the figures, with DIR/report.md");
   run_cmd->add_option("--out", run.out_dir, "Output directory (created if missing)")->capture_default_str();
   run_cmd->add_option("--knots", run.knots, "Grid sizes N, comma separated")
       ->delimiter(',')

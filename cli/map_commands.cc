@@ -28,10 +28,13 @@ std::string Num(double v) {
   std::snprintf(buf, sizeof buf, "%.10g", v);
   return buf;
 }
-std::string Num(const std::optional<double>& v) { return v ? Num(*v) : ""; }
+std::string Num(const std::optional<double>& v) {
+  return v ? Num(*v) : "";
+}
 
 int Jobs(int requested) {
-  if (requested < 0) throw UsageError("--jobs = " + std::to_string(requested) + ": must be >= 0 (0: all cores)");
+  if (requested < 0)
+    throw UsageError("--jobs = " + std::to_string(requested) + ": must be >= 0 (0: all cores)");
   return requested > 0 ? requested : std::max(1u, std::thread::hardware_concurrency());
 }
 
@@ -61,8 +64,10 @@ nlohmann::json CollisionalJson(const CollisionalGaits& g) {
             {"flight_fraction", p.flight_fraction},
             {"arc_speed", p.arc_speed},
             {"pushoff_impulse", p.pushoff_impulse}}},
-          {"flat_walking", {{"cost", g.flat_walking.cost}, {"feasible", g.flat_walking.feasible},
-                            {"height", g.flat_walking.height}}},
+          {"flat_walking",
+           {{"cost", g.flat_walking.cost},
+            {"feasible", g.flat_walking.feasible},
+            {"height", g.flat_walking.height}}},
           {"optimal", GaitLabelName(g.optimal)}};
 }
 
@@ -101,13 +106,13 @@ class ProgressPrinter {
     char line[160];
     if (tty_) {
       const int width = 30, filled = p.total ? width * p.done / p.total : width;
-      std::snprintf(line, sizeof line, "\r%s [%-*s] %d/%d cells, %d not converged, ETA %.0f s ", what_.c_str(), width,
-                    std::string(filled, '#').c_str(), p.done, p.total, p.failed, eta);
+      std::snprintf(line, sizeof line, "\r%s [%-*s] %d/%d cells, %d not converged, ETA %.0f s ",
+                    what_.c_str(), width, std::string(filled, '#').c_str(), p.done, p.total, p.failed, eta);
       std::cerr << line << (p.done == p.total ? "\n" : "") << std::flush;
     } else if (p.done == p.total || p.done * 10 / p.total != last_decile_) {
       last_decile_ = p.done * 10 / p.total;
-      std::snprintf(line, sizeof line, "%s: %d/%d cells, %d not converged, %.0f s elapsed, ETA %.0f s", what_.c_str(),
-                    p.done, p.total, p.failed, p.seconds, eta);
+      std::snprintf(line, sizeof line, "%s: %d/%d cells, %d not converged, %.0f s elapsed, ETA %.0f s",
+                    what_.c_str(), p.done, p.total, p.failed, p.seconds, eta);
       std::cerr << line << "\n";
     }
   }
@@ -119,13 +124,17 @@ class ProgressPrinter {
 };
 
 // The default figures script, next to the sources.
-std::string FiguresScript() { return GAITOPT_SCRIPTS_DIR "/figures.py"; }
+std::string FiguresScript() {
+  return GAITOPT_SCRIPTS_DIR "/figures.py";
+}
 
 }  // namespace
 
 int RunCollisional(const CollisionalArgs& args) {
-  if (!(std::isfinite(args.speed) && args.speed > 0)) throw UsageError("--speed = " + Num(args.speed) + ": must be finite and positive");
-  if (!(args.step > 0 && args.step < 2)) throw UsageError("--step = " + Num(args.step) + ": must lie in (0, 2)");
+  if (!(std::isfinite(args.speed) && args.speed > 0))
+    throw UsageError("--speed = " + Num(args.speed) + ": must be finite and positive");
+  if (!(args.step > 0 && args.step < 2))
+    throw UsageError("--step = " + Num(args.step) + ": must lie in (0, 2)");
   if (args.speed < args.step / 25) throw UsageError("--speed: the arc-time solution needs V > D/25");
   nlohmann::json j = CollisionalJson(Collisional(args.speed, args.step));
   j["speed"] = args.speed;
@@ -150,8 +159,8 @@ int RunBoundaries(const BoundariesArgs& args) {
 int RunMap(const MapArgs& args, const std::string& command_line) {
   const std::vector<double> speeds = ParseValues("--speeds", args.speeds);
   const std::vector<double> steps = ParseValues("--steps", args.steps);
-  const std::vector<double> curve_steps = args.curve_steps.empty() ? std::vector<double>{}
-                                                                   : ParseValues("--curve-steps", args.curve_steps);
+  const std::vector<double> curve_steps =
+      args.curve_steps.empty() ? std::vector<double>{} : ParseValues("--curve-steps", args.curve_steps);
   CheckSpeeds(speeds, "--speeds");
   CheckSteps(steps, "--steps");
   CheckSteps(curve_steps, "--curve-steps");
@@ -164,7 +173,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   const int jobs = Jobs(args.jobs);
   std::error_code ec;
   fs::create_directories(args.out_dir, ec);
-  if (ec || !fs::is_directory(args.out_dir)) throw UsageError(args.out_dir + ": cannot create output directory");
+  if (ec || !fs::is_directory(args.out_dir))
+    throw UsageError(args.out_dir + ": cannot create output directory");
   CheckWritable((fs::path(args.out_dir) / "map.csv").string());
   const auto path = [&](const char* name) { return (fs::path(args.out_dir) / name).string(); };
 
@@ -198,7 +208,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     std::vector<std::thread> threads;
     for (int j = 0; j < jobs; ++j) {
       threads.emplace_back([&] {
-        for (size_t i = next++; i < cells.size(); i = next++) analytic[i] = Collisional(cells[i].speed, cells[i].step);
+        for (size_t i = next++; i < cells.size(); i = next++)
+          analytic[i] = Collisional(cells[i].speed, cells[i].step);
       });
     }
     for (std::thread& t : threads) t.join();
@@ -207,7 +218,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   const auto label_at = [&](int chain, int i) { return analytic[chain * ns + i].optimal; };
   std::ostringstream csv;
   csv << "speed,step,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,walking_cost,walking_feasible,"
-         "impulsive_running_cost,pendular_running_cost,pendular_running_angle,flat_walking_cost,analytic_cost,"
+         "impulsive_running_cost,pendular_running_cost,pendular_running_angle,flat_walking_cost,analytic_"
+         "cost,"
          "analytic_label,status,max_violation,iterations,seconds\n";
   int agree = 0, converged = 0, disagree_inside = 0;
   double worst_linear = 0, worst_quadratic = 0;
@@ -221,9 +233,10 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
         << (ok ? Num(c.cost) : "") << "," << Num(ok ? c.cost_extrapolated : std::nullopt) << ","
         << Num(ok ? c.cost_extrapolated_quadratic : std::nullopt) << "," << Num(a.walking.cost) << ","
         << (a.walking.feasible ? "true" : "false") << "," << Num(a.impulsive_running) << ","
-        << Num(a.pendular_running.cost) << "," << Num(a.pendular_running.angle) << "," << Num(a.flat_walking.cost)
-        << "," << Num(a.pendular_running.cost) << "," << GaitLabelName(a.optimal) << "," << SolveStatusName(c.status)
-        << "," << Num(c.max_violation) << "," << c.iterations << "," << Num(c.seconds) << "\n";
+        << Num(a.pendular_running.cost) << "," << Num(a.pendular_running.angle) << ","
+        << Num(a.flat_walking.cost) << "," << Num(a.pendular_running.cost) << "," << GaitLabelName(a.optimal)
+        << "," << SolveStatusName(c.status) << "," << Num(c.max_violation) << "," << c.iterations << ","
+        << Num(c.seconds) << "\n";
     converged += ok;
     if (ok && c.gait == a.optimal) {
       ++agree;
@@ -267,9 +280,9 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     for (int i = 0; i <= 380; ++i) {
       const double v = std::max(0.1, d / 25) + (2.0 - std::max(0.1, d / 25)) * i / 380;
       const CollisionalGaits g = Collisional(v, d);
-      curves << Num(d) << "," << Num(v) << "," << Num(g.walking.cost) << "," << (g.walking.feasible ? "true" : "false")
-             << "," << Num(g.impulsive_running) << "," << Num(g.pendular_running.cost) << ","
-             << Num(g.flat_walking.cost) << "\n";
+      curves << Num(d) << "," << Num(v) << "," << Num(g.walking.cost) << ","
+             << (g.walking.feasible ? "true" : "false") << "," << Num(g.impulsive_running) << ","
+             << Num(g.pendular_running.cost) << "," << Num(g.flat_walking.cost) << "\n";
     }
   }
   points << "step,speed,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,status\n";
@@ -277,7 +290,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     const bool ok = c.status == SolveStatus::kConverged;
     points << Num(c.step) << "," << Num(c.speed) << "," << (ok ? GaitLabelName(c.gait) : "") << ","
            << (ok ? Num(c.cost) : "") << "," << Num(ok ? c.cost_extrapolated : std::nullopt) << ","
-           << Num(ok ? c.cost_extrapolated_quadratic : std::nullopt) << "," << SolveStatusName(c.status) << "\n";
+           << Num(ok ? c.cost_extrapolated_quadratic : std::nullopt) << "," << SolveStatusName(c.status)
+           << "\n";
   }
   WriteFileAtomically(path("fig4_curves.csv"), curves.str());
   WriteFileAtomically(path("fig4_points.csv"), points.str());
@@ -291,27 +305,30 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
                             {"cost_cells_compared", compared},
                             {"worst_relative_cost_error_linear", worst_linear},
                             {"worst_relative_cost_error_quadratic", worst_quadratic},
-                            {"provenance",
-                             MakeProvenance(command_line, {{"speeds", speeds},
-                                                           {"steps", steps},
-                                                           {"curve_steps", curve_steps},
-                                                           {"knots", args.knots},
-                                                           {"starts", args.starts},
-                                                           {"seed", args.seed}})}};
+                            {"provenance", MakeProvenance(command_line, {{"speeds", speeds},
+                                                                         {"steps", steps},
+                                                                         {"curve_steps", curve_steps},
+                                                                         {"knots", args.knots},
+                                                                         {"starts", args.starts},
+                                                                         {"seed", args.seed}})}};
   WriteFileAtomically(path("summary.json"), summary.dump(1) + "\n");
-  std::printf("map: %d cells, %d converged; labels agree with the analytic map on %.1f%% (%d disagreements, %d "
-              "not next to a boundary)\n",
-              total, converged, 100.0 * agree / total, total - agree, disagree_inside);
-  std::printf("     extrapolated cost vs analytic optimum on %d walking/pendular cells: worst %.2g (linear), "
-              "%.2g (quadratic)\n",
-              compared, worst_linear, worst_quadratic);
+  std::printf(
+      "map: %d cells, %d converged; labels agree with the analytic map on %.1f%% (%d disagreements, %d "
+      "not next to a boundary)\n",
+      total, converged, 100.0 * agree / total, total - agree, disagree_inside);
+  std::printf(
+      "     extrapolated cost vs analytic optimum on %d walking/pendular cells: worst %.2g (linear), "
+      "%.2g (quadratic)\n",
+      compared, worst_linear, worst_quadratic);
   std::printf("     wrote %s/{map.csv, boundaries.csv, fig4_curves.csv, fig4_points.csv, summary.json}\n",
               args.out_dir.c_str());
 
   if (args.figures) {
-    const std::string command = std::string(GAITOPT_PYTHON) + " '" + FiguresScript() + "' '" + args.out_dir + "'";
+    const std::string command =
+        std::string(GAITOPT_PYTHON) + " '" + FiguresScript() + "' '" + args.out_dir + "'";
     if (std::system(command.c_str()) != 0) {
-      std::cerr << "gaitopt: error: the figures script failed (" << command << "); needs python3-matplotlib\n";
+      std::cerr << "gaitopt: error: the figures script failed (" << command
+                << "); needs python3-matplotlib\n";
       return kExitInternal;
     }
     std::printf("     wrote %s/{fig3_map.png, fig4_costs.png}\n", args.out_dir.c_str());

@@ -35,7 +35,8 @@ std::vector<double> ParseValues(const std::string& name, const std::string& text
   if (text.find(':') != std::string::npos) {
     const std::vector<std::string> parts = Split(text, ':');
     if (parts.size() != 3) throw UsageError(name + ": '" + text + "' is not start:stop:count");
-    const double start = Number(name, parts[0]), stop = Number(name, parts[1]), count = Number(name, parts[2]);
+    const double start = Number(name, parts[0]), stop = Number(name, parts[1]),
+                 count = Number(name, parts[2]);
     if (count != std::floor(count) || count < 1) {
       throw UsageError(name + ": count '" + parts[2] + "' must be a whole number >= 1 (zero cells)");
     }

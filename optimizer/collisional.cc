@@ -1,11 +1,11 @@
 // Analytic costs of the collisional gaits (docs/collisional.md).
+#include <algorithm>
 #include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
-#include <algorithm>
-#include <limits>
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 
 #include "optimizer/optimizer.h"
@@ -74,7 +74,8 @@ double ImpulsiveRunCost(double speed, double step_length) {
 PendularRun PendularRunAt(double speed, double step_length, double angle) {
   CheckSpeedAndStep(speed, step_length, "pendular run");
   const double phi_max = std::asin(0.5 * step_length);
-  if (!(angle >= 0 && angle <= phi_max)) throw std::invalid_argument("pendular run: angle outside [0, asin(D/2)]");
+  if (!(angle >= 0 && angle <= phi_max))
+    throw std::invalid_argument("pendular run: angle outside [0, asin(D/2)]");
   PendularRun r;
   r.angle = angle;
   const double s = std::sin(angle), c = std::cos(angle);
@@ -93,8 +94,8 @@ PendularRun PendularRunAt(double speed, double step_length, double angle) {
   if (residual(lo) < 0) throw std::invalid_argument("pendular run: speed below the arc-time range");
   while (residual(hi) > 0) hi += 2.0;
   std::uintmax_t iterations = 200;
-  const auto root = boost::math::tools::toms748_solve(residual, lo, hi, boost::math::tools::eps_tolerance<double>(52),
-                                                      iterations);
+  const auto root = boost::math::tools::toms748_solve(
+      residual, lo, hi, boost::math::tools::eps_tolerance<double>(52), iterations);
   const double log_top2 = 0.5 * (root.first + root.second);
   r.arc_speed = arc_speed(log_top2);
   r.takeoff_xdot = flight_speed(r.arc_speed);
@@ -189,9 +190,11 @@ GaitBoundaries AnalyticBoundaries(double step_length) {
     const double v = slowest + (kBoundarySpeedMax - slowest) * i / kBoundaryScan;
     const GaitLabel now = label(v);
     if (previous == GaitLabel::kWalking && now != GaitLabel::kWalking && !b.walk_to_pendular) {
-      b.walk_to_pendular = BisectSpeed(previous_v, v, [&](double x) { return label(x) == GaitLabel::kWalking; });
+      b.walk_to_pendular =
+          BisectSpeed(previous_v, v, [&](double x) { return label(x) == GaitLabel::kWalking; });
     }
-    if (now == GaitLabel::kImpulsiveRunning && previous != GaitLabel::kImpulsiveRunning && !b.pendular_to_impulsive) {
+    if (now == GaitLabel::kImpulsiveRunning && previous != GaitLabel::kImpulsiveRunning &&
+        !b.pendular_to_impulsive) {
       b.pendular_to_impulsive =
           BisectSpeed(previous_v, v, [&](double x) { return label(x) != GaitLabel::kImpulsiveRunning; });
     }

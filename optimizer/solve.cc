@@ -2,10 +2,10 @@
 // and Richardson extrapolation in 1/N (Methods, "Numerical solution of the optimal control problem").
 #include <Eigen/Dense>
 #include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <array>
 #include <boost/numeric/odeint.hpp>
+#include <chrono>
+#include <cmath>
 #include <nlopt.hpp>
 #include <random>
 #include <stdexcept>
@@ -124,13 +124,16 @@ Eigen::VectorXd WalkingStart(const GaitProblem& p) {
   using Pendulum = std::array<double, 2>;
   Pendulum arc = {-phi, vi};
   const double h = p.step_time() / n;
-  auto stepper = boost::numeric::odeint::make_controlled(1e-10, 1e-10,
-                                                         boost::numeric::odeint::runge_kutta_dopri5<Pendulum>());
+  auto stepper = boost::numeric::odeint::make_controlled(
+      1e-10, 1e-10, boost::numeric::odeint::runge_kutta_dopri5<Pendulum>());
   for (int i = 0; i <= n; ++i) {
     if (i > 0) {
       boost::numeric::odeint::integrate_adaptive(
-          stepper, [](const Pendulum& s, Pendulum& ds, double) { ds = {s[1], std::sin(s[0])}; }, arc, (i - 1) * h,
-          i * h, 0.1 * h);
+          stepper,
+          [](const Pendulum& s, Pendulum& ds, double) {
+            ds = {s[1], std::sin(s[0])};
+          },
+          arc, (i - 1) * h, i * h, 0.1 * h);
     }
     const double force = 3.0 * std::cos(arc[0]) - 2.0 * std::cos(phi) - vi * vi;
     z[L::kForce0 + i] = std::clamp(force, p.force_min, p.force_max);

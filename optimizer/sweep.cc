@@ -17,7 +17,9 @@ namespace {
 
 using nlohmann::json;
 
-json OptionalJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json OptionalJson(const std::optional<double>& v) {
+  return v ? json(*v) : json(nullptr);
+}
 std::optional<double> OptionalFrom(const json& j) {
   return j.is_null() ? std::nullopt : std::optional<double>(j.get<double>());
 }
@@ -89,7 +91,8 @@ std::map<std::pair<int, int>, SweepCell> ReadCells(const SweepSpec& spec) {
   } catch (const json::exception&) {
     fail("first line is not a sweep header");
   }
-  if (header != Header(spec)) fail("holds a sweep of other options (speeds, steps, knots, starts, seed or bounds)");
+  if (header != Header(spec))
+    fail("holds a sweep of other options (speeds, steps, knots, starts, seed or bounds)");
   std::uintmax_t good_bytes = lines[0].size() + 1;
   for (size_t i = 1; i < lines.size(); ++i) {
     try {
@@ -121,7 +124,8 @@ Eigen::VectorXd ScaleToSpeed(Eigen::VectorXd z, double from, double to) {
 
 }  // namespace
 
-std::vector<SweepCell> RunSweep(const SweepSpec& spec, const std::function<void(const SweepProgress&)>& progress) {
+std::vector<SweepCell> RunSweep(const SweepSpec& spec,
+                                const std::function<void(const SweepProgress&)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   if (spec.speeds.empty() || spec.steps.empty()) throw std::invalid_argument("sweep: no cells");
   const int chains = static_cast<int>(spec.steps.size());

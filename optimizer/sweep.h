@@ -13,14 +13,14 @@
 namespace gaitopt {
 
 // What to sweep. Each step length is a chain solved in increasing speed, every cell also started
-// from its slower neighbour's solution (scaled to the new speed); chains run in parallel. A cell depends only on its chain
-// predecessor, so the result does not depend on the number of jobs.
+// from its slower neighbour's solution (scaled to the new speed); chains run in parallel. A cell depends only
+// on its chain predecessor, so the result does not depend on the number of jobs.
 struct SweepSpec {
   std::vector<double> speeds;
   std::vector<double> steps;
-  GaitProblem base;     // bounds; speed, step and N are set per cell
-  SolveOptions solve;   // grids and starts of each cell
-  int jobs = 1;         // worker threads
+  GaitProblem base;        // bounds; speed, step and N are set per cell
+  SolveOptions solve;      // grids and starts of each cell
+  int jobs = 1;            // worker threads
   std::string cells_path;  // JSON Lines file: read to resume, appended as cells finish
 };
 
@@ -49,7 +49,8 @@ struct SweepProgress {
 // Runs (or resumes) the sweep; returns every cell, ordered by chain then speed. `progress` is
 // called after each cell, from worker threads but never concurrently. Throws std::runtime_error
 // if cells_path holds a sweep of other options or is damaged other than in its last line.
-std::vector<SweepCell> RunSweep(const SweepSpec& spec, const std::function<void(const SweepProgress&)>& progress);
+std::vector<SweepCell> RunSweep(const SweepSpec& spec,
+                                const std::function<void(const SweepProgress&)>& progress);
 
 }  // namespace gaitopt
 

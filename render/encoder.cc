@@ -43,12 +43,13 @@ Encoder::Encoder(const std::string& path, int width, int height, int fps, bool p
   tmp_ = path + ".tmp." + std::to_string(::getpid()) + (png ? ".png" : ".mp4");
   // A dying ffmpeg must surface as a failed write, not kill us with SIGPIPE.
   std::signal(SIGPIPE, SIG_IGN);
-  const std::string command = Quote(ffmpeg) + " -hide_banner -loglevel error -nostdin -y -f rawvideo -pix_fmt rgb24 -s " +
-                              std::to_string(width) + "x" + std::to_string(height) + " -r " + std::to_string(fps) +
-                              " -i - -vf vflip " +
-                              (png ? std::string("-frames:v 1 -f image2 ")
-                                   : std::string("-c:v libx264 -pix_fmt yuv420p -movflags +faststart -f mp4 ")) +
-                              Quote(tmp_);
+  const std::string command =
+      Quote(ffmpeg) + " -hide_banner -loglevel error -nostdin -y -f rawvideo -pix_fmt rgb24 -s " +
+      std::to_string(width) + "x" + std::to_string(height) + " -r " + std::to_string(fps) +
+      " -i - -vf vflip " +
+      (png ? std::string("-frames:v 1 -f image2 ")
+           : std::string("-c:v libx264 -pix_fmt yuv420p -movflags +faststart -f mp4 ")) +
+      Quote(tmp_);
   pipe_ = ::popen(command.c_str(), "w");
   if (!pipe_) throw std::runtime_error("cannot start ffmpeg");
 }

@@ -16,6 +16,8 @@ GlContext::GlContext(int width, int height) : buffer_(static_cast<size_t>(width)
   context_ = context;
 }
 
-GlContext::~GlContext() { OSMesaDestroyContext(static_cast<OSMesaContext>(context_)); }
+GlContext::~GlContext() {
+  OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+}
 
 }  // namespace gaitopt::render

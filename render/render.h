@@ -26,8 +26,8 @@ struct VideoOptions {
   // Video seconds per unit of dimensionless time sqrt(l_max/g) (0.32 s for a 1 m leg), so 1 plays a
   // walking step at V = D = 0.5 in one second; frames are 1 / (fps slowmo) apart in simulated time.
   double slowmo = 1.0;
-  int steps = 3;        // gait steps shown
-  bool follow = true;   // camera follows the mass; false: a fixed camera framing all steps
+  int steps = 3;       // gait steps shown
+  bool follow = true;  // camera follows the mass; false: a fixed camera framing all steps
 };
 
 struct StillOptions {
@@ -39,13 +39,15 @@ struct StillOptions {
 // Renders the gait z of `problem` to an H.264 MP4 at `path` (through a temporary file and a rename,
 // so a failure leaves nothing behind) and returns the number of frames. Throws std::runtime_error
 // naming the problem (ffmpeg missing, size too large, ffmpeg failing, path not writable).
-int RenderVideo(const sim::Model& model, const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
-                const Caption& caption, const VideoOptions& options, const std::string& path);
+int RenderVideo(const sim::Model& model, const GaitProblem& problem,
+                const Eigen::Ref<const Eigen::VectorXd>& z, const Caption& caption,
+                const VideoOptions& options, const std::string& path);
 
 // Renders a stroboscopic PNG: the mass and leg at evenly spaced instants over `steps` steps in one
 // picture, with the trace of the centre of mass (like the paper's Fig. 1 b-d).
-void RenderStill(const sim::Model& model, const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
-                 const Caption& caption, const StillOptions& options, const std::string& path);
+void RenderStill(const sim::Model& model, const GaitProblem& problem,
+                 const Eigen::Ref<const Eigen::VectorXd>& z, const Caption& caption,
+                 const StillOptions& options, const std::string& path);
 
 }  // namespace gaitopt::render
 

@@ -23,7 +23,7 @@ constexpr double kLegWidth = 0.018;
 constexpr double kTraceWidth = 0.006;
 constexpr double kFootRadius = 0.03;
 constexpr double kGhostRadius = 0.05;  // the mass at earlier instants of a still
-constexpr double kEyeHeight = 0.45;  // camera target height [l_max]
+constexpr double kEyeHeight = 0.45;    // camera target height [l_max]
 constexpr int kMaxGeoms = 4000;
 
 // The mass and leg interpolated at time t (samples are RK4 steps, far finer than frames).
@@ -51,10 +51,10 @@ class Renderer {
   Renderer(const sim::Model& model, int width, int height) : model_(model), gl_(width, height) {
     mjModel* m = model.model();
     if (width > m->vis.global.offwidth || height > m->vis.global.offheight) {
-      throw std::runtime_error("frame " + std::to_string(width) + "x" + std::to_string(height) +
-                               " exceeds the model's off-screen buffer " + std::to_string(m->vis.global.offwidth) +
-                               "x" + std::to_string(m->vis.global.offheight) +
-                               " (<visual><global offwidth offheight> in the MJCF)");
+      throw std::runtime_error(
+          "frame " + std::to_string(width) + "x" + std::to_string(height) +
+          " exceeds the model's off-screen buffer " + std::to_string(m->vis.global.offwidth) + "x" +
+          std::to_string(m->vis.global.offheight) + " (<visual><global offwidth offheight> in the MJCF)");
     }
     mjv_defaultScene(&scene_);
     mjv_makeScene(m, &scene_, kMaxGeoms);
@@ -149,11 +149,14 @@ std::string Fixed(double v, int digits) {
 
 }  // namespace
 
-int RenderVideo(const sim::Model& model, const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
-                const Caption& caption, const VideoOptions& o, const std::string& path) {
+int RenderVideo(const sim::Model& model, const GaitProblem& problem,
+                const Eigen::Ref<const Eigen::VectorXd>& z, const Caption& caption, const VideoOptions& o,
+                const std::string& path) {
   CheckSize(o.width, o.height);
-  if (o.fps < 1 || o.fps > 240) throw std::runtime_error("fps " + std::to_string(o.fps) + " must be in [1, 240]");
-  if (!(o.slowmo > 0) || !std::isfinite(o.slowmo)) throw std::runtime_error("slowmo must be finite and positive");
+  if (o.fps < 1 || o.fps > 240)
+    throw std::runtime_error("fps " + std::to_string(o.fps) + " must be in [1, 240]");
+  if (!(o.slowmo > 0) || !std::isfinite(o.slowmo))
+    throw std::runtime_error("slowmo must be finite and positive");
   if (o.steps < 1) throw std::runtime_error("steps must be at least 1");
   const std::vector<sim::TrajectorySample> samples = sim::SampleGait(model, problem, z, o.steps, 1e-3);
   const double duration = o.steps * problem.step_time();
@@ -177,18 +180,21 @@ int RenderVideo(const sim::Model& model, const GaitProblem& problem, const Eigen
       renderer.Capsule(trace[i - 1].x, trace[i - 1].y, trace[i].x, trace[i].y, kTraceWidth, kTraceRgba);
     }
     renderer.Leg(s, kLegRgba);
-    const std::string values = caption.gait + "\n" + Fixed(caption.speed, 3) + "\n" + Fixed(caption.step, 3) + "\n" +
-                               Fixed(caption.cost, 5) + "\n" + Fixed(t, 3) + "\n" + (s.stance ? "stance" : "flight");
+    const std::string values = caption.gait + "\n" + Fixed(caption.speed, 3) + "\n" + Fixed(caption.step, 3) +
+                               "\n" + Fixed(caption.cost, 5) + "\n" + Fixed(t, 3) + "\n" +
+                               (s.stance ? "stance" : "flight");
     encoder.Write(renderer.Draw(labels, values));
   }
   encoder.Finish();
   return frames;
 }
 
-void RenderStill(const sim::Model& model, const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
-                 const Caption& caption, const StillOptions& o, const std::string& path) {
+void RenderStill(const sim::Model& model, const GaitProblem& problem,
+                 const Eigen::Ref<const Eigen::VectorXd>& z, const Caption& caption, const StillOptions& o,
+                 const std::string& path) {
   CheckSize(o.width, o.height);
-  if (o.steps < 1 || o.instances < 2) throw std::runtime_error("a still needs at least 1 step and 2 instants");
+  if (o.steps < 1 || o.instances < 2)
+    throw std::runtime_error("a still needs at least 1 step and 2 instants");
   const std::vector<sim::TrajectorySample> samples = sim::SampleGait(model, problem, z, o.steps, 1e-3);
   const double duration = o.steps * problem.step_time();
   const double span = o.steps * problem.step_length;
@@ -211,8 +217,8 @@ void RenderStill(const sim::Model& model, const GaitProblem& problem, const Eige
   }
   Encoder encoder(path, o.width, o.height, 1, true);
   const std::string labels = "gait\nV\nD\nC";
-  const std::string values = caption.gait + "\n" + Fixed(caption.speed, 3) + "\n" + Fixed(caption.step, 3) + "\n" +
-                             Fixed(caption.cost, 5);
+  const std::string values = caption.gait + "\n" + Fixed(caption.speed, 3) + "\n" + Fixed(caption.step, 3) +
+                             "\n" + Fixed(caption.cost, 5);
   encoder.Write(renderer.Draw(labels, values));
   encoder.Finish();
 }

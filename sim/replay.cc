@@ -155,7 +155,8 @@ StepOutcome SimulateStep(mjModel* m, mjData* d, const Layout& l, const GaitProbl
   double power = power_now(), work = 0;
   const auto sample = [&](bool stance) {
     if (samples) {
-      samples->push_back({time_offset + d->time, d->qpos[l.qx], d->qpos[l.qy], foot_x, stance, d->act[l.force]});
+      samples->push_back(
+          {time_offset + d->time, d->qpos[l.qx], d->qpos[l.qy], foot_x, stance, d->act[l.force]});
     }
   };
   sample(true);
@@ -250,9 +251,11 @@ std::string MujocoVersion() {
 }
 
 std::vector<TrajectorySample> SampleGait(const Model& model, const GaitProblem& problem,
-                                         const Eigen::Ref<const Eigen::VectorXd>& z, int steps, double timestep) {
+                                         const Eigen::Ref<const Eigen::VectorXd>& z, int steps,
+                                         double timestep) {
   ValidateProblem(problem);
-  if (z.size() != L::size(problem.intervals)) throw std::invalid_argument("decision vector size does not match N");
+  if (z.size() != L::size(problem.intervals))
+    throw std::invalid_argument("decision vector size does not match N");
   if (steps < 1) throw std::invalid_argument("steps must be at least 1");
   mjModel* m = model.model();
   mjData* d = model.data();

@@ -94,7 +94,8 @@ struct TrajectorySample {
 // MuJoCo's states at every RK4 step of `steps` gait steps, each started from the periodic touchdown
 // state with its foot at k D (so that unstable gaits do not drift in a picture), for rendering.
 std::vector<TrajectorySample> SampleGait(const Model& model, const GaitProblem& problem,
-                                         const Eigen::Ref<const Eigen::VectorXd>& z, int steps, double timestep);
+                                         const Eigen::Ref<const Eigen::VectorXd>& z, int steps,
+                                         double timestep);
 
 // MuJoCo's version string, e.g. "2.2.2".
 std::string MujocoVersion();

@@ -95,7 +95,8 @@ TEST(CollisionalTest, FlatWalkCostMatchesASimulationOfTheLevelGait) {
   for (double step : {0.5, 1.0, 1.6}) {
     const FlatWalk flat = FlatWalking(0.8, step);
     const double h = flat.height, omega = 1 / std::sqrt(h), v_mid = 0.6;
-    // x'' = x / h: x = (v_mid / omega) sinh(omega t), so x = +-D/2 at t = +-asinh(omega D / (2 v_mid)) / omega.
+    // x'' = x / h: x = (v_mid / omega) sinh(omega t), so x = +-D/2 at t = +-asinh(omega D / (2 v_mid)) /
+    // omega.
     const double t_half = std::asinh(omega * step / (2 * v_mid)) / omega;
     using State = std::array<double, 5>;  // x, y, xdot, ydot, positive work
     State y = {-0.5 * step, h, v_mid * std::cosh(omega * t_half), 0.0, 0.0};
@@ -104,8 +105,8 @@ TEST(CollisionalTest, FlatWalkCostMatchesASimulationOfTheLevelGait) {
       const double power = force * (s[0] * s[2] + s[1] * s[3]) / l;
       ds = {s[2], s[3], force * s[0] / l, -1 + force * s[1] / l, std::max(power, 0.0)};
     };
-    odeint::integrate_adaptive(odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>()), rhs, y,
-                               -t_half, t_half, 1e-3);
+    odeint::integrate_adaptive(odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>()),
+                               rhs, y, -t_half, t_half, 1e-3);
     EXPECT_NEAR(y[0], 0.5 * step, 1e-9);
     EXPECT_NEAR(y[1], h, 1e-9);
     EXPECT_NEAR(y[4] / step, flat.cost, 1e-9) << "D = " << step;

@@ -1,4 +1,6 @@
 // Off-screen videos: what ffprobe reads back, frames that are not blank, a mass that moves forward.
+#include "render/render.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -6,8 +8,6 @@
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include "render/render.h"
 
 namespace gaitopt::render {
 namespace {
@@ -60,7 +60,8 @@ TEST_F(RenderTest, VideoHasTheExpectedStreamAndMovingNonBlankFrames) {
   // 2 steps of D/V = 1 at 10 frames per unit time, both ends included.
   EXPECT_EQ(frames, 21);
   EXPECT_EQ(Capture("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                "stream=codec_name,width,height,nb_read_frames -of csv=p=0 '" + path + "'"),
+                    "stream=codec_name,width,height,nb_read_frames -of csv=p=0 '" +
+                    path + "'"),
             "h264,320,240,21\n");
 
   const std::string raw = Capture("ffmpeg -loglevel error -i '" + path + "' -f rawvideo -pix_fmt rgb24 -");
@@ -96,8 +97,9 @@ TEST_F(RenderTest, StillIsAPng) {
   o.width = 320;
   o.height = 120;
   RenderStill(*model_, problem_, *z_, {"walking", 0.5, 0.5, 0.02}, o, path);
-  EXPECT_EQ(Capture("ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 '" + path + "'"),
-            "png,320,120\n");
+  EXPECT_EQ(
+      Capture("ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 '" + path + "'"),
+      "png,320,120\n");
 }
 
 TEST_F(RenderTest, FailuresLeaveNoFileBehind) {
@@ -109,7 +111,8 @@ TEST_F(RenderTest, FailuresLeaveNoFileBehind) {
   huge.width = 4000;
   huge.height = 2000;
   EXPECT_THROW(RenderVideo(*model_, problem_, *z_, {}, huge, path), std::runtime_error);
-  EXPECT_THROW(RenderVideo(*model_, problem_, *z_, {}, VideoOptions(), "/nonexistent-dir/v.mp4"), std::runtime_error);
+  EXPECT_THROW(RenderVideo(*model_, problem_, *z_, {}, VideoOptions(), "/nonexistent-dir/v.mp4"),
+               std::runtime_error);
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
