@@ -196,8 +196,10 @@ GaitFile GaitFileFromJson(const json& j) {
   g.max_violation = Number(j, "max_violation");
   const std::vector<double> z = Numbers(j, "decision", "", DecisionLayout::size(g.problem.intervals));
   g.decision = Eigen::Map<const Eigen::VectorXd>(z.data(), z.size());
-  if (g.decision[DecisionLayout::stance_time(g.problem.intervals)] <= 0)
-    Fail("stance time in 'decision' is not positive");
+  const double stance_time = g.decision[DecisionLayout::stance_time(g.problem.intervals)];
+  if (!(stance_time > 0 && stance_time <= g.problem.step_time() * (1 + 1e-12))) {
+    Fail("stance time in 'decision' is not in (0, D/V]");
+  }
 
   // The trajectory is a function of z: recompute it, and insist that the stored knots agree.
   g.trajectory = EvaluateGait(g.problem, g.decision);
