@@ -178,7 +178,7 @@ struct CollisionalGaits {
 CollisionalGaits Collisional(double speed, double step_length);
 
 // Boundaries of the analytic gait map at one step length, as speeds V; empty where none exists
-// in the speed range searched (docs/collisional.md, "Boundaries").
+// in the speed range searched (docs/gait-map.md, "Analytic boundaries").
 struct GaitBoundaries {
   std::optional<double> walk_to_pendular;       // walking stops being optimal
   std::optional<double> pendular_to_impulsive;  // the optimal pendular arc shrinks to nothing
