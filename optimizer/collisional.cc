@@ -34,6 +34,18 @@ constexpr double kBoundaryTolerance = 1e-7;
 // Samples of phi before the local refinement of the pendular optimum.
 constexpr int kAngleSamples = 48;
 
+// Root of a residual (period error) that decreases in the log of the arc's top speed squared.
+// Below top speed^2 = e^-30 the modulus k rounds towards 1; that bounds V from below by about D/30.
+double SolveLogTopSpeed2(const std::function<double(double)>& residual, const char* what) {
+  double lo = kLowestLogTopSpeed2, hi = 0.0;
+  if (residual(lo) < 0) throw std::invalid_argument(std::string(what) + ": speed below the arc-time range");
+  while (residual(hi) > 0) hi += 2.0;
+  std::uintmax_t iterations = 200;
+  const auto root = boost::math::tools::toms748_solve(
+      residual, lo, hi, boost::math::tools::eps_tolerance<double>(52), iterations);
+  return 0.5 * (root.first + root.second);
+}
+
 void CheckSpeedAndStep(double speed, double step_length, const char* what) {
   if (!(speed > 0) || !std::isfinite(speed) || !(step_length > 0 && step_length < 2)) {
     throw std::invalid_argument(std::string(what) + " needs V > 0 and 0 < D < 2");
@@ -51,14 +63,7 @@ CollisionalWalk InvertedPendulumWalk(double speed, double step_length) {
   const auto residual = [&](double log_top2) {
     return ArcTime(std::exp(log_top2), walk.half_angle) - period;
   };
-  // Below top speed^2 = e^-30 the modulus k rounds towards 1; that bounds V from below by about D/30.
-  double lo = kLowestLogTopSpeed2, hi = 0.0;
-  if (residual(lo) < 0) throw std::invalid_argument("inverted-pendulum walk: speed below the arc-time range");
-  while (residual(hi) > 0) hi += 2.0;
-  std::uintmax_t iterations = 200;
-  const auto root = boost::math::tools::toms748_solve(
-      residual, lo, hi, boost::math::tools::eps_tolerance<double>(52), iterations);
-  const double top2 = std::exp(0.5 * (root.first + root.second));
+  const double top2 = std::exp(SolveLogTopSpeed2(residual, "inverted-pendulum walk"));
   // Energy: V_I^2 + 2 cos(phi) = top^2 + 2.
   const double cos_phi = std::cos(walk.half_angle);
   walk.pushoff_speed = std::sqrt(top2 + 2.0 * (1.0 - cos_phi));
@@ -90,13 +95,7 @@ PendularRun PendularRunAt(double speed, double step_length, double angle) {
     const double vx = flight_speed(arc_speed(log_top2));
     return ArcTime(std::exp(log_top2), angle) + gap / vx - period;
   };
-  double lo = kLowestLogTopSpeed2, hi = 0.0;
-  if (residual(lo) < 0) throw std::invalid_argument("pendular run: speed below the arc-time range");
-  while (residual(hi) > 0) hi += 2.0;
-  std::uintmax_t iterations = 200;
-  const auto root = boost::math::tools::toms748_solve(
-      residual, lo, hi, boost::math::tools::eps_tolerance<double>(52), iterations);
-  const double log_top2 = 0.5 * (root.first + root.second);
+  const double log_top2 = SolveLogTopSpeed2(residual, "pendular run");
   r.arc_speed = arc_speed(log_top2);
   r.takeoff_xdot = flight_speed(r.arc_speed);
   r.flight_time = gap / r.takeoff_xdot;
