@@ -191,13 +191,13 @@ enum class SolveStatus { kConverged, kInfeasible, kFailed };
 const char* SolveStatusName(SolveStatus status);
 std::optional<SolveStatus> ParseSolveStatus(const std::string& name);
 
-enum class StartKind { kWalking, kRunning, kRandom, kWarm, kNeighbour };
+enum class StartKind { kWalking, kRunning, kPendular, kRandom, kWarm, kNeighbour };
 const char* StartKindName(StartKind kind);
 
 // Options of the multi-start, multi-grid solve.
 struct SolveOptions {
   std::vector<int> intervals = {8, 16, 32};  // grid sizes N, solved in increasing order
-  int starts = 4;                 // K seeded starts per grid: walking-like, running-like, then random
+  int starts = 4;  // K seeded starts per grid: walking-, running-, pendular-like, then random
   std::uint64_t seed = 1;         // seed of the random starts
   double feasibility_tol = 1e-7;  // max violation above which a result is labelled infeasible
   int max_evaluations = 0;        // per solve; 0 means 300 + 40 N
@@ -245,6 +245,7 @@ struct OptimizeResult {
 // Start points for a grid of N intervals.
 Eigen::VectorXd WalkingStart(const GaitProblem& problem);
 Eigen::VectorXd RunningStart(const GaitProblem& problem);
+Eigen::VectorXd PendularStart(const GaitProblem& problem);
 Eigen::VectorXd RandomStart(const GaitProblem& problem, std::uint64_t seed, int index);
 // Resamples z from its grid onto `problem`'s grid, interpolating the piecewise-linear force.
 Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, const GaitProblem& problem);

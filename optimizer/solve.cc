@@ -100,46 +100,60 @@ const char* StartKindName(StartKind kind) {
     case StartKind::kWalking: return "walking";
     case StartKind::kRunning: return "running";
     case StartKind::kRandom: return "random";
+    case StartKind::kPendular: return "pendular";
     case StartKind::kWarm: return "warm";
     case StartKind::kNeighbour: return "neighbour";
   }
   return "random";
 }
 
-Eigen::VectorXd WalkingStart(const GaitProblem& p) {
-  // The rigid-leg arc from -phi to +phi of the collisional walk, which fills the period
-  // (tau_s = D/V): the pendulum theta'' = sin(theta) from theta = -phi at V_I, with the leg force of
-  // the radial balance, F = 3 cos(theta) - 2 cos(phi) - V_I^2, at every knot. The collisions are
-  // left out, so the start is not periodic: the solver has to find push-off and heel strike. At a
-  // slow walk the arc creeps over the top for most of the period, which a guess linear in time
-  // misses badly enough for SLSQP to fail.
+namespace {
+
+// A rigid-leg arc from -phi to +phi entered at speed u and lasting arc_time, with the leg force of
+// the radial balance, F = 3 cos(theta) - 2 cos(phi) - u^2, at every knot: the pendulum
+// theta'' = sin(theta) integrated from theta = -phi. The collisions are left out, so the start is
+// not periodic: the solver has to find push-off and heel strike. At slow speeds the arc creeps over
+// the top for most of its time, which a guess linear in time misses badly enough for SLSQP to fail.
+Eigen::VectorXd ArcStart(const GaitProblem& p, double phi, double u, double arc_time) {
   const int n = p.intervals;
-  const double phi = std::asin(0.5 * p.step_length);
-  const double vi = InvertedPendulumWalk(p.speed, p.step_length).pushoff_speed;
   Eigen::VectorXd z(L::size(n));
   z[L::kX0] = -std::sin(phi);
   z[L::kY0] = std::cos(phi);
-  z[L::kXdot0] = vi * std::cos(phi);
-  z[L::kYdot0] = vi * std::sin(phi);
+  z[L::kXdot0] = u * std::cos(phi);
+  z[L::kYdot0] = u * std::sin(phi);
   using Pendulum = std::array<double, 2>;
-  Pendulum arc = {-phi, vi};
-  const double h = p.step_time() / n;
+  Pendulum arc = {-phi, u};
+  const double h = arc_time / n;
   auto stepper = boost::numeric::odeint::make_controlled(
       1e-10, 1e-10, boost::numeric::odeint::runge_kutta_dopri5<Pendulum>());
   for (int i = 0; i <= n; ++i) {
     if (i > 0) {
       boost::numeric::odeint::integrate_adaptive(
-          stepper,
-          [](const Pendulum& s, Pendulum& ds, double) {
-            ds = {s[1], std::sin(s[0])};
-          },
-          arc, (i - 1) * h, i * h, 0.1 * h);
+          stepper, [](const Pendulum& s, Pendulum& ds, double) { ds = {s[1], std::sin(s[0])}; }, arc,
+          (i - 1) * h, i * h, 0.1 * h);
     }
-    const double force = 3.0 * std::cos(arc[0]) - 2.0 * std::cos(phi) - vi * vi;
+    const double force = 3.0 * std::cos(arc[0]) - 2.0 * std::cos(phi) - u * u;
     z[L::kForce0 + i] = std::clamp(force, p.force_min, p.force_max);
   }
-  z[L::stance_time(n)] = p.step_time();
+  z[L::stance_time(n)] = std::clamp(arc_time, p.min_stance, p.step_time());
   return z;
+}
+
+}  // namespace
+
+Eigen::VectorXd WalkingStart(const GaitProblem& p) {
+  // The arc of the collisional walk, filling the period.
+  const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
+  return ArcStart(p, walk.half_angle, walk.pushoff_speed, p.step_time());
+}
+
+Eigen::VectorXd PendularStart(const GaitProblem& p) {
+  // The arc of the best collisional pendular run, then its flight; where that optimum is an
+  // impulsive run (no arc), a short arc of a tenth of the feasible angles instead.
+  const PendularRun best = OptimalPendularRun(p.speed, p.step_length);
+  const double phi_max = std::asin(0.5 * p.step_length);
+  const PendularRun run = best.angle > 0 ? best : PendularRunAt(p.speed, p.step_length, 0.1 * phi_max);
+  return ArcStart(p, run.angle, run.arc_speed, run.arc_time);
 }
 
 Eigen::VectorXd RunningStart(const GaitProblem& p) {
@@ -301,6 +315,8 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
         starts.emplace_back(StartKind::kWalking, WalkingStart(p));
       else if (k == 1)
         starts.emplace_back(StartKind::kRunning, RunningStart(p));
+      else if (k == 2)
+        starts.emplace_back(StartKind::kPendular, PendularStart(p));
       else
         starts.emplace_back(StartKind::kRandom, RandomStart(p, options.seed, k));
     }
