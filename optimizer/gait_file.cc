@@ -83,6 +83,7 @@ GaitFile MakeGaitFile(const OptimizeResult& result, json provenance) {
   g.features = result.features;
   for (const SolveRecord& r : result.solves) {
     g.solves.push_back({{"knots", r.intervals},
+                        {"shooting_segments", r.segments},
                         {"start", StartKindName(r.start)},
                         {"start_index", r.start_index},
                         {"status", SolveStatusName(r.status)},

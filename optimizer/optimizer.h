@@ -53,7 +53,8 @@ struct MassState {
 };
 
 // Smoothed cost, constraints and their exact gradients at one decision vector.
-// Equalities (4): periodicity x_f - x_0 - D, y_f - y_0, xdot_f - xdot_0, ydot_f - ydot_0.
+// Equalities (4 M): periodicity x_f - x_0 - D, y_f - y_0, xdot_f - xdot_0, ydot_f - ydot_0, then
+// with M > 1 shooting segments the continuity u(tau_kj) - s_j of each segment start j = 1..M-1.
 // Inequalities (N + 1): leg length L(tau_i) - 1 <= 0 at every knot.
 struct TranscriptionValues {
   double cost = 0;                      // smoothed C
@@ -66,14 +67,18 @@ struct TranscriptionValues {
 
 // The paper's transcription: stance integrated knot to knot with forward sensitivities, ballistic
 // flight in closed form. Owns its integration workspace; one instance per thread.
+// With segments M > 1 (M divides N) it is a multiple-shooting variant, not the paper's: the states
+// s_j = (x, y, xdot, ydot) at the knots j N/M, j = 1..M-1, are appended to z as decision variables
+// and tied by continuity equalities; it conditions long unstable stances (docs/transcription.md).
 class Transcription {
  public:
-  explicit Transcription(const GaitProblem& problem);
+  explicit Transcription(const GaitProblem& problem, int segments = 1);
   ~Transcription();
   Transcription(const Transcription&) = delete;
   Transcription& operator=(const Transcription&) = delete;
 
   const GaitProblem& problem() const;
+  int segments() const;
   int num_variables() const;
   // Simple bounds on z: the paper's epsilon <= tau_s <= D/V and F_min <= F_i <= F_max, plus a box
   // on the initial state wide enough never to bind at an optimum (docs/transcription.md).
@@ -208,11 +213,15 @@ struct SolveOptions {
   bool starts_on_every_grid = true;
   // Further starts, e.g. a solved neighbour's decision vector, of any grid; resampled onto each grid.
   std::vector<Eigen::VectorXd> extra_starts;
+  // A start that does not converge is tried again through at most this many multiple-shooting
+  // segments (the most that divide N) and then polished by the paper's single shooting (1: never).
+  int shooting_segments = 8;
 };
 
 // Record of one solve: one grid, one start.
 struct SolveRecord {
   int intervals = 0;
+  int segments = 1;  // 1: the paper's single shooting; > 1: multiple shooting, then single
   StartKind start = StartKind::kRandom;
   int start_index = 0;
   SolveStatus status = SolveStatus::kFailed;
@@ -253,6 +262,10 @@ Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, con
 // One SLSQP solve from z0 on problem's grid.
 SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,
                       const SolveOptions& options);
+// SLSQP on the multiple-shooting variant with `segments` segments from z0 (segment states from its
+// single shot), then on the paper's transcription from the result; judged as the latter.
+SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,
+                                      int segments, const SolveOptions& options);
 
 // Multi-start on each grid of options.intervals, each grid also warm-started from the previous
 // grid's best, then Richardson extrapolation in 1/N. `base` gives V, D and the bounds.

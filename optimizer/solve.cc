@@ -212,22 +212,28 @@ Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, con
   return out;
 }
 
-SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,
-                      const SolveOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  Transcription transcription(problem);
-  const int n = transcription.num_variables();
-  if (z0.size() != n) throw std::invalid_argument("start point size does not match N");
-  const Eigen::VectorXd lb = transcription.lower_bounds(), ub = transcription.upper_bounds();
+namespace {
 
-  SolveRecord record;
-  record.intervals = problem.intervals;
+// One SLSQP run on `transcription` from x0 (clamped into the bounds).
+struct NlpOutcome {
+  Eigen::VectorXd x;
+  nlopt::result result = nlopt::FAILURE;
+  std::string result_name;
+  int evaluations = 0;
+};
+
+NlpOutcome RunSlsqp(Transcription& transcription, const Eigen::Ref<const Eigen::VectorXd>& x0,
+                    const SolveOptions& options) {
+  const int n = transcription.num_variables();
+  const GaitProblem& problem = transcription.problem();
+  const Eigen::VectorXd lb = transcription.lower_bounds(), ub = transcription.upper_bounds();
+  const int equalities = 4 * transcription.segments();
   Callbacks callbacks{&transcription};
   nlopt::opt opt(nlopt::LD_SLSQP, n);
   opt.set_lower_bounds(std::vector<double>(lb.data(), lb.data() + n));
   opt.set_upper_bounds(std::vector<double>(ub.data(), ub.data() + n));
   opt.set_min_objective(&Callbacks::Objective, &callbacks);
-  opt.add_equality_mconstraint(&Callbacks::Equality, &callbacks, std::vector<double>(4, 1e-10));
+  opt.add_equality_mconstraint(&Callbacks::Equality, &callbacks, std::vector<double>(equalities, 1e-10));
   opt.add_inequality_mconstraint(&Callbacks::Inequality, &callbacks,
                                  std::vector<double>(problem.intervals + 1, 1e-10));
   opt.set_ftol_rel(options.ftol_rel);
@@ -235,34 +241,86 @@ SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::
   opt.set_maxeval(options.max_evaluations > 0 ? options.max_evaluations : 300 + 40 * problem.intervals);
 
   std::vector<double> x(n);
-  for (int i = 0; i < n; ++i) x[i] = std::clamp(z0[i], lb[i], ub[i]);
-  nlopt::result result = nlopt::FAILURE;
+  for (int i = 0; i < n; ++i) x[i] = std::clamp(x0[i], lb[i], ub[i]);
+  NlpOutcome out;
   double value = 0;
   try {
-    result = opt.optimize(x, value);
-    record.nlopt_result = NloptResultName(result);
+    out.result = opt.optimize(x, value);
+    out.result_name = NloptResultName(out.result);
   } catch (const nlopt::roundoff_limited&) {
     // NLopt 2.7.1 throws this after x has been updated: the point is still the solver's best.
-    result = nlopt::ROUNDOFF_LIMITED;
-    record.nlopt_result = NloptResultName(result);
+    out.result = nlopt::ROUNDOFF_LIMITED;
+    out.result_name = NloptResultName(out.result);
   } catch (const std::exception& e) {
-    result = nlopt::FAILURE;
-    record.nlopt_result = std::string("exception: ") + e.what();
+    out.result = nlopt::FAILURE;
+    out.result_name = std::string("exception: ") + e.what();
   }
-  record.z = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
-  record.evaluations = callbacks.evaluations;
+  out.x = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+  out.evaluations = callbacks.evaluations;
+  return out;
+}
+
+// Judges a point of the paper's (single-shooting) transcription, whatever produced it.
+void Judge(const GaitProblem& problem, const NlpOutcome& nlp, const SolveOptions& options, SolveRecord& record) {
+  Transcription transcription(problem);
+  record.intervals = problem.intervals;
+  record.z = nlp.x.head(DecisionLayout::size(problem.intervals));
+  record.nlopt_result = nlp.result_name;
+  record.evaluations += nlp.evaluations;
   record.smoothed_cost = transcription.Evaluate(record.z).cost;
   record.max_violation = transcription.MaxViolation(record.z);
   record.cost = EvaluateGait(problem, record.z).cost;
   // NLopt 2.7.1 can report success at an infeasible point: judge feasibility ourselves.
   const bool finite = std::isfinite(record.cost) && std::isfinite(record.max_violation);
-  if (!finite || !Terminated(result)) {
+  if (!finite || !Terminated(nlp.result)) {
     record.status = SolveStatus::kFailed;
   } else if (record.max_violation > options.feasibility_tol) {
     record.status = SolveStatus::kInfeasible;
   } else {
     record.status = SolveStatus::kConverged;
   }
+}
+
+}  // namespace
+
+SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,
+                      const SolveOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Transcription transcription(problem);
+  if (z0.size() != transcription.num_variables()) throw std::invalid_argument("start point size does not match N");
+  SolveRecord record;
+  Judge(problem, RunSlsqp(transcription, z0, options), options, record);
+  record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return record;
+}
+
+SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,
+                                      int segments, const SolveOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Transcription shooting(problem, segments);
+  const int n0 = DecisionLayout::size(problem.intervals);
+  if (z0.size() != n0) throw std::invalid_argument("start point size does not match N");
+  // Segment starts from the single shot of z0: a guess, which the continuity equalities correct.
+  Eigen::VectorXd x0(shooting.num_variables());
+  x0.head(n0) = z0;
+  const GaitTrajectory shot = EvaluateGait(problem, z0);
+  const int per_segment = problem.intervals / segments;
+  for (int j = 1; j < segments; ++j) {
+    const MassState& s = shot.knots[j * per_segment];
+    x0.segment<4>(n0 + 4 * (j - 1)) << s.x, s.y, s.xdot, s.ydot;
+  }
+  for (int i = 0; i < x0.size(); ++i) {
+    if (!std::isfinite(x0[i])) x0[i] = 0.0;
+  }
+  const NlpOutcome coarse = RunSlsqp(shooting, x0, options);
+  // Then the paper's transcription from there, so that the result is its optimum.
+  Transcription single(problem);
+  const NlpOutcome polished = RunSlsqp(single, coarse.x.head(n0), options);
+  SolveRecord record;
+  record.segments = segments;
+  record.evaluations = coarse.evaluations;
+  Judge(problem, polished, options, record);
+  record.nlopt_result = "multiple shooting " + coarse.result_name + ", then " + polished.result_name;
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return record;
 }
@@ -336,11 +394,29 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
       out.solves.push_back(std::move(r));
     }
     // Best: the cheapest converged solve; failing that, the least infeasible one.
-    int best = -1;
-    for (size_t i = first; i < out.solves.size(); ++i) {
-      const SolveRecord& r = out.solves[i];
-      if (r.status != SolveStatus::kConverged) continue;
-      if (best < 0 || r.cost < out.solves[best].cost) best = static_cast<int>(i);
+    const auto cheapest = [&] {
+      int best = -1;
+      for (size_t i = first; i < out.solves.size(); ++i) {
+        const SolveRecord& r = out.solves[i];
+        if (r.status != SolveStatus::kConverged) continue;
+        if (best < 0 || r.cost < out.solves[best].cost) best = static_cast<int>(i);
+      }
+      return best;
+    };
+    int best = cheapest();
+    // Every start that did not converge is tried again through multiple shooting, then single
+    // shooting: a long stance over an inverted pendulum is an ill-conditioned single shot.
+    int segments = std::min(options.shooting_segments, n);  // the most segments that divide N
+    while (segments > 1 && n % segments != 0) --segments;
+    if (segments > 1) {
+      for (size_t k = 0; k < starts.size(); ++k) {
+        if (out.solves[first + k].status == SolveStatus::kConverged) continue;
+        SolveRecord r = SolveFromMultipleShooting(p, starts[k].second, segments, options);
+        r.start = starts[k].first;
+        r.start_index = static_cast<int>(starts.size() + k);
+        out.solves.push_back(std::move(r));
+      }
+      best = cheapest();
     }
     out.best_per_grid.push_back(best);
     if (best >= 0) {

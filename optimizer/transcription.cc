@@ -47,6 +47,7 @@ void ValidateProblem(const GaitProblem& p) {
 
 struct Transcription::Impl {
   GaitProblem problem;
+  int segments = 1;
   int n = 0;
   Eigen::VectorXd cached_z;
   bool cached = false;
@@ -87,7 +88,22 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
   params.h = h;
   params.delta_per_h = problem.smoothing;
   params.delta = problem.smoothing * h;
+  const int per_segment = intervals / segments;
   for (int k = 0; k < intervals; ++k) {
+    if (k > 0 && k % per_segment == 0) {
+      // Multiple shooting: the state arriving at the segment start must equal the segment's own
+      // initial state s_j (a decision variable), and the next segment starts from s_j.
+      const int j = k / per_segment;
+      const int offset = L::size(intervals) + 4 * (j - 1);
+      for (int i = 0; i < 4; ++i) {
+        values.equality[4 * j + i] = u[i] - z[offset + i];
+        values.equality_jacobian.row(4 * j + i) = state_jacobian.row(i);
+        values.equality_jacobian(4 * j + i, offset + i) -= 1;
+        u[i] = z[offset + i];
+      }
+      state_jacobian.setZero();
+      for (int i = 0; i < 4; ++i) state_jacobian(i, offset + i) = 1;
+    }
     params.force_a = z[L::kForce0 + k];
     params.force_b = z[L::kForce0 + k + 1];
     for (int i = 0; i < 4; ++i) ode[i] = u[i];
@@ -119,7 +135,7 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
   const double y_f = u[1] + u[3] * tf - 0.5 * tf * tf;
   const double xdot_f = u[2];
   const double ydot_f = u[3] - tf;
-  values.equality << x_f - z[L::kX0] - problem.step_length, y_f - z[L::kY0], xdot_f - z[L::kXdot0],
+  values.equality.head<4>() << x_f - z[L::kX0] - problem.step_length, y_f - z[L::kY0], xdot_f - z[L::kXdot0],
       ydot_f - z[L::kYdot0];
   auto& jac = values.equality_jacobian;
   jac.row(0) = state_jacobian.row(0) + tf * state_jacobian.row(2);
@@ -135,15 +151,20 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
   jac(3, L::kYdot0) -= 1;
 }
 
-Transcription::Transcription(const GaitProblem& problem) : impl_(std::make_unique<Impl>()) {
+Transcription::Transcription(const GaitProblem& problem, int segments) : impl_(std::make_unique<Impl>()) {
   ValidateProblem(problem);
+  if (segments < 1 || problem.intervals % segments != 0) {
+    throw std::invalid_argument("shooting segments = " + std::to_string(segments) + ": must divide N = " +
+                                std::to_string(problem.intervals));
+  }
   Impl& m = *impl_;
   m.problem = problem;
-  m.n = L::size(problem.intervals);
+  m.segments = segments;
+  m.n = L::size(problem.intervals) + 4 * (segments - 1);
   m.cached_z.resize(m.n);
   m.values.cost_gradient.resize(m.n);
-  m.values.equality.resize(4);
-  m.values.equality_jacobian.resize(4, m.n);
+  m.values.equality.resize(4 * segments);
+  m.values.equality_jacobian.resize(4 * segments, m.n);
   m.values.inequality.resize(problem.intervals + 1);
   m.values.inequality_jacobian.resize(problem.intervals + 1, m.n);
   m.state_jacobian.resize(4, m.n);
@@ -153,9 +174,8 @@ Transcription::Transcription(const GaitProblem& problem) : impl_(std::make_uniqu
 
 Transcription::~Transcription() = default;
 
-const GaitProblem& Transcription::problem() const {
-  return impl_->problem;
-}
+const GaitProblem& Transcription::problem() const { return impl_->problem; }
+int Transcription::segments() const { return impl_->segments; }
 int Transcription::num_variables() const {
   return impl_->n;
 }
@@ -169,6 +189,9 @@ Eigen::VectorXd Transcription::lower_bounds() const {
   lb[L::kYdot0] = -VelocityBox(p);
   lb.segment(L::kForce0, p.intervals + 1).setConstant(p.force_min);
   lb[L::stance_time(p.intervals)] = p.min_stance;
+  for (int j = 1; j < impl_->segments; ++j) {
+    lb.segment<4>(L::size(p.intervals) + 4 * (j - 1)) << -kPositionBox, 0.0, -VelocityBox(p), -VelocityBox(p);
+  }
   return lb;
 }
 
@@ -181,6 +204,9 @@ Eigen::VectorXd Transcription::upper_bounds() const {
   ub[L::kYdot0] = VelocityBox(p);
   ub.segment(L::kForce0, p.intervals + 1).setConstant(p.force_max);
   ub[L::stance_time(p.intervals)] = p.step_time();
+  for (int j = 1; j < impl_->segments; ++j) {
+    ub.segment<4>(L::size(p.intervals) + 4 * (j - 1)) << kPositionBox, kPositionBox, VelocityBox(p), VelocityBox(p);
+  }
   return ub;
 }
 

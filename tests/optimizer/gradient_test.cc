@@ -26,8 +26,8 @@ Eigen::VectorXd Values(Transcription& t, const Eigen::VectorXd& z) {
   return out;
 }
 
-void CheckGradient(const GaitProblem& problem, const Eigen::VectorXd& z) {
-  Transcription t(problem);
+void CheckGradient(const GaitProblem& problem, const Eigen::VectorXd& z, int segments = 1) {
+  Transcription t(problem, segments);
   const Eigen::MatrixXd exact = Jacobian(t, z);
   Eigen::MatrixXd fd(exact.rows(), exact.cols());
   for (int j = 0; j < z.size(); ++j) {
@@ -61,6 +61,46 @@ TEST_P(GradientTest, MatchesCentralDifferencesAtTheStarts) {
   p.intervals = GetParam();
   CheckGradient(p, WalkingStart(p));
   CheckGradient(p, RunningStart(p));
+}
+
+TEST_P(GradientTest, MultipleShootingMatchesCentralDifferences) {
+  // Segment states perturbed away from the single shot, so that the continuity rows are not zero.
+  GaitProblem p;
+  p.speed = 0.4;
+  p.step_length = 1.2;
+  p.intervals = GetParam();
+  const int segments = 4;
+  const Eigen::VectorXd z = RandomStart(p, 777, 1);
+  Eigen::VectorXd w(Transcription(p, segments).num_variables());
+  w.head(z.size()) = z;
+  const GaitTrajectory shot = EvaluateGait(p, z);
+  for (int j = 1; j < segments; ++j) {
+    const MassState& s = shot.knots[j * p.intervals / segments];
+    w.segment<4>(z.size() + 4 * (j - 1)) << s.x + 0.01 * j, s.y - 0.02, s.xdot + 0.03, s.ydot;
+  }
+  CheckGradient(p, w, segments);
+}
+
+TEST(MultipleShootingTest, OneSegmentIsThePapersTranscription) {
+  GaitProblem p;
+  p.intervals = 8;
+  const Eigen::VectorXd z = RandomStart(p, 3, 0);
+  Transcription single(p), segmented(p, 4);
+  Eigen::VectorXd w(segmented.num_variables());
+  w.head(z.size()) = z;
+  const GaitTrajectory shot = EvaluateGait(p, z);
+  for (int j = 1; j < 4; ++j) {
+    const MassState& s = shot.knots[2 * j];
+    w.segment<4>(z.size() + 4 * (j - 1)) << s.x, s.y, s.xdot, s.ydot;
+  }
+  // With the segment states on the single shot, continuity holds and all else is the same.
+  const TranscriptionValues& a = single.Evaluate(z);
+  const TranscriptionValues& b = segmented.Evaluate(w);
+  EXPECT_NEAR(a.cost, b.cost, 1e-10);
+  EXPECT_LT((a.equality - b.equality.head<4>()).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT(b.equality.tail(12).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT((a.inequality - b.inequality).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_THROW(Transcription(p, 3), std::invalid_argument);
 }
 
 INSTANTIATE_TEST_SUITE_P(Grids, GradientTest, ::testing::Values(8, 32));
