@@ -83,7 +83,7 @@ struct MapArgs {
   std::string steps = "0.1:1.9:24";
   std::string curve_steps = "0.5,1.0";  // Fig. 4: cost against V at these D
   std::vector<int> knots = {8, 16, 32};
-  int starts = 2;
+  int starts = 3;  // walking-, running- and pendular-like
   std::uint64_t seed = 1;
   int jobs = 0;  // 0: all cores
   std::string out_dir = "gaitopt-map";
