@@ -213,8 +213,9 @@ struct SolveOptions {
   bool starts_on_every_grid = true;
   // Further starts, e.g. a solved neighbour's decision vector, of any grid; resampled onto each grid.
   std::vector<Eigen::VectorXd> extra_starts;
-  // A start that does not converge is tried again through at most this many multiple-shooting
-  // segments (the most that divide N) and then polished by the paper's single shooting (1: never).
+  // A start that does not converge is tried again through multiple shooting, then polished by the
+  // paper's single shooting: with the smallest divisor of N that is at least this many segments and
+  // at least the step period D/V (segments of about one pendulum e-folding time). 1: never.
   int shooting_segments = 8;
 };
 

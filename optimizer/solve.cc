@@ -406,9 +406,12 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     int best = cheapest();
     // Every start that did not converge is tried again through multiple shooting, then single
     // shooting: a long stance over an inverted pendulum is an ill-conditioned single shot.
-    int segments = std::min(options.shooting_segments, n);  // the most segments that divide N
-    while (segments > 1 && n % segments != 0) --segments;
-    if (segments > 1) {
+    // Segments of at most about one time unit sqrt(l_max/g), the e-folding time of the pendulum, and
+    // at least options.shooting_segments: the smallest such divisor of N.
+    const int wanted = std::min(n, std::max(options.shooting_segments, static_cast<int>(std::ceil(p.step_time()))));
+    int segments = wanted;
+    while (segments < n && n % segments != 0) ++segments;
+    if (options.shooting_segments > 1) {
       for (size_t k = 0; k < starts.size(); ++k) {
         if (out.solves[first + k].status == SolveStatus::kConverged) continue;
         SolveRecord r = SolveFromMultipleShooting(p, starts[k].second, segments, options);
