@@ -54,7 +54,7 @@ struct StepReport {
   MassState touchdown;              // state at the start of the step, relative to its foot
   MassState next_touchdown;         // state at the end of the step, relative to the next foot (x_c + D)
   double periodicity_residual = 0;  // max |next_touchdown - touchdown| over the four components
-  double positive_work = 0;         // integral of [F l']^+ (actuator act, RK4 inside MuJoCo)
+  double positive_work = 0;         // integral of [F l']^+: MuJoCo's net work split at power zeros
   double negative_work = 0;
   double cost = 0;            // positive_work / D
   double max_leg_length = 0;  // over the stance, at every MuJoCo step
