@@ -70,7 +70,6 @@ int ExitStatus(SolveStatus s) {
 
 void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   const GaitProblem& p = r.problem;
-  const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
   int iterations = 0;
   for (const SolveRecord& s : r.solves) iterations += s.evaluations;
   const SolveRecord& reported = r.solves[r.solve_index];
@@ -94,7 +93,13 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   } else {
     out("  cost C            none: the solve did not converge to a feasible gait");
   }
-  out("  analytic walking  %.6f  (%s)", walk.cost, walk.feasible ? "feasible" : "infeasible: leg would pull");
+  try {
+    const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
+    out("  analytic walking  %.6f  (%s)", walk.cost,
+        walk.feasible ? "feasible" : "infeasible: leg would pull");
+  } catch (const std::invalid_argument&) {
+    out("  analytic walking  none: V below the closed-form arc time's range (about D/30)");
+  }
   out("  analytic running  %.6f", ImpulsiveRunCost(p.speed, p.step_length));
   out("  iterations        %d  (objective evaluations, all solves)", iterations);
   out("  time              %.3f s", r.seconds);

@@ -125,7 +125,13 @@ json GaitFileToJson(const GaitFile& g) {
   }
   knots["stance_time"] = t.stance_time;
   knots["flight_time"] = t.flight_time;
-  const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
+  // The closed-form walk exists for V above about D/30 (docs/collisional.md, W3); null below.
+  json walking = nullptr;
+  try {
+    const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
+    walking = {{"cost", walk.cost}, {"feasible", walk.feasible}, {"pushoff_speed", walk.pushoff_speed}};
+  } catch (const std::invalid_argument&) {
+  }
   return {
       {"schema", kGaitSchema},
       {"speed", p.speed},
@@ -139,9 +145,7 @@ json GaitFileToJson(const GaitFile& g) {
       {"positive_work", t.positive_work},
       {"negative_work", t.negative_work},
       {"analytic",
-       {{"walking",
-         {{"cost", walk.cost}, {"feasible", walk.feasible}, {"pushoff_speed", walk.pushoff_speed}}},
-        {"impulsive_running", {{"cost", ImpulsiveRunCost(p.speed, p.step_length)}}}}},
+       {{"walking", walking}, {"impulsive_running", {{"cost", ImpulsiveRunCost(p.speed, p.step_length)}}}}},
       {"features",
        {{"flight_fraction", g.features.flight_fraction},
         {"stance_fraction", g.features.stance_fraction},

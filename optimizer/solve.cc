@@ -129,8 +129,11 @@ Eigen::VectorXd ArcStart(const GaitProblem& p, double phi, double u, double arc_
   for (int i = 0; i <= n; ++i) {
     if (i > 0) {
       boost::numeric::odeint::integrate_adaptive(
-          stepper, [](const Pendulum& s, Pendulum& ds, double) { ds = {s[1], std::sin(s[0])}; }, arc,
-          (i - 1) * h, i * h, 0.1 * h);
+          stepper,
+          [](const Pendulum& s, Pendulum& ds, double) {
+            ds = {s[1], std::sin(s[0])};
+          },
+          arc, (i - 1) * h, i * h, 0.1 * h);
     }
     const double force = 3.0 * std::cos(arc[0]) - 2.0 * std::cos(phi) - u * u;
     z[L::kForce0 + i] = std::clamp(force, p.force_min, p.force_max);
@@ -142,15 +145,28 @@ Eigen::VectorXd ArcStart(const GaitProblem& p, double phi, double u, double arc_
 }  // namespace
 
 Eigen::VectorXd WalkingStart(const GaitProblem& p) {
-  // The arc of the collisional walk, filling the period.
-  const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
-  return ArcStart(p, walk.half_angle, walk.pushoff_speed, p.step_time());
+  // The arc of the collisional walk, filling the period. Below V ~ D/30 its arc time has no
+  // closed form here (docs/collisional.md, W3): then an arc entered fast enough to pass the top
+  // at about V, v^2 = V^2 + 2 (1 - cos phi).
+  const double phi = std::asin(0.5 * p.step_length);
+  double speed = std::sqrt(p.speed * p.speed + 2.0 * (1.0 - std::cos(phi)));
+  try {
+    speed = InvertedPendulumWalk(p.speed, p.step_length).pushoff_speed;
+  } catch (const std::invalid_argument&) {
+  }
+  return ArcStart(p, phi, speed, p.step_time());
 }
 
 Eigen::VectorXd PendularStart(const GaitProblem& p) {
   // The arc of the best collisional pendular run, then its flight; where that optimum is an
-  // impulsive run (no arc), a short arc of a tenth of the feasible angles instead.
-  const PendularRun best = OptimalPendularRun(p.speed, p.step_length);
+  // impulsive run (no arc), a short arc of a tenth of the feasible angles instead. Below the
+  // speeds of the closed-form arc time, the running-like start.
+  PendularRun best;
+  try {
+    best = OptimalPendularRun(p.speed, p.step_length);
+  } catch (const std::invalid_argument&) {
+    return RunningStart(p);
+  }
   const double phi_max = std::asin(0.5 * p.step_length);
   const PendularRun run = best.angle > 0 ? best : PendularRunAt(p.speed, p.step_length, 0.1 * phi_max);
   return ArcStart(p, run.angle, run.arc_speed, run.arc_time);
@@ -261,7 +277,8 @@ NlpOutcome RunSlsqp(Transcription& transcription, const Eigen::Ref<const Eigen::
 }
 
 // Judges a point of the paper's (single-shooting) transcription, whatever produced it.
-void Judge(const GaitProblem& problem, const NlpOutcome& nlp, const SolveOptions& options, SolveRecord& record) {
+void Judge(const GaitProblem& problem, const NlpOutcome& nlp, const SolveOptions& options,
+           SolveRecord& record) {
   Transcription transcription(problem);
   record.intervals = problem.intervals;
   record.z = nlp.x.head(DecisionLayout::size(problem.intervals));
@@ -287,7 +304,8 @@ SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::
                       const SolveOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   Transcription transcription(problem);
-  if (z0.size() != transcription.num_variables()) throw std::invalid_argument("start point size does not match N");
+  if (z0.size() != transcription.num_variables())
+    throw std::invalid_argument("start point size does not match N");
   SolveRecord record;
   Judge(problem, RunSlsqp(transcription, z0, options), options, record);
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -408,7 +426,8 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     // shooting: a long stance over an inverted pendulum is an ill-conditioned single shot.
     // Segments of at most about one time unit sqrt(l_max/g), the e-folding time of the pendulum, and
     // at least options.shooting_segments: the smallest such divisor of N.
-    const int wanted = std::min(n, std::max(options.shooting_segments, static_cast<int>(std::ceil(p.step_time()))));
+    const int wanted =
+        std::min(n, std::max(options.shooting_segments, static_cast<int>(std::ceil(p.step_time()))));
     int segments = wanted;
     while (segments < n && n % segments != 0) ++segments;
     if (options.shooting_segments > 1) {
