@@ -16,6 +16,7 @@ using L = DecisionLayout;
 // Box on the initial state. It only keeps SLSQP's line search away from absurd points: a periodic
 // gait with L <= 1 has |X0| <= 1, 0 < Y0 <= 1, and velocities of order V + sqrt(D/V).
 constexpr double kPositionBox = 1.0;
+constexpr double kMaxStepTime = 1000.0;
 double VelocityBox(const GaitProblem& p) {
   return 10.0 * (1.0 + p.speed + p.step_time());
 }
@@ -35,6 +36,9 @@ void ValidateProblem(const GaitProblem& p) {
   Require(std::isfinite(p.step_length) && p.step_length > 0 && p.step_length < 2, "step", p.step_length,
           "must lie in (0, 2): a leg of length 1 spans at most 2");
   Require(p.intervals >= 2, "knots", p.intervals, "must be at least 2");
+  // A period of thousands of pendulum times is far outside the model's range and would only keep
+  // the integrator busy (an inverted pendulum grows errors as e^t).
+  Require(p.step_time() <= kMaxStepTime, "speed", p.speed, "gives a step period D/V above 1000 time units");
   Require(std::isfinite(p.force_max) && p.force_max > 0, "force-max", p.force_max,
           "must be finite and positive");
   Require(std::isfinite(p.force_min) && p.force_min < p.force_max, "force-min", p.force_min,
