@@ -206,7 +206,9 @@ void CheckSolveArgs(const std::vector<int>& knots, int starts) {
 }
 
 int RunRender(const RenderArgs& args) {
-  if (args.steps < 1) throw UsageError("--steps = " + std::to_string(args.steps) + ": must be at least 1");
+  if (args.steps < 1 || args.steps > 1000) {
+    throw UsageError("--steps = " + std::to_string(args.steps) + ": must be in [1, 1000]");
+  }
   CheckWritable(args.output);
   CheckWritable(args.still);
   if (render::FindOnPath("ffmpeg").empty())
@@ -237,7 +239,9 @@ int RunRender(const RenderArgs& args) {
 }
 
 int RunSimulate(const SimulateArgs& args, const std::string& command_line) {
-  if (args.steps < 1) throw UsageError("--steps = " + std::to_string(args.steps) + ": must be at least 1");
+  if (args.steps < 1 || args.steps > 100000) {
+    throw UsageError("--steps = " + std::to_string(args.steps) + ": must be in [1, 100000]");
+  }
   if (!(args.timestep > 0) || !std::isfinite(args.timestep) || args.timestep > 0.1) {
     throw UsageError("--timestep = " + std::to_string(args.timestep) + ": must be in (0, 0.1]");
   }

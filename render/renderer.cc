@@ -160,7 +160,12 @@ int RenderVideo(const sim::Model& model, const GaitProblem& problem,
   if (o.steps < 1) throw std::runtime_error("steps must be at least 1");
   const std::vector<sim::TrajectorySample> samples = sim::SampleGait(model, problem, z, o.steps, 1e-3);
   const double duration = o.steps * problem.step_time();
-  const int frames = static_cast<int>(std::ceil(duration * o.fps * o.slowmo - 1e-9)) + 1;
+  const double frame_count = std::ceil(duration * o.fps * o.slowmo - 1e-9) + 1;
+  if (frame_count > 100000) {
+    throw std::runtime_error("the video would have " + std::to_string(static_cast<long>(frame_count)) +
+                             " frames; lower --steps, --fps or --slowmo");
+  }
+  const int frames = static_cast<int>(frame_count);
   const double span = o.steps * problem.step_length;
   const double distance = o.follow ? 3.2 : 1.6 + 1.1 * span;
 
