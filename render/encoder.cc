@@ -18,6 +18,26 @@ std::string Quote(const std::string& s) {
   return out + "'";
 }
 
+// The temporary file being written, removed if the process is interrupted (SIGINT, SIGTERM), so
+// that a Ctrl-C leaves nothing behind. Fixed storage: the handler may only call unlink().
+char pending_path[4096] = "";
+
+void RemovePendingAndReraise(int signal) {
+  if (pending_path[0]) ::unlink(pending_path);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+void SetPending(const std::string& path) {
+  std::snprintf(pending_path, sizeof pending_path, "%s", path.c_str());
+  std::signal(SIGINT, RemovePendingAndReraise);
+  std::signal(SIGTERM, RemovePendingAndReraise);
+}
+
+void ClearPending() {
+  pending_path[0] = '\0';
+}
+
 }  // namespace
 
 std::string FindOnPath(const std::string& program) {
@@ -50,8 +70,12 @@ Encoder::Encoder(const std::string& path, int width, int height, int fps, bool p
       (png ? std::string("-frames:v 1 -f image2 ")
            : std::string("-c:v libx264 -pix_fmt yuv420p -movflags +faststart -f mp4 ")) +
       Quote(tmp_);
+  SetPending(tmp_);
   pipe_ = ::popen(command.c_str(), "w");
-  if (!pipe_) throw std::runtime_error("cannot start ffmpeg");
+  if (!pipe_) {
+    ClearPending();
+    throw std::runtime_error("cannot start ffmpeg");
+  }
 }
 
 Encoder::~Encoder() {
@@ -59,6 +83,7 @@ Encoder::~Encoder() {
     ::pclose(pipe_);
     std::remove(tmp_.c_str());
   }
+  ClearPending();
 }
 
 void Encoder::Write(const std::vector<unsigned char>& rgb) {
@@ -70,6 +95,7 @@ void Encoder::Write(const std::vector<unsigned char>& rgb) {
 void Encoder::Finish() {
   const int status = ::pclose(pipe_);
   pipe_ = nullptr;
+  ClearPending();
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::remove(tmp_.c_str());
     throw std::runtime_error(path_ + ": ffmpeg failed (is the directory writable?)");

@@ -141,6 +141,20 @@ void CheckSize(int width, int height) {
   }
 }
 
+// MuJoCo steps of the replay behind a picture (one sample each).
+constexpr double kSampleStep = 1e-3;
+// Longest simulated time rendered: 1e6 samples.
+constexpr double kMaxRenderedTime = 1000.0;
+
+double CheckDuration(int steps, const GaitProblem& problem) {
+  const double duration = steps * problem.step_time();
+  if (duration > kMaxRenderedTime) {
+    throw std::runtime_error(std::to_string(steps) + " steps last " + std::to_string(duration) +
+                             " time units; at most 1000 are rendered");
+  }
+  return duration;
+}
+
 std::string Fixed(double v, int digits) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -158,14 +172,14 @@ int RenderVideo(const sim::Model& model, const GaitProblem& problem,
   if (!(o.slowmo > 0) || !std::isfinite(o.slowmo))
     throw std::runtime_error("slowmo must be finite and positive");
   if (o.steps < 1) throw std::runtime_error("steps must be at least 1");
-  const std::vector<sim::TrajectorySample> samples = sim::SampleGait(model, problem, z, o.steps, 1e-3);
-  const double duration = o.steps * problem.step_time();
+  const double duration = CheckDuration(o.steps, problem);
   const double frame_count = std::ceil(duration * o.fps * o.slowmo - 1e-9) + 1;
-  if (frame_count > 100000) {
+  if (frame_count > 20000) {
     throw std::runtime_error("the video would have " + std::to_string(static_cast<long>(frame_count)) +
                              " frames; lower --steps, --fps or --slowmo");
   }
   const int frames = static_cast<int>(frame_count);
+  const std::vector<sim::TrajectorySample> samples = sim::SampleGait(model, problem, z, o.steps, kSampleStep);
   const double span = o.steps * problem.step_length;
   const double distance = o.follow ? 3.2 : 1.6 + 1.1 * span;
 
@@ -200,8 +214,8 @@ void RenderStill(const sim::Model& model, const GaitProblem& problem,
   CheckSize(o.width, o.height);
   if (o.steps < 1 || o.instances < 2)
     throw std::runtime_error("a still needs at least 1 step and 2 instants");
-  const std::vector<sim::TrajectorySample> samples = sim::SampleGait(model, problem, z, o.steps, 1e-3);
-  const double duration = o.steps * problem.step_time();
+  const double duration = CheckDuration(o.steps, problem);
+  const std::vector<sim::TrajectorySample> samples = sim::SampleGait(model, problem, z, o.steps, kSampleStep);
   const double span = o.steps * problem.step_length;
   Renderer renderer(model, o.width, o.height);
   // The last instant is MuJoCo's own mass; the others are drawn, fading towards the past.
