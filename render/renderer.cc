@@ -25,6 +25,8 @@ constexpr double kFootRadius = 0.03;
 constexpr double kGhostRadius = 0.05;  // the mass at earlier instants of a still
 constexpr double kEyeHeight = 0.45;    // camera target height [l_max]
 constexpr int kMaxGeoms = 4000;
+constexpr size_t kMaxFeet = 200;    // feet drawn in a video frame (the most recent)
+constexpr size_t kMaxTrace = 3000;  // trace segments drawn in a video frame (the most recent)
 
 // The mass and leg interpolated at time t (samples are RK4 steps, far finer than frames).
 sim::TrajectorySample At(const std::vector<sim::TrajectorySample>& s, double t) {
@@ -74,6 +76,9 @@ class Renderer {
       throw std::runtime_error("MuJoCo: the off-screen framebuffer is not current");
     }
     viewport_ = {0, 0, width, height};
+    qpos_x_ = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "x")];
+    qpos_y_ = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "y")];
+    mocap_foot_ = m->body_mocapid[mj_name2id(m, mjOBJ_BODY, "foot")];
     rgb_.resize(static_cast<size_t>(width) * height * 3);
   }
 
@@ -86,9 +91,9 @@ class Renderer {
   void Pose(const sim::TrajectorySample& s, double look_x, double distance) {
     mjModel* m = model_.model();
     mjData* d = model_.data();
-    d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "x")]] = s.x;
-    d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "y")]] = s.y;
-    d->mocap_pos[3 * m->body_mocapid[mj_name2id(m, mjOBJ_BODY, "foot")]] = s.foot_x;
+    d->qpos[qpos_x_] = s.x;
+    d->qpos[qpos_y_] = s.y;
+    d->mocap_pos[3 * mocap_foot_] = s.foot_x;
     mj_forward(m, d);
     camera_.lookat[0] = look_x;
     camera_.lookat[1] = 0;
@@ -131,6 +136,7 @@ class Renderer {
   mjvOption option_;
   mjrContext context_;
   mjrRect viewport_;
+  int qpos_x_ = 0, qpos_y_ = 0, mocap_foot_ = 0;  // checked by sim::Model when it loaded
   std::vector<unsigned char> rgb_;
 };
 
@@ -194,11 +200,15 @@ int RenderVideo(const sim::Model& model, const GaitProblem& problem,
     if (feet.empty() || feet.back() != s.foot_x) feet.push_back(s.foot_x);
     trace.push_back(s);
     renderer.Pose(s, o.follow ? s.x : 0.5 * span, distance);
-    for (double foot : feet) renderer.Sphere(foot, 0, kFootRadius, kFootRgba);
-    for (size_t i = 1; i < trace.size(); ++i) {
+    // The leg first, then the most recent feet and trace, so that a long video never runs out of
+    // scene geoms for what matters.
+    renderer.Leg(s, kLegRgba);
+    for (size_t i = feet.size() > kMaxFeet ? feet.size() - kMaxFeet : 0; i < feet.size(); ++i) {
+      renderer.Sphere(feet[i], 0, kFootRadius, kFootRgba);
+    }
+    for (size_t i = trace.size() > kMaxTrace ? trace.size() - kMaxTrace : 1; i < trace.size(); ++i) {
       renderer.Capsule(trace[i - 1].x, trace[i - 1].y, trace[i].x, trace[i].y, kTraceWidth, kTraceRgba);
     }
-    renderer.Leg(s, kLegRgba);
     const std::string values = caption.gait + "\n" + Fixed(caption.speed, 3) + "\n" + Fixed(caption.step, 3) +
                                "\n" + Fixed(caption.cost, 5) + "\n" + Fixed(t, 3) + "\n" +
                                (s.stance ? "stance" : "flight");
