@@ -18,7 +18,7 @@ GaitProblem Walking(int intervals) {
 // One solve from the walking-like start at (V, D) = (0.5, 0.5).
 void BM_SolveWalking(benchmark::State& state) {
   const GaitProblem p = Walking(static_cast<int>(state.range(0)));
-  const Eigen::VectorXd z0 = WalkingStart(p);
+  const Eigen::VectorXd z0 = WalkingStart(p).z;
   const SolveOptions options;
   int evaluations = 0;
   for (auto _ : state) {
@@ -35,7 +35,7 @@ void BM_SolvePendular(benchmark::State& state) {
   GaitProblem p = Walking(static_cast<int>(state.range(0)));
   p.speed = 0.7;
   p.step_length = 1.0;
-  const Eigen::VectorXd z0 = WalkingStart(p);
+  const Eigen::VectorXd z0 = WalkingStart(p).z;
   const SolveOptions options;
   for (auto _ : state) benchmark::DoNotOptimize(SolveFrom(p, z0, options));
 }
@@ -56,7 +56,7 @@ BENCHMARK(BM_Gradient)->Arg(32)->Unit(benchmark::kMicrosecond);
 // The same at the walking optimum, where the force has its sharp collisional peaks.
 void BM_GradientAtOptimum(benchmark::State& state) {
   const GaitProblem p = Walking(static_cast<int>(state.range(0)));
-  Eigen::VectorXd z = SolveFrom(p, WalkingStart(p), SolveOptions()).z;
+  Eigen::VectorXd z = SolveFrom(p, WalkingStart(p).z, SolveOptions()).z;
   Transcription t(p);
   for (auto _ : state) {
     z[DecisionLayout::kForce0] += 1e-12;

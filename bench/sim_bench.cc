@@ -15,7 +15,7 @@ struct Fixture {
     problem.speed = 0.5;
     problem.step_length = 0.5;
     problem.intervals = 16;
-    z = SolveFrom(problem, WalkingStart(problem), SolveOptions()).z;
+    z = SolveFrom(problem, WalkingStart(problem).z, SolveOptions()).z;
   }
 };
 

@@ -199,10 +199,19 @@ std::optional<SolveStatus> ParseSolveStatus(const std::string& name);
 enum class StartKind { kWalking, kRunning, kPendular, kRandom, kWarm, kNeighbour };
 const char* StartKindName(StartKind kind);
 
+// A start point z on some grid of N intervals and, where it comes from a known motion (a pendulum
+// arc, a solved gait), that motion's mass states at the N + 1 knots: the segment starts of
+// multiple shooting. Without them the single shot of z is used, which over a long stance near the
+// top of the pendulum drifts exponentially from the motion z was built from.
+struct StartPoint {
+  Eigen::VectorXd z;
+  std::vector<MassState> knot_states;  // N + 1 states, or empty
+};
+
 // Options of the multi-start, multi-grid solve.
 struct SolveOptions {
   std::vector<int> intervals = {8, 16, 32};  // grid sizes N, solved in increasing order
-  int starts = 4;  // K seeded starts per grid: walking-, running-, pendular-like, then random
+  int starts = 4;                 // K seeded starts per grid: walking-, running-, pendular-like, then random
   std::uint64_t seed = 1;         // seed of the random starts
   double feasibility_tol = 1e-7;  // max violation above which a result is labelled infeasible
   int max_evaluations = 0;        // per solve; 0 means 300 + 40 N
@@ -211,8 +220,8 @@ struct SolveOptions {
   // Seeded starts on every grid (true), or on the coarsest only, the finer grids then starting from
   // the previous grid's best and the extra starts (a continuation in N, as the map uses).
   bool starts_on_every_grid = true;
-  // Further starts, e.g. a solved neighbour's decision vector, of any grid; resampled onto each grid.
-  std::vector<Eigen::VectorXd> extra_starts;
+  // Further starts, e.g. a solved neighbour's, of any grid; resampled onto each grid.
+  std::vector<StartPoint> extra_starts;
   // A start that does not converge is tried again through multiple shooting, then polished by the
   // paper's single shooting: with the smallest divisor of N that is at least this many segments and
   // at least the step period D/V (segments of about one pendulum e-folding time). 1: never.
@@ -252,21 +261,28 @@ struct OptimizeResult {
   double seconds = 0;
 };
 
-// Start points for a grid of N intervals.
-Eigen::VectorXd WalkingStart(const GaitProblem& problem);
+// Start points for a grid of N intervals. The walking- and pendular-like starts follow a pendulum
+// arc and carry its knot states; the running-like and random starts are decision vectors only.
+StartPoint WalkingStart(const GaitProblem& problem);
+StartPoint PendularStart(const GaitProblem& problem);
 Eigen::VectorXd RunningStart(const GaitProblem& problem);
-Eigen::VectorXd PendularStart(const GaitProblem& problem);
 Eigen::VectorXd RandomStart(const GaitProblem& problem, std::uint64_t seed, int index);
 // Resamples z from its grid onto `problem`'s grid, interpolating the piecewise-linear force.
 Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, const GaitProblem& problem);
+// Resamples a start onto `problem`'s grid: z as ResampleDecision, the knot states by cubic Hermite
+// interpolation in time.
+StartPoint ResampleStart(const StartPoint& start, const GaitProblem& problem);
+// A solved gait z of `problem` as a start, with the knot states of its exact integration.
+StartPoint SolvedStart(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z);
 
 // One SLSQP solve from z0 on problem's grid.
 SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,
                       const SolveOptions& options);
-// SLSQP on the multiple-shooting variant with `segments` segments from z0 (segment states from its
-// single shot), then on the paper's transcription from the result; judged as the latter.
-SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,
-                                      int segments, const SolveOptions& options);
+// SLSQP on the multiple-shooting variant with `segments` segments from `start` (segment states from
+// its knot states, else from its single shot), then on the paper's transcription from the result;
+// judged as the latter.
+SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const StartPoint& start, int segments,
+                                      const SolveOptions& options);
 
 // Multi-start on each grid of options.intervals, each grid also warm-started from the previous
 // grid's best, then Richardson extrapolation in 1/N. `base` gives V, D and the bounds.

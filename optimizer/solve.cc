@@ -111,19 +111,19 @@ namespace {
 
 // A rigid-leg arc from -phi to +phi entered at speed u and lasting arc_time, with the leg force of
 // the radial balance, F = 3 cos(theta) - 2 cos(phi) - u^2, at every knot: the pendulum
-// theta'' = sin(theta) integrated from theta = -phi. The collisions are left out, so the start is
-// not periodic: the solver has to find push-off and heel strike. At slow speeds the arc creeps over
-// the top for most of its time, which a guess linear in time misses badly enough for SLSQP to fail.
-Eigen::VectorXd ArcStart(const GaitProblem& p, double phi, double u, double arc_time) {
+// theta'' = sin(theta) integrated from theta = -phi, whose states are kept as the knot states.
+// The collisions are left out, so the start is not periodic: the solver has to find push-off and
+// heel strike. At slow speeds the arc creeps over the top for most of its time, which a guess
+// linear in time misses badly enough for SLSQP to fail.
+StartPoint ArcStart(const GaitProblem& p, double phi, double u, double arc_time) {
   const int n = p.intervals;
-  Eigen::VectorXd z(L::size(n));
-  z[L::kX0] = -std::sin(phi);
-  z[L::kY0] = std::cos(phi);
-  z[L::kXdot0] = u * std::cos(phi);
-  z[L::kYdot0] = u * std::sin(phi);
-  using Pendulum = std::array<double, 2>;
+  StartPoint start;
+  start.z.resize(L::size(n));
+  Eigen::VectorXd& z = start.z;
+  const double stance = std::clamp(arc_time, p.min_stance, p.step_time());
+  using Pendulum = std::array<double, 2>;  // theta from the vertical, positive forward; theta'
   Pendulum arc = {-phi, u};
-  const double h = arc_time / n;
+  const double h = stance / n;
   auto stepper = boost::numeric::odeint::make_controlled(
       1e-10, 1e-10, boost::numeric::odeint::runge_kutta_dopri5<Pendulum>());
   for (int i = 0; i <= n; ++i) {
@@ -137,14 +137,21 @@ Eigen::VectorXd ArcStart(const GaitProblem& p, double phi, double u, double arc_
     }
     const double force = 3.0 * std::cos(arc[0]) - 2.0 * std::cos(phi) - u * u;
     z[L::kForce0 + i] = std::clamp(force, p.force_min, p.force_max);
+    const double c = std::cos(arc[0]), s = std::sin(arc[0]);
+    start.knot_states.push_back({s, c, arc[1] * c, -arc[1] * s});
   }
-  z[L::stance_time(n)] = std::clamp(arc_time, p.min_stance, p.step_time());
-  return z;
+  const MassState& first = start.knot_states.front();
+  z[L::kX0] = first.x;
+  z[L::kY0] = first.y;
+  z[L::kXdot0] = first.xdot;
+  z[L::kYdot0] = first.ydot;
+  z[L::stance_time(n)] = stance;
+  return start;
 }
 
 }  // namespace
 
-Eigen::VectorXd WalkingStart(const GaitProblem& p) {
+StartPoint WalkingStart(const GaitProblem& p) {
   // The arc of the collisional walk, filling the period. Below V ~ D/30 its arc time has no
   // closed form here (docs/collisional.md, W3): then an arc entered fast enough to pass the top
   // at about V, v^2 = V^2 + 2 (1 - cos phi).
@@ -157,7 +164,7 @@ Eigen::VectorXd WalkingStart(const GaitProblem& p) {
   return ArcStart(p, phi, speed, p.step_time());
 }
 
-Eigen::VectorXd PendularStart(const GaitProblem& p) {
+StartPoint PendularStart(const GaitProblem& p) {
   // The arc of the best collisional pendular run, then its flight; where that optimum is an
   // impulsive run (no arc), a short arc of a tenth of the feasible angles instead. Below the
   // speeds of the closed-form arc time, the running-like start.
@@ -165,7 +172,7 @@ Eigen::VectorXd PendularStart(const GaitProblem& p) {
   try {
     best = OptimalPendularRun(p.speed, p.step_length);
   } catch (const std::invalid_argument&) {
-    return RunningStart(p);
+    return {RunningStart(p), {}};
   }
   const double phi_max = std::asin(0.5 * p.step_length);
   const PendularRun run = best.angle > 0 ? best : PendularRunAt(p.speed, p.step_length, 0.1 * phi_max);
@@ -226,6 +233,42 @@ Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, con
   }
   out[L::stance_time(to)] = z[L::stance_time(from)];
   return out;
+}
+
+StartPoint ResampleStart(const StartPoint& start, const GaitProblem& p) {
+  StartPoint out{ResampleDecision(start.z, p), {}};
+  if (start.knot_states.empty()) return out;
+  const int from = static_cast<int>(start.z.size()) - 6;
+  if (static_cast<int>(start.knot_states.size()) != from + 1)
+    throw std::invalid_argument("start has " + std::to_string(start.knot_states.size()) +
+                                " knot states for " + std::to_string(from) + " intervals");
+  // Cubic Hermite interpolation in time through the old knots, positions with their velocities.
+  const double h = start.z[L::stance_time(from)] / from;
+  const int to = p.intervals;
+  for (int j = 0; j <= to; ++j) {
+    const double pos = static_cast<double>(j) * from / to;
+    const int k = std::min(static_cast<int>(pos), from - 1);
+    const double t = pos - k;
+    const MassState& a = start.knot_states[k];
+    const MassState& b = start.knot_states[k + 1];
+    const double h00 = (1 + 2 * t) * (1 - t) * (1 - t), h10 = t * (1 - t) * (1 - t);
+    const double h01 = t * t * (3 - 2 * t), h11 = t * t * (t - 1);
+    const double d00 = 6 * t * (t - 1), d10 = (1 - t) * (1 - 3 * t);
+    const double d01 = -d00, d11 = t * (3 * t - 2);
+    const auto position = [&](double p0, double v0, double p1, double v1) {
+      return h00 * p0 + h10 * h * v0 + h01 * p1 + h11 * h * v1;
+    };
+    const auto velocity = [&](double p0, double v0, double p1, double v1) {
+      return (d00 * p0 + d01 * p1) / h + d10 * v0 + d11 * v1;
+    };
+    out.knot_states.push_back({position(a.x, a.xdot, b.x, b.xdot), position(a.y, a.ydot, b.y, b.ydot),
+                               velocity(a.x, a.xdot, b.x, b.xdot), velocity(a.y, a.ydot, b.y, b.ydot)});
+  }
+  return out;
+}
+
+StartPoint SolvedStart(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z) {
+  return {z, EvaluateGait(problem, z).knots};
 }
 
 namespace {
@@ -312,19 +355,24 @@ SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::
   return record;
 }
 
-SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,
-                                      int segments, const SolveOptions& options) {
+SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const StartPoint& start, int segments,
+                                      const SolveOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   Transcription shooting(problem, segments);
   const int n0 = DecisionLayout::size(problem.intervals);
-  if (z0.size() != n0) throw std::invalid_argument("start point size does not match N");
-  // Segment starts from the single shot of z0: a guess, which the continuity equalities correct.
+  if (start.z.size() != n0) throw std::invalid_argument("start point size does not match N");
+  if (!start.knot_states.empty() && static_cast<int>(start.knot_states.size()) != problem.intervals + 1)
+    throw std::invalid_argument("start point has a knot state count other than N + 1");
+  // Segment starts from the start's own knot states where it has them, else from its single shot,
+  // a guess that the continuity equalities correct but that drifts exponentially over a long
+  // stance near the top of the pendulum.
   Eigen::VectorXd x0(shooting.num_variables());
-  x0.head(n0) = z0;
-  const GaitTrajectory shot = EvaluateGait(problem, z0);
+  x0.head(n0) = start.z;
+  const std::vector<MassState> states =
+      start.knot_states.empty() ? EvaluateGait(problem, start.z).knots : start.knot_states;
   const int per_segment = problem.intervals / segments;
   for (int j = 1; j < segments; ++j) {
-    const MassState& s = shot.knots[j * per_segment];
+    const MassState& s = states[j * per_segment];
     x0.segment<4>(n0 + 4 * (j - 1)) << s.x, s.y, s.xdot, s.ydot;
   }
   for (int i = 0; i < x0.size(); ++i) {
@@ -384,29 +432,33 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   for (int n : grids) {
     GaitProblem p = base;
     p.intervals = n;
-    std::vector<std::pair<StartKind, Eigen::VectorXd>> starts;
+    std::vector<std::pair<StartKind, StartPoint>> starts;
     const bool seeded = options.starts_on_every_grid || n == grids.front() || previous_best < 0;
     for (int k = 0; seeded && k < options.starts; ++k) {
       if (k == 0)
         starts.emplace_back(StartKind::kWalking, WalkingStart(p));
       else if (k == 1)
-        starts.emplace_back(StartKind::kRunning, RunningStart(p));
+        starts.emplace_back(StartKind::kRunning, StartPoint{RunningStart(p), {}});
       else if (k == 2)
         starts.emplace_back(StartKind::kPendular, PendularStart(p));
       else
-        starts.emplace_back(StartKind::kRandom, RandomStart(p, options.seed, k));
+        starts.emplace_back(StartKind::kRandom, StartPoint{RandomStart(p, options.seed, k), {}});
     }
-    if (previous_best >= 0)
-      starts.emplace_back(StartKind::kWarm, ResampleDecision(out.solves[previous_best].z, p));
-    for (const Eigen::VectorXd& extra : options.extra_starts) {
-      starts.emplace_back(StartKind::kNeighbour, ResampleDecision(extra, p));
+    if (previous_best >= 0) {
+      GaitProblem coarser = p;
+      coarser.intervals = out.solves[previous_best].intervals;
+      starts.emplace_back(StartKind::kWarm,
+                          ResampleStart(SolvedStart(coarser, out.solves[previous_best].z), p));
+    }
+    for (const StartPoint& extra : options.extra_starts) {
+      starts.emplace_back(StartKind::kNeighbour, ResampleStart(extra, p));
     }
     if (starts.empty()) starts.emplace_back(StartKind::kWalking, WalkingStart(p));
 
     const size_t first = out.solves.size();
     finest_first = first;
     for (size_t k = 0; k < starts.size(); ++k) {
-      SolveRecord r = SolveFrom(p, starts[k].second, options);
+      SolveRecord r = SolveFrom(p, starts[k].second.z, options);
       r.start = starts[k].first;
       r.start_index = static_cast<int>(k);
       out.solves.push_back(std::move(r));

@@ -111,15 +111,18 @@ std::map<std::pair<int, int>, SweepCell> ReadCells(const SweepSpec& spec) {
   return cells;
 }
 
-// A neighbour's solution at speed `from` as a start at speed `to`: the stance keeps its share of
-// the period and the initial velocity scales with the speed (exact for the kinematics of a
-// time-scaled copy; gravity makes it only a guess).
-Eigen::VectorXd ScaleToSpeed(Eigen::VectorXd z, double from, double to) {
+// A neighbour's solved gait at speed `from` as a start at speed `to`: the stance keeps its share of
+// the period and the velocities scale with the speed (exact for the kinematics of a time-scaled
+// copy; gravity makes it only a guess).
+StartPoint ScaleToSpeed(const GaitProblem& neighbour, const Eigen::VectorXd& z, double to) {
+  StartPoint start = SolvedStart(neighbour, z);
+  const double ratio = to / neighbour.speed;
   const int n = static_cast<int>(z.size()) - 6;
-  z[DecisionLayout::stance_time(n)] *= from / to;
-  z[DecisionLayout::kXdot0] *= to / from;
-  z[DecisionLayout::kYdot0] *= to / from;
-  return z;
+  start.z[DecisionLayout::stance_time(n)] /= ratio;
+  start.z[DecisionLayout::kXdot0] *= ratio;
+  start.z[DecisionLayout::kYdot0] *= ratio;
+  for (MassState& s : start.knot_states) s.xdot *= ratio, s.ydot *= ratio;
+  return start;
 }
 
 }  // namespace
@@ -148,7 +151,8 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
     try {
       for (int chain = next_chain++; chain < chains; chain = next_chain++) {
         std::optional<Eigen::VectorXd> neighbour;
-        double neighbour_speed = 0;
+        GaitProblem neighbour_problem = spec.base;
+        neighbour_problem.step_length = spec.steps[chain];
         for (int i = 0; i < per_chain; ++i) {
           SweepCell cell;
           bool cached = false;
@@ -164,7 +168,7 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
             SolveOptions o = spec.solve;
             // Cell seeds differ, and depend only on the cell.
             o.seed = spec.solve.seed * 1000003u + static_cast<std::uint64_t>(chain) * 1009u + i;
-            if (neighbour) o.extra_starts.push_back(ScaleToSpeed(*neighbour, neighbour_speed, p.speed));
+            if (neighbour) o.extra_starts.push_back(ScaleToSpeed(neighbour_problem, *neighbour, p.speed));
             const OptimizeResult r = Optimize(p, o);
             cell.chain = chain;
             cell.speed_index = i;
@@ -188,7 +192,11 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
             state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             if (progress) progress(state);
           }
-          if (cell.status == SolveStatus::kConverged) neighbour = cell.decision, neighbour_speed = cell.speed;
+          if (cell.status == SolveStatus::kConverged) {
+            neighbour = cell.decision;
+            neighbour_problem.speed = cell.speed;
+            neighbour_problem.intervals = static_cast<int>(cell.decision.size()) - 6;
+          }
         }
       }
     } catch (...) {

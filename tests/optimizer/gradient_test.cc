@@ -59,7 +59,7 @@ TEST_P(GradientTest, MatchesCentralDifferencesAtTheStarts) {
   p.speed = 1.1;
   p.step_length = 0.5;
   p.intervals = GetParam();
-  CheckGradient(p, WalkingStart(p));
+  CheckGradient(p, WalkingStart(p).z);
   CheckGradient(p, RunningStart(p));
 }
 

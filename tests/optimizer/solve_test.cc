@@ -100,6 +100,48 @@ TEST(SolveTest, ResamplingKeepsThePiecewiseLinearForce) {
   EXPECT_EQ(w[DecisionLayout::stance_time(8)], z[DecisionLayout::stance_time(4)]);
 }
 
+TEST(SolveTest, ResampledKnotStatesFollowTheMotion) {
+  // The walking-like start's knot states lie on the pendulum arc; resampled from 8 to 24 intervals
+  // they must match the arc sampled directly on 24, to the O(h^4) of cubic Hermite interpolation
+  // (O(h^3) for its derivative, the velocities); h = 1/8 here.
+  GaitProblem coarse;
+  coarse.intervals = 8;
+  GaitProblem fine = coarse;
+  fine.intervals = 24;
+  const StartPoint resampled = ResampleStart(WalkingStart(coarse), fine);
+  const StartPoint direct = WalkingStart(fine);
+  ASSERT_EQ(resampled.knot_states.size(), 25u);
+  for (int i = 0; i <= 24; ++i) {
+    const MassState& a = resampled.knot_states[i];
+    const MassState& b = direct.knot_states[i];
+    EXPECT_NEAR(a.x, b.x, 1e-6) << i;
+    EXPECT_NEAR(a.y, b.y, 1e-6) << i;
+    EXPECT_NEAR(a.xdot, b.xdot, 5e-5) << i;
+    EXPECT_NEAR(a.ydot, b.ydot, 5e-5) << i;
+  }
+}
+
+TEST(SolveTest, ArcKnotStatesLetMultipleShootingCrossALongSlowStance) {
+  // At V = 0.1, D = 1.6 the pendular run creeps over the top for ~15 time units; a single shot of
+  // the start's forces leaves the arc long before the end. Started from the arc's own states,
+  // multiple shooting finds the pendular run.
+  GaitProblem p;
+  p.speed = 0.1;
+  p.step_length = 1.6;
+  p.intervals = 16;
+  const StartPoint start = PendularStart(p);
+  const GaitTrajectory shot = EvaluateGait(p, start.z);
+  EXPECT_GT(std::abs(shot.takeoff.x - start.knot_states.back().x), 0.1);
+  const SolveRecord r = SolveFromMultipleShooting(p, start, 16, SolveOptions());
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.nlopt_result;
+  EXPECT_EQ(ClassifyGait(p, EvaluateGait(p, r.z)).label, GaitLabel::kPendularRunning);
+  // N = 16 spreads each collision over ~1 time unit: within 50 % of the collisional optimum,
+  // against ~20 for the impulsive run.
+  const double analytic = OptimalPendularRun(0.1, 1.6).cost;
+  EXPECT_GT(r.cost, analytic);
+  EXPECT_LT(r.cost, 1.5 * analytic);
+}
+
 TEST(SolveTest, StartsAreReproducible) {
   GaitProblem p;
   EXPECT_EQ(RandomStart(p, 42, 3), RandomStart(p, 42, 3));
