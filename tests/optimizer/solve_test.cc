@@ -142,6 +142,28 @@ TEST(SolveTest, ArcKnotStatesLetMultipleShootingCrossALongSlowStance) {
   EXPECT_LT(r.cost, 1.5 * analytic);
 }
 
+TEST(SolveTest, TheLongestSlowStanceIsJudgedOnItsContinuityAndSaysSo) {
+  // At V = 0.1, D = 1.9 (step period 19) the single shot amplifies integration error past the
+  // feasibility tolerance; a multiple-shooting point that satisfies its continuity equalities is
+  // reported as converged only with a note that says how it was judged, and only if its own
+  // single shot really misses (so the note is never a cover for a loose solve).
+  GaitProblem p;
+  p.speed = 0.1;
+  p.step_length = 1.9;
+  p.intervals = 32;
+  const SolveOptions o;
+  for (int segments : {8, 16, 32}) {
+    const SolveRecord r = SolveFromMultipleShooting(p, PendularStart(p), segments, o);
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << segments << ": " << r.nlopt_result;
+    EXPECT_LE(r.max_violation, o.feasibility_tol);
+    EXPECT_EQ(ClassifyGait(p, EvaluateGait(p, r.z)).label, GaitLabel::kPendularRunning);
+    Transcription single(p);
+    const bool judged_on_continuity = r.nlopt_result.find("judged on its continuity") != std::string::npos;
+    EXPECT_EQ(judged_on_continuity, single.MaxViolation(r.z) > o.feasibility_tol) << r.nlopt_result;
+    EXPECT_LT(r.cost, 1.5 * OptimalPendularRun(0.1, 1.9).cost);
+  }
+}
+
 TEST(SolveTest, StartsAreReproducible) {
   GaitProblem p;
   EXPECT_EQ(RandomStart(p, 42, 3), RandomStart(p, 42, 3));
