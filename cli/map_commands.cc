@@ -223,7 +223,10 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
          "analytic_label,status,max_violation,iterations,seconds\n";
   int agree = 0, converged = 0, disagree_inside = 0;
   double worst_linear = 0, worst_quadratic = 0;
-  int compared = 0;
+  int compared = 0, within = 0;  // within: quadratic C_inf within kCostTolerance of the analytic optimum
+  constexpr double kCostTolerance = 1e-3;
+  std::vector<double> quadratic_errors;
+  nlohmann::json worst_cell = nullptr;
   nlohmann::json disagreements = nlohmann::json::array();
   for (size_t k = 0; k < cells.size(); ++k) {
     const SweepCell& c = cells[k];
@@ -244,8 +247,12 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
           c.cost_extrapolated && c.cost_extrapolated_quadratic) {
         ++compared;
         const double truth = a.pendular_running.cost;
+        const double quadratic = std::abs(*c.cost_extrapolated_quadratic / truth - 1);
         worst_linear = std::max(worst_linear, std::abs(*c.cost_extrapolated / truth - 1));
-        worst_quadratic = std::max(worst_quadratic, std::abs(*c.cost_extrapolated_quadratic / truth - 1));
+        if (quadratic >= worst_quadratic) worst_cell = {{"speed", c.speed}, {"step", c.step}};
+        worst_quadratic = std::max(worst_quadratic, quadratic);
+        within += quadratic <= kCostTolerance;
+        quadratic_errors.push_back(quadratic);
       }
     } else {
       // Next to a boundary: a grid neighbour (8-neighbourhood) has another analytic label.
@@ -297,6 +304,9 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   WriteFileAtomically(path("fig4_points.csv"), points.str());
 
   const int total = static_cast<int>(cells.size());
+  std::sort(quadratic_errors.begin(), quadratic_errors.end());
+  const double median_quadratic =
+      quadratic_errors.empty() ? 0.0 : quadratic_errors[quadratic_errors.size() / 2];
   nlohmann::json summary = {{"cells", total},
                             {"converged", converged},
                             {"label_agreement", static_cast<double>(agree) / total},
@@ -305,6 +315,10 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
                             {"cost_cells_compared", compared},
                             {"worst_relative_cost_error_linear", worst_linear},
                             {"worst_relative_cost_error_quadratic", worst_quadratic},
+                            {"worst_cell_quadratic", worst_cell},
+                            {"median_relative_cost_error_quadratic",
+                             compared ? nlohmann::json(median_quadratic) : nlohmann::json(nullptr)},
+                            {"cost_cells_within_1e-3_quadratic", within},
                             {"provenance", MakeProvenance(command_line, {{"speeds", speeds},
                                                                          {"steps", steps},
                                                                          {"curve_steps", curve_steps},
@@ -316,10 +330,15 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
       "map: %d cells, %d converged; labels agree with the analytic map on %.1f%% (%d disagreements, %d "
       "not next to a boundary)\n",
       total, converged, 100.0 * agree / total, total - agree, disagree_inside);
-  std::printf(
-      "     extrapolated cost vs analytic optimum on %d walking/pendular cells: worst %.2g (linear), "
-      "%.2g (quadratic)\n",
-      compared, worst_linear, worst_quadratic);
+  if (compared == 0) {
+    std::printf("     extrapolated costs not compared: that needs three grids in --knots\n");
+  } else {
+    std::printf(
+        "     quadratic C_inf within 1e-3 of the analytic optimum on %d of %d walking/pendular cells "
+        "(median %.1e); worst %.2g (linear), %.2g (quadratic, at V = %.3g, D = %.3g)\n",
+        within, compared, median_quadratic, worst_linear, worst_quadratic, worst_cell["speed"].get<double>(),
+        worst_cell["step"].get<double>());
+  }
   std::printf("     wrote %s/{map.csv, boundaries.csv, fig4_curves.csv, fig4_points.csv, summary.json}\n",
               args.out_dir.c_str());
 
