@@ -243,12 +243,14 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     converged += ok;
     if (ok && c.gait == a.optimal) {
       ++agree;
+      const double truth = a.pendular_running.cost;
+      const double linear = c.cost_extrapolated ? std::abs(*c.cost_extrapolated / truth - 1) : NAN;
+      const double quadratic =
+          c.cost_extrapolated_quadratic ? std::abs(*c.cost_extrapolated_quadratic / truth - 1) : NAN;
       if ((a.optimal == GaitLabel::kWalking || a.optimal == GaitLabel::kPendularRunning) &&
-          c.cost_extrapolated && c.cost_extrapolated_quadratic) {
+          std::isfinite(linear) && std::isfinite(quadratic)) {
         ++compared;
-        const double truth = a.pendular_running.cost;
-        const double quadratic = std::abs(*c.cost_extrapolated_quadratic / truth - 1);
-        worst_linear = std::max(worst_linear, std::abs(*c.cost_extrapolated / truth - 1));
+        worst_linear = std::max(worst_linear, linear);
         if (quadratic >= worst_quadratic) worst_cell = {{"speed", c.speed}, {"step", c.step}};
         worst_quadratic = std::max(worst_quadratic, quadratic);
         within += quadratic <= kCostTolerance;
@@ -305,8 +307,11 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
 
   const int total = static_cast<int>(cells.size());
   std::sort(quadratic_errors.begin(), quadratic_errors.end());
-  const double median_quadratic =
-      quadratic_errors.empty() ? 0.0 : quadratic_errors[quadratic_errors.size() / 2];
+  const size_t middle = quadratic_errors.size() / 2;
+  const double median_quadratic = quadratic_errors.empty() ? NAN
+                                  : quadratic_errors.size() % 2
+                                      ? quadratic_errors[middle]
+                                      : 0.5 * (quadratic_errors[middle - 1] + quadratic_errors[middle]);
   nlohmann::json summary = {{"cells", total},
                             {"converged", converged},
                             {"label_agreement", static_cast<double>(agree) / total},
@@ -334,10 +339,10 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     std::printf("     extrapolated costs not compared: that needs three grids in --knots\n");
   } else {
     std::printf(
-        "     quadratic C_inf within 1e-3 of the analytic optimum on %d of %d walking/pendular cells "
+        "     quadratic C_inf within %.0e of the analytic optimum on %d of %d walking/pendular cells "
         "(median %.1e); worst %.2g (linear), %.2g (quadratic, at V = %.3g, D = %.3g)\n",
-        within, compared, median_quadratic, worst_linear, worst_quadratic, worst_cell["speed"].get<double>(),
-        worst_cell["step"].get<double>());
+        kCostTolerance, within, compared, median_quadratic, worst_linear, worst_quadratic,
+        worst_cell["speed"].get<double>(), worst_cell["step"].get<double>());
   }
   std::printf("     wrote %s/{map.csv, boundaries.csv, fig4_curves.csv, fig4_points.csv, summary.json}\n",
               args.out_dir.c_str());

@@ -75,6 +75,7 @@ GaitFile MakeGaitFile(const OptimizeResult& result, json provenance) {
   g.gait = result.features.label;
   g.status = result.status;
   g.decision = result.z;
+  g.segment_starts = result.segment_starts;
   g.cost = result.trajectory.cost;
   g.cost_extrapolated = result.cost_extrapolated;
   g.cost_extrapolated_quadratic = result.cost_extrapolated_quadratic;
@@ -99,7 +100,7 @@ GaitFile MakeGaitFile(const OptimizeResult& result, json provenance) {
     const SolveRecord& r = result.solves[result.best_per_grid[k]];
     GaitProblem p = result.problem;
     p.intervals = r.intervals;
-    const GaitTrajectory t = EvaluateGait(p, r.z);
+    const GaitTrajectory t = EvaluateGait(p, r.z, r.segment_starts);
     g.grid_solutions.push_back({{"knots", r.intervals},
                                 {"cost", t.cost},
                                 {"stance_time", t.stance_time},
@@ -123,6 +124,8 @@ json GaitFileToJson(const GaitFile& g) {
     knots["xdot"].push_back(s.xdot);
     knots["ydot"].push_back(s.ydot);
   }
+  json segment_starts = json::array();
+  for (const MassState& s : g.segment_starts) segment_starts.push_back(StateJson(s));
   knots["stance_time"] = t.stance_time;
   knots["flight_time"] = t.flight_time;
   // The closed-form walk exists for V above about D/30 (docs/collisional.md, W3); null below.
@@ -159,6 +162,7 @@ json GaitFileToJson(const GaitFile& g) {
         {"min_stance", p.min_stance},
         {"smoothing", p.smoothing}}},
       {"decision", std::vector<double>(g.decision.data(), g.decision.data() + g.decision.size())},
+      {"segment_starts", segment_starts},
       {"knots", knots},
       {"takeoff", StateJson(t.takeoff)},
       {"touchdown_next", StateJson(t.touchdown_next)},
@@ -206,8 +210,24 @@ GaitFile GaitFileFromJson(const json& j) {
     Fail("stance time in 'decision' is not in (0, D/V]");
   }
 
-  // The trajectory is a function of z: recompute it, and insist that the stored knots agree.
-  g.trajectory = EvaluateGait(g.problem, g.decision);
+  // Absent in files written before segment starts existed: none.
+  if (j.contains("segment_starts")) {
+    const json& starts = j["segment_starts"];
+    if (!starts.is_array()) Fail("field 'segment_starts' is not an array");
+    const int segments = static_cast<int>(starts.size()) + 1;
+    if (g.problem.intervals % segments != 0)
+      Fail("field 'segment_starts' does not split N = " + std::to_string(g.problem.intervals) +
+           " into equal segments");
+    for (size_t i = 0; i < starts.size(); ++i) {
+      const std::string where = "segment_starts[" + std::to_string(i) + "].";
+      g.segment_starts.push_back({Number(starts[i], "x", where), Number(starts[i], "y", where),
+                                  Number(starts[i], "xdot", where), Number(starts[i], "ydot", where)});
+    }
+  }
+
+  // The trajectory is a function of z (and its segment starts): recompute it, and insist that the
+  // stored knots agree.
+  g.trajectory = EvaluateGait(g.problem, g.decision, g.segment_starts);
   g.features = ClassifyGait(g.problem, g.trajectory);
   const json& k = Field(j, "knots", "");
   const size_t n = g.problem.intervals + 1;

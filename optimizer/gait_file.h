@@ -20,7 +20,10 @@ struct GaitFile {
   GaitLabel gait = GaitLabel::kOther;
   SolveStatus status = SolveStatus::kFailed;
   Eigen::VectorXd decision;  // z at the finest N, reproduces the trajectory exactly
-  double cost = 0;           // exact C at the finest N
+  // Segment starts the gait was judged with, usually none: then z with these restarts is the gait
+  // (docs/transcription.md, "Multiple shooting").
+  std::vector<MassState> segment_starts;
+  double cost = 0;  // exact C at the finest N
   std::optional<double> cost_extrapolated;
   std::optional<double> cost_extrapolated_quadratic;
   double max_violation = 0;

@@ -112,8 +112,11 @@ struct GaitTrajectory {
   double cost = 0;                 // C = positive_work / D
 };
 
-// Integrates the gait z of `problem` exactly (tolerance 1e-12 per interval).
-GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z);
+// Integrates the gait z of `problem` exactly (tolerance 1e-12 per interval). With M - 1 segment
+// starts s_1..s_{M-1} (M divides N) the integration restarts from s_j at knot j N/M: the gait as
+// the multiple-shooting transcription holds it, for stances too unstable for one shot of z.
+GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
+                            const std::vector<MassState>& segment_starts = {});
 
 // Gait labels, in the paper's terms.
 enum class GaitLabel { kWalking, kImpulsiveRunning, kPendularRunning, kOther };
@@ -242,6 +245,9 @@ struct SolveRecord {
   int evaluations = 0;  // objective evaluations (SLSQP iterations plus line-search trials)
   double seconds = 0;
   Eigen::VectorXd z;
+  // Empty, or the segment starts the gait was judged with (the multiple-shooting point, where the
+  // single shot of z cannot reach the tolerance): then z with these restarts is the gait.
+  std::vector<MassState> segment_starts;
 };
 
 // Result of the whole multi-grid solve.
@@ -253,7 +259,8 @@ struct OptimizeResult {
   int solve_index = -1;             // index into solves of the reported solve (finest grid)
   SolveStatus status = SolveStatus::kFailed;  // of the reported solve
   Eigen::VectorXd z;                          // the reported solve's point
-  GaitTrajectory trajectory;                  // of z
+  std::vector<MassState> segment_starts;      // the reported solve's, usually empty
+  GaitTrajectory trajectory;                  // of z with segment_starts
   GaitFeatures features;
   double max_violation = 0;
   std::optional<double> cost_extrapolated;            // linear fit C = C_inf + a/N on the two finest
@@ -272,8 +279,10 @@ Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, con
 // Resamples a start onto `problem`'s grid: z as ResampleDecision, the knot states by cubic Hermite
 // interpolation in time.
 StartPoint ResampleStart(const StartPoint& start, const GaitProblem& problem);
-// A solved gait z of `problem` as a start, with the knot states of its exact integration.
-StartPoint SolvedStart(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z);
+// A solved gait z of `problem` (with its segment starts, if any) as a start, with the knot states
+// of its exact integration.
+StartPoint SolvedStart(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
+                       const std::vector<MassState>& segment_starts = {});
 
 // One SLSQP solve from z0 on problem's grid.
 SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,

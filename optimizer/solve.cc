@@ -268,8 +268,9 @@ StartPoint ResampleStart(const StartPoint& start, const GaitProblem& p) {
   return out;
 }
 
-StartPoint SolvedStart(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z) {
-  return {z, EvaluateGait(problem, z).knots};
+StartPoint SolvedStart(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
+                       const std::vector<MassState>& segment_starts) {
+  return {z, EvaluateGait(problem, z, segment_starts).knots};
 }
 
 namespace {
@@ -342,6 +343,12 @@ void Judge(const GaitProblem& problem, const NlpOutcome& nlp, const SolveOptions
   }
 }
 
+// The record, with the wall time since t0.
+SolveRecord Finished(SolveRecord record, std::chrono::steady_clock::time_point t0) {
+  record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return record;
+}
+
 }  // namespace
 
 SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,
@@ -352,8 +359,7 @@ SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::
     throw std::invalid_argument("start point size does not match N");
   SolveRecord record;
   Judge(problem, RunSlsqp(transcription, z0, options), options, record);
-  record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return record;
+  return Finished(std::move(record), t0);
 }
 
 SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const StartPoint& start, int segments,
@@ -388,29 +394,43 @@ SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const StartPoi
   record.evaluations = coarse.evaluations;
   Judge(problem, polished, options, record);
   record.nlopt_result = "multiple shooting " + coarse.result_name + ", then " + polished.result_name;
-  // Over the longest slow stances (step periods ~17-19) the single shot amplifies the 1e-12
-  // integration error past the feasibility tolerance, whatever the forces: the polish then stops
-  // near, not within, it. The multiple-shooting point, feasible to its own continuity equalities,
-  // is the same gait, and is reported instead, saying so.
+
+  // The multiple-shooting point itself, judged by the paper's transcription where its single shot
+  // reaches the tolerance. Over the longest slow stances (step periods ~8-19 at V = 0.1) it cannot:
+  // the single shot amplifies the 1e-12 integration error past the tolerance whatever the forces,
+  // and the polish stops near the tolerance or at a dearer point (8e-5 dearer at (0.1, 1.9),
+  // N = 32). A point that meets the multiple-shooting constraints is still a periodic gait, held
+  // as z with its segment starts, and is reported as such, saying so.
+  SolveRecord kept;
+  kept.segments = segments;
+  Judge(problem, coarse, options, kept);
+  kept.evaluations += polished.evaluations;
   const double shooting_violation = shooting.MaxViolation(coarse.x);
-  if (record.status != SolveStatus::kConverged && Terminated(coarse.result) &&
-      shooting_violation <= options.feasibility_tol) {
-    record = SolveRecord();
-    record.segments = segments;
-    Judge(problem, coarse, options, record);
-    record.evaluations += polished.evaluations;
-    const double single_violation = record.max_violation;
-    record.max_violation = shooting_violation;
-    record.status = std::isfinite(record.cost) ? SolveStatus::kConverged : SolveStatus::kFailed;
-    char note[160];
-    std::snprintf(
-        note, sizeof note,
-        "multiple shooting %s, judged on its continuity (its single shot misses by %.1e; polish %s)",
-        coarse.result_name.c_str(), single_violation, polished.result_name.c_str());
-    record.nlopt_result = note;
+  const bool shooting_feasible = Terminated(coarse.result) && shooting_violation <= options.feasibility_tol;
+  if (shooting_feasible && kept.status != SolveStatus::kConverged) {
+    char miss[64];
+    std::snprintf(miss, sizeof miss, "the single shot of z alone misses by %.1e", kept.max_violation);
+    for (int j = 1; j < segments; ++j) {
+      const auto s = coarse.x.segment<4>(n0 + 4 * (j - 1));
+      kept.segment_starts.push_back({s[0], s[1], s[2], s[3]});
+    }
+    kept.smoothed_cost = shooting.Evaluate(coarse.x).cost;
+    kept.max_violation = shooting_violation;
+    kept.cost = EvaluateGait(problem, kept.z, kept.segment_starts).cost;
+    kept.status = std::isfinite(kept.cost) ? SolveStatus::kConverged : SolveStatus::kFailed;
+    kept.nlopt_result = "multiple shooting " + coarse.result_name + ", judged on its continuity (" + miss +
+                        "; polish " + polished.result_name + ")";
+  } else {
+    kept.nlopt_result =
+        "multiple shooting " + coarse.result_name + ", kept (polish " + polished.result_name + ")";
   }
-  record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return record;
+  // The polish stands unless it failed where the multiple-shooting point converged, or raised
+  // the cost above it.
+  const bool kept_converged = kept.status == SolveStatus::kConverged;
+  const bool polish_stands = record.status == SolveStatus::kConverged
+                                 ? !kept_converged || record.cost <= kept.cost * (1 + 1e-8)
+                                 : !kept_converged;
+  return Finished(std::move(polish_stands ? record : kept), t0);
 }
 
 double ExtrapolateCost(const std::vector<int>& intervals, const std::vector<double>& costs, int order) {
@@ -469,8 +489,9 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     if (previous_best >= 0) {
       GaitProblem coarser = p;
       coarser.intervals = out.solves[previous_best].intervals;
+      const SolveRecord& warm = out.solves[previous_best];
       starts.emplace_back(StartKind::kWarm,
-                          ResampleStart(SolvedStart(coarser, out.solves[previous_best].z), p));
+                          ResampleStart(SolvedStart(coarser, warm.z, warm.segment_starts), p));
     }
     for (const StartPoint& extra : options.extra_starts) {
       starts.emplace_back(StartKind::kNeighbour, ResampleStart(extra, p));
@@ -536,8 +557,9 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   out.solve_index = final_index;
   out.status = final_solve.status;
   out.z = final_solve.z;
+  out.segment_starts = final_solve.segment_starts;
   out.max_violation = final_solve.max_violation;
-  out.trajectory = EvaluateGait(out.problem, out.z);
+  out.trajectory = EvaluateGait(out.problem, out.z, out.segment_starts);
   out.features = ClassifyGait(out.problem, out.trajectory);
   if (out.status == SolveStatus::kConverged && converged_grids.back() == grids.back()) {
     if (converged_grids.size() >= 2)

@@ -39,6 +39,12 @@ json Header(const SweepSpec& s) {
           {"smoothing", s.base.smoothing}};
 }
 
+json StatesJson(const std::vector<MassState>& states) {
+  json out = json::array();
+  for (const MassState& s : states) out.push_back({s.x, s.y, s.xdot, s.ydot});
+  return out;
+}
+
 json CellJson(const SweepCell& c) {
   return {{"chain", c.chain},
           {"speed_index", c.speed_index},
@@ -52,7 +58,8 @@ json CellJson(const SweepCell& c) {
           {"max_violation", c.max_violation},
           {"iterations", c.iterations},
           {"seconds", c.seconds},
-          {"decision", std::vector<double>(c.decision.data(), c.decision.data() + c.decision.size())}};
+          {"decision", std::vector<double>(c.decision.data(), c.decision.data() + c.decision.size())},
+          {"segment_starts", StatesJson(c.segment_starts)}};
 }
 
 SweepCell CellFrom(const json& j) {
@@ -71,6 +78,11 @@ SweepCell CellFrom(const json& j) {
   c.seconds = j.at("seconds").get<double>();
   const std::vector<double> z = j.at("decision").get<std::vector<double>>();
   c.decision = Eigen::Map<const Eigen::VectorXd>(z.data(), z.size());
+  for (const json& s : j.value("segment_starts", json::array())) {
+    const std::vector<double> u = s.get<std::vector<double>>();
+    if (u.size() != 4) throw json::other_error::create(501, "segment start is not (x, y, xdot, ydot)", &s);
+    c.segment_starts.push_back({u[0], u[1], u[2], u[3]});
+  }
   return c;
 }
 
@@ -114,8 +126,9 @@ std::map<std::pair<int, int>, SweepCell> ReadCells(const SweepSpec& spec) {
 // A neighbour's solved gait at speed `from` as a start at speed `to`: the stance keeps its share of
 // the period and the velocities scale with the speed (exact for the kinematics of a time-scaled
 // copy; gravity makes it only a guess).
-StartPoint ScaleToSpeed(const GaitProblem& neighbour, const Eigen::VectorXd& z, double to) {
-  StartPoint start = SolvedStart(neighbour, z);
+StartPoint ScaleToSpeed(const GaitProblem& neighbour, const SweepCell& cell, double to) {
+  const Eigen::VectorXd& z = cell.decision;
+  StartPoint start = SolvedStart(neighbour, z, cell.segment_starts);
   const double ratio = to / neighbour.speed;
   const int n = static_cast<int>(z.size()) - 6;
   start.z[DecisionLayout::stance_time(n)] /= ratio;
@@ -150,7 +163,7 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
   const auto worker = [&] {
     try {
       for (int chain = next_chain++; chain < chains; chain = next_chain++) {
-        std::optional<Eigen::VectorXd> neighbour;
+        std::optional<SweepCell> neighbour;
         GaitProblem neighbour_problem = spec.base;
         neighbour_problem.step_length = spec.steps[chain];
         for (int i = 0; i < per_chain; ++i) {
@@ -183,6 +196,7 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
             for (const SolveRecord& s : r.solves) cell.iterations += s.evaluations;
             cell.seconds = r.seconds;
             cell.decision = r.z;
+            cell.segment_starts = r.segment_starts;
             std::lock_guard<std::mutex> lock(mutex);
             out << CellJson(cell).dump() << "\n" << std::flush;
             if (!out) throw std::runtime_error(spec.cells_path + ": write failed");
@@ -193,7 +207,7 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
             if (progress) progress(state);
           }
           if (cell.status == SolveStatus::kConverged) {
-            neighbour = cell.decision;
+            neighbour = cell;
             neighbour_problem.speed = cell.speed;
             neighbour_problem.intervals = static_cast<int>(cell.decision.size()) - 6;
           }

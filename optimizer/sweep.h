@@ -37,7 +37,8 @@ struct SweepCell {
   double max_violation = 0;
   int iterations = 0;  // objective evaluations, all solves of the cell
   double seconds = 0;
-  Eigen::VectorXd decision;  // finest-grid z
+  Eigen::VectorXd decision;               // finest-grid z
+  std::vector<MassState> segment_starts;  // its segment starts, if it was judged with them
 };
 
 struct SweepProgress {

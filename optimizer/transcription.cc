@@ -158,8 +158,8 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
 Transcription::Transcription(const GaitProblem& problem, int segments) : impl_(std::make_unique<Impl>()) {
   ValidateProblem(problem);
   if (segments < 1 || problem.intervals % segments != 0) {
-    throw std::invalid_argument("shooting segments = " + std::to_string(segments) + ": must divide N = " +
-                                std::to_string(problem.intervals));
+    throw std::invalid_argument("shooting segments = " + std::to_string(segments) +
+                                ": must divide N = " + std::to_string(problem.intervals));
   }
   Impl& m = *impl_;
   m.problem = problem;
@@ -178,8 +178,12 @@ Transcription::Transcription(const GaitProblem& problem, int segments) : impl_(s
 
 Transcription::~Transcription() = default;
 
-const GaitProblem& Transcription::problem() const { return impl_->problem; }
-int Transcription::segments() const { return impl_->segments; }
+const GaitProblem& Transcription::problem() const {
+  return impl_->problem;
+}
+int Transcription::segments() const {
+  return impl_->segments;
+}
 int Transcription::num_variables() const {
   return impl_->n;
 }
@@ -209,7 +213,8 @@ Eigen::VectorXd Transcription::upper_bounds() const {
   ub.segment(L::kForce0, p.intervals + 1).setConstant(p.force_max);
   ub[L::stance_time(p.intervals)] = p.step_time();
   for (int j = 1; j < impl_->segments; ++j) {
-    ub.segment<4>(L::size(p.intervals) + 4 * (j - 1)) << kPositionBox, kPositionBox, VelocityBox(p), VelocityBox(p);
+    ub.segment<4>(L::size(p.intervals) + 4 * (j - 1)) << kPositionBox, kPositionBox, VelocityBox(p),
+        VelocityBox(p);
   }
   return ub;
 }
@@ -236,10 +241,17 @@ double Transcription::MaxViolation(const Eigen::Ref<const Eigen::VectorXd>& z) {
   return std::max(worst, 0.0);
 }
 
-GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z) {
+GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
+                            const std::vector<MassState>& segment_starts) {
   ValidateProblem(problem);
   const int intervals = problem.intervals;
   if (z.size() != L::size(intervals)) throw std::invalid_argument("decision vector size does not match N");
+  const int segments = static_cast<int>(segment_starts.size()) + 1;
+  if (intervals % segments != 0) {
+    throw std::invalid_argument(std::to_string(segment_starts.size()) + " segment starts do not divide N = " +
+                                std::to_string(intervals) + " into equal segments");
+  }
+  const int per_segment = intervals / segments;
   GaitTrajectory g;
   g.stance_time = z[L::stance_time(intervals)];
   g.flight_time = problem.step_time() - g.stance_time;
@@ -258,6 +270,10 @@ GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const E
     const stance::ExactWork w = stance::IntegrateExact(z[L::kForce0 + k], z[L::kForce0 + k + 1], h, u);
     g.positive_work += w.positive;
     g.negative_work += w.negative;
+    if ((k + 1) % per_segment == 0 && k + 1 < intervals) {
+      const MassState& s = segment_starts[(k + 1) / per_segment - 1];
+      u = {s.x, s.y, s.xdot, s.ydot};
+    }
     record(k + 1);
   }
   g.takeoff = g.knots.back();

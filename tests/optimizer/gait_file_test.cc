@@ -87,6 +87,35 @@ TEST_F(GaitFileTest, RefusesKnotsThatDisagreeWithTheDecisionVector) {
   EXPECT_NE(ErrorOf(j).find("knots.y[3]"), std::string::npos);
 }
 
+TEST_F(GaitFileTest, SegmentStartsRoundTripAndAreCheckedAgainstTheKnots) {
+  // A gait held as z with segment starts (N = 12, 3 segments): the knots are those of z with the
+  // restarts, so a moved start, or a count that does not divide N, is refused. A file without the
+  // key, as written before it existed, reads as a single shot.
+  OptimizeResult r = *result_;
+  MassState moved = r.trajectory.knots[4];
+  moved.x += 1e-3;
+  r.segment_starts = {moved, r.trajectory.knots[8]};
+  r.trajectory = EvaluateGait(r.problem, r.z, r.segment_starts);
+  ASSERT_NE(r.trajectory.cost, result_->trajectory.cost);
+  const json original = GaitFileToJson(MakeGaitFile(r, {{"test", true}}));
+  const GaitFile parsed = GaitFileFromJson(json::parse(original.dump()));
+  EXPECT_EQ(GaitFileToJson(parsed), original);
+  ASSERT_EQ(parsed.segment_starts.size(), 2u);
+  EXPECT_EQ(parsed.segment_starts[0].x, moved.x);
+  EXPECT_EQ(parsed.trajectory.cost, r.trajectory.cost);
+
+  json tampered = original;
+  tampered["segment_starts"][0]["x"] = moved.x + 1e-3;
+  EXPECT_NE(ErrorOf(tampered).find("does not match the trajectory"), std::string::npos) << ErrorOf(tampered);
+  json uneven = original;
+  uneven["segment_starts"].push_back(uneven["segment_starts"][0]);
+  uneven["segment_starts"].push_back(uneven["segment_starts"][0]);
+  EXPECT_NE(ErrorOf(uneven).find("equal segments"), std::string::npos) << ErrorOf(uneven);
+  json old = Document();
+  old.erase("segment_starts");
+  EXPECT_TRUE(GaitFileFromJson(old).segment_starts.empty());
+}
+
 TEST_F(GaitFileTest, ReadsWhatWasWrittenAtomically) {
   const std::string path = ::testing::TempDir() + "gait_file_test.json";
   WriteFileAtomically(path, Document().dump());

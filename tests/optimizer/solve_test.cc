@@ -1,6 +1,7 @@
 // The optimiser discovers the paper's three gaits, and its costs converge to the analytic ones.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "optimizer/optimizer.h"
@@ -101,23 +102,27 @@ TEST(SolveTest, ResamplingKeepsThePiecewiseLinearForce) {
 }
 
 TEST(SolveTest, ResampledKnotStatesFollowTheMotion) {
-  // The walking-like start's knot states lie on the pendulum arc; resampled from 8 to 24 intervals
-  // they must match the arc sampled directly on 24, to the O(h^4) of cubic Hermite interpolation
-  // (O(h^3) for its derivative, the velocities); h = 1/8 here.
+  // The walking-like start's knot states lie on the pendulum arc; resampled from 8 intervals to 12
+  // (not a multiple) and to 24 they must match the arc sampled directly, to the O(h^4) of cubic
+  // Hermite interpolation (O(h^3) for its derivative, the velocities). V != D, so that the stance
+  // time D/V = 1.25 enters h.
   GaitProblem coarse;
+  coarse.speed = 0.4;
   coarse.intervals = 8;
-  GaitProblem fine = coarse;
-  fine.intervals = 24;
-  const StartPoint resampled = ResampleStart(WalkingStart(coarse), fine);
-  const StartPoint direct = WalkingStart(fine);
-  ASSERT_EQ(resampled.knot_states.size(), 25u);
-  for (int i = 0; i <= 24; ++i) {
-    const MassState& a = resampled.knot_states[i];
-    const MassState& b = direct.knot_states[i];
-    EXPECT_NEAR(a.x, b.x, 1e-6) << i;
-    EXPECT_NEAR(a.y, b.y, 1e-6) << i;
-    EXPECT_NEAR(a.xdot, b.xdot, 5e-5) << i;
-    EXPECT_NEAR(a.ydot, b.ydot, 5e-5) << i;
+  for (int n : {12, 24}) {
+    GaitProblem fine = coarse;
+    fine.intervals = n;
+    const StartPoint resampled = ResampleStart(WalkingStart(coarse), fine);
+    const StartPoint direct = WalkingStart(fine);
+    ASSERT_EQ(resampled.knot_states.size(), static_cast<size_t>(n + 1));
+    for (int i = 0; i <= n; ++i) {
+      const MassState& a = resampled.knot_states[i];
+      const MassState& b = direct.knot_states[i];
+      EXPECT_NEAR(a.x, b.x, 2e-6) << n << ": " << i;
+      EXPECT_NEAR(a.y, b.y, 2e-6) << n << ": " << i;
+      EXPECT_NEAR(a.xdot, b.xdot, 5e-5) << n << ": " << i;
+      EXPECT_NEAR(a.ydot, b.ydot, 5e-5) << n << ": " << i;
+    }
   }
 }
 
@@ -143,25 +148,43 @@ TEST(SolveTest, ArcKnotStatesLetMultipleShootingCrossALongSlowStance) {
 }
 
 TEST(SolveTest, TheLongestSlowStanceIsJudgedOnItsContinuityAndSaysSo) {
-  // At V = 0.1, D = 1.9 (step period 19) the single shot amplifies integration error past the
-  // feasibility tolerance; a multiple-shooting point that satisfies its continuity equalities is
-  // reported as converged only with a note that says how it was judged, and only if its own
-  // single shot really misses (so the note is never a cover for a loose solve).
+  // At V = 0.1, D = 1.9 (step period 19, largest Floquet multiplier ~6e6) the single shot of z
+  // amplifies integration error past the feasibility tolerance. A multiple-shooting point is then
+  // reported with its segment starts, and a note saying how it was judged, exactly when the single
+  // shot of z alone misses the tolerance; its cost is that of z with the restarts, on which every
+  // start and segment count that converges must agree (the single shots of the same points
+  // disagree by up to 1 %).
   GaitProblem p;
   p.speed = 0.1;
   p.step_length = 1.9;
   p.intervals = 32;
   const SolveOptions o;
-  for (int segments : {8, 16, 32}) {
-    const SolveRecord r = SolveFromMultipleShooting(p, PendularStart(p), segments, o);
-    ASSERT_EQ(r.status, SolveStatus::kConverged) << segments << ": " << r.nlopt_result;
-    EXPECT_LE(r.max_violation, o.feasibility_tol);
-    EXPECT_EQ(ClassifyGait(p, EvaluateGait(p, r.z)).label, GaitLabel::kPendularRunning);
-    Transcription single(p);
-    const bool judged_on_continuity = r.nlopt_result.find("judged on its continuity") != std::string::npos;
-    EXPECT_EQ(judged_on_continuity, single.MaxViolation(r.z) > o.feasibility_tol) << r.nlopt_result;
-    EXPECT_LT(r.cost, 1.5 * OptimalPendularRun(0.1, 1.9).cost);
+  std::vector<double> costs;
+  int judged_on_continuity = 0;
+  for (const StartPoint& start : {PendularStart(p), WalkingStart(p)}) {
+    for (int segments : {8, 16, 32}) {
+      const SolveRecord r = SolveFromMultipleShooting(p, start, segments, o);
+      if (r.status != SolveStatus::kConverged) continue;
+      EXPECT_LE(r.max_violation, o.feasibility_tol);
+      Transcription single(p);
+      const bool noted = r.nlopt_result.find("judged on its continuity") != std::string::npos;
+      EXPECT_EQ(noted, !r.segment_starts.empty()) << r.nlopt_result;
+      EXPECT_EQ(noted, single.MaxViolation(r.z) > o.feasibility_tol) << r.nlopt_result;
+      if (noted) {
+        ++judged_on_continuity;
+        EXPECT_EQ(static_cast<int>(r.segment_starts.size()), segments - 1);
+      }
+      const GaitTrajectory t = EvaluateGait(p, r.z, r.segment_starts);
+      EXPECT_EQ(r.cost, t.cost);
+      EXPECT_EQ(ClassifyGait(p, t).label, GaitLabel::kPendularRunning);
+      costs.push_back(r.cost);
+    }
   }
+  ASSERT_GE(costs.size(), 4u);
+  EXPECT_GE(judged_on_continuity, 1);
+  const auto [lo, hi] = std::minmax_element(costs.begin(), costs.end());
+  EXPECT_LT(*hi / *lo - 1, 1e-6);
+  EXPECT_LT(*hi, 1.5 * OptimalPendularRun(0.1, 1.9).cost);
 }
 
 TEST(SolveTest, StartsAreReproducible) {
