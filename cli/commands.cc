@@ -450,14 +450,22 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
   }
   md << "\n## Figures\n\n![Fig. 2: force and leg length](fig2_profiles.png)\n\n";
   if (args.map) {
-    std::snprintf(
-        buf, sizeof buf,
-        "Map (%s × %s): %d cells, optimised labels agree with the analytic labels on %.1f%%; extrapolated "
-        "cost against the analytic optimum, worst %.2g (quadratic fit). Data: [map.csv](map/map.csv), "
-        "[boundaries.csv](map/boundaries.csv), [summary.json](map/summary.json).\n\n",
-        args.map_speeds.c_str(), args.map_steps.c_str(), map_summary.value("cells", 0),
-        100 * map_summary.value("label_agreement", 0.0),
-        map_summary.value("worst_relative_cost_error_quadratic", 0.0));
+    const int compared = map_summary.value("cost_cells_compared", 0);
+    char costs[160] = "extrapolated costs not compared (that needs three grids)";
+    if (compared > 0) {
+      std::snprintf(
+          costs, sizeof costs,
+          "quadratic C∞ within 1e-3 of the analytic optimum on %d of %d walking and pendular cells, "
+          "worst %.2g",
+          map_summary.value("cost_cells_within_1e-3_quadratic", 0), compared,
+          map_summary.value("worst_relative_cost_error_quadratic", 0.0));
+    }
+    std::snprintf(buf, sizeof buf,
+                  "Map (%s × %s): %d cells, optimised labels agree with the analytic labels on %.1f%%; %s. "
+                  "Data: [map.csv](map/map.csv), [boundaries.csv](map/boundaries.csv), "
+                  "[summary.json](map/summary.json).\n\n",
+                  args.map_speeds.c_str(), args.map_steps.c_str(), map_summary.value("cells", 0),
+                  100 * map_summary.value("label_agreement", 0.0), costs);
     md << buf
        << "![Fig. 3: gait map](map/fig3_map.png)\n\n![Fig. 4: cost against speed](map/fig4_costs.png)\n";
   }
