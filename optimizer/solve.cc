@@ -487,9 +487,9 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
         starts.emplace_back(StartKind::kRandom, StartPoint{RandomStart(p, options.seed, k), {}});
     }
     if (previous_best >= 0) {
-      GaitProblem coarser = p;
-      coarser.intervals = out.solves[previous_best].intervals;
       const SolveRecord& warm = out.solves[previous_best];
+      GaitProblem coarser = p;
+      coarser.intervals = warm.intervals;
       starts.emplace_back(StartKind::kWarm,
                           ResampleStart(SolvedStart(coarser, warm.z, warm.segment_starts), p));
     }

@@ -123,8 +123,8 @@ std::map<std::pair<int, int>, SweepCell> ReadCells(const SweepSpec& spec) {
   return cells;
 }
 
-// A neighbour's solved gait at speed `from` as a start at speed `to`: the stance keeps its share of
-// the period and the velocities scale with the speed (exact for the kinematics of a time-scaled
+// A neighbour's solved gait (at the speed of `neighbour`) as a start at speed `to`: the stance keeps its
+// share of the period and the velocities scale with the speed (exact for the kinematics of a time-scaled
 // copy; gravity makes it only a guess).
 StartPoint ScaleToSpeed(const GaitProblem& neighbour, const SweepCell& cell, double to) {
   const Eigen::VectorXd& z = cell.decision;
