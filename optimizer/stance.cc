@@ -81,12 +81,16 @@ struct ExactRhs {
     dy[3] = h * (-1.0 + force * y[1] / l);
     dy[4] = h * force * (y[0] * y[2] + y[1] * y[3]) / l;
   }
-
-  double Power(const ExactState& y, double sigma) const {
-    const double force = force_a * (1.0 - sigma) + force_b * sigma;
-    return force * (y[0] * y[2] + y[1] * y[3]) / std::hypot(y[0], y[1]);
-  }
 };
+
+// Leg speed l' = (x xdot + y ydot) / l.
+double LegSpeed(const ExactState& y) {
+  return (y[0] * y[2] + y[1] * y[3]) / std::hypot(y[0], y[1]);
+}
+
+int Sign(double v) {
+  return (v > 0) - (v < 0);
+}
 
 // Step-size control: the state and the work at kTolerance, the sensitivities at a looser
 // kSensitivityTolerance. Controlling all 40 components at 1e-12 costs three times as many steps
@@ -116,6 +120,43 @@ void IntegrateTo(const Rhs& rhs, State& y, double from, double to) {
   odeint::integrate_adaptive(stepper, rhs, y, from, to, std::min(kFirstStep, to - from));
 }
 
+// Integrates [from, to] of one interval, on which F has the sign `force_sign` (it may vanish at an
+// end), so that the power F l' changes sign only where l' does: each step is split at a zero of l'
+// (TOMS 748 on a re-integration from the step start) and its pieces added to W+ or W-.
+void IntegratePiece(const ExactRhs& rhs, int force_sign, double from, double to, ExactState& y,
+                    ExactWork& work) {
+  const auto add = [&work](double w, int sign) { (sign >= 0 ? work.positive : work.negative) += w; };
+  auto stepper = odeint::make_controlled(kTolerance, kTolerance, odeint::runge_kutta_dopri5<ExactState>());
+  double sigma = from, dsigma = std::min(kFirstStep, to - from);
+  double leg_speed = LegSpeed(y);
+  while (sigma < to) {
+    dsigma = std::min(dsigma, to - sigma);
+    const ExactState start = y;
+    const double sigma_start = sigma;
+    if (stepper.try_step(rhs, y, sigma, dsigma) != odeint::success) continue;
+    const double leg_speed_end = LegSpeed(y);
+    if (leg_speed * leg_speed_end < 0.0) {
+      // An error d sigma in the root changes the split by O(p' d sigma^2), so 40 bits are plenty.
+      const auto state_at = [&](double s) {
+        ExactState ys = start;
+        if (s > sigma_start) IntegrateTo(rhs, ys, sigma_start, s);
+        return ys;
+      };
+      const auto leg_speed_at = [&](double s) { return LegSpeed(state_at(s)); };
+      std::uintmax_t iterations = 60;
+      const auto bracket =
+          boost::math::tools::toms748_solve(leg_speed_at, sigma_start, sigma, leg_speed, leg_speed_end,
+                                            boost::math::tools::eps_tolerance<double>(40), iterations);
+      const double w_root = state_at(0.5 * (bracket.first + bracket.second))[4];
+      add(w_root - start[4], force_sign * Sign(leg_speed));
+      add(y[4] - w_root, force_sign * Sign(leg_speed_end));
+    } else {
+      add(y[4] - start[4], force_sign * Sign(leg_speed + leg_speed_end));
+    }
+    leg_speed = leg_speed_end;
+  }
+}
+
 }  // namespace
 
 void IntegrateWithSensitivities(const IntervalParams& params, SensitivityState& y) {
@@ -130,38 +171,14 @@ ExactWork IntegrateExact(double force_a, double force_b, double h, std::array<do
   const ExactRhs rhs{force_a, force_b, h};
   ExactState y = {u[0], u[1], u[2], u[3], 0.0};
   ExactWork work;
-  const auto add = [&work](double w, double sign) { (sign >= 0 ? work.positive : work.negative) += w; };
-
-  auto stepper = odeint::make_controlled(kTolerance, kTolerance, odeint::runge_kutta_dopri5<ExactState>());
-  double sigma = 0.0, dsigma = kFirstStep;
-  double power = rhs.Power(y, sigma);
-  while (sigma < 1.0) {
-    dsigma = std::min(dsigma, 1.0 - sigma);
-    const ExactState start = y;
-    const double sigma_start = sigma;
-    if (stepper.try_step(rhs, y, sigma, dsigma) != odeint::success) continue;
-    const double power_end = rhs.Power(y, sigma);
-    if (power * power_end < 0.0) {
-      // The power changes sign inside the step: find its zero and split the work there. An error
-      // d sigma in the root changes the split by O(p' d sigma^2), so 40 bits are plenty.
-      const auto state_at = [&](double s) {
-        ExactState ys = start;
-        if (s > sigma_start) IntegrateTo(rhs, ys, sigma_start, s);
-        return ys;
-      };
-      const auto power_at = [&](double s) { return rhs.Power(state_at(s), s); };
-      std::uintmax_t iterations = 60;
-      const auto bracket =
-          boost::math::tools::toms748_solve(power_at, sigma_start, sigma, power, power_end,
-                                            boost::math::tools::eps_tolerance<double>(40), iterations);
-      const double root = 0.5 * (bracket.first + bracket.second);
-      const double w_root = state_at(root)[4];
-      add(w_root - start[4], power);
-      add(y[4] - w_root, power_end);
-    } else {
-      add(y[4] - start[4], power + power_end);
-    }
-    power = power_end;
+  // The power F l' vanishes where F does, which can be a step end (F_k = 0 at a knot, as at the
+  // end of a heel-strike spike) where no sign test on the power can see it: split F's sign off.
+  if (Sign(force_a) * Sign(force_b) < 0) {
+    const double zero = force_a / (force_a - force_b);
+    IntegratePiece(rhs, Sign(force_a), 0.0, zero, y, work);
+    IntegratePiece(rhs, Sign(force_b), zero, 1.0, y, work);
+  } else {
+    IntegratePiece(rhs, Sign(force_a + force_b), 0.0, 1.0, y, work);
   }
   for (int i = 0; i < 4; ++i) u[i] = y[i];
   return work;
