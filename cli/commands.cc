@@ -51,12 +51,19 @@ SolveOptions SolveOptionsFrom(const std::vector<int>& knots, int starts, std::ui
 }
 
 nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o) {
-  return {{"speed", p.speed},         {"step", p.step_length},
-          {"knots", o.intervals},     {"starts", o.starts},
-          {"seed", o.seed},           {"force_max", p.force_max},
-          {"force_min", p.force_min}, {"min_stance", p.min_stance},
-          {"smoothing", p.smoothing}, {"feasibility_tol", o.feasibility_tol},
-          {"ftol_rel", o.ftol_rel},   {"xtol_rel", o.xtol_rel}};
+  return {{"speed", p.speed},
+          {"step", p.step_length},
+          {"knots", o.intervals},
+          {"starts", o.starts},
+          {"seed", o.seed},
+          {"force_max", p.force_max},
+          {"force_min", p.force_min},
+          {"min_stance", p.min_stance},
+          {"smoothing", p.smoothing},
+          {"smoothing_speed", p.smoothing_speed},
+          {"feasibility_tol", o.feasibility_tol},
+          {"ftol_rel", o.ftol_rel},
+          {"xtol_rel", o.xtol_rel}};
 }
 
 int ExitStatus(SolveStatus s) {

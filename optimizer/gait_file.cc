@@ -160,7 +160,8 @@ json GaitFileToJson(const GaitFile& g) {
         {"force_max", p.force_max},
         {"force_min", p.force_min},
         {"min_stance", p.min_stance},
-        {"smoothing", p.smoothing}}},
+        {"smoothing", p.smoothing},
+        {"smoothing_speed", p.smoothing_speed}}},
       {"decision", std::vector<double>(g.decision.data(), g.decision.data() + g.decision.size())},
       {"segment_starts", segment_starts},
       {"knots", knots},
@@ -188,6 +189,9 @@ GaitFile GaitFileFromJson(const json& j) {
   g.problem.force_min = Number(problem, "force_min", "problem.");
   g.problem.min_stance = Number(problem, "min_stance", "problem.");
   g.problem.smoothing = Number(problem, "smoothing", "problem.");
+  // Absent in files written before the speed factor, whose smoothing had none.
+  g.problem.smoothing_speed =
+      problem.contains("smoothing_speed") ? Number(problem, "smoothing_speed", "problem.") : 0.0;
   try {
     ValidateProblem(g.problem);
   } catch (const std::invalid_argument& e) {

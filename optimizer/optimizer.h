@@ -27,10 +27,16 @@ struct GaitProblem {
   double force_max = 1000.0;  // F_max, upper bound on every knot force [body weights].
   double force_min = 0.0;     // F_min, lower bound on every knot force (< 0 allows leg tension).
   double min_stance = 1e-3;   // epsilon, lower bound on the stance time tau_s.
-  double smoothing = 0.01;    // delta = smoothing * h in the smoothed positive part (docs/transcription.md).
+  // Width of the smoothed positive part of the leg power: delta = c min(1, (V / V_s)^4) h with
+  // c = `smoothing` and V_s = `smoothing_speed` (0: no speed factor). The factor keeps the
+  // smoothing's share of the slow walking cost from growing like V^-4 (docs/transcription.md, T4).
+  double smoothing = 0.01;
+  double smoothing_speed = 0.7;
 
   // Step period D / V, the upper bound of tau_s (no flight).
   double step_time() const { return step_length / speed; }
+  // d delta / d h = c min(1, (V / V_s)^4).
+  double smoothing_per_h() const;
 };
 
 // Throws std::invalid_argument, naming the field and its value, if `problem` is not well posed.

@@ -36,7 +36,8 @@ json Header(const SweepSpec& s) {
           {"force_max", s.base.force_max},
           {"force_min", s.base.force_min},
           {"min_stance", s.base.min_stance},
-          {"smoothing", s.base.smoothing}};
+          {"smoothing", s.base.smoothing},
+          {"smoothing_speed", s.base.smoothing_speed}};
 }
 
 json StatesJson(const std::vector<MassState>& states) {

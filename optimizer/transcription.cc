@@ -47,6 +47,14 @@ void ValidateProblem(const GaitProblem& p) {
           p.min_stance, "must be positive and below the step period D/V");
   Require(std::isfinite(p.smoothing) && p.smoothing >= 0, "smoothing", p.smoothing,
           "must be finite and non-negative");
+  Require(std::isfinite(p.smoothing_speed) && p.smoothing_speed >= 0, "smoothing-speed", p.smoothing_speed,
+          "must be finite and non-negative");
+}
+
+double GaitProblem::smoothing_per_h() const {
+  if (smoothing_speed == 0) return smoothing;
+  const double ratio = speed / smoothing_speed;
+  return ratio >= 1 ? smoothing : smoothing * ratio * ratio * ratio * ratio;
 }
 
 struct Transcription::Impl {
@@ -90,8 +98,8 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
 
   stance::IntervalParams params;
   params.h = h;
-  params.delta_per_h = problem.smoothing;
-  params.delta = problem.smoothing * h;
+  params.delta_per_h = problem.smoothing_per_h();
+  params.delta = params.delta_per_h * h;
   const int per_segment = intervals / segments;
   for (int k = 0; k < intervals; ++k) {
     if (k > 0 && k % per_segment == 0) {

@@ -116,6 +116,16 @@ TEST_F(GaitFileTest, SegmentStartsRoundTripAndAreCheckedAgainstTheKnots) {
   EXPECT_TRUE(GaitFileFromJson(old).segment_starts.empty());
 }
 
+TEST_F(GaitFileTest, AFileWithoutTheSmoothingSpeedReadsAsUnscaledSmoothing) {
+  // Files written before the speed factor of the smoothing had none: smoothing_speed 0.
+  json j = Document();
+  EXPECT_EQ(GaitFileFromJson(j).problem.smoothing_speed, result_->problem.smoothing_speed);
+  j["problem"].erase("smoothing_speed");
+  const GaitFile old = GaitFileFromJson(j);
+  EXPECT_EQ(old.problem.smoothing_speed, 0.0);
+  EXPECT_EQ(old.problem.smoothing_per_h(), old.problem.smoothing);
+}
+
 TEST_F(GaitFileTest, ReadsWhatWasWrittenAtomically) {
   const std::string path = ::testing::TempDir() + "gait_file_test.json";
   WriteFileAtomically(path, Document().dump());

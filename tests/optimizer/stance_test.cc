@@ -124,20 +124,43 @@ TEST(StanceTest, SensitivityPathAgreesWithTheExactPath) {
   for (int i = 0; i <= p.intervals; ++i) EXPECT_NEAR(v.inequality[i], g.leg_length[i] - 1.0, kTolerance);
 }
 
+TEST(StanceTest, SmoothingWidthCarriesTheSpeedFactor) {
+  // delta / h = c min(1, (V / V_s)^4), and c alone with V_s = 0 (docs/transcription.md, T4).
+  GaitProblem p;
+  p.smoothing = 0.01;
+  p.smoothing_speed = 0.7;
+  p.speed = 0.35;
+  EXPECT_DOUBLE_EQ(p.smoothing_per_h(), 0.01 / 16);
+  p.speed = 0.7;
+  EXPECT_DOUBLE_EQ(p.smoothing_per_h(), 0.01);
+  p.speed = 1.5;
+  EXPECT_DOUBLE_EQ(p.smoothing_per_h(), 0.01);
+  p.speed = 0.35;
+  p.smoothing_speed = 0;
+  EXPECT_DOUBLE_EQ(p.smoothing_per_h(), 0.01);
+}
+
 TEST(StanceTest, SmoothedCostBracketsTheExactCost) {
   // s(p) = (p + sqrt(p^2 + delta^2) - delta) / 2 satisfies [p]^+ - delta/2 <= s(p) <= [p]^+, so
-  // C - delta tau_s / (2 D) <= C_smooth <= C.
-  const GaitProblem p = Problem(16);
-  for (int index = 0; index < 3; ++index) {
-    const Eigen::VectorXd z = RandomStart(p, 11, index);
+  // C - delta tau_s / (2 D) <= C_smooth <= C: at random points, and at a slow walking optimum, whose
+  // heel-strike and push-off spikes fall to F = 0 at a knot and whose delta has the speed factor.
+  const auto check = [](const GaitProblem& p, const Eigen::VectorXd& z, const std::string& what) {
     const double stance_time = z[L::stance_time(p.intervals)];
-    const double delta = p.smoothing * stance_time / p.intervals;
+    const double delta = p.smoothing_per_h() * stance_time / p.intervals;
     const double exact = EvaluateGait(p, z).cost;
     Transcription t(p);
     const double smooth = t.Evaluate(z).cost;
-    EXPECT_LE(smooth, exact + kTolerance);
-    EXPECT_GE(smooth, exact - 0.5 * delta * stance_time / p.step_length - kTolerance);
-  }
+    EXPECT_LE(smooth, exact + kTolerance) << what;
+    EXPECT_GE(smooth, exact - 0.5 * delta * stance_time / p.step_length - kTolerance) << what;
+  };
+  const GaitProblem p = Problem(16);
+  for (int index = 0; index < 3; ++index) check(p, RandomStart(p, 11, index), "random start");
+  GaitProblem slow = Problem(16);
+  slow.speed = 0.6;
+  slow.step_length = 0.1;
+  const SolveRecord walk = SolveFrom(slow, WalkingStart(slow).z, SolveOptions());
+  ASSERT_EQ(walk.status, SolveStatus::kConverged) << walk.nlopt_result;
+  check(slow, walk.z, "walking optimum");
 }
 
 }  // namespace
