@@ -97,6 +97,8 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
         r.trajectory.positive_work, r.trajectory.negative_work);
     if (r.cost_extrapolated) out("  C_inf (1/N)       %.6f", *r.cost_extrapolated);
     if (r.cost_extrapolated_quadratic) out("  C_inf (1/N, 1/N2) %.6f", *r.cost_extrapolated_quadratic);
+    if (r.observed_order)
+      out("  observed order    %.2f  (C - C_inf ~ N^-p on the three finest; 1 expected)", *r.observed_order);
   } else {
     out("  cost C            none: the solve did not converge to a feasible gait");
   }

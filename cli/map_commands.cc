@@ -220,7 +220,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   csv << "speed,step,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,walking_cost,walking_feasible,"
          "impulsive_running_cost,pendular_running_cost,pendular_running_angle,flat_walking_cost,analytic_"
          "cost,"
-         "analytic_label,status,max_violation,iterations,seconds\n";
+         "analytic_label,status,max_violation,iterations,seconds,observed_order\n";
   int agree = 0, converged = 0, disagree_inside = 0;
   double worst_linear = 0, worst_quadratic = 0;
   int compared = 0, within = 0;  // within: quadratic C_inf within kCostTolerance of the analytic optimum
@@ -239,7 +239,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
         << Num(a.pendular_running.cost) << "," << Num(a.pendular_running.angle) << ","
         << Num(a.flat_walking.cost) << "," << Num(a.pendular_running.cost) << "," << GaitLabelName(a.optimal)
         << "," << SolveStatusName(c.status) << "," << Num(c.max_violation) << "," << c.iterations << ","
-        << Num(c.seconds) << "\n";
+        << Num(c.seconds) << "," << Num(ok ? c.observed_order : std::nullopt) << "\n";
     converged += ok;
     if (ok && c.gait == a.optimal) {
       ++agree;

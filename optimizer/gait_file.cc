@@ -79,6 +79,7 @@ GaitFile MakeGaitFile(const OptimizeResult& result, json provenance) {
   g.cost = result.trajectory.cost;
   g.cost_extrapolated = result.cost_extrapolated;
   g.cost_extrapolated_quadratic = result.cost_extrapolated_quadratic;
+  g.observed_order = result.observed_order;
   g.max_violation = result.max_violation;
   g.trajectory = result.trajectory;
   g.features = result.features;
@@ -144,6 +145,7 @@ json GaitFileToJson(const GaitFile& g) {
       {"cost", g.cost},
       {"cost_extrapolated", OptionalNumber(g.cost_extrapolated)},
       {"cost_extrapolated_quadratic", OptionalNumber(g.cost_extrapolated_quadratic)},
+      {"observed_order", OptionalNumber(g.observed_order)},
       {"max_violation", g.max_violation},
       {"positive_work", t.positive_work},
       {"negative_work", t.negative_work},
@@ -206,6 +208,7 @@ GaitFile GaitFileFromJson(const json& j) {
   g.cost = Number(j, "cost");
   g.cost_extrapolated = OptionalNumberField(j, "cost_extrapolated");
   g.cost_extrapolated_quadratic = OptionalNumberField(j, "cost_extrapolated_quadratic");
+  if (j.contains("observed_order")) g.observed_order = OptionalNumberField(j, "observed_order");
   g.max_violation = Number(j, "max_violation");
   const std::vector<double> z = Numbers(j, "decision", "", DecisionLayout::size(g.problem.intervals));
   g.decision = Eigen::Map<const Eigen::VectorXd>(z.data(), z.size());

@@ -26,6 +26,7 @@ struct GaitFile {
   double cost = 0;  // exact C at the finest N
   std::optional<double> cost_extrapolated;
   std::optional<double> cost_extrapolated_quadratic;
+  std::optional<double> observed_order;  // p of C - C_inf ~ N^-p on the three finest grids
   double max_violation = 0;
   GaitTrajectory trajectory;
   GaitFeatures features;

@@ -271,6 +271,9 @@ struct OptimizeResult {
   double max_violation = 0;
   std::optional<double> cost_extrapolated;            // linear fit C = C_inf + a/N on the two finest
   std::optional<double> cost_extrapolated_quadratic;  // C = C_inf + a/N + b/N^2 on the three finest
+  // p of C = C_inf + a N^-p through the three finest grids: about 1 where the extrapolation in 1/N
+  // can be trusted (docs/transcription.md, "Extrapolation").
+  std::optional<double> observed_order;
   double seconds = 0;
 };
 
@@ -306,6 +309,12 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options);
 // Richardson extrapolation of C(N) to 1/N -> 0, fitting C_inf + sum_k a_k N^-k through the
 // last `order + 1` points (order 1: linear, 2: quadratic).
 double ExtrapolateCost(const std::vector<int>& intervals, const std::vector<double>& costs, int order);
+
+// Observed order of convergence through the last three points (N1 < N2 < N3): the p for which
+// C = C_inf + a N^-p fits them, the root of (N1^-p - N2^-p) / (N2^-p - N3^-p) = (C1 - C2) / (C2 - C3)
+// in [1/16, 16]. Empty where C(N) is not monotone on them, changes by less than 1e-9 (relative)
+// across them, or no such p exists.
+std::optional<double> ObservedOrder(const std::vector<int>& intervals, const std::vector<double>& costs);
 
 }  // namespace gaitopt
 

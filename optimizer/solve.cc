@@ -450,6 +450,29 @@ double ExtrapolateCost(const std::vector<int>& intervals, const std::vector<doub
   return a.fullPivLu().solve(b)[0];
 }
 
+std::optional<double> ObservedOrder(const std::vector<int>& intervals, const std::vector<double>& costs) {
+  if (intervals.size() != costs.size() || costs.size() < 3) {
+    throw std::invalid_argument("the observed order needs three grid sizes with a cost each");
+  }
+  const size_t last = costs.size() - 1;
+  const double n1 = intervals[last - 2], n2 = intervals[last - 1], n3 = intervals[last];
+  if (!(n1 < n2 && n2 < n3)) throw std::invalid_argument("the observed order needs increasing grid sizes");
+  // A series that no longer changes (impulsive running, converged at any N) has no order.
+  if (std::abs(costs[last - 2] - costs[last]) <= 1e-9 * std::abs(costs[last])) return std::nullopt;
+  const double ratio = (costs[last - 2] - costs[last - 1]) / (costs[last - 1] - costs[last]);
+  // g(p) = (N1^-p - N2^-p) / (N2^-p - N3^-p) increases with p; for a doubling g(p) = 2^p.
+  const auto g = [&](double p) {
+    return (std::pow(n1, -p) - std::pow(n2, -p)) / (std::pow(n2, -p) - std::pow(n3, -p));
+  };
+  double lo = 1.0 / 16, hi = 16.0;
+  if (!std::isfinite(ratio) || ratio < g(lo) || ratio > g(hi)) return std::nullopt;
+  for (int i = 0; i < 100 && hi - lo > 1e-12 * hi; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (g(mid) < ratio ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (options.intervals.empty()) throw std::invalid_argument("knots: at least one grid size is needed");
@@ -566,6 +589,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
       out.cost_extrapolated = ExtrapolateCost(converged_grids, converged_costs, 1);
     if (converged_grids.size() >= 3) {
       out.cost_extrapolated_quadratic = ExtrapolateCost(converged_grids, converged_costs, 2);
+      out.observed_order = ObservedOrder(converged_grids, converged_costs);
     }
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -56,6 +56,7 @@ json CellJson(const SweepCell& c) {
           {"cost", c.cost},
           {"cost_extrapolated", OptionalJson(c.cost_extrapolated)},
           {"cost_extrapolated_quadratic", OptionalJson(c.cost_extrapolated_quadratic)},
+          {"observed_order", OptionalJson(c.observed_order)},
           {"max_violation", c.max_violation},
           {"iterations", c.iterations},
           {"seconds", c.seconds},
@@ -74,6 +75,7 @@ SweepCell CellFrom(const json& j) {
   c.cost = j.at("cost").get<double>();
   c.cost_extrapolated = OptionalFrom(j.at("cost_extrapolated"));
   c.cost_extrapolated_quadratic = OptionalFrom(j.at("cost_extrapolated_quadratic"));
+  c.observed_order = OptionalFrom(j.value("observed_order", json()));
   c.max_violation = j.at("max_violation").get<double>();
   c.iterations = j.at("iterations").get<int>();
   c.seconds = j.at("seconds").get<double>();
@@ -193,6 +195,7 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
             cell.cost = r.trajectory.cost;
             cell.cost_extrapolated = r.cost_extrapolated;
             cell.cost_extrapolated_quadratic = r.cost_extrapolated_quadratic;
+            cell.observed_order = r.observed_order;
             cell.max_violation = r.max_violation;
             for (const SolveRecord& s : r.solves) cell.iterations += s.evaluations;
             cell.seconds = r.seconds;

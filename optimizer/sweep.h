@@ -34,6 +34,7 @@ struct SweepCell {
   double cost = 0;  // exact C at the finest N (meaningful only when converged)
   std::optional<double> cost_extrapolated;
   std::optional<double> cost_extrapolated_quadratic;
+  std::optional<double> observed_order;
   double max_violation = 0;
   int iterations = 0;  // objective evaluations, all solves of the cell
   double seconds = 0;

@@ -88,6 +88,24 @@ TEST(SolveTest, ExtrapolationIsExactOnPolynomialsInOneOverN) {
   EXPECT_THROW(ExtrapolateCost({8}, {0.1}, 1), std::invalid_argument);
 }
 
+TEST(SolveTest, ObservedOrderRecoversThePowerOfN) {
+  // C = C_inf + a N^-p on doubling and on uneven grids gives p back; a series that turns, or one
+  // that no longer changes, has none.
+  for (const std::vector<int>& n : {std::vector<int>{8, 16, 32}, std::vector<int>{10, 24, 40}}) {
+    for (double p : {0.5, 1.0, 2.0, 3.0}) {
+      std::vector<double> costs;
+      for (int k : n) costs.push_back(0.02 + 0.3 * std::pow(k, -p));
+      const std::optional<double> order = ObservedOrder(n, costs);
+      ASSERT_TRUE(order.has_value()) << "p = " << p;
+      EXPECT_NEAR(*order, p, 1e-9) << "p = " << p << ", N1 = " << n[0];
+    }
+  }
+  EXPECT_FALSE(ObservedOrder({8, 16, 32}, {0.03, 0.02, 0.025}).has_value());
+  EXPECT_FALSE(ObservedOrder({8, 16, 32}, {0.0278308, 0.0278308, 0.0278308}).has_value());
+  EXPECT_THROW(ObservedOrder({8, 16}, {0.1, 0.05}), std::invalid_argument);
+  EXPECT_THROW(ObservedOrder({16, 8, 32}, {0.1, 0.2, 0.05}), std::invalid_argument);
+}
+
 TEST(SolveTest, ResamplingKeepsThePiecewiseLinearForce) {
   GaitProblem coarse;
   coarse.intervals = 4;
