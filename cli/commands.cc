@@ -31,6 +31,8 @@ GaitProblem ProblemFrom(const OptimizeArgs& a) {
   p.force_max = a.force_max;
   p.force_min = a.force_min;
   p.min_stance = a.min_stance;
+  p.smoothing = a.smoothing;
+  p.smoothing_speed = a.smoothing_speed;
   try {
     for (int n : a.knots) {
       p.intervals = n;

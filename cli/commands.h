@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "optimizer/optimizer.h"
+
 namespace gaitopt::cli {
 
 // Exit statuses, stable for scripts.
@@ -35,8 +37,10 @@ struct OptimizeArgs {
   double force_max = 1000.0;
   double force_min = 0.0;
   double min_stance = 1e-3;
-  int max_evaluations = 0;  // per solve; 0: 300 + 40 N
-  std::string output;       // empty: no file
+  double smoothing = GaitProblem{}.smoothing;              // c of (T4), docs/transcription.md
+  double smoothing_speed = GaitProblem{}.smoothing_speed;  // V_s of (T4); 0: no speed factor
+  int max_evaluations = 0;                                 // per solve; 0: 300 + 40 N
+  std::string output;                                      // empty: no file
   bool quiet = false;
   bool simulate = false;  // replay the result in MuJoCo straight away
   std::string report;     // with simulate: write the replay report here
@@ -84,6 +88,8 @@ struct MapArgs {
   std::string curve_steps = "0.5,1.0";  // Fig. 4: cost against V at these D
   std::vector<int> knots = {8, 16, 32};
   int starts = 3;  // walking-, running- and pendular-like
+  double smoothing = GaitProblem{}.smoothing;
+  double smoothing_speed = GaitProblem{}.smoothing_speed;
   std::uint64_t seed = 1;
   int jobs = 0;  // 0: all cores
   std::string out_dir = "gaitopt-map";

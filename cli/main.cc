@@ -40,6 +40,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   optimize->add_option("--min-stance", opt.min_stance, "Lower bound epsilon on the stance time")
       ->capture_default_str();
+  optimize->add_option("--smoothing", opt.smoothing, "c of the smoothing width delta = c min(1, (V/V_s)^4) h")
+      ->capture_default_str();
+  optimize
+      ->add_option("--smoothing-speed", opt.smoothing_speed, "V_s of the smoothing width (0: delta = c h)")
+      ->capture_default_str();
   optimize
       ->add_option("--max-evaluations", opt.max_evaluations,
                    "Objective evaluations per solve (0: 300 + 40 N)")
@@ -106,6 +111,10 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--starts", map.starts, "Seeded starts on the coarsest grid of each cell")
       ->capture_default_str();
   map_cmd->add_option("--seed", map.seed, "Seed of the random starts")->capture_default_str();
+  map_cmd->add_option("--smoothing", map.smoothing, "c of the smoothing width delta = c min(1, (V/V_s)^4) h")
+      ->capture_default_str();
+  map_cmd->add_option("--smoothing-speed", map.smoothing_speed, "V_s of the smoothing width (0: delta = c h)")
+      ->capture_default_str();
   map_cmd->add_option("--jobs", map.jobs, "Worker threads (0: all cores)")->capture_default_str();
   map_cmd->add_option("--out", map.out_dir, "Output directory; an unfinished map there is resumed")
       ->capture_default_str();

@@ -170,6 +170,14 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     }
   }
   CheckSolveArgs(args.knots, args.starts);
+  GaitProblem base;
+  base.smoothing = args.smoothing;
+  base.smoothing_speed = args.smoothing_speed;
+  try {
+    ValidateProblem(base);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--") + e.what());
+  }
   const int jobs = Jobs(args.jobs);
   std::error_code ec;
   fs::create_directories(args.out_dir, ec);
@@ -181,6 +189,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   SweepSpec spec;
   spec.speeds = speeds;
   spec.steps = steps;
+  spec.base = base;
   spec.solve.intervals = args.knots;
   spec.solve.starts = args.starts;
   spec.solve.seed = args.seed;
@@ -312,24 +321,27 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
                                   : quadratic_errors.size() % 2
                                       ? quadratic_errors[middle]
                                       : 0.5 * (quadratic_errors[middle - 1] + quadratic_errors[middle]);
-  nlohmann::json summary = {{"cells", total},
-                            {"converged", converged},
-                            {"label_agreement", static_cast<double>(agree) / total},
-                            {"disagreements_not_next_to_boundary", disagree_inside},
-                            {"disagreements", disagreements},
-                            {"cost_cells_compared", compared},
-                            {"worst_relative_cost_error_linear", worst_linear},
-                            {"worst_relative_cost_error_quadratic", worst_quadratic},
-                            {"worst_cell_quadratic", worst_cell},
-                            {"median_relative_cost_error_quadratic",
-                             compared ? nlohmann::json(median_quadratic) : nlohmann::json(nullptr)},
-                            {"cost_cells_within_1e-3_quadratic", within},
-                            {"provenance", MakeProvenance(command_line, {{"speeds", speeds},
-                                                                         {"steps", steps},
-                                                                         {"curve_steps", curve_steps},
-                                                                         {"knots", args.knots},
-                                                                         {"starts", args.starts},
-                                                                         {"seed", args.seed}})}};
+  nlohmann::json summary = {
+      {"cells", total},
+      {"converged", converged},
+      {"label_agreement", static_cast<double>(agree) / total},
+      {"disagreements_not_next_to_boundary", disagree_inside},
+      {"disagreements", disagreements},
+      {"cost_cells_compared", compared},
+      {"worst_relative_cost_error_linear", worst_linear},
+      {"worst_relative_cost_error_quadratic", worst_quadratic},
+      {"worst_cell_quadratic", worst_cell},
+      {"median_relative_cost_error_quadratic",
+       compared ? nlohmann::json(median_quadratic) : nlohmann::json(nullptr)},
+      {"cost_cells_within_1e-3_quadratic", within},
+      {"provenance", MakeProvenance(command_line, {{"speeds", speeds},
+                                                   {"steps", steps},
+                                                   {"curve_steps", curve_steps},
+                                                   {"knots", args.knots},
+                                                   {"starts", args.starts},
+                                                   {"seed", args.seed},
+                                                   {"smoothing", args.smoothing},
+                                                   {"smoothing_speed", args.smoothing_speed}})}};
   WriteFileAtomically(path("summary.json"), summary.dump(1) + "\n");
   std::printf(
       "map: %d cells, %d converged; labels agree with the analytic map on %.1f%% (%d disagreements, %d "
