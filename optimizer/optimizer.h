@@ -205,7 +205,8 @@ enum class SolveStatus { kConverged, kInfeasible, kFailed };
 const char* SolveStatusName(SolveStatus status);
 std::optional<SolveStatus> ParseSolveStatus(const std::string& name);
 
-enum class StartKind { kWalking, kRunning, kPendular, kRandom, kWarm, kNeighbour };
+// kFinest: a coarser grid solved again from the finest grid's solution (Optimize).
+enum class StartKind { kWalking, kRunning, kPendular, kRandom, kWarm, kNeighbour, kFinest };
 const char* StartKindName(StartKind kind);
 
 // A start point z on some grid of N intervals and, where it comes from a known motion (a pendulum

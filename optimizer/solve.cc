@@ -104,6 +104,7 @@ const char* StartKindName(StartKind kind) {
     case StartKind::kPendular: return "pendular";
     case StartKind::kWarm: return "warm";
     case StartKind::kNeighbour: return "neighbour";
+    case StartKind::kFinest: return "finest";
   }
   return "random";
 }
@@ -450,6 +451,20 @@ double ExtrapolateCost(const std::vector<int>& intervals, const std::vector<doub
   return a.fullPivLu().solve(b)[0];
 }
 
+namespace {
+
+// Segments of multiple shooting on p's grid: of at most about one time unit sqrt(l_max/g), the
+// e-folding time of the pendulum, and at least options.shooting_segments; the smallest such
+// divisor of N.
+int ShootingSegments(const GaitProblem& p, const SolveOptions& options) {
+  const int n = p.intervals;
+  int segments = std::min(n, std::max(options.shooting_segments, static_cast<int>(std::ceil(p.step_time()))));
+  while (segments < n && n % segments != 0) ++segments;
+  return segments;
+}
+
+}  // namespace
+
 std::optional<double> ObservedOrder(const std::vector<int>& intervals, const std::vector<double>& costs) {
   if (intervals.size() != costs.size() || costs.size() < 3) {
     throw std::invalid_argument("the observed order needs three grid sizes with a cost each");
@@ -542,12 +557,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     int best = cheapest();
     // Every start that did not converge is tried again through multiple shooting, then single
     // shooting: a long stance over an inverted pendulum is an ill-conditioned single shot.
-    // Segments of at most about one time unit sqrt(l_max/g), the e-folding time of the pendulum, and
-    // at least options.shooting_segments: the smallest such divisor of N.
-    const int wanted =
-        std::min(n, std::max(options.shooting_segments, static_cast<int>(std::ceil(p.step_time()))));
-    int segments = wanted;
-    while (segments < n && n % segments != 0) ++segments;
+    const int segments = ShootingSegments(p, options);
     if (options.shooting_segments > 1) {
       for (size_t k = 0; k < starts.size(); ++k) {
         if (out.solves[first + k].status == SolveStatus::kConverged) continue;
@@ -563,6 +573,48 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
       converged_grids.push_back(n);
       converged_costs.push_back(out.solves[best].cost);
       previous_best = best;
+    }
+  }
+  // The extrapolation checks itself: where C(N) turns on the three finest grids, or its observed
+  // order (T8) is far from 1, a coarser grid may have ended in another local optimum than the
+  // finest, and the fit would mix two branches. Each coarser grid is then solved once more from the
+  // finest solution, resampled onto it, and keeps the cheaper optimum.
+  const bool finest_converged = !converged_grids.empty() && converged_grids.back() == grids.back();
+  if (finest_converged && converged_grids.size() >= 3) {
+    const std::optional<double> order = ObservedOrder(converged_grids, converged_costs);
+    const size_t last = converged_costs.size() - 1;
+    const bool flat =
+        std::abs(converged_costs[last - 2] - converged_costs[last]) <= 1e-9 * std::abs(converged_costs[last]);
+    if (!flat && (!order || *order < 0.5 || *order > 2.0)) {
+      const SolveRecord& finest = out.solves[out.best_per_grid.back()];
+      GaitProblem fine = base;
+      fine.intervals = grids.back();
+      const StartPoint from_finest = SolvedStart(fine, finest.z, finest.segment_starts);
+      for (size_t g = 0; g + 1 < grids.size(); ++g) {
+        GaitProblem p = base;
+        p.intervals = grids[g];
+        const StartPoint start = ResampleStart(from_finest, p);
+        SolveRecord r = SolveFrom(p, start.z, options);
+        if (r.status != SolveStatus::kConverged && options.shooting_segments > 1) {
+          r = SolveFromMultipleShooting(p, start, ShootingSegments(p, options), options);
+        }
+        r.start = StartKind::kFinest;
+        r.start_index = 0;
+        out.solves.push_back(std::move(r));
+        const int index = static_cast<int>(out.solves.size()) - 1;
+        const int best = out.best_per_grid[g];
+        if (out.solves[index].status == SolveStatus::kConverged &&
+            (best < 0 || out.solves[index].cost < out.solves[best].cost)) {
+          out.best_per_grid[g] = index;
+        }
+      }
+      converged_grids.clear();
+      converged_costs.clear();
+      for (size_t g = 0; g < grids.size(); ++g) {
+        if (out.best_per_grid[g] < 0) continue;
+        converged_grids.push_back(grids[g]);
+        converged_costs.push_back(out.solves[out.best_per_grid[g]].cost);
+      }
     }
   }
   // The finest grid decides the result.

@@ -37,8 +37,39 @@ TEST(SolveTest, SlowShortStepsWalkAndExtrapolateToTheCollisionalWalk) {
   // reaches 5e-4 here (README, "Convergence").
   EXPECT_NEAR(*r.cost_extrapolated_quadratic / analytic, 1.0, 1e-3);
   EXPECT_NEAR(*r.cost_extrapolated / analytic, 1.0, 2e-3);
-  // Finite N costs approach from above.
+  // Finite N costs approach from above, on the 1/N asymptote: no grid needed the consistency pass.
   EXPECT_GT(r.trajectory.cost, analytic);
+  ASSERT_TRUE(r.observed_order.has_value());
+  EXPECT_NEAR(*r.observed_order, 1.0, 0.1);
+  for (const SolveRecord& s : r.solves) EXPECT_NE(s.start, StartKind::kFinest);
+}
+
+TEST(SolveTest, ACoarseGridOnAnotherBranchIsSolvedAgainFromTheFinest) {
+  // At (0.1, 1.587), with the map's options (seeded starts on N = 8 only), the warm start leaves
+  // N = 16 in a dearer local optimum (C = 0.2955 between C(8) = 0.2966 and C(32) = 0.1908): the
+  // series turns, and the fit through it gave C_inf = 0.017 against the analytic 0.160. Solving
+  // the coarser grids again from the finest solution puts N = 16 on the finest's branch (0.2281).
+  // Should the warm start alone ever find that branch here, this test needs another such cell.
+  GaitProblem p;
+  p.speed = 0.1;
+  p.step_length = 1.5869565217391304;
+  SolveOptions o;
+  o.starts = 3;
+  o.starts_on_every_grid = false;
+  const OptimizeResult r = Optimize(p, o);
+  ASSERT_EQ(r.status, SolveStatus::kConverged);
+  EXPECT_TRUE(std::any_of(r.solves.begin(), r.solves.end(),
+                          [](const SolveRecord& s) { return s.start == StartKind::kFinest; }));
+  std::vector<double> costs;
+  for (int best : r.best_per_grid) {
+    ASSERT_GE(best, 0);
+    costs.push_back(r.solves[best].cost);
+  }
+  EXPECT_GT(costs[0] - costs[1], 0.25 * (costs[0] - costs[2]));  // a 1/N series falls by 2/3 of it
+  ASSERT_TRUE(r.observed_order.has_value());
+  EXPECT_NEAR(*r.observed_order, 1.0, 0.5);
+  const double analytic = OptimalPendularRun(p.speed, p.step_length).cost;
+  EXPECT_NEAR(*r.cost_extrapolated_quadratic / analytic, 1.0, 0.1);  // not asymptotic at V = 0.1
 }
 
 TEST(SolveTest, FastShortStepsRunImpulsively) {
