@@ -50,8 +50,8 @@ TEST_F(GaitFileTest, RoundTripIsLossless) {
 
 TEST_F(GaitFileTest, HasThePublicKeys) {
   const json j = Document();
-  for (const char* key : {"schema", "speed", "step", "gait", "cost", "cost_extrapolated", "status",
-                          "max_violation", "solves", "knots", "provenance"}) {
+  for (const char* key : {"schema", "speed", "step", "gait", "cost", "cost_extrapolated", "observed_order",
+                          "status", "max_violation", "solves", "knots", "provenance"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   for (const char* key : {"t", "x", "y", "xdot", "ydot", "F", "leg_length", "flight_time"}) {
