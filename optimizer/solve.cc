@@ -594,18 +594,20 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
         GaitProblem p = base;
         p.intervals = grids[g];
         const StartPoint start = ResampleStart(from_finest, p);
-        SolveRecord r = SolveFrom(p, start.z, options);
-        if (r.status != SolveStatus::kConverged && options.shooting_segments > 1) {
-          r = SolveFromMultipleShooting(p, start, ShootingSegments(p, options), options);
-        }
-        r.start = StartKind::kFinest;
-        r.start_index = 0;
-        out.solves.push_back(std::move(r));
-        const int index = static_cast<int>(out.solves.size()) - 1;
-        const int best = out.best_per_grid[g];
-        if (out.solves[index].status == SolveStatus::kConverged &&
-            (best < 0 || out.solves[index].cost < out.solves[best].cost)) {
-          out.best_per_grid[g] = index;
+        const auto keep = [&](SolveRecord r, int start_index) {
+          r.start = StartKind::kFinest;
+          r.start_index = start_index;
+          out.solves.push_back(std::move(r));
+          const int index = static_cast<int>(out.solves.size()) - 1;
+          const int best = out.best_per_grid[g];
+          if (out.solves[index].status == SolveStatus::kConverged &&
+              (best < 0 || out.solves[index].cost < out.solves[best].cost)) {
+            out.best_per_grid[g] = index;
+          }
+          return out.solves[index].status == SolveStatus::kConverged;
+        };
+        if (!keep(SolveFrom(p, start.z, options), 0) && options.shooting_segments > 1) {
+          keep(SolveFromMultipleShooting(p, start, ShootingSegments(p, options), options), 1);
         }
       }
       converged_grids.clear();

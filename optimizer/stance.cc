@@ -120,9 +120,20 @@ void IntegrateTo(const Rhs& rhs, State& y, double from, double to) {
   odeint::integrate_adaptive(stepper, rhs, y, from, to, std::min(kFirstStep, to - from));
 }
 
+// l'' = F - y/l + (|v|^2 - l'^2)/l: the radial component of the acceleration in eq. (1) plus the
+// centripetal term.
+double LegAcceleration(const ExactRhs& rhs, const ExactState& y, double sigma) {
+  const double l = std::hypot(y[0], y[1]);
+  const double leg_speed = LegSpeed(y);
+  const double force = rhs.force_a * (1.0 - sigma) + rhs.force_b * sigma;
+  return force - y[1] / l + (y[2] * y[2] + y[3] * y[3] - leg_speed * leg_speed) / l;
+}
+
 // Integrates [from, to] of one interval, on which F has the sign `force_sign` (it may vanish at an
-// end), so that the power F l' changes sign only where l' does: each step is split at a zero of l'
-// (TOMS 748 on a re-integration from the step start) and its pieces added to W+ or W-.
+// end), so that the power F l' changes sign only where l' does. Each step is split at the zeros of
+// l' inside it, located by TOMS 748 on a re-integration from the step start: one where l' changes
+// sign between the step ends; two where it keeps its sign at the ends but its extremum inside the
+// step (a zero of l'') lies across zero. The pieces go to W+ or W-.
 void IntegratePiece(const ExactRhs& rhs, int force_sign, double from, double to, ExactState& y,
                     ExactWork& work) {
   const auto add = [&work](double w, int sign) { (sign >= 0 ? work.positive : work.negative) += w; };
@@ -135,24 +146,47 @@ void IntegratePiece(const ExactRhs& rhs, int force_sign, double from, double to,
     const double sigma_start = sigma;
     if (stepper.try_step(rhs, y, sigma, dsigma) != odeint::success) continue;
     const double leg_speed_end = LegSpeed(y);
-    if (leg_speed * leg_speed_end < 0.0) {
-      // An error d sigma in the root changes the split by O(p' d sigma^2), so 40 bits are plenty.
-      const auto state_at = [&](double s) {
-        ExactState ys = start;
-        if (s > sigma_start) IntegrateTo(rhs, ys, sigma_start, s);
-        return ys;
-      };
-      const auto leg_speed_at = [&](double s) { return LegSpeed(state_at(s)); };
+    const auto state_at = [&](double s) {
+      ExactState ys = start;
+      if (s > sigma_start) IntegrateTo(rhs, ys, sigma_start, s);
+      return ys;
+    };
+    // An error d sigma in a root changes the split by O(p' d sigma^2), so 40 bits are plenty.
+    const auto root = [](const auto& f, double a, double b, double fa, double fb) {
       std::uintmax_t iterations = 60;
-      const auto bracket =
-          boost::math::tools::toms748_solve(leg_speed_at, sigma_start, sigma, leg_speed, leg_speed_end,
-                                            boost::math::tools::eps_tolerance<double>(40), iterations);
-      const double w_root = state_at(0.5 * (bracket.first + bracket.second))[4];
-      add(w_root - start[4], force_sign * Sign(leg_speed));
-      add(y[4] - w_root, force_sign * Sign(leg_speed_end));
+      const auto bracket = boost::math::tools::toms748_solve(
+          f, a, b, fa, fb, boost::math::tools::eps_tolerance<double>(40), iterations);
+      return 0.5 * (bracket.first + bracket.second);
+    };
+    const auto leg_speed_at = [&](double s) { return LegSpeed(state_at(s)); };
+    std::array<double, 2> zeros{};
+    std::array<int, 3> signs{};
+    int count = 0;
+    if (leg_speed * leg_speed_end < 0.0) {
+      zeros[count++] = root(leg_speed_at, sigma_start, sigma, leg_speed, leg_speed_end);
+      signs = {Sign(leg_speed), Sign(leg_speed_end), 0};
     } else {
-      add(y[4] - start[4], force_sign * Sign(leg_speed + leg_speed_end));
+      const int sign = Sign(leg_speed + leg_speed_end);
+      signs = {sign, -sign, sign};
+      const double acceleration = LegAcceleration(rhs, start, sigma_start);
+      const double acceleration_end = LegAcceleration(rhs, y, sigma);
+      if (acceleration * acceleration_end < 0.0) {
+        const auto acceleration_at = [&](double s) { return LegAcceleration(rhs, state_at(s), s); };
+        const double extremum = root(acceleration_at, sigma_start, sigma, acceleration, acceleration_end);
+        const double leg_speed_extremum = leg_speed_at(extremum);
+        if (leg_speed_extremum * sign < 0.0) {
+          zeros[count++] = root(leg_speed_at, sigma_start, extremum, leg_speed, leg_speed_extremum);
+          zeros[count++] = root(leg_speed_at, extremum, sigma, leg_speed_extremum, leg_speed_end);
+        }
+      }
     }
+    double w = start[4];
+    for (int i = 0; i < count; ++i) {
+      const double w_zero = state_at(zeros[i])[4];
+      add(w_zero - w, force_sign * signs[i]);
+      w = w_zero;
+    }
+    add(y[4] - w, force_sign * signs[count]);
     leg_speed = leg_speed_end;
   }
 }

@@ -68,30 +68,49 @@ TEST(StanceTest, VerticalBounceUnderLinearForceIsACubic) {
   }
 }
 
-TEST(StanceTest, WorkIsSplitWhereTheLegStartsToExtendBeforeTheForceVanishes) {
-  // A heel-strike spike: above the foot, F = F_0 (1 - t/h) falls to zero at the first knot while
-  // the leg, compressing at first, starts to extend inside the interval. With y' = v0 + (F_0 - 1) t
-  // - F_0 t^2 / (2h) the power F y' is a cubic in t, and W- and W+ are its integrals before and
-  // after the zero t_1 of y'. The power vanishes at the knot itself, so a split that only looks
-  // at the sign of the power at step ends sees no sign change and books all the work as negative.
-  const GaitProblem p = Problem(2);
-  const double force0 = 20.0, v0 = -0.6, stance_time = 0.2, h = stance_time / p.intervals;
-  const MassState s0{0.0, 0.95, 0.0, v0};
-  const GaitTrajectory g = EvaluateGait(p, Decision(p, s0, stance_time, {force0, 0.0, 0.0}));
-  // F y' = (f0 + f1 t)(c0 + c1 t + c2 t^2).
+// A vertical stance above the foot (x = 0) under F = F_0 (1 - t/h) on [0, h]: eq. (1) gives
+// y' = v0 + (F_0 - 1) t - F_0 t^2 / (2h), and l' = y', so the leg power F y' is a cubic in t.
+// Returns its integral from 0 to t.
+double VerticalWork(double force0, double v0, double h, double t) {
   const double f0 = force0, f1 = -force0 / h, c0 = v0, c1 = force0 - 1.0, c2 = -force0 / (2.0 * h);
   const double power[4] = {f0 * c0, f0 * c1 + f1 * c0, f0 * c2 + f1 * c1, f1 * c2};
-  const auto work_to = [&power](double t) {
-    double w = 0;
-    for (int k = 3; k >= 0; --k) w = (w + power[k] / (k + 1)) * t;
-    return w;
-  };
-  const double t1 = (-c1 + std::sqrt(c1 * c1 - 4.0 * c2 * c0)) / (2.0 * c2);
+  double w = 0;
+  for (int k = 3; k >= 0; --k) w = (w + power[k] / (k + 1)) * t;
+  return w;
+}
+
+TEST(StanceTest, WorkIsSplitWhereTheLegStartsToExtendBeforeTheForceVanishes) {
+  // A heel-strike spike falls to zero at the first knot while the leg, compressing at first,
+  // starts to extend inside the interval: W- and W+ are the integrals of the power before and after
+  // the zero t_1 of y'. The power vanishes at the knot itself, so a split that only looks at the
+  // sign of the power at step ends sees no sign change and books all the work as negative.
+  const GaitProblem p = Problem(2);
+  const double force0 = 20.0, v0 = -0.6, stance_time = 0.2, h = stance_time / p.intervals;
+  const GaitTrajectory g =
+      EvaluateGait(p, Decision(p, {0.0, 0.95, 0.0, v0}, stance_time, {force0, 0.0, 0.0}));
+  const double c1 = force0 - 1.0, c2 = -force0 / (2.0 * h);
+  const double t1 = (-c1 + std::sqrt(c1 * c1 - 4.0 * c2 * v0)) / (2.0 * c2);
   ASSERT_GT(t1, 0.0);
   ASSERT_LT(t1, h);
-  EXPECT_NEAR(g.negative_work, work_to(t1), kTolerance);
-  EXPECT_NEAR(g.positive_work, work_to(h) - work_to(t1), kTolerance);
+  EXPECT_NEAR(g.negative_work, VerticalWork(force0, v0, h, t1), kTolerance);
+  EXPECT_NEAR(g.positive_work, VerticalWork(force0, v0, h, h) - VerticalWork(force0, v0, h, t1), kTolerance);
   EXPECT_GT(g.positive_work, 1e-3);
+}
+
+TEST(StanceTest, WorkIsSplitAtBothZerosOfTheLegSpeedInsideOneStep) {
+  // y' = -(F_0 / 2h)(t - t_1)(t - t_2): the leg extends briefly between t_1 and t_2 and
+  // compresses on either side. The motion is a polynomial, so the stepper covers both zeros in one
+  // step, where l' has the same sign at both ends: only its extremum (l'' = 0) shows the excursion.
+  const GaitProblem p = Problem(2);
+  const double t1 = 0.0762, t2 = 0.0822, stance_time = 0.2, h = stance_time / p.intervals;
+  const double force0 = 1.0 / (1.0 - (t1 + t2) / (2.0 * h));
+  const double v0 = -force0 / (2.0 * h) * t1 * t2;
+  const GaitTrajectory g =
+      EvaluateGait(p, Decision(p, {0.0, 0.95, 0.0, v0}, stance_time, {force0, 0.0, 0.0}));
+  const double extension = VerticalWork(force0, v0, h, t2) - VerticalWork(force0, v0, h, t1);
+  ASSERT_GT(extension, 0.0);
+  EXPECT_NEAR(g.positive_work, extension, kTolerance);
+  EXPECT_NEAR(g.negative_work, VerticalWork(force0, v0, h, h) - extension, kTolerance);
 }
 
 TEST(StanceTest, NetLegWorkEqualsTheChangeInMechanicalEnergy) {
