@@ -273,7 +273,7 @@ struct OptimizeResult {
   std::optional<double> cost_extrapolated;            // linear fit C = C_inf + a/N on the two finest
   std::optional<double> cost_extrapolated_quadratic;  // C = C_inf + a/N + b/N^2 on the three finest
   // p of C = C_inf + a N^-p through the three finest grids: about 1 where the extrapolation in 1/N
-  // can be trusted (docs/transcription.md, "Extrapolation").
+  // can be trusted (docs/transcription.md, "Starts, grids and extrapolation", T8).
   std::optional<double> observed_order;
   double seconds = 0;
 };

@@ -463,6 +463,13 @@ int ShootingSegments(const GaitProblem& p, const SolveOptions& options) {
   return segments;
 }
 
+// The last three costs differ by less than 1e-9 (relative): a series that no longer changes
+// (impulsive running, exact at any N) has no order to observe.
+bool LastThreeAreFlat(const std::vector<double>& costs) {
+  const size_t last = costs.size() - 1;
+  return std::abs(costs[last - 2] - costs[last]) <= 1e-9 * std::abs(costs[last]);
+}
+
 }  // namespace
 
 std::optional<double> ObservedOrder(const std::vector<int>& intervals, const std::vector<double>& costs) {
@@ -472,8 +479,7 @@ std::optional<double> ObservedOrder(const std::vector<int>& intervals, const std
   const size_t last = costs.size() - 1;
   const double n1 = intervals[last - 2], n2 = intervals[last - 1], n3 = intervals[last];
   if (!(n1 < n2 && n2 < n3)) throw std::invalid_argument("the observed order needs increasing grid sizes");
-  // A series that no longer changes (impulsive running, converged at any N) has no order.
-  if (std::abs(costs[last - 2] - costs[last]) <= 1e-9 * std::abs(costs[last])) return std::nullopt;
+  if (LastThreeAreFlat(costs)) return std::nullopt;
   const double ratio = (costs[last - 2] - costs[last - 1]) / (costs[last - 1] - costs[last]);
   // g(p) = (N1^-p - N2^-p) / (N2^-p - N3^-p) increases with p; for a doubling g(p) = 2^p.
   const auto g = [&](double p) {
@@ -582,10 +588,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   const bool finest_converged = !converged_grids.empty() && converged_grids.back() == grids.back();
   if (finest_converged && converged_grids.size() >= 3) {
     const std::optional<double> order = ObservedOrder(converged_grids, converged_costs);
-    const size_t last = converged_costs.size() - 1;
-    const bool flat =
-        std::abs(converged_costs[last - 2] - converged_costs[last]) <= 1e-9 * std::abs(converged_costs[last]);
-    if (!flat && (!order || *order < 0.5 || *order > 2.0)) {
+    if (!LastThreeAreFlat(converged_costs) && (!order || *order < 0.5 || *order > 2.0)) {
       const SolveRecord& finest = out.solves[out.best_per_grid.back()];
       GaitProblem fine = base;
       fine.intervals = grids.back();
