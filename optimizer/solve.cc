@@ -581,14 +581,16 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
       previous_best = best;
     }
   }
-  // The extrapolation checks itself: where C(N) turns on the three finest grids, or its observed
-  // order (T8) is far from 1, a coarser grid may have ended in another local optimum than the
-  // finest, and the fit would mix two branches. Each coarser grid is then solved once more from the
-  // finest solution, resampled onto it, and keeps the cheaper optimum.
+  // The extrapolation checks itself: where C(N) turns on the three finest grids, or falls more
+  // slowly than N^-0.5 (observed order, T8), a coarser grid has most likely stayed above the
+  // finest's branch, and the fit would mix two branches. Each coarser grid is then solved once more
+  // from the finest solution, resampled onto it, and keeps the cheaper optimum. (An order above 2,
+  // a finest grid that hardly improved, is not mended here: from three costs it cannot be told from
+  // a coarse grid that found a cheaper branch.)
   const bool finest_converged = !converged_grids.empty() && converged_grids.back() == grids.back();
   if (finest_converged && converged_grids.size() >= 3) {
     const std::optional<double> order = ObservedOrder(converged_grids, converged_costs);
-    if (!LastThreeAreFlat(converged_costs) && (!order || *order < 0.5 || *order > 2.0)) {
+    if (!LastThreeAreFlat(converged_costs) && (!order || *order < 0.5)) {
       const SolveRecord& finest = out.solves[out.best_per_grid.back()];
       GaitProblem fine = base;
       fine.intervals = grids.back();
