@@ -56,6 +56,8 @@ nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o) {
   return {{"speed", p.speed},
           {"step", p.step_length},
           {"knots", o.intervals},
+          {"refine", o.refine_tol},
+          {"max_knots", o.max_intervals},
           {"starts", o.starts},
           {"seed", o.seed},
           {"force_max", p.force_max},
@@ -216,6 +218,13 @@ void CheckSolveArgs(const std::vector<int>& knots, int starts) {
   if (starts < 1) throw UsageError("--starts = " + std::to_string(starts) + ": must be at least 1");
 }
 
+void CheckRefineArgs(double refine, int max_knots) {
+  if (!(refine >= 0 && refine < 1))
+    throw UsageError("--refine = " + std::to_string(refine) + ": must be in [0, 1)");
+  if (max_knots < 2 || max_knots > 4096)
+    throw UsageError("--max-knots = " + std::to_string(max_knots) + ": must be in [2, 4096]");
+}
+
 int RunRender(const RenderArgs& args) {
   if (args.steps < 1 || args.steps > 1000) {
     throw UsageError("--steps = " + std::to_string(args.steps) + ": must be in [1, 1000]");
@@ -279,6 +288,7 @@ int RunSimulate(const SimulateArgs& args, const std::string& command_line) {
 
 int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
   CheckSolveArgs(args.knots, args.starts);
+  CheckRefineArgs(args.refine, args.max_knots);
   const GaitProblem problem = ProblemFrom(args);
   CheckWritable(args.output);
   if (!args.report.empty() && !args.simulate) throw UsageError("--report needs --simulate");
@@ -287,6 +297,8 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
   if (args.max_evaluations < 0) throw UsageError("--max-evaluations must be >= 0");
   SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
   options.max_evaluations = args.max_evaluations;
+  options.refine_tol = args.refine;
+  options.max_intervals = args.max_knots;
 
   const OptimizeResult result = Optimize(problem, options);
   if (!args.output.empty()) {

@@ -27,6 +27,8 @@ struct UsageError : std::runtime_error {
 void CheckWritable(const std::string& path);
 // Refuses grid sizes below 2 (or absurdly large) and fewer than one start.
 void CheckSolveArgs(const std::vector<int>& knots, int starts);
+// Refuses a refinement tolerance outside [0, 1) and a finest grid outside [2, 4096].
+void CheckRefineArgs(double refine, int max_knots);
 
 struct OptimizeArgs {
   double speed = 0;
@@ -40,6 +42,8 @@ struct OptimizeArgs {
   double smoothing = GaitProblem{}.smoothing;              // c of (T4), docs/transcription.md
   double smoothing_speed = GaitProblem{}.smoothing_speed;  // V_s of (T4); 0: no speed factor
   int max_evaluations = 0;                                 // per solve; 0: 300 + 40 N
+  double refine = 0;                                       // SolveOptions::refine_tol; 0: off
+  int max_knots = 64;                                      // SolveOptions::max_intervals
   std::string output;                                      // empty: no file
   bool quiet = false;
   bool simulate = false;  // replay the result in MuJoCo straight away
@@ -87,7 +91,9 @@ struct MapArgs {
   std::string steps = "0.1:1.9:24";
   std::string curve_steps = "0.5,1.0";  // Fig. 4: cost against V at these D
   std::vector<int> knots = {8, 16, 32};
-  int starts = 3;  // walking-, running- and pendular-like
+  int starts = 3;          // walking-, running- and pendular-like
+  double refine = 2.5e-4;  // SolveOptions::refine_tol; 0: the grids of --knots only
+  int max_knots = 64;      // SolveOptions::max_intervals
   double smoothing = GaitProblem{}.smoothing;
   double smoothing_speed = GaitProblem{}.smoothing_speed;
   std::uint64_t seed = 1;

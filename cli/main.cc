@@ -46,6 +46,12 @@ int main(int argc, char** argv) {
       ->add_option("--smoothing-speed", opt.smoothing_speed, "V_s of the smoothing width (0: delta = c h)")
       ->capture_default_str();
   optimize
+      ->add_option(
+          "--refine", opt.refine,
+          "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; 0: off)")
+      ->capture_default_str();
+  optimize->add_option("--max-knots", opt.max_knots, "Finest grid --refine may add")->capture_default_str();
+  optimize
       ->add_option("--max-evaluations", opt.max_evaluations,
                    "Objective evaluations per solve (0: 300 + 40 N)")
       ->capture_default_str();
@@ -111,6 +117,12 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--starts", map.starts, "Seeded starts on the coarsest grid of each cell")
       ->capture_default_str();
   map_cmd->add_option("--seed", map.seed, "Seed of the random starts")->capture_default_str();
+  map_cmd
+      ->add_option(
+          "--refine", map.refine,
+          "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; 0: off)")
+      ->capture_default_str();
+  map_cmd->add_option("--max-knots", map.max_knots, "Finest grid --refine may add")->capture_default_str();
   map_cmd->add_option("--smoothing", map.smoothing, "c of the smoothing width delta = c min(1, (V/V_s)^4) h")
       ->capture_default_str();
   map_cmd->add_option("--smoothing-speed", map.smoothing_speed, "V_s of the smoothing width (0: delta = c h)")

@@ -170,6 +170,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     }
   }
   CheckSolveArgs(args.knots, args.starts);
+  CheckRefineArgs(args.refine, args.max_knots);
   GaitProblem base;
   base.smoothing = args.smoothing;
   base.smoothing_speed = args.smoothing_speed;
@@ -194,6 +195,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   spec.solve.starts = args.starts;
   spec.solve.seed = args.seed;
   spec.solve.starts_on_every_grid = false;
+  spec.solve.refine_tol = args.refine;
+  spec.solve.max_intervals = args.max_knots;
   spec.jobs = jobs;
   spec.cells_path = path("cells.jsonl");
   std::vector<SweepCell> cells;
@@ -229,7 +232,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   csv << "speed,step,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,walking_cost,walking_feasible,"
          "impulsive_running_cost,pendular_running_cost,pendular_running_angle,flat_walking_cost,analytic_"
          "cost,"
-         "analytic_label,status,max_violation,iterations,seconds,observed_order\n";
+         "analytic_label,status,max_violation,iterations,seconds,observed_order,knots\n";
   int agree = 0, converged = 0, disagree_inside = 0;
   double worst_linear = 0, worst_quadratic = 0;
   int compared = 0, within = 0;  // within: quadratic C_inf within kCostTolerance of the analytic optimum
@@ -248,7 +251,9 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
         << Num(a.pendular_running.cost) << "," << Num(a.pendular_running.angle) << ","
         << Num(a.flat_walking.cost) << "," << Num(a.pendular_running.cost) << "," << GaitLabelName(a.optimal)
         << "," << SolveStatusName(c.status) << "," << Num(c.max_violation) << "," << c.iterations << ","
-        << Num(c.seconds) << "," << Num(ok ? c.observed_order : std::nullopt) << "\n";
+        << Num(c.seconds) << "," << Num(ok ? c.observed_order : std::nullopt) << ",";
+    for (size_t g = 0; g < c.knots.size(); ++g) csv << (g ? " " : "") << c.knots[g];
+    csv << "\n";
     converged += ok;
     if (ok && c.gait == a.optimal) {
       ++agree;
@@ -338,6 +343,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
                                                    {"steps", steps},
                                                    {"curve_steps", curve_steps},
                                                    {"knots", args.knots},
+                                                   {"refine", args.refine},
+                                                   {"max_knots", args.max_knots},
                                                    {"starts", args.starts},
                                                    {"seed", args.seed},
                                                    {"smoothing", args.smoothing},

@@ -216,6 +216,9 @@ const char* StartKindName(StartKind kind);
 struct StartPoint {
   Eigen::VectorXd z;
   std::vector<MassState> knot_states;  // N + 1 states, or empty
+  // A gait judged on its segment starts (SolveRecord::segment_starts): its single shot misses the
+  // tolerance, so Optimize solves from it by multiple shooting straight away.
+  bool single_shot_misses = false;
 };
 
 // Options of the multi-start, multi-grid solve.
@@ -230,6 +233,15 @@ struct SolveOptions {
   // Seeded starts on every grid (true), or on the coarsest only, the finer grids then starting from
   // the previous grid's best and the extra starts (a continuation in N, as the map uses).
   bool starts_on_every_grid = true;
+  // The force variables scaled to move the continuity residual as much as the states do (T10).
+  // Optimize sets it for the solves that continue from a solved gait, where it saves about half
+  // the iterations; from a guess, the unscaled problem picks its basin better.
+  bool equilibrate_forces = false;
+  // Refinement (docs/transcription.md, T9): while the linear and quadratic extrapolations of C
+  // disagree by more than refine_tol (relative), a grid twice the finest is added, started from
+  // the finest solution, up to max_intervals. 0: the grids of `intervals` only.
+  double refine_tol = 0;
+  int max_intervals = 64;
   // Further starts, e.g. a solved neighbour's, of any grid; resampled onto each grid.
   std::vector<StartPoint> extra_starts;
   // A start that does not converge is tried again through multiple shooting, then polished by the

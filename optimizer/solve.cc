@@ -24,15 +24,23 @@ double Uniform(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
+// NLopt's variables are x with z = scale * x (elementwise): the transcription sees z, NLopt the
+// chain-ruled gradients.
 struct Callbacks {
   Transcription* transcription;
+  Eigen::VectorXd scale;
+  Eigen::VectorXd z;  // z of the last evaluation, kept to avoid an allocation per call
   int evaluations = 0;
 
+  const TranscriptionValues& Eval(unsigned n, const double* x) {
+    z = scale.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(x, n));
+    return transcription->Evaluate(z);
+  }
   static double Objective(unsigned n, const double* x, double* grad, void* data) {
     auto* self = static_cast<Callbacks*>(data);
-    const TranscriptionValues& v = self->transcription->Evaluate(Eigen::Map<const Eigen::VectorXd>(x, n));
+    const TranscriptionValues& v = self->Eval(n, x);
     ++self->evaluations;
-    if (grad) Eigen::Map<Eigen::RowVectorXd>(grad, n) = v.cost_gradient;
+    if (grad) Eigen::Map<Eigen::RowVectorXd>(grad, n) = v.cost_gradient.cwiseProduct(self->scale.transpose());
     return v.cost;
   }
 
@@ -41,16 +49,16 @@ struct Callbacks {
 
   static void Equality(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
     auto* self = static_cast<Callbacks*>(data);
-    const TranscriptionValues& v = self->transcription->Evaluate(Eigen::Map<const Eigen::VectorXd>(x, n));
+    const TranscriptionValues& v = self->Eval(n, x);
     Eigen::Map<Eigen::VectorXd>(result, m) = v.equality;
-    if (grad) Eigen::Map<RowMajor>(grad, m, n) = v.equality_jacobian;
+    if (grad) Eigen::Map<RowMajor>(grad, m, n) = v.equality_jacobian * self->scale.asDiagonal();
   }
 
   static void Inequality(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
     auto* self = static_cast<Callbacks*>(data);
-    const TranscriptionValues& v = self->transcription->Evaluate(Eigen::Map<const Eigen::VectorXd>(x, n));
+    const TranscriptionValues& v = self->Eval(n, x);
     Eigen::Map<Eigen::VectorXd>(result, m) = v.inequality;
-    if (grad) Eigen::Map<RowMajor>(grad, m, n) = v.inequality_jacobian;
+    if (grad) Eigen::Map<RowMajor>(grad, m, n) = v.inequality_jacobian * self->scale.asDiagonal();
   }
 };
 
@@ -238,7 +246,7 @@ Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, con
 }
 
 StartPoint ResampleStart(const StartPoint& start, const GaitProblem& p) {
-  StartPoint out{ResampleDecision(start.z, p), {}};
+  StartPoint out{ResampleDecision(start.z, p), {}, start.single_shot_misses};
   if (start.knot_states.empty()) return out;
   const int from = static_cast<int>(start.z.size()) - 6;
   if (static_cast<int>(start.knot_states.size()) != from + 1)
@@ -271,7 +279,7 @@ StartPoint ResampleStart(const StartPoint& start, const GaitProblem& p) {
 
 StartPoint SolvedStart(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
                        const std::vector<MassState>& segment_starts) {
-  return {z, EvaluateGait(problem, z, segment_starts).knots};
+  return {z, EvaluateGait(problem, z, segment_starts).knots, !segment_starts.empty()};
 }
 
 namespace {
@@ -290,10 +298,24 @@ NlpOutcome RunSlsqp(Transcription& transcription, const Eigen::Ref<const Eigen::
   const GaitProblem& problem = transcription.problem();
   const Eigen::VectorXd lb = transcription.lower_bounds(), ub = transcription.upper_bounds();
   const int equalities = 4 * transcription.segments();
-  Callbacks callbacks{&transcription};
+  Callbacks callbacks{&transcription, Eigen::VectorXd::Ones(n), Eigen::VectorXd(n)};
+  if (options.equilibrate_forces) {
+    // F_k = s u_k with s = 1 / median_k |de/dF_k| at the start, e the continuity residual (T10).
+    Eigen::VectorXd start(n);
+    for (int i = 0; i < n; ++i) start[i] = std::clamp(x0[i], lb[i], ub[i]);
+    const Eigen::RowVectorXd norms = transcription.Evaluate(start).equality_jacobian.colwise().norm();
+    std::vector<double> force(norms.data() + L::kForce0, norms.data() + L::kForce0 + problem.intervals + 1);
+    std::nth_element(force.begin(), force.begin() + force.size() / 2, force.end());
+    const double median = force[force.size() / 2];
+    if (std::isfinite(median) && median > 0) {
+      callbacks.scale.segment(L::kForce0, problem.intervals + 1)
+          .setConstant(std::clamp(1.0 / median, 1e-3, 1e3));
+    }
+  }
+  const Eigen::VectorXd lbs = lb.cwiseQuotient(callbacks.scale), ubs = ub.cwiseQuotient(callbacks.scale);
   nlopt::opt opt(nlopt::LD_SLSQP, n);
-  opt.set_lower_bounds(std::vector<double>(lb.data(), lb.data() + n));
-  opt.set_upper_bounds(std::vector<double>(ub.data(), ub.data() + n));
+  opt.set_lower_bounds(std::vector<double>(lbs.data(), lbs.data() + n));
+  opt.set_upper_bounds(std::vector<double>(ubs.data(), ubs.data() + n));
   opt.set_min_objective(&Callbacks::Objective, &callbacks);
   opt.add_equality_mconstraint(&Callbacks::Equality, &callbacks, std::vector<double>(equalities, 1e-10));
   opt.add_inequality_mconstraint(&Callbacks::Inequality, &callbacks,
@@ -303,7 +325,7 @@ NlpOutcome RunSlsqp(Transcription& transcription, const Eigen::Ref<const Eigen::
   opt.set_maxeval(options.max_evaluations > 0 ? options.max_evaluations : 300 + 40 * problem.intervals);
 
   std::vector<double> x(n);
-  for (int i = 0; i < n; ++i) x[i] = std::clamp(x0[i], lb[i], ub[i]);
+  for (int i = 0; i < n; ++i) x[i] = std::clamp(x0[i] / callbacks.scale[i], lbs[i], ubs[i]);
   NlpOutcome out;
   double value = 0;
   try {
@@ -317,7 +339,7 @@ NlpOutcome RunSlsqp(Transcription& transcription, const Eigen::Ref<const Eigen::
     out.result = nlopt::FAILURE;
     out.result_name = std::string("exception: ") + e.what();
   }
-  out.x = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+  out.x = callbacks.scale.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(x.data(), n));
   out.evaluations = callbacks.evaluations;
   return out;
 }
@@ -472,6 +494,35 @@ bool LastThreeAreFlat(const std::vector<double>& costs) {
 
 }  // namespace
 
+namespace {
+
+// A solved gait of `problem` as a start. One that came through multiple shooting is solved from by
+// multiple shooting straight away: its single shot failed, and on another grid it would again,
+// after the whole evaluation budget.
+StartPoint FromSolve(const GaitProblem& problem, const SolveRecord& solve) {
+  StartPoint start = SolvedStart(problem, solve.z, solve.segment_starts);
+  start.single_shot_misses |= solve.segments > 1;
+  return start;
+}
+
+// Solves p from `start`, by multiple shooting where its single shot is known to miss, else by single
+// shooting and, failing that, multiple shooting; appends every solve to `solves`. True if the last
+// converged.
+bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kind,
+                    const SolveOptions& options, std::vector<SolveRecord>& solves) {
+  const bool shooting = options.shooting_segments > 1;
+  const auto record = [&](SolveRecord r, int start_index) {
+    r.start = kind;
+    r.start_index = start_index;
+    solves.push_back(std::move(r));
+    return solves.back().status == SolveStatus::kConverged;
+  };
+  if (!(start.single_shot_misses && shooting) && record(SolveFrom(p, start.z, options), 0)) return true;
+  return shooting && record(SolveFromMultipleShooting(p, start, ShootingSegments(p, options), options), 1);
+}
+
+}  // namespace
+
 std::optional<double> ObservedOrder(const std::vector<int>& intervals, const std::vector<double>& costs) {
   if (intervals.size() != costs.size() || costs.size() < 3) {
     throw std::invalid_argument("the observed order needs three grid sizes with a cost each");
@@ -508,6 +559,9 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     ValidateProblem(p);
   }
 
+  // The solves that continue from a solved gait of the same (V, D) on another grid.
+  SolveOptions continuation = options;
+  continuation.equilibrate_forces = true;
   OptimizeResult out;
   out.options = options;
   out.options.intervals = grids;
@@ -534,18 +588,25 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
       const SolveRecord& warm = out.solves[previous_best];
       GaitProblem coarser = p;
       coarser.intervals = warm.intervals;
-      starts.emplace_back(StartKind::kWarm,
-                          ResampleStart(SolvedStart(coarser, warm.z, warm.segment_starts), p));
+      starts.emplace_back(StartKind::kWarm, ResampleStart(FromSolve(coarser, warm), p));
     }
-    for (const StartPoint& extra : options.extra_starts) {
-      starts.emplace_back(StartKind::kNeighbour, ResampleStart(extra, p));
+    for (size_t k = 0; seeded && k < options.extra_starts.size(); ++k) {
+      starts.emplace_back(StartKind::kNeighbour, ResampleStart(options.extra_starts[k], p));
     }
     if (starts.empty()) starts.emplace_back(StartKind::kWalking, WalkingStart(p));
 
     const size_t first = out.solves.size();
     finest_first = first;
+    const int segments = ShootingSegments(p, options);
+    // A solved gait that was judged on its segment starts has a single shot that misses the
+    // tolerance; on a finer grid it would too, after the full evaluation budget.
+    const auto shoot_first = [&](const StartPoint& s) {
+      return s.single_shot_misses && options.shooting_segments > 1;
+    };
     for (size_t k = 0; k < starts.size(); ++k) {
-      SolveRecord r = SolveFrom(p, starts[k].second.z, options);
+      const StartPoint& s = starts[k].second;
+      const SolveOptions& o = starts[k].first == StartKind::kWarm ? continuation : options;
+      SolveRecord r = shoot_first(s) ? SolveFromMultipleShooting(p, s, segments, o) : SolveFrom(p, s.z, o);
       r.start = starts[k].first;
       r.start_index = static_cast<int>(k);
       out.solves.push_back(std::move(r));
@@ -563,11 +624,12 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     int best = cheapest();
     // Every start that did not converge is tried again through multiple shooting, then single
     // shooting: a long stance over an inverted pendulum is an ill-conditioned single shot.
-    const int segments = ShootingSegments(p, options);
     if (options.shooting_segments > 1) {
       for (size_t k = 0; k < starts.size(); ++k) {
-        if (out.solves[first + k].status == SolveStatus::kConverged) continue;
-        SolveRecord r = SolveFromMultipleShooting(p, starts[k].second, segments, options);
+        if (out.solves[first + k].status == SolveStatus::kConverged || shoot_first(starts[k].second))
+          continue;
+        const SolveOptions& o = starts[k].first == StartKind::kWarm ? continuation : options;
+        SolveRecord r = SolveFromMultipleShooting(p, starts[k].second, segments, o);
         r.start = starts[k].first;
         r.start_index = static_cast<int>(starts.size() + k);
         out.solves.push_back(std::move(r));
@@ -580,6 +642,25 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
       converged_costs.push_back(out.solves[best].cost);
       previous_best = best;
     }
+  }
+  // Refinement: a grid twice the finest, from the finest solution, while the two fits disagree.
+  // A refined grid that does not converge is recorded among the solves but not used.
+  while (options.refine_tol > 0 && converged_grids.size() >= 3 && converged_grids.back() == grids.back() &&
+         2 * grids.back() <= options.max_intervals) {
+    const double linear = ExtrapolateCost(converged_grids, converged_costs, 1);
+    const double quadratic = ExtrapolateCost(converged_grids, converged_costs, 2);
+    if (std::abs(quadratic - linear) <= options.refine_tol * std::abs(quadratic)) break;
+    const SolveRecord& finest = out.solves[out.best_per_grid.back()];
+    GaitProblem fine = base;
+    fine.intervals = grids.back();
+    GaitProblem p = base;
+    p.intervals = 2 * grids.back();
+    const StartPoint start = ResampleStart(FromSolve(fine, finest), p);
+    if (!SolveAndRecord(p, start, StartKind::kWarm, continuation, out.solves)) break;
+    grids.push_back(p.intervals);
+    out.best_per_grid.push_back(static_cast<int>(out.solves.size()) - 1);
+    converged_grids.push_back(p.intervals);
+    converged_costs.push_back(out.solves.back().cost);
   }
   // The extrapolation checks itself: where C(N) turns on the three finest grids, or falls more
   // slowly than N^-0.5 (observed order, T8), a coarser grid has most likely stayed above the
@@ -594,26 +675,15 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
       const SolveRecord& finest = out.solves[out.best_per_grid.back()];
       GaitProblem fine = base;
       fine.intervals = grids.back();
-      const StartPoint from_finest = SolvedStart(fine, finest.z, finest.segment_starts);
+      const StartPoint from_finest = FromSolve(fine, finest);
       for (size_t g = 0; g + 1 < grids.size(); ++g) {
         GaitProblem p = base;
         p.intervals = grids[g];
-        const StartPoint start = ResampleStart(from_finest, p);
-        const auto keep = [&](SolveRecord r, int start_index) {
-          r.start = StartKind::kFinest;
-          r.start_index = start_index;
-          out.solves.push_back(std::move(r));
-          const int index = static_cast<int>(out.solves.size()) - 1;
-          const int best = out.best_per_grid[g];
-          if (out.solves[index].status == SolveStatus::kConverged &&
-              (best < 0 || out.solves[index].cost < out.solves[best].cost)) {
-            out.best_per_grid[g] = index;
-          }
-          return out.solves[index].status == SolveStatus::kConverged;
-        };
-        if (!keep(SolveFrom(p, start.z, options), 0) && options.shooting_segments > 1) {
-          keep(SolveFromMultipleShooting(p, start, ShootingSegments(p, options), options), 1);
-        }
+        if (!SolveAndRecord(p, ResampleStart(from_finest, p), StartKind::kFinest, continuation, out.solves))
+          continue;
+        const int best = out.best_per_grid[g];
+        if (best < 0 || out.solves.back().cost < out.solves[best].cost)
+          out.best_per_grid[g] = static_cast<int>(out.solves.size()) - 1;
       }
       converged_grids.clear();
       converged_costs.clear();
@@ -624,6 +694,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
       }
     }
   }
+  out.options.intervals = grids;
   // The finest grid decides the result.
   int final_index = out.best_per_grid.back();
   if (final_index < 0) {

@@ -33,6 +33,8 @@ json Header(const SweepSpec& s) {
           {"starts", s.solve.starts},
           {"seed", s.solve.seed},
           {"starts_on_every_grid", s.solve.starts_on_every_grid},
+          {"refine_tol", s.solve.refine_tol},
+          {"max_intervals", s.solve.max_intervals},
           {"force_max", s.base.force_max},
           {"force_min", s.base.force_min},
           {"min_stance", s.base.min_stance},
@@ -57,6 +59,7 @@ json CellJson(const SweepCell& c) {
           {"cost_extrapolated", OptionalJson(c.cost_extrapolated)},
           {"cost_extrapolated_quadratic", OptionalJson(c.cost_extrapolated_quadratic)},
           {"observed_order", OptionalJson(c.observed_order)},
+          {"knots", c.knots},
           {"max_violation", c.max_violation},
           {"iterations", c.iterations},
           {"seconds", c.seconds},
@@ -76,6 +79,7 @@ SweepCell CellFrom(const json& j) {
   c.cost_extrapolated = OptionalFrom(j.at("cost_extrapolated"));
   c.cost_extrapolated_quadratic = OptionalFrom(j.at("cost_extrapolated_quadratic"));
   c.observed_order = OptionalFrom(j.value("observed_order", json()));
+  c.knots = j.at("knots").get<std::vector<int>>();
   c.max_violation = j.at("max_violation").get<double>();
   c.iterations = j.at("iterations").get<int>();
   c.seconds = j.at("seconds").get<double>();
@@ -196,6 +200,7 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
             cell.cost_extrapolated = r.cost_extrapolated;
             cell.cost_extrapolated_quadratic = r.cost_extrapolated_quadratic;
             cell.observed_order = r.observed_order;
+            cell.knots = r.options.intervals;
             cell.max_violation = r.max_violation;
             for (const SolveRecord& s : r.solves) cell.iterations += s.evaluations;
             cell.seconds = r.seconds;

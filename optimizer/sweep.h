@@ -35,6 +35,7 @@ struct SweepCell {
   std::optional<double> cost_extrapolated;
   std::optional<double> cost_extrapolated_quadratic;
   std::optional<double> observed_order;
+  std::vector<int> knots;  // the grids solved: the sweep's, and any added by refinement
   double max_violation = 0;
   int iterations = 0;  // objective evaluations, all solves of the cell
   double seconds = 0;

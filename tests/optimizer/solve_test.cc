@@ -44,12 +44,12 @@ TEST(SolveTest, SlowShortStepsWalkAndExtrapolateToTheCollisionalWalk) {
   for (const SolveRecord& s : r.solves) EXPECT_NE(s.start, StartKind::kFinest);
 }
 
-TEST(SolveTest, ACoarseGridOnAnotherBranchIsSolvedAgainFromTheFinest) {
-  // At (0.1, 1.587), with the map's options (seeded starts on N = 8 only), the warm start leaves
-  // N = 16 in a dearer local optimum (C = 0.2955 between C(8) = 0.2966 and C(32) = 0.1908): the
-  // series turns, and the fit through it gave C_inf = 0.017 against the analytic 0.160. Solving
-  // the coarser grids again from the finest solution puts N = 16 on the finest's branch (0.2281).
-  // Should the warm start alone ever find that branch here, this test needs another such cell.
+TEST(SolveTest, TheSlowLongStepCornerStaysOnOneBranchAcrossGrids) {
+  // At (0.1, 1.587), with the map's options (seeded starts on N = 8 only), a single-shooting warm
+  // start once left N = 16 in a dearer local optimum (C = 0.2955 between C(8) = 0.2966 and
+  // C(32) = 0.1908), and the fit through it gave C_inf = 0.017 against the analytic 0.160. The
+  // N = 8 optimum came through multiple shooting, so the warm start now goes there first and finds
+  // the finest's branch, C(16) = 0.2281 (docs/transcription.md, "Multiple shooting").
   GaitProblem p;
   p.speed = 0.1;
   p.step_length = 1.5869565217391304;
@@ -58,18 +58,102 @@ TEST(SolveTest, ACoarseGridOnAnotherBranchIsSolvedAgainFromTheFinest) {
   o.starts_on_every_grid = false;
   const OptimizeResult r = Optimize(p, o);
   ASSERT_EQ(r.status, SolveStatus::kConverged);
-  EXPECT_TRUE(std::any_of(r.solves.begin(), r.solves.end(),
-                          [](const SolveRecord& s) { return s.start == StartKind::kFinest; }));
   std::vector<double> costs;
   for (int best : r.best_per_grid) {
     ASSERT_GE(best, 0);
     costs.push_back(r.solves[best].cost);
   }
+  EXPECT_NEAR(costs[1], 0.2281, 1e-3);
   EXPECT_GT(costs[0] - costs[1], 0.25 * (costs[0] - costs[2]));  // a 1/N series falls by 2/3 of it
   ASSERT_TRUE(r.observed_order.has_value());
   EXPECT_NEAR(*r.observed_order, 1.0, 0.5);
   const double analytic = OptimalPendularRun(p.speed, p.step_length).cost;
   EXPECT_NEAR(*r.cost_extrapolated_quadratic / analytic, 1.0, 0.1);  // not asymptotic at V = 0.1
+}
+
+OptimizeResult SolveLikeTheMap(double speed, double step, double refine_tol) {
+  GaitProblem p;
+  p.speed = speed;
+  p.step_length = step;
+  SolveOptions o;
+  o.starts = 3;
+  o.starts_on_every_grid = false;
+  o.refine_tol = refine_tol;
+  return Optimize(p, o);
+}
+
+TEST(SolveTest, RefinementAddsAGridWhereTheTwoFitsDisagreeAndMeetsTheAnalyticCost) {
+  // (0.348, 0.804), walking: through N = 8, 16, 32 the linear and quadratic C_inf differ by 3.4e-3
+  // and the quadratic is 1.1e-3 low; with N = 64 added it is within 1.1e-4 (docs/transcription.md, T9).
+  const double speed = 0.34782608695652173, step = 0.80434782608695654;
+  const double analytic = InvertedPendulumWalk(speed, step).cost;
+  const OptimizeResult plain = SolveLikeTheMap(speed, step, 0);
+  const OptimizeResult refined = SolveLikeTheMap(speed, step, 2.5e-4);
+  ASSERT_EQ(plain.status, SolveStatus::kConverged);
+  ASSERT_EQ(refined.status, SolveStatus::kConverged);
+  EXPECT_EQ(plain.options.intervals, (std::vector<int>{8, 16, 32}));
+  EXPECT_EQ(refined.options.intervals, (std::vector<int>{8, 16, 32, 64}));
+  EXPECT_EQ(refined.problem.intervals, 64);
+  EXPECT_EQ(refined.best_per_grid.size(), 4u);
+  EXPECT_GT(std::abs(*plain.cost_extrapolated_quadratic / analytic - 1), 1e-3);
+  EXPECT_NEAR(*refined.cost_extrapolated_quadratic / analytic, 1.0, 3e-4);
+  // The grids it shares with the plain solve are the same solves.
+  for (size_t g = 0; g < 3; ++g) {
+    EXPECT_EQ(refined.solves[refined.best_per_grid[g]].cost, plain.solves[plain.best_per_grid[g]].cost);
+  }
+}
+
+TEST(SolveTest, RefinementStopsAtTheFinestGridAllowed) {
+  GaitProblem p;
+  p.speed = 0.34782608695652173;
+  p.step_length = 0.80434782608695654;
+  SolveOptions o;
+  o.starts = 1;
+  o.starts_on_every_grid = false;
+  o.intervals = {4, 8, 16};
+  o.refine_tol = 1e-12;  // never met
+  o.max_intervals = 32;
+  const OptimizeResult r = Optimize(p, o);
+  ASSERT_EQ(r.status, SolveStatus::kConverged);
+  EXPECT_EQ(r.options.intervals, (std::vector<int>{4, 8, 16, 32}));
+}
+
+TEST(SolveTest, EquilibratedForcesReachTheSameOptimum) {
+  // The scaling of the force variables (T10) changes SLSQP's path, not the problem: from the same
+  // warm start both end at the same optimum.
+  GaitProblem p;
+  p.speed = 0.7;
+  p.step_length = 1.0;
+  p.intervals = 16;
+  SolveOptions o;
+  const SolveRecord coarse = SolveFrom(p, PendularStart(p).z, o);
+  ASSERT_EQ(coarse.status, SolveStatus::kConverged);
+  GaitProblem fine = p;
+  fine.intervals = 32;
+  const Eigen::VectorXd start = ResampleDecision(coarse.z, fine);
+  const SolveRecord plain = SolveFrom(fine, start, o);
+  o.equilibrate_forces = true;
+  const SolveRecord scaled = SolveFrom(fine, start, o);
+  ASSERT_EQ(plain.status, SolveStatus::kConverged);
+  ASSERT_EQ(scaled.status, SolveStatus::kConverged);
+  // SLSQP's ftol stop bounds the last step, not the distance to the optimum: 2.4e-7 apart here.
+  EXPECT_NEAR(scaled.cost / plain.cost, 1.0, 1e-6);
+  EXPECT_LT(scaled.max_violation, 1e-9);
+  EXPECT_NEAR((scaled.z - plain.z).lpNorm<Eigen::Infinity>(), 0.0, 1e-3 * plain.z.lpNorm<Eigen::Infinity>());
+}
+
+TEST(SolveTest, AStartFromAGaitJudgedOnItsSegmentStartsKeepsThatThroughResampling) {
+  GaitProblem p;
+  p.speed = 0.5;
+  p.step_length = 0.5;
+  p.intervals = 8;
+  const StartPoint arc = WalkingStart(p);
+  EXPECT_FALSE(SolvedStart(p, arc.z).single_shot_misses);
+  const StartPoint judged = SolvedStart(p, arc.z, {arc.knot_states[4]});
+  GaitProblem fine = p;
+  fine.intervals = 16;
+  EXPECT_TRUE(judged.single_shot_misses);
+  EXPECT_TRUE(ResampleStart(judged, fine).single_shot_misses);
 }
 
 TEST(SolveTest, FastShortStepsRunImpulsively) {
