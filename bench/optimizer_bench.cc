@@ -41,6 +41,28 @@ void BM_SolvePendular(benchmark::State& state) {
 }
 BENCHMARK(BM_SolvePendular)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
+// A continuation solve, as on the map's finer grids: N = 64 from the resampled N = 32 optimum of
+// the walk at (0.348, 0.804), with the force variables as they are (0) or equilibrated (1, T10).
+void BM_WarmSolve(benchmark::State& state) {
+  GaitProblem p = Walking(32);
+  p.speed = 0.34782608695652173;
+  p.step_length = 0.80434782608695654;
+  SolveOptions options;
+  const SolveRecord coarse = SolveFrom(p, WalkingStart(p).z, options);
+  GaitProblem fine = p;
+  fine.intervals = 64;
+  const Eigen::VectorXd z0 = ResampleDecision(coarse.z, fine);
+  options.equilibrate_forces = state.range(0) != 0;
+  int evaluations = 0;
+  for (auto _ : state) {
+    const SolveRecord r = SolveFrom(fine, z0, options);
+    if (r.status != SolveStatus::kConverged) state.SkipWithError("solve did not converge");
+    evaluations = r.evaluations;
+  }
+  state.counters["evaluations"] = evaluations;
+}
+BENCHMARK(BM_WarmSolve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 // Cost, constraints and their full Jacobian at a fresh point (cache defeated), N = 32.
 void BM_Gradient(benchmark::State& state) {
   const GaitProblem p = Walking(static_cast<int>(state.range(0)));

@@ -643,13 +643,19 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
       previous_best = best;
     }
   }
-  // Refinement: a grid twice the finest, from the finest solution, while the two fits disagree.
+  // Refinement (T9): a grid twice the finest, from the finest solution, while the two fits disagree.
   // A refined grid that does not converge is recorded among the solves but not used.
   while (options.refine_tol > 0 && converged_grids.size() >= 3 && converged_grids.back() == grids.back() &&
          2 * grids.back() <= options.max_intervals) {
     const double linear = ExtrapolateCost(converged_grids, converged_costs, 1);
     const double quadratic = ExtrapolateCost(converged_grids, converged_costs, 2);
-    if (std::abs(quadratic - linear) <= options.refine_tol * std::abs(quadratic)) break;
+    // Also where the finest grid is still half again above the limit: there the three grids can
+    // happen to lie on one power of N that the finer grids leave, and the fits agree by chance
+    // (at (0.18, 0.33) to 1e-5, both 2e-3 low).
+    const double excess = converged_costs.back() - quadratic;
+    if (std::abs(quadratic - linear) <= options.refine_tol * std::abs(quadratic) &&
+        excess <= 0.5 * std::abs(quadratic))
+      break;
     const SolveRecord& finest = out.solves[out.best_per_grid.back()];
     GaitProblem fine = base;
     fine.intervals = grids.back();
@@ -662,16 +668,16 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     converged_grids.push_back(p.intervals);
     converged_costs.push_back(out.solves.back().cost);
   }
-  // The extrapolation checks itself: where C(N) turns on the three finest grids, or falls more
-  // slowly than N^-0.5 (observed order, T8), a coarser grid has most likely stayed above the
-  // finest's branch, and the fit would mix two branches. Each coarser grid is then solved once more
-  // from the finest solution, resampled onto it, and keeps the cheaper optimum. (An order above 2,
-  // a finest grid that hardly improved, is not mended here: from three costs it cannot be told from
-  // a coarse grid that found a cheaper branch.)
+  // The extrapolation checks itself: where C(N) turns on the three finest grids, or its observed
+  // order (T8) is below 0.5 or above 2, a coarser grid has most likely stayed above the finest's
+  // branch, and the fit would mix two branches. Each coarser grid is then solved once more from the
+  // finest solution, resampled onto it, and keeps the cheaper optimum. (Where instead the finest
+  // grid is stuck, or the order is genuine, as for short impulsive runs, nothing cheaper is found
+  // and nothing changes.)
   const bool finest_converged = !converged_grids.empty() && converged_grids.back() == grids.back();
   if (finest_converged && converged_grids.size() >= 3) {
     const std::optional<double> order = ObservedOrder(converged_grids, converged_costs);
-    if (!LastThreeAreFlat(converged_costs) && (!order || *order < 0.5)) {
+    if (!LastThreeAreFlat(converged_costs) && (!order || *order < 0.5 || *order > 2)) {
       const SolveRecord& finest = out.solves[out.best_per_grid.back()];
       GaitProblem fine = base;
       fine.intervals = grids.back();
