@@ -219,8 +219,11 @@ void CheckSolveArgs(const std::vector<int>& knots, int starts) {
 }
 
 void CheckRefineArgs(double refine, int max_knots) {
-  if (!(refine >= 0 && refine < 1))
-    throw UsageError("--refine = " + std::to_string(refine) + ": must be in [0, 1)");
+  if (!(refine >= 0 && refine < 1)) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", refine);
+    throw UsageError(std::string("--refine = ") + value + ": must be in [0, 1)");
+  }
   if (max_knots < 2 || max_knots > 4096)
     throw UsageError("--max-knots = " + std::to_string(max_knots) + ": must be in [2, 4096]");
 }

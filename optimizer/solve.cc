@@ -505,10 +505,12 @@ StartPoint FromSolve(const GaitProblem& problem, const SolveRecord& solve) {
   return start;
 }
 
-// Solves p from `start`, by multiple shooting where its single shot is known to miss, else by single
-// shooting and, failing that, multiple shooting; appends every solve to `solves`. True if the last
-// converged.
-bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kind,
+// Solves p from `start` by the paper's single shooting and, where that does not converge, again
+// through multiple shooting (a long stance over an inverted pendulum is an ill-conditioned single
+// shot); by multiple shooting straight away where the start's single shot is known to miss.
+// Appends every solve to `solves`, the single shot as `index`, the multiple shooting as
+// `retry_index`. True if the last converged.
+bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kind, int index, int retry_index,
                     const SolveOptions& options, std::vector<SolveRecord>& solves) {
   const bool shooting = options.shooting_segments > 1;
   const auto record = [&](SolveRecord r, int start_index) {
@@ -517,8 +519,9 @@ bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kin
     solves.push_back(std::move(r));
     return solves.back().status == SolveStatus::kConverged;
   };
-  if (!(start.single_shot_misses && shooting) && record(SolveFrom(p, start.z, options), 0)) return true;
-  return shooting && record(SolveFromMultipleShooting(p, start, ShootingSegments(p, options), options), 1);
+  if (!(start.single_shot_misses && shooting) && record(SolveFrom(p, start.z, options), index)) return true;
+  return shooting &&
+         record(SolveFromMultipleShooting(p, start, ShootingSegments(p, options), options), retry_index);
 }
 
 }  // namespace
@@ -597,44 +600,17 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
 
     const size_t first = out.solves.size();
     finest_first = first;
-    const int segments = ShootingSegments(p, options);
-    // A solved gait that was judged on its segment starts has a single shot that misses the
-    // tolerance; on a finer grid it would too, after the full evaluation budget.
-    const auto shoot_first = [&](const StartPoint& s) {
-      return s.single_shot_misses && options.shooting_segments > 1;
-    };
     for (size_t k = 0; k < starts.size(); ++k) {
-      const StartPoint& s = starts[k].second;
       const SolveOptions& o = starts[k].first == StartKind::kWarm ? continuation : options;
-      SolveRecord r = shoot_first(s) ? SolveFromMultipleShooting(p, s, segments, o) : SolveFrom(p, s.z, o);
-      r.start = starts[k].first;
-      r.start_index = static_cast<int>(k);
-      out.solves.push_back(std::move(r));
+      SolveAndRecord(p, starts[k].second, starts[k].first, static_cast<int>(k),
+                     static_cast<int>(starts.size() + k), o, out.solves);
     }
-    // Best: the cheapest converged solve; failing that, the least infeasible one.
-    const auto cheapest = [&] {
-      int best = -1;
-      for (size_t i = first; i < out.solves.size(); ++i) {
-        const SolveRecord& r = out.solves[i];
-        if (r.status != SolveStatus::kConverged) continue;
-        if (best < 0 || r.cost < out.solves[best].cost) best = static_cast<int>(i);
-      }
-      return best;
-    };
-    int best = cheapest();
-    // Every start that did not converge is tried again through multiple shooting, then single
-    // shooting: a long stance over an inverted pendulum is an ill-conditioned single shot.
-    if (options.shooting_segments > 1) {
-      for (size_t k = 0; k < starts.size(); ++k) {
-        if (out.solves[first + k].status == SolveStatus::kConverged || shoot_first(starts[k].second))
-          continue;
-        const SolveOptions& o = starts[k].first == StartKind::kWarm ? continuation : options;
-        SolveRecord r = SolveFromMultipleShooting(p, starts[k].second, segments, o);
-        r.start = starts[k].first;
-        r.start_index = static_cast<int>(starts.size() + k);
-        out.solves.push_back(std::move(r));
-      }
-      best = cheapest();
+    // Best: the cheapest converged solve.
+    int best = -1;
+    for (size_t i = first; i < out.solves.size(); ++i) {
+      const SolveRecord& r = out.solves[i];
+      if (r.status != SolveStatus::kConverged) continue;
+      if (best < 0 || r.cost < out.solves[best].cost) best = static_cast<int>(i);
     }
     out.best_per_grid.push_back(best);
     if (best >= 0) {
@@ -662,7 +638,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     GaitProblem p = base;
     p.intervals = 2 * grids.back();
     const StartPoint start = ResampleStart(FromSolve(fine, finest), p);
-    if (!SolveAndRecord(p, start, StartKind::kWarm, continuation, out.solves)) break;
+    if (!SolveAndRecord(p, start, StartKind::kWarm, 0, 1, continuation, out.solves)) break;
     grids.push_back(p.intervals);
     out.best_per_grid.push_back(static_cast<int>(out.solves.size()) - 1);
     converged_grids.push_back(p.intervals);
@@ -685,7 +661,8 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
       for (size_t g = 0; g + 1 < grids.size(); ++g) {
         GaitProblem p = base;
         p.intervals = grids[g];
-        if (!SolveAndRecord(p, ResampleStart(from_finest, p), StartKind::kFinest, continuation, out.solves))
+        if (!SolveAndRecord(p, ResampleStart(from_finest, p), StartKind::kFinest, 0, 1, continuation,
+                            out.solves))
           continue;
         const int best = out.best_per_grid[g];
         if (best < 0 || out.solves.back().cost < out.solves[best].cost)

@@ -85,6 +85,11 @@ gaitopt_cli_test(map_not_a_number 2 "'fast' is not a finite number" map --speeds
 gaitopt_cli_test(map_bad_range_form 2 "not start:stop:count" map --speeds 0.1:1 --out m)
 gaitopt_cli_test(map_step_out_of_range 2 "step 2.5 must lie in" map --steps 0.5,2.5 --out m)
 gaitopt_cli_test(map_smoothing_not_finite 2 "smoothing = nan" map --smoothing nan --out m)
+gaitopt_cli_test(map_bad_refine 2 "--refine = -1: must be in" map --refine -1 --out m)
+gaitopt_cli_test(map_bad_max_knots 2 "--max-knots = 1: must be in" map --max-knots 1 --out m)
+# Refinement through the CLI: a tolerance never met adds grids up to --max-knots.
+gaitopt_cli_test(optimize_refine 0 "N = 32 .finest."
+                 optimize --speed 0.5 --step 0.5 --knots 4,8,16 --starts 1 --refine 1e-12 --max-knots 32)
 gaitopt_cli_test(boundaries_bad 2 "count '0'" boundaries --steps 0.5:1:0 -o b.csv)
 add_test(NAME cli.map_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map_resume_test.sh $<TARGET_FILE:gaitopt>
                                           ${CMAKE_CURRENT_BINARY_DIR}/map_resume)
