@@ -103,6 +103,26 @@ TEST(SolveTest, RefinementAddsAGridWhereTheTwoFitsDisagreeAndMeetsTheAnalyticCos
   }
 }
 
+TEST(SolveTest, ACoarseGridLeftOnADearerBranchIsSolvedAgainFromTheFinest) {
+  // (0.93, 1.59), pendular running, with the map's options: the warm start leaves N = 16 at the
+  // N = 8 cost (0.187450), above the finest's branch; the observed order of 16, 32, 64 is 2.6 and
+  // the quadratic C_inf +3.9e-3 high. Solved again from the finest solution, N = 16 finds 0.185291
+  // and C_inf is within 1e-5. Should the warm start alone ever find that branch here, this test
+  // needs another such cell.
+  const double speed = 0.92608695652173911, step = 1.5869565217391304;
+  const OptimizeResult r = SolveLikeTheMap(speed, step, 2.5e-4);
+  ASSERT_EQ(r.status, SolveStatus::kConverged);
+  EXPECT_TRUE(std::any_of(r.solves.begin(), r.solves.end(),
+                          [](const SolveRecord& s) { return s.start == StartKind::kFinest; }));
+  ASSERT_EQ(r.best_per_grid.size(), 4u);
+  const SolveRecord& sixteen = r.solves[r.best_per_grid[1]];
+  EXPECT_EQ(sixteen.start, StartKind::kFinest);
+  EXPECT_NEAR(sixteen.cost, 0.185291, 1e-5);
+  ASSERT_TRUE(r.observed_order.has_value());
+  EXPECT_NEAR(*r.observed_order, 1.0, 0.2);
+  EXPECT_NEAR(*r.cost_extrapolated_quadratic / OptimalPendularRun(speed, step).cost, 1.0, 1e-4);
+}
+
 TEST(SolveTest, RefinementStopsAtTheFinestGridAllowed) {
   GaitProblem p;
   p.speed = 0.34782608695652173;
