@@ -15,11 +15,9 @@ GaitProblem Walking(int intervals) {
   return p;
 }
 
-// One solve from the walking-like start at (V, D) = (0.5, 0.5).
-void BM_SolveWalking(benchmark::State& state) {
-  const GaitProblem p = Walking(static_cast<int>(state.range(0)));
-  const Eigen::VectorXd z0 = WalkingStart(p).z;
-  const SolveOptions options;
+// Times SolveFrom(p, z0, options), and counts its objective evaluations.
+void TimeSolves(benchmark::State& state, const GaitProblem& p, const Eigen::VectorXd& z0,
+                const SolveOptions& options) {
   int evaluations = 0;
   for (auto _ : state) {
     const SolveRecord r = SolveFrom(p, z0, options);
@@ -27,6 +25,12 @@ void BM_SolveWalking(benchmark::State& state) {
     evaluations = r.evaluations;
   }
   state.counters["evaluations"] = evaluations;
+}
+
+// One solve from the walking-like start at (V, D) = (0.5, 0.5).
+void BM_SolveWalking(benchmark::State& state) {
+  const GaitProblem p = Walking(static_cast<int>(state.range(0)));
+  TimeSolves(state, p, WalkingStart(p).z, SolveOptions{});
 }
 BENCHMARK(BM_SolveWalking)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 
@@ -53,13 +57,7 @@ void BM_WarmSolve(benchmark::State& state) {
   fine.intervals = 64;
   const Eigen::VectorXd z0 = ResampleDecision(coarse.z, fine);
   options.equilibrate_forces = state.range(0) != 0;
-  int evaluations = 0;
-  for (auto _ : state) {
-    const SolveRecord r = SolveFrom(fine, z0, options);
-    if (r.status != SolveStatus::kConverged) state.SkipWithError("solve did not converge");
-    evaluations = r.evaluations;
-  }
-  state.counters["evaluations"] = evaluations;
+  TimeSolves(state, fine, z0, options);
 }
 BENCHMARK(BM_WarmSolve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
