@@ -216,8 +216,9 @@ const char* StartKindName(StartKind kind);
 struct StartPoint {
   Eigen::VectorXd z;
   std::vector<MassState> knot_states;  // N + 1 states, or empty
-  // A gait judged on its segment starts (SolveRecord::segment_starts): its single shot misses the
-  // tolerance, so Optimize solves from it by multiple shooting straight away.
+  // A gait judged on its segment starts (SolveRecord::segment_starts), or one Optimize solved by
+  // multiple shooting: its single shot misses the tolerance, so Optimize solves from it by multiple
+  // shooting straight away.
   bool single_shot_misses = false;
 };
 
@@ -230,12 +231,12 @@ struct SolveOptions {
   int max_evaluations = 0;        // per solve; 0 means 300 + 40 N
   double ftol_rel = 1e-10;
   double xtol_rel = 1e-10;
-  // Seeded starts on every grid (true), or on the coarsest only, the finer grids then starting from
-  // the previous grid's best and the extra starts (a continuation in N, as the map uses).
+  // Seeded and extra starts on every grid (true), or on the coarsest only, the finer grids then
+  // starting from the previous grid's best (a continuation in N, as the map uses).
   bool starts_on_every_grid = true;
   // The force variables scaled to move the continuity residual as much as the states do (T10).
-  // Optimize sets it for the solves that continue from a solved gait, where it saves about half
-  // the iterations; from a guess, the unscaled problem picks its basin better.
+  // Optimize sets it for the solves that continue from a solved gait, where it halves the time of
+  // a fine-grid solve; from a guess, the unscaled problem picks its basin better.
   bool equilibrate_forces = false;
   // Refinement (docs/transcription.md, T9): while the linear and quadratic extrapolations of C
   // disagree by more than refine_tol (relative), or the finest C is still 1.5 C_inf or more, a grid
@@ -243,7 +244,8 @@ struct SolveOptions {
   // of `intervals` only.
   double refine_tol = 0;
   int max_intervals = 64;
-  // Further starts, e.g. a solved neighbour's, of any grid; resampled onto each grid.
+  // Further starts, e.g. a solved neighbour's, of any grid; resampled, and used on the grids that
+  // get the seeded starts.
   std::vector<StartPoint> extra_starts;
   // A start that does not converge is tried again through multiple shooting, then polished by the
   // paper's single shooting: with the smallest divisor of N that is at least this many segments and
