@@ -9,12 +9,18 @@
 namespace gaitopt {
 namespace {
 
-OptimizeResult Solve(double speed, double step) {
+// The problem at (V, D) on N intervals, other settings at their defaults.
+GaitProblem At(double speed, double step, int intervals = GaitProblem{}.intervals) {
   GaitProblem p;
   p.speed = speed;
   p.step_length = step;
+  p.intervals = intervals;
+  return p;
+}
+
+OptimizeResult Solve(double speed, double step) {
   SolveOptions o;  // N = 8, 16, 32; 4 starts per grid, seed 1
-  return Optimize(p, o);
+  return Optimize(At(speed, step), o);
 }
 
 GaitLabel LabelOf(const GaitProblem& base, const SolveRecord& r) {
@@ -50,9 +56,7 @@ TEST(SolveTest, TheSlowLongStepCornerStaysOnOneBranchAcrossGrids) {
   // C(32) = 0.1908), and the fit through it gave C_inf = 0.017 against the analytic 0.160. The
   // N = 8 optimum came through multiple shooting, so the warm start now goes there first and finds
   // the finest's branch, C(16) = 0.2281 (docs/transcription.md, "Multiple shooting").
-  GaitProblem p;
-  p.speed = 0.1;
-  p.step_length = 1.5869565217391304;
+  GaitProblem p = At(0.1, 1.5869565217391304);
   SolveOptions o;
   o.starts = 3;
   o.starts_on_every_grid = false;
@@ -72,9 +76,7 @@ TEST(SolveTest, TheSlowLongStepCornerStaysOnOneBranchAcrossGrids) {
 }
 
 OptimizeResult SolveLikeTheMap(double speed, double step, double refine_tol) {
-  GaitProblem p;
-  p.speed = speed;
-  p.step_length = step;
+  GaitProblem p = At(speed, step);
   SolveOptions o;
   o.starts = 3;
   o.starts_on_every_grid = false;
@@ -124,9 +126,7 @@ TEST(SolveTest, ACoarseGridLeftOnADearerBranchIsSolvedAgainFromTheFinest) {
 }
 
 TEST(SolveTest, RefinementStopsAtTheFinestGridAllowed) {
-  GaitProblem p;
-  p.speed = 0.34782608695652173;
-  p.step_length = 0.80434782608695654;
+  GaitProblem p = At(0.34782608695652173, 0.80434782608695654);
   SolveOptions o;
   o.starts = 1;
   o.starts_on_every_grid = false;
@@ -141,10 +141,7 @@ TEST(SolveTest, RefinementStopsAtTheFinestGridAllowed) {
 TEST(SolveTest, EquilibratedForcesReachTheSameOptimum) {
   // The scaling of the force variables (T10) changes SLSQP's path, not the problem: from the same
   // warm start both end at the same optimum.
-  GaitProblem p;
-  p.speed = 0.7;
-  p.step_length = 1.0;
-  p.intervals = 16;
+  GaitProblem p = At(0.7, 1.0, 16);
   SolveOptions o;
   const SolveRecord coarse = SolveFrom(p, PendularStart(p).z, o);
   ASSERT_EQ(coarse.status, SolveStatus::kConverged);
@@ -163,10 +160,7 @@ TEST(SolveTest, EquilibratedForcesReachTheSameOptimum) {
 }
 
 TEST(SolveTest, AStartFromAGaitJudgedOnItsSegmentStartsKeepsThatThroughResampling) {
-  GaitProblem p;
-  p.speed = 0.5;
-  p.step_length = 0.5;
-  p.intervals = 8;
+  GaitProblem p = At(0.5, 0.5, 8);
   const StartPoint arc = WalkingStart(p);
   EXPECT_FALSE(SolvedStart(p, arc.z).single_shot_misses);
   const StartPoint judged = SolvedStart(p, arc.z, {arc.knot_states[4]});
@@ -198,9 +192,7 @@ TEST(SolveTest, IntermediateSpeedLongStepsRunPendularly) {
 
 TEST(SolveTest, AnImpossibleForceBoundIsReportedNotConverged) {
   // The leg must carry the weight on average: F_max below 1 admits no periodic gait.
-  GaitProblem p;
-  p.speed = 0.5;
-  p.step_length = 0.5;
+  GaitProblem p = At(0.5, 0.5);
   p.force_max = 0.5;
   SolveOptions o;
   o.intervals = {8};
@@ -283,10 +275,7 @@ TEST(SolveTest, ArcKnotStatesLetMultipleShootingCrossALongSlowStance) {
   // At V = 0.1, D = 1.6 the pendular run creeps over the top for ~15 time units; a single shot of
   // the start's forces leaves the arc long before the end. Started from the arc's own states,
   // multiple shooting finds the pendular run.
-  GaitProblem p;
-  p.speed = 0.1;
-  p.step_length = 1.6;
-  p.intervals = 16;
+  GaitProblem p = At(0.1, 1.6, 16);
   const StartPoint start = PendularStart(p);
   const GaitTrajectory shot = EvaluateGait(p, start.z);
   EXPECT_GT(std::abs(shot.takeoff.x - start.knot_states.back().x), 0.1);
@@ -307,10 +296,7 @@ TEST(SolveTest, TheLongestSlowStanceIsJudgedOnItsContinuityAndSaysSo) {
   // shot of z alone misses the tolerance; its cost is that of z with the restarts, on which every
   // start and segment count that converges must agree (the single shots of the same points
   // disagree by up to 1 %).
-  GaitProblem p;
-  p.speed = 0.1;
-  p.step_length = 1.9;
-  p.intervals = 32;
+  GaitProblem p = At(0.1, 1.9, 32);
   const SolveOptions o;
   std::vector<double> costs;
   int judged_on_continuity = 0;
