@@ -33,6 +33,7 @@ GaitProblem ProblemFrom(const OptimizeArgs& a) {
   p.min_stance = a.min_stance;
   p.smoothing = a.smoothing;
   p.smoothing_speed = a.smoothing_speed;
+  p.end_refinement = a.end_refinement;
   try {
     for (int n : a.knots) {
       p.intervals = n;
@@ -65,6 +66,7 @@ nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o) {
           {"min_stance", p.min_stance},
           {"smoothing", p.smoothing},
           {"smoothing_speed", p.smoothing_speed},
+          {"end_refinement", p.end_refinement},
           {"feasibility_tol", o.feasibility_tol},
           {"ftol_rel", o.ftol_rel},
           {"xtol_rel", o.xtol_rel}};

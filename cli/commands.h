@@ -41,6 +41,7 @@ struct OptimizeArgs {
   double min_stance = 1e-3;
   double smoothing = GaitProblem{}.smoothing;              // c of (T4), docs/transcription.md
   double smoothing_speed = GaitProblem{}.smoothing_speed;  // V_s of (T4); 0: no speed factor
+  int end_refinement = 0;                                  // m of (T11); 0: the paper's even grid
   int max_evaluations = 0;                                 // per solve; 0: 300 + 40 N
   double refine = 0;                                       // SolveOptions::refine_tol; 0: off
   int max_knots = 64;                                      // SolveOptions::max_intervals
@@ -96,6 +97,7 @@ struct MapArgs {
   int max_knots = 64;      // SolveOptions::max_intervals
   double smoothing = GaitProblem{}.smoothing;
   double smoothing_speed = GaitProblem{}.smoothing_speed;
+  int end_refinement = 3;  // m of (T11): a map judged against the collisional limit resolves the collisions
   std::uint64_t seed = 1;
   int jobs = 0;  // 0: all cores
   std::string out_dir = "gaitopt-map";

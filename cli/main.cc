@@ -47,6 +47,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   optimize
       ->add_option(
+          "--end-refinement", opt.end_refinement,
+          "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
+      ->capture_default_str();
+  optimize
+      ->add_option(
           "--refine", opt.refine,
           "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; 0: off)")
       ->capture_default_str();
@@ -126,6 +131,11 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--smoothing", map.smoothing, "c of the smoothing width delta = c min(1, (V/V_s)^4) h")
       ->capture_default_str();
   map_cmd->add_option("--smoothing-speed", map.smoothing_speed, "V_s of the smoothing width (0: delta = c h)")
+      ->capture_default_str();
+  map_cmd
+      ->add_option(
+          "--end-refinement", map.end_refinement,
+          "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
       ->capture_default_str();
   map_cmd->add_option("--jobs", map.jobs, "Worker threads (0: all cores)")->capture_default_str();
   map_cmd->add_option("--out", map.out_dir, "Output directory; an unfinished map there is resumed")

@@ -174,8 +174,12 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   GaitProblem base;
   base.smoothing = args.smoothing;
   base.smoothing_speed = args.smoothing_speed;
+  base.end_refinement = args.end_refinement;
   try {
-    ValidateProblem(base);
+    for (const int n : args.knots) {
+      base.intervals = n;
+      ValidateProblem(base);
+    }
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--") + e.what());
   }
@@ -348,7 +352,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
                                                    {"starts", args.starts},
                                                    {"seed", args.seed},
                                                    {"smoothing", args.smoothing},
-                                                   {"smoothing_speed", args.smoothing_speed}})}};
+                                                   {"smoothing_speed", args.smoothing_speed},
+                                                   {"end_refinement", args.end_refinement}})}};
   WriteFileAtomically(path("summary.json"), summary.dump(1) + "\n");
   std::printf(
       "map: %d cells, %d converged; labels agree with the analytic map on %.1f%% (%d disagreements, %d "

@@ -47,9 +47,11 @@ GaitFeatures ClassifyGait(const GaitProblem& problem, const GaitTrajectory& g) {
   f.stance_fraction = g.stance_time / period;
   const int intervals = static_cast<int>(g.leg_force.size()) - 1;
   const auto on_arc = [&](int i) { return std::abs(g.leg_speed[i]) < kPendularLegSpeed; };
-  int arc_intervals = 0;
-  for (int k = 0; k < intervals; ++k) arc_intervals += on_arc(k) && on_arc(k + 1);
-  f.pendular_fraction = intervals > 0 ? static_cast<double>(arc_intervals) / intervals : 0.0;
+  double arc_time = 0;
+  for (int k = 0; k < intervals; ++k) {
+    if (on_arc(k) && on_arc(k + 1)) arc_time += g.time[k + 1] - g.time[k];
+  }
+  f.pendular_fraction = g.stance_time > 0 ? arc_time / g.stance_time : 0.0;
   f.peak_force = *std::max_element(g.leg_force.begin(), g.leg_force.end());
   bool in_pulse = false;
   for (double force : g.leg_force) {

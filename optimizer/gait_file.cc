@@ -163,7 +163,8 @@ json GaitFileToJson(const GaitFile& g) {
         {"force_min", p.force_min},
         {"min_stance", p.min_stance},
         {"smoothing", p.smoothing},
-        {"smoothing_speed", p.smoothing_speed}}},
+        {"smoothing_speed", p.smoothing_speed},
+        {"end_refinement", p.end_refinement}}},
       {"decision", std::vector<double>(g.decision.data(), g.decision.data() + g.decision.size())},
       {"segment_starts", segment_starts},
       {"knots", knots},
@@ -194,6 +195,13 @@ GaitFile GaitFileFromJson(const json& j) {
   // Absent in files written before the speed factor, whose smoothing had none.
   g.problem.smoothing_speed =
       problem.contains("smoothing_speed") ? Number(problem, "smoothing_speed", "problem.") : 0.0;
+  // Absent in files written before the end refinement, whose grid was the paper's even one.
+  if (problem.contains("end_refinement")) {
+    const double m = Number(problem, "end_refinement", "problem.");
+    if (m != std::floor(m) || m < 0 || m > 10)
+      Fail("field 'problem.end_refinement' is not an integer in 0..10");
+    g.problem.end_refinement = static_cast<int>(m);
+  }
   try {
     ValidateProblem(g.problem);
   } catch (const std::invalid_argument& e) {

@@ -32,11 +32,20 @@ struct GaitProblem {
   // smoothing's share of the slow walking cost from growing like V^-4 (docs/transcription.md, T4).
   double smoothing = 0.01;
   double smoothing_speed = 0.7;
+  // m, the end refinement of the stance grid (beyond the paper; docs/transcription.md, T11): the
+  // m intervals next to each end of the stance are h/2, h/4, .., h/2^m long toward that end, where
+  // every collisional gait has its impulses; the rest are h long. 0 is the paper's even grid.
+  int end_refinement = 0;
 
   // Step period D / V, the upper bound of tau_s (no flight).
   double step_time() const { return step_length / speed; }
   // d delta / d h = c min(1, (V / V_s)^4).
   double smoothing_per_h() const;
+  // tau_s / h, the stance in interior intervals: N - 2m + 2 (1 - 2^-m) (N on the even grid). The
+  // variable of the Richardson extrapolation, since every interval is a fixed multiple of h.
+  double grid_size() const;
+  // tau_k / tau_s of knot k = 0..N.
+  double knot_fraction(int knot) const;
 };
 
 // Throws std::invalid_argument, naming the field and its value, if `problem` is not well posed.
@@ -104,7 +113,7 @@ class Transcription {
 // A gait evaluated exactly: the unsmoothed cost with the work integral split at every zero of the
 // leg power, and the states at every knot.
 struct GaitTrajectory {
-  std::vector<double> time;        // tau_i = i h, i = 0..N
+  std::vector<double> time;        // tau_i, i = 0..N (i h on the even grid)
   std::vector<MassState> knots;    // state at tau_i
   std::vector<double> leg_force;   // F_i
   std::vector<double> leg_length;  // L(tau_i)
@@ -133,7 +142,7 @@ std::optional<GaitLabel> ParseGaitLabel(const std::string& name);
 struct GaitFeatures {
   double flight_fraction = 0;    // t_f / (D/V)
   double stance_fraction = 0;    // tau_s / (D/V)
-  double pendular_fraction = 0;  // fraction of stance intervals with |L'| < 0.02 at both knots
+  double pendular_fraction = 0;  // share of the stance time in intervals with |L'| < 0.02 at both knots
   double peak_force = 0;         // max F_i
   int force_pulses = 0;          // maximal runs of knots with F_i above 5% of the peak
   GaitLabel label = GaitLabel::kOther;
@@ -299,7 +308,8 @@ StartPoint WalkingStart(const GaitProblem& problem);
 StartPoint PendularStart(const GaitProblem& problem);
 Eigen::VectorXd RunningStart(const GaitProblem& problem);
 Eigen::VectorXd RandomStart(const GaitProblem& problem, std::uint64_t seed, int index);
-// Resamples z from its grid onto `problem`'s grid, interpolating the piecewise-linear force.
+// Resamples z from its grid (of the same end refinement) onto `problem`'s grid, interpolating the
+// piecewise-linear force in time.
 Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, const GaitProblem& problem);
 // Resamples a start onto `problem`'s grid: z as ResampleDecision, the knot states by cubic Hermite
 // interpolation in time.
@@ -322,15 +332,16 @@ SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const StartPoi
 // grid's best, then Richardson extrapolation in 1/N. `base` gives V, D and the bounds.
 OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options);
 
-// Richardson extrapolation of C(N) to 1/N -> 0, fitting C_inf + sum_k a_k N^-k through the
-// last `order + 1` points (order 1: linear, 2: quadratic).
-double ExtrapolateCost(const std::vector<int>& intervals, const std::vector<double>& costs, int order);
+// Richardson extrapolation of C(n) to 1/n -> 0, fitting C_inf + sum_k a_k n^-k through the last
+// `order + 1` points (order 1: linear, 2: quadratic). n is each grid's GaitProblem::grid_size(),
+// tau_s / h, which is N on the paper's even grid.
+double ExtrapolateCost(const std::vector<double>& grid_sizes, const std::vector<double>& costs, int order);
 
-// Observed order of convergence through the last three points (N1 < N2 < N3): the p for which
-// C = C_inf + a N^-p fits them, the root of (N1^-p - N2^-p) / (N2^-p - N3^-p) = (C1 - C2) / (C2 - C3)
-// in [1/16, 16]. Empty where C(N) is not monotone on them, changes by less than 1e-9 (relative)
-// across them, or no such p exists.
-std::optional<double> ObservedOrder(const std::vector<int>& intervals, const std::vector<double>& costs);
+// Observed order of convergence through the last three points (n1 < n2 < n3, grid sizes as in
+// ExtrapolateCost): the p for which C = C_inf + a n^-p fits them, the root of
+// (n1^-p - n2^-p) / (n2^-p - n3^-p) = (C1 - C2) / (C2 - C3) in [1/16, 16]. Empty where C(n) is not
+// monotone on them, changes by less than 1e-9 (relative) across them, or no such p exists.
+std::optional<double> ObservedOrder(const std::vector<double>& grid_sizes, const std::vector<double>& costs);
 
 }  // namespace gaitopt
 

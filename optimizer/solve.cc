@@ -133,7 +133,6 @@ StartPoint ArcStart(const GaitProblem& p, double phi, double u, double arc_time)
   const double stance = std::clamp(arc_time, p.min_stance, p.step_time());
   using Pendulum = std::array<double, 2>;  // theta from the vertical, positive forward; theta'
   Pendulum arc = {-phi, u};
-  const double h = stance / n;
   auto stepper = boost::numeric::odeint::make_controlled(
       1e-10, 1e-10, boost::numeric::odeint::runge_kutta_dopri5<Pendulum>());
   for (int i = 0; i <= n; ++i) {
@@ -143,7 +142,8 @@ StartPoint ArcStart(const GaitProblem& p, double phi, double u, double arc_time)
           [](const Pendulum& s, Pendulum& ds, double) {
             ds = {s[1], std::sin(s[0])};
           },
-          arc, (i - 1) * h, i * h, 0.1 * h);
+          arc, stance * p.knot_fraction(i - 1), stance * p.knot_fraction(i),
+          0.1 * stance * (p.knot_fraction(i) - p.knot_fraction(i - 1)));
     }
     const double force = 3.0 * std::cos(arc[0]) - 2.0 * std::cos(phi) - u * u;
     z[L::kForce0 + i] = std::clamp(force, p.force_min, p.force_max);
@@ -203,7 +203,7 @@ Eigen::VectorXd RunningStart(const GaitProblem& p) {
   z[L::kYdot0] = -0.5 * flight;
   const double amplitude = 0.5 * M_PI * period / stance;
   for (int i = 0; i <= n; ++i) {
-    z[L::kForce0 + i] = std::clamp(amplitude * std::sin(M_PI * i / n), p.force_min, p.force_max);
+    z[L::kForce0 + i] = std::clamp(amplitude * std::sin(M_PI * p.knot_fraction(i)), p.force_min, p.force_max);
   }
   z[L::stance_time(n)] = stance;
   return z;
@@ -229,6 +229,26 @@ Eigen::VectorXd RandomStart(const GaitProblem& p, std::uint64_t seed, int index)
   return z;
 }
 
+namespace {
+
+// Where knot j of `to` lies on the grid of `from` intervals of the same end refinement: the
+// interval k and the fraction of it.
+struct GridPosition {
+  int k = 0;
+  double fraction = 0;
+};
+GridPosition PositionOnGrid(const GaitProblem& to, int j, int from) {
+  GaitProblem source = to;
+  source.intervals = from;
+  const double t = to.knot_fraction(j);
+  int k = 0;
+  while (k < from - 1 && source.knot_fraction(k + 1) <= t) ++k;
+  const double a = source.knot_fraction(k), b = source.knot_fraction(k + 1);
+  return {k, std::clamp((t - a) / (b - a), 0.0, 1.0)};
+}
+
+}  // namespace
+
 Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, const GaitProblem& p) {
   const int from = static_cast<int>(z.size()) - 6;
   if (from < 1) throw std::invalid_argument("decision vector too short to resample");
@@ -236,10 +256,8 @@ Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, con
   Eigen::VectorXd out(L::size(to));
   out.head<4>() = z.head<4>();
   for (int j = 0; j <= to; ++j) {
-    const double s = static_cast<double>(j) * from / to;  // position on the old grid
-    const int k = std::min(static_cast<int>(s), from - 1);
-    const double frac = s - k;
-    out[L::kForce0 + j] = (1.0 - frac) * z[L::kForce0 + k] + frac * z[L::kForce0 + k + 1];
+    const GridPosition g = PositionOnGrid(p, j, from);
+    out[L::kForce0 + j] = (1.0 - g.fraction) * z[L::kForce0 + g.k] + g.fraction * z[L::kForce0 + g.k + 1];
   }
   out[L::stance_time(to)] = z[L::stance_time(from)];
   return out;
@@ -253,14 +271,16 @@ StartPoint ResampleStart(const StartPoint& start, const GaitProblem& p) {
     throw std::invalid_argument("start has " + std::to_string(start.knot_states.size()) +
                                 " knot states for " + std::to_string(from) + " intervals");
   // Cubic Hermite interpolation in time through the old knots, positions with their velocities.
-  const double h = start.z[L::stance_time(from)] / from;
+  GaitProblem source = p;
+  source.intervals = from;
+  const double stance_time = start.z[L::stance_time(from)];
   const int to = p.intervals;
   for (int j = 0; j <= to; ++j) {
-    const double pos = static_cast<double>(j) * from / to;
-    const int k = std::min(static_cast<int>(pos), from - 1);
-    const double t = pos - k;
-    const MassState& a = start.knot_states[k];
-    const MassState& b = start.knot_states[k + 1];
+    const GridPosition g = PositionOnGrid(p, j, from);
+    const double h = stance_time * (source.knot_fraction(g.k + 1) - source.knot_fraction(g.k));
+    const double t = g.fraction;
+    const MassState& a = start.knot_states[g.k];
+    const MassState& b = start.knot_states[g.k + 1];
     const double h00 = (1 + 2 * t) * (1 - t) * (1 - t), h10 = t * (1 - t) * (1 - t);
     const double h01 = t * t * (3 - 2 * t), h11 = t * t * (t - 1);
     const double d00 = 6 * t * (t - 1), d10 = (1 - t) * (1 - 3 * t);
@@ -456,17 +476,17 @@ SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const StartPoi
   return Finished(std::move(polish_stands ? record : kept), t0);
 }
 
-double ExtrapolateCost(const std::vector<int>& intervals, const std::vector<double>& costs, int order) {
+double ExtrapolateCost(const std::vector<double>& grid_sizes, const std::vector<double>& costs, int order) {
   const int points = order + 1;
-  if (order < 1 || intervals.size() != costs.size() || static_cast<int>(costs.size()) < points) {
+  if (order < 1 || grid_sizes.size() != costs.size() || static_cast<int>(costs.size()) < points) {
     throw std::invalid_argument("extrapolation needs order + 1 grid sizes with a cost each");
   }
-  // Solve C(N_i) = C_inf + sum_k a_k N_i^-k through the last `points` grids.
+  // Solve C(n_i) = C_inf + sum_k a_k n_i^-k through the last `points` grids.
   Eigen::MatrixXd a(points, points);
   Eigen::VectorXd b(points);
   const int first = static_cast<int>(costs.size()) - points;
   for (int i = 0; i < points; ++i) {
-    const double inv = 1.0 / intervals[first + i];
+    const double inv = 1.0 / grid_sizes[first + i];
     for (int k = 0; k < points; ++k) a(i, k) = std::pow(inv, k);
     b[i] = costs[first + i];
   }
@@ -526,12 +546,12 @@ bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kin
 
 }  // namespace
 
-std::optional<double> ObservedOrder(const std::vector<int>& intervals, const std::vector<double>& costs) {
-  if (intervals.size() != costs.size() || costs.size() < 3) {
+std::optional<double> ObservedOrder(const std::vector<double>& grid_sizes, const std::vector<double>& costs) {
+  if (grid_sizes.size() != costs.size() || costs.size() < 3) {
     throw std::invalid_argument("the observed order needs three grid sizes with a cost each");
   }
   const size_t last = costs.size() - 1;
-  const double n1 = intervals[last - 2], n2 = intervals[last - 1], n3 = intervals[last];
+  const double n1 = grid_sizes[last - 2], n2 = grid_sizes[last - 1], n3 = grid_sizes[last];
   if (!(n1 < n2 && n2 < n3)) throw std::invalid_argument("the observed order needs increasing grid sizes");
   if (LastThreeAreFlat(costs)) return std::nullopt;
   const double ratio = (costs[last - 2] - costs[last - 1]) / (costs[last - 1] - costs[last]);
@@ -569,6 +589,16 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   out.options = options;
   out.options.intervals = grids;
   std::vector<int> converged_grids;
+  // The extrapolation variable of each converged grid, tau_s / h.
+  const auto converged_sizes = [&] {
+    std::vector<double> sizes;
+    for (const int n : converged_grids) {
+      GaitProblem q = base;
+      q.intervals = n;
+      sizes.push_back(q.grid_size());
+    }
+    return sizes;
+  };
   std::vector<double> converged_costs;
   int previous_best = -1;
   size_t finest_first = 0;  // first solve of the current (in the end, the finest) grid
@@ -623,8 +653,8 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   // A refined grid that does not converge is recorded among the solves but not used.
   while (options.refine_tol > 0 && converged_grids.size() >= 3 && converged_grids.back() == grids.back() &&
          2 * grids.back() <= options.max_intervals) {
-    const double linear = ExtrapolateCost(converged_grids, converged_costs, 1);
-    const double quadratic = ExtrapolateCost(converged_grids, converged_costs, 2);
+    const double linear = ExtrapolateCost(converged_sizes(), converged_costs, 1);
+    const double quadratic = ExtrapolateCost(converged_sizes(), converged_costs, 2);
     // Also where the finest grid is still half again above the limit: there the three grids can
     // happen to lie on one power of N that the finer grids leave, and the fits agree by chance
     // (at (0.18, 0.33) to 1e-5, both 2e-3 low).
@@ -652,7 +682,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   // and nothing changes.)
   const bool finest_converged = !converged_grids.empty() && converged_grids.back() == grids.back();
   if (finest_converged && converged_grids.size() >= 3) {
-    const std::optional<double> order = ObservedOrder(converged_grids, converged_costs);
+    const std::optional<double> order = ObservedOrder(converged_sizes(), converged_costs);
     if (!LastThreeAreFlat(converged_costs) && (!order || *order < 0.5 || *order > 2)) {
       const SolveRecord& finest = out.solves[out.best_per_grid.back()];
       GaitProblem fine = base;
@@ -699,10 +729,10 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   out.features = ClassifyGait(out.problem, out.trajectory);
   if (out.status == SolveStatus::kConverged && converged_grids.back() == grids.back()) {
     if (converged_grids.size() >= 2)
-      out.cost_extrapolated = ExtrapolateCost(converged_grids, converged_costs, 1);
+      out.cost_extrapolated = ExtrapolateCost(converged_sizes(), converged_costs, 1);
     if (converged_grids.size() >= 3) {
-      out.cost_extrapolated_quadratic = ExtrapolateCost(converged_grids, converged_costs, 2);
-      out.observed_order = ObservedOrder(converged_grids, converged_costs);
+      out.cost_extrapolated_quadratic = ExtrapolateCost(converged_sizes(), converged_costs, 2);
+      out.observed_order = ObservedOrder(converged_sizes(), converged_costs);
     }
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -39,12 +39,19 @@ json Header(const SweepSpec& s) {
           {"force_min", s.base.force_min},
           {"min_stance", s.base.min_stance},
           {"smoothing", s.base.smoothing},
-          {"smoothing_speed", s.base.smoothing_speed}};
+          {"smoothing_speed", s.base.smoothing_speed},
+          {"end_refinement", s.base.end_refinement}};
 }
 
 json StatesJson(const std::vector<MassState>& states) {
   json out = json::array();
   for (const MassState& s : states) out.push_back({s.x, s.y, s.xdot, s.ydot});
+  return out;
+}
+
+json GridCostsJson(const std::vector<std::optional<double>>& costs) {
+  json out = json::array();
+  for (const std::optional<double>& c : costs) out.push_back(OptionalJson(c));
   return out;
 }
 
@@ -60,6 +67,7 @@ json CellJson(const SweepCell& c) {
           {"cost_extrapolated_quadratic", OptionalJson(c.cost_extrapolated_quadratic)},
           {"observed_order", OptionalJson(c.observed_order)},
           {"knots", c.knots},
+          {"grid_costs", GridCostsJson(c.grid_costs)},
           {"max_violation", c.max_violation},
           {"iterations", c.iterations},
           {"seconds", c.seconds},
@@ -80,6 +88,7 @@ SweepCell CellFrom(const json& j) {
   c.cost_extrapolated_quadratic = OptionalFrom(j.at("cost_extrapolated_quadratic"));
   c.observed_order = OptionalFrom(j.value("observed_order", json()));
   c.knots = j.at("knots").get<std::vector<int>>();
+  for (const json& g : j.at("grid_costs")) c.grid_costs.push_back(OptionalFrom(g));
   c.max_violation = j.at("max_violation").get<double>();
   c.iterations = j.at("iterations").get<int>();
   c.seconds = j.at("seconds").get<double>();
@@ -201,6 +210,10 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
             cell.cost_extrapolated_quadratic = r.cost_extrapolated_quadratic;
             cell.observed_order = r.observed_order;
             cell.knots = r.options.intervals;
+            for (const int best : r.best_per_grid) {
+              cell.grid_costs.push_back(best >= 0 ? std::optional<double>(r.solves[best].cost)
+                                                  : std::nullopt);
+            }
             cell.max_violation = r.max_violation;
             for (const SolveRecord& s : r.solves) cell.iterations += s.evaluations;
             cell.seconds = r.seconds;

@@ -36,6 +36,7 @@ struct SweepCell {
   std::optional<double> cost_extrapolated_quadratic;
   std::optional<double> observed_order;
   std::vector<int> knots;  // the grids solved: the sweep's, and any added by refinement
+  std::vector<std::optional<double>> grid_costs;  // exact C of the best converged solve per grid
   double max_violation = 0;
   int iterations = 0;  // objective evaluations, all solves of the cell
   double seconds = 0;

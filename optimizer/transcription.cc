@@ -36,6 +36,13 @@ void ValidateProblem(const GaitProblem& p) {
   Require(std::isfinite(p.step_length) && p.step_length > 0 && p.step_length < 2, "step", p.step_length,
           "must lie in (0, 2): a leg of length 1 spans at most 2");
   Require(p.intervals >= 2, "knots", p.intervals, "must be at least 2");
+  Require(p.end_refinement >= 0 && p.end_refinement <= 10, "end-refinement", p.end_refinement,
+          "must lie in 0..10");
+  if (p.intervals < 2 * p.end_refinement) {
+    throw std::invalid_argument("knots = " + std::to_string(p.intervals) +
+                                ": must be at least 2 m = " + std::to_string(2 * p.end_refinement) +
+                                " with end-refinement m = " + std::to_string(p.end_refinement));
+  }
   // A period of thousands of pendulum times is far outside the model's range and would only keep
   // the integrator busy (an inverted pendulum grows errors as e^t).
   Require(p.step_time() <= kMaxStepTime, "speed", p.speed, "gives a step period D/V above 1000 time units");
@@ -57,6 +64,20 @@ double GaitProblem::smoothing_per_h() const {
   return ratio >= 1 ? smoothing : smoothing * ratio * ratio * ratio * ratio;
 }
 
+double GaitProblem::grid_size() const {
+  return intervals - 2 * end_refinement + 2 * (1 - std::ldexp(1.0, -end_refinement));
+}
+
+double GaitProblem::knot_fraction(int knot) const {
+  // Interval j < m from the start is h 2^(j - m), so the first k <= m span h (2^k - 1) 2^-m.
+  const int m = end_refinement;
+  const auto from_start = [&](int k) {
+    return k <= m ? (std::ldexp(1.0, k) - 1) * std::ldexp(1.0, -m) : (1 - std::ldexp(1.0, -m)) + (k - m);
+  };
+  if (2 * knot > intervals) return 1.0 - from_start(intervals - knot) / grid_size();
+  return from_start(knot) / grid_size();
+}
+
 struct Transcription::Impl {
   GaitProblem problem;
   int segments = 1;
@@ -68,6 +89,7 @@ struct Transcription::Impl {
   // the smoothed work; allocated once.
   Eigen::Matrix<double, 4, Eigen::Dynamic> state_jacobian, next_jacobian;
   Eigen::RowVectorXd work_gradient;
+  std::vector<double> knot_fractions;  // tau_k / tau_s
   stance::SensitivityState ode{};
 
   void Compute(const Eigen::Ref<const Eigen::VectorXd>& z);
@@ -77,7 +99,6 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
   const int intervals = problem.intervals;
   const int it = L::stance_time(intervals);
   const double stance_time = z[it];
-  const double h = stance_time / intervals;
 
   double u[4] = {z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
   state_jacobian.setZero();
@@ -97,9 +118,7 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
   leg_length_row(0);
 
   stance::IntervalParams params;
-  params.h = h;
   params.delta_per_h = problem.smoothing_per_h();
-  params.delta = params.delta_per_h * h;
   const int per_segment = intervals / segments;
   for (int k = 0; k < intervals; ++k) {
     if (k > 0 && k % per_segment == 0) {
@@ -116,22 +135,26 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
       state_jacobian.setZero();
       for (int i = 0; i < 4; ++i) state_jacobian(i, offset + i) = 1;
     }
+    // Interval k is h_k = w_k tau_s long, w_k = 1/N on the even grid.
+    const double w = knot_fractions[k + 1] - knot_fractions[k];
+    params.h = w * stance_time;
+    params.delta = params.delta_per_h * params.h;
     params.force_a = z[L::kForce0 + k];
     params.force_b = z[L::kForce0 + k + 1];
     for (int i = 0; i < 4; ++i) ode[i] = u[i];
     stance::IntegrateWithSensitivities(params, ode);
 
-    // Chain rule: d(u_{k+1})/dz = S_u du_k/dz + S_Fa e_{F_k} + S_Fb e_{F_k+1} + S_h (1/N) e_{tau_s}.
+    // Chain rule: d(u_{k+1})/dz = S_u du_k/dz + S_Fa e_{F_k} + S_Fb e_{F_k+1} + S_h w_k e_{tau_s}.
     const Eigen::Map<const Eigen::Matrix<double, 4, stance::kColumns>> s(&ode[5]);
     const Eigen::Map<const Eigen::Matrix<double, 1, stance::kColumns>> s_w(&ode[5 + 4 * stance::kColumns]);
     next_jacobian.noalias() = s.leftCols<4>() * state_jacobian;
     next_jacobian.col(L::kForce0 + k) += s.col(4);
     next_jacobian.col(L::kForce0 + k + 1) += s.col(5);
-    next_jacobian.col(it) += s.col(6) / intervals;
+    next_jacobian.col(it) += s.col(6) * w;
     work_gradient.noalias() += s_w.leftCols<4>() * state_jacobian;
     work_gradient[L::kForce0 + k] += s_w[4];
     work_gradient[L::kForce0 + k + 1] += s_w[5];
-    work_gradient[it] += s_w[6] / intervals;
+    work_gradient[it] += s_w[6] * w;
     state_jacobian.swap(next_jacobian);
     work += ode[4];
     for (int i = 0; i < 4; ++i) u[i] = ode[i];
@@ -182,6 +205,7 @@ Transcription::Transcription(const GaitProblem& problem, int segments) : impl_(s
   m.state_jacobian.resize(4, m.n);
   m.next_jacobian.resize(4, m.n);
   m.work_gradient.resize(m.n);
+  for (int k = 0; k <= problem.intervals; ++k) m.knot_fractions.push_back(problem.knot_fraction(k));
 }
 
 Transcription::~Transcription() = default;
@@ -263,11 +287,10 @@ GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const E
   GaitTrajectory g;
   g.stance_time = z[L::stance_time(intervals)];
   g.flight_time = problem.step_time() - g.stance_time;
-  const double h = g.stance_time / intervals;
   std::array<double, 4> u = {z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
   const auto record = [&](int knot) {
     const double leg = std::hypot(u[0], u[1]);
-    g.time.push_back(knot * h);
+    g.time.push_back(g.stance_time * problem.knot_fraction(knot));
     g.knots.push_back({u[0], u[1], u[2], u[3]});
     g.leg_force.push_back(z[L::kForce0 + knot]);
     g.leg_length.push_back(leg);
@@ -275,6 +298,7 @@ GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const E
   };
   record(0);
   for (int k = 0; k < intervals; ++k) {
+    const double h = g.stance_time * (problem.knot_fraction(k + 1) - problem.knot_fraction(k));
     const stance::ExactWork w = stance::IntegrateExact(z[L::kForce0 + k], z[L::kForce0 + k + 1], h, u);
     g.positive_work += w.positive;
     g.negative_work += w.negative;

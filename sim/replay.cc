@@ -126,7 +126,6 @@ StepOutcome SimulateStep(mjModel* m, mjData* d, const Layout& l, const GaitProbl
                          std::vector<TrajectorySample>* samples = nullptr, double time_offset = 0) {
   const int n = p.intervals;
   const double stance_time = z[L::stance_time(n)];
-  const double h = stance_time / n;
   const double flight_time = p.step_time() - stance_time;
 
   mj_resetData(m, d);
@@ -180,6 +179,7 @@ StepOutcome SimulateStep(mjModel* m, mjData* d, const Layout& l, const GaitProbl
   };
   if (knots) knots->assign(1, touchdown);
   for (int k = 0; k < n; ++k) {
+    const double h = stance_time * (p.knot_fraction(k + 1) - p.knot_fraction(k));
     d->ctrl[0] = (z[L::kForce0 + k + 1] - z[L::kForce0 + k]) / h;
     out.timesteps += Advance(m, d, h, max_step, track);
     if (knots) knots->push_back(relative(foot_x));

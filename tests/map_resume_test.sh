@@ -8,7 +8,7 @@ gaitopt=$1
 work=$2
 rm -rf "$work"
 mkdir -p "$work"
-args=(map --speeds 0.4:1.3:5 --steps 0.3:1.2:4 --knots 4,8,16 --max-knots 32 --starts 1 --curve-steps "" --no-figures)
+args=(map --speeds 0.4:1.3:5 --steps 0.3:1.2:4 --knots 4,8,16 --end-refinement 2 --max-knots 32 --starts 1 --curve-steps "" --no-figures)
 
 "$gaitopt" "${args[@]}" --jobs 1 --out "$work/a" > /dev/null 2>&1
 

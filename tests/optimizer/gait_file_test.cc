@@ -126,6 +126,34 @@ TEST_F(GaitFileTest, AFileWithoutTheSmoothingSpeedReadsAsUnscaledSmoothing) {
   EXPECT_EQ(old.problem.smoothing_per_h(), old.problem.smoothing);
 }
 
+TEST_F(GaitFileTest, TheEndRefinementRoundTripsAndAnOldFileHasTheEvenGrid) {
+  GaitProblem p = result_->problem;
+  p.end_refinement = 2;
+  SolveOptions o;
+  o.intervals = {6, 12};
+  o.starts = 1;
+  const json j = GaitFileToJson(MakeGaitFile(Optimize(p, o), {{"test", true}}));
+  const GaitFile parsed = GaitFileFromJson(j);
+  EXPECT_EQ(parsed.problem.end_refinement, 2);
+  EXPECT_EQ(GaitFileToJson(parsed), j);
+  // The knot times are the end-refined grid's: h/4 and h/2 at each end.
+  const std::vector<double> t = j["knots"]["t"].get<std::vector<double>>();
+  ASSERT_EQ(t.size(), 13u);
+  EXPECT_NEAR(t[1] / t[12], 0.25 / 9.5, 1e-12);
+  EXPECT_NEAR((t[12] - t[11]) / t[12], 0.25 / 9.5, 1e-12);
+  // Without the key a file is on the even grid: the even file still reads, the end-refined one is
+  // then refused, as its knot times no longer match.
+  json even = Document();
+  even["problem"].erase("end_refinement");
+  EXPECT_EQ(GaitFileFromJson(even).problem.end_refinement, 0);
+  json stripped = j;
+  stripped["problem"].erase("end_refinement");
+  EXPECT_NE(ErrorOf(stripped).find("knots.t"), std::string::npos) << ErrorOf(stripped);
+  json bad = j;
+  bad["problem"]["end_refinement"] = 2.5;
+  EXPECT_NE(ErrorOf(bad).find("end_refinement"), std::string::npos) << ErrorOf(bad);
+}
+
 TEST_F(GaitFileTest, ReadsWhatWasWrittenAtomically) {
   const std::string path = ::testing::TempDir() + "gait_file_test.json";
   WriteFileAtomically(path, Document().dump());

@@ -26,21 +26,24 @@ Eigen::VectorXd Values(Transcription& t, const Eigen::VectorXd& z) {
   return out;
 }
 
-void CheckGradient(const GaitProblem& problem, const Eigen::VectorXd& z, int segments = 1) {
+void CheckGradient(const GaitProblem& problem, const Eigen::VectorXd& z, int segments = 1,
+                   double step = kStep) {
   Transcription t(problem, segments);
   const Eigen::MatrixXd exact = Jacobian(t, z);
   Eigen::MatrixXd fd(exact.rows(), exact.cols());
   for (int j = 0; j < z.size(); ++j) {
     Eigen::VectorXd plus = z, minus = z;
-    plus[j] += kStep;
-    minus[j] -= kStep;
-    fd.col(j) = (Values(t, plus) - Values(t, minus)) / (2 * kStep);
+    plus[j] += step;
+    minus[j] -= step;
+    fd.col(j) = (Values(t, plus) - Values(t, minus)) / (2 * step);
   }
   for (int i = 0; i < exact.rows(); ++i) {
     const double scale = std::max(1.0, fd.row(i).cwiseAbs().maxCoeff());
-    const double error = (exact.row(i) - fd.row(i)).cwiseAbs().maxCoeff() / scale;
+    Eigen::Index column = 0;
+    const double error = (exact.row(i) - fd.row(i)).cwiseAbs().maxCoeff(&column) / scale;
     EXPECT_LT(error, kRelativeTolerance)
-        << "row " << i << " of " << exact.rows() << ", N = " << problem.intervals;
+        << "row " << i << " of " << exact.rows() << ", column " << column << ", N = " << problem.intervals
+        << ", m = " << problem.end_refinement;
   }
 }
 
@@ -79,6 +82,21 @@ TEST_P(GradientTest, MultipleShootingMatchesCentralDifferences) {
     w.segment<4>(z.size() + 4 * (j - 1)) << s.x + 0.01 * j, s.y - 0.02, s.xdot + 0.03, s.ydot;
   }
   CheckGradient(p, w, segments);
+}
+
+TEST_P(GradientTest, EndRefinedGridMatchesCentralDifferences) {
+  // On the end-refined grid (T11) tau_s enters every interval with its own weight h_k = w_k tau_s.
+  // The end intervals' smoothing width delta ~ 1e-5 makes the smoothed cost's third derivative
+  // ~ delta^-2, so the central differences need a step of 2e-7 to stay within the tolerance.
+  GaitProblem p;
+  p.speed = 0.5;
+  p.step_length = 0.6;
+  p.intervals = GetParam();
+  p.end_refinement = 3;
+  const double step = 2e-7;
+  CheckGradient(p, WalkingStart(p).z, 1, step);
+  CheckGradient(p, RandomStart(p, 4242, 0), 1, step);
+  CheckGradient(p, RandomStart(p, 4242, 1), 1, step);
 }
 
 TEST(MultipleShootingTest, OneSegmentIsThePapersTranscription) {

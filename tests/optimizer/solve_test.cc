@@ -50,6 +50,23 @@ TEST(SolveTest, SlowShortStepsWalkAndExtrapolateToTheCollisionalWalk) {
   for (const SolveRecord& s : r.solves) EXPECT_NE(s.start, StartKind::kFinest);
 }
 
+TEST(SolveTest, TheEndRefinedGridExtrapolatesAShortWalkTenTimesCloser) {
+  // The end refinement (T11) resolves the heel strike and the push-off: at (0.5, 0.4), N = 8, 16,
+  // 32, the quadratic C_inf is 7e-5 from the collisional walk (3.5e-4 on the even grid) and the
+  // linear one 4e-5 (7e-4), with the finest C 1.5 % above it (10 %).
+  GaitProblem p = At(0.5, 0.4);
+  p.end_refinement = 3;
+  const OptimizeResult r = Optimize(p, SolveOptions{});
+  ASSERT_EQ(r.status, SolveStatus::kConverged);
+  EXPECT_EQ(r.features.label, GaitLabel::kWalking);
+  const double analytic = InvertedPendulumWalk(0.5, 0.4).cost;
+  ASSERT_TRUE(r.cost_extrapolated_quadratic && r.cost_extrapolated);
+  EXPECT_NEAR(*r.cost_extrapolated_quadratic / analytic, 1.0, 1.5e-4);
+  EXPECT_NEAR(*r.cost_extrapolated / analytic, 1.0, 1e-4);
+  EXPECT_NEAR(r.trajectory.cost / analytic, 1.0, 0.03);
+  EXPECT_GT(r.trajectory.cost, analytic);
+}
+
 TEST(SolveTest, TheSlowLongStepCornerStaysOnOneBranchAcrossGrids) {
   // At (0.1, 1.587), with the map's options (seeded starts on N = 8 only), a single-shooting warm
   // start once left N = 16 in a dearer local optimum (C = 0.2955 between C(8) = 0.2966 and
@@ -204,9 +221,9 @@ TEST(SolveTest, AnImpossibleForceBoundIsReportedNotConverged) {
 }
 
 TEST(SolveTest, ExtrapolationIsExactOnPolynomialsInOneOverN) {
-  const std::vector<int> n = {8, 16, 32};
+  const std::vector<double> n = {8, 16, 32};
   std::vector<double> linear, quadratic;
-  for (int k : n) {
+  for (double k : n) {
     linear.push_back(0.02 + 0.3 / k);
     quadratic.push_back(0.02 + 0.3 / k - 0.7 / (k * k));
   }
@@ -218,10 +235,10 @@ TEST(SolveTest, ExtrapolationIsExactOnPolynomialsInOneOverN) {
 TEST(SolveTest, ObservedOrderRecoversThePowerOfN) {
   // C = C_inf + a N^-p on doubling and on uneven grids gives p back; a series that turns, or one
   // that no longer changes, has none.
-  for (const std::vector<int>& n : {std::vector<int>{8, 16, 32}, std::vector<int>{10, 24, 40}}) {
+  for (const std::vector<double>& n : {std::vector<double>{8, 16, 32}, std::vector<double>{10, 24, 40.5}}) {
     for (double p : {0.5, 1.0, 2.0, 3.0}) {
       std::vector<double> costs;
-      for (int k : n) costs.push_back(0.02 + 0.3 * std::pow(k, -p));
+      for (double k : n) costs.push_back(0.02 + 0.3 * std::pow(k, -p));
       const std::optional<double> order = ObservedOrder(n, costs);
       ASSERT_TRUE(order.has_value()) << "p = " << p;
       EXPECT_NEAR(*order, p, 1e-9) << "p = " << p << ", N1 = " << n[0];
@@ -231,6 +248,28 @@ TEST(SolveTest, ObservedOrderRecoversThePowerOfN) {
   EXPECT_FALSE(ObservedOrder({8, 16, 32}, {0.0278308, 0.0278308, 0.0278308}).has_value());
   EXPECT_THROW(ObservedOrder({8, 16}, {0.1, 0.05}), std::invalid_argument);
   EXPECT_THROW(ObservedOrder({16, 8, 32}, {0.1, 0.2, 0.05}), std::invalid_argument);
+}
+
+TEST(GridTest, EndRefinementHalvesTheIntervalsTowardEachEnd) {
+  GaitProblem p;
+  p.intervals = 10;
+  for (int k = 0; k <= 10; ++k) EXPECT_DOUBLE_EQ(p.knot_fraction(k), k / 10.0);
+  EXPECT_EQ(p.grid_size(), 10.0);
+  p.end_refinement = 3;
+  // Intervals h/8, h/4, h/2, h, h, h, h, h/2, h/4, h/8: the stance is 5.75 h.
+  EXPECT_DOUBLE_EQ(p.grid_size(), 5.75);
+  const double lengths[] = {0.125, 0.25, 0.5, 1, 1, 1, 1, 0.5, 0.25, 0.125};
+  double sum = 0;
+  for (int k = 0; k < 10; ++k) {
+    EXPECT_NEAR(p.knot_fraction(k), sum / 5.75, 1e-15) << k;
+    sum += lengths[k];
+  }
+  EXPECT_EQ(p.knot_fraction(10), 1.0);
+  p.intervals = 5;
+  EXPECT_THROW(ValidateProblem(p), std::invalid_argument);
+  p.intervals = 6;  // all six intervals refined: h/8, h/4, h/2, h/2, h/4, h/8
+  EXPECT_DOUBLE_EQ(p.grid_size(), 1.75);
+  EXPECT_DOUBLE_EQ(p.knot_fraction(3), 0.5);
 }
 
 TEST(SolveTest, ResamplingKeepsThePiecewiseLinearForce) {
@@ -249,24 +288,29 @@ TEST(SolveTest, ResamplingKeepsThePiecewiseLinearForce) {
 TEST(SolveTest, ResampledKnotStatesFollowTheMotion) {
   // The walking-like start's knot states lie on the pendulum arc; resampled from 8 intervals to 12
   // (not a multiple) and to 24 they must match the arc sampled directly, to the O(h^4) of cubic
-  // Hermite interpolation (O(h^3) for its derivative, the velocities). V != D, so that the stance
+  // Hermite interpolation (O(h^3) for its derivative, the velocities), on the even grid and on the
+  // end-refined one, whose interior intervals are 8/5.5 times longer. V != D, so that the stance
   // time D/V = 1.25 enters h.
-  GaitProblem coarse;
-  coarse.speed = 0.4;
-  coarse.intervals = 8;
-  for (int n : {12, 24}) {
-    GaitProblem fine = coarse;
-    fine.intervals = n;
-    const StartPoint resampled = ResampleStart(WalkingStart(coarse), fine);
-    const StartPoint direct = WalkingStart(fine);
-    ASSERT_EQ(resampled.knot_states.size(), static_cast<size_t>(n + 1));
-    for (int i = 0; i <= n; ++i) {
-      const MassState& a = resampled.knot_states[i];
-      const MassState& b = direct.knot_states[i];
-      EXPECT_NEAR(a.x, b.x, 2e-6) << n << ": " << i;
-      EXPECT_NEAR(a.y, b.y, 2e-6) << n << ": " << i;
-      EXPECT_NEAR(a.xdot, b.xdot, 5e-5) << n << ": " << i;
-      EXPECT_NEAR(a.ydot, b.ydot, 5e-5) << n << ": " << i;
+  for (int m : {0, 2}) {
+    GaitProblem coarse;
+    coarse.speed = 0.4;
+    coarse.intervals = 8;
+    coarse.end_refinement = m;
+    const double scale = std::pow(8 / coarse.grid_size(), 4);
+    for (int n : {12, 24}) {
+      GaitProblem fine = coarse;
+      fine.intervals = n;
+      const StartPoint resampled = ResampleStart(WalkingStart(coarse), fine);
+      const StartPoint direct = WalkingStart(fine);
+      ASSERT_EQ(resampled.knot_states.size(), static_cast<size_t>(n + 1));
+      for (int i = 0; i <= n; ++i) {
+        const MassState& a = resampled.knot_states[i];
+        const MassState& b = direct.knot_states[i];
+        EXPECT_NEAR(a.x, b.x, 2e-6 * scale) << m << ", " << n << ": " << i;
+        EXPECT_NEAR(a.y, b.y, 2e-6 * scale) << m << ", " << n << ": " << i;
+        EXPECT_NEAR(a.xdot, b.xdot, 5e-5 * scale) << m << ", " << n << ": " << i;
+        EXPECT_NEAR(a.ydot, b.ydot, 5e-5 * scale) << m << ", " << n << ": " << i;
+      }
     }
   }
 }

@@ -69,6 +69,7 @@ TEST_F(ReplayTest, RandomPiecewiseLinearForcesAgreeWithTheOptimizerIntegrator) {
     p.speed = 0.7;
     p.step_length = 0.8;
     p.intervals = index % 2 ? 8 : 16;
+    p.end_refinement = index / 2 ? 3 : 0;  // the even grid and the end-refined one (T11)
     ExpectKnotsAgree(p, RandomStart(p, 99, index));
   }
 }
