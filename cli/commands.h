@@ -97,7 +97,7 @@ struct MapArgs {
   int max_knots = 64;      // SolveOptions::max_intervals
   double smoothing = GaitProblem{}.smoothing;
   double smoothing_speed = GaitProblem{}.smoothing_speed;
-  int end_refinement = 3;  // m of (T11): a map judged against the collisional limit resolves the collisions
+  int end_refinement = 2;  // m of (T11): a map judged against the collisional limit resolves its collisions
   std::uint64_t seed = 1;
   int jobs = 0;  // 0: all cores
   std::string out_dir = "gaitopt-map";

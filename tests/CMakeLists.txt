@@ -87,6 +87,14 @@ gaitopt_cli_test(map_step_out_of_range 2 "step 2.5 must lie in" map --steps 0.5,
 gaitopt_cli_test(map_smoothing_not_finite 2 "smoothing = nan" map --smoothing nan --out m)
 gaitopt_cli_test(map_bad_refine 2 "--refine = -1: must be in" map --refine -1 --out m)
 gaitopt_cli_test(map_bad_max_knots 2 "--max-knots = 1: must be in" map --max-knots 1 --out m)
+gaitopt_cli_test(map_bad_end_refinement 2 "--end-refinement = -1: must lie in 0..10" map --end-refinement -1 --out m)
+gaitopt_cli_test(map_knots_below_end_refinement 2 "--knots = 4: must be at least 2 m = 6"
+                 map --knots 4,8 --end-refinement 3 --out m)
+# An end-refined gait (T11) through the whole path: solved, then replayed in MuJoCo on its grid.
+set(GAITOPT_EXPECT_FILE report.json)
+gaitopt_cli_test(optimize_end_refined_simulate 0 "gait +walking.*periodicity residual"
+                 optimize --speed 0.5 --step 0.5 --knots 8 --starts 1 --end-refinement 2 --simulate --report report.json)
+set(GAITOPT_EXPECT_FILE "")
 # Refinement through the CLI: a tolerance never met adds grids up to --max-knots.
 gaitopt_cli_test(optimize_refine 0 "N = 32 .finest."
                  optimize --speed 0.5 --step 0.5 --knots 4,8,16 --starts 1 --refine 1e-12 --max-knots 32)

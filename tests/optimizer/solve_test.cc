@@ -52,19 +52,21 @@ TEST(SolveTest, SlowShortStepsWalkAndExtrapolateToTheCollisionalWalk) {
 
 TEST(SolveTest, TheEndRefinedGridExtrapolatesAShortWalkTenTimesCloser) {
   // The end refinement (T11) resolves the heel strike and the push-off: at (0.5, 0.4), N = 8, 16,
-  // 32, the quadratic C_inf is 7e-5 from the collisional walk (3.5e-4 on the even grid) and the
-  // linear one 4e-5 (7e-4), with the finest C 1.5 % above it (10 %).
+  // 32, m = 2, the quadratic C_inf is 3.4e-5 from the collisional walk (3.5e-4 on the even grid)
+  // and the linear one 1.4e-4 (7.1e-4), with the finest C 2.8 % above it (10 %).
   GaitProblem p = At(0.5, 0.4);
-  p.end_refinement = 3;
+  p.end_refinement = 2;
   const OptimizeResult r = Optimize(p, SolveOptions{});
   ASSERT_EQ(r.status, SolveStatus::kConverged);
   EXPECT_EQ(r.features.label, GaitLabel::kWalking);
   const double analytic = InvertedPendulumWalk(0.5, 0.4).cost;
   ASSERT_TRUE(r.cost_extrapolated_quadratic && r.cost_extrapolated);
-  EXPECT_NEAR(*r.cost_extrapolated_quadratic / analytic, 1.0, 1.5e-4);
-  EXPECT_NEAR(*r.cost_extrapolated / analytic, 1.0, 1e-4);
-  EXPECT_NEAR(r.trajectory.cost / analytic, 1.0, 0.03);
+  EXPECT_NEAR(*r.cost_extrapolated_quadratic / analytic, 1.0, 1e-4);
+  EXPECT_NEAR(*r.cost_extrapolated / analytic, 1.0, 3e-4);
   EXPECT_GT(r.trajectory.cost, analytic);
+  EXPECT_LT(r.trajectory.cost / analytic, 1.04);
+  ASSERT_TRUE(r.observed_order.has_value());
+  EXPECT_NEAR(*r.observed_order, 1.0, 0.1);
 }
 
 TEST(SolveTest, TheSlowLongStepCornerStaysOnOneBranchAcrossGrids) {
