@@ -327,6 +327,16 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
 
 int RunMainJob(const RunArgs& args, const std::string& command_line) {
   CheckSolveArgs(args.knots, args.starts);
+  try {
+    GaitProblem grid;
+    grid.end_refinement = args.end_refinement;
+    for (const int n : args.knots) {
+      grid.intervals = n;
+      ValidateProblem(grid);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--") + e.what());
+  }
   if (args.video_steps < 1) throw UsageError("--video-steps must be at least 1");
   if (render::FindOnPath("ffmpeg").empty())
     throw UsageError("ffmpeg not found on PATH (Debian package ffmpeg)");
@@ -356,6 +366,7 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     GaitProblem p;
     p.speed = c.speed;
     p.step_length = c.step;
+    p.end_refinement = args.end_refinement;
     jobs.push_back(std::async(std::launch::async, [p, options] { return Optimize(p, options); }));
   }
   std::vector<OptimizeResult> results;
@@ -424,6 +435,7 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     map.speeds = args.map_speeds;
     map.steps = args.map_steps;
     map.knots = args.knots;
+    map.end_refinement = args.end_refinement;
     map.seed = args.seed;
     map.out_dir = path("map");
     const int map_status = RunMap(map, command_line);

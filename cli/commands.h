@@ -41,7 +41,7 @@ struct OptimizeArgs {
   double min_stance = 1e-3;
   double smoothing = GaitProblem{}.smoothing;              // c of (T4), docs/transcription.md
   double smoothing_speed = GaitProblem{}.smoothing_speed;  // V_s of (T4); 0: no speed factor
-  int end_refinement = 0;                                  // m of (T11); 0: the paper's even grid
+  int end_refinement = 2;                                  // m of (T11); 0: the paper's even grid
   int max_evaluations = 0;                                 // per solve; 0: 300 + 40 N
   double refine = 0;                                       // SolveOptions::refine_tol; 0: off
   int max_knots = 64;                                      // SolveOptions::max_intervals
@@ -97,7 +97,7 @@ struct MapArgs {
   int max_knots = 64;      // SolveOptions::max_intervals
   double smoothing = GaitProblem{}.smoothing;
   double smoothing_speed = GaitProblem{}.smoothing_speed;
-  int end_refinement = 2;  // m of (T11): a map judged against the collisional limit resolves its collisions
+  int end_refinement = 2;  // m of (T11); 0: the paper's even grid
   std::uint64_t seed = 1;
   int jobs = 0;  // 0: all cores
   std::string out_dir = "gaitopt-map";
@@ -110,6 +110,7 @@ struct RunArgs {
   std::vector<int> knots = {8, 16, 32};
   int starts = 4;
   std::uint64_t seed = 1;
+  int end_refinement = 2;                // m of (T11)
   std::string map_speeds = "0.2:1.8:9";  // the coarse map of the main job
   std::string map_steps = "0.2:1.8:9";
   bool map = true;

@@ -152,6 +152,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--starts", run.starts, "Seeded starts per grid")->capture_default_str();
   run_cmd->add_option("--seed", run.seed, "Seed of the random starts")->capture_default_str();
+  run_cmd
+      ->add_option(
+          "--end-refinement", run.end_refinement,
+          "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
+      ->capture_default_str();
   run_cmd->add_option("--map-speeds", run.map_speeds, "Speeds of the coarse map")->capture_default_str();
   run_cmd->add_option("--map-steps", run.map_steps, "Step lengths of the coarse map")->capture_default_str();
   run_cmd->add_flag("!--no-map", run.map, "Skip the map and Fig. 3 and 4");
