@@ -91,7 +91,13 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     std::snprintf(line, sizeof line, fmt, args...);
     os << line << "\n";
   };
-  out("V = %g, D = %g, N = %d (finest), %zu solves", p.speed, p.step_length, p.intervals, r.solves.size());
+  if (p.end_refinement > 0) {
+    out("V = %g, D = %g, N = %d (finest, end refinement %d), %zu solves", p.speed, p.step_length, p.intervals,
+        p.end_refinement, r.solves.size());
+  } else {
+    out("V = %g, D = %g, N = %d (finest, even grid), %zu solves", p.speed, p.step_length, p.intervals,
+        r.solves.size());
+  }
   out("  status            %s  (nlopt: %s, start %s)", SolveStatusName(r.status),
       reported.nlopt_result.c_str(), StartKindName(reported.start));
   out("  max violation     %.3g", r.max_violation);
@@ -101,10 +107,11 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
         r.features.force_pulses);
     out("  cost C            %.6f  (positive work %.6f, negative work %.6f)", r.trajectory.cost,
         r.trajectory.positive_work, r.trajectory.negative_work);
-    if (r.cost_extrapolated) out("  C_inf (1/N)       %.6f", *r.cost_extrapolated);
-    if (r.cost_extrapolated_quadratic) out("  C_inf (1/N, 1/N2) %.6f", *r.cost_extrapolated_quadratic);
+    // n = tau_s / h, the grid size the fits use (N on the even grid; T11 in docs/transcription.md).
+    if (r.cost_extrapolated) out("  C_inf (1/n)       %.6f  (n = tau_s/h)", *r.cost_extrapolated);
+    if (r.cost_extrapolated_quadratic) out("  C_inf (1/n, 1/n2) %.6f", *r.cost_extrapolated_quadratic);
     if (r.observed_order)
-      out("  observed order    %.2f  (C - C_inf ~ N^-p on the three finest; 1 expected)", *r.observed_order);
+      out("  observed order    %.2f  (C - C_inf ~ n^-p on the three finest; 1 expected)", *r.observed_order);
   } else {
     out("  cost C            none: the solve did not converge to a feasible gait");
   }
@@ -453,7 +460,7 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
      << "`; versions: " << LibraryVersions().dump() << "\n\n"
      << "## The canonical gaits\n\n"
      << "| gait (V, D) | found | status | C at N = " << results.front().problem.intervals
-     << " | C∞ (quadratic in 1/N) | analytic optimum | MuJoCo C | periodicity residual | Floquet multipliers "
+     << " | C∞ (quadratic in 1/n) | analytic optimum | MuJoCo C | periodicity residual | Floquet multipliers "
         "(first: free position) | video | still | files |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char buf[512];
