@@ -258,7 +258,7 @@ struct SolveOptions {
   std::vector<StartPoint> extra_starts;
   // A start that does not converge is tried again through multiple shooting, then polished by the
   // paper's single shooting: with the smallest divisor of N that is at least this many segments and
-  // at least the step period D/V (segments of about one pendulum e-folding time). 1: never.
+  // at least half the step period D/V (segments of at most two pendulum e-folding times). 1: never.
   int shooting_segments = 8;
 };
 

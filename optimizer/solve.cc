@@ -495,12 +495,14 @@ double ExtrapolateCost(const std::vector<double>& grid_sizes, const std::vector<
 
 namespace {
 
-// Segments of multiple shooting on p's grid: of at most about one time unit sqrt(l_max/g), the
-// e-folding time of the pendulum, and at least options.shooting_segments; the smallest such
-// divisor of N.
+// Segments of multiple shooting on p's grid: of at most about two time units sqrt(l_max/g), two
+// e-folding times of the pendulum (an error growth of e^2), and at least
+// options.shooting_segments; the smallest such divisor of N.
 int ShootingSegments(const GaitProblem& p, const SolveOptions& options) {
+  constexpr double kSegmentTime = 2.0;
   const int n = p.intervals;
-  int segments = std::min(n, std::max(options.shooting_segments, static_cast<int>(std::ceil(p.step_time()))));
+  const int by_time = static_cast<int>(std::ceil(p.step_time() / kSegmentTime));
+  int segments = std::min(n, std::max(options.shooting_segments, by_time));
   while (segments < n && n % segments != 0) ++segments;
   return segments;
 }
