@@ -34,6 +34,14 @@ void BM_SolveWalking(benchmark::State& state) {
 }
 BENCHMARK(BM_SolveWalking)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 
+// The same on the end-refined grid of the CLI's default, m = 2 (T11).
+void BM_SolveWalkingEndRefined(benchmark::State& state) {
+  GaitProblem p = Walking(static_cast<int>(state.range(0)));
+  p.end_refinement = 2;
+  TimeSolves(state, p, WalkingStart(p).z, SolveOptions{});
+}
+BENCHMARK(BM_SolveWalkingEndRefined)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+
 // One solve from the walking-like start at (V, D) = (0.7, 1.0), the pendular run.
 void BM_SolvePendular(benchmark::State& state) {
   GaitProblem p = Walking(static_cast<int>(state.range(0)));
