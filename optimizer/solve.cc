@@ -252,6 +252,11 @@ GridPosition PositionOnGrid(const GaitProblem& to, int j, int from) {
 Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, const GaitProblem& p) {
   const int from = static_cast<int>(z.size()) - 6;
   if (from < 1) throw std::invalid_argument("decision vector too short to resample");
+  if (from < 2 * p.end_refinement) {
+    throw std::invalid_argument("a decision vector of " + std::to_string(from) +
+                                " intervals is not on a grid of end refinement " +
+                                std::to_string(p.end_refinement));
+  }
   const int to = p.intervals;
   Eigen::VectorXd out(L::size(to));
   out.head<4>() = z.head<4>();

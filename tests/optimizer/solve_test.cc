@@ -272,6 +272,11 @@ TEST(GridTest, EndRefinementHalvesTheIntervalsTowardEachEnd) {
   p.intervals = 6;  // all six intervals refined: h/8, h/4, h/2, h/2, h/4, h/8
   EXPECT_DOUBLE_EQ(p.grid_size(), 1.75);
   EXPECT_DOUBLE_EQ(p.knot_fraction(3), 0.5);
+  // A decision vector of 4 intervals cannot come from a grid with 3 refined intervals at each end.
+  GaitProblem coarse = p;
+  coarse.end_refinement = 0;
+  coarse.intervals = 4;
+  EXPECT_THROW(ResampleDecision(RandomStart(coarse, 1, 0), p), std::invalid_argument);
 }
 
 TEST(SolveTest, ResamplingKeepsThePiecewiseLinearForce) {
