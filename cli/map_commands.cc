@@ -253,7 +253,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
         << Num(ok ? c.cost_extrapolated_quadratic : std::nullopt) << "," << Num(a.walking.cost) << ","
         << (a.walking.feasible ? "true" : "false") << "," << Num(a.impulsive_running) << ","
         << Num(a.pendular_running.cost) << "," << Num(a.pendular_running.angle) << ","
-        << Num(a.flat_walking.cost) << "," << Num(a.pendular_running.cost) << "," << GaitLabelName(a.optimal)
+        << Num(a.flat_walking.cost) << "," << Num(a.optimal_cost) << "," << GaitLabelName(a.optimal)
         << "," << SolveStatusName(c.status) << "," << Num(c.max_violation) << "," << c.iterations << ","
         << Num(c.seconds) << "," << Num(ok ? c.observed_order : std::nullopt) << ",";
     for (size_t g = 0; g < c.knots.size(); ++g) csv << (g ? " " : "") << c.knots[g];
@@ -261,7 +261,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     converged += ok;
     if (ok && c.gait == a.optimal) {
       ++agree;
-      const double truth = a.pendular_running.cost;
+      const double truth = a.optimal_cost;
       const double linear = c.cost_extrapolated ? std::abs(*c.cost_extrapolated / truth - 1) : NAN;
       const double quadratic =
           c.cost_extrapolated_quadratic ? std::abs(*c.cost_extrapolated_quadratic / truth - 1) : NAN;

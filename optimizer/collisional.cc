@@ -173,6 +173,7 @@ CollisionalGaits Collisional(double speed, double step_length) {
   g.pendular_running = OptimalPendularRun(speed, step_length);
   g.flat_walking = FlatWalking(speed, step_length);
   g.optimal = OptimalLabel(g.pendular_running, step_length);
+  g.optimal_cost = g.pendular_running.cost;
   return g;
 }
 

@@ -197,6 +197,10 @@ struct CollisionalGaits {
   PendularRun pendular_running;  // the optimum over phi
   FlatWalk flat_walking;
   GaitLabel optimal = GaitLabel::kOther;
+  // Cost of the optimal collisional gait: the optimum of the pendular family over phi, whose ends
+  // are impulsive running (phi = 0) and inverted-pendulum walking (2 sin phi = D). The number every
+  // optimised C_inf is compared with.
+  double optimal_cost = 0;
 };
 CollisionalGaits Collisional(double speed, double step_length);
 
@@ -336,6 +340,18 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options);
 // `order + 1` points (order 1: linear, 2: quadratic). n is each grid's GaitProblem::grid_size(),
 // tau_s / h, which is N on the paper's even grid.
 double ExtrapolateCost(const std::vector<double>& grid_sizes, const std::vector<double>& costs, int order);
+
+// "The answer" of a multi-grid solve, one number for every output (CLI, report, video, README):
+// the quadratic C_inf where three grids converged, else the linear C_inf, else C of the finest
+// grid. Its estimated error is |quadratic - linear| C_inf where both exist (the refinement's own
+// test, T9), else empty.
+struct CostAnswer {
+  double value = 0;
+  const char* source = "";  // "C_inf (quadratic)", "C_inf (linear)" or "C (finest grid)"
+  std::optional<double> estimated_error;
+};
+CostAnswer AnswerCost(double finest_cost, std::optional<double> cost_extrapolated,
+                      std::optional<double> cost_extrapolated_quadratic);
 
 // Observed order of convergence through the last three points (n1 < n2 < n3, grid sizes as in
 // ExtrapolateCost): the p for which C = C_inf + a n^-p fits them, the root of

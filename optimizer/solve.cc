@@ -553,6 +553,23 @@ bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kin
 
 }  // namespace
 
+CostAnswer AnswerCost(double finest_cost, std::optional<double> cost_extrapolated,
+                      std::optional<double> cost_extrapolated_quadratic) {
+  CostAnswer a;
+  if (cost_extrapolated_quadratic) {
+    a.value = *cost_extrapolated_quadratic;
+    a.source = "C_inf (quadratic)";
+    if (cost_extrapolated) a.estimated_error = std::abs(*cost_extrapolated_quadratic - *cost_extrapolated);
+  } else if (cost_extrapolated) {
+    a.value = *cost_extrapolated;
+    a.source = "C_inf (linear)";
+  } else {
+    a.value = finest_cost;
+    a.source = "C (finest grid)";
+  }
+  return a;
+}
+
 std::optional<double> ObservedOrder(const std::vector<double>& grid_sizes, const std::vector<double>& costs) {
   if (grid_sizes.size() != costs.size() || costs.size() < 3) {
     throw std::invalid_argument("the observed order needs three grid sizes with a cost each");

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages gaitopt builds against, skipping those already present.
 set -euo pipefail
 packages=(
-  cmake g++ git pkg-config
+  cmake make g++ git pkg-config
   libeigen3-dev libnlopt-cxx-dev libboost-dev libmujoco-dev libosmesa6-dev ffmpeg
   libcli11-dev nlohmann-json3-dev python3 python3-matplotlib
   libgtest-dev libgmock-dev libbenchmark-dev
