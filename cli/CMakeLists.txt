@@ -2,9 +2,17 @@
 # The figures need Debian's matplotlib, which belongs to Debian's interpreter, not to whatever
 # python3 comes first on PATH.
 set(GAITOPT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib, for the figures")
-add_executable(gaitopt main.cc commands.cc map_commands.cc provenance.cc ranges.cc)
+add_executable(gaitopt main.cc commands.cc map_commands.cc provenance.cc ranges.cc resources.cc)
 add_dependencies(gaitopt gaitopt_build_info)
 target_include_directories(gaitopt PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_compile_definitions(gaitopt PRIVATE GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
+target_compile_definitions(gaitopt PRIVATE GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GAITOPT_PYTHON="${GAITOPT_PYTHON}")
 target_link_libraries(gaitopt PRIVATE optimizer sim render CLI11::CLI11 NLopt::nlopt Boost::headers Threads::Threads gaitopt_warnings)
+
+# `cmake --install build --prefix P` puts gaitopt on P/bin and what it reads at run time under
+# P/share/gaitopt, where DataPath (resources.h) finds it.
+include(GNUInstallDirs)
+install(TARGETS gaitopt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/models/point_mass_leg.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/gaitopt/models)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gaitopt/scripts
+        FILES_MATCHING PATTERN "*.py")

@@ -13,6 +13,7 @@
 
 #include "build_info.h"
 #include "cli/provenance.h"
+#include "cli/resources.h"
 #include "optimizer/gait_file.h"
 #include "optimizer/optimizer.h"
 #include "render/render.h"
@@ -200,7 +201,7 @@ GaitFile ReadGait(const std::string& path) {
 
 std::unique_ptr<sim::Model> LoadModel(const std::string& path) {
   try {
-    return std::make_unique<sim::Model>(path.empty() ? sim::Model::DefaultPath() : path);
+    return std::make_unique<sim::Model>(path.empty() ? DataPath("models/point_mass_leg.xml") : path);
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
@@ -289,7 +290,7 @@ int RunSimulate(const SimulateArgs& args, const std::string& command_line) {
         report, options, gait.gait, gait.problem,
         MakeProvenance(command_line, {{"steps", args.steps},
                                       {"timestep", args.timestep},
-                                      {"model", args.model.empty() ? sim::Model::DefaultPath() : args.model},
+                                      {"model", args.model.empty() ? DataPath("models/point_mass_leg.xml") : args.model},
                                       {"gait_provenance", gait.provenance}}));
     j["gait_file"] = args.gait_file;
     WriteFileAtomically(args.output, j.dump(1) + "\n");
@@ -430,7 +431,7 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
 
   stage(4, "the Fig. 2 force and length profiles");
   const auto path = [&](const std::string& name) { return (fs::path(args.out_dir) / name).string(); };
-  const std::string fig2 = std::string(GAITOPT_PYTHON) + " '" + GAITOPT_SCRIPTS_DIR "/fig2_profiles.py' '" +
+  const std::string fig2 = std::string(GAITOPT_PYTHON) + " '" + DataPath("scripts/fig2_profiles.py") + "' '" +
                            path("fig2_profiles.png") + "' '" + path("walking.json") + "' '" +
                            path("impulsive_running.json") + "' '" + path("pendular_running.json") + "'";
   if (std::system(fig2.c_str()) != 0) throw std::runtime_error("the Fig. 2 script failed: " + fig2);

@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 
+#include "build_info.h"
 #include "cli/commands.h"
 
 namespace {
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
       "gaitopt: least-work periodic gaits of a point mass on a massless telescoping leg\n"
       "(Srinivasan & Ruina, Nature 2006). Units: m = g = l_max = 1."};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("gaitopt ") + GAITOPT_VERSION + " (git " + GAITOPT_GIT_REVISION +
+                                        ", " + GAITOPT_COMPILER + ")");
 
   OptimizeArgs opt;
   CLI::App* optimize =
@@ -102,7 +105,7 @@ int main(int argc, char** argv) {
   BoundariesArgs bounds;
   CLI::App* boundaries =
       app.add_subcommand("boundaries", "Analytic gait-map boundaries (V at each D), as CSV");
-  boundaries->add_option("--steps", bounds.steps, "Step lengths: start:stop:count or a,b,c")
+  boundaries->add_option("--step-lengths,--steps", bounds.steps, "Step lengths D: start:stop:count or a,b,c")
       ->capture_default_str();
   boundaries->add_option("-o,--output", bounds.output, "Write the CSV here (default: standard output)");
   boundaries->add_option("--jobs", bounds.jobs, "Worker threads (0: all cores)")->capture_default_str();
@@ -112,7 +115,8 @@ int main(int argc, char** argv) {
       "map", "Sweep the optimiser over (V, D), compare with the analytic map, draw Fig. 3 and 4");
   map_cmd->add_option("--speeds", map.speeds, "Speeds: start:stop:count (ends included) or a,b,c")
       ->capture_default_str();
-  map_cmd->add_option("--steps", map.steps, "Step lengths: start:stop:count or a,b,c")->capture_default_str();
+  map_cmd->add_option("--step-lengths,--steps", map.steps, "Step lengths D: start:stop:count or a,b,c")
+      ->capture_default_str();
   map_cmd
       ->add_option("--curve-steps", map.curve_steps, "Step lengths of the Fig. 4 cost curves ('' for none)")
       ->capture_default_str();
@@ -165,6 +169,19 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--fps", run.fps, "Video frames per second")->capture_default_str();
   run_cmd->add_option("--video-steps", run.video_steps, "Gait steps per video")->capture_default_str();
 
+  // CLI11 reads an unknown first word as a stray positional and only says a subcommand is missing.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+      found = found || sub->get_name() == argv[1];
+    }
+    if (!found) {
+      std::cerr << "gaitopt: error: unknown subcommand '" << argv[1] << "' (one of: " << known << ")\n";
+      return kExitUsage;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -14,6 +14,7 @@
 #include "cli/commands.h"
 #include "cli/provenance.h"
 #include "cli/ranges.h"
+#include "cli/resources.h"
 #include "optimizer/gait_file.h"
 #include "optimizer/optimizer.h"
 #include "optimizer/sweep.h"
@@ -123,9 +124,9 @@ class ProgressPrinter {
   int last_decile_ = -1;
 };
 
-// The default figures script, next to the sources.
+// The figures script gaitopt ships.
 std::string FiguresScript() {
-  return GAITOPT_SCRIPTS_DIR "/figures.py";
+  return DataPath("scripts/figures.py");
 }
 
 }  // namespace

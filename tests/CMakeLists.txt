@@ -40,7 +40,9 @@ gaitopt_cli_test(min_stance_negative 2 "min-stance = -0.1" optimize --speed 1 ${
 gaitopt_cli_test(smoothing_speed_negative 2 "smoothing-speed = -1" optimize --speed 1 ${ok} --smoothing-speed -1)
 gaitopt_cli_test(unknown_flag 2 "bogus" optimize --speed 1 ${ok} --bogus 3)
 gaitopt_cli_test(missing_step 2 "step" optimize --speed 1 -o gait.json)
-gaitopt_cli_test(no_subcommand 2 "subcommand" )
+gaitopt_cli_test(no_subcommand 2 "A subcommand is required" )
+gaitopt_cli_test(unknown_subcommand 2 "unknown subcommand 'frobnicate' .one of: optimize, simulate, render" frobnicate --speed 1)
+gaitopt_cli_test(version 0 "^gaitopt [0-9]+[.][0-9]+[.][0-9]+ [(]git " --version)
 gaitopt_cli_test(unwritable_output 2 "does not exist" optimize --speed 1 --step 0.5 -o missing/dir/gait.json)
 gaitopt_cli_test(help 0 "--speed" optimize --help)
 set(GAITOPT_EXPECT_FILE gait.json)
@@ -99,6 +101,13 @@ set(GAITOPT_EXPECT_FILE "")
 gaitopt_cli_test(optimize_refine 0 "N = 32 .finest."
                  optimize --speed 0.5 --step 0.5 --knots 4,8,16 --starts 1 --refine 1e-12 --max-knots 32)
 gaitopt_cli_test(boundaries_bad 2 "count '0'" boundaries --steps 0.5:1:0 -o b.csv)
+# --step-lengths is the name of the step-length lists (--steps, the old name, is still accepted).
+gaitopt_cli_test(boundaries_step_lengths 0 "^step,walk_to_pendular,pendular_to_impulsive,walk_feasibility\n0.5,0.862[0-9]+,1.006[0-9]+,0.951[0-9]+\n$"
+                 boundaries --step-lengths 0.5)
+gaitopt_cli_test(map_step_lengths_checked 2 "step 2.5 must lie in" map --step-lengths 0.5,2.5 --out m)
+# The installed program: `cmake --install` to a fresh prefix, run from there with its own data.
+add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
+                                  ${CMAKE_CURRENT_BINARY_DIR}/install)
 add_test(NAME cli.map_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map_resume_test.sh $<TARGET_FILE:gaitopt>
                                           ${CMAKE_CURRENT_BINARY_DIR}/map_resume)
 set(GAITOPT_EXPECT_FILE m/fig4_costs.png)
