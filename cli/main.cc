@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   optimize->add_option("--knots", opt.knots, "Grid sizes N, comma separated, solved coarse to fine")
       ->delimiter(',')
       ->capture_default_str();
-  optimize->add_option("--starts", opt.starts, "Seeded starts per grid: walking, running, then random")
+  optimize->add_option("--starts", opt.starts, "Seeded starts per grid: walking-, running-, pendular-like, then random")
       ->capture_default_str();
   optimize->add_option("--seed", opt.seed, "Seed of the random starts")->capture_default_str();
   optimize->add_option("--force-max", opt.force_max, "Upper bound F_max on the leg force [body weights]")
@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--knots", map.knots, "Grid sizes N, comma separated")
       ->delimiter(',')
       ->capture_default_str();
-  map_cmd->add_option("--starts", map.starts, "Seeded starts on the coarsest grid of each cell")
+  map_cmd->add_option("--starts", map.starts, "Seeded starts on the coarsest grid of each cell: walking-, running-, pendular-like, then random")
       ->capture_default_str();
   map_cmd->add_option("--seed", map.seed, "Seed of the random starts")->capture_default_str();
   map_cmd
@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--knots", run.knots, "Grid sizes N, comma separated")
       ->delimiter(',')
       ->capture_default_str();
-  run_cmd->add_option("--starts", run.starts, "Seeded starts per grid")->capture_default_str();
+  run_cmd->add_option("--starts", run.starts, "Seeded starts per grid: walking-, running-, pendular-like, then random")->capture_default_str();
   run_cmd->add_option("--seed", run.seed, "Seed of the random starts")->capture_default_str();
   run_cmd
       ->add_option(
