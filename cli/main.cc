@@ -22,8 +22,8 @@ int main(int argc, char** argv) {
       "gaitopt: least-work periodic gaits of a point mass on a massless telescoping leg\n"
       "(Srinivasan & Ruina, Nature 2006). Units: m = g = l_max = 1."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("gaitopt ") + GAITOPT_VERSION + " (git " + GAITOPT_GIT_REVISION +
-                                        ", " + GAITOPT_COMPILER + ")");
+  app.set_version_flag("--version", std::string("gaitopt ") + GAITOPT_VERSION + " (git " +
+                                        GAITOPT_GIT_REVISION + ", " + GAITOPT_COMPILER + ")");
 
   OptimizeArgs opt;
   CLI::App* optimize =
@@ -33,7 +33,9 @@ int main(int argc, char** argv) {
   optimize->add_option("--knots", opt.knots, "Grid sizes N, comma separated, solved coarse to fine")
       ->delimiter(',')
       ->capture_default_str();
-  optimize->add_option("--starts", opt.starts, "Seeded starts per grid: walking-, running-, pendular-like, then random")
+  optimize
+      ->add_option("--starts", opt.starts,
+                   "Seeded starts per grid: walking-, running-, pendular-like, then random")
       ->capture_default_str();
   optimize->add_option("--seed", opt.seed, "Seed of the random starts")->capture_default_str();
   optimize->add_option("--force-max", opt.force_max, "Upper bound F_max on the leg force [body weights]")
@@ -123,7 +125,10 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--knots", map.knots, "Grid sizes N, comma separated")
       ->delimiter(',')
       ->capture_default_str();
-  map_cmd->add_option("--starts", map.starts, "Seeded starts on the coarsest grid of each cell: walking-, running-, pendular-like, then random")
+  map_cmd
+      ->add_option(
+          "--starts", map.starts,
+          "Seeded starts on the coarsest grid of each cell: walking-, running-, pendular-like, then random")
       ->capture_default_str();
   map_cmd->add_option("--seed", map.seed, "Seed of the random starts")->capture_default_str();
   map_cmd
@@ -154,7 +159,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--knots", run.knots, "Grid sizes N, comma separated")
       ->delimiter(',')
       ->capture_default_str();
-  run_cmd->add_option("--starts", run.starts, "Seeded starts per grid: walking-, running-, pendular-like, then random")->capture_default_str();
+  run_cmd
+      ->add_option("--starts", run.starts,
+                   "Seeded starts per grid: walking-, running-, pendular-like, then random")
+      ->capture_default_str();
   run_cmd->add_option("--seed", run.seed, "Seed of the random starts")->capture_default_str();
   run_cmd
       ->add_option(
