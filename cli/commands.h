@@ -119,6 +119,14 @@ struct RunArgs {
 };
 int RunMainJob(const RunArgs& args, const std::string& command_line);
 
+struct PlotArgs {
+  std::string gait_file;
+  std::string output;              // PNG, SVG or PDF
+  int width = 1000, height = 900;  // pixels
+};
+// Draws one gait's leg force, leg length and leg power over one step, every grid of its file.
+int RunPlot(const PlotArgs& args);
+
 }  // namespace gaitopt::cli
 
 #endif  // GAITOPT_CLI_COMMANDS_H_

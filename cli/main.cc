@@ -165,6 +165,14 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--fps", run.fps, "Video frames per second")->capture_default_str();
   run_cmd->add_option("--video-steps", run.video_steps, "Gait steps per video")->capture_default_str();
 
+  PlotArgs plot;
+  CLI::App* plot_cmd = app.add_subcommand(
+      "plot", "Plot a gait file's leg force, leg length and leg power over one step, on every grid solved");
+  plot_cmd->add_option("gait", plot.gait_file, "Gait file written by 'gaitopt optimize -o'")->required();
+  plot_cmd->add_option("-o,--output", plot.output, "Image to write (.png, .svg or .pdf)")->required();
+  plot_cmd->add_option("--width", plot.width, "Image width [pixels]")->capture_default_str();
+  plot_cmd->add_option("--height", plot.height, "Image height [pixels]")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -182,6 +190,7 @@ int main(int argc, char** argv) {
     if (*boundaries) return RunBoundaries(bounds);
     if (*map_cmd) return RunMap(map, command_line);
     if (*run_cmd) return RunMainJob(run, command_line);
+    if (*plot_cmd) return RunPlot(plot);
   } catch (const UsageError& e) {
     std::cerr << "gaitopt: error: " << e.what() << "\n";
     return kExitUsage;

@@ -108,7 +108,8 @@ GaitFile MakeGaitFile(const OptimizeResult& result, json provenance) {
                                 {"flight_time", t.flight_time},
                                 {"t", t.time},
                                 {"F", t.leg_force},
-                                {"leg_length", t.leg_length}});
+                                {"leg_length", t.leg_length},
+                                {"leg_speed", t.leg_speed}});
   }
   g.provenance = std::move(provenance);
   return g;

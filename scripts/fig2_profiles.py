@@ -1,9 +1,13 @@
 #!/usr/bin/python3
-"""The paper's Fig. 2 b-d: leg force and leg length against time over one step, at two grid sizes.
+"""The paper's Fig. 2 b-d, and `gaitopt plot`: leg force, leg length (and leg power) over one step.
 
-Usage: fig2_profiles.py OUT.png WALK.json IMPULSIVE.json PENDULAR.json   (gait files of gaitopt;
-each holds `grid_solutions`, the best solve of every grid N). Units: m = g = l_max = 1.
+One column per gait file of gaitopt; each file's `grid_solutions` holds the best solve of every grid
+N (docs/gait-file.md). Fig. 2 shows the coarsest and the finest grid (--grids ends); `gaitopt plot`
+shows every grid and the leg power F L' (--grids all --power). Units: m = g = l_max = 1. The layout
+rules (no legend on the data, every label inside the figure, stance and flight on a time axis) are
+in figure_layout.py; build_profiles returns the Figure so that a test can check them.
 """
+import argparse
 import json
 import os
 import sys
@@ -14,48 +18,136 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from figure_layout import save  # noqa: E402
+
 TITLES = {"walking": "b  inverted-pendulum walk", "impulsive_running": "c  impulsive run",
           "pendular_running": "d  pendular run"}
+# A stance shorter than this fraction of the step gets a zoomed axis of its own beside the whole step
+# (the impulsive run: 1e-3 of ~0.33).
+ZOOM_BELOW = 0.05
+COARSE_STYLES = ["--", "-.", ":"]
+DPI = 100
 
 
-def main():
-    if len(sys.argv) != 5:
-        sys.exit("usage: fig2_profiles.py OUT.png WALK.json IMPULSIVE.json PENDULAR.json")
-    out = sys.argv[1]
-    fig, axes = plt.subplots(2, 3, figsize=(13, 6), sharex="col")
-    for col, path in enumerate(sys.argv[2:]):
-        with open(path) as f:
-            gait = json.load(f)
-        grids = gait["grid_solutions"]
-        shown = [grids[0], grids[-1]] if len(grids) > 1 else grids
+def leg_speeds(gait, grid):
+    """L' at the knots of one grid solution, or None where the file does not hold it.
+
+    Files before `leg_speed` was stored per grid still hold it for the finest grid's knots."""
+    if "leg_speed" in grid:
+        return grid["leg_speed"]
+    knots = gait["knots"]
+    if grid["knots"] == gait["problem"]["knots"] and len(knots["t"]) == len(grid["t"]):
+        return knots["leg_speed"]
+    return None
+
+
+def shown_grids(gait, which):
+    grids = gait["grid_solutions"]
+    if which == "ends" and len(grids) > 2:
+        return [grids[0], grids[-1]]
+    return grids
+
+
+def build_profiles(gaits, grids="ends", power=False, size=None):
+    """Force, leg length (and leg power with `power`) against time over one step, one column per
+    gait (a list of parsed gait files), the grids `ends` (coarsest and finest) or `all`; `size` is
+    (width, height) in inches. Returns the Figure."""
+    rows = 3 if power else 2
+    zoomed = [g["grid_solutions"][-1]["stance_time"] < ZOOM_BELOW * g["step"] / g["speed"] for g in gaits]
+    # A zoomed gait's two parts share about the width of one ordinary column.
+    ratios = [r for z in zoomed for r in ([0.7, 0.7] if z else [1.0])]
+    columns = len(ratios)
+    if size is None:
+        size = (4.3 * len(gaits) + 1.0 * sum(zoomed), 2.4 * rows + 1.4)
+    fig = plt.figure(figsize=size, layout="constrained")
+    spec = fig.add_gridspec(rows, columns, width_ratios=ratios)
+    column = 0
+    for gait, zoom in zip(gaits, zoomed):
         period = gait["step"] / gait["speed"]
-        for g, style in zip(shown, ["--", "-"]):
-            t = g["t"]
-            # The force is zero in flight: close the profile over the whole step.
-            axes[0, col].plot(t + [g["stance_time"], period], g["F"] + [0.0, 0.0], style, lw=1.4,
-                              label=f"N = {g['knots']}, C = {g['cost']:.4f}")
-            axes[1, col].plot(t, g["leg_length"], style, lw=1.4, label=f"N = {g['knots']}")
-        label = gait["gait"]
-        axes[0, col].set_title(f"{TITLES.get(label, label)} (V = {gait['speed']:g}, D = {gait['step']:g})", fontsize=10)
-        axes[0, col].legend(fontsize=8)
-        axes[1, col].set_xlabel(r"dimensionless time $\tau$ (stance from 0, then flight)")
-        axes[1, col].set_xlim(0, period)
-        axes[1, col].ticklabel_format(useOffset=False)
-        if label == "impulsive_running":
-            # The stance is epsilon = 1e-3 of a step of D/V: show the stance and a little flight.
-            stance = shown[-1]["stance_time"]
-            axes[1, col].set_xlim(0, 2 * stance)
-            axes[1, col].xaxis.set_major_locator(MaxNLocator(4))
-            axes[0, col].text(1.05 * stance, 0.5 * max(shown[-1]["F"]),
-                              f"stance {stance:g} of a step of {period:.3g}:\nan impulse, then flight", fontsize=8)
-    axes[0, 0].set_ylabel(r"leg force $F/mg$")
-    axes[1, 0].set_ylabel(r"leg length $L = l/l_{max}$ (stance)")
-    fig.suptitle("Fig. 2: optimal force and leg-length profiles at two grid sizes (the forces sharpen towards impulses as N grows)",
-                 fontsize=10)
-    fig.tight_layout()
-    tmp = out + ".tmp.png"
-    fig.savefig(tmp, dpi=130)
-    os.replace(tmp, out)
+        shown = shown_grids(gait, grids)
+        stance = shown[-1]["stance_time"]
+        # Each part: (x range, x label); a zoomed gait has the stance, then the whole step.
+        parts = [((0.0, period), r"time $\tau = t/\sqrt{l_{max}/g}$ (one step)")]
+        if zoom:
+            longest = max(g["stance_time"] for g in shown)
+            parts.insert(0, ((0.0, 1.25 * longest), r"time $\tau$: the stance, zoomed"))
+        axes = [[fig.add_subplot(spec[r, column + p]) for p in range(len(parts))] for r in range(rows)]
+        column += len(parts)
+        # The finest grid solid, the coarser ones dashed, dash-dotted, dotted, finest first.
+        styles = [COARSE_STYLES[i % len(COARSE_STYLES)] for i in range(len(shown) - 1)][::-1] + ["-"]
+        for i, (g, style) in enumerate(zip(shown, styles)):
+            colour = f"C{i}"
+            # The force and the power are zero in flight: close the profiles over the whole step.
+            t = g["t"] + [g["stance_time"], period]
+            force = g["F"] + [0.0, 0.0]
+            speed = leg_speeds(gait, g)
+            label = f"N = {g['knots']}, C = {g['cost']:.5f}" + ("" if speed is not None or not power else
+                                                                 " (no L' stored)")
+            for p in range(len(parts)):
+                axes[0][p].plot(t, force, style, color=colour, lw=1.4, label=label)
+                axes[1][p].plot(g["t"], g["leg_length"], style, color=colour, lw=1.4)
+                if power and speed is not None:
+                    axes[2][p].plot(t, [f * v for f, v in zip(g["F"], speed)] + [0.0, 0.0], style, color=colour,
+                                    lw=1.4)
+        for r in range(rows):
+            for p, ((x0, x1), xlabel) in enumerate(parts):
+                ax = axes[r][p]
+                ax.set_xlim(x0, x1)
+                ax.axvspan(stance, period, color="0.9", zorder=0, label="_flight")
+                ax.ticklabel_format(style="plain", useOffset=False)
+                ax.xaxis.set_major_locator(MaxNLocator(4 if zoom else 6))
+                if r == rows - 1:
+                    ax.set_xlabel(xlabel)
+                if r == 0 and p == len(parts) - 1 and period - stance > 0.02 * period:
+                    ax.text(0.5 * (stance + period), 0.5, "flight", transform=ax.get_xaxis_transform(),
+                            ha="center", va="center", fontsize=8, color="0.4")
+        axes[0][0].set_ylabel(r"leg force $F/(m g)$")
+        axes[1][0].set_ylabel(r"leg length $L = l/l_{max}$ (stance)")
+        if power:
+            axes[2][0].set_ylabel(r"leg power $F L'$ $[m g \sqrt{g\,l_{max}}]$")
+        # The grids' key above the column, outside the axes; its title names the gait.
+        name = gait["gait"]
+        axes[0][0].legend(title=f"{TITLES.get(name, name)} (V = {gait['speed']:g}, D = {gait['step']:g})",
+                          loc="lower left", bbox_to_anchor=(0.0, 1.02), borderaxespad=0.0, fontsize=8,
+                          title_fontsize=9, ncol=2 if len(shown) > 2 else 1, frameon=False)
+    fig.suptitle("optimal force, leg length" + (" and leg power" if power else "") +
+                 " over one step; the forces sharpen towards impulses as N grows", fontsize=10)
+    return fig
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(
+        description="Plot the leg force, leg length (and with --power the leg power F L') over one step of "
+        "gait files written by 'gaitopt optimize -o', one column per file: the paper's Fig. 2 b-d from "
+        "the walk, the impulsive run and the pendular run. Units: m = g = l_max = 1.")
+    parser.add_argument("output", metavar="OUT.png", help="image to write (PNG, SVG or PDF by its extension)")
+    parser.add_argument("gaits", metavar="GAIT.json", nargs="+", help="gait files, one column each")
+    parser.add_argument("--grids", choices=["ends", "all"], default="ends",
+                        help="grids of each file's grid_solutions shown: the coarsest and finest (ends, "
+                        "default) or all")
+    parser.add_argument("--power", action="store_true", help="add a row with the leg power F L'")
+    parser.add_argument("--width", type=int, metavar="PX", help="image width in pixels (at 100 dpi)")
+    parser.add_argument("--height", type=int, metavar="PX", help="image height in pixels (at 100 dpi)")
+    args = parser.parse_args(argv)
+    if (args.width is None) != (args.height is None):
+        parser.error("--width and --height go together")
+    if args.width is not None and not (100 <= args.width <= 10000 and 100 <= args.height <= 10000):
+        parser.error(f"--width {args.width} --height {args.height}: each must lie in 100..10000 pixels")
+    gaits = []
+    for path in args.gaits:
+        try:
+            with open(path) as f:
+                gait = json.load(f)
+            if not gait["grid_solutions"]:
+                parser.exit(2, f"fig2_profiles.py: error: {path}: no converged grid in 'grid_solutions'\n")
+            gaits.append(gait)
+        except OSError as e:
+            parser.exit(2, f"fig2_profiles.py: error: {path}: {e.strerror}\n")
+        except (ValueError, KeyError, TypeError) as e:
+            parser.exit(2, f"fig2_profiles.py: error: {path}: not a gaitopt gait file ({e!r})\n")
+    size = (args.width / DPI, args.height / DPI) if args.width is not None else None
+    save(build_profiles(gaits, args.grids, args.power, size), args.output, DPI)
 
 
 if __name__ == "__main__":

@@ -1,9 +1,12 @@
 #!/usr/bin/python3
 """The paper's Fig. 3 (gait map) and Fig. 4 (cost against speed) from the CSV files of `gaitopt map`.
 
-Usage: figures.py DIR   reads DIR/{map,boundaries,fig4_curves,fig4_points}.csv and writes
-DIR/fig3_map.png and DIR/fig4_costs.png. Units: m = g = l_max = 1.
+Reads DIR/{map,boundaries,fig4_curves,fig4_points}.csv and writes DIR/fig3_map.png and
+DIR/fig4_costs.png (or into --out). Units: m = g = l_max = 1. The layout rules (no legend on the
+data, every label inside the figure) are in figure_layout.py; build_fig3 and build_fig4 return the
+Figure so that a test can check them.
 """
+import argparse
 import csv
 import os
 import sys
@@ -15,11 +18,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Ellipse, Patch  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from figure_layout import COLOURS, NAMES, save  # noqa: E402
+
 GAITS = ["walking", "pendular_running", "impulsive_running", "other", ""]
-NAMES = {"walking": "inverted-pendulum walking", "pendular_running": "pendular running",
-         "impulsive_running": "impulsive running", "other": "other", "": "not converged"}
-COLOURS = {"walking": "#4a7fc1", "pendular_running": "#9b6fc4", "impulsive_running": "#d9534f",
-           "other": "#b0b0b0", "": "#ffffff"}
+DPI = 150
+# The human walk-run transition the paper marks on Fig. 3: V ~ 0.65, D ~ 0.95 (Srinivasan & Ruina 2006).
+HUMAN_TRANSITION = (0.65, 0.95)
 
 
 def read(path):
@@ -27,61 +32,74 @@ def read(path):
         return list(csv.DictReader(f))
 
 
+def read_map(directory):
+    """The CSV tables of one `gaitopt map` directory, by name (map, boundaries, fig4_curves, fig4_points)."""
+    return {name: read(os.path.join(directory, name + ".csv"))
+            for name in ("map", "boundaries", "fig4_curves", "fig4_points")}
+
+
 def number(text):
     return float(text) if text != "" else None
 
 
-def save(fig, path):
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=150, bbox_inches="tight")
-    os.replace(tmp, path)
-    plt.close(fig)
+def edges(values):
+    """Cell edges around sorted cell centres: midpoints, and half a spacing beyond the ends."""
+    if len(values) == 1:
+        return [values[0] - 0.05, values[0] + 0.05]
+    mids = [(a + b) / 2 for a, b in zip(values, values[1:])]
+    return [2 * values[0] - mids[0]] + mids + [2 * values[-1] - mids[-1]]
 
 
-def fig3(out):
-    cells = read(os.path.join(out, "map.csv"))
+def build_fig3(cells, bounds):
+    """Fig. 3: the optimiser's gait labels over (V, D) with the analytic boundaries; returns the Figure."""
     speeds = sorted({float(c["speed"]) for c in cells})
     steps = sorted({float(c["step"]) for c in cells})
     index = {(float(c["speed"]), float(c["step"])): GAITS.index(c["gait"]) for c in cells}
     grid = [[index[(v, d)] for v in speeds] for d in steps]
 
-    def edges(values):
-        if len(values) == 1:
-            return [values[0] - 0.05, values[0] + 0.05]
-        mids = [(a + b) / 2 for a, b in zip(values, values[1:])]
-        return [2 * values[0] - mids[0]] + mids + [2 * values[-1] - mids[-1]]
-
-    fig, ax = plt.subplots(figsize=(7, 5.5))
+    fig, ax = plt.subplots(figsize=(9.5, 5.5), layout="constrained")
     ax.pcolormesh(edges(speeds), edges(steps), grid, cmap=ListedColormap([COLOURS[g] for g in GAITS]),
                   vmin=-0.5, vmax=len(GAITS) - 0.5, shading="flat", alpha=0.85)
-    bounds = read(os.path.join(out, "boundaries.csv"))
     for key, style, label in [("walk_to_pendular", "k-", "walking / pendular running (analytic)"),
                               ("pendular_to_impulsive", "k-.", "pendular / impulsive running (analytic)"),
                               ("walk_feasibility", "k--", "compression-only walking feasible below")]:
         pts = [(number(b[key]), float(b["step"])) for b in bounds if b[key] != ""]
         if pts:
             ax.plot([p[0] for p in pts], [p[1] for p in pts], style, lw=1.6, label=label)
-    ax.add_patch(Ellipse((0.65, 0.95), 0.12, 0.16, fill=False, ec="black", lw=1.4))
-    ax.annotate("human walk-run\ntransition", (0.65, 0.95), xytext=(1.2, 0.55), fontsize=9,
-                arrowprops=dict(arrowstyle="->", lw=0.8))
-    present = sorted({g for row in grid for g in row})
-    handles = [Patch(color=COLOURS[GAITS[g]], label=NAMES[GAITS[g]] + " (optimised)") for g in present]
-    ax.legend(handles=handles + ax.get_legend_handles_labels()[0], fontsize=8, loc="upper right")
     ax.set_xlim(edges(speeds)[0], edges(speeds)[-1])
     ax.set_ylim(edges(steps)[0], edges(steps)[-1])
+
+    # The human transition, where the map shows it: the label sits on the side of the axes away
+    # from the mark, anchored in axes fractions and aligned inward, so it stays inside the axes.
+    v, d = HUMAN_TRANSITION
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    if x0 < v < x1 and y0 < d < y1:
+        ax.add_patch(Ellipse((v, d), 0.12, 0.16, fill=False, ec="black", lw=1.4, label="_human transition"))
+        fx, fy = (v - x0) / (x1 - x0), (d - y0) / (y1 - y0)
+        right = fx < 0.55
+        ax.annotate("human walk-run\ntransition", (v, d), xycoords="data",
+                    xytext=(fx + 0.28 if right else fx - 0.28, fy - 0.22 if fy > 0.4 else fy + 0.22),
+                    textcoords="axes fraction", ha="left" if right else "right", va="center", fontsize=9,
+                    arrowprops=dict(arrowstyle="->", lw=0.8))
+
+    present = sorted({g for row in grid for g in row})
+    handles = [Patch(color=COLOURS[GAITS[g]], label=NAMES[GAITS[g]] + " (optimised)") for g in present]
+    ax.legend(handles=handles + ax.get_legend_handles_labels()[0], fontsize=8, loc="upper left",
+              bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
     ax.set_xlabel(r"dimensionless speed $V = v/\sqrt{g\,l_{max}}$")
     ax.set_ylabel(r"dimensionless step length $D = d/l_{max}$")
     ax.set_title("Fig. 3: optimal gaits (colours: direct optimisation; lines: collisional analysis)", fontsize=9)
-    save(fig, os.path.join(out, "fig3_map.png"))
+    return fig
 
 
-def fig4(out):
-    curves = read(os.path.join(out, "fig4_curves.csv"))
-    points = read(os.path.join(out, "fig4_points.csv"))
+def build_fig4(curves, points):
+    """Fig. 4: analytic cost curves and optimised costs against V, one panel per D; returns the
+    Figure, or None when the map has no curve steps."""
     steps = sorted({float(c["step"]) for c in curves})
     if not steps:
-        return
-    fig, axes = plt.subplots(1, len(steps), figsize=(5.5 * len(steps), 4.5), squeeze=False)
+        return None
+    fig, axes = plt.subplots(1, len(steps), figsize=(4.6 * len(steps) + 3.2, 4.5), squeeze=False,
+                             layout="constrained")
     for ax, d in zip(axes[0], steps):
         rows = [c for c in curves if float(c["step"]) == d]
         v = [float(c["speed"]) for c in rows]
@@ -104,20 +122,44 @@ def fig4(out):
         top = max(float(c["pendular_running"]) for c in rows)
         ax.set_ylim(0, 1.6 * top)
         ax.set_xlim(min(v), max(v))
-        ax.set_xlabel(r"dimensionless speed $V$")
+        ax.set_xlabel(r"dimensionless speed $V = v/\sqrt{g\,l_{max}}$")
         ax.set_ylabel(r"cost of transport $C = W/(mgd)$")
         ax.set_title(f"D = {d:g}", fontsize=10)
-        ax.legend(fontsize=7, loc="upper left")
+    # One legend for all panels (the same lines in each; markers of any panel), right of the last.
+    handles = {}
+    for ax in axes[0]:
+        for h, label in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(label, h)
+    axes[0][-1].legend(handles.values(), handles.keys(), fontsize=8, loc="upper left", bbox_to_anchor=(1.03, 1.0),
+                       borderaxespad=0.0)
     fig.suptitle("Fig. 4: cost against speed (lines: analytic; markers: direct optimisation, extrapolated)",
                  fontsize=9)
-    save(fig, os.path.join(out, "fig4_costs.png"))
+    return fig
 
 
-def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: figures.py DIR")
-    fig3(sys.argv[1])
-    fig4(sys.argv[1])
+def main(argv=None):
+    parser = argparse.ArgumentParser(
+        description="Draw the paper's Fig. 3 (gait map) and Fig. 4 (cost against speed) from the CSV files "
+        "that 'gaitopt map --out DIR' writes (map.csv, boundaries.csv, fig4_curves.csv, fig4_points.csv). "
+        "Units: m = g = l_max = 1.")
+    parser.add_argument("directory", metavar="DIR", help="output directory of 'gaitopt map'")
+    parser.add_argument("--out", metavar="OUTDIR",
+                        help="write fig3_map.png and fig4_costs.png here (default: DIR)")
+    args = parser.parse_args(argv)
+    out = args.out or args.directory
+    if not os.path.isdir(out):
+        parser.exit(2, f"figures.py: error: {out}: output directory does not exist\n")
+    try:
+        tables = read_map(args.directory)
+        fig3 = build_fig3(tables["map"], tables["boundaries"])
+        fig4 = build_fig4(tables["fig4_curves"], tables["fig4_points"])
+    except OSError as e:
+        parser.exit(2, f"figures.py: error: {e.filename}: {e.strerror}\n")
+    except (KeyError, ValueError) as e:
+        parser.exit(2, f"figures.py: error: {args.directory}: not the CSV files of 'gaitopt map' ({e!r})\n")
+    save(fig3, os.path.join(out, "fig3_map.png"), DPI)
+    if fig4 is not None:
+        save(fig4, os.path.join(out, "fig4_costs.png"), DPI)
 
 
 if __name__ == "__main__":
