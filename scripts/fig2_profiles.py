@@ -63,7 +63,7 @@ def build_profiles(gaits, grids="ends", power=False, size=None):
     fig = plt.figure(figsize=size, layout="constrained")
     spec = fig.add_gridspec(rows, columns, width_ratios=ratios)
     column = 0
-    for gait, zoom in zip(gaits, zoomed):
+    for index, (gait, zoom) in enumerate(zip(gaits, zoomed)):
         period = gait["step"] / gait["speed"]
         shown = shown_grids(gait, grids)
         stance = shown[-1]["stance_time"]
@@ -71,8 +71,10 @@ def build_profiles(gaits, grids="ends", power=False, size=None):
         parts = [((0.0, period), r"time $\tau = t/\sqrt{l_{max}/g}$ (one step)")]
         if zoom:
             longest = max(g["stance_time"] for g in shown)
-            parts.insert(0, ((0.0, 1.25 * longest), r"time $\tau$: the stance, zoomed"))
-        axes = [[fig.add_subplot(spec[r, column + p]) for p in range(len(parts))] for r in range(rows)]
+            parts = [((0.0, 1.25 * longest), r"time $\tau = t/\sqrt{l_{max}/g}$: the stance"),
+                     ((0.0, period), r"time $\tau$: the whole step")]
+        axes = [[fig.add_subplot(spec[r, column + p], label=f"gait {index}, row {r}, part {p}") for p in range(len(parts))]
+                for r in range(rows)]
         column += len(parts)
         # The finest grid solid, the coarser ones dashed, dash-dotted, dotted, finest first.
         styles = [COARSE_STYLES[i % len(COARSE_STYLES)] for i in range(len(shown) - 1)][::-1] + ["-"]

@@ -80,6 +80,7 @@ def build_fig3(cells, bounds):
         ax.annotate("human walk-run\ntransition", (v, d), xycoords="data",
                     xytext=(fx + 0.28 if right else fx - 0.28, fy - 0.22 if fy > 0.4 else fy + 0.22),
                     textcoords="axes fraction", ha="left" if right else "right", va="center", fontsize=9,
+                    bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.75),
                     arrowprops=dict(arrowstyle="->", lw=0.8))
 
     present = sorted({g for row in grid for g in row})

@@ -125,3 +125,6 @@ add_test(NAME cli.run_tiny_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_r
 # Below V ~ D/30 the closed-form walk is undefined: the solve still runs and says so.
 gaitopt_cli_test(very_slow_speed 0 "analytic walking +none" optimize --speed 0.01 --step 0.5 --knots 8)
 gaitopt_cli_test(speed_absurdly_small 2 "step period D/V above 1000" optimize --speed 1e-9 ${ok})
+
+# The figures and gaitopt plot (tests/figures/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/figures/figures.cmake)

@@ -1,0 +1,176 @@
+#!/usr/bin/python3
+"""The figures keep the layout rules of scripts/figure_layout.py, and the plot draws the gait's numbers.
+
+Usage: check_figures.py --scripts DIR --map MAPDIR --gait GAIT.json [--gait ...]
+Draws Fig. 3 and Fig. 4 from a `gaitopt map` directory and from a 24 x 24 map labelled from its
+analytic boundaries (the default map's grid), Fig. 2 and the `gaitopt plot` figure from the gait
+files, and checks: no legend covers data and every text lies inside the figure (check_layout); a
+stance shorter than 5 % of the step is shown on an axis of its own and the flight to the step's end
+D/V on another; the plotted leg power is F L' with L' = (x xdot + y ydot)/L from the file's knot
+states (an independent code path, tolerance 1e-9 of the peak power). It first shows that
+check_layout finds a legend on data and a label outside the figure. Exit status 1 on any failure.
+"""
+import argparse
+import copy
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+failures = []
+
+
+def expect(condition, message):
+    if not condition:
+        failures.append(message)
+        print("FAIL:", message)
+
+
+def expect_layout(name, fig):
+    problems = LAYOUT.check_layout(fig)
+    for p in problems:
+        expect(False, f"{name}: {p}")
+    if not problems:
+        print(f"ok: {name}: no legend on data, every text inside the figure")
+    plt.close(fig)
+
+
+def self_test():
+    """check_layout must see the faults it is there to catch."""
+    fig, ax = plt.subplots(figsize=(4, 3), layout="constrained")
+    ax.pcolormesh([0, 1, 2], [0, 1, 2], [[0, 1], [1, 0]])
+    ax.plot([0, 2], [0, 2], label="a line")
+    ax.legend(loc="upper right")
+    expect(any("covers QuadMesh" in p for p in LAYOUT.check_layout(fig)), "self-test: a legend on mesh cells is missed")
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(4, 3), layout="constrained")
+    ax.plot([0, 1], [0, 1], label="a line")
+    ax.legend(loc="upper right")
+    expect(any("covers Line2D" in p for p in LAYOUT.check_layout(fig)), "self-test: a legend on a line is missed")
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(4, 3), layout="constrained")
+    ax.plot([0, 1], [0, 1], "o", label="markers")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    ax.text(1.2, 0.5, "label past the right edge", transform=ax.transAxes)
+    problems = LAYOUT.check_layout(fig)
+    expect(any("not inside the figure" in p for p in problems), "self-test: a label outside the figure is missed")
+    expect(not any("covers" in p for p in problems), f"self-test: a legend beside the axes is flagged: {problems}")
+    plt.close(fig)
+
+
+def synthetic_map(tables, n=24):
+    """The default map's 24 x 24 grid (V in 0.1..2, D in 0.1..1.9), each cell labelled by the
+    analytic boundaries of boundaries.csv: the layout of the full-size Fig. 3 without its solves."""
+    bounds = tables["boundaries"]
+
+    def boundary(key, d):
+        pts = [(float(b["step"]), float(b[key])) for b in bounds if b[key] != ""]
+        steps = [p[0] for p in pts]
+        if not pts or d < steps[0] or d > steps[-1]:
+            return None
+        return float(np.interp(d, steps, [p[1] for p in pts]))
+
+    cells = []
+    for i in range(n):
+        for j in range(n):
+            v, d = 0.1 + 1.9 * i / (n - 1), 0.1 + 1.8 * j / (n - 1)
+            walk, impulsive = boundary("walk_to_pendular", d), boundary("pendular_to_impulsive", d)
+            gait = ("walking" if walk is not None and v < walk else
+                    "impulsive_running" if impulsive is None or v > impulsive else "pendular_running")
+            cells.append({"speed": str(v), "step": str(d), "gait": gait})
+    return cells
+
+
+def check_time_axes(name, fig, gait, index=0):
+    """The stance fills at least half the width of one time axis of gait `index`, and one of its
+    time axes reaches the end of the step D/V, so that the flight shows."""
+    period = gait["step"] / gait["speed"]
+    stance = gait["grid_solutions"][-1]["stance_time"]
+    time_axes = [ax for ax in fig.axes if ax.get_label().startswith(f"gait {index},") and "time" in ax.get_xlabel()]
+    expect(time_axes, f"{name}: no axis labelled with time")
+    reach = max(ax.get_xlim()[1] for ax in time_axes)
+    expect(reach >= period * (1 - 1e-9), f"{name}: the time axes end at {reach:g}, before the step's end D/V = {period:g}")
+    zoom = max(stance / (ax.get_xlim()[1] - ax.get_xlim()[0]) for ax in time_axes)
+    expect(zoom >= 0.5, f"{name}: the stance {stance:g} fills at most {zoom:.3g} of a time axis' width")
+    print(f"checked: {name}: time axes reach {reach:g} (D/V = {period:g}); the stance fills {zoom:.2f} of one")
+
+
+def check_power(name, fig, gait):
+    """The plotted leg power of the finest grid, at its knots, against F (x xdot + y ydot)/L."""
+    k = gait["knots"]
+    finest = gait["grid_solutions"][-1]
+    expected = [f * (x * xd + y * yd) / math.hypot(x, y)
+                for f, x, y, xd, yd in zip(k["F"], k["x"], k["y"], k["xdot"], k["ydot"])]
+    power_axes = [ax for ax in fig.axes if "power" in ax.get_ylabel()]
+    expect(power_axes, f"{name}: no leg-power axis")
+    scale = max(abs(p) for p in expected)
+    for ax in power_axes:
+        lines = [ln for ln in ax.get_lines() if len(ln.get_xdata()) == len(finest["t"]) + 2]
+        expect(lines, f"{name}: no power line of the finest grid (N = {finest['knots']})")
+        if lines:
+            drawn = lines[-1].get_ydata()[:len(expected)]
+            error = max(abs(a - b) for a, b in zip(drawn, expected))
+            expect(error <= 1e-9 * scale, f"{name}: leg power differs from F L' by {error:.3g} (peak {scale:.3g})")
+            expect(list(lines[-1].get_ydata()[-2:]) == [0.0, 0.0], f"{name}: leg power not zero in flight")
+    print(f"checked: {name}: leg power F L' checked on {len(power_axes)} axes against the knot states")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scripts", required=True, help="the scripts/ directory")
+    parser.add_argument("--map", required=True, help="output directory of 'gaitopt map'")
+    parser.add_argument("--gait", action="append", required=True, help="gait file (repeat)")
+    args = parser.parse_args()
+    sys.path.insert(0, args.scripts)
+    global LAYOUT
+    import fig2_profiles
+    import figure_layout as LAYOUT
+    import figures
+
+    self_test()
+    tables = figures.read_map(args.map)
+    expect_layout("Fig. 3 (tiny map)", figures.build_fig3(tables["map"], tables["boundaries"]))
+    expect_layout("Fig. 3 (24 x 24 map)", figures.build_fig3(synthetic_map(tables), tables["boundaries"]))
+    # A small map, V in {0.5, 1}: the human transition's label once ran off the figure's right edge.
+    speeds = sorted({float(c["speed"]) for c in tables["map"]})
+    small = [dict(c, speed=str(0.5 + 0.5 * (float(c["speed"]) - speeds[0]) / (speeds[-1] - speeds[0])))
+             for c in tables["map"]]
+    expect_layout("Fig. 3 (V in 0.5, 1)", figures.build_fig3(small, tables["boundaries"]))
+    expect_layout("Fig. 4", figures.build_fig4(tables["fig4_curves"], tables["fig4_points"]))
+    one_panel = [c for c in tables["fig4_curves"] if c["step"] == tables["fig4_curves"][0]["step"]]
+    expect_layout("Fig. 4 (one panel)", figures.build_fig4(one_panel, tables["fig4_points"]))
+
+    gaits = []
+    for path in args.gait:
+        with open(path) as f:
+            gaits.append(json.load(f))
+    fig = fig2_profiles.build_profiles(gaits)
+    for index, (path, gait) in enumerate(zip(args.gait, gaits)):
+        check_time_axes(f"Fig. 2, {os.path.basename(path)}", fig, gait, index)
+    expect_layout("Fig. 2", fig)
+    for path, gait in zip(args.gait, gaits):
+        name = f"plot {os.path.basename(path)}"
+        fig = fig2_profiles.build_profiles([gait], grids="all", power=True, size=(10, 9))
+        check_time_axes(name, fig, gait)
+        check_power(name, fig, gait)
+        expect_layout(name, fig)
+        # A file from before leg_speed was stored per grid: the finest grid's power still shows.
+        old = copy.deepcopy(gait)
+        for g in old["grid_solutions"]:
+            g.pop("leg_speed", None)
+        fig = fig2_profiles.build_profiles([old], grids="all", power=True, size=(10, 9))
+        check_power(name + " (no leg_speed per grid)", fig, old)
+        plt.close(fig)
+    if failures:
+        print(f"{len(failures)} failure(s)")
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,31 @@
+# Runs `GAITOPT plot ARGS` in an empty WORK_DIR and checks the image as a user would get it: exit 0,
+# stdout matching EXPECT_REGEX, a PNG named OUTPUT of EXPECT_WIDTH x EXPECT_HEIGHT pixels read from
+# its IHDR chunk (not from matplotlib), and no other file left behind (the temporary name is gone).
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+execute_process(COMMAND ${GAITOPT} plot ${ARGS} WORKING_DIRECTORY ${WORK_DIR} RESULT_VARIABLE status
+                OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+if(NOT status STREQUAL "0")
+  message(FATAL_ERROR "exit status ${status}, expected 0\nstdout: ${out}\nstderr: ${err}")
+endif()
+if(NOT out MATCHES "${EXPECT_REGEX}")
+  message(FATAL_ERROR "output does not match '${EXPECT_REGEX}':\n${out}")
+endif()
+file(GLOB left RELATIVE ${WORK_DIR} ${WORK_DIR}/*)
+if(NOT left STREQUAL "${OUTPUT}")
+  message(FATAL_ERROR "expected only ${OUTPUT} in the work directory, found: ${left}")
+endif()
+# PNG: an 8-byte signature, then the IHDR chunk: length (4), "IHDR" (4), width (4), height (4), big-endian.
+file(READ ${WORK_DIR}/${OUTPUT} header HEX LIMIT 24)
+string(SUBSTRING "${header}" 0 16 signature)
+string(SUBSTRING "${header}" 24 8 chunk)
+string(SUBSTRING "${header}" 32 8 width_hex)
+string(SUBSTRING "${header}" 40 8 height_hex)
+if(NOT signature STREQUAL "89504e470d0a1a0a" OR NOT chunk STREQUAL "49484452")
+  message(FATAL_ERROR "${OUTPUT} is not a PNG (header ${header})")
+endif()
+math(EXPR width "0x${width_hex}")
+math(EXPR height "0x${height_hex}")
+if(NOT width EQUAL EXPECT_WIDTH OR NOT height EQUAL EXPECT_HEIGHT)
+  message(FATAL_ERROR "${OUTPUT} is ${width}x${height} pixels, expected ${EXPECT_WIDTH}x${EXPECT_HEIGHT}")
+endif()
