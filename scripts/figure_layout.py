@@ -8,9 +8,10 @@ The rules (figures.py, fig2_profiles.py and `gaitopt plot` follow them; check_la
 2. No legend covers data. A legend sits outside the axes (to their right or below them), where
    constrained layout makes room for it; check_layout asserts that no legend's box meets a visible
    line segment, marker, patch outline or image / mesh cell of any axes, in display coordinates.
-3. Every text lies inside the figure: titles, axis and tick labels, legend entries, annotations.
-   An annotation is anchored in axes-fraction coordinates and aligned toward the inside of the axes,
-   so that it cannot run off an edge whatever the data range.
+3. Every text lies inside the figure: titles, axis and tick labels, legend entries, annotations;
+   a text placed on the data (an annotation) lies inside its axes. An annotation is anchored in
+   axes-fraction coordinates and aligned toward the inside of the axes, so that it cannot run off
+   an edge whatever the data range.
 4. Every axis names its quantity and its unit (m = g = l_max = 1: forces in body weights m g,
    lengths in l_max, times in sqrt(l_max / g)).
 5. A time axis over one step shows the stance and the flight. Where the stance is too short to see
@@ -159,7 +160,8 @@ def check_layout(fig):
     """Draws `fig` and returns the broken layout rules as a list of one-line problems (empty: all kept).
 
     Checks rule 2 (no legend's box meets visible data of any axes) and rule 3 (every drawn text and
-    every axis with its tick labels lies inside the figure), in display coordinates."""
+    every axis with its tick labels lies inside the figure, every annotation inside its axes), in
+    display coordinates."""
     fig.canvas.draw()
     renderer = fig.canvas.get_renderer()
     problems = []
@@ -175,6 +177,12 @@ def check_layout(fig):
         return (box.x0 < frame.x0 - _SLACK or box.y0 < frame.y0 - _SLACK or box.x1 > frame.x1 + _SLACK or
                 box.y1 > frame.y1 + _SLACK)
 
+    for ax in fig.axes:
+        for text in ax.texts:  # annotations and labels placed on the data
+            box = text.get_window_extent(renderer)
+            if text.get_visible() and (box.x0 < ax.bbox.x0 - _SLACK or box.y0 < ax.bbox.y0 - _SLACK or
+                                       box.x1 > ax.bbox.x1 + _SLACK or box.y1 > ax.bbox.y1 + _SLACK):
+                problems.append(f"text '{text.get_text()[:40]}' at {_fmt(box)} leaves its axes {_fmt(ax.bbox)}")
     owned = _axis_texts(fig)
     for text in fig.findobj(Text):
         if id(text) in owned or not text.get_visible() or not text.get_text().strip():

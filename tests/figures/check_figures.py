@@ -55,6 +55,15 @@ def self_test():
     expect(any("covers Line2D" in p for p in LAYOUT.check_layout(fig)), "self-test: a legend on a line is missed")
     plt.close(fig)
     fig, ax = plt.subplots(figsize=(4, 3), layout="constrained")
+    ax.plot([0.0, 0.5, 1.0], [0.0, 0.5, 1.0], "o", label="markers")
+    ax.legend(loc="center")
+    expect(any("covers Line2D 'markers'" in p for p in LAYOUT.check_layout(fig)),
+           "self-test: a legend on markers is missed")
+    ax.annotate("a note that runs past the edge", (0.5, 0.5), xytext=(0.9, 0.5), textcoords="axes fraction")
+    expect(any("leaves its axes" in p for p in LAYOUT.check_layout(fig)),
+           "self-test: an annotation past its axes is missed")
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(4, 3), layout="constrained")
     ax.plot([0, 1], [0, 1], "o", label="markers")
     ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))
     ax.text(1.2, 0.5, "label past the right edge", transform=ax.transAxes)
