@@ -43,3 +43,9 @@ gaitopt_cli_test(plot_huge_height 2 "--height = 100000: must lie in" plot ${fixt
 gaitopt_cli_test(plot_no_output 2 "output is required" plot ${fixture_gait})
 set_tests_properties(cli.plot_unwritable cli.plot_output_directory cli.plot_bad_extension cli.plot_bad_width
                      cli.plot_huge_height cli.plot_no_output PROPERTIES FIXTURES_REQUIRED gait_file)
+
+# The scripts' own interface: --help prints the usage and exits 0 (it once ended in a traceback).
+foreach(script figures fig2_profiles)
+  add_test(NAME figures.${script}_help COMMAND ${GAITOPT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/${script}.py --help)
+  set_tests_properties(figures.${script}_help PROPERTIES PASS_REGULAR_EXPRESSION "^usage: ${script}.py \\[-h\\]")
+endforeach()
