@@ -15,6 +15,7 @@
 #include "cli/provenance.h"
 #include "cli/ranges.h"
 #include "optimizer/gait_file.h"
+#include "optimizer/map_summary.h"
 #include "optimizer/optimizer.h"
 #include "optimizer/sweep.h"
 
@@ -230,20 +231,11 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     }
     for (std::thread& t : threads) t.join();
   }
-  const int ns = static_cast<int>(speeds.size());
-  const auto label_at = [&](int chain, int i) { return analytic[chain * ns + i].optimal; };
   std::ostringstream csv;
   csv << "speed,step,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,walking_cost,walking_feasible,"
          "impulsive_running_cost,pendular_running_cost,pendular_running_angle,flat_walking_cost,analytic_"
          "cost,"
          "analytic_label,status,max_violation,iterations,seconds,observed_order,knots\n";
-  int agree = 0, converged = 0, disagree_inside = 0;
-  double worst_linear = 0, worst_quadratic = 0;
-  int compared = 0, within = 0;  // within: quadratic C_inf within kCostTolerance of the analytic optimum
-  constexpr double kCostTolerance = 1e-3;
-  std::vector<double> quadratic_errors;
-  nlohmann::json worst_cell = nullptr;
-  nlohmann::json disagreements = nlohmann::json::array();
   for (size_t k = 0; k < cells.size(); ++k) {
     const SweepCell& c = cells[k];
     const CollisionalGaits& a = analytic[k];
@@ -258,42 +250,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
         << Num(c.seconds) << "," << Num(ok ? c.observed_order : std::nullopt) << ",";
     for (size_t g = 0; g < c.knots.size(); ++g) csv << (g ? " " : "") << c.knots[g];
     csv << "\n";
-    converged += ok;
-    if (ok && c.gait == a.optimal) {
-      ++agree;
-      const double truth = a.optimal_cost;
-      const double linear = c.cost_extrapolated ? std::abs(*c.cost_extrapolated / truth - 1) : NAN;
-      const double quadratic =
-          c.cost_extrapolated_quadratic ? std::abs(*c.cost_extrapolated_quadratic / truth - 1) : NAN;
-      if ((a.optimal == GaitLabel::kWalking || a.optimal == GaitLabel::kPendularRunning) &&
-          std::isfinite(linear) && std::isfinite(quadratic)) {
-        ++compared;
-        worst_linear = std::max(worst_linear, linear);
-        if (quadratic >= worst_quadratic) worst_cell = {{"speed", c.speed}, {"step", c.step}};
-        worst_quadratic = std::max(worst_quadratic, quadratic);
-        within += quadratic <= kCostTolerance;
-        quadratic_errors.push_back(quadratic);
-      }
-    } else {
-      // Next to a boundary: a grid neighbour (8-neighbourhood) has another analytic label.
-      bool next_to_boundary = false;
-      for (int dc = -1; dc <= 1; ++dc) {
-        for (int di = -1; di <= 1; ++di) {
-          const int cc = c.chain + dc, ii = c.speed_index + di;
-          if (cc >= 0 && cc < static_cast<int>(steps.size()) && ii >= 0 && ii < ns &&
-              label_at(cc, ii) != a.optimal) {
-            next_to_boundary = true;
-          }
-        }
-      }
-      disagree_inside += !next_to_boundary;
-      disagreements.push_back({{"speed", c.speed},
-                               {"step", c.step},
-                               {"direct", ok ? GaitLabelName(c.gait) : SolveStatusName(c.status)},
-                               {"analytic", GaitLabelName(a.optimal)},
-                               {"next_to_boundary", next_to_boundary}});
-    }
   }
+  const MapSummary stats = SummarizeMap(cells, analytic);
   WriteFileAtomically(path("map.csv"), csv.str());
 
   std::vector<double> fine_steps;
@@ -323,50 +281,32 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   WriteFileAtomically(path("fig4_curves.csv"), curves.str());
   WriteFileAtomically(path("fig4_points.csv"), points.str());
 
-  const int total = static_cast<int>(cells.size());
-  std::sort(quadratic_errors.begin(), quadratic_errors.end());
-  const size_t middle = quadratic_errors.size() / 2;
-  const double median_quadratic = quadratic_errors.empty() ? NAN
-                                  : quadratic_errors.size() % 2
-                                      ? quadratic_errors[middle]
-                                      : 0.5 * (quadratic_errors[middle - 1] + quadratic_errors[middle]);
-  nlohmann::json summary = {
-      {"cells", total},
-      {"converged", converged},
-      {"label_agreement", static_cast<double>(agree) / total},
-      {"disagreements_not_next_to_boundary", disagree_inside},
-      {"disagreements", disagreements},
-      {"cost_cells_compared", compared},
-      {"worst_relative_cost_error_linear", worst_linear},
-      {"worst_relative_cost_error_quadratic", worst_quadratic},
-      {"worst_cell_quadratic", worst_cell},
-      {"median_relative_cost_error_quadratic",
-       compared ? nlohmann::json(median_quadratic) : nlohmann::json(nullptr)},
-      {"cost_cells_within_1e-3_quadratic", within},
-      {"provenance", MakeProvenance(command_line, {{"speeds", speeds},
-                                                   {"steps", steps},
-                                                   {"curve_steps", curve_steps},
-                                                   {"knots", args.knots},
-                                                   {"refine", args.refine},
-                                                   {"max_knots", args.max_knots},
-                                                   {"starts", args.starts},
-                                                   {"seed", args.seed},
-                                                   {"smoothing", args.smoothing},
-                                                   {"smoothing_speed", args.smoothing_speed},
-                                                   {"end_refinement", args.end_refinement}})}};
+  nlohmann::json summary = MapSummaryJson(stats);
+  summary["provenance"] = MakeProvenance(command_line, {{"speeds", speeds},
+                                                        {"steps", steps},
+                                                        {"curve_steps", curve_steps},
+                                                        {"knots", args.knots},
+                                                        {"refine", args.refine},
+                                                        {"max_knots", args.max_knots},
+                                                        {"starts", args.starts},
+                                                        {"seed", args.seed},
+                                                        {"smoothing", args.smoothing},
+                                                        {"smoothing_speed", args.smoothing_speed},
+                                                        {"end_refinement", args.end_refinement}});
   WriteFileAtomically(path("summary.json"), summary.dump(1) + "\n");
   std::printf(
       "map: %d cells, %d converged; labels agree with the analytic map on %.1f%% (%d disagreements, %d "
       "not next to a boundary)\n",
-      total, converged, 100.0 * agree / total, total - agree, disagree_inside);
-  if (compared == 0) {
+      stats.cells, stats.converged, 100.0 * stats.label_agreement,
+      static_cast<int>(stats.disagreements.size()), stats.disagreements_not_next_to_boundary);
+  if (stats.cost_cells_compared == 0) {
     std::printf("     extrapolated costs not compared: that needs three grids in --knots\n");
   } else {
     std::printf(
         "     quadratic C_inf within %.0e of the analytic optimum on %d of %d walking/pendular cells "
         "(median %.1e); worst %.2g (linear), %.2g (quadratic, at V = %.3g, D = %.3g)\n",
-        kCostTolerance, within, compared, median_quadratic, worst_linear, worst_quadratic,
-        worst_cell["speed"].get<double>(), worst_cell["step"].get<double>());
+        stats.cost_tolerance, stats.within, stats.cost_cells_compared, *stats.median_quadratic,
+        stats.worst_linear, stats.worst_quadratic, *stats.worst_quadratic_speed, *stats.worst_quadratic_step);
   }
   std::printf("     wrote %s/{map.csv, boundaries.csv, fig4_curves.csv, fig4_points.csv, summary.json}\n",
               args.out_dir.c_str());

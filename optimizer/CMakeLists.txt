@@ -3,6 +3,7 @@ add_library(optimizer
   classify.cc
   collisional.cc
   gait_file.cc
+  map_summary.cc
   solve.cc
   stance.cc
   sweep.cc

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -15,6 +16,11 @@ using nlohmann::json;
 
 // Stored knots must match the trajectory recomputed from z to this (absolute) tolerance.
 constexpr double kKnotTolerance = 1e-9;
+// Stored numbers that are functions of z (cost, work, stance time, features, the extrapolations
+// of the grids' costs) must match their recomputation to this relative tolerance: the
+// integration runs at 1e-12 per interval, so a rebuild moves them by far less, and an edit of a
+// printed digit (the 6 digits of the CLI) by far more.
+constexpr double kRecomputedTolerance = 1e-9;
 
 json OptionalNumber(const std::optional<double>& v) {
   return v ? json(*v) : json(nullptr);
@@ -61,6 +67,30 @@ std::vector<double> Numbers(const json& object, const char* key, const std::stri
     out.push_back(e.get<double>());
   }
   return out;
+}
+
+std::string Printed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// Refuses a stored number that differs from its recomputation by more than kRecomputedTolerance
+// (relative to the larger of the two).
+void CheckRecomputed(const std::string& field, double stored, double recomputed) {
+  if (std::abs(stored - recomputed) >
+      kRecomputedTolerance * std::max(std::abs(stored), std::abs(recomputed))) {
+    Fail("field '" + field + "' = " + Printed(stored) + " does not match " + Printed(recomputed) +
+         " recomputed from 'decision' (relative tolerance 1e-9)");
+  }
+}
+void CheckRecomputed(const std::string& field, const std::optional<double>& stored,
+                     const std::optional<double>& recomputed) {
+  if (stored.has_value() != recomputed.has_value()) {
+    Fail("field '" + field + "' = " + (stored ? Printed(*stored) : "null") + " does not match " +
+         (recomputed ? Printed(*recomputed) : "null") + " recomputed from 'grid_solutions'");
+  }
+  if (stored) CheckRecomputed(field, *stored, *recomputed);
 }
 
 json StateJson(const MassState& s) {
@@ -266,12 +296,70 @@ GaitFile GaitFileFromJson(const json& j) {
   if (std::abs(Number(k, "flight_time", "knots.") - t.flight_time) > kKnotTolerance) {
     Fail("knots.flight_time does not match D/V - tau_s");
   }
+  // Every number a later stage shows (the cost in the video, the label, the features) is
+  // recomputed and must agree: an edited number is refused, not shown.
+  CheckRecomputed("cost", g.cost, t.cost);
+  if (k.contains("stance_time"))
+    CheckRecomputed("knots.stance_time", Number(k, "stance_time", "knots."), t.stance_time);
+  // Absent in files written before they existed.
+  if (j.contains("positive_work"))
+    CheckRecomputed("positive_work", Number(j, "positive_work"), t.positive_work);
+  if (j.contains("negative_work"))
+    CheckRecomputed("negative_work", Number(j, "negative_work"), t.negative_work);
+  if (j.contains("features")) {
+    const json& f = j["features"];
+    CheckRecomputed("features.flight_fraction", Number(f, "flight_fraction", "features."),
+                    g.features.flight_fraction);
+    CheckRecomputed("features.stance_fraction", Number(f, "stance_fraction", "features."),
+                    g.features.stance_fraction);
+    CheckRecomputed("features.pendular_fraction", Number(f, "pendular_fraction", "features."),
+                    g.features.pendular_fraction);
+    CheckRecomputed("features.peak_force", Number(f, "peak_force", "features."), g.features.peak_force);
+    const double pulses = Number(f, "force_pulses", "features.");
+    if (pulses != g.features.force_pulses) {
+      Fail("field 'features.force_pulses' = " + Printed(pulses) + " does not match " +
+           std::to_string(g.features.force_pulses) + " recomputed from 'decision'");
+    }
+  }
+  if (g.gait != g.features.label) {
+    Fail("field 'gait' = '" + std::string(GaitLabelName(g.gait)) + "' does not match '" +
+         GaitLabelName(g.features.label) + "' recomputed from 'decision'");
+  }
   const json& solves = Field(j, "solves", "");
   if (!solves.is_array()) Fail("field 'solves' is not an array");
   g.solves = solves;
   if (j.contains("grid_solutions")) {
     if (!j["grid_solutions"].is_array()) Fail("field 'grid_solutions' is not an array");
     g.grid_solutions = j["grid_solutions"];
+    // The extrapolations are Richardson fits through the best cost of each converged grid
+    // (Optimize): recompute them from those costs, the finest of which is the gait's own. Files
+    // without grid_solutions (older ones) keep theirs unchecked.
+    std::vector<double> sizes, costs;
+    for (size_t i = 0; i < g.grid_solutions.size(); ++i) {
+      const std::string where = "grid_solutions[" + std::to_string(i) + "].";
+      const double knots_i = Number(g.grid_solutions[i], "knots", where);
+      GaitProblem grid = g.problem;
+      grid.intervals = static_cast<int>(knots_i);
+      if (knots_i != grid.intervals || grid.intervals < 2 * grid.end_refinement || grid.intervals < 2 ||
+          (i > 0 && grid.intervals <= g.grid_solutions[i - 1]["knots"].get<double>()))
+        Fail("field '" + where + "knots' is not an increasing grid size");
+      sizes.push_back(grid.grid_size());
+      costs.push_back(Number(g.grid_solutions[i], "cost", where));
+    }
+    const bool finest = !costs.empty() &&
+                        g.grid_solutions.back()["knots"].get<double>() == g.problem.intervals;
+    if (finest)
+      CheckRecomputed("grid_solutions[" + std::to_string(costs.size() - 1) + "].cost", costs.back(), t.cost);
+    const bool fits = finest && g.status == SolveStatus::kConverged;
+    std::optional<double> linear, quadratic, order;
+    if (fits && costs.size() >= 2) linear = ExtrapolateCost(sizes, costs, 1);
+    if (fits && costs.size() >= 3) {
+      quadratic = ExtrapolateCost(sizes, costs, 2);
+      order = ObservedOrder(sizes, costs);
+    }
+    CheckRecomputed("cost_extrapolated", g.cost_extrapolated, linear);
+    CheckRecomputed("cost_extrapolated_quadratic", g.cost_extrapolated_quadratic, quadratic);
+    if (j.contains("observed_order")) CheckRecomputed("observed_order", g.observed_order, order);
   }
   const json& provenance = Field(j, "provenance", "");
   if (!provenance.is_object()) Fail("field 'provenance' is not an object");

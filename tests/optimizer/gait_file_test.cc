@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <functional>
 
 namespace gaitopt {
 namespace {
@@ -33,6 +35,12 @@ class GaitFileTest : public ::testing::Test {
       return e.what();
     }
     return "";
+  }
+
+  static std::string Printed(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
   }
 
   static OptimizeResult* result_;
@@ -87,6 +95,85 @@ TEST_F(GaitFileTest, RefusesKnotsThatDisagreeWithTheDecisionVector) {
   EXPECT_NE(ErrorOf(j).find("knots.y[3]"), std::string::npos);
 }
 
+TEST_F(GaitFileTest, RefusesAnEditedNumberNamingTheFieldAndBothValues) {
+  // Every stored number that is a function of z is recomputed on reading and must agree to 1e-9
+  // (relative): an edit in the sixth digit is refused with one line naming the field, the stored
+  // and the recomputed value; a change within the tolerance (a rebuild's rounding) is accepted.
+  const json original = Document();
+  const double cost = original["cost"].get<double>();
+  json edited = original;
+  edited["cost"] = cost * (1 + 1e-6);
+  const std::string error = ErrorOf(edited);
+  EXPECT_NE(error.find("field 'cost' = "), std::string::npos) << error;
+  EXPECT_NE(error.find(Printed(cost * (1 + 1e-6))), std::string::npos) << error;
+  EXPECT_NE(error.find(Printed(result_->trajectory.cost)), std::string::npos) << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  json rounded = original;
+  rounded["cost"] = cost * (1 + 1e-11);
+  EXPECT_EQ(ErrorOf(rounded), "");
+  rounded["cost"] = cost * (1 - 1e-11);
+  EXPECT_EQ(ErrorOf(rounded), "");
+
+  const auto refused = [&](const std::string& field, const std::function<void(json&)>& edit) {
+    json j = original;
+    edit(j);
+    const std::string e = ErrorOf(j);
+    EXPECT_NE(e.find("field '" + field + "' = "), std::string::npos) << field << ": " << e;
+  };
+  const auto scale = [](json& v, double factor) { v = v.get<double>() * factor; };
+  refused("positive_work", [&](json& j) { scale(j["positive_work"], 1.001); });
+  refused("negative_work", [&](json& j) { scale(j["negative_work"], 0.999); });
+  refused("knots.stance_time", [&](json& j) { scale(j["knots"]["stance_time"], 1 + 1e-8); });
+  refused("features.flight_fraction", [&](json& j) { j["features"]["flight_fraction"] = 0.3; });
+  refused("features.stance_fraction", [&](json& j) { scale(j["features"]["stance_fraction"], 0.99); });
+  refused("features.pendular_fraction", [&](json& j) { j["features"]["pendular_fraction"] = 0.9; });
+  refused("features.peak_force", [&](json& j) { scale(j["features"]["peak_force"], 2); });
+  refused("features.force_pulses",
+          [&](json& j) { j["features"]["force_pulses"] = j["features"]["force_pulses"].get<int>() + 1; });
+  refused("gait", [&](json& j) { j["gait"] = "pendular_running"; });
+  // Two grids: the linear fit through their costs, and no quadratic fit.
+  ASSERT_EQ(original["grid_solutions"].size(), 2u);
+  refused("cost_extrapolated", [&](json& j) { scale(j["cost_extrapolated"], 1 - 1e-6); });
+  refused("cost_extrapolated", [&](json& j) { scale(j["grid_solutions"][0]["cost"], 1.01); });
+  refused("cost_extrapolated_quadratic", [&](json& j) { j["cost_extrapolated_quadratic"] = cost; });
+  refused("grid_solutions[1].cost", [&](json& j) { scale(j["grid_solutions"][1]["cost"], 1.01); });
+  // The linear fit through N = 6, 12 on the even grid: C_inf = 2 C(12) - C(6), here by hand.
+  const double c6 = original["grid_solutions"][0]["cost"].get<double>();
+  EXPECT_NEAR(original["cost_extrapolated"].get<double>(), 2 * cost - c6, 1e-12);
+  // A file written before grid_solutions existed keeps its extrapolation unchecked.
+  json old = original;
+  old.erase("grid_solutions");
+  scale(old["cost_extrapolated"], 1.01);
+  EXPECT_EQ(ErrorOf(old), "");
+}
+
+TEST_F(GaitFileTest, TheQuadraticFitAndTheOrderAreRecomputedFromThreeGrids) {
+  GaitProblem p = result_->problem;
+  SolveOptions o;
+  o.intervals = {4, 8, 16};
+  o.starts = 1;
+  const OptimizeResult r = Optimize(p, o);
+  ASSERT_EQ(r.status, SolveStatus::kConverged);
+  ASSERT_TRUE(r.cost_extrapolated_quadratic.has_value());
+  const json original = GaitFileToJson(MakeGaitFile(r, {{"test", true}}));
+  EXPECT_EQ(ErrorOf(original), "");
+  // The quadratic fit through n = 4, 8, 16 (C = C_inf + a/n + b/n^2), by hand:
+  // C_inf = (8 C(16) - 6 C(8) + C(4)) / 3.
+  const json& g = original["grid_solutions"];
+  const double quadratic =
+      (8 * g[2]["cost"].get<double>() - 6 * g[1]["cost"].get<double>() + g[0]["cost"].get<double>()) / 3;
+  EXPECT_NEAR(original["cost_extrapolated_quadratic"].get<double>(), quadratic, 1e-12);
+  json edited = original;
+  edited["cost_extrapolated_quadratic"] = quadratic * (1 + 1e-7);
+  EXPECT_NE(ErrorOf(edited).find("field 'cost_extrapolated_quadratic' = "), std::string::npos)
+      << ErrorOf(edited);
+  if (original["observed_order"].is_number()) {
+    json order = original;
+    order["observed_order"] = original["observed_order"].get<double>() + 0.01;
+    EXPECT_NE(ErrorOf(order).find("field 'observed_order' = "), std::string::npos) << ErrorOf(order);
+  }
+}
+
 TEST_F(GaitFileTest, SegmentStartsRoundTripAndAreCheckedAgainstTheKnots) {
   // A gait held as z with segment starts (N = 12, 3 segments): the knots are those of z with the
   // restarts, so a moved start, or a count that does not divide N, is refused. A file without the
@@ -97,6 +184,9 @@ TEST_F(GaitFileTest, SegmentStartsRoundTripAndAreCheckedAgainstTheKnots) {
   r.segment_starts = {moved, r.trajectory.knots[8]};
   r.trajectory = EvaluateGait(r.problem, r.z, r.segment_starts);
   ASSERT_NE(r.trajectory.cost, result_->trajectory.cost);
+  // The finest grid's solve is that gait, and the fit through the grids follows its cost.
+  r.solves[r.best_per_grid.back()].segment_starts = r.segment_starts;
+  r.cost_extrapolated = ExtrapolateCost({6, 12}, {r.solves[r.best_per_grid[0]].cost, r.trajectory.cost}, 1);
   const json original = GaitFileToJson(MakeGaitFile(r, {{"test", true}}));
   const GaitFile parsed = GaitFileFromJson(json::parse(original.dump()));
   EXPECT_EQ(GaitFileToJson(parsed), original);

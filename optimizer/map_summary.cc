@@ -1,0 +1,101 @@
+#include "optimizer/map_summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+namespace gaitopt {
+
+MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<CollisionalGaits>& analytic,
+                        double cost_tolerance) {
+  if (cells.size() != analytic.size())
+    throw std::invalid_argument("SummarizeMap: " + std::to_string(cells.size()) + " cells but " +
+                                std::to_string(analytic.size()) + " analytic gaits");
+  std::map<std::pair<int, int>, GaitLabel> label_at;  // (chain, speed index) -> analytic label
+  for (size_t k = 0; k < cells.size(); ++k)
+    label_at[{cells[k].chain, cells[k].speed_index}] = analytic[k].optimal;
+
+  MapSummary s;
+  s.cells = static_cast<int>(cells.size());
+  s.cost_tolerance = cost_tolerance;
+  std::vector<double> quadratic_errors;
+  for (size_t k = 0; k < cells.size(); ++k) {
+    const SweepCell& c = cells[k];
+    const CollisionalGaits& a = analytic[k];
+    const bool ok = c.status == SolveStatus::kConverged;
+    s.converged += ok;
+    if (ok && c.gait == a.optimal) {
+      ++s.agree;
+      if ((a.optimal == GaitLabel::kWalking || a.optimal == GaitLabel::kPendularRunning) &&
+          c.cost_extrapolated && c.cost_extrapolated_quadratic) {
+        const double truth = a.optimal_cost;
+        const double linear = std::abs(*c.cost_extrapolated / truth - 1);
+        const double quadratic = std::abs(*c.cost_extrapolated_quadratic / truth - 1);
+        ++s.cost_cells_compared;
+        s.worst_linear = std::max(s.worst_linear, linear);
+        if (quadratic >= s.worst_quadratic) {
+          s.worst_quadratic = quadratic;
+          s.worst_quadratic_speed = c.speed;
+          s.worst_quadratic_step = c.step;
+        }
+        s.within += quadratic <= cost_tolerance;
+        quadratic_errors.push_back(quadratic);
+      }
+      continue;
+    }
+    MapDisagreement d;
+    d.speed = c.speed;
+    d.step = c.step;
+    d.direct = ok ? GaitLabelName(c.gait) : SolveStatusName(c.status);
+    d.analytic = a.optimal;
+    for (int dc = -1; dc <= 1; ++dc) {
+      for (int di = -1; di <= 1; ++di) {
+        const auto neighbour = label_at.find({c.chain + dc, c.speed_index + di});
+        if (neighbour != label_at.end() && neighbour->second != a.optimal) d.next_to_boundary = true;
+      }
+    }
+    s.disagreements_not_next_to_boundary += !d.next_to_boundary;
+    s.disagreements.push_back(d);
+  }
+  s.label_agreement = s.cells ? static_cast<double>(s.agree) / s.cells : 0.0;
+  if (!quadratic_errors.empty()) {
+    std::sort(quadratic_errors.begin(), quadratic_errors.end());
+    const size_t middle = quadratic_errors.size() / 2;
+    s.median_quadratic = quadratic_errors.size() % 2
+                             ? quadratic_errors[middle]
+                             : 0.5 * (quadratic_errors[middle - 1] + quadratic_errors[middle]);
+  }
+  return s;
+}
+
+nlohmann::json MapSummaryJson(const MapSummary& s) {
+  nlohmann::json disagreements = nlohmann::json::array();
+  for (const MapDisagreement& d : s.disagreements) {
+    disagreements.push_back({{"speed", d.speed},
+                             {"step", d.step},
+                             {"direct", d.direct},
+                             {"analytic", GaitLabelName(d.analytic)},
+                             {"next_to_boundary", d.next_to_boundary}});
+  }
+  const auto optional = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  return {{"cells", s.cells},
+          {"converged", s.converged},
+          {"label_agreement", s.label_agreement},
+          {"disagreements_not_next_to_boundary", s.disagreements_not_next_to_boundary},
+          {"disagreements", disagreements},
+          {"cost_cells_compared", s.cost_cells_compared},
+          {"worst_relative_cost_error_linear", s.worst_linear},
+          {"worst_relative_cost_error_quadratic", s.worst_quadratic},
+          {"worst_cell_quadratic",
+           s.worst_quadratic_speed
+               ? nlohmann::json{{"speed", *s.worst_quadratic_speed}, {"step", *s.worst_quadratic_step}}
+               : nlohmann::json(nullptr)},
+          {"median_relative_cost_error_quadratic", optional(s.median_quadratic)},
+          {"cost_cells_within_1e-3_quadratic", s.within}};
+}
+
+}  // namespace gaitopt

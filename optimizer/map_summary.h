@@ -1,0 +1,55 @@
+// The summary statistics of a gait map: how the optimised cells compare with the analytic
+// collisional gaits (docs/gait-map.md), as `gaitopt map` prints them and writes summary.json.
+#ifndef GAITOPT_OPTIMIZER_MAP_SUMMARY_H_
+#define GAITOPT_OPTIMIZER_MAP_SUMMARY_H_
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "optimizer/optimizer.h"
+#include "optimizer/sweep.h"
+
+namespace gaitopt {
+
+// A cell whose optimised label is not the analytic one (or that did not converge).
+struct MapDisagreement {
+  double speed = 0, step = 0;
+  std::string direct;  // the optimised label, or the solve status where not converged
+  GaitLabel analytic = GaitLabel::kOther;
+  // A grid neighbour (the 8-neighbourhood in (step, speed) index) has another analytic label.
+  bool next_to_boundary = false;
+};
+
+struct MapSummary {
+  int cells = 0;
+  int converged = 0;
+  int agree = 0;               // converged, and labelled as the analytic optimum
+  double label_agreement = 0;  // agree / cells
+  std::vector<MapDisagreement> disagreements;
+  int disagreements_not_next_to_boundary = 0;
+  // The cost comparison, on the agreeing walking and pendular-running cells with both fits: the
+  // relative error |C_inf / C_opt - 1| against CollisionalGaits::optimal_cost. (Impulsive running
+  // is left out: its stance at epsilon, not the grid, sets its excess; docs/collisional.md.)
+  int cost_cells_compared = 0;
+  double worst_linear = 0;                                            // of the linear fit
+  double worst_quadratic = 0;                                         // of the quadratic fit
+  std::optional<double> worst_quadratic_speed, worst_quadratic_step;  // the cell of worst_quadratic
+  std::optional<double> median_quadratic;
+  int within = 0;  // compared cells whose quadratic error is at most cost_tolerance
+  double cost_tolerance = 1e-3;
+};
+
+// Summarises `cells` (any order, each with its chain and speed_index in the sweep's grid) against
+// `analytic`, the collisional gaits at the same cells (analytic[k] at cells[k]). Throws
+// std::invalid_argument if the sizes differ.
+MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<CollisionalGaits>& analytic,
+                        double cost_tolerance = 1e-3);
+
+// The keys of summary.json (docs/gait-map.md), without provenance.
+nlohmann::json MapSummaryJson(const MapSummary& summary);
+
+}  // namespace gaitopt
+
+#endif  // GAITOPT_OPTIMIZER_MAP_SUMMARY_H_
