@@ -48,6 +48,10 @@ gaitopt_cli_test(small_solve 0 "status +converged" optimize --speed 0.5 --step 0
 set(GAITOPT_EXPECT_FILE "")
 gaitopt_cli_test(infeasible_bound 3 "status +infeasible.*cost C +none" optimize --speed 0.5 --step 0.5 --knots 8 --starts 2 --force-max 0.5)
 
+# Values against known answers with stated tolerances (tests/check_values.py; the analytic side
+# from docs/collisional.md evaluated independently in tests/collisional_ref.py).
+set(check_values ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_values.py)
+
 # simulate: a gait file made once by the CLI itself, then the bad inputs around it.
 set(fixture_gait ${CMAKE_CURRENT_BINARY_DIR}/fixture/gait.json)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fixture)
@@ -66,6 +70,10 @@ gaitopt_cli_test(simulate_other_schema 2 "schema 'gaitopt.gait/0'" simulate ${da
 gaitopt_cli_test(simulate_missing_field 2 "missing field 'speed'" simulate ${data}/missing_speed.json -o report.json)
 gaitopt_cli_test(simulate_nan_field 2 "'speed' is not a number" simulate ${data}/nan_speed.json -o report.json)
 gaitopt_cli_test(simulate_missing_gait 2 "cannot open gait file" simulate /nonexistent/gait.json -o report.json)
+# A gait file whose cost (shown in the video) or label was edited is refused by simulate and render.
+add_test(NAME cli.edited_gait_refused COMMAND ${check_values} edited_gait $<TARGET_FILE:gaitopt> ${fixture_gait}
+                                              ${CMAKE_CURRENT_BINARY_DIR}/cli/edited_gait_refused)
+set_tests_properties(cli.edited_gait_refused PROPERTIES FIXTURES_REQUIRED gait_file)
 set_tests_properties(cli.simulate_ok cli.simulate_missing_model cli.simulate_malformed_model cli.simulate_negative_steps
                      cli.simulate_bad_timestep PROPERTIES FIXTURES_REQUIRED gait_file)
 set(GAITOPT_EXPECT_FILE report.json)
@@ -74,8 +82,7 @@ set(GAITOPT_EXPECT_FILE "")
 set(GAITOPT_EXPECT_FILE "")
 
 # The map: analytic subcommands, bad ranges, and a kill-and-resume run.
-gaitopt_cli_test(collisional_keys 0 "flat_walking.*impulsive_running.*optimal.*pendular_running.*flight_fraction.*walking"
-                 collisional --speed 0.7 --step 1.0)
+add_test(NAME cli.collisional_keys COMMAND ${check_values} collisional $<TARGET_FILE:gaitopt>)
 gaitopt_cli_test(collisional_bad_step 2 "step = 2" collisional --speed 0.7 --step 2)
 gaitopt_cli_test(boundaries_list 0 "step,walk_to_pendular,pendular_to_impulsive,walk_feasibility\n0.5,0.86[0-9]+,1.00[0-9]+,0.95[0-9]+\n1,0.43[0-9]+,"
                  boundaries --steps 0.5,1.0)
@@ -101,10 +108,10 @@ gaitopt_cli_test(optimize_refine 0 "N = 32 .finest."
 gaitopt_cli_test(boundaries_bad 2 "count '0'" boundaries --steps 0.5:1:0 -o b.csv)
 add_test(NAME cli.map_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map_resume_test.sh $<TARGET_FILE:gaitopt>
                                           ${CMAKE_CURRENT_BINARY_DIR}/map_resume)
-set(GAITOPT_EXPECT_FILE m/fig4_costs.png)
-gaitopt_cli_test(map_tiny_with_figures 0 "labels agree.*fig3_map.png"
-                 map --speeds 0.5,1.5 --steps 0.5,1.0 --curve-steps 0.5 --knots 6 --starts 1 --out m)
-set(GAITOPT_EXPECT_FILE "")
+# A 3 x 2 map with its figures: labels, costs, Fig. 4 data and summary.json against the reference,
+# and the README's C_inf of the walk (0.5, 0.5) and the pendular run (0.7, 1.0).
+add_test(NAME cli.map_tiny_with_figures
+         COMMAND ${check_values} map $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/cli/map_tiny_with_figures)
 
 # render: a short clip, and the bad inputs.
 set(GAITOPT_EXPECT_FILE walk.png)
@@ -121,7 +128,7 @@ set(GAITOPT_ENV_PATH "")
 set_tests_properties(cli.render_ok cli.render_bad_output cli.render_odd_size cli.render_no_ffmpeg
                      PROPERTIES FIXTURES_REQUIRED gait_file)
 add_test(NAME cli.run_tiny_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_report_test.sh $<TARGET_FILE:gaitopt>
-                                          ${CMAKE_CURRENT_BINARY_DIR}/run_tiny_report)
+                                          ${CMAKE_CURRENT_BINARY_DIR}/run_tiny_report ${GAITOPT_PYTHON})
 # Below V ~ D/30 the closed-form walk is undefined: the solve still runs and says so.
 gaitopt_cli_test(very_slow_speed 0 "analytic walking +none" optimize --speed 0.01 --step 0.5 --knots 8)
 gaitopt_cli_test(speed_absurdly_small 2 "step period D/V above 1000" optimize --speed 1e-9 ${ok})

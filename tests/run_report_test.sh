@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `gaitopt run` on a tiny configuration: it must succeed, and every file its report links to must
-# exist and be non-empty.
+# exist and be non-empty, and its tables hold the right numbers (check_values.py report).
 set -euo pipefail
 gaitopt=$1
 work=$2
@@ -18,3 +18,5 @@ for stage in 1 2 3 4 5 6; do
   grep -q "\[stage $stage/6" "$work.log" || { echo "FAIL: no progress line for stage $stage"; exit 1; }
 done
 echo "run: $count linked files present"
+# The numbers of the report's tables against the gait and replay files, MuJoCo and the analytic optimum.
+"${3:-python3}" "$(dirname "$0")/check_values.py" report "$work"
