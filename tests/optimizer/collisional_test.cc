@@ -88,29 +88,53 @@ TEST(CollisionalTest, OptimalPendularRunIsNoWorseThanItsLimits) {
   EXPECT_EQ(Collisional(1.5, 0.5).optimal, GaitLabel::kImpulsiveRunning);
 }
 
-TEST(CollisionalTest, FlatWalkCostMatchesASimulationOfTheLevelGait) {
-  // Integrate eq. (1) with the leg force F = l / h that holds the height at h (vertical balance),
-  // from x = -D/2 to +D/2, and accumulate [F l']^+. The flat-walk cost must be D / (8 h).
+// A level walk at height h simulated: eq. (1) integrated with the leg force F = l / h that holds
+// y at h (vertical balance, F1) from x = -D/2 to +D/2, with mid-stance speed v_mid.
+struct LevelWalk {
+  double positive_work = 0;    // accumulated [F l']^+
+  double max_leg_length = 0;   // over the whole stance
+  double x_end = 0, y_end = 0;
+};
+LevelWalk SimulateLevelWalk(double step, double h, double v_mid) {
   namespace odeint = boost::numeric::odeint;
+  // x'' = x / h: x = (v_mid / omega) sinh(omega t), so x = +-D/2 at t = +-asinh(omega D / (2 v_mid)) / omega.
+  const double omega = 1 / std::sqrt(h), t_half = std::asinh(omega * step / (2 * v_mid)) / omega;
+  using State = std::array<double, 5>;  // x, y, xdot, ydot, positive work
+  State y = {-0.5 * step, h, v_mid * std::cosh(omega * t_half), 0.0, 0.0};
+  const auto rhs = [h](const State& s, State& ds, double) {
+    const double l = std::hypot(s[0], s[1]), force = l / h;
+    const double power = force * (s[0] * s[2] + s[1] * s[3]) / l;
+    ds = {s[2], s[3], force * s[0] / l, -1 + force * s[1] / l, std::max(power, 0.0)};
+  };
+  LevelWalk w;
+  odeint::integrate_adaptive(odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>()), rhs, y,
+                             -t_half, t_half, 1e-3, [&](const State& s, double) {
+                               w.max_leg_length = std::max(w.max_leg_length, std::hypot(s[0], s[1]));
+                             });
+  w.positive_work = y[4];
+  w.x_end = y[0];
+  w.y_end = y[1];
+  return w;
+}
+
+TEST(CollisionalTest, FlatWalkIsTheHighestLevelWalkAndItsCostMatchesASimulation) {
+  // F3: the cheapest level walk is the highest whose leg (length <= 1) reaches both feet, and its
+  // cost is W+/D of the simulated stance whatever the speed (F2). Each checked on the simulation,
+  // not on the closed forms: the leg length along the stance, the work at two speeds and at a
+  // lower height.
   for (double step : {0.5, 1.0, 1.6}) {
     const FlatWalk flat = FlatWalking(0.8, step);
-    const double h = flat.height, omega = 1 / std::sqrt(h), v_mid = 0.6;
-    // x'' = x / h: x = (v_mid / omega) sinh(omega t), so x = +-D/2 at t = +-asinh(omega D / (2 v_mid)) /
-    // omega.
-    const double t_half = std::asinh(omega * step / (2 * v_mid)) / omega;
-    using State = std::array<double, 5>;  // x, y, xdot, ydot, positive work
-    State y = {-0.5 * step, h, v_mid * std::cosh(omega * t_half), 0.0, 0.0};
-    const auto rhs = [h](const State& s, State& ds, double) {
-      const double l = std::hypot(s[0], s[1]), force = l / h;
-      const double power = force * (s[0] * s[2] + s[1] * s[3]) / l;
-      ds = {s[2], s[3], force * s[0] / l, -1 + force * s[1] / l, std::max(power, 0.0)};
-    };
-    odeint::integrate_adaptive(odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>()),
-                               rhs, y, -t_half, t_half, 1e-3);
-    EXPECT_NEAR(y[0], 0.5 * step, 1e-9);
-    EXPECT_NEAR(y[1], h, 1e-9);
-    EXPECT_NEAR(y[4] / step, flat.cost, 1e-9) << "D = " << step;
-    EXPECT_NEAR(std::hypot(0.5 * step, h), 1.0, 1e-15);  // the leg is at full length at transfer
+    const double h = flat.height;
+    const LevelWalk w = SimulateLevelWalk(step, h, 0.6);
+    EXPECT_NEAR(w.x_end, 0.5 * step, 1e-9);
+    EXPECT_NEAR(w.y_end, h, 1e-9);  // F = l / h holds the height
+    EXPECT_NEAR(w.positive_work / step, flat.cost, 1e-9) << "D = " << step;
+    // The leg reaches the feet at full length, and no higher walk reaches them.
+    EXPECT_NEAR(w.max_leg_length, 1.0, 1e-9) << "D = " << step;
+    EXPECT_GT(SimulateLevelWalk(step, h * (1 + 1e-6), 0.6).max_leg_length, 1.0 + 1e-7) << "D = " << step;
+    // The same work at twice the mid-stance speed (another V), more work lower down.
+    EXPECT_NEAR(SimulateLevelWalk(step, h, 1.2).positive_work / step, flat.cost, 1e-9) << "D = " << step;
+    EXPECT_GT(SimulateLevelWalk(step, 0.95 * h, 0.6).positive_work / step, flat.cost * 1.01) << "D = " << step;
   }
   // The paper's printed D / (8 sqrt(1 - D^2)) would be infinite at D = 1, where its Fig. 4b draws
   // a finite flat-walk cost below walking and running (docs/collisional.md, F4).

@@ -43,6 +43,9 @@ TEST(SolveTest, SlowShortStepsWalkAndExtrapolateToTheCollisionalWalk) {
   // reaches 5e-4 here (README, "Convergence").
   EXPECT_NEAR(*r.cost_extrapolated_quadratic / analytic, 1.0, 1e-3);
   EXPECT_NEAR(*r.cost_extrapolated / analytic, 1.0, 2e-3);
+  // The README's table ("Convergence", even grid, 8, 16, 32), to its printed digits.
+  EXPECT_NEAR(*r.cost_extrapolated_quadratic, 0.019907, 1e-6);
+  EXPECT_NEAR(*r.cost_extrapolated, 0.019893, 1e-6);
   // Finite N costs approach from above, on the 1/N asymptote: no grid needed the consistency pass.
   EXPECT_GT(r.trajectory.cost, analytic);
   ASSERT_TRUE(r.observed_order.has_value());
@@ -207,6 +210,31 @@ TEST(SolveTest, IntermediateSpeedLongStepsRunPendularly) {
   // Cheaper than both collisional extremes at this point.
   EXPECT_LT(*r.cost_extrapolated, InvertedPendulumWalk(0.7, 1.0).cost);
   EXPECT_LT(*r.cost_extrapolated, ImpulsiveRunCost(0.7, 1.0));
+  // The README's table ("Convergence", even grid, 8, 16, 32): linear 0.104306 (-6.3e-4), quadratic
+  // 0.104389 (+1.6e-4) against the pendular optimum 0.104372.
+  ASSERT_TRUE(r.cost_extrapolated_quadratic.has_value());
+  EXPECT_NEAR(*r.cost_extrapolated_quadratic, 0.104389, 1e-6);
+  EXPECT_NEAR(*r.cost_extrapolated, 0.104306, 1e-6);
+  const double optimum = OptimalPendularRun(0.7, 1.0).cost;
+  EXPECT_NEAR(*r.cost_extrapolated_quadratic / optimum - 1, 1.6e-4, 1e-5);
+}
+
+TEST(SolveTest, TheEndRefinedPendularRunExtrapolatesToTheOptimumAsTheReadmeSays) {
+  // README "Convergence", the default end-refined grid (m = 2), 8, 16, 32, 4 starts: linear
+  // 0.1043709 (-1.3e-5), quadratic 0.1043735 (+1.1e-5) against the pendular optimum 0.104372, ten
+  // times closer than on the even grid (the walk's end-refined numbers: cli.map_tiny_with_figures).
+  GaitProblem p = At(0.7, 1.0);
+  p.end_refinement = 2;
+  const OptimizeResult r = Optimize(p, SolveOptions{});
+  ASSERT_EQ(r.status, SolveStatus::kConverged);
+  EXPECT_EQ(r.features.label, GaitLabel::kPendularRunning);
+  ASSERT_TRUE(r.cost_extrapolated_quadratic && r.cost_extrapolated);
+  EXPECT_NEAR(*r.cost_extrapolated_quadratic, 0.1043735, 1e-7);
+  EXPECT_NEAR(*r.cost_extrapolated, 0.1043709, 1e-7);
+  const double optimum = OptimalPendularRun(0.7, 1.0).cost;
+  EXPECT_NEAR(*r.cost_extrapolated_quadratic / optimum - 1, 1.1e-5, 2e-6);
+  EXPECT_NEAR(*r.cost_extrapolated / optimum - 1, -1.3e-5, 2e-6);
+  EXPECT_GT(r.trajectory.cost, optimum);
 }
 
 TEST(SolveTest, AnImpossibleForceBoundIsReportedNotConverged) {
@@ -377,10 +405,31 @@ TEST(SolveTest, TheLongestSlowStanceIsJudgedOnItsContinuityAndSaysSo) {
   EXPECT_LT(*hi, 1.5 * OptimalPendularRun(0.1, 1.9).cost);
 }
 
-TEST(SolveTest, StartsAreReproducible) {
-  GaitProblem p;
-  EXPECT_EQ(RandomStart(p, 42, 3), RandomStart(p, 42, 3));
-  EXPECT_NE(RandomStart(p, 42, 3), RandomStart(p, 43, 3));
+TEST(SolveTest, StartsFollowFromTheSeedAlone) {
+  // The random starts are std::seed_seq and std::mt19937_64, both defined bit for bit by the C++
+  // standard, and 53-bit uniforms: the same on every standard library and platform. The expected
+  // decision vectors come from an independent implementation of those definitions
+  // (tests/random_start_ref.py, itself checked on the standard's 10000th mt19937_64 output), at
+  // the default problem (V = D = 0.5, N = 16), seed 42 start 3 and a seed above 2^32, start 0.
+  const GaitProblem p;
+  const std::vector<double> seed42_start3 = {
+      -0.29940263981282644, 0.403109218569611, 0.7409400585889612, 0.12962307772108705, 2.4612382459414586,
+      2.890102871392296, 2.1098749117053783, 1.3521165738684788, 0.4826837440413744, 0.2095496586466925,
+      1.6173886061377152, 1.7843654980551367, 1.2838993142254975, 1.7088573577161352, 1.7708803042970331,
+      2.0725392945220094, 0.699550372047535, 1.1918422382514582, 1.0217056442595687, 2.8696796598850516,
+      2.244491369902287, 0.6718745516463789};
+  const std::vector<double> seed_above_2_32 = {
+      -0.4417320931820361, 0.33464411244297704, 0.7483472948057396, -0.2758470224830887, 0.9031711270247916,
+      0.239799751847516, 1.9622821182746548, 2.9136521841400382, 2.5084003672727726, 3.121332652091994,
+      1.8284930189710893, 0.1196013380671614, 1.5377463957361064, 0.687417937573174, 0.6491712228857197,
+      1.5543076798876663, 0.6098751275142259, 2.4296177862918773, 2.6447903287073222, 1.8434969111326969,
+      1.8582637071084602, 0.5964701085599278};
+  const auto expect = [](const Eigen::VectorXd& z, const std::vector<double>& expected) {
+    ASSERT_EQ(z.size(), static_cast<Eigen::Index>(expected.size()));
+    for (size_t i = 0; i < expected.size(); ++i) EXPECT_DOUBLE_EQ(z[i], expected[i]) << "z[" << i << "]";
+  };
+  expect(RandomStart(p, 42, 3), seed42_start3);
+  expect(RandomStart(p, (std::uint64_t{1} << 40) | 7, 0), seed_above_2_32);
 }
 
 }  // namespace
