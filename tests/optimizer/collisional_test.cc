@@ -3,7 +3,9 @@
 
 #include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/numeric/odeint.hpp>
+#include <Eigen/Core>
 #include <cmath>
+#include <utility>
 
 #include "optimizer/optimizer.h"
 
@@ -26,12 +28,32 @@ TEST(CollisionalTest, ArcTimeOfTheWalkIsThePeriodByQuadrature) {
   }
 }
 
-TEST(CollisionalTest, WalkCostIsThePushOffWorkPerDistance) {
-  // Push-off along the trailing leg then heel strike along the leading leg turn the velocity by
-  // 2 phi; the push-off adds V_I^2 tan^2(phi) / 2 (docs/collisional.md, W1-W2).
-  const CollisionalWalk walk = InvertedPendulumWalk(0.6, 0.7);
-  const double work = 0.5 * std::pow(walk.pushoff_speed * std::tan(walk.half_angle), 2);
-  EXPECT_NEAR(walk.cost, work / 0.7, 1e-14);
+TEST(CollisionalTest, WalkCostIsThePushOffWorkOfTheCollisionsAsVectors) {
+  // W1-W2 done numerically on vectors, without the closed form: just before push-off the mass at
+  // (D/2, h) above the old foot moves at V_I perpendicular to the old leg; a push-off impulse J
+  // along the old leg, then a heel strike that removes the velocity along the new leg (foot at
+  // (D, 0)). J is found by bisection so that the step is periodic (final speed V_I); the cost is the
+  // push-off's kinetic-energy gain per D, and the heel strike must take the same energy out.
+  for (const auto& [speed, step] : {std::pair{0.6, 0.7}, std::pair{0.4, 1.2}, std::pair{0.9, 0.3}}) {
+    const CollisionalWalk walk = InvertedPendulumWalk(speed, step);
+    const double vi = walk.pushoff_speed, h = std::sqrt(1 - 0.25 * step * step);
+    const Eigen::Vector2d e_old(0.5 * step, h), e_new(-0.5 * step, h), before = vi * Eigen::Vector2d(h, -0.5 * step);
+    const auto after = [&](double impulse) {
+      const Eigen::Vector2d v1 = before + impulse * e_old;
+      return std::pair{v1, Eigen::Vector2d(v1 - v1.dot(e_new) * e_new)};
+    };
+    double lo = 0, hi = 10 * vi;
+    for (int k = 0; k < 200; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (after(mid).second.norm() < vi ? lo : hi) = mid;
+    }
+    const auto [v1, v2] = after(0.5 * (lo + hi));
+    const double pushoff = 0.5 * (v1.squaredNorm() - vi * vi), heel_strike = 0.5 * (v2.squaredNorm() - v1.squaredNorm());
+    EXPECT_NEAR(pushoff / step, walk.cost, 1e-12 * walk.cost) << "V = " << speed << ", D = " << step;
+    EXPECT_NEAR(heel_strike, -pushoff, 1e-12 * pushoff);
+    EXPECT_NEAR(v1.y(), 0.0, 1e-12);  // the intermediate velocity is horizontal (W1)
+    EXPECT_NEAR(v2.dot(e_new), 0.0, 1e-12);
+  }
 }
 
 TEST(CollisionalTest, SmallStepsWalkLikeAlexandersLimit) {
@@ -43,11 +65,27 @@ TEST(CollisionalTest, SmallStepsWalkLikeAlexandersLimit) {
   EXPECT_FALSE(fast.feasible);
 }
 
-TEST(CollisionalTest, RunCostIsTheVerticalKineticEnergyPerDistance) {
-  // A flight of D/V lands at D/(2V) vertically: (D/2V)^2 / 2 lost and regained per step D.
+TEST(CollisionalTest, RunCostIsTheBounceEnergyOfASimulatedFlight) {
+  // A flight integrated from the ground with vertical take-off speed v_y (odeint, y'' = -1) must
+  // land after the step period D/V; v_y by bisection on the landing height. The bounce reverses
+  // v_y, absorbing and then returning v_y^2 / 2: the cost is that per D.
+  namespace odeint = boost::numeric::odeint;
   for (double speed : {0.8, 1.5, 3.0}) {
-    const double step = 0.6, vy = step / (2 * speed);
-    EXPECT_NEAR(ImpulsiveRunCost(speed, step), 0.5 * vy * vy / step, 1e-15);
+    const double step = 0.6, period = step / speed;
+    const auto landing_height = [&](double vy) {
+      std::array<double, 2> s = {0.0, vy};
+      odeint::integrate_adaptive(odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<std::array<double, 2>>()),
+                                 [](const std::array<double, 2>& u, std::array<double, 2>& du, double) { du = {u[1], -1.0}; },
+                                 s, 0.0, period, 1e-3);
+      return s[0];
+    };
+    double lo = 0, hi = 10;
+    for (int k = 0; k < 100; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (landing_height(mid) < 0 ? lo : hi) = mid;
+    }
+    const double vy = 0.5 * (lo + hi);
+    EXPECT_NEAR(ImpulsiveRunCost(speed, step), 0.5 * vy * vy / step, 1e-10 * ImpulsiveRunCost(speed, step));
   }
 }
 
