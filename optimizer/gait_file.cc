@@ -338,11 +338,11 @@ GaitFile GaitFileFromJson(const json& j) {
     for (size_t i = 0; i < g.grid_solutions.size(); ++i) {
       const std::string where = "grid_solutions[" + std::to_string(i) + "].";
       const double knots_i = Number(g.grid_solutions[i], "knots", where);
+      if (knots_i != std::floor(knots_i) || knots_i < std::max(2, 2 * g.problem.end_refinement) ||
+          knots_i > g.problem.intervals || (i > 0 && knots_i <= g.grid_solutions[i - 1]["knots"].get<double>()))
+        Fail("field '" + where + "knots' is not an increasing grid size up to 'problem.knots'");
       GaitProblem grid = g.problem;
       grid.intervals = static_cast<int>(knots_i);
-      if (knots_i != grid.intervals || grid.intervals < 2 * grid.end_refinement || grid.intervals < 2 ||
-          (i > 0 && grid.intervals <= g.grid_solutions[i - 1]["knots"].get<double>()))
-        Fail("field '" + where + "knots' is not an increasing grid size");
       sizes.push_back(grid.grid_size());
       costs.push_back(Number(g.grid_solutions[i], "cost", where));
     }

@@ -140,6 +140,11 @@ TEST_F(GaitFileTest, RefusesAnEditedNumberNamingTheFieldAndBothValues) {
   // The linear fit through N = 6, 12 on the even grid: C_inf = 2 C(12) - C(6), here by hand.
   const double c6 = original["grid_solutions"][0]["cost"].get<double>();
   EXPECT_NEAR(original["cost_extrapolated"].get<double>(), 2 * cost - c6, 1e-12);
+  for (const double knots : {1e300, 6.5, 24.0, 1.0}) {
+    json bad = original;
+    bad["grid_solutions"][0]["knots"] = knots;
+    EXPECT_NE(ErrorOf(bad).find("grid_solutions[0].knots"), std::string::npos) << knots << ": " << ErrorOf(bad);
+  }
   // A file written before grid_solutions existed keeps its extrapolation unchecked.
   json old = original;
   old.erase("grid_solutions");
