@@ -7,6 +7,9 @@
                                               recomputed from map.csv and collisional_ref.py
   check_values.py edited_gait GAITOPT GAIT WORK   a gait file with an edited cost is refused (exit 2)
   check_values.py report WORK                 the tables of a `gaitopt run` report.md
+  check_values.py default_map DIR             the README's statistics of the default map, on a DIR
+                                              made by `gaitopt map --out DIR` (95 s on 2 cores; not
+                                              in ctest)
 
 Exit status 0 when every check holds; otherwise each failure is printed and the status is 1.
 """
@@ -261,6 +264,41 @@ def report(work):
         near(float(m.group(2)), 100.0, 0.05, "map label agreement (every cell of the tiny map)")
 
 
+def default_map(out):
+    """The README's numbers of the default map ("576 cells ... 99.5 % ... 3 disagreements, all next
+    to a boundary ... within 1e-3 on all 279 (median 2.2e-5, worst 9.3e-4 at V = 0.1; 226 within
+    1e-4), the paper's linear one on 263"): summary.json, and the same statistics recomputed from
+    map.csv, whose analytic_cost is checked against the reference on every 48th cell."""
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    with open(os.path.join(out, "map.csv")) as f:
+        rows = list(csv.DictReader(f))
+    check(summary["cells"] == len(rows) == 576 and summary["converged"] == 576, "576 cells, all converged")
+    near(summary["label_agreement"], 573 / 576, 1e-12, "label agreement 99.5 % (573 of 576)")
+    check(len(summary["disagreements"]) == 3 and summary["disagreements_not_next_to_boundary"] == 0,
+          "3 disagreements, all next to a boundary")
+    check(summary["cost_cells_compared"] == 279 and summary["cost_cells_within_1e-3_quadratic"] == 279,
+          "quadratic within 1e-3 on all 279 walking and pendular cells")
+    near(summary["median_relative_cost_error_quadratic"], 2.2e-5, 0.05e-5, "median 2.2e-5")
+    near(summary["worst_relative_cost_error_quadratic"], 9.3e-4, 0.05e-4, "worst 9.3e-4")
+    check(summary["worst_cell_quadratic"]["speed"] == 0.1, "worst at V = 0.1")
+    quadratic, linear = [], []
+    for k, r in enumerate(rows):
+        v, d = float(r["speed"]), float(r["step"])
+        if k % 48 == 0:
+            label, optimum = ref.optimal(v, d)
+            near(float(r["analytic_cost"]), optimum, 1e-8, f"analytic_cost at ({v}, {d})", True)
+            check(r["analytic_label"] == label, f"analytic_label at ({v}, {d}): {r['analytic_label']}, reference {label}")
+        if r["gait"] == r["analytic_label"] in ("walking", "pendular_running") and r["cost_extrapolated_quadratic"]:
+            truth = float(r["analytic_cost"])
+            quadratic.append(abs(float(r["cost_extrapolated_quadratic"]) / truth - 1))
+            linear.append(abs(float(r["cost_extrapolated"]) / truth - 1))
+    check(len(quadratic) == 279, f"{len(quadratic)} cells compared in map.csv")
+    check(sum(e <= 1e-4 for e in quadratic) == 226, "226 within 1e-4")
+    check(sum(e <= 1e-3 for e in linear) == 263, "the linear fit within 1e-3 on 263")
+    near(max(quadratic), summary["worst_relative_cost_error_quadratic"], 1e-8, "worst recomputed from map.csv (10 digits)")
+
+
 def main():
     command = sys.argv[1]
     if command == "collisional":
@@ -271,6 +309,8 @@ def main():
         edited_gait(sys.argv[2], sys.argv[3], sys.argv[4])
     elif command == "report":
         report(sys.argv[2])
+    elif command == "default_map":
+        default_map(sys.argv[2])
     else:
         sys.exit("unknown command " + command)
     if failures:
