@@ -3,7 +3,9 @@
 
 #include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/numeric/odeint.hpp>
+#include <Eigen/Core>
 #include <cmath>
+#include <utility>
 
 #include "optimizer/optimizer.h"
 
@@ -26,12 +28,32 @@ TEST(CollisionalTest, ArcTimeOfTheWalkIsThePeriodByQuadrature) {
   }
 }
 
-TEST(CollisionalTest, WalkCostIsThePushOffWorkPerDistance) {
-  // Push-off along the trailing leg then heel strike along the leading leg turn the velocity by
-  // 2 phi; the push-off adds V_I^2 tan^2(phi) / 2 (docs/collisional.md, W1-W2).
-  const CollisionalWalk walk = InvertedPendulumWalk(0.6, 0.7);
-  const double work = 0.5 * std::pow(walk.pushoff_speed * std::tan(walk.half_angle), 2);
-  EXPECT_NEAR(walk.cost, work / 0.7, 1e-14);
+TEST(CollisionalTest, WalkCostIsThePushOffWorkOfTheCollisionsAsVectors) {
+  // W1-W2 done numerically on vectors, without the closed form: just before push-off the mass at
+  // (D/2, h) above the old foot moves at V_I perpendicular to the old leg; a push-off impulse J
+  // along the old leg, then a heel strike that removes the velocity along the new leg (foot at
+  // (D, 0)). J is found by bisection so that the step is periodic (final speed V_I); the cost is the
+  // push-off's kinetic-energy gain per D, and the heel strike must take the same energy out.
+  for (const auto& [speed, step] : {std::pair{0.6, 0.7}, std::pair{0.4, 1.2}, std::pair{0.9, 0.3}}) {
+    const CollisionalWalk walk = InvertedPendulumWalk(speed, step);
+    const double vi = walk.pushoff_speed, h = std::sqrt(1 - 0.25 * step * step);
+    const Eigen::Vector2d e_old(0.5 * step, h), e_new(-0.5 * step, h), before = vi * Eigen::Vector2d(h, -0.5 * step);
+    const auto after = [&](double impulse) {
+      const Eigen::Vector2d v1 = before + impulse * e_old;
+      return std::pair{v1, Eigen::Vector2d(v1 - v1.dot(e_new) * e_new)};
+    };
+    double lo = 0, hi = 10 * vi;
+    for (int k = 0; k < 200; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (after(mid).second.norm() < vi ? lo : hi) = mid;
+    }
+    const auto [v1, v2] = after(0.5 * (lo + hi));
+    const double pushoff = 0.5 * (v1.squaredNorm() - vi * vi), heel_strike = 0.5 * (v2.squaredNorm() - v1.squaredNorm());
+    EXPECT_NEAR(pushoff / step, walk.cost, 1e-12 * walk.cost) << "V = " << speed << ", D = " << step;
+    EXPECT_NEAR(heel_strike, -pushoff, 1e-12 * pushoff);
+    EXPECT_NEAR(v1.y(), 0.0, 1e-12);  // the intermediate velocity is horizontal (W1)
+    EXPECT_NEAR(v2.dot(e_new), 0.0, 1e-12);
+  }
 }
 
 TEST(CollisionalTest, SmallStepsWalkLikeAlexandersLimit) {
@@ -43,11 +65,27 @@ TEST(CollisionalTest, SmallStepsWalkLikeAlexandersLimit) {
   EXPECT_FALSE(fast.feasible);
 }
 
-TEST(CollisionalTest, RunCostIsTheVerticalKineticEnergyPerDistance) {
-  // A flight of D/V lands at D/(2V) vertically: (D/2V)^2 / 2 lost and regained per step D.
+TEST(CollisionalTest, RunCostIsTheBounceEnergyOfASimulatedFlight) {
+  // A flight integrated from the ground with vertical take-off speed v_y (odeint, y'' = -1) must
+  // land after the step period D/V; v_y by bisection on the landing height. The bounce reverses
+  // v_y, absorbing and then returning v_y^2 / 2: the cost is that per D.
+  namespace odeint = boost::numeric::odeint;
   for (double speed : {0.8, 1.5, 3.0}) {
-    const double step = 0.6, vy = step / (2 * speed);
-    EXPECT_NEAR(ImpulsiveRunCost(speed, step), 0.5 * vy * vy / step, 1e-15);
+    const double step = 0.6, period = step / speed;
+    const auto landing_height = [&](double vy) {
+      std::array<double, 2> s = {0.0, vy};
+      odeint::integrate_adaptive(odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<std::array<double, 2>>()),
+                                 [](const std::array<double, 2>& u, std::array<double, 2>& du, double) { du = {u[1], -1.0}; },
+                                 s, 0.0, period, 1e-3);
+      return s[0];
+    };
+    double lo = 0, hi = 10;
+    for (int k = 0; k < 100; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (landing_height(mid) < 0 ? lo : hi) = mid;
+    }
+    const double vy = 0.5 * (lo + hi);
+    EXPECT_NEAR(ImpulsiveRunCost(speed, step), 0.5 * vy * vy / step, 1e-10 * ImpulsiveRunCost(speed, step));
   }
 }
 
@@ -88,29 +126,53 @@ TEST(CollisionalTest, OptimalPendularRunIsNoWorseThanItsLimits) {
   EXPECT_EQ(Collisional(1.5, 0.5).optimal, GaitLabel::kImpulsiveRunning);
 }
 
-TEST(CollisionalTest, FlatWalkCostMatchesASimulationOfTheLevelGait) {
-  // Integrate eq. (1) with the leg force F = l / h that holds the height at h (vertical balance),
-  // from x = -D/2 to +D/2, and accumulate [F l']^+. The flat-walk cost must be D / (8 h).
+// A level walk at height h simulated: eq. (1) integrated with the leg force F = l / h that holds
+// y at h (vertical balance, F1) from x = -D/2 to +D/2, with mid-stance speed v_mid.
+struct LevelWalk {
+  double positive_work = 0;    // accumulated [F l']^+
+  double max_leg_length = 0;   // over the whole stance
+  double x_end = 0, y_end = 0;
+};
+LevelWalk SimulateLevelWalk(double step, double h, double v_mid) {
   namespace odeint = boost::numeric::odeint;
+  // x'' = x / h: x = (v_mid / omega) sinh(omega t), so x = +-D/2 at t = +-asinh(omega D / (2 v_mid)) / omega.
+  const double omega = 1 / std::sqrt(h), t_half = std::asinh(omega * step / (2 * v_mid)) / omega;
+  using State = std::array<double, 5>;  // x, y, xdot, ydot, positive work
+  State y = {-0.5 * step, h, v_mid * std::cosh(omega * t_half), 0.0, 0.0};
+  const auto rhs = [h](const State& s, State& ds, double) {
+    const double l = std::hypot(s[0], s[1]), force = l / h;
+    const double power = force * (s[0] * s[2] + s[1] * s[3]) / l;
+    ds = {s[2], s[3], force * s[0] / l, -1 + force * s[1] / l, std::max(power, 0.0)};
+  };
+  LevelWalk w;
+  odeint::integrate_adaptive(odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>()), rhs, y,
+                             -t_half, t_half, 1e-3, [&](const State& s, double) {
+                               w.max_leg_length = std::max(w.max_leg_length, std::hypot(s[0], s[1]));
+                             });
+  w.positive_work = y[4];
+  w.x_end = y[0];
+  w.y_end = y[1];
+  return w;
+}
+
+TEST(CollisionalTest, FlatWalkIsTheHighestLevelWalkAndItsCostMatchesASimulation) {
+  // F3: the cheapest level walk is the highest whose leg (length <= 1) reaches both feet, and its
+  // cost is W+/D of the simulated stance whatever the speed (F2). Each checked on the simulation,
+  // not on the closed forms: the leg length along the stance, the work at two speeds and at a
+  // lower height.
   for (double step : {0.5, 1.0, 1.6}) {
     const FlatWalk flat = FlatWalking(0.8, step);
-    const double h = flat.height, omega = 1 / std::sqrt(h), v_mid = 0.6;
-    // x'' = x / h: x = (v_mid / omega) sinh(omega t), so x = +-D/2 at t = +-asinh(omega D / (2 v_mid)) /
-    // omega.
-    const double t_half = std::asinh(omega * step / (2 * v_mid)) / omega;
-    using State = std::array<double, 5>;  // x, y, xdot, ydot, positive work
-    State y = {-0.5 * step, h, v_mid * std::cosh(omega * t_half), 0.0, 0.0};
-    const auto rhs = [h](const State& s, State& ds, double) {
-      const double l = std::hypot(s[0], s[1]), force = l / h;
-      const double power = force * (s[0] * s[2] + s[1] * s[3]) / l;
-      ds = {s[2], s[3], force * s[0] / l, -1 + force * s[1] / l, std::max(power, 0.0)};
-    };
-    odeint::integrate_adaptive(odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>()),
-                               rhs, y, -t_half, t_half, 1e-3);
-    EXPECT_NEAR(y[0], 0.5 * step, 1e-9);
-    EXPECT_NEAR(y[1], h, 1e-9);
-    EXPECT_NEAR(y[4] / step, flat.cost, 1e-9) << "D = " << step;
-    EXPECT_NEAR(std::hypot(0.5 * step, h), 1.0, 1e-15);  // the leg is at full length at transfer
+    const double h = flat.height;
+    const LevelWalk w = SimulateLevelWalk(step, h, 0.6);
+    EXPECT_NEAR(w.x_end, 0.5 * step, 1e-9);
+    EXPECT_NEAR(w.y_end, h, 1e-9);  // F = l / h holds the height
+    EXPECT_NEAR(w.positive_work / step, flat.cost, 1e-9) << "D = " << step;
+    // The leg reaches the feet at full length, and no higher walk reaches them.
+    EXPECT_NEAR(w.max_leg_length, 1.0, 1e-9) << "D = " << step;
+    EXPECT_GT(SimulateLevelWalk(step, h * (1 + 1e-6), 0.6).max_leg_length, 1.0 + 1e-7) << "D = " << step;
+    // The same work at twice the mid-stance speed (another V), more work lower down.
+    EXPECT_NEAR(SimulateLevelWalk(step, h, 1.2).positive_work / step, flat.cost, 1e-9) << "D = " << step;
+    EXPECT_GT(SimulateLevelWalk(step, 0.95 * h, 0.6).positive_work / step, flat.cost * 1.01) << "D = " << step;
   }
   // The paper's printed D / (8 sqrt(1 - D^2)) would be infinite at D = 1, where its Fig. 4b draws
   // a finite flat-walk cost below walking and running (docs/collisional.md, F4).
