@@ -9,6 +9,7 @@
 #include <fstream>
 #include <future>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "build_info.h"
@@ -123,8 +124,59 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     out("  analytic walking  none: V below the closed-form arc time's range (about D/30)");
   }
   out("  analytic running  %.6f", ImpulsiveRunCost(p.speed, p.step_length));
+  std::optional<CollisionalGaits> analytic;
+  try {
+    analytic = Collisional(p.speed, p.step_length);
+  } catch (const std::invalid_argument&) {
+  }
+  if (analytic) {
+    // The cheapest collisional gait, the optimum of the pendular family over its angle phi: the
+    // number C_inf converges to (docs/collisional.md).
+    out("  analytic optimum  %.6f  (%s, phi = %.4f rad: the optimal collisional gait)", analytic->optimal_cost,
+        GaitLabelName(analytic->optimal), analytic->pendular_running.angle);
+  } else {
+    out("  analytic optimum  none: V below the closed-form arc time's range (about D/30)");
+  }
+  if (r.status == SolveStatus::kConverged) {
+    const CostAnswer answer = AnswerCost(r);
+    char error[48] = "";
+    if (answer.estimated_error) std::snprintf(error, sizeof error, " ± %.1e", *answer.estimated_error);
+    char versus[96] = "";
+    if (analytic) {
+      std::snprintf(versus, sizeof versus, "  (%+.1e relative to the analytic optimum)",
+                    answer.value / analytic->optimal_cost - 1);
+    }
+    out("  answer            %s %.6f%s%s", answer.source, answer.value, error, versus);
+  }
   out("  iterations        %d  (objective evaluations, all solves)", iterations);
   out("  time              %.3f s", r.seconds);
+}
+
+// The gait file of `r` (docs/gait-file.md) with "the answer" (AnswerCost) next to the analytic
+// optimum, and the warnings of OptimizeWarnings.
+nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
+                        const std::vector<std::string>& warnings) {
+  nlohmann::json j = GaitFileToJson(MakeGaitFile(r, std::move(provenance)));
+  const CostAnswer answer = AnswerCost(r);
+  nlohmann::json optimum = nullptr;
+  try {
+    const CollisionalGaits a = Collisional(r.problem.speed, r.problem.step_length);
+    optimum = {{"gait", GaitLabelName(a.optimal)},
+               {"cost", a.optimal_cost},
+               {"relative_error", answer.value / a.optimal_cost - 1}};
+  } catch (const std::invalid_argument&) {
+  }
+  j["answer"] = {{"cost", answer.value},
+                 {"source", answer.source},
+                 {"estimated_error", answer.estimated_error ? nlohmann::json(*answer.estimated_error) : nullptr},
+                 {"optimal_collisional", optimum}};
+  j["warnings"] = warnings;
+  return j;
+}
+
+// Writes each warning to stderr as one line.
+void PrintWarnings(const std::vector<std::string>& warnings, const char* what) {
+  for (const std::string& w : warnings) std::cerr << "gaitopt: warning: " << what << w << "\n";
 }
 
 nlohmann::json StateJson(const MassState& s) {
@@ -307,18 +359,26 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
   CheckWritable(args.report);
   const auto model = args.simulate ? LoadModel("") : nullptr;
   if (args.max_evaluations < 0) throw UsageError("--max-evaluations must be >= 0");
+  if (args.jobs < 0) throw UsageError("--jobs = " + std::to_string(args.jobs) + ": must be >= 0 (0: all cores)");
   SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
   options.max_evaluations = args.max_evaluations;
   options.refine_tol = args.refine;
   options.max_intervals = args.max_knots;
+  options.jobs = args.jobs;
 
   const OptimizeResult result = Optimize(problem, options);
-  if (!args.output.empty()) {
-    const GaitFile file =
-        MakeGaitFile(result, MakeProvenance(command_line, OptionsJson(problem, result.options)));
-    WriteFileAtomically(args.output, GaitFileToJson(file).dump(1) + "\n");
+  const std::vector<std::string> warnings = OptimizeWarnings(result);
+  // A solve that did not converge leaves no gait file: it holds no gait.
+  if (!args.output.empty() && result.status == SolveStatus::kConverged) {
+    const nlohmann::json j =
+        GaitJson(result, MakeProvenance(command_line, OptionsJson(problem, result.options)), warnings);
+    WriteFileAtomically(args.output, j.dump(1) + "\n");
   }
   if (!args.quiet || result.status != SolveStatus::kConverged) PrintSummary(result, std::cout);
+  PrintWarnings(warnings, "");
+  if (!args.output.empty() && result.status != SolveStatus::kConverged)
+    std::cerr << "gaitopt: " << args.output << " not written: the solve "
+              << (result.status == SolveStatus::kInfeasible ? "ended infeasible" : "failed") << "\n";
   if (args.simulate && result.status == SolveStatus::kConverged) {
     const sim::ReplayOptions replay_options;
     const sim::ReplayReport report = sim::Replay(*model, result.problem, result.z, replay_options);
@@ -334,6 +394,7 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
 
 int RunMainJob(const RunArgs& args, const std::string& command_line) {
   CheckSolveArgs(args.knots, args.starts);
+  CheckRefineArgs(args.refine, args.max_knots);
   try {
     GaitProblem grid;
     grid.end_refinement = args.end_refinement;
@@ -367,7 +428,12 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
   const Canonical gaits[] = {
       {"walking", 0.5, 0.5}, {"pendular_running", 0.7, 1.0}, {"impulsive_running", 1.5, 0.5}};
   stage(1, "optimising the walk, the pendular run and the impulsive run");
-  const SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
+  // The same refinement as `optimize` and the map; each gait's independent solves on every core
+  // (the three gaits run side by side, and the pendular run lasts longest).
+  SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
+  options.refine_tol = args.refine;
+  options.max_intervals = args.max_knots;
+  options.jobs = 0;
   std::vector<std::future<OptimizeResult>> jobs;
   for (const Canonical& c : gaits) {
     GaitProblem p;
@@ -383,9 +449,11 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     const OptimizeResult& r = results.back();
     const fs::path base = fs::path(args.out_dir) / gaits[i].name;
     const nlohmann::json provenance = MakeProvenance(command_line, OptionsJson(r.problem, r.options));
-    WriteFileAtomically(base.string() + ".json", GaitFileToJson(MakeGaitFile(r, provenance)).dump(1) + "\n");
+    const std::vector<std::string> warnings = OptimizeWarnings(r);
+    WriteFileAtomically(base.string() + ".json", GaitJson(r, provenance, warnings).dump(1) + "\n");
     std::cout << gaits[i].name << " -> " << base.string() << ".json\n";
     PrintSummary(r, std::cout);
+    PrintWarnings(warnings, (std::string(gaits[i].name) + ": ").c_str());
     if (r.status != SolveStatus::kConverged) status = std::max(status, ExitStatus(r.status));
   }
 
@@ -459,10 +527,10 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
      << "Command: `" << command_line << "`; git revision `" << GAITOPT_GIT_REVISION
      << "`; versions: " << LibraryVersions().dump() << "\n\n"
      << "## The canonical gaits\n\n"
-     << "| gait (V, D) | found | status | C at N = " << results.front().problem.intervals
-     << " | C∞ (quadratic in 1/n) | analytic optimum | MuJoCo C | periodicity residual | Floquet multipliers "
-        "(first: free position) | video | still | files |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << "| gait (V, D) | found | status | C at the finest N | the answer (± its estimated error) | analytic "
+        "optimum | answer vs optimum | MuJoCo C | periodicity residual | Floquet multipliers (first: free "
+        "position) | video | still | files |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char buf[512];
   const auto fmt = [](const char* f, double v) {
     char out[64];
@@ -481,14 +549,24 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
         mu += buf;
       }
     }
+    // The answer as `optimize` prints it (AnswerCost): the quadratic C∞ where three grids converged.
+    const CostAnswer answer = AnswerCost(r);
+    std::string answer_cell = "–", versus = "–";
+    if (ok) {
+      std::snprintf(buf, sizeof buf, "%.6f", answer.value);
+      answer_cell = buf;
+      if (answer.estimated_error) answer_cell += fmt(" ± %.1e", *answer.estimated_error);
+      answer_cell += std::string(" (") + answer.source + ")";
+      versus = fmt("%+.1e", answer.value / a.optimal_cost - 1);
+    }
+    const std::string finest = ok ? fmt("%.6f", r.trajectory.cost) + " (N = " + std::to_string(r.problem.intervals) + ")" : "–";
     std::snprintf(
         buf, sizeof buf,
-        "| %s (%g, %g) | %s | %s | %s | %s | %.6f (%s) | %s | %s | %s | %s | %s | [gait](%s.json), "
+        "| %s (%g, %g) | %s | %s | %s | %s | %.6f (%s) | %s | %s | %s | %s | %s | %s | [gait](%s.json), "
         "[replay](%s.replay.json) |\n",
         gaits[i].name, r.problem.speed, r.problem.step_length, ok ? GaitLabelName(r.features.label) : "–",
-        SolveStatusName(r.status), ok ? fmt("%.6f", r.trajectory.cost).c_str() : "–",
-        ok && r.cost_extrapolated_quadratic ? fmt("%.6f", *r.cost_extrapolated_quadratic).c_str() : "–",
-        a.pendular_running.cost, GaitLabelName(a.optimal),
+        SolveStatusName(r.status), finest.c_str(), answer_cell.c_str(), a.optimal_cost, GaitLabelName(a.optimal),
+        versus.c_str(),
         replays[i] ? fmt("%.6f", replays[i]->cost_mujoco).c_str() : "–",
         replays[i] ? fmt("%.1e", replays[i]->periodicity_residual).c_str() : "–", mu.c_str(),
         ok ? ("[mp4](" + std::string(gaits[i].name) + ".mp4)").c_str() : "–",

@@ -43,8 +43,9 @@ struct OptimizeArgs {
   double smoothing_speed = GaitProblem{}.smoothing_speed;  // V_s of (T4); 0: no speed factor
   int end_refinement = 2;                                  // m of (T11); 0: the paper's even grid
   int max_evaluations = 0;                                 // per solve; 0: 300 + 40 N
-  double refine = 0;                                       // SolveOptions::refine_tol; 0: off
+  double refine = 2.5e-4;                                  // SolveOptions::refine_tol, as the map's
   int max_knots = 64;                                      // SolveOptions::max_intervals
+  int jobs = 0;                                            // SolveOptions::jobs; 0: all cores
   std::string output;                                      // empty: no file
   bool quiet = false;
   bool simulate = false;  // replay the result in MuJoCo straight away
@@ -111,6 +112,8 @@ struct RunArgs {
   int starts = 4;
   std::uint64_t seed = 1;
   int end_refinement = 2;                // m of (T11)
+  double refine = 2.5e-4;                // SolveOptions::refine_tol of the canonical gaits, as optimize's
+  int max_knots = 64;                    // SolveOptions::max_intervals
   std::string map_speeds = "0.2:1.8:9";  // the coarse map of the main job
   std::string map_steps = "0.2:1.8:9";
   bool map = true;

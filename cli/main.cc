@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
   optimize->add_option("--knots", opt.knots, "Grid sizes N, comma separated, solved coarse to fine")
       ->delimiter(',')
       ->capture_default_str();
-  optimize->add_option("--starts", opt.starts, "Seeded starts per grid: walking, running, then random")
+  optimize
+      ->add_option("--starts", opt.starts, "Seeded starts per grid: walking-, running-, pendular-like, then random")
       ->capture_default_str();
   optimize->add_option("--seed", opt.seed, "Seed of the random starts")->capture_default_str();
   optimize->add_option("--force-max", opt.force_max, "Upper bound F_max on the leg force [body weights]")
@@ -51,11 +52,15 @@ int main(int argc, char** argv) {
           "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
       ->capture_default_str();
   optimize
-      ->add_option(
-          "--refine", opt.refine,
-          "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; 0: off)")
+      ->add_option("--refine", opt.refine,
+                   "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; "
+                   "0: the grids of --knots only); the map's default")
       ->capture_default_str();
   optimize->add_option("--max-knots", opt.max_knots, "Finest grid --refine may add")->capture_default_str();
+  optimize
+      ->add_option("--jobs", opt.jobs,
+                   "Threads for the independent starts (0: all cores); the result does not depend on it")
+      ->capture_default_str();
   optimize
       ->add_option("--max-evaluations", opt.max_evaluations,
                    "Objective evaluations per solve (0: 300 + 40 N)")
@@ -157,6 +162,12 @@ int main(int argc, char** argv) {
           "--end-refinement", run.end_refinement,
           "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
       ->capture_default_str();
+  run_cmd
+      ->add_option("--refine", run.refine,
+                   "Canonical gaits: add grids 2N while the linear and quadratic C_inf differ by more than "
+                   "this (relative; 0: off)")
+      ->capture_default_str();
+  run_cmd->add_option("--max-knots", run.max_knots, "Finest grid --refine may add")->capture_default_str();
   run_cmd->add_option("--map-speeds", run.map_speeds, "Speeds of the coarse map")->capture_default_str();
   run_cmd->add_option("--map-steps", run.map_steps, "Step lengths of the coarse map")->capture_default_str();
   run_cmd->add_flag("!--no-map", run.map, "Skip the map and Fig. 3 and 4");

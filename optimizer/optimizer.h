@@ -264,6 +264,11 @@ struct SolveOptions {
   // paper's single shooting: with the smallest divisor of N that is at least this many segments and
   // at least half the step period D/V (segments of at most two pendulum e-folding times). 1: never.
   int shooting_segments = 8;
+  // Threads for the independent solves of Optimize: the starts of one grid, and the coarser grids
+  // solved again from the finest. 0: all cores. The result does not depend on it, bit for bit
+  // (apart from the solves' seconds): each solve has its own transcription, and the records keep
+  // the order of the starts.
+  int jobs = 1;
 };
 
 // Record of one solve: one grid, one start.
@@ -352,6 +357,18 @@ struct CostAnswer {
 };
 CostAnswer AnswerCost(double finest_cost, std::optional<double> cost_extrapolated,
                       std::optional<double> cost_extrapolated_quadratic);
+// The answer of a finished multi-grid solve (C of its finest grid, its C_inf fits).
+CostAnswer AnswerCost(const OptimizeResult& result);
+
+// What a user must read before trusting the answer of `result`, one sentence each; empty where
+// there is nothing to say or the solve did not converge. (1) The answer lies below the optimal
+// collisional gait's cost (CollisionalGaits::optimal_cost, the least cost of any compression-only
+// gait as N -> infinity; docs/collisional.md) by more than its estimated error (0 where it has
+// none), beyond a rounding margin of 1e-9 relative; not checked with leg tension allowed
+// (F_min < 0), where cheaper gaits exist, nor below V ~ D/30, where the collisional optimum has no
+// closed form here. (2) Refinement was asked for (refine_tol > 0) and stopped with the estimated
+// error still above refine_tol (relative).
+std::vector<std::string> OptimizeWarnings(const OptimizeResult& result);
 
 // Observed order of convergence through the last three points (n1 < n2 < n3, grid sizes as in
 // ExtrapolateCost): the p for which C = C_inf + a n^-p fits them, the root of

@@ -3,13 +3,17 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <boost/numeric/odeint.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <nlopt.hpp>
+#include <mutex>
 #include <random>
 #include <stdexcept>
+#include <thread>
 
 #include "optimizer/optimizer.h"
 
@@ -532,6 +536,37 @@ StartPoint FromSolve(const GaitProblem& problem, const SolveRecord& solve) {
   return start;
 }
 
+// Runs task(k) for k = 0..count-1 on up to `jobs` threads (0: all cores), the calling thread
+// among them. Each task writes only its own slot of the caller's storage, so the results do not
+// depend on the thread count or on which thread ran which task. The first exception caught is
+// rethrown after all threads have stopped.
+template <typename Task>
+void ParallelFor(int count, int jobs, const Task& task) {
+  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = std::min(count, jobs > 0 ? jobs : hardware);
+  if (threads <= 1) {
+    for (int k = 0; k < count; ++k) task(k);
+    return;
+  }
+  std::atomic<int> next{0};
+  std::mutex mutex;
+  std::exception_ptr error;
+  const auto worker = [&] {
+    try {
+      for (int k = next++; k < count; k = next++) task(k);
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      next = count;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < threads; ++j) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
 // Solves p from `start` by the paper's single shooting and, where that does not converge, again
 // through multiple shooting (a long stance over an inverted pendulum is an ill-conditioned single
 // shot); by multiple shooting straight away where the start's single shot is known to miss.
@@ -568,6 +603,48 @@ CostAnswer AnswerCost(double finest_cost, std::optional<double> cost_extrapolate
     a.source = "C (finest grid)";
   }
   return a;
+}
+
+CostAnswer AnswerCost(const OptimizeResult& result) {
+  return AnswerCost(result.trajectory.cost, result.cost_extrapolated, result.cost_extrapolated_quadratic);
+}
+
+std::vector<std::string> OptimizeWarnings(const OptimizeResult& result) {
+  std::vector<std::string> warnings;
+  const GaitProblem& p = result.problem;
+  if (result.status != SolveStatus::kConverged) return warnings;
+  const CostAnswer answer = AnswerCost(result);
+  const double error = answer.estimated_error.value_or(0.0);
+  std::optional<CollisionalGaits> analytic;
+  try {
+    if (p.force_min >= 0) analytic = Collisional(p.speed, p.step_length);
+  } catch (const std::invalid_argument&) {
+  }
+  const double optimum = analytic ? analytic->optimal_cost : 0.0;
+  const double below = optimum - answer.value;
+  if (analytic && below > error + 1e-9 * optimum) {
+    char estimate[64] = "none (fewer than three grids converged)";
+    if (answer.estimated_error) std::snprintf(estimate, sizeof estimate, "%.2g (relative)", error / optimum);
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "%s %.6f lies %.2g (relative) below the optimal collisional gait (%s, %.6f), more than its "
+                  "estimated error %s: the grids are not yet asymptotic; refine them (--refine, --max-knots) "
+                  "before trusting it",
+                  answer.source, answer.value, below / optimum, GaitLabelName(analytic->optimal), optimum,
+                  estimate);
+    warnings.emplace_back(text);
+  }
+  // Refinement asked for, but stopped before the two fits agreed.
+  const double tol = result.options.refine_tol;
+  if (tol > 0 && answer.estimated_error && error > tol * std::abs(answer.value)) {
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "the estimated error of %s, %.2g (relative), is above the refinement tolerance %.2g: the "
+                  "refinement stopped at N = %d (the finest allowed is %d; a finer grid may not have converged)",
+                  answer.source, error / std::abs(answer.value), tol, p.intervals, result.options.max_intervals);
+    warnings.emplace_back(text);
+  }
+  return warnings;
 }
 
 std::optional<double> ObservedOrder(const std::vector<double>& grid_sizes, const std::vector<double>& costs) {
@@ -654,12 +731,18 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
 
     const size_t first = out.solves.size();
     finest_first = first;
-    for (size_t k = 0; k < starts.size(); ++k) {
+    // The starts of one grid are independent: solved in parallel, recorded in start order.
+    std::vector<std::vector<SolveRecord>> per_start(starts.size());
+    ParallelFor(static_cast<int>(starts.size()), options.jobs, [&](int k) {
       const SolveOptions& o = starts[k].first == StartKind::kWarm ? continuation : options;
-      SolveAndRecord(p, starts[k].second, starts[k].first, static_cast<int>(k),
-                     static_cast<int>(starts.size() + k), o, out.solves);
+      SolveAndRecord(p, starts[k].second, starts[k].first, k, static_cast<int>(starts.size()) + k, o,
+                     per_start[k]);
+    });
+    for (std::vector<SolveRecord>& records : per_start) {
+      for (SolveRecord& r : records) out.solves.push_back(std::move(r));
     }
-    // Best: the cheapest converged solve.
+    // Best: the cheapest converged solve, a tie to the earlier record, so that the warm start of
+    // the next grid does not depend on the thread count.
     int best = -1;
     for (size_t i = first; i < out.solves.size(); ++i) {
       const SolveRecord& r = out.solves[i];
@@ -712,12 +795,19 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
       GaitProblem fine = base;
       fine.intervals = grids.back();
       const StartPoint from_finest = FromSolve(fine, finest);
-      for (size_t g = 0; g + 1 < grids.size(); ++g) {
+      // One solve per coarser grid, all from the same point: independent, so in parallel.
+      const int coarser = static_cast<int>(grids.size()) - 1;
+      std::vector<std::vector<SolveRecord>> per_grid(coarser);
+      std::vector<char> converged(coarser, 0);
+      ParallelFor(coarser, options.jobs, [&](int g) {
         GaitProblem p = base;
         p.intervals = grids[g];
-        if (!SolveAndRecord(p, ResampleStart(from_finest, p), StartKind::kFinest, 0, 1, continuation,
-                            out.solves))
-          continue;
+        converged[g] = SolveAndRecord(p, ResampleStart(from_finest, p), StartKind::kFinest, 0, 1, continuation,
+                                      per_grid[g]);
+      });
+      for (int g = 0; g < coarser; ++g) {
+        for (SolveRecord& r : per_grid[g]) out.solves.push_back(std::move(r));
+        if (!converged[g]) continue;
         const int best = out.best_per_grid[g];
         if (best < 0 || out.solves.back().cost < out.solves[best].cost)
           out.best_per_grid[g] = static_cast<int>(out.solves.size()) - 1;

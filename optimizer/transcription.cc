@@ -50,8 +50,15 @@ void ValidateProblem(const GaitProblem& p) {
           "must be finite and positive");
   Require(std::isfinite(p.force_min) && p.force_min < p.force_max, "force-min", p.force_min,
           "must be finite and below force-max");
-  Require(std::isfinite(p.min_stance) && p.min_stance > 0 && p.min_stance < p.step_time(), "min-stance",
-          p.min_stance, "must be positive and below the step period D/V");
+  Require(std::isfinite(p.min_stance) && p.min_stance > 0, "min-stance", p.min_stance,
+          "must be finite and positive");
+  // The stance lasts at least epsilon and at most the step period: V and D leave no room for it.
+  if (!(p.min_stance < p.step_time())) {
+    std::ostringstream msg;
+    msg << "speed = " << p.speed << " with step = " << p.step_length << " gives a step period D/V = "
+        << p.step_time() << ", not longer than the minimum stance time min-stance = " << p.min_stance;
+    throw std::invalid_argument(msg.str());
+  }
   Require(std::isfinite(p.smoothing) && p.smoothing >= 0, "smoothing", p.smoothing,
           "must be finite and non-negative");
   Require(std::isfinite(p.smoothing_speed) && p.smoothing_speed >= 0, "smoothing-speed", p.smoothing_speed,

@@ -44,7 +44,12 @@ gaitopt_cli_test(no_subcommand 2 "subcommand" )
 gaitopt_cli_test(unwritable_output 2 "does not exist" optimize --speed 1 --step 0.5 -o missing/dir/gait.json)
 gaitopt_cli_test(help 0 "--speed" optimize --help)
 set(GAITOPT_EXPECT_FILE gait.json)
-gaitopt_cli_test(small_solve 0 "status +converged" optimize --speed 0.5 --step 0.5 --knots 6 --starts 1 -o gait.json)
+# C at N = 6 on the end-refined grid: 0.0242311, as the multiple-shooting transcription of the
+# same problem gives it from the walking-, running- and pendular-like starts with 2, 3 and 6
+# segments (an independent NLP, agreeing to 1e-9); the optimal collisional gait at (0.5, 0.5), the
+# walk, 0.019913 (docs/collisional.md).
+gaitopt_cli_test(small_solve 0 "status +converged.*max violation +[0-9.]+e-(1[0-9]|[2-9][0-9])\n.*gait +walking .*cost C +0\\.02423[01] .*analytic optimum +0\\.019913 +\\(walking.*answer +C \\(finest grid\\) 0\\.02423[01] +\\(\\+2\\.2e-01 relative"
+                 optimize --speed 0.5 --step 0.5 --knots 6 --starts 1 -o gait.json)
 set(GAITOPT_EXPECT_FILE "")
 gaitopt_cli_test(infeasible_bound 3 "status +infeasible.*cost C +none" optimize --speed 0.5 --step 0.5 --knots 8 --starts 2 --force-max 0.5)
 
@@ -125,3 +130,9 @@ add_test(NAME cli.run_tiny_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_r
 # Below V ~ D/30 the closed-form walk is undefined: the solve still runs and says so.
 gaitopt_cli_test(very_slow_speed 0 "analytic walking +none" optimize --speed 0.01 --step 0.5 --knots 8)
 gaitopt_cli_test(speed_absurdly_small 2 "step period D/V above 1000" optimize --speed 1e-9 ${ok})
+# A step period shorter than the minimum stance names the period and the stance, not --min-stance alone.
+gaitopt_cli_test(speed_absurdly_large 2 "--speed = 1e\\+308 with step = 0.5 gives a step period D/V = 5e-309, not longer than the minimum stance time min-stance = 0.001"
+                 optimize --speed 1e308 ${ok})
+add_test(NAME cli.optimize_answer_warnings_failure_jobs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimize_cli_test.sh $<TARGET_FILE:gaitopt> ${GAITOPT_PYTHON}
+                 ${CMAKE_CURRENT_BINARY_DIR}/optimize_cli)

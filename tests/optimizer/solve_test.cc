@@ -377,6 +377,110 @@ TEST(SolveTest, TheLongestSlowStanceIsJudgedOnItsContinuityAndSaysSo) {
   EXPECT_LT(*hi, 1.5 * OptimalPendularRun(0.1, 1.9).cost);
 }
 
+TEST(SolveTest, TheResultDoesNotDependOnTheThreadCount) {
+  // (0.3, 1.5) on N = 8, 16: the walking- and running-like starts fail by single shooting and are
+  // retried by multiple shooting (two records each), then the warm start on N = 16 continues from
+  // N = 8's best. With 1 and 2 threads every record must be the same, bit for bit, but its seconds.
+  GaitProblem p = At(0.3, 1.5);
+  SolveOptions o;
+  o.intervals = {8, 16};
+  o.starts = 3;
+  o.jobs = 1;
+  const OptimizeResult serial = Optimize(p, o);
+  o.jobs = 2;
+  const OptimizeResult parallel = Optimize(p, o);
+  ASSERT_EQ(serial.status, SolveStatus::kConverged);
+  ASSERT_EQ(serial.solves.size(), parallel.solves.size());
+  int retried = 0;
+  for (size_t i = 0; i < serial.solves.size(); ++i) {
+    const SolveRecord& a = serial.solves[i];
+    const SolveRecord& b = parallel.solves[i];
+    retried += a.segments > 1;
+    EXPECT_EQ(a.intervals, b.intervals) << i;
+    EXPECT_EQ(a.segments, b.segments) << i;
+    EXPECT_EQ(a.start, b.start) << i;
+    EXPECT_EQ(a.start_index, b.start_index) << i;
+    EXPECT_EQ(a.status, b.status) << i;
+    EXPECT_EQ(a.nlopt_result, b.nlopt_result) << i;
+    EXPECT_EQ(a.cost, b.cost) << i;
+    EXPECT_EQ(a.smoothed_cost, b.smoothed_cost) << i;
+    EXPECT_EQ(a.max_violation, b.max_violation) << i;
+    EXPECT_EQ(a.evaluations, b.evaluations) << i;
+    EXPECT_EQ(a.z, b.z) << i;
+    ASSERT_EQ(a.segment_starts.size(), b.segment_starts.size()) << i;
+    for (size_t j = 0; j < a.segment_starts.size(); ++j) {
+      const MassState &u = a.segment_starts[j], &v = b.segment_starts[j];
+      EXPECT_TRUE(u.x == v.x && u.y == v.y && u.xdot == v.xdot && u.ydot == v.ydot) << i << ", " << j;
+    }
+  }
+  EXPECT_GE(retried, 2);
+  EXPECT_EQ(serial.best_per_grid, parallel.best_per_grid);
+  EXPECT_EQ(serial.solve_index, parallel.solve_index);
+  EXPECT_EQ(serial.z, parallel.z);
+  EXPECT_EQ(serial.trajectory.cost, parallel.trajectory.cost);
+  ASSERT_TRUE(serial.cost_extrapolated && parallel.cost_extrapolated);
+  EXPECT_EQ(*serial.cost_extrapolated, *parallel.cost_extrapolated);
+}
+
+// A converged result at (V, D) whose answer is `answer` (the quadratic C_inf, with the linear one
+// `linear` where given, else the linear C_inf alone), as OptimizeWarnings sees it.
+OptimizeResult ResultWithAnswer(double speed, double step, double answer, std::optional<double> linear) {
+  OptimizeResult r;
+  r.problem = At(speed, step, 32);
+  r.status = SolveStatus::kConverged;
+  r.trajectory.cost = 1.1 * answer;  // the finest grid, above its limit
+  if (linear) {
+    r.cost_extrapolated = linear;
+    r.cost_extrapolated_quadratic = answer;
+  } else {
+    r.cost_extrapolated = answer;
+  }
+  return r;
+}
+
+TEST(SolveTest, AWarningSaysWhenTheAnswerLiesBelowTheAnalyticOptimumBeyondItsError) {
+  // (0.5, 0.5) walks: the optimum is the collisional walk, C = D V_I^2 / (8 - 2 D^2).
+  const double optimum = InvertedPendulumWalk(0.5, 0.5).cost;
+  const auto warnings = [](const OptimizeResult& r) { return OptimizeWarnings(r).size(); };
+  // Quadratic 1e-3 below with |quadratic - linear| = 2e-3: within its error, no warning; with
+  // 0.5e-3, beyond it.
+  EXPECT_EQ(warnings(ResultWithAnswer(0.5, 0.5, optimum * (1 - 1e-3), optimum * (1 - 3e-3))), 0u);
+  const std::vector<std::string> below =
+      OptimizeWarnings(ResultWithAnswer(0.5, 0.5, optimum * (1 - 1e-3), optimum * (1 - 1.5e-3)));
+  ASSERT_EQ(below.size(), 1u);
+  EXPECT_NE(below[0].find("C_inf (quadratic)"), std::string::npos) << below[0];
+  EXPECT_NE(below[0].find("walking"), std::string::npos) << below[0];
+  EXPECT_NE(below[0].find("0.001 (relative) below"), std::string::npos) << below[0];
+  // A linear C_inf alone has no error estimate: any undershoot beyond rounding warns.
+  EXPECT_EQ(warnings(ResultWithAnswer(0.5, 0.5, optimum * (1 - 1e-6), std::nullopt)), 1u);
+  EXPECT_EQ(warnings(ResultWithAnswer(0.5, 0.5, optimum * (1 - 1e-10), std::nullopt)), 0u);
+  EXPECT_EQ(warnings(ResultWithAnswer(0.5, 0.5, optimum * (1 + 1e-3), std::nullopt)), 0u);
+  // The pendular run at (0.8, 1.3): 0.150965 (docs/collisional.md).
+  EXPECT_EQ(warnings(ResultWithAnswer(0.8, 1.3, 0.150960, std::nullopt)), 1u);
+  EXPECT_EQ(warnings(ResultWithAnswer(0.8, 1.3, 0.150970, std::nullopt)), 0u);
+  // Not checked with leg tension allowed, nor for a solve that did not converge.
+  OptimizeResult tension = ResultWithAnswer(0.5, 0.5, 0.9 * optimum, std::nullopt);
+  tension.problem.force_min = -1;
+  EXPECT_EQ(warnings(tension), 0u);
+  OptimizeResult failed = ResultWithAnswer(0.5, 0.5, 0.9 * optimum, std::nullopt);
+  failed.status = SolveStatus::kFailed;
+  EXPECT_EQ(warnings(failed), 0u);
+}
+
+TEST(SolveTest, AWarningSaysWhenRefinementStoppedAboveItsTolerance) {
+  const double optimum = InvertedPendulumWalk(0.5, 0.5).cost;
+  // Estimated error 1e-4 relative, above the answer: no warning without refinement or with a
+  // tolerance of 2e-4, one with 5e-5.
+  OptimizeResult r = ResultWithAnswer(0.5, 0.5, optimum * (1 + 1e-4), optimum * (1 + 2e-4));
+  EXPECT_TRUE(OptimizeWarnings(r).empty());
+  r.options.refine_tol = 2e-4;
+  EXPECT_TRUE(OptimizeWarnings(r).empty());
+  r.options.refine_tol = 5e-5;
+  const std::vector<std::string> w = OptimizeWarnings(r);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("above the refinement tolerance 5e-05"), std::string::npos) << w[0];
+}
+
 TEST(SolveTest, StartsAreReproducible) {
   GaitProblem p;
   EXPECT_EQ(RandomStart(p, 42, 3), RandomStart(p, 42, 3));
