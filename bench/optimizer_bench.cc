@@ -1,4 +1,5 @@
-// Speed of the optimiser: one single-start SLSQP solve per grid size and one full gradient.
+// Speed of the optimiser: one single-start SLSQP solve per grid size, one full gradient, and the
+// whole multi-start solve on 1 and 2 threads.
 // Run: ./build/bench/optimizer_bench   (figures in README, "Performance")
 #include <benchmark/benchmark.h>
 
@@ -68,6 +69,34 @@ void BM_WarmSolve(benchmark::State& state) {
   TimeSolves(state, fine, z0, options);
 }
 BENCHMARK(BM_WarmSolve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The whole solve of `gaitopt optimize --speed V --step D` at its defaults (N = 8, 16, 32, four
+// starts per grid, end refinement 2, refinement to 2.5e-4 up to N = 64) on 1 or 2 threads
+// (SolveOptions::jobs), in wall-clock time: the speed-up of --jobs. Args: V x 100, D x 100, jobs.
+void BM_OptimizeJobs(benchmark::State& state) {
+  GaitProblem p;
+  p.speed = static_cast<double>(state.range(0)) / 100;
+  p.step_length = static_cast<double>(state.range(1)) / 100;
+  p.end_refinement = 2;
+  SolveOptions options;
+  options.refine_tol = 2.5e-4;
+  options.max_intervals = 64;
+  options.jobs = static_cast<int>(state.range(2));
+  for (auto _ : state) {
+    const OptimizeResult r = Optimize(p, options);
+    if (r.status != SolveStatus::kConverged) state.SkipWithError("solve did not converge");
+    state.counters["solves"] = static_cast<double>(r.solves.size());
+  }
+}
+BENCHMARK(BM_OptimizeJobs)
+    ->Args({50, 50, 1})
+    ->Args({50, 50, 2})
+    ->Args({80, 130, 1})
+    ->Args({80, 130, 2})
+    ->Args({30, 150, 1})
+    ->Args({30, 150, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // Cost, constraints and their full Jacobian at a fresh point (cache defeated), N = 32.
 void BM_Gradient(benchmark::State& state) {

@@ -132,8 +132,8 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   if (analytic) {
     // The cheapest collisional gait, the optimum of the pendular family over its angle phi: the
     // number C_inf converges to (docs/collisional.md).
-    out("  analytic optimum  %.6f  (%s, phi = %.4f rad: the optimal collisional gait)", analytic->optimal_cost,
-        GaitLabelName(analytic->optimal), analytic->pendular_running.angle);
+    out("  analytic optimum  %.6f  (%s, phi = %.4f rad: the optimal collisional gait)",
+        analytic->optimal_cost, GaitLabelName(analytic->optimal), analytic->pendular_running.angle);
   } else {
     out("  analytic optimum  none: V below the closed-form arc time's range (about D/30)");
   }
@@ -166,10 +166,11 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
                {"relative_error", answer.value / a.optimal_cost - 1}};
   } catch (const std::invalid_argument&) {
   }
-  j["answer"] = {{"cost", answer.value},
-                 {"source", answer.source},
-                 {"estimated_error", answer.estimated_error ? nlohmann::json(*answer.estimated_error) : nullptr},
-                 {"optimal_collisional", optimum}};
+  j["answer"] = {
+      {"cost", answer.value},
+      {"source", answer.source},
+      {"estimated_error", answer.estimated_error ? nlohmann::json(*answer.estimated_error) : nullptr},
+      {"optimal_collisional", optimum}};
   j["warnings"] = warnings;
   return j;
 }
@@ -359,7 +360,8 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
   CheckWritable(args.report);
   const auto model = args.simulate ? LoadModel("") : nullptr;
   if (args.max_evaluations < 0) throw UsageError("--max-evaluations must be >= 0");
-  if (args.jobs < 0) throw UsageError("--jobs = " + std::to_string(args.jobs) + ": must be >= 0 (0: all cores)");
+  if (args.jobs < 0)
+    throw UsageError("--jobs = " + std::to_string(args.jobs) + ": must be >= 0 (0: all cores)");
   SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
   options.max_evaluations = args.max_evaluations;
   options.refine_tol = args.refine;
@@ -559,14 +561,15 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
       answer_cell += std::string(" (") + answer.source + ")";
       versus = fmt("%+.1e", answer.value / a.optimal_cost - 1);
     }
-    const std::string finest = ok ? fmt("%.6f", r.trajectory.cost) + " (N = " + std::to_string(r.problem.intervals) + ")" : "–";
+    const std::string finest =
+        ok ? fmt("%.6f", r.trajectory.cost) + " (N = " + std::to_string(r.problem.intervals) + ")" : "–";
     std::snprintf(
         buf, sizeof buf,
         "| %s (%g, %g) | %s | %s | %s | %s | %.6f (%s) | %s | %s | %s | %s | %s | %s | [gait](%s.json), "
         "[replay](%s.replay.json) |\n",
         gaits[i].name, r.problem.speed, r.problem.step_length, ok ? GaitLabelName(r.features.label) : "–",
-        SolveStatusName(r.status), finest.c_str(), answer_cell.c_str(), a.optimal_cost, GaitLabelName(a.optimal),
-        versus.c_str(),
+        SolveStatusName(r.status), finest.c_str(), answer_cell.c_str(), a.optimal_cost,
+        GaitLabelName(a.optimal), versus.c_str(),
         replays[i] ? fmt("%.6f", replays[i]->cost_mujoco).c_str() : "–",
         replays[i] ? fmt("%.1e", replays[i]->periodicity_residual).c_str() : "–", mu.c_str(),
         ok ? ("[mp4](" + std::string(gaits[i].name) + ".mp4)").c_str() : "–",

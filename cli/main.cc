@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->capture_default_str();
   optimize
-      ->add_option("--starts", opt.starts, "Seeded starts per grid: walking-, running-, pendular-like, then random")
+      ->add_option("--starts", opt.starts,
+                   "Seeded starts per grid: walking-, running-, pendular-like, then random")
       ->capture_default_str();
   optimize->add_option("--seed", opt.seed, "Seed of the random starts")->capture_default_str();
   optimize->add_option("--force-max", opt.force_max, "Upper bound F_max on the leg force [body weights]")

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <nlopt.hpp>
 #include <mutex>
+#include <nlopt.hpp>
 #include <random>
 #include <stdexcept>
 #include <thread>
@@ -638,10 +638,11 @@ std::vector<std::string> OptimizeWarnings(const OptimizeResult& result) {
   const double tol = result.options.refine_tol;
   if (tol > 0 && answer.estimated_error && error > tol * std::abs(answer.value)) {
     char text[512];
-    std::snprintf(text, sizeof text,
-                  "the estimated error of %s, %.2g (relative), is above the refinement tolerance %.2g: the "
-                  "refinement stopped at N = %d (the finest allowed is %d; a finer grid may not have converged)",
-                  answer.source, error / std::abs(answer.value), tol, p.intervals, result.options.max_intervals);
+    std::snprintf(
+        text, sizeof text,
+        "the estimated error of %s, %.2g (relative), is above the refinement tolerance %.2g: the "
+        "refinement stopped at N = %d (the finest allowed is %d; a finer grid may not have converged)",
+        answer.source, error / std::abs(answer.value), tol, p.intervals, result.options.max_intervals);
     warnings.emplace_back(text);
   }
   return warnings;
@@ -802,8 +803,8 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
       ParallelFor(coarser, options.jobs, [&](int g) {
         GaitProblem p = base;
         p.intervals = grids[g];
-        converged[g] = SolveAndRecord(p, ResampleStart(from_finest, p), StartKind::kFinest, 0, 1, continuation,
-                                      per_grid[g]);
+        converged[g] = SolveAndRecord(p, ResampleStart(from_finest, p), StartKind::kFinest, 0, 1,
+                                      continuation, per_grid[g]);
       });
       for (int g = 0; g < coarser; ++g) {
         for (SolveRecord& r : per_grid[g]) out.solves.push_back(std::move(r));

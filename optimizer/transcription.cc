@@ -55,8 +55,9 @@ void ValidateProblem(const GaitProblem& p) {
   // The stance lasts at least epsilon and at most the step period: V and D leave no room for it.
   if (!(p.min_stance < p.step_time())) {
     std::ostringstream msg;
-    msg << "speed = " << p.speed << " with step = " << p.step_length << " gives a step period D/V = "
-        << p.step_time() << ", not longer than the minimum stance time min-stance = " << p.min_stance;
+    msg << "speed = " << p.speed << " with step = " << p.step_length
+        << " gives a step period D/V = " << p.step_time()
+        << ", not longer than the minimum stance time min-stance = " << p.min_stance;
     throw std::invalid_argument(msg.str());
   }
   Require(std::isfinite(p.smoothing) && p.smoothing >= 0, "smoothing", p.smoothing,

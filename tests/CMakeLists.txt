@@ -43,6 +43,8 @@ gaitopt_cli_test(missing_step 2 "step" optimize --speed 1 -o gait.json)
 gaitopt_cli_test(no_subcommand 2 "subcommand" )
 gaitopt_cli_test(unwritable_output 2 "does not exist" optimize --speed 1 --step 0.5 -o missing/dir/gait.json)
 gaitopt_cli_test(help 0 "--speed" optimize --help)
+# optimize refines as the map does by default (issue 11), on every core.
+gaitopt_cli_test(optimize_defaults 0 "--refine FLOAT=0.00025 .*--max-knots INT=64 .*--jobs INT=0 " optimize --help)
 set(GAITOPT_EXPECT_FILE gait.json)
 # C at N = 6 on the end-refined grid: 0.0242311, as the multiple-shooting transcription of the
 # same problem gives it from the walking-, running- and pendular-like starts with 2, 3 and 6
