@@ -141,6 +141,7 @@ nlohmann::json ReplayJson(const sim::ReplayReport& r, const sim::ReplayOptions& 
                      {"cost", s.cost},
                      {"max_leg_length", s.max_leg_length},
                      {"min_leg_force", s.min_leg_force},
+                     {"min_height", s.min_height},
                      {"touchdown", StateJson(s.touchdown)},
                      {"next_touchdown", StateJson(s.next_touchdown)}});
   }
@@ -159,6 +160,13 @@ nlohmann::json ReplayJson(const sim::ReplayReport& r, const sim::ReplayOptions& 
           {"min_leg_force", r.min_leg_force},
           {"floquet_multipliers", multipliers},
           {"warnings", r.warnings},
+          {"stability", r.floquet_multipliers.empty() ? nlohmann::json()
+                                                      : nlohmann::json(sim::StabilityName(r.stability))},
+          {"growth_per_step",
+           r.floquet_multipliers.empty() ? nlohmann::json() : nlohmann::json(r.growth_per_step)},
+          {"mujoco_warnings", r.mujoco_warnings},
+          {"smallest_timestep", r.smallest_timestep},
+          {"min_height", r.min_height},
           {"steps", steps},
           {"gait", GaitLabelName(gait)},
           {"speed", problem.speed},
@@ -167,12 +175,13 @@ nlohmann::json ReplayJson(const sim::ReplayReport& r, const sim::ReplayOptions& 
 }
 
 void PrintReplay(const sim::ReplayReport& r, std::ostream& os) {
-  char line[256];
+  char line[512];
   const auto out = [&](const char* fmt, auto... args) {
     std::snprintf(line, sizeof line, fmt, args...);
     os << line << "\n";
   };
-  out("MuJoCo replay, %zu step(s), %d RK4 steps in the first", r.steps.size(), r.timestep_count);
+  out("MuJoCo replay, %zu step(s), %d RK4 steps in the first (shortest %.3g)", r.steps.size(),
+      r.timestep_count, r.smallest_timestep);
   out("  periodicity residual  %.3g  (first step; last step %.3g)", r.periodicity_residual,
       r.steps.back().periodicity_residual);
   out("  cost MuJoCo           %.9f  (optimizer %.9f, relative error %.2g)", r.cost_mujoco, r.cost_optimizer,
@@ -185,8 +194,14 @@ void PrintReplay(const sim::ReplayReport& r, std::ostream& os) {
     std::snprintf(buf, sizeof buf, "%s%.4g%+.4gi", mu.empty() ? "" : ", ", m.real(), m.imag());
     mu += buf;
   }
-  if (!mu.empty()) out("  Floquet multipliers   %s  (first: free horizontal position)", mu.c_str());
-  out("  MuJoCo warnings       %d", r.warnings);
+  if (!mu.empty()) {
+    out("  Floquet multipliers   %s  (first: free horizontal position)", mu.c_str());
+    out("  stability             %s: a touchdown perturbation is multiplied by %.6g per step "
+        "(largest non-trivial |multiplier|)",
+        sim::StabilityName(r.stability), r.growth_per_step);
+  }
+  out("  MuJoCo warnings       %d", r.mujoco_warnings);
+  for (const std::string& w : r.warnings) out("  warning: %s", w.c_str());
 }
 
 // Reads a gait file; a file that cannot be used is bad input.

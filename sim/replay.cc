@@ -99,16 +99,41 @@ double HermiteWorkToZero(double dw, double m0, double m1) {
   return dw * (3 * s * s - 2 * s * s * s) + m0 * (s * s * s - 2 * s * s + s) + m1 * (s * s * s - s * s);
 }
 
-// Steps MuJoCo over `duration` in a whole number of RK4 steps no longer than max_step.
+// Steps MuJoCo over `duration` in `count` equal RK4 steps.
 template <class AfterStep>
-int Advance(mjModel* m, mjData* d, double duration, double max_step, const AfterStep& after_step) {
-  const int count = std::max(1, static_cast<int>(std::ceil(duration / max_step - 1e-9)));
+void Advance(mjModel* m, mjData* d, double duration, int count, const AfterStep& after_step) {
   m->opt.timestep = duration / count;
   for (int i = 0; i < count; ++i) {
     mj_step(m, d);
     after_step();
   }
-  return count;
+}
+
+// The fewest whole steps of at most max_step that cover `duration`.
+int StepsOfAtMost(double duration, double max_step) {
+  return std::max(1, static_cast<int>(std::ceil(duration / max_step - 1e-9)));
+}
+
+// RK4 steps of each stance grid interval (docs/mujoco.md, "Sub-steps"): at most max_step long, and
+// short enough that the Hermite split of the work at a zero of the power errs by at most
+// split_tolerance * work_scale. That error is dt^4 |p'''| / 384 with p''' ~ 3 F'^2 (F is linear on
+// the interval and l''' ~ F'), so dt <= (128 split_tolerance work_scale)^(1/4) / sqrt|F'|.
+std::vector<int> StanceSubSteps(const GaitProblem& p, const Eigen::Ref<const Eigen::VectorXd>& z,
+                                double max_step, double work_scale, double split_tolerance) {
+  const int n = p.intervals;
+  const double stance_time = z[L::stance_time(n)];
+  const double split_scale = std::pow(128 * split_tolerance * work_scale, 0.25);
+  std::vector<int> steps(n);
+  for (int k = 0; k < n; ++k) {
+    const double h = stance_time * (p.knot_fraction(k + 1) - p.knot_fraction(k));
+    // h / dt_split = sqrt(h |F_k+1 - F_k|) / split_scale: the interval's force change times its length.
+    const double split_steps =
+        split_scale > 0 ? std::sqrt(h * std::abs(z[L::kForce0 + k + 1] - z[L::kForce0 + k])) / split_scale
+                        : 0;
+    steps[k] =
+        std::max(StepsOfAtMost(h, max_step), static_cast<int>(std::min(std::ceil(split_steps - 1e-9), 1e6)));
+  }
+  return steps;
 }
 
 struct StepOutcome {
@@ -122,8 +147,9 @@ struct StepOutcome {
 // z, then flight with F = 0. `knots`, if given, receives the state at every grid knot.
 StepOutcome SimulateStep(mjModel* m, mjData* d, const Layout& l, const GaitProblem& p,
                          const Eigen::Ref<const Eigen::VectorXd>& z, const MassState& touchdown,
-                         double foot_x, double max_step, std::vector<MassState>* knots,
-                         std::vector<TrajectorySample>* samples = nullptr, double time_offset = 0) {
+                         double foot_x, const std::vector<int>& sub_steps, double max_step,
+                         std::vector<MassState>* knots, std::vector<TrajectorySample>* samples = nullptr,
+                         double time_offset = 0) {
   const int n = p.intervals;
   const double stance_time = z[L::stance_time(n)];
   const double flight_time = p.step_time() - stance_time;
@@ -143,6 +169,7 @@ StepOutcome SimulateStep(mjModel* m, mjData* d, const Layout& l, const GaitProbl
   r.touchdown = touchdown;
   r.max_leg_length = std::hypot(touchdown.x, touchdown.y);
   r.min_leg_force = z[L::kForce0];
+  r.min_height = touchdown.y;
   const auto relative = [&](double foot) {
     return MassState{d->qpos[l.qx] - foot, d->qpos[l.qy], d->qvel[l.vx], d->qvel[l.vy]};
   };
@@ -161,6 +188,7 @@ StepOutcome SimulateStep(mjModel* m, mjData* d, const Layout& l, const GaitProbl
   sample(true);
   const auto track = [&] {
     sample(true);
+    r.min_height = std::min(r.min_height, d->qpos[l.qy]);
     r.max_leg_length = std::max(r.max_leg_length, std::hypot(d->qpos[l.qx] - foot_x, d->qpos[l.qy]));
     r.min_leg_force = std::min(r.min_leg_force, d->act[l.force]);
     // Split the step's net work (exact to RK4 order) at a sign change of the power. The zero is
@@ -181,14 +209,21 @@ StepOutcome SimulateStep(mjModel* m, mjData* d, const Layout& l, const GaitProbl
   for (int k = 0; k < n; ++k) {
     const double h = stance_time * (p.knot_fraction(k + 1) - p.knot_fraction(k));
     d->ctrl[0] = (z[L::kForce0 + k + 1] - z[L::kForce0 + k]) / h;
-    out.timesteps += Advance(m, d, h, max_step, track);
+    Advance(m, d, h, sub_steps[k], track);
+    out.timesteps += sub_steps[k];
     if (knots) knots->push_back(relative(foot_x));
   }
   r.cost = r.positive_work / p.step_length;
   if (flight_time > 1e-12) {
     d->act[l.force] = 0;
     d->ctrl[0] = 0;
-    out.timesteps += Advance(m, d, flight_time, max_step, [&] { sample(false); });
+    // Ballistic: RK4 is exact on the parabola; the steps are for the samples.
+    const int count = StepsOfAtMost(flight_time, max_step);
+    Advance(m, d, flight_time, count, [&] {
+      sample(false);
+      r.min_height = std::min(r.min_height, d->qpos[l.qy]);
+    });
+    out.timesteps += count;
   }
   out.end_x = d->qpos[l.qx];
   for (int i = 0; i < mjNWARNING; ++i) out.warnings += d->warning[i].number;
@@ -202,11 +237,11 @@ StepOutcome SimulateStep(mjModel* m, mjData* d, const Layout& l, const GaitProbl
 // The step-to-step map in absolute coordinates s = (x, y, xdot, ydot) at touchdown, the foot
 // placed at the nominal offset x - X0 (the paper's rule: the same position relative to the body).
 Eigen::Vector4d StepMap(mjModel* m, mjData* d, const Layout& l, const GaitProblem& p,
-                        const Eigen::Ref<const Eigen::VectorXd>& z, const Eigen::Vector4d& s, double max_step,
-                        int* warnings) {
+                        const Eigen::Ref<const Eigen::VectorXd>& z, const Eigen::Vector4d& s,
+                        const std::vector<int>& sub_steps, double max_step, int* warnings) {
   const double foot = s[0] - z[L::kX0];
   const MassState touchdown{z[L::kX0], s[1], s[2], s[3]};
-  const StepOutcome o = SimulateStep(m, d, l, p, z, touchdown, foot, max_step, nullptr);
+  const StepOutcome o = SimulateStep(m, d, l, p, z, touchdown, foot, sub_steps, max_step, nullptr);
   *warnings += o.warnings;
   return {o.end_x, o.report.next_touchdown.y, o.report.next_touchdown.xdot, o.report.next_touchdown.ydot};
 }
@@ -262,13 +297,24 @@ std::vector<TrajectorySample> SampleGait(const Model& model, const GaitProblem& 
   const Layout l = LayoutOf(m);
   const double saved_timestep = m->opt.timestep;
   const MassState touchdown{z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
+  // A picture needs no more than the time step: no work sub-steps.
+  const std::vector<int> sub_steps = StanceSubSteps(problem, z, timestep, 0, 0);
   std::vector<TrajectorySample> samples;
   for (int k = 0; k < steps; ++k) {
-    SimulateStep(m, d, l, problem, z, touchdown, k * problem.step_length, timestep, nullptr, &samples,
-                 k * problem.step_time());
+    SimulateStep(m, d, l, problem, z, touchdown, k * problem.step_length, sub_steps, timestep, nullptr,
+                 &samples, k * problem.step_time());
   }
   m->opt.timestep = saved_timestep;
   return samples;
+}
+
+const char* StabilityName(Stability stability) {
+  switch (stability) {
+    case Stability::kStable: return "stable";
+    case Stability::kNeutral: return "neutral";
+    case Stability::kUnstable: return "open-loop unstable";
+  }
+  return "unknown";
 }
 
 ReplayReport Replay(const Model& model, const GaitProblem& problem,
@@ -287,30 +333,56 @@ ReplayReport Replay(const Model& model, const GaitProblem& problem,
   warning_count = 0;
 
   ReplayReport report;
-  MassState touchdown{z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
+  const GaitTrajectory exact = EvaluateGait(problem, z);
+  // The work scale of the split tolerance: W+ = -W- on a periodic gait, their mean otherwise.
+  const double work_scale = 0.5 * (exact.positive_work - exact.negative_work);
+  const std::vector<int> sub_steps =
+      StanceSubSteps(problem, z, options.timestep, work_scale, options.split_tolerance);
+  const MassState periodic{z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
+  MassState touchdown = periodic;
   double foot = 0;
+  int mujoco_warnings = 0;
+  // The first step at which the replay leaves the model's validity, per kind (-1: never).
+  int long_leg_step = -1, below_ground_step = -1, divergence_step = -1;
+  double deviation = 0, divergence = 0;
   for (int step = 0; step < options.steps; ++step) {
-    StepOutcome o = SimulateStep(m, d, l, problem, z, touchdown, foot, options.timestep,
+    StepOutcome o = SimulateStep(m, d, l, problem, z, touchdown, foot, sub_steps, options.timestep,
                                  step == 0 ? &report.stance_knots : nullptr);
     if (step == 0) report.timestep_count = o.timesteps;
-    report.warnings += o.warnings;
-    report.steps.push_back(o.report);
+    mujoco_warnings += o.warnings;
+    const StepReport& s = o.report;
+    if (long_leg_step < 0 && s.max_leg_length > 1 + options.leg_length_tolerance) long_leg_step = step;
+    if (below_ground_step < 0 && s.min_height < 0) below_ground_step = step;
+    deviation = std::max({std::abs(s.touchdown.y - periodic.y), std::abs(s.touchdown.xdot - periodic.xdot),
+                          std::abs(s.touchdown.ydot - periodic.ydot)});
+    if (divergence_step < 0 && deviation > options.divergence_tolerance) {
+      divergence_step = step;
+      divergence = deviation;
+    }
+    report.steps.push_back(s);
     // Next foot at the same position relative to the body as at the start.
     foot = o.end_x - z[L::kX0];
-    touchdown = {z[L::kX0], o.report.next_touchdown.y, o.report.next_touchdown.xdot,
-                 o.report.next_touchdown.ydot};
+    touchdown = {z[L::kX0], s.next_touchdown.y, s.next_touchdown.xdot, s.next_touchdown.ydot};
   }
   const StepReport& first = report.steps.front();
   report.periodicity_residual = first.periodicity_residual;
   report.cost_mujoco = first.cost;
-  report.cost_optimizer = EvaluateGait(problem, z).cost;
+  report.cost_optimizer = exact.cost;
   report.work_relative_error =
       std::abs(report.cost_mujoco - report.cost_optimizer) / std::max(report.cost_optimizer, 1e-300);
   report.max_leg_length = first.max_leg_length;
   report.min_leg_force = first.min_leg_force;
+  report.min_height = first.min_height;
   for (const StepReport& s : report.steps) {
     report.max_leg_length = std::max(report.max_leg_length, s.max_leg_length);
     report.min_leg_force = std::min(report.min_leg_force, s.min_leg_force);
+    report.min_height = std::min(report.min_height, s.min_height);
+  }
+  report.smallest_timestep = options.timestep;
+  const double stance_time = z[L::stance_time(problem.intervals)];
+  for (int k = 0; k < problem.intervals; ++k) {
+    const double h = stance_time * (problem.knot_fraction(k + 1) - problem.knot_fraction(k));
+    report.smallest_timestep = std::min(report.smallest_timestep, h / sub_steps[k]);
   }
 
   if (options.floquet) {
@@ -321,10 +393,11 @@ ReplayReport Replay(const Model& model, const GaitProblem& problem,
       Eigen::Vector4d plus = s0, minus = s0;
       plus[j] += options.floquet_perturbation;
       minus[j] -= options.floquet_perturbation;
-      jacobian.col(j) = (StepMap(m, d, l, problem, z, plus, options.timestep, &report.warnings) -
-                         StepMap(m, d, l, problem, z, minus, options.timestep, &report.warnings)) /
+      jacobian.col(j) = (StepMap(m, d, l, problem, z, plus, sub_steps, options.timestep, &mujoco_warnings) -
+                         StepMap(m, d, l, problem, z, minus, sub_steps, options.timestep, &mujoco_warnings)) /
                         (2 * options.floquet_perturbation);
     }
+    report.monodromy = jacobian;
     const Eigen::EigenSolver<Eigen::Matrix4d> eig(jacobian);
     std::vector<std::complex<double>> mu(eig.eigenvalues().data(), eig.eigenvalues().data() + 4);
     // Trivial multiplier first (closest to 1), the rest by decreasing modulus.
@@ -333,8 +406,66 @@ ReplayReport Replay(const Model& model, const GaitProblem& problem,
         mu.begin(), mu.end(), [](auto a, auto b) { return std::abs(a - 1.0) < std::abs(b - 1.0); });
     std::rotate(mu.begin(), trivial, trivial + 1);
     report.floquet_multipliers = mu;
+    // A perturbation of the touchdown state grows by the largest non-trivial |multiplier| per step.
+    report.growth_per_step = std::abs(mu[1]);
+    report.stability = report.growth_per_step > 1 + options.neutral_tolerance   ? Stability::kUnstable
+                       : report.growth_per_step < 1 - options.neutral_tolerance ? Stability::kStable
+                                                                                : Stability::kNeutral;
   }
-  report.warnings = std::max(report.warnings, warning_count.load());
+  report.mujoco_warnings = std::max(mujoco_warnings, warning_count.load());
+
+  // Warnings in words, each naming the first gait step (1-based) where it happened, in step order.
+  std::vector<std::pair<int, std::string>> warnings;
+  char line[320];
+  const auto warn = [&](int step, const char* fmt, auto... args) {
+    std::snprintf(line, sizeof line, fmt, step + 1, args...);
+    warnings.emplace_back(step, line);
+  };
+  if (divergence_step >= 0) {
+    warn(divergence_step,
+         "step %d: the touchdown state departs from the periodic orbit by %.2g (> %g; %.3g at the last "
+         "touchdown): the open-loop replay diverges, and the steps from here on are not the gait",
+         divergence, options.divergence_tolerance, deviation);
+  }
+  if (long_leg_step >= 0) {
+    warn(long_leg_step, "step %d: the stance leg is longer than l_max = 1 (by %.2g): outside the model",
+         report.steps[long_leg_step].max_leg_length - 1);
+  }
+  if (below_ground_step >= 0) {
+    warn(below_ground_step, "step %d: the mass goes below the ground (height %.3g): outside the model",
+         report.steps[below_ground_step].min_height);
+  }
+  // The agreement a replay at the default step reaches on every converged gait (docs/mujoco.md).
+  const GaitTrajectory& g = exact;
+  const double optimizer_residual =
+      std::max({std::abs(g.touchdown_next.x - z[L::kX0] - problem.step_length),
+                std::abs(g.touchdown_next.y - z[L::kY0]), std::abs(g.touchdown_next.xdot - z[L::kXdot0]),
+                std::abs(g.touchdown_next.ydot - z[L::kYdot0])});
+  const bool gait_misses = optimizer_residual > kPeriodicityAgreement;
+  if (report.work_relative_error > kWorkAgreement && !gait_misses) {
+    warn(0,
+         "step %d: the work agrees with the optimizer to %.2g only (> %g): timestep %g is too coarse for "
+         "this gait",
+         report.work_relative_error, kWorkAgreement, options.timestep);
+  }
+  if (report.periodicity_residual > kPeriodicityAgreement) {
+    if (gait_misses) {
+      warn(
+          0,
+          "step %d: periodicity residual %.2g; the optimizer's own single shot of z misses by %.2g: z is not "
+          "periodic by itself (a gait held with segment_starts is not, docs/transcription.md)",
+          report.periodicity_residual, optimizer_residual);
+    } else {
+      warn(0, "step %d: periodicity residual %.2g (> %g): timestep %g is too coarse for this gait",
+           report.periodicity_residual, kPeriodicityAgreement, options.timestep);
+    }
+  }
+  std::stable_sort(warnings.begin(), warnings.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& w : warnings) report.warnings.push_back(std::move(w.second));
+  if (report.mujoco_warnings > 0) {
+    report.warnings.push_back("MuJoCo raised " + std::to_string(report.mujoco_warnings) + " warning(s)");
+  }
   m->opt.timestep = saved_timestep;
   return report;
 }

@@ -42,11 +42,28 @@ class Model {
   std::unique_ptr<mjData_, DataDeleter> data_;
 };
 
+// What a replay at the default options reaches on every converged gait (docs/mujoco.md): the
+// relative error of MuJoCo's cost against the optimizer's, and the periodicity residual.
+constexpr double kWorkAgreement = 1e-6;
+constexpr double kPeriodicityAgreement = 1e-8;
+
 struct ReplayOptions {
-  double timestep = 1e-3;  // upper bound on the RK4 step; each grid interval gets a whole number of steps
-  int steps = 1;           // number of gait steps replayed open loop
-  bool floquet = true;     // also compute the Floquet multipliers of the step-to-step map
+  // Upper bound on the RK4 step; each grid interval gets a whole number of steps, more where its
+  // force changes fast (docs/mujoco.md, "Sub-steps").
+  double timestep = 1e-3;
+  int steps = 1;                       // number of gait steps replayed open loop
+  bool floquet = true;                 // also compute the Floquet multipliers of the step-to-step map
   double floquet_perturbation = 1e-6;  // central-difference step on the touchdown state
+  // Bound on the error of the work's split at one zero of the leg power, relative to the positive
+  // work; sets the sub-steps of intervals with a fast-changing force (docs/mujoco.md).
+  double split_tolerance = 1e-8;
+  // The replay leaves the model's validity where the stance leg is longer than 1 + this, the mass
+  // is below the ground, or a touchdown state departs from the periodic one by more than
+  // divergence_tolerance (any of y, xdot, ydot; x is placed); each is a warning.
+  double leg_length_tolerance = 1e-6;
+  double divergence_tolerance = 1e-3;
+  // |largest non-trivial multiplier| within this of 1: neutral rather than stable or unstable.
+  double neutral_tolerance = 1e-3;
 };
 
 // Figures of one replayed step, all measured inside MuJoCo.
@@ -59,7 +76,13 @@ struct StepReport {
   double cost = 0;            // positive_work / D
   double max_leg_length = 0;  // over the stance, at every MuJoCo step
   double min_leg_force = 0;
+  double min_height = 0;  // of the mass above the ground, over the whole step
 };
+
+// Open-loop stability of the step-to-step map from its largest non-trivial |multiplier|.
+enum class Stability { kStable, kNeutral, kUnstable };
+// "stable", "neutral" or "open-loop unstable".
+const char* StabilityName(Stability stability);
 
 struct ReplayReport {
   std::vector<StepReport> steps;
@@ -70,11 +93,20 @@ struct ReplayReport {
   double work_relative_error = 0;       // |cost_mujoco - cost_optimizer| / cost_optimizer
   double max_leg_length = 0;            // over all steps
   double min_leg_force = 0;             // over all steps
+  double min_height = 0;                // over all steps
   // Eigenvalues of d(next touchdown)/d(touchdown) in (x, y, xdot, ydot) with the next foot placed
   // at the body's nominal offset; the first is the trivial 1 of the free horizontal position.
   std::vector<std::complex<double>> floquet_multipliers;
-  int warnings = 0;        // MuJoCo warnings raised during the replay
-  int timestep_count = 0;  // MuJoCo steps in the first gait step
+  Eigen::Matrix4d monodromy = Eigen::Matrix4d::Zero();  // that Jacobian, by central differences
+  // Largest non-trivial |multiplier|: the factor by which a touchdown perturbation grows per step.
+  double growth_per_step = 0;
+  Stability stability = Stability::kNeutral;
+  // Where the replay leaves the model's validity or the agreement it should reach, in words, each
+  // naming the gait step (1-based); empty for a good replay.
+  std::vector<std::string> warnings;
+  int mujoco_warnings = 0;       // MuJoCo warnings raised during the replay
+  int timestep_count = 0;        // MuJoCo steps in the first gait step
+  double smallest_timestep = 0;  // shortest RK4 step of the stance
 };
 
 // Replays gait z of `problem`: stance with the knot forces, flight with F = 0, the foot moved at

@@ -1,7 +1,10 @@
 // MuJoCo replays against the optimiser's own integrator and against the optimised gaits.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <fstream>
+#include <string>
 
 #include "sim/sim.h"
 
@@ -36,7 +39,7 @@ class ReplayTest : public ::testing::Test {
     }
     EXPECT_NEAR(r.steps[0].positive_work, g.positive_work, kAgreement);
     EXPECT_NEAR(r.steps[0].negative_work, g.negative_work, kAgreement);
-    EXPECT_EQ(r.warnings, 0);
+    EXPECT_EQ(r.mujoco_warnings, 0);
   }
 
   static Model* model_;
@@ -98,6 +101,7 @@ TEST_P(OptimisedReplayTest, IsPeriodicWithTheSameCostAndDetectsAPerturbedForce) 
   EXPECT_NEAR(r.cost_mujoco / r.cost_optimizer, 1.0, 1e-6);
   EXPECT_LE(r.max_leg_length, 1.0 + 1e-8);
   EXPECT_GE(r.min_leg_force, -1e-12);
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
   ASSERT_EQ(r.floquet_multipliers.size(), 4u);
   EXPECT_NEAR(std::abs(r.floquet_multipliers[0] - 1.0), 0.0, 1e-5);  // free horizontal position
 
@@ -111,6 +115,190 @@ INSTANTIATE_TEST_SUITE_P(Gaits, OptimisedReplayTest,
                          ::testing::Values(Canonical{0.5, 0.5, GaitLabel::kWalking},
                                            Canonical{0.7, 1.0, GaitLabel::kPendularRunning},
                                            Canonical{1.5, 0.5, GaitLabel::kImpulsiveRunning}));
+
+// The step-to-step map's Jacobian from the optimizer's own integrator (EvaluateGait: Dormand-Prince
+// stance, closed-form flight), independent of MuJoCo: central differences of the touchdown state on
+// the same section and coordinates as sim (x absolute, foot at x - X0). Shifting x shifts the whole
+// step, so the first column is e_x exactly; the others perturb Y0, Xdot0, Ydot0 of z.
+Eigen::Matrix4d OptimizerMonodromy(const GaitProblem& p, const Eigen::VectorXd& z) {
+  constexpr double kStep = 1e-6;
+  const auto next = [&](const Eigen::VectorXd& zz) {
+    const GaitTrajectory g = EvaluateGait(p, zz);
+    // Absolute x of the next touchdown with the foot at x0 - X0 = 0 for x0 = X0.
+    return Eigen::Vector4d(g.touchdown_next.x, g.touchdown_next.y, g.touchdown_next.xdot,
+                           g.touchdown_next.ydot);
+  };
+  Eigen::Matrix4d j = Eigen::Matrix4d::Zero();
+  j(0, 0) = 1;
+  constexpr int kColumn[4] = {-1, L::kY0, L::kXdot0, L::kYdot0};  // s = (x, y, xdot, ydot)
+  for (int c = 1; c < 4; ++c) {
+    Eigen::VectorXd plus = z, minus = z;
+    plus[kColumn[c]] += kStep;
+    minus[kColumn[c]] -= kStep;
+    j.col(c) = (next(plus) - next(minus)) / (2 * kStep);
+  }
+  return j;
+}
+
+// Moduli of the non-trivial eigenvalues (the one nearest 1 removed), in decreasing order.
+std::vector<double> NonTrivialModuli(const Eigen::Matrix4d& j) {
+  const Eigen::EigenSolver<Eigen::Matrix4d> eig(j);
+  std::vector<std::complex<double>> mu(eig.eigenvalues().data(), eig.eigenvalues().data() + 4);
+  mu.erase(std::min_element(mu.begin(), mu.end(),
+                            [](auto a, auto b) { return std::abs(a - 1.0) < std::abs(b - 1.0); }));
+  std::vector<double> moduli;
+  for (const auto& m : mu) moduli.push_back(std::abs(m));
+  std::sort(moduli.rbegin(), moduli.rend());
+  return moduli;
+}
+
+// A spread of optimised gaits over the map: all three types, N = 8, 16 and 32, short and long steps,
+// the default end-refined grid and the even one, each replayed at the default options.
+struct Spread {
+  double speed, step;
+  std::vector<int> intervals;
+  int end_refinement;
+  GaitLabel label;
+  std::vector<double> multipliers;  // the README's non-trivial |multipliers|, if quoted (empty: none)
+};
+
+std::ostream& operator<<(std::ostream& os, const Spread& s) {
+  return os << "(" << s.speed << ", " << s.step << ") N = " << s.intervals.back()
+            << " m = " << s.end_refinement;
+}
+
+class SpreadReplayTest : public ReplayTest, public ::testing::WithParamInterface<Spread> {};
+
+// Both agreements of sim.h at the default options on every gait, no warning, and the monodromy
+// against the optimizer's integrator: entries to 1e-6 (central differences with step 1e-6 of two
+// integrators accurate to ~1e-12; 1e-9 to 3e-8 measured), the non-trivial |multipliers| to 1e-5 (the
+// impulsive run's three lie within 2e-4 of each other, which amplifies an entry's error), and the
+// README's quoted values to 2e-3.
+TEST_P(SpreadReplayTest, MeetsBothAgreementsAndItsMonodromyMatchesTheOptimizers) {
+  const Spread& g = GetParam();
+  GaitProblem p;
+  p.speed = g.speed;
+  p.step_length = g.step;
+  p.end_refinement = g.end_refinement;
+  SolveOptions o;
+  o.intervals = g.intervals;
+  o.starts = 2;
+  const OptimizeResult opt = Optimize(p, o);
+  ASSERT_EQ(opt.status, SolveStatus::kConverged);
+  ASSERT_EQ(opt.features.label, g.label);
+  ASSERT_TRUE(opt.segment_starts.empty());
+
+  const ReplayReport r = Replay(*model_, opt.problem, opt.z, ReplayOptions());
+  EXPECT_LE(r.work_relative_error, kWorkAgreement);
+  EXPECT_LE(r.periodicity_residual, kPeriodicityAgreement);
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+
+  const Eigen::Matrix4d independent = OptimizerMonodromy(opt.problem, opt.z);
+  EXPECT_LE((r.monodromy - independent).cwiseAbs().maxCoeff(), 1e-6) << "MuJoCo\n"
+                                                                     << r.monodromy << "\noptimizer\n"
+                                                                     << independent;
+  const std::vector<double> mujoco = NonTrivialModuli(r.monodromy), optimizer = NonTrivialModuli(independent);
+  ASSERT_EQ(r.floquet_multipliers.size(), 4u);
+  EXPECT_NEAR(std::abs(r.floquet_multipliers[0] - 1.0), 0.0, 1e-6);  // free horizontal position
+  EXPECT_DOUBLE_EQ(r.growth_per_step, mujoco[0]);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(mujoco[i], optimizer[i], 1e-5) << "multiplier " << i + 1;
+    EXPECT_NEAR(std::abs(r.floquet_multipliers[i + 1]), mujoco[i], 1e-12);
+    if (!g.multipliers.empty()) {
+      EXPECT_NEAR(mujoco[i], g.multipliers[i], 2e-3) << "multiplier " << i + 1;
+    }
+  }
+  const Stability expected = mujoco[0] > 1 + 1e-3 ? Stability::kUnstable : Stability::kNeutral;
+  EXPECT_EQ(r.stability, expected);
+}
+
+const std::vector<int> kDefaultGrids = {8, 16, 32};
+INSTANTIATE_TEST_SUITE_P(
+    Map, SpreadReplayTest,
+    ::testing::Values(
+        // The canonical gaits as `gaitopt optimize` finds them by default, with the README's multipliers.
+        Spread{0.5, 0.5, kDefaultGrids, 2, GaitLabel::kWalking, {1.531, 1.195, 0.837}},
+        Spread{0.7, 1.0, kDefaultGrids, 2, GaitLabel::kPendularRunning, {1.809, 1.689, 0.617}},
+        Spread{1.5, 0.5, kDefaultGrids, 2, GaitLabel::kImpulsiveRunning, {1.000, 1.000, 1.000}},
+        // The cases (work error 6e-6 to 8e-5 at a fixed step), and short and long steps.
+        Spread{0.9, 0.5, {8, 16}, 2, GaitLabel::kPendularRunning, {}},
+        Spread{1.0, 1.5, kDefaultGrids, 2, GaitLabel::kPendularRunning, {}},
+        Spread{1.5, 0.5, {16}, 2, GaitLabel::kImpulsiveRunning, {}},
+        Spread{2.0, 1.2, {8}, 0, GaitLabel::kImpulsiveRunning, {}},
+        Spread{0.3, 0.4, {8}, 0, GaitLabel::kWalking, {}},
+        Spread{0.3, 1.0, {8, 16}, 0, GaitLabel::kWalking, {}},
+        Spread{0.6, 1.2, {8, 16}, 2, GaitLabel::kPendularRunning, {}}));
+
+// An open-loop unstable walk (largest multiplier ~2.9): a long replay leaves the periodic orbit and
+// then the model, and says at which step; a short one says nothing.
+TEST_F(ReplayTest, LongReplayOfAnUnstableWalkWarnsAtTheStepWhereItDiverges) {
+  GaitProblem p;
+  p.speed = 0.4;
+  p.step_length = 0.7;
+  SolveOptions o;
+  o.intervals = {8, 16};
+  o.starts = 2;
+  const OptimizeResult opt = Optimize(p, o);
+  ASSERT_EQ(opt.status, SolveStatus::kConverged);
+  ASSERT_EQ(opt.features.label, GaitLabel::kWalking);
+
+  ReplayOptions options;
+  options.steps = 2;
+  const ReplayReport short_replay = Replay(*model_, opt.problem, opt.z, options);
+  EXPECT_TRUE(short_replay.warnings.empty()) << short_replay.warnings.front();
+  EXPECT_EQ(short_replay.stability, Stability::kUnstable);
+  EXPECT_GT(short_replay.growth_per_step, 2.5);
+
+  options.steps = 40;
+  const ReplayReport r = Replay(*model_, opt.problem, opt.z, options);
+  ASSERT_FALSE(r.warnings.empty());
+  const auto divergence = std::find_if(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+    return w.find("departs from the periodic orbit") != std::string::npos;
+  });
+  ASSERT_NE(divergence, r.warnings.end());
+  const int step = std::stoi(divergence->substr(divergence->find("step ") + 5));
+  ASSERT_GE(step, 3);
+  ASSERT_LE(step, 40);
+  // The named step is the first whose touchdown lies farther than the tolerance from the orbit.
+  const auto deviation = [&](int k) {
+    const MassState& s = r.steps[k - 1].touchdown;
+    return std::max({std::abs(s.y - opt.z[L::kY0]), std::abs(s.xdot - opt.z[L::kXdot0]),
+                     std::abs(s.ydot - opt.z[L::kYdot0])});
+  };
+  EXPECT_GT(deviation(step), options.divergence_tolerance);
+  EXPECT_LE(deviation(step - 1), options.divergence_tolerance);
+  // It grows by the largest multiplier per step (the linear regime, before it leaves the model).
+  EXPECT_NEAR(deviation(step - 1) / deviation(step - 2), r.growth_per_step, 0.1 * r.growth_per_step);
+  // The replay goes on to leave the model: the leg longer than 1 and the mass below the ground.
+  for (const char* what : {"longer than l_max", "below the ground"}) {
+    EXPECT_TRUE(std::any_of(r.warnings.begin(), r.warnings.end(), [&](const std::string& w) {
+      return w.find(what) != std::string::npos;
+    })) << what;
+  }
+  for (const std::string& w : r.warnings) EXPECT_EQ(w.rfind("step ", 0), 0u) << w;
+}
+
+// A requested step too coarse for the tolerance says so (the walk's work error is 1.2e-6 at 0.03).
+TEST_F(ReplayTest, ACoarseTimestepThatMissesTheAgreementWarns) {
+  GaitProblem p;
+  p.speed = 0.5;
+  p.step_length = 0.5;
+  p.end_refinement = 2;
+  SolveOptions o;
+  o.intervals = {8, 16};
+  o.starts = 2;
+  const OptimizeResult opt = Optimize(p, o);
+  ASSERT_EQ(opt.status, SolveStatus::kConverged);
+  ReplayOptions options;
+  options.floquet = false;
+  options.timestep = 0.1;
+  const ReplayReport coarse = Replay(*model_, opt.problem, opt.z, options);
+  ASSERT_TRUE(coarse.work_relative_error > kWorkAgreement ||
+              coarse.periodicity_residual > kPeriodicityAgreement);
+  ASSERT_FALSE(coarse.warnings.empty());
+  EXPECT_NE(coarse.warnings.front().find("timestep 0.1 is too coarse"), std::string::npos)
+      << coarse.warnings.front();
+}
 
 TEST(ModelTest, RefusesMissingAndMalformedModels) {
   EXPECT_THROW(Model("/nonexistent/model.xml"), std::runtime_error);
