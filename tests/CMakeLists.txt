@@ -56,7 +56,11 @@ add_test(NAME cli.make_fixture_gait
 set_tests_properties(cli.make_fixture_gait PROPERTIES FIXTURES_SETUP gait_file)
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(GAITOPT_EXPECT_FILE report.json)
-gaitopt_cli_test(simulate_ok 0 "periodicity residual +[0-9.e-]+" simulate ${fixture_gait} --steps 2 -o report.json)
+# The fixture walk (0.5, 0.5), N = 8, m = 2: periodic to < 1e-8, MuJoCo's work within 1e-6 of the
+# optimizer's (sim.h's agreements), the README's walking multipliers 1.53 / 1.19 / 0.84 (1.532 /
+# 1.192 / 0.839 at this N), open-loop unstable, and no warning after the MuJoCo count.
+gaitopt_cli_test(simulate_ok 0 "periodicity residual +[0-9.]+e-(09|1[0-9]) .*relative error [0-9.]+e-(0[7-9]|1[0-9])[)].*Floquet multipliers +1[+]0i, 1[.]53[0-9]*[+]0i, 1[.]19[0-9]*[+]0i, 0[.]8[34][0-9]*[+]0i.*stability +open-loop unstable: [^\n]* by 1[.]53[0-9]* per step.*MuJoCo warnings +0\n$"
+                 simulate ${fixture_gait} --steps 2 -o report.json)
 set(GAITOPT_EXPECT_FILE "")
 gaitopt_cli_test(simulate_missing_model 2 "cannot load MJCF" simulate ${fixture_gait} --model /nonexistent/m.xml -o report.json)
 gaitopt_cli_test(simulate_malformed_model 2 "malformed.xml: cannot load MJCF" simulate ${fixture_gait} --model ${data}/malformed.xml -o report.json)
