@@ -145,9 +145,13 @@ nlohmann::json ReplayJson(const sim::ReplayReport& r, const sim::ReplayOptions& 
                      {"touchdown", StateJson(s.touchdown)},
                      {"next_touchdown", StateJson(s.next_touchdown)}});
   }
-  nlohmann::json multipliers = nlohmann::json::array();
+  nlohmann::json multipliers = nlohmann::json::array(), monodromy = nlohmann::json::array();
   for (const auto& mu : r.floquet_multipliers) {
     multipliers.push_back({{"re", mu.real()}, {"im", mu.imag()}, {"abs", std::abs(mu)}});
+  }
+  if (!r.floquet_multipliers.empty()) {
+    for (int i = 0; i < 4; ++i)
+      monodromy.push_back({r.monodromy(i, 0), r.monodromy(i, 1), r.monodromy(i, 2), r.monodromy(i, 3)});
   }
   return {{"schema", "gaitopt.replay/1"},
           {"timestep", o.timestep},
@@ -164,6 +168,7 @@ nlohmann::json ReplayJson(const sim::ReplayReport& r, const sim::ReplayOptions& 
                                                       : nlohmann::json(sim::StabilityName(r.stability))},
           {"growth_per_step",
            r.floquet_multipliers.empty() ? nlohmann::json() : nlohmann::json(r.growth_per_step)},
+          {"monodromy", monodromy},
           {"mujoco_warnings", r.mujoco_warnings},
           {"smallest_timestep", r.smallest_timestep},
           {"min_height", r.min_height},

@@ -72,7 +72,15 @@ gaitopt_cli_test(simulate_nan_field 2 "'speed' is not a number" simulate ${data}
 gaitopt_cli_test(simulate_missing_gait 2 "cannot open gait file" simulate /nonexistent/gait.json -o report.json)
 set_tests_properties(cli.simulate_ok cli.simulate_missing_model cli.simulate_malformed_model cli.simulate_negative_steps
                      cli.simulate_bad_timestep PROPERTIES FIXTURES_REQUIRED gait_file)
+# The open-loop unstable walk (0.4, 0.7) replayed for 40 steps says where it leaves the orbit and the model.
+set(unstable_gait ${CMAKE_CURRENT_BINARY_DIR}/fixture/unstable_walk.json)
+add_test(NAME cli.make_fixture_unstable_gait
+         COMMAND $<TARGET_FILE:gaitopt> optimize --speed 0.4 --step 0.7 --knots 8 --starts 1 -q -o ${unstable_gait})
+set_tests_properties(cli.make_fixture_unstable_gait PROPERTIES FIXTURES_SETUP unstable_gait_file)
 set(GAITOPT_EXPECT_FILE report.json)
+gaitopt_cli_test(simulate_diverges 0 "stability +open-loop unstable: [^\n]* by 2[.][89][0-9]* per step.*warning: step [0-9]+: the touchdown state departs from the periodic orbit.*warning: step [0-9]+: the mass goes below the ground"
+                 simulate ${unstable_gait} --steps 40 -o report.json)
+set_tests_properties(cli.simulate_diverges PROPERTIES FIXTURES_REQUIRED unstable_gait_file)
 gaitopt_cli_test(optimize_simulate 0 "gait +walking.*periodicity residual" optimize --speed 0.5 --step 0.5 --knots 8 --starts 1 --simulate --report report.json)
 set(GAITOPT_EXPECT_FILE "")
 set(GAITOPT_EXPECT_FILE "")
