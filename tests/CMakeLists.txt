@@ -70,7 +70,11 @@ add_test(NAME cli.make_fixture_gait
 set_tests_properties(cli.make_fixture_gait PROPERTIES FIXTURES_SETUP gait_file)
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(GAITOPT_EXPECT_FILE report.json)
-gaitopt_cli_test(simulate_ok 0 "periodicity residual +[0-9.e-]+" simulate ${fixture_gait} --steps 2 -o report.json)
+# The fixture walk (0.5, 0.5), N = 8, m = 2: periodic to < 1e-8, MuJoCo's work within 1e-6 of the
+# optimizer's (sim.h's agreements), the README's walking multipliers 1.53 / 1.19 / 0.84 (1.532 /
+# 1.192 / 0.839 at this N), open-loop unstable, and no warning after the MuJoCo count.
+gaitopt_cli_test(simulate_ok 0 "periodicity residual +[0-9.]+e-(09|1[0-9]) .*relative error [0-9.]+e-(0[7-9]|1[0-9])[)].*Floquet multipliers +1[+]0i, 1[.]53[0-9]*[+]0i, 1[.]19[0-9]*[+]0i, 0[.]8[34][0-9]*[+]0i.*stability +open-loop unstable: [^\n]* by 1[.]53[0-9]* per step.*MuJoCo warnings +0\n$"
+                 simulate ${fixture_gait} --steps 2 -o report.json)
 set(GAITOPT_EXPECT_FILE "")
 gaitopt_cli_test(simulate_missing_model 2 "cannot load MJCF" simulate ${fixture_gait} --model /nonexistent/m.xml -o report.json)
 gaitopt_cli_test(simulate_malformed_model 2 "malformed.xml: cannot load MJCF" simulate ${fixture_gait} --model ${data}/malformed.xml -o report.json)
@@ -86,7 +90,15 @@ add_test(NAME cli.edited_gait_refused COMMAND ${check_values} edited_gait $<TARG
 set_tests_properties(cli.edited_gait_refused PROPERTIES FIXTURES_REQUIRED gait_file)
 set_tests_properties(cli.simulate_ok cli.simulate_missing_model cli.simulate_malformed_model cli.simulate_negative_steps
                      cli.simulate_bad_timestep PROPERTIES FIXTURES_REQUIRED gait_file)
+# The open-loop unstable walk (0.4, 0.7) replayed for 40 steps says where it leaves the orbit and the model.
+set(unstable_gait ${CMAKE_CURRENT_BINARY_DIR}/fixture/unstable_walk.json)
+add_test(NAME cli.make_fixture_unstable_gait
+         COMMAND $<TARGET_FILE:gaitopt> optimize --speed 0.4 --step 0.7 --knots 8 --starts 1 -q -o ${unstable_gait})
+set_tests_properties(cli.make_fixture_unstable_gait PROPERTIES FIXTURES_SETUP unstable_gait_file)
 set(GAITOPT_EXPECT_FILE report.json)
+gaitopt_cli_test(simulate_diverges 0 "stability +open-loop unstable: [^\n]* by 2[.][89][0-9]* per step.*warning: step [0-9]+: the touchdown state departs from the periodic orbit.*warning: step [0-9]+: the mass goes below the ground"
+                 simulate ${unstable_gait} --steps 40 -o report.json)
+set_tests_properties(cli.simulate_diverges PROPERTIES FIXTURES_REQUIRED unstable_gait_file)
 gaitopt_cli_test(optimize_simulate 0 "gait +walking.*periodicity residual" optimize --speed 0.5 --step 0.5 --knots 8 --starts 1 --simulate --report report.json)
 set(GAITOPT_EXPECT_FILE "")
 set(GAITOPT_EXPECT_FILE "")
