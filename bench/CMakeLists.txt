@@ -3,3 +3,6 @@ target_link_libraries(optimizer_bench PRIVATE optimizer benchmark::benchmark gai
 
 add_executable(sim_bench sim_bench.cc)
 target_link_libraries(sim_bench PRIVATE sim benchmark::benchmark gaitopt_warnings)
+
+add_executable(render_bench render_bench.cc)
+target_link_libraries(render_bench PRIVATE render optimizer benchmark::benchmark gaitopt_warnings)

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <future>
 #include <iostream>
 #include <sstream>
@@ -206,6 +207,34 @@ std::unique_ptr<sim::Model> LoadModel(const std::string& path) {
   }
 }
 
+// The video overlay's caption: the gait and "the answer" (AnswerCost) with its source.
+render::Caption CaptionOf(const std::string& gait, const GaitProblem& problem, double cost,
+                          std::optional<double> cost_extrapolated,
+                          std::optional<double> cost_extrapolated_quadratic) {
+  const CostAnswer answer = AnswerCost(cost, cost_extrapolated, cost_extrapolated_quadratic);
+  return {gait, problem.speed, problem.step_length, answer.value, answer.source};
+}
+
+// Progress of a video on stderr: a line redrawn in place on a terminal, a plain line every 10 %
+// otherwise (from 10 %: the first frames also make the GL contexts, and their rate misleads).
+std::function<void(int, int)> FrameProgress(const std::string& name) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool tty = ::isatty(STDERR_FILENO);
+  return [name, t0, tty, last_decile = 0](int done, int total) mutable {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double fps = s > 0 ? done / s : 0.0;
+    char line[200];
+    std::snprintf(line, sizeof line, "%s: %d/%d frames, %.1f frames/s, ETA %.0f s", name.c_str(), done, total,
+                  fps, fps > 0 ? (total - done) / fps : 0.0);
+    if (tty) {
+      std::cerr << "\r" << line << (done == total ? "\n" : " ") << std::flush;
+    } else if (done == total || done * 10 / total != last_decile) {
+      last_decile = done * 10 / total;
+      std::cerr << line << "\n";
+    }
+  };
+}
+
 }  // namespace
 
 // Refuses an output path whose directory is missing or not writable, before any work is done.
@@ -241,14 +270,19 @@ int RunRender(const RenderArgs& args) {
   if (args.steps < 1 || args.steps > 1000) {
     throw UsageError("--steps = " + std::to_string(args.steps) + ": must be in [1, 1000]");
   }
+  if (!std::isfinite(args.slowmo) || args.slowmo < 0) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", args.slowmo);
+    throw UsageError("--slowmo = " + std::string(value) + ": must be finite and positive (0: per gait)");
+  }
   CheckWritable(args.output);
   CheckWritable(args.still);
   if (render::FindOnPath("ffmpeg").empty())
     throw UsageError("ffmpeg not found on PATH (Debian package ffmpeg)");
   const GaitFile gait = ReadGait(args.gait_file);
   const auto model = LoadModel(args.model);
-  const render::Caption caption{GaitLabelName(gait.gait), gait.problem.speed, gait.problem.step_length,
-                                gait.cost};
+  const render::Caption caption = CaptionOf(GaitLabelName(gait.gait), gait.problem, gait.cost,
+                                            gait.cost_extrapolated, gait.cost_extrapolated_quadratic);
   render::VideoOptions video;
   video.width = args.width;
   video.height = args.height;
@@ -256,17 +290,27 @@ int RunRender(const RenderArgs& args) {
   video.slowmo = args.slowmo;
   video.steps = args.steps;
   video.follow = args.camera == "follow";
+  video.progress = FrameProgress(args.output);
+  const double stance_time = gait.decision[DecisionLayout::stance_time(gait.problem.intervals)];
+  const double slowmo =
+      args.slowmo > 0 ? args.slowmo : render::DefaultSlowmo(gait.problem, stance_time, args.steps, args.fps);
   int frames = 0;
   try {
     frames = render::RenderVideo(*model, gait.problem, gait.decision, caption, video, args.output);
     if (!args.still.empty()) {
-      render::RenderStill(*model, gait.problem, gait.decision, caption, render::StillOptions(), args.still);
+      render::StillOptions still;
+      still.width = args.width;
+      still.height = args.height;
+      render::RenderStill(*model, gait.problem, gait.decision, caption, still, args.still);
     }
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
-  std::cout << args.output << ": " << frames << " frames, " << args.width << "x" << args.height << " at "
-            << args.fps << " fps" << (args.still.empty() ? "" : ", still " + args.still) << "\n";
+  char line[160];
+  std::snprintf(line, sizeof line, "%d frames, %dx%d at %d fps, slow motion %g s per time unit (%.2f s)",
+                frames, args.width, args.height, args.fps, slowmo,
+                (frames - 1) / static_cast<double>(args.fps));
+  std::cout << args.output << ": " << line << (args.still.empty() ? "" : ", still " + args.still) << "\n";
   return kExitOk;
 }
 
@@ -414,8 +458,9 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     const OptimizeResult& r = results[i];
     if (r.status != SolveStatus::kConverged) continue;
     const std::string base = (fs::path(args.out_dir) / gaits[i].name).string();
-    const render::Caption caption{GaitLabelName(r.features.label), r.problem.speed, r.problem.step_length,
-                                  r.trajectory.cost};
+    const render::Caption caption = CaptionOf(GaitLabelName(r.features.label), r.problem, r.trajectory.cost,
+                                              r.cost_extrapolated, r.cost_extrapolated_quadratic);
+    video.progress = FrameProgress(base + ".mp4");
     try {
       const int frames = render::RenderVideo(*model, r.problem, r.z, caption, video, base + ".mp4");
       render::StillOptions still;

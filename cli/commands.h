@@ -68,7 +68,7 @@ struct RenderArgs {
   int steps = 3;
   int width = 640, height = 480;
   int fps = 30;
-  double slowmo = 1.0;
+  double slowmo = 0;  // video seconds per time unit; 0: per gait (render::DefaultSlowmo)
   std::string camera = "follow";
   std::string model;
 };

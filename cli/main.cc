@@ -81,12 +81,17 @@ int main(int argc, char** argv) {
       app.add_subcommand("render", "Render a gait file off-screen to an MP4 (and a stroboscopic PNG)");
   render->add_option("gait", ren.gait_file, "Gait file written by 'gaitopt optimize -o'")->required();
   render->add_option("-o,--output", ren.output, "MP4 to write")->required();
-  render->add_option("--still", ren.still, "Also write a stroboscopic PNG of two steps here");
+  render->add_option("--still", ren.still,
+                     "Also write a stroboscopic PNG of two steps here, --width x --height");
   render->add_option("--steps", ren.steps, "Gait steps shown")->capture_default_str();
   render->add_option("--width", ren.width, "Frame width [pixels, even]")->capture_default_str();
   render->add_option("--height", ren.height, "Frame height [pixels, even]")->capture_default_str();
   render->add_option("--fps", ren.fps, "Frames per second")->capture_default_str();
-  render->add_option("--slowmo", ren.slowmo, "Video seconds per dimensionless time unit sqrt(l_max/g)")
+  render
+      ->add_option(
+          "--slowmo", ren.slowmo,
+          "Video seconds per dimensionless time unit sqrt(l_max/g); 0: per gait, a video of at least 4 s "
+          "with every stance on screen")
       ->capture_default_str();
   render->add_option("--camera", ren.camera, "follow (the mass) or fixed (all steps in view)")
       ->check(CLI::IsMember({"follow", "fixed"}))

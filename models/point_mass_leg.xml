@@ -24,7 +24,7 @@
 
   <worldbody>
     <light pos="0 -3 4" dir="0 0.6 -0.8" directional="true"/>
-    <geom name="ground" type="plane" size="50 2 0.1" material="grid" contype="0" conaffinity="0"/>
+    <geom name="ground" type="plane" size="50 8 0.1" material="grid" contype="0" conaffinity="0"/>
     <body name="foot" mocap="true" pos="0 0 0">
       <site name="foot" size="0.03" rgba="0.2 0.2 0.2 1"/>
     </body>

@@ -1,22 +1,20 @@
 #include "render/encoder.h"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <stdexcept>
+#include <vector>
 
 #include "render/render.h"
 
 namespace gaitopt::render {
 namespace {
-
-// Single quotes for the shell, with embedded quotes escaped.
-std::string Quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 // The temporary file being written, removed if the process is interrupted (SIGINT, SIGTERM), so
 // that a Ctrl-C leaves nothing behind. Fixed storage: the handler may only call unlink().
@@ -61,26 +59,70 @@ Encoder::Encoder(const std::string& path, int width, int height, int fps, bool p
   const std::string ffmpeg = FindOnPath("ffmpeg");
   if (ffmpeg.empty()) throw std::runtime_error("ffmpeg not found on PATH (Debian package ffmpeg)");
   tmp_ = path + ".tmp." + std::to_string(::getpid()) + (png ? ".png" : ".mp4");
+  // ffmpeg reads any argument that starts with '-' as an option, and a plain output name as a
+  // protocol or (image2) a pattern: "file:" names the file whatever it is called, and image2pipe
+  // writes one picture without patterns.
+  const std::vector<std::string> args = {ffmpeg,      "-hide_banner",
+                                         "-loglevel", "error",
+                                         "-nostdin",  "-y",
+                                         "-f",        "rawvideo",
+                                         "-pix_fmt",  "rgb24",
+                                         "-s",        std::to_string(width) + "x" + std::to_string(height),
+                                         "-r",        std::to_string(fps),
+                                         "-i",        "pipe:0",
+                                         "-vf",       "vflip"};
+  const std::vector<std::string> output_args =
+      png ? std::vector<std::string>{"-frames:v", "1", "-c:v", "png", "-f", "image2pipe"}
+          : std::vector<std::string>{"-c:v",      "libx264",    "-pix_fmt", "yuv420p",
+                                     "-movflags", "+faststart", "-f",       "mp4"};
+  const std::string output = "file:" + tmp_;
+  std::vector<char*> argv;
+  for (const std::vector<std::string>* list : {&args, &output_args}) {
+    for (const std::string& a : *list) argv.push_back(const_cast<char*>(a.c_str()));
+  }
+  argv.push_back(const_cast<char*>(output.c_str()));
+  argv.push_back(nullptr);
   // A dying ffmpeg must surface as a failed write, not kill us with SIGPIPE.
   std::signal(SIGPIPE, SIG_IGN);
-  const std::string command =
-      Quote(ffmpeg) + " -hide_banner -loglevel error -nostdin -y -f rawvideo -pix_fmt rgb24 -s " +
-      std::to_string(width) + "x" + std::to_string(height) + " -r " + std::to_string(fps) +
-      " -i - -vf vflip " +
-      (png ? std::string("-frames:v 1 -f image2 ")
-           : std::string("-c:v libx264 -pix_fmt yuv420p -movflags +faststart -f mp4 ")) +
-      Quote(tmp_);
+  // No shell: ffmpeg is started with its argv, its stdin the read end of a pipe. Both ends are
+  // close-on-exec; dup2 makes the child's stdin inheritable.
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("cannot make a pipe to ffmpeg");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
   SetPending(tmp_);
-  pipe_ = ::popen(command.c_str(), "w");
-  if (!pipe_) {
+  const int error = ::posix_spawn(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[0]);
+  if (error != 0) {
+    ::close(fds[1]);
     ClearPending();
-    throw std::runtime_error("cannot start ffmpeg");
+    throw std::runtime_error("cannot start ffmpeg: " + std::string(std::strerror(error)));
+  }
+  pipe_ = ::fdopen(fds[1], "w");
+  if (!pipe_) {
+    ::close(fds[1]);
+    Wait();
+    ClearPending();
+    throw std::runtime_error("cannot open the pipe to ffmpeg");
   }
 }
 
+int Encoder::Wait() {
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) == -1) {
+    if (errno != EINTR) return -1;
+  }
+  pid_ = -1;
+  return status;
+}
+
 Encoder::~Encoder() {
-  if (pipe_) {
-    ::pclose(pipe_);
+  if (pid_ > 0) {
+    if (pipe_) std::fclose(pipe_);
+    ::kill(pid_, SIGTERM);
+    Wait();
     std::remove(tmp_.c_str());
   }
   ClearPending();
@@ -93,10 +135,11 @@ void Encoder::Write(const std::vector<unsigned char>& rgb) {
 }
 
 void Encoder::Finish() {
-  const int status = ::pclose(pipe_);
+  const bool flushed = std::fclose(pipe_) == 0;
   pipe_ = nullptr;
+  const int status = Wait();
   ClearPending();
-  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (!flushed || status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::remove(tmp_.c_str());
     throw std::runtime_error(path_ + ": ffmpeg failed (is the directory writable?)");
   }

@@ -1,7 +1,9 @@
-// Private: frames piped to ffmpeg, written to a temporary file that is renamed into place only when
-// ffmpeg has finished cleanly.
+// Private: frames piped to ffmpeg (started without a shell, from its argv), written to a temporary file that
+// is renamed into place only when ffmpeg has finished cleanly.
 #ifndef GAITOPT_RENDER_ENCODER_H_
 #define GAITOPT_RENDER_ENCODER_H_
+
+#include <sys/types.h>
 
 #include <cstdio>
 #include <string>
@@ -25,7 +27,11 @@ class Encoder {
  private:
   std::string path_, tmp_;
   size_t frame_bytes_;
-  FILE* pipe_ = nullptr;
+  // Waits for ffmpeg to exit; its wait status, or -1.
+  int Wait();
+
+  FILE* pipe_ = nullptr;  // ffmpeg's stdin
+  pid_t pid_ = -1;
 };
 
 }  // namespace gaitopt::render

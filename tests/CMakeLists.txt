@@ -108,8 +108,23 @@ set(GAITOPT_EXPECT_FILE "")
 
 # render: a short clip, and the bad inputs.
 set(GAITOPT_EXPECT_FILE walk.png)
-gaitopt_cli_test(render_ok 0 "walk.mp4: 31 frames, 320x240" render ${fixture_gait} -o walk.mp4 --still walk.png
-                 --steps 1 --width 320 --height 240 --fps 30)
+# One step of the walk at (0.5, 0.5) lasts 1 time unit: the default slow motion of 4 s per unit
+# gives a 4 s video, 121 frames at 30 fps.
+gaitopt_cli_test(render_ok 0 "walk.mp4: 121 frames, 320x240 at 30 fps, slow motion 4 s per time unit" render
+                 ${fixture_gait} -o walk.mp4 --still walk.png --steps 1 --width 320 --height 240 --fps 30)
+# --slowmo overrides: 2 s per unit, 61 frames.
+set(GAITOPT_EXPECT_FILE walk.mp4)
+gaitopt_cli_test(render_slowmo 0 "walk.mp4: 61 frames, 64x48 at 30 fps, slow motion 2 s per time unit" render
+                 ${fixture_gait} -o walk.mp4 --steps 1 --width 64 --height 48 --slowmo 2)
+# An output name that starts with '-' is a file for ffmpeg, not an option.
+set(GAITOPT_EXPECT_FILE -report.mp4)
+gaitopt_cli_test(render_dash_output 0 "-report.mp4: 9 frames" render ${fixture_gait} -o -report.mp4 --steps 1
+                 --width 64 --height 48 --fps 2)
+set(GAITOPT_EXPECT_FILE "")
+gaitopt_cli_test(render_huge_size 2 "frame size 100000x100000 exceeds the largest frame 1280x720" render
+                 ${fixture_gait} -o x.mp4 --width 100000 --height 100000)
+gaitopt_cli_test(render_slowmo_negative 2 "slowmo = -1: must be finite and positive" render ${fixture_gait}
+                 -o x.mp4 --slowmo -1)
 set(GAITOPT_EXPECT_FILE "")
 gaitopt_cli_test(render_bad_output 2 "does not exist" render ${fixture_gait} -o missing/dir/walk.mp4)
 gaitopt_cli_test(render_bad_gait 2 "cannot open gait file" render /nonexistent/gait.json -o walk.mp4)
@@ -119,7 +134,17 @@ set(GAITOPT_ENV_PATH /nonexistent)
 gaitopt_cli_test(render_no_ffmpeg 2 "ffmpeg not found on PATH" render ${fixture_gait} -o walk.mp4)
 set(GAITOPT_ENV_PATH "")
 set_tests_properties(cli.render_ok cli.render_bad_output cli.render_odd_size cli.render_no_ffmpeg
+                     cli.render_slowmo cli.render_dash_output cli.render_huge_size cli.render_slowmo_negative
                      PROPERTIES FIXTURES_REQUIRED gait_file)
+# The rendered files as ffprobe reads them: the impulsive run's default video (>= 4 s, every
+# stance on screen is tested in render_test), the still at --width x --height, odd output names.
+set(impulsive_gait ${CMAKE_CURRENT_BINARY_DIR}/fixture/impulsive.json)
+add_test(NAME cli.make_fixture_impulsive
+         COMMAND $<TARGET_FILE:gaitopt> optimize --speed 1.5 --step 0.5 --knots 8 --starts 1 -q -o ${impulsive_gait})
+set_tests_properties(cli.make_fixture_impulsive PROPERTIES FIXTURES_SETUP impulsive_gait)
+add_test(NAME cli.render_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_files_test.sh $<TARGET_FILE:gaitopt>
+                                       ${fixture_gait} ${impulsive_gait} ${CMAKE_CURRENT_BINARY_DIR}/render_files)
+set_tests_properties(cli.render_files PROPERTIES FIXTURES_REQUIRED "gait_file;impulsive_gait")
 add_test(NAME cli.run_tiny_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_report_test.sh $<TARGET_FILE:gaitopt>
                                           ${CMAKE_CURRENT_BINARY_DIR}/run_tiny_report)
 # Below V ~ D/30 the closed-form walk is undefined: the solve still runs and says so.

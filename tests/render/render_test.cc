@@ -1,16 +1,54 @@
-// Off-screen videos: what ffprobe reads back, frames that are not blank, a mass that moves forward.
+// Off-screen videos: what ffprobe reads back, frames that are not blank, a mass that moves forward,
+// every stance on screen, the frame size honoured and the overlay's share of the frame.
 #include "render/render.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gaitopt::render {
 namespace {
+
+// Decoded RGB frames of a video or picture, width x height each, top row first.
+std::string DecodeRgb(const std::string& path) {
+  std::string out;
+  FILE* p = ::popen(("ffmpeg -loglevel error -i '" + path + "' -f rawvideo -pix_fmt rgb24 -").c_str(), "r");
+  if (!p) return out;
+  char buf[65536];
+  for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  ::pclose(p);
+  return out;
+}
+
+// Pixels of the leg: blue (b/r >= 1.6 lit, b/g >= 1.6), unlike the sky (b/r 1.35, b/g 1.16), the
+// ground and overlay (grey) and the mass (red).
+int LegPixels(const unsigned char* px, int pixels) {
+  int n = 0;
+  for (int i = 0; i < pixels; ++i) {
+    const int r = px[3 * i], g = px[3 * i + 1], b = px[3 * i + 2];
+    n += b > 90 && b > 1.5 * r && b > 1.4 * g;
+  }
+  return n;
+}
+
+// Share of the pixels that differ (by more than 24 in a channel) between two pictures of one size.
+double ShareDiffering(const std::string& a, const std::string& b) {
+  if (a.size() != b.size() || a.empty()) return 1.0;
+  size_t differing = 0;
+  for (size_t i = 0; i < a.size(); i += 3) {
+    bool d = false;
+    for (size_t c = 0; c < 3; ++c) d |= std::abs(a[i + c] - b[i + c]) > 24;
+    differing += d;
+  }
+  return differing / (a.size() / 3.0);
+}
 
 std::string Capture(const std::string& command) {
   std::string out;
@@ -54,9 +92,10 @@ TEST_F(RenderTest, VideoHasTheExpectedStreamAndMovingNonBlankFrames) {
   o.width = 320;
   o.height = 240;
   o.fps = 10;
+  o.slowmo = 1;  // the explicit override: 10 frames per time unit
   o.steps = 2;
   o.follow = false;  // a fixed camera, so that the mass moves across the picture
-  const int frames = RenderVideo(*model_, problem_, *z_, {"walking", 0.5, 0.5, 0.02}, o, path);
+  const int frames = RenderVideo(*model_, problem_, *z_, {"walking", 0.5, 0.5, 0.02, "C"}, o, path);
   // 2 steps of D/V = 1 at 10 frames per unit time, both ends included.
   EXPECT_EQ(frames, 21);
   EXPECT_EQ(Capture("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
@@ -96,7 +135,7 @@ TEST_F(RenderTest, StillIsAPng) {
   StillOptions o;
   o.width = 320;
   o.height = 120;
-  RenderStill(*model_, problem_, *z_, {"walking", 0.5, 0.5, 0.02}, o, path);
+  RenderStill(*model_, problem_, *z_, {"walking", 0.5, 0.5, 0.02, "C"}, o, path);
   EXPECT_EQ(
       Capture("ffprobe -v error -show_entries stream=codec_name,width,height -of csv=p=0 '" + path + "'"),
       "png,320,120\n");
@@ -111,9 +150,156 @@ TEST_F(RenderTest, FailuresLeaveNoFileBehind) {
   huge.width = 4000;
   huge.height = 2000;
   EXPECT_THROW(RenderVideo(*model_, problem_, *z_, {}, huge, path), std::runtime_error);
+  // Far beyond any buffer: refused before anything is allocated for it (was std::bad_alloc).
+  huge.width = huge.height = 100000;
+  EXPECT_THROW(RenderVideo(*model_, problem_, *z_, {}, huge, path), std::runtime_error);
+  StillOptions huge_still;
+  huge_still.width = huge_still.height = 100000;
+  EXPECT_THROW(RenderStill(*model_, problem_, *z_, {}, huge_still, path), std::runtime_error);
   EXPECT_THROW(RenderVideo(*model_, problem_, *z_, {}, VideoOptions(), "/nonexistent-dir/v.mp4"),
                std::runtime_error);
   EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+// The impulsive run at (1.5, 0.5): stance 1e-3, far shorter than a frame (1/120 time units at the
+// default 4 s per unit). Every one of its three stances must be on screen (the leg is drawn only in
+// stance), in a video of at least kMinVideoSeconds.
+TEST(ImpulsiveRunVideoTest, DefaultSlowMotionShowsEveryStanceInAVideoOfFourSeconds) {
+  ::unsetenv("DISPLAY");
+  const sim::Model model(sim::Model::DefaultPath());
+  GaitProblem p;
+  p.speed = 1.5;
+  p.step_length = 0.5;
+  SolveOptions so;
+  so.intervals = {8};
+  so.starts = 1;
+  const OptimizeResult r = Optimize(p, so);
+  ASSERT_EQ(r.status, SolveStatus::kConverged);
+  const double stance_time = r.z[DecisionLayout::stance_time(8)];
+  ASSERT_LT(stance_time, 0.01);  // impulsive: the min-stance bound
+  VideoOptions o;
+  o.width = 160;
+  o.height = 120;
+  const std::string path = ::testing::TempDir() + "render_impulsive.mp4";
+  const int frames = RenderVideo(model, r.problem, r.z, {"impulsive_running", 1.5, 0.5, 0.03, "C"}, o, path);
+  // 3 steps of D/V = 1/3 at 4 video seconds per time unit and 30 frames/s: 120 intervals.
+  EXPECT_EQ(frames, 121);
+  const double seconds =
+      std::stod(Capture("ffprobe -v error -show_entries format=duration -of csv=p=0 '" + path + "'"));
+  EXPECT_GE(seconds, kMinVideoSeconds - 1e-9);
+  const std::string raw = DecodeRgb(path);
+  const int pixels = 160 * 120;
+  ASSERT_EQ(raw.size(), static_cast<size_t>(frames) * pixels * 3);
+  // Runs of consecutive frames with the leg on screen: one per stance.
+  int runs = 0;
+  bool previous = false;
+  for (int f = 0; f < frames; ++f) {
+    const bool leg =
+        LegPixels(reinterpret_cast<const unsigned char*>(raw.data()) + f * pixels * 3, pixels) > 20;
+    runs += leg && !previous;
+    previous = leg;
+  }
+  EXPECT_EQ(runs, 3);
+}
+
+TEST(DefaultSlowmoTest, EveryVideoLastsFourSecondsAndRoundsUpByAtMostHalf) {
+  for (const double step_time : {0.05, 0.2, 1.0 / 3, 1.0, 1.43, 4.0, 30.0}) {
+    for (const int steps : {1, 3, 10}) {
+      GaitProblem p;
+      p.speed = 0.5 / step_time;
+      p.step_length = 0.5;
+      const double duration = steps * step_time;
+      // A walk: stance is the whole step, always on screen.
+      const double slowmo = DefaultSlowmo(p, step_time, steps, 30);
+      EXPECT_GE(slowmo * duration, kMinVideoSeconds - 1e-9) << step_time << " " << steps;
+      EXPECT_GE(slowmo, 1.0);
+      // 1, 1.5, 2, ...: the smallest nice value is at most 1.5 times the needed one (or 1).
+      EXPECT_LE(slowmo, std::max(1.0, 1.5 * kMinVideoSeconds / duration) * (1 + 1e-12))
+          << step_time << " " << steps;
+    }
+  }
+  GaitProblem walk;  // (0.5, 0.5): 3 steps of 1 time unit need 4/3, rounded to 1.5
+  EXPECT_DOUBLE_EQ(DefaultSlowmo(walk, 1.0, 3, 30), 1.5);
+  // A stance of 0.02 at 30 frames/s needs 1/(30 x 0.02) = 1.67 -> 2 s per unit for a frame in it
+  // (a 6 s video, allowed).
+  EXPECT_DOUBLE_EQ(DefaultSlowmo(walk, 0.02, 3, 30), 2.0);
+  // The impulsive run: 1e-3 would need 40 s per unit, a 40 s video: kept at 4, impulses marked.
+  GaitProblem impulsive;
+  impulsive.speed = 1.5;
+  EXPECT_DOUBLE_EQ(DefaultSlowmo(impulsive, 1e-3, 3, 30), 4.0);
+}
+
+// The still at the size asked for, its overlay a similar, small share of the frame at every size
+// (MuJoCo's fonts at a fixed pixel size covered half of a 320x240 frame).
+TEST_F(RenderTest, StillHonoursItsSizeAndScalesItsOverlay) {
+  std::vector<double> shares;
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{320, 240}, {640, 480}}) {
+    StillOptions o;
+    o.width = w;
+    o.height = h;
+    const std::string with = ::testing::TempDir() + "still_overlay.png",
+                      without = ::testing::TempDir() + "still.png";
+    RenderStill(*model_, problem_, *z_, {"walking", 0.5, 0.5, 0.019913, "C_inf (quadratic)"}, o, with);
+    o.overlay = false;
+    RenderStill(*model_, problem_, *z_, {"walking", 0.5, 0.5, 0.019913, "C_inf (quadratic)"}, o, without);
+    EXPECT_EQ(Capture("ffprobe -v error -show_entries stream=width,height -of csv=p=0 '" + with + "'"),
+              std::to_string(w) + "," + std::to_string(h) + "\n");
+    const double share = ShareDiffering(DecodeRgb(with), DecodeRgb(without));
+    EXPECT_GT(share, 0.005) << w << "x" << h << ": no overlay";
+    EXPECT_LT(share, 0.08) << w << "x" << h;
+    shares.push_back(share);
+  }
+  const auto [lo, hi] = std::minmax_element(shares.begin(), shares.end());
+  EXPECT_LT(*hi / *lo, 2.0) << "the overlay does not scale with the frame";
+}
+
+// The video's overlay (text and force inset) at 320x240 and 640x480: the same share of the frame.
+TEST_F(RenderTest, VideoOverlayScalesWithTheFrame) {
+  std::vector<double> shares;
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{320, 240}, {640, 480}}) {
+    VideoOptions o;
+    o.width = w;
+    o.height = h;
+    o.fps = 2;
+    o.slowmo = 1;
+    o.steps = 1;
+    const std::string with = ::testing::TempDir() + "video_overlay.mp4",
+                      without = ::testing::TempDir() + "video.mp4";
+    RenderVideo(*model_, problem_, *z_, {"walking", 0.5, 0.5, 0.019913, "C_inf (quadratic)"}, o, with);
+    o.overlay = false;
+    RenderVideo(*model_, problem_, *z_, {"walking", 0.5, 0.5, 0.019913, "C_inf (quadratic)"}, o, without);
+    const double share = ShareDiffering(DecodeRgb(with), DecodeRgb(without));
+    EXPECT_GT(share, 0.05) << w << "x" << h << ": no overlay";
+    EXPECT_LT(share, 0.3) << w << "x" << h;
+    shares.push_back(share);
+  }
+  EXPECT_NEAR(shares[0] / shares[1], 1.0, 0.35);
+}
+
+// The leg's width shows the force: in a walk's mid-stance (F ~ 0.75 mg) it is thinner than at the
+// touchdown impulse of the first frame (F_0 ~ 30 mg, drawn at the widest).
+TEST_F(RenderTest, LegIsThickerAtLargerForce) {
+  VideoOptions o;
+  o.width = 320;
+  o.height = 240;
+  o.fps = 4;
+  o.slowmo = 1;
+  o.steps = 1;
+  o.overlay = false;
+  o.follow = false;
+  const std::string path = ::testing::TempDir() + "render_force.mp4";
+  ASSERT_EQ(RenderVideo(*model_, problem_, *z_, {}, o, path), 5);
+  const std::string raw = DecodeRgb(path);
+  const int pixels = 320 * 240;
+  ASSERT_EQ(raw.size(), 5u * pixels * 3);
+  const auto leg = [&](int f) {
+    return LegPixels(reinterpret_cast<const unsigned char*>(raw.data()) + f * pixels * 3, pixels);
+  };
+  const double f0 = (*z_)[DecisionLayout::kForce0], f_mid = (*z_)[DecisionLayout::kForce0 + 4];
+  ASSERT_GT(f0, 2.0);     // an impulse at touchdown, above the width's scale (2 mg)
+  ASSERT_LT(f_mid, 1.0);  // the pendular mid-stance
+  // Widths kLegWidthMin + F/2 (kLegWidthMax - kLegWidthMin): 0.036 against ~0.018 at F ~ 0.7 mg.
+  EXPECT_GT(leg(0), 1.5 * leg(2));
 }
 
 TEST(FindOnPathTest, FindsShellAndNotNonsense) {
