@@ -39,22 +39,26 @@ struct Fixture {
   }
 };
 
-// Three steps (the default video) at 640x480, 30 fps; reports frames per second of wall time.
+// Three steps (the default video) at 640x480, 30 fps, on `threads` render threads (0: all cores);
+// reports frames per second of wall time, and frames per CPU second of the whole process and ffmpeg.
 void BM_RenderVideo640x480(benchmark::State& state) {
   static const Fixture f;
   VideoOptions o;
+  o.threads = static_cast<int>(state.range(0));
+  const CostAnswer answer =
+      AnswerCost(f.gait.trajectory.cost, f.gait.cost_extrapolated, f.gait.cost_extrapolated_quadratic);
+  const Caption caption{"walking", 0.5, 0.5, answer.value, answer.source};
   const std::string path = "/tmp/gaitopt_render_bench_" + std::to_string(::getpid()) + ".mp4";
   long frames = 0;
   const double cpu0 = CpuSeconds();
-  for (auto _ : state)
-    frames += RenderVideo(f.model, f.gait.problem, f.gait.z, {"walking", 0.5, 0.5, 0, "C"}, o, path);
+  for (auto _ : state) frames += RenderVideo(f.model, f.gait.problem, f.gait.z, caption, o, path);
   const double cpu = CpuSeconds() - cpu0;
   std::remove(path.c_str());
   state.counters["frames_per_second"] =
       benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
   state.counters["frames_per_cpu_second"] = frames / cpu;
 }
-BENCHMARK(BM_RenderVideo640x480)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
+BENCHMARK(BM_RenderVideo640x480)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
 
 }  // namespace
 }  // namespace gaitopt::render

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -15,6 +16,14 @@
 
 namespace gaitopt::render {
 namespace {
+
+// The words of `s`, split at spaces.
+std::vector<std::string> Words(const std::string& s) {
+  std::vector<std::string> words;
+  std::istringstream in(s);
+  for (std::string w; in >> w;) words.push_back(w);
+  return words;
+}
 
 // The temporary file being written, removed if the process is interrupted (SIGINT, SIGTERM), so
 // that a Ctrl-C leaves nothing behind. Fixed storage: the handler may only call unlink().
@@ -59,33 +68,31 @@ Encoder::Encoder(const std::string& path, int width, int height, int fps, bool p
   const std::string ffmpeg = FindOnPath("ffmpeg");
   if (ffmpeg.empty()) throw std::runtime_error("ffmpeg not found on PATH (Debian package ffmpeg)");
   tmp_ = path + ".tmp." + std::to_string(::getpid()) + (png ? ".png" : ".mp4");
-  // ffmpeg reads any argument that starts with '-' as an option, and a plain output name as a
-  // protocol or (image2) a pattern: "file:" names the file whatever it is called, and image2pipe
-  // writes one picture without patterns.
-  const std::vector<std::string> args = {ffmpeg,      "-hide_banner",
-                                         "-loglevel", "error",
-                                         "-nostdin",  "-y",
-                                         "-f",        "rawvideo",
-                                         "-pix_fmt",  "rgb24",
-                                         "-s",        std::to_string(width) + "x" + std::to_string(height),
-                                         "-r",        std::to_string(fps),
-                                         "-i",        "pipe:0",
-                                         "-vf",       "vflip"};
-  const std::vector<std::string> output_args =
-      png ? std::vector<std::string>{"-frames:v", "1", "-c:v", "png", "-f", "image2pipe"}
-          : std::vector<std::string>{"-c:v",      "libx264",    "-pix_fmt", "yuv420p",
-                                     "-movflags", "+faststart", "-f",       "mp4"};
-  const std::string output = "file:" + tmp_;
-  std::vector<char*> argv;
-  for (const std::vector<std::string>* list : {&args, &output_args}) {
-    for (const std::string& a : *list) argv.push_back(const_cast<char*>(a.c_str()));
+  // No shell: ffmpeg gets its argv. It reads any argument that starts with '-' as an option, and a
+  // plain output name as a protocol or (image2) a pattern: "file:" names the file whatever it is
+  // called, and image2pipe writes one picture without patterns. x264's veryfast preset takes half
+  // the encoder's CPU time of its default, with the same look on these flat-shaded frames.
+  std::vector<std::string> args =
+      Words("-hide_banner -loglevel error -nostdin -y -f rawvideo -pix_fmt rgb24");
+  args.insert(args.begin(), ffmpeg);  // a path, perhaps with spaces
+  for (const std::string& a : {std::string("-s"), std::to_string(width) + "x" + std::to_string(height),
+                               std::string("-r"), std::to_string(fps)}) {
+    args.push_back(a);
   }
-  argv.push_back(const_cast<char*>(output.c_str()));
+  for (const std::string& a :
+       Words(png ? "-i pipe:0 -vf vflip -frames:v 1 -c:v png -f image2pipe"
+                 : "-i pipe:0 -vf vflip -c:v libx264 -preset veryfast -pix_fmt yuv420p "
+                   "-movflags +faststart -f mp4")) {
+    args.push_back(a);
+  }
+  args.push_back("file:" + tmp_);
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   // A dying ffmpeg must surface as a failed write, not kill us with SIGPIPE.
   std::signal(SIGPIPE, SIG_IGN);
-  // No shell: ffmpeg is started with its argv, its stdin the read end of a pipe. Both ends are
-  // close-on-exec; dup2 makes the child's stdin inheritable.
+  // ffmpeg's stdin is the read end of a pipe. Both ends are close-on-exec; dup2 makes the child's
+  // stdin inheritable.
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("cannot make a pipe to ffmpeg");
   posix_spawn_file_actions_t actions;
