@@ -236,8 +236,12 @@ def report(work):
             g = json.load(f)
         with open(os.path.join(work, name + ".replay.json")) as f:
             replay = json.load(f)
-        cost = float(r[column("C at N")])
+        cost = float(r[column("C at")].split()[0])
         near(cost, g["cost"], 5e-7, f"{name}: C in the report against the gait file")
+        # One grid: the answer is C of the finest grid, and the report shows the gait file's.
+        answer = r[column("the answer")]
+        check(answer.endswith("(C (finest grid))"), f"{name}: answer column '{answer}'")
+        near(float(answer.split()[0]), g["answer"]["cost"], 5e-7, f"{name}: the answer against the gait file")
         label, optimum = ref.optimal(v, d)
         m = re.match(r"([0-9.]+) \((\w+)\)", r[column("analytic optimum")])
         check(m is not None, f"{name}: analytic optimum column '{r[column('analytic optimum')]}'")
