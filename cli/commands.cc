@@ -306,10 +306,11 @@ int RunRender(const RenderArgs& args) {
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
-  char line[160];
-  std::snprintf(line, sizeof line, "%d frames, %dx%d at %d fps, slow motion %g s per time unit (%.2f s)",
-                frames, args.width, args.height, args.fps, slowmo,
-                (frames - 1) / static_cast<double>(args.fps));
+  char line[240];
+  std::snprintf(line, sizeof line,
+                "%d frames, %dx%d at %d fps, slow motion %g s per time unit (%.2f s); overlay %s %.6f", frames,
+                args.width, args.height, args.fps, slowmo, (frames - 1) / static_cast<double>(args.fps),
+                caption.cost_source.c_str(), caption.cost);
   std::cout << args.output << ": " << line << (args.still.empty() ? "" : ", still " + args.still) << "\n";
   return kExitOk;
 }

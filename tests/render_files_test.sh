@@ -29,6 +29,16 @@ name='x $(touch pwned); y.mp4'
 [ ! -e pwned ] || fail "the output name ran as shell code"
 "$gaitopt" render "$walk" -o -report.mp4 --steps 1 --fps 2 --width 64 --height 48 >/dev/null 2>&1
 [ "$(probe stream=width,height -report.mp4)" = "64,48" ] || fail "-report.mp4 is not a 64x48 video"
+# The overlay's cost is "the answer": C_inf (quadratic) of a three-grid gait, C of a one-grid gait,
+# as the gait file stores them.
+"$gaitopt" optimize --speed 0.5 --step 0.5 --knots 4,8,16 --starts 1 -q -o grids.json
+for gait in grids.json "$walk"; do
+  out=$("$gaitopt" render "$gait" -o g.mp4 --steps 1 --fps 1 --width 64 --height 48 2>/dev/null)
+  expected=$(python3 -c "import json, sys; g = json.load(open(sys.argv[1])); q = g.get('cost_extrapolated_quadratic')
+print('C_inf (quadratic) %.6f' % q if q is not None else 'C (finest grid) %.6f' % g['cost'])" "$gait")
+  case "$out" in *"overlay $expected"*) ;; *) fail "overlay of $gait: expected '$expected' in: $out" ;; esac
+done
+rm -f grids.json g.mp4
 left=$(ls -A | grep -c tmp || true)
 [ "$left" = 0 ] || fail "temporary files left behind: $(ls -A)"
 echo "render files: impulsive $frames frames, $duration s; still 320x240; odd names are files"
