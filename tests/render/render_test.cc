@@ -180,10 +180,13 @@ TEST(ImpulsiveRunVideoTest, DefaultSlowMotionShowsEveryStanceInAVideoOfFourSecon
   VideoOptions o;
   o.width = 160;
   o.height = 120;
+  // 25 frames/s: touchdowns at k/3 time units fall between frames (100/3 frames per step), so a
+  // stance is on screen only where the renderer puts it there.
+  o.fps = 25;
   const std::string path = ::testing::TempDir() + "render_impulsive.mp4";
   const int frames = RenderVideo(model, r.problem, r.z, {"impulsive_running", 1.5, 0.5, 0.03, "C"}, o, path);
-  // 3 steps of D/V = 1/3 at 4 video seconds per time unit and 30 frames/s: 120 intervals.
-  EXPECT_EQ(frames, 121);
+  // 3 steps of D/V = 1/3 at 4 video seconds per time unit and 25 frames/s: 100 intervals.
+  EXPECT_EQ(frames, 101);
   const double seconds =
       std::stod(Capture("ffprobe -v error -show_entries format=duration -of csv=p=0 '" + path + "'"));
   EXPECT_GE(seconds, kMinVideoSeconds - 1e-9);
