@@ -145,6 +145,7 @@ TEST_F(RenderTest, FailuresLeaveNoFileBehind) {
   VideoOptions odd;
   odd.width = 161;
   const std::string path = ::testing::TempDir() + "render_odd.mp4";
+  std::filesystem::remove(path);  // from an earlier run
   EXPECT_THROW(RenderVideo(*model_, problem_, *z_, {}, odd, path), std::runtime_error);
   VideoOptions huge;
   huge.width = 4000;
