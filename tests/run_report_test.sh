@@ -17,4 +17,8 @@ done
 for stage in 1 2 3 4 5 6; do
   grep -q "\[stage $stage/6" "$work.log" || { echo "FAIL: no progress line for stage $stage"; exit 1; }
 done
+# The walk's row: C at N = 6 (0.024231, as the multiple-shooting transcription finds it too, see
+# cli.small_solve), which is also the answer with one grid, against the collisional walk 0.019913.
+row="| walking (0.5, 0.5) | walking | converged | 0.024231 (N = 6) | 0.024231 (C (finest grid)) | 0.019913 (walking) | +2.2e-01 |"
+grep -Fq "$row" "$work/report.md" || { echo "FAIL: no walking row '$row' in report.md"; grep walking "$work/report.md"; exit 1; }
 echo "run: $count linked files present"
