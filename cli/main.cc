@@ -80,7 +80,9 @@ int main(int argc, char** argv) {
   simulate->add_option("gait", sim.gait_file, "Gait file written by 'gaitopt optimize -o'")->required();
   simulate->add_option("--steps", sim.steps, "Gait steps replayed open loop")->capture_default_str();
   simulate
-      ->add_option("--timestep", sim.timestep, "Largest RK4 step (each grid interval gets a whole number)")
+      ->add_option(
+          "--timestep", sim.timestep,
+          "Largest RK4 step (each grid interval gets a whole number, more where its force changes fast)")
       ->capture_default_str();
   simulate->add_option("--model", sim.model, "MJCF model (default: the shipped models/point_mass_leg.xml)");
   simulate->add_option("-o,--output", sim.output, "Write the replay report (JSON) here");

@@ -195,3 +195,7 @@ gaitopt_cli_test(speed_absurdly_large 2 "--speed = 1e\\+308 with step = 0.5 give
 add_test(NAME cli.optimize_answer_warnings_failure_jobs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimize_cli_test.sh $<TARGET_FILE:gaitopt> ${GAITOPT_PYTHON}
                  ${CMAKE_CURRENT_BINARY_DIR}/optimize_cli)
+
+# The README's synopsis and every subcommand's --help: the same flags, the same defaults.
+add_test(NAME readme.synopsis COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/readme_synopsis_test.py
+                                      $<TARGET_FILE:gaitopt> ${PROJECT_SOURCE_DIR}/README.md)
