@@ -73,8 +73,8 @@ def build_profiles(gaits, grids="ends", power=False, size=None):
             longest = max(g["stance_time"] for g in shown)
             parts = [((0.0, 1.25 * longest), r"time $\tau = t/\sqrt{l_{max}/g}$: the stance"),
                      ((0.0, period), r"time $\tau$: the whole step")]
-        axes = [[fig.add_subplot(spec[r, column + p], label=f"gait {index}, row {r}, part {p}") for p in range(len(parts))]
-                for r in range(rows)]
+        axes = [[fig.add_subplot(spec[r, column + p], label=f"gait {index}, row {r}, part {p}")
+                 for p in range(len(parts))] for r in range(rows)]
         column += len(parts)
         # The finest grid solid, the coarser ones dashed, dash-dotted, dotted, finest first.
         styles = [COARSE_STYLES[i % len(COARSE_STYLES)] for i in range(len(shown) - 1)][::-1] + ["-"]

@@ -104,7 +104,8 @@ def check_time_axes(name, fig, gait, index=0):
     time_axes = [ax for ax in fig.axes if ax.get_label().startswith(f"gait {index},") and "time" in ax.get_xlabel()]
     expect(time_axes, f"{name}: no axis labelled with time")
     reach = max(ax.get_xlim()[1] for ax in time_axes)
-    expect(reach >= period * (1 - 1e-9), f"{name}: the time axes end at {reach:g}, before the step's end D/V = {period:g}")
+    expect(reach >= period * (1 - 1e-9),
+           f"{name}: the time axes end at {reach:g}, before the step's end D/V = {period:g}")
     zoom = max(stance / (ax.get_xlim()[1] - ax.get_xlim()[0]) for ax in time_axes)
     expect(zoom >= 0.5, f"{name}: the stance {stance:g} fills at most {zoom:.3g} of a time axis' width")
     print(f"checked: {name}: time axes reach {reach:g} (D/V = {period:g}); the stance fills {zoom:.2f} of one")
