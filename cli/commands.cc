@@ -16,6 +16,7 @@
 #include "build_info.h"
 #include "cli/provenance.h"
 #include "cli/resources.h"
+#include "cli/subprocess.h"
 #include "optimizer/gait_file.h"
 #include "optimizer/optimizer.h"
 #include "render/render.h"
@@ -567,10 +568,10 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
 
   stage(4, "the Fig. 2 force and length profiles");
   const auto path = [&](const std::string& name) { return (fs::path(args.out_dir) / name).string(); };
-  const std::string fig2 = std::string(GAITOPT_PYTHON) + " '" + DataPath("scripts/fig2_profiles.py") + "' '" +
-                           path("fig2_profiles.png") + "' '" + path("walking.json") + "' '" +
-                           path("impulsive_running.json") + "' '" + path("pendular_running.json") + "'";
-  if (std::system(fig2.c_str()) != 0) throw std::runtime_error("the Fig. 2 script failed: " + fig2);
+  const std::string fig2 = DataPath("scripts/fig2_profiles.py");
+  if (RunProgram({GAITOPT_PYTHON, fig2, "--", path("fig2_profiles.png"), path("walking.json"),
+                  path("impulsive_running.json"), path("pendular_running.json")}) != 0)
+    throw std::runtime_error("the Fig. 2 script " + fig2 + " failed");
 
   stage(5, args.map ? "the coarse gait map, Fig. 3 and Fig. 4" : "the map is skipped (--no-map)");
   nlohmann::json map_summary;

@@ -15,6 +15,7 @@
 #include "cli/provenance.h"
 #include "cli/ranges.h"
 #include "cli/resources.h"
+#include "cli/subprocess.h"
 #include "optimizer/gait_file.h"
 #include "optimizer/map_summary.h"
 #include "optimizer/optimizer.h"
@@ -313,11 +314,9 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
               args.out_dir.c_str());
 
   if (args.figures) {
-    const std::string command =
-        std::string(GAITOPT_PYTHON) + " '" + FiguresScript() + "' '" + args.out_dir + "'";
-    if (std::system(command.c_str()) != 0) {
-      std::cerr << "gaitopt: error: the figures script failed (" << command
-                << "); needs python3-matplotlib\n";
+    if (RunProgram({GAITOPT_PYTHON, FiguresScript(), "--", args.out_dir}) != 0) {
+      std::cerr << "gaitopt: error: the figures script " << FiguresScript()
+                << " failed; it needs python3-matplotlib\n";
       return kExitInternal;
     }
     std::printf("     wrote %s/{fig3_map.png, fig4_costs.png}\n", args.out_dir.c_str());

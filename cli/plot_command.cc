@@ -1,8 +1,7 @@
 // gaitopt plot: one gait's leg force, leg length and leg power over one step, on every grid of its
 // file. The drawing is scripts/fig2_profiles.py (matplotlib); this file checks the input, runs the
 // script without a shell and moves its image into place.
-#include <spawn.h>
-#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
@@ -13,9 +12,8 @@
 
 #include "cli/commands.h"
 #include "cli/resources.h"
+#include "cli/subprocess.h"
 #include "optimizer/gait_file.h"
-
-extern char** environ;
 
 namespace gaitopt::cli {
 namespace {
@@ -54,24 +52,6 @@ void CheckGridSolutions(const std::string& path, const nlohmann::json& grids) {
       }
     }
   }
-}
-
-// Runs argv[0] with `argv` (no shell, so no name is read as shell syntax) and waits; returns its
-// exit status (128 + signal if killed).
-int RunProgram(const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  const int error = ::posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ);
-  if (error != 0)
-    throw UsageError(argv[0] + ": cannot start (" + std::strerror(error) +
-                     "); the plot needs python3-matplotlib");
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 }  // namespace

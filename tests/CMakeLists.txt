@@ -199,3 +199,8 @@ add_test(NAME cli.optimize_answer_warnings_failure_jobs
 # The README's synopsis and every subcommand's --help: the same flags, the same defaults.
 add_test(NAME readme.synopsis COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/readme_synopsis_test.py
                                       $<TARGET_FILE:gaitopt> ${PROJECT_SOURCE_DIR}/README.md)
+# The figure scripts run without a shell: an output directory with a quote that starts with '-' works.
+set(GAITOPT_EXPECT_FILE "-it's/fig3_map.png")
+gaitopt_cli_test(map_figures_odd_directory 0 "wrote -it's/.fig3_map.png, fig4_costs.png"
+                 map --speeds 0.5,1.5 --step-lengths 0.5 --curve-steps 0.5 --knots 6 --starts 1 --refine 0 --out "-it's")
+set(GAITOPT_EXPECT_FILE "")
