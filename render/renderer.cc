@@ -1,6 +1,6 @@
 // Side-view pictures of a replayed gait with MuJoCo's renderer (sample/record.cc's sequence:
 // current GL context, mjr_makeContext, mjr_setBuffer(mjFB_OFFSCREEN), then per frame
-// mjv_updateScene, mjr_render, mjr_readPixels). Video frames are rendered on several threads, each
+// mjv_updateScene, mjr_render, mjr_readPixels). Video frames can be rendered on several threads, each
 // with its own OSMesa context, mjData, mjvScene and mjrContext (MuJoCo's per-thread objects), and
 // handed to ffmpeg in order.
 #include <mujoco/mujoco.h>

@@ -280,6 +280,26 @@ TEST_F(RenderTest, VideoOverlayScalesWithTheFrame) {
   EXPECT_NEAR(shares[0] / shares[1], 1.0, 0.35);
 }
 
+// Frames on three threads, each with its own GL context and MuJoCo state, reassembled in order:
+// the same video as on one thread (x264 is deterministic for the same frames).
+TEST_F(RenderTest, ThreadsGiveTheSameFramesInTheSameOrder) {
+  VideoOptions o;
+  o.width = 160;
+  o.height = 120;
+  o.fps = 6;
+  o.slowmo = 1;
+  o.steps = 1;
+  const std::string one = ::testing::TempDir() + "render_one.mp4",
+                    three = ::testing::TempDir() + "render_three.mp4";
+  o.threads = 1;
+  ASSERT_EQ(RenderVideo(*model_, problem_, *z_, {"walking", 0.5, 0.5, 0.02, "C"}, o, one), 7);
+  o.threads = 3;
+  ASSERT_EQ(RenderVideo(*model_, problem_, *z_, {"walking", 0.5, 0.5, 0.02, "C"}, o, three), 7);
+  const std::string a = DecodeRgb(one), b = DecodeRgb(three);
+  ASSERT_EQ(a.size(), 7u * 160 * 120 * 3);
+  EXPECT_TRUE(a == b) << "share of differing pixels " << ShareDiffering(a, b);
+}
+
 // The leg's width shows the force: in a walk's mid-stance (F ~ 0.75 mg) it is thinner than at the
 // touchdown impulse of the first frame (F_0 ~ 30 mg, drawn at the widest).
 TEST_F(RenderTest, LegIsThickerAtLargerForce) {
