@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sim/sim.h"
 
@@ -15,6 +17,19 @@ using L = DecisionLayout;
 
 // MuJoCo RK4 with knots on step boundaries against Dormand-Prince at 1e-12.
 constexpr double kAgreement = 1e-10;
+
+// The optimised gait at (V, D) on the grids `intervals` (end refinement m), from two starts: few,
+// since the replay checks the gait it is given, not the optimiser.
+OptimizeResult SolveGait(double speed, double step, std::vector<int> intervals, int end_refinement = 0) {
+  GaitProblem p;
+  p.speed = speed;
+  p.step_length = step;
+  p.end_refinement = end_refinement;
+  SolveOptions o;
+  o.intervals = std::move(intervals);
+  o.starts = 2;
+  return Optimize(p, o);
+}
 
 class ReplayTest : public ::testing::Test {
  protected:
@@ -86,13 +101,7 @@ struct Canonical {
 class OptimisedReplayTest : public ReplayTest, public ::testing::WithParamInterface<Canonical> {};
 
 TEST_P(OptimisedReplayTest, IsPeriodicWithTheSameCostAndDetectsAPerturbedForce) {
-  GaitProblem p;
-  p.speed = GetParam().speed;
-  p.step_length = GetParam().step;
-  SolveOptions o;
-  o.intervals = {8, 16};
-  o.starts = 2;
-  const OptimizeResult opt = Optimize(p, o);
+  const OptimizeResult opt = SolveGait(GetParam().speed, GetParam().step, {8, 16});
   ASSERT_EQ(opt.status, SolveStatus::kConverged);
   ASSERT_EQ(opt.features.label, GetParam().label);
 
@@ -176,14 +185,7 @@ class SpreadReplayTest : public ReplayTest, public ::testing::WithParamInterface
 // README's quoted values to 2e-3.
 TEST_P(SpreadReplayTest, MeetsBothAgreementsAndItsMonodromyMatchesTheOptimizers) {
   const Spread& g = GetParam();
-  GaitProblem p;
-  p.speed = g.speed;
-  p.step_length = g.step;
-  p.end_refinement = g.end_refinement;
-  SolveOptions o;
-  o.intervals = g.intervals;
-  o.starts = 2;
-  const OptimizeResult opt = Optimize(p, o);
+  const OptimizeResult opt = SolveGait(g.speed, g.step, g.intervals, g.end_refinement);
   ASSERT_EQ(opt.status, SolveStatus::kConverged);
   ASSERT_EQ(opt.features.label, g.label);
   ASSERT_TRUE(opt.segment_starts.empty());
@@ -232,13 +234,7 @@ INSTANTIATE_TEST_SUITE_P(
 // An open-loop unstable walk (largest multiplier ~2.9): a long replay leaves the periodic orbit and
 // then the model, and says at which step; a short one says nothing.
 TEST_F(ReplayTest, LongReplayOfAnUnstableWalkWarnsAtTheStepWhereItDiverges) {
-  GaitProblem p;
-  p.speed = 0.4;
-  p.step_length = 0.7;
-  SolveOptions o;
-  o.intervals = {8, 16};
-  o.starts = 2;
-  const OptimizeResult opt = Optimize(p, o);
+  const OptimizeResult opt = SolveGait(0.4, 0.7, {8, 16});
   ASSERT_EQ(opt.status, SolveStatus::kConverged);
   ASSERT_EQ(opt.features.label, GaitLabel::kWalking);
 
@@ -280,14 +276,7 @@ TEST_F(ReplayTest, LongReplayOfAnUnstableWalkWarnsAtTheStepWhereItDiverges) {
 
 // A requested step too coarse for the tolerance says so (the walk's work error is 1.2e-6 at 0.03).
 TEST_F(ReplayTest, ACoarseTimestepThatMissesTheAgreementWarns) {
-  GaitProblem p;
-  p.speed = 0.5;
-  p.step_length = 0.5;
-  p.end_refinement = 2;
-  SolveOptions o;
-  o.intervals = {8, 16};
-  o.starts = 2;
-  const OptimizeResult opt = Optimize(p, o);
+  const OptimizeResult opt = SolveGait(0.5, 0.5, {8, 16}, 2);
   ASSERT_EQ(opt.status, SolveStatus::kConverged);
   ReplayOptions options;
   options.floquet = false;
