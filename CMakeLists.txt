@@ -35,7 +35,26 @@ add_custom_target(gaitopt_build_info
   VERBATIM
   COMMENT "Recording the git revision")
 
+# IPOPT (Debian coinor-libipopt-dev 3.11.9 with MUMPS) for the sparse multiple-shooting solver of
+# ipopt/ (issue 12). Optional: without it everything else builds and the IPOPT tests are not built.
+option(GAITOPT_IPOPT "Build the IPOPT solver of the sparse multiple-shooting transcription (ipopt/)" ON)
+set(GAITOPT_HAVE_IPOPT OFF)
+if(GAITOPT_IPOPT)
+  find_package(PkgConfig)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
+  endif()
+  if(IPOPT_FOUND)
+    set(GAITOPT_HAVE_IPOPT ON)
+  else()
+    message(WARNING "IPOPT (pkg-config 'ipopt', Debian coinor-libipopt-dev) not found: ipopt/ and its tests are not built")
+  endif()
+endif()
+
 add_subdirectory(optimizer)
+if(GAITOPT_HAVE_IPOPT)
+  add_subdirectory(ipopt)
+endif()
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(cli)

@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev libboost-dev libmujoco-dev libosmesa6-dev ffmpeg
   libcli11-dev nlohmann-json3-dev python3 python3-matplotlib
   libgtest-dev libgmock-dev libbenchmark-dev
+  coinor-libipopt-dev
 )
 missing=()
 for p in "${packages[@]}"; do

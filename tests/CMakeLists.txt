@@ -204,3 +204,12 @@ set(GAITOPT_EXPECT_FILE "-it's/fig3_map.png")
 gaitopt_cli_test(map_figures_odd_directory 0 "wrote -it's/.fig3_map.png, fig4_costs.png"
                  map --speeds 0.5,1.5 --step-lengths 0.5 --curve-steps 0.5 --knots 6 --starts 1 --refine 0 --out "-it's")
 set(GAITOPT_EXPECT_FILE "")
+
+# IPOPT on the sparse multiple-shooting transcription (issue 12), only where IPOPT was found.
+if(GAITOPT_HAVE_IPOPT)
+  foreach(name multiple_shooting_test ipopt_solver_test)
+    add_executable(ipopt_${name} ipopt/${name}.cc)
+    target_link_libraries(ipopt_${name} PRIVATE gaitopt_ipopt optimizer GTest::gtest_main gaitopt_warnings)
+    gtest_discover_tests(ipopt_${name} DISCOVERY_TIMEOUT 30)
+  endforeach()
+endif()

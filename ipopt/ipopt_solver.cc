@@ -1,0 +1,181 @@
+// The TNLP adapter: a SparseNlp (no physics) handed to IPOPT's C++ interface (no IPOPT in the
+// transcription).
+#include "ipopt/ipopt_solver.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <chrono>
+#include <exception>
+
+#include "ipopt/multiple_shooting.h"
+
+namespace gaitopt {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+class SparseNlpAdapter : public Ipopt::TNLP {
+ public:
+  SparseNlpAdapter(SparseNlp& nlp, const Eigen::VectorXd& start)
+      : nlp_(nlp), start_(start), solution_(start) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = nlp_.num_variables();
+    m = nlp_.num_constraints();
+    nnz_jac_g = static_cast<Index>(nlp_.jacobian_rows().size());
+    nnz_h_lag = static_cast<Index>(nlp_.hessian_rows().size());
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+    Eigen::VectorXd zl, zu, gl, gu;
+    nlp_.Bounds(zl, zu, gl, gu);
+    // IPOPT reads +-1e19 and beyond as no bound.
+    for (Index i = 0; i < n; ++i) {
+      x_l[i] = zl[i];
+      x_u[i] = zu[i];
+    }
+    for (Index i = 0; i < m; ++i) {
+      g_l[i] = std::isinf(gl[i]) ? -2e19 : gl[i];
+      g_u[i] = std::isinf(gu[i]) ? 2e19 : gu[i];
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
+                          bool init_lambda, Number*) override {
+    if (init_z || init_lambda || !init_x) return false;
+    for (Index i = 0; i < n; ++i) x[i] = start_[i];
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& obj_value) override {
+    obj_value = nlp_.Cost(Eigen::Map<const Eigen::VectorXd>(x, n));
+    return std::isfinite(obj_value);
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad_f) override {
+    Eigen::Map<Eigen::VectorXd> g(grad_f, n);
+    nlp_.CostGradient(Eigen::Map<const Eigen::VectorXd>(x, n), g);
+    return g.allFinite();
+  }
+
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    Eigen::Map<Eigen::VectorXd> values(g, m);
+    nlp_.Constraints(Eigen::Map<const Eigen::VectorXd>(x, n), values);
+    return values.allFinite();
+  }
+
+  bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele_jac, Index* i_row, Index* j_col,
+                  Number* values) override {
+    if (values == nullptr) {
+      for (Index e = 0; e < nele_jac; ++e) {
+        i_row[e] = nlp_.jacobian_rows()[e];
+        j_col[e] = nlp_.jacobian_cols()[e];
+      }
+      return true;
+    }
+    nlp_.JacobianValues(Eigen::Map<const Eigen::VectorXd>(x, n), values);
+    return Eigen::Map<const Eigen::VectorXd>(values, nele_jac).allFinite();
+  }
+
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda, bool,
+              Index nele_hess, Index* i_row, Index* j_col, Number* values) override {
+    if (values == nullptr) {
+      for (Index e = 0; e < nele_hess; ++e) {
+        i_row[e] = nlp_.hessian_rows()[e];
+        j_col[e] = nlp_.hessian_cols()[e];
+      }
+      return true;
+    }
+    nlp_.HessianValues(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor,
+                       Eigen::Map<const Eigen::VectorXd>(lambda, m), values);
+    return Eigen::Map<const Eigen::VectorXd>(values, nele_hess).allFinite();
+  }
+
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*,
+                         Index, const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    solver_return_ = status;
+    solution_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    objective_ = obj_value;
+  }
+
+  const Eigen::VectorXd& solution() const { return solution_; }
+  double objective() const { return objective_; }
+
+ private:
+  SparseNlp& nlp_;
+  Eigen::VectorXd start_, solution_;
+  Ipopt::SolverReturn solver_return_ = Ipopt::INTERNAL_ERROR;
+  double objective_ = 0;
+};
+
+const char* ReturnStatusName(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    default: return "IPOPT internal error";
+  }
+}
+
+}  // namespace
+
+IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, const IpoptOptions& options) {
+  const auto begin = std::chrono::steady_clock::now();
+  IpoptRecord record;
+  MultipleShooting nlp(problem);
+  const Eigen::VectorXd w0 = ToMultipleShooting(problem, start.z, start.knot_states);
+  Ipopt::SmartPtr<SparseNlpAdapter> adapter = new SparseNlpAdapter(nlp, w0);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", options.print_level);
+  app->Options()->SetStringValue("sb", "yes");  // no banner
+  app->Options()->SetNumericValue("obj_scaling_factor", options.obj_scaling_factor);
+  app->Options()->SetStringValue("mu_strategy", "monotone");
+  app->Options()->SetNumericValue("mu_init", options.mu_init);
+  // Unrelaxed bounds: relaxed, the leg reaches 1 + 5e-9 and C drops by ~1e-7 relative.
+  app->Options()->SetNumericValue("bound_relax_factor", 0.0);
+  app->Options()->SetNumericValue("tol", options.tol);
+  app->Options()->SetNumericValue("constr_viol_tol", options.constr_viol_tol);
+  app->Options()->SetIntegerValue("max_iter", options.max_iter);
+  Ipopt::ApplicationReturnStatus status = app->Initialize();
+  if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(adapter);
+  record.ipopt_status = ReturnStatusName(status);
+  if (Ipopt::IsValid(app->Statistics())) record.iterations = app->Statistics()->IterationCount();
+
+  const Eigen::VectorXd& w = adapter->solution();
+  record.smoothed_cost = nlp.Cost(w);
+  record.z = ToPaperDecision(problem, w);
+  record.knot_states = KnotStates(problem, w);
+  // Our own recheck: the paper's transcription and exact integration of z alone.
+  Transcription paper(problem);
+  record.max_violation = paper.MaxViolation(record.z);
+  record.cost = EvaluateGait(problem, record.z).cost;
+  const bool solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  if (record.max_violation > options.feasibility_tol) {
+    record.status = SolveStatus::kInfeasible;
+  } else {
+    record.status = solved ? SolveStatus::kConverged : SolveStatus::kFailed;
+  }
+  record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return record;
+}
+
+}  // namespace gaitopt

@@ -1,0 +1,50 @@
+// IPOPT (interior point, sparse MUMPS factorisation) on the sparse multiple-shooting transcription
+// of the paper's problem (issue 12), beside the paper's SLSQP path of optimizer/.
+#ifndef GAITOPT_IPOPT_IPOPT_SOLVER_H_
+#define GAITOPT_IPOPT_IPOPT_SOLVER_H_
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "optimizer/optimizer.h"
+
+namespace gaitopt {
+
+// IPOPT's settings; the defaults are those that made the solves converge in the prototype
+// (docs: measured-facts, "IPOPT on a multiple-shooting form").
+struct IpoptOptions {
+  // C ~ 0.02 against ~2N barrier terms: unscaled, the solves detour through impulsive running.
+  double obj_scaling_factor = 1000.0;
+  // A small fixed initial barrier with the monotone (Fiacco-McCormick) strategy.
+  double mu_init = 1e-5;
+  double tol = 1e-10;              // IPOPT's scaled NLP error
+  double constr_viol_tol = 1e-11;  // unscaled constraint violation
+  int max_iter = 500;
+  int print_level = 0;
+  // Our own recheck: the single shot of the returned z must meet this (as SolveOptions).
+  double feasibility_tol = 1e-7;
+};
+
+// One IPOPT solve, judged as the paper's transcription judges an SLSQP result.
+struct IpoptRecord {
+  SolveStatus status = SolveStatus::kFailed;
+  std::string ipopt_status;  // IPOPT's ApplicationReturnStatus / SolverReturn, or the exception text
+  int iterations = 0;
+  double smoothed_cost = 0;  // the objective IPOPT minimised (unscaled)
+  double cost = 0;           // exact C of EvaluateGait at z
+  double max_violation = 0;  // Transcription::MaxViolation of z, the paper's single shot
+  double seconds = 0;
+  Eigen::VectorXd z;                   // the paper's decision vector (DecisionLayout)
+  std::vector<MassState> knot_states;  // IPOPT's knot states u_0..u_N
+};
+
+// Solves `problem` by IPOPT from `start` (its knot states, or the single shot of its z, give the
+// initial knot states). Converged only where IPOPT reports success and z's single shot meets
+// options.feasibility_tol.
+IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start,
+                           const IpoptOptions& options = {});
+
+}  // namespace gaitopt
+
+#endif  // GAITOPT_IPOPT_IPOPT_SOLVER_H_

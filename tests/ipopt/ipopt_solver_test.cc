@@ -1,0 +1,94 @@
+// IPOPT on the sparse multiple-shooting form against the paper's SLSQP path (issue 12), at the
+// canonical walk (V, D) = (0.5, 0.5), on the even and the end-refined (m = 2) grid.
+#include "ipopt/ipopt_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <tuple>
+
+#include "ipopt/multiple_shooting.h"
+
+namespace gaitopt {
+namespace {
+
+GaitProblem Walk(int intervals, int end_refinement) {
+  GaitProblem p;
+  p.speed = 0.5;
+  p.step_length = 0.5;
+  p.intervals = intervals;
+  p.end_refinement = end_refinement;
+  return p;
+}
+
+// SLSQP's best solve per grid, N = 8, 16, 32 (Optimize's defaults: 4 starts per grid).
+const OptimizeResult& Slsqp(int end_refinement) {
+  static std::map<int, OptimizeResult> results;
+  if (!results.count(end_refinement)) {
+    SolveOptions o;
+    o.intervals = {8, 16, 32};
+    results.emplace(end_refinement, Optimize(Walk(32, end_refinement), o));
+  }
+  return results.at(end_refinement);
+}
+
+// Parameters: (end refinement m, grid index into N = 8, 16, 32).
+class IpoptAgreementTest : public ::testing::TestWithParam<std::tuple<int, int>> {
+ protected:
+  const SolveRecord& SlsqpBest() const {
+    const OptimizeResult& r = Slsqp(std::get<0>(GetParam()));
+    const int index = r.best_per_grid.at(std::get<1>(GetParam()));
+    EXPECT_GE(index, 0);
+    return r.solves.at(index);
+  }
+  GaitProblem Problem() const { return Walk(SlsqpBest().intervals, std::get<0>(GetParam())); }
+};
+
+TEST_P(IpoptAgreementTest, SlsqpOptimumHasTheSameCostAndClosesContinuity) {
+  const SolveRecord& slsqp = SlsqpBest();
+  const GaitProblem p = Problem();
+  ASSERT_EQ(slsqp.status, SolveStatus::kConverged);
+  MultipleShooting sparse(p);
+  const Eigen::VectorXd w = ToMultipleShooting(p, slsqp.z);
+  Transcription paper(p);
+  // The knot states come from EvaluateGait's exact integration, the cost from the sensitivity
+  // integration: both at 1e-12 per interval.
+  EXPECT_NEAR(sparse.Cost(w), paper.Evaluate(slsqp.z).cost, 1e-11);
+  EXPECT_NEAR(sparse.Cost(w), slsqp.smoothed_cost, 1e-11);
+  Eigen::VectorXd g(sparse.num_constraints());
+  sparse.Constraints(w, g);
+  EXPECT_LT(g.head(4 * p.intervals).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT(g.segment<4>(4 * p.intervals).cwiseAbs().maxCoeff(), 1e-7);  // SLSQP's own periodicity
+}
+
+// IPOPT's optimum matches SLSQP's in the smoothed objective both minimise to 1e-10 relative (the
+// issue asks 1e-8; measured <= 4e-12 at N <= 32), from SLSQP's optimum and cold from the walking
+// start; our own recheck of the single shot holds it feasible to 1e-9. The exact cost (integral
+// of [F l']^+, not minimised by either) of two points this close on a flat optimum differs more:
+// measured <= 3.4e-8 relative, 1e-7 here.
+TEST_P(IpoptAgreementTest, ReachesSlsqpsCost) {
+  const SolveRecord& slsqp = SlsqpBest();
+  const GaitProblem p = Problem();
+  StartPoint warm;
+  warm.z = slsqp.z;
+  for (const StartPoint& start : {warm, WalkingStart(p)}) {
+    const IpoptRecord r = SolveWithIpopt(p, start);
+    EXPECT_EQ(r.status, SolveStatus::kConverged) << r.ipopt_status << ", N = " << p.intervals;
+    EXPECT_NEAR(r.smoothed_cost, slsqp.smoothed_cost, 1e-10 * slsqp.smoothed_cost)
+        << "N = " << p.intervals << ", m = " << p.end_refinement << ", " << r.iterations << " iterations";
+    EXPECT_NEAR(r.cost, slsqp.cost, 1e-7 * slsqp.cost) << "N = " << p.intervals;
+    EXPECT_LT(r.max_violation, 1e-9) << "N = " << p.intervals;
+    Transcription paper(p);
+    EXPECT_NEAR(paper.Evaluate(r.z).cost, r.smoothed_cost, 1e-9 * r.smoothed_cost);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Grids, IpoptAgreementTest,
+                         ::testing::Combine(::testing::Values(0, 2), ::testing::Values(0, 1, 2)),
+                         [](const auto& info) {
+                           return "m" + std::to_string(std::get<0>(info.param)) + "_N" +
+                                  std::to_string(8 << std::get<1>(info.param));
+                         });
+
+}  // namespace
+}  // namespace gaitopt

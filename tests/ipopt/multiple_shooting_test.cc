@@ -1,0 +1,140 @@
+// The sparse multiple-shooting transcription: exact sparse derivatives against central
+// differences, and the paper's transcription's cost at a common point.
+#include "ipopt/multiple_shooting.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace gaitopt {
+namespace {
+
+// As tests/optimizer/gradient_test.cc: central differences with step 1e-6 of functions integrated
+// to 1e-12 agree with exact derivatives to ~1e-7 relative; 2e-7 on the end-refined grid, whose
+// short end intervals make the smoothed work's third derivative large.
+constexpr double kRelativeTolerance = 1e-6;
+
+GaitProblem Problem(int intervals, int end_refinement) {
+  GaitProblem p;
+  p.speed = 0.5;
+  p.step_length = 0.6;
+  p.intervals = intervals;
+  p.end_refinement = end_refinement;
+  return p;
+}
+
+// The walking start with every knot state moved off the single shot, so that continuity is not 0.
+Eigen::VectorXd PerturbedStart(const GaitProblem& p, unsigned seed) {
+  Eigen::VectorXd w = ToMultipleShooting(p, WalkingStart(p).z);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> noise(-0.02, 0.02);
+  for (int k = 0; k <= p.intervals; ++k) {
+    for (int i = 0; i < 4; ++i) w[ShootingLayout::state(k) + i] += noise(rng);
+    w[ShootingLayout::force(k)] += 5 * noise(rng);
+  }
+  return w;
+}
+
+// The dense Jacobian of (cost, constraints) from the sparse triplets.
+Eigen::MatrixXd SparseJacobian(MultipleShooting& t, const Eigen::VectorXd& w) {
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(1 + t.num_constraints(), t.num_variables());
+  Eigen::VectorXd gradient(t.num_variables());
+  t.CostGradient(w, gradient);
+  j.row(0) = gradient.transpose();
+  std::vector<double> values(t.jacobian_rows().size());
+  t.JacobianValues(w, values.data());
+  for (size_t e = 0; e < values.size(); ++e) j(1 + t.jacobian_rows()[e], t.jacobian_cols()[e]) += values[e];
+  return j;
+}
+
+Eigen::VectorXd Values(MultipleShooting& t, const Eigen::VectorXd& w) {
+  Eigen::VectorXd out(1 + t.num_constraints());
+  out[0] = t.Cost(w);
+  Eigen::VectorXd g(t.num_constraints());
+  t.Constraints(w, g);
+  out.tail(t.num_constraints()) = g;
+  return out;
+}
+
+class SparseDerivativeTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(SparseDerivativeTest, JacobianMatchesCentralDifferences) {
+  const GaitProblem p = Problem(8, GetParam());
+  const double step = GetParam() == 0 ? 1e-6 : 2e-7;
+  MultipleShooting t(p);
+  const Eigen::VectorXd w = PerturbedStart(p, 11);
+  const Eigen::MatrixXd exact = SparseJacobian(t, w);
+  Eigen::MatrixXd fd(exact.rows(), exact.cols());
+  for (int j = 0; j < w.size(); ++j) {
+    Eigen::VectorXd plus = w, minus = w;
+    plus[j] += step;
+    minus[j] -= step;
+    fd.col(j) = (Values(t, plus) - Values(t, minus)) / (2 * step);
+  }
+  for (int i = 0; i < exact.rows(); ++i) {
+    const double scale = std::max(1.0, fd.row(i).cwiseAbs().maxCoeff());
+    Eigen::Index column = 0;
+    const double error = (exact.row(i) - fd.row(i)).cwiseAbs().maxCoeff(&column) / scale;
+    EXPECT_LT(error, kRelativeTolerance)
+        << "row " << i << ", column " << column << ", m = " << p.end_refinement;
+  }
+}
+
+TEST_P(SparseDerivativeTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
+  // sigma grad f + J^T lambda assembled from the global sparse Jacobian, differenced here, against
+  // the interval-by-interval Hessian: checks its blocks, their overlaps and the flight and leg
+  // terms. Both are differences of gradients integrated to 1e-9; 1e-4 of the largest entry.
+  const GaitProblem p = Problem(8, GetParam());
+  MultipleShooting t(p);
+  const Eigen::VectorXd w = PerturbedStart(p, 5);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  Eigen::VectorXd lambda(t.num_constraints());
+  for (int i = 0; i < lambda.size(); ++i) lambda[i] = unit(rng);
+  const double sigma = 1000;
+  const auto lagrangian_gradient = [&](const Eigen::VectorXd& x) {
+    const Eigen::MatrixXd j = SparseJacobian(t, x);
+    return Eigen::VectorXd(sigma * j.row(0).transpose() +
+                           j.bottomRows(t.num_constraints()).transpose() * lambda);
+  };
+  Eigen::MatrixXd fd(w.size(), w.size());
+  for (int j = 0; j < w.size(); ++j) {
+    const double step = 1e-5 * (1 + std::abs(w[j]));
+    Eigen::VectorXd plus = w, minus = w;
+    plus[j] += step;
+    minus[j] -= step;
+    fd.col(j) = (lagrangian_gradient(plus) - lagrangian_gradient(minus)) / (2 * step);
+  }
+  std::vector<double> values(t.hessian_rows().size());
+  t.HessianValues(w, sigma, lambda, values.data());
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(w.size(), w.size());
+  for (size_t e = 0; e < values.size(); ++e) {
+    const int r = t.hessian_rows()[e], c = t.hessian_cols()[e];
+    ASSERT_GE(r, c);
+    h(r, c) += values[e];
+    if (r != c) h(c, r) += values[e];
+  }
+  const Eigen::MatrixXd symmetric = 0.5 * (fd + fd.transpose());
+  const double scale = symmetric.cwiseAbs().maxCoeff();
+  Eigen::Index row = 0, col = 0;
+  const double error = (h - symmetric).cwiseAbs().maxCoeff(&row, &col);
+  EXPECT_LT(error, 1e-4 * scale) << "entry (" << row << ", " << col << ") of " << w.size()
+                                 << ", m = " << p.end_refinement;
+}
+
+INSTANTIATE_TEST_SUITE_P(Grids, SparseDerivativeTest, ::testing::Values(0, 2));
+
+TEST(MultipleShootingTest, MappingRoundTrips) {
+  const GaitProblem p = Problem(8, 0);
+  const Eigen::VectorXd z = RandomStart(p, 3, 0);
+  const Eigen::VectorXd w = ToMultipleShooting(p, z);
+  EXPECT_EQ(ToPaperDecision(p, w), z);
+  const std::vector<MassState> shot = EvaluateGait(p, z).knots;
+  const std::vector<MassState> knots = KnotStates(p, w);
+  ASSERT_EQ(knots.size(), shot.size());
+  EXPECT_EQ(knots[5].ydot, shot[5].ydot);
+  EXPECT_THROW(ToPaperDecision(p, z), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gaitopt
