@@ -23,9 +23,12 @@ GaitProblem Problem(int intervals, int end_refinement) {
   return p;
 }
 
-// The walking start with every knot state moved off the single shot, so that continuity is not 0.
+// The walking start with every knot state moved off the single shot, so that continuity is not 0,
+// and a flight of a tenth of the step period, so that the flight's terms are not 0.
 Eigen::VectorXd PerturbedStart(const GaitProblem& p, unsigned seed) {
-  Eigen::VectorXd w = ToMultipleShooting(p, WalkingStart(p).z);
+  Eigen::VectorXd z = WalkingStart(p).z;
+  z[DecisionLayout::stance_time(p.intervals)] = 0.9 * p.step_time();
+  Eigen::VectorXd w = ToMultipleShooting(p, z);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> noise(-0.02, 0.02);
   for (int k = 0; k <= p.intervals; ++k) {
@@ -83,7 +86,7 @@ TEST_P(SparseDerivativeTest, JacobianMatchesCentralDifferences) {
 TEST_P(SparseDerivativeTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
   // sigma grad f + J^T lambda assembled from the global sparse Jacobian, differenced here, against
   // the interval-by-interval Hessian: checks its blocks, their overlaps and the flight and leg
-  // terms. Both are differences of gradients integrated to 1e-9; 1e-4 of the largest entry.
+  // terms. Both are differences of gradients integrated to 1e-9; 1e-4 of the row's largest entry.
   const GaitProblem p = Problem(8, GetParam());
   MultipleShooting t(p);
   const Eigen::VectorXd w = PerturbedStart(p, 5);
@@ -91,7 +94,7 @@ TEST_P(SparseDerivativeTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
   std::uniform_real_distribution<double> unit(-1, 1);
   Eigen::VectorXd lambda(t.num_constraints());
   for (int i = 0; i < lambda.size(); ++i) lambda[i] = unit(rng);
-  const double sigma = 1000;
+  const double sigma = 1;
   const auto lagrangian_gradient = [&](const Eigen::VectorXd& x) {
     const Eigen::MatrixXd j = SparseJacobian(t, x);
     return Eigen::VectorXd(sigma * j.row(0).transpose() +
