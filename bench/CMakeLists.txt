@@ -6,3 +6,8 @@ target_link_libraries(sim_bench PRIVATE sim benchmark::benchmark gaitopt_warning
 
 add_executable(render_bench render_bench.cc)
 target_link_libraries(render_bench PRIVATE render optimizer benchmark::benchmark gaitopt_warnings)
+
+if(GAITOPT_HAVE_IPOPT)
+  add_executable(ipopt_bench ipopt_bench.cc)
+  target_link_libraries(ipopt_bench PRIVATE gaitopt_ipopt optimizer benchmark::benchmark gaitopt_warnings)
+endif()
