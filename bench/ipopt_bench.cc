@@ -49,6 +49,38 @@ void Grids(benchmark::internal::Benchmark* b) {
   b->ArgNames({"N", "m"})->Unit(benchmark::kMillisecond);
 }
 BENCHMARK(BM_IpoptWalking)->Apply(Grids);
+
+// The warm chain N = 8 -> 16 -> ... -> range(0), each grid from the previous one's optimum
+// resampled, with the warm-start pushes; argument m as above.
+void BM_IpoptWarmChain(benchmark::State& state) {
+  const int finest = static_cast<int>(state.range(0));
+  const int m = static_cast<int>(state.range(1));
+  int iterations = 0;
+  for (auto _ : state) {
+    GaitProblem p = Walking(8, m);
+    IpoptRecord r = SolveWithIpopt(p, WalkingStart(p));
+    iterations = r.iterations;
+    IpoptOptions warm;
+    warm.warm_start = true;
+    for (int n = 16; n <= finest; n *= 2) {
+      StartPoint solved;
+      solved.z = r.z;
+      solved.knot_states = r.knot_states;
+      p.intervals = n;
+      r = SolveWithIpopt(p, ResampleStart(solved, p), warm);
+      iterations += r.iterations;
+    }
+    if (r.status != SolveStatus::kConverged) state.SkipWithError("IPOPT did not converge");
+    state.counters["C"] = r.smoothed_cost;
+  }
+  state.counters["iterations"] = iterations;
+}
+BENCHMARK(BM_IpoptWarmChain)
+    ->Args({128, 0})
+    ->Args({512, 0})
+    ->Args({128, 2})
+    ->ArgNames({"N", "m"})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SlsqpWalking)->Apply(Grids)->Iterations(1);
 
 }  // namespace

@@ -149,7 +149,12 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
   app->Options()->SetStringValue("sb", "yes");  // no banner
   app->Options()->SetNumericValue("obj_scaling_factor", options.obj_scaling_factor);
   app->Options()->SetStringValue("mu_strategy", "monotone");
-  app->Options()->SetNumericValue("mu_init", options.mu_init);
+  app->Options()->SetNumericValue("mu_init", options.warm_start ? 1e-9 : options.mu_init);
+  if (options.warm_start) {
+    for (const char* push : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"}) {
+      app->Options()->SetNumericValue(push, 1e-9);
+    }
+  }
   // Unrelaxed bounds: relaxed, the leg reaches 1 + 5e-9 and C drops by ~1e-7 relative.
   app->Options()->SetNumericValue("bound_relax_factor", 0.0);
   app->Options()->SetNumericValue("tol", options.tol);

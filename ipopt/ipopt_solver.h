@@ -21,6 +21,9 @@ struct IpoptOptions {
   double tol = 1e-10;              // IPOPT's scaled NLP error
   double constr_viol_tol = 1e-11;  // unscaled constraint violation
   int max_iter = 500;
+  // From a solved gait (a coarser grid's, resampled): pushes of 1e-9 off the bounds and mu_init
+  // 1e-9, so that tau_s stays on an active upper bound (no flight); they hurt cold starts.
+  bool warm_start = false;
   int print_level = 0;
   // Our own recheck: the single shot of the returned z must meet this (as SolveOptions).
   double feasibility_tol = 1e-7;

@@ -83,6 +83,28 @@ TEST_P(IpoptAgreementTest, ReachesSlsqpsCost) {
   }
 }
 
+// Warm from SLSQP's optimum on N/2, resampled (states by Hermite interpolation), with the
+// warm-start pushes of 1e-9: the same optimum as SLSQP's on N, to 1e-10 relative.
+TEST(IpoptWarmStartTest, FromTheCoarserGridReachesSlsqpsCost) {
+  for (const int m : {0, 2}) {
+    for (const int grid : {1, 2}) {
+      const OptimizeResult& r = Slsqp(m);
+      const SolveRecord& coarse = r.solves.at(r.best_per_grid.at(grid - 1));
+      const SolveRecord& fine = r.solves.at(r.best_per_grid.at(grid));
+      const GaitProblem p = Walk(fine.intervals, m);
+      const StartPoint start = ResampleStart(SolvedStart(Walk(coarse.intervals, m), coarse.z), p);
+      IpoptOptions o;
+      o.warm_start = true;
+      const IpoptRecord x = SolveWithIpopt(p, start, o);
+      EXPECT_EQ(x.status, SolveStatus::kConverged)
+          << x.ipopt_status << ", N = " << p.intervals << ", m = " << m;
+      EXPECT_NEAR(x.smoothed_cost, fine.smoothed_cost, 1e-10 * fine.smoothed_cost)
+          << "N = " << p.intervals << ", m = " << m;
+      EXPECT_LT(x.max_violation, 1e-9);
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Grids, IpoptAgreementTest,
                          ::testing::Combine(::testing::Values(0, 2), ::testing::Values(0, 1, 2)),
                          [](const auto& info) {
