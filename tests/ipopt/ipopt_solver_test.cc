@@ -105,6 +105,33 @@ TEST(IpoptWarmStartTest, FromTheCoarserGridReachesSlsqpsCost) {
   }
 }
 
+// F_max = 0.5 body weights cannot hold the mass up for a step (as cli.infeasible_bound): never
+// "converged", whatever IPOPT says, and the recheck's violation is reported.
+TEST(IpoptInfeasibleTest, TooWeakALegIsNotConverged) {
+  GaitProblem p = Walk(8, 0);
+  p.force_max = 0.5;
+  StartPoint start = WalkingStart(p);
+  start.z.segment(DecisionLayout::kForce0, p.intervals + 1) =
+      start.z.segment(DecisionLayout::kForce0, p.intervals + 1).cwiseMin(p.force_max);
+  const IpoptRecord r = SolveWithIpopt(p, start);
+  EXPECT_NE(r.status, SolveStatus::kConverged) << r.ipopt_status;
+  EXPECT_GT(r.max_violation, 1e-7) << r.ipopt_status;
+}
+
+// Our recheck decides, not IPOPT: the same (deterministic) solve judged with a feasibility
+// tolerance below its own single-shot violation is infeasible although IPOPT succeeded.
+TEST(IpoptInfeasibleTest, TheRecheckOverridesIpoptsSuccess) {
+  const GaitProblem p = Walk(8, 0);
+  const IpoptRecord first = SolveWithIpopt(p, WalkingStart(p));
+  ASSERT_EQ(first.status, SolveStatus::kConverged) << first.ipopt_status;
+  ASSERT_GT(first.max_violation, 0.0);
+  IpoptOptions o;
+  o.feasibility_tol = 0.5 * first.max_violation;
+  const IpoptRecord again = SolveWithIpopt(p, WalkingStart(p), o);
+  EXPECT_EQ(again.ipopt_status, first.ipopt_status);
+  EXPECT_EQ(again.status, SolveStatus::kInfeasible);
+}
+
 INSTANTIATE_TEST_SUITE_P(Grids, IpoptAgreementTest,
                          ::testing::Combine(::testing::Values(0, 2), ::testing::Values(0, 1, 2)),
                          [](const auto& info) {
