@@ -6,7 +6,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <chrono>
-#include <exception>
+#include <cmath>
 
 #include "ipopt/multiple_shooting.h"
 
