@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
+
+#include "tests/finite_differences.h"
 
 namespace gaitopt {
 namespace {
@@ -67,20 +70,9 @@ TEST_P(SparseDerivativeTest, JacobianMatchesCentralDifferences) {
   MultipleShooting t(p);
   const Eigen::VectorXd w = PerturbedStart(p, 11);
   const Eigen::MatrixXd exact = SparseJacobian(t, w);
-  Eigen::MatrixXd fd(exact.rows(), exact.cols());
-  for (int j = 0; j < w.size(); ++j) {
-    Eigen::VectorXd plus = w, minus = w;
-    plus[j] += step;
-    minus[j] -= step;
-    fd.col(j) = (Values(t, plus) - Values(t, minus)) / (2 * step);
-  }
-  for (int i = 0; i < exact.rows(); ++i) {
-    const double scale = std::max(1.0, fd.row(i).cwiseAbs().maxCoeff());
-    Eigen::Index column = 0;
-    const double error = (exact.row(i) - fd.row(i)).cwiseAbs().maxCoeff(&column) / scale;
-    EXPECT_LT(error, kRelativeTolerance)
-        << "row " << i << ", column " << column << ", m = " << p.end_refinement;
-  }
+  const Eigen::MatrixXd fd = testing::CentralDifferences(
+      [&](const Eigen::VectorXd& x) { return Values(t, x); }, w, [step](Eigen::Index) { return step; });
+  testing::ExpectRowsAgree(exact, fd, kRelativeTolerance, 1.0, "m = " + std::to_string(p.end_refinement));
 }
 
 TEST_P(SparseDerivativeTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
@@ -100,14 +92,8 @@ TEST_P(SparseDerivativeTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
     return Eigen::VectorXd(sigma * j.row(0).transpose() +
                            j.bottomRows(t.num_constraints()).transpose() * lambda);
   };
-  Eigen::MatrixXd fd(w.size(), w.size());
-  for (int j = 0; j < w.size(); ++j) {
-    const double step = 1e-5 * (1 + std::abs(w[j]));
-    Eigen::VectorXd plus = w, minus = w;
-    plus[j] += step;
-    minus[j] -= step;
-    fd.col(j) = (lagrangian_gradient(plus) - lagrangian_gradient(minus)) / (2 * step);
-  }
+  const Eigen::MatrixXd fd = testing::CentralDifferences(
+      lagrangian_gradient, w, [&w](Eigen::Index j) { return 1e-5 * (1 + std::abs(w[j])); });
   std::vector<double> values(t.hessian_rows().size());
   t.HessianValues(w, sigma, lambda, values.data());
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(w.size(), w.size());
@@ -118,11 +104,10 @@ TEST_P(SparseDerivativeTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
     if (r != c) h(c, r) += values[e];
   }
   const Eigen::MatrixXd symmetric = 0.5 * (fd + fd.transpose());
-  const double scale = symmetric.cwiseAbs().maxCoeff();
-  Eigen::Index row = 0, col = 0;
-  const double error = (h - symmetric).cwiseAbs().maxCoeff(&row, &col);
-  EXPECT_LT(error, 1e-4 * scale) << "entry (" << row << ", " << col << ") of " << w.size()
-                                 << ", m = " << p.end_refinement;
+  // Row by row, so that a wrong entry in a row of small second derivatives (the flight's, the leg
+  // lengths') is not hidden by the large ones of the stance.
+  testing::ExpectRowsAgree(h, symmetric, 1e-4, 1e-8 * symmetric.cwiseAbs().maxCoeff(),
+                           "m = " + std::to_string(p.end_refinement));
 }
 
 INSTANTIATE_TEST_SUITE_P(Grids, SparseDerivativeTest, ::testing::Values(0, 2));

@@ -1,7 +1,10 @@
 // Exact gradients of the transcription against central finite differences.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "optimizer/optimizer.h"
+#include "tests/finite_differences.h"
 
 namespace gaitopt {
 namespace {
@@ -30,21 +33,11 @@ void CheckGradient(const GaitProblem& problem, const Eigen::VectorXd& z, int seg
                    double step = kStep) {
   Transcription t(problem, segments);
   const Eigen::MatrixXd exact = Jacobian(t, z);
-  Eigen::MatrixXd fd(exact.rows(), exact.cols());
-  for (int j = 0; j < z.size(); ++j) {
-    Eigen::VectorXd plus = z, minus = z;
-    plus[j] += step;
-    minus[j] -= step;
-    fd.col(j) = (Values(t, plus) - Values(t, minus)) / (2 * step);
-  }
-  for (int i = 0; i < exact.rows(); ++i) {
-    const double scale = std::max(1.0, fd.row(i).cwiseAbs().maxCoeff());
-    Eigen::Index column = 0;
-    const double error = (exact.row(i) - fd.row(i)).cwiseAbs().maxCoeff(&column) / scale;
-    EXPECT_LT(error, kRelativeTolerance)
-        << "row " << i << " of " << exact.rows() << ", column " << column << ", N = " << problem.intervals
-        << ", m = " << problem.end_refinement;
-  }
+  const Eigen::MatrixXd fd = testing::CentralDifferences(
+      [&](const Eigen::VectorXd& x) { return Values(t, x); }, z, [step](Eigen::Index) { return step; });
+  testing::ExpectRowsAgree(
+      exact, fd, kRelativeTolerance, 1.0,
+      "N = " + std::to_string(problem.intervals) + ", m = " + std::to_string(problem.end_refinement));
 }
 
 class GradientTest : public ::testing::TestWithParam<int> {};
