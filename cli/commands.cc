@@ -427,8 +427,7 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
   CheckWritable(args.report);
   const auto model = args.simulate ? LoadModel("") : nullptr;
   if (args.max_evaluations < 0) throw UsageError("--max-evaluations must be >= 0");
-  if (args.jobs < 0)
-    throw UsageError("--jobs = " + std::to_string(args.jobs) + ": must be >= 0 (0: all cores)");
+  Jobs(args.jobs);
   SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
   options.max_evaluations = args.max_evaluations;
   options.refine_tol = args.refine;

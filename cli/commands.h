@@ -29,6 +29,9 @@ void CheckWritable(const std::string& path);
 void CheckSolveArgs(const std::vector<int>& knots, int starts);
 // Refuses a refinement tolerance outside [0, 1) and a finest grid outside [2, 4096].
 void CheckRefineArgs(double refine, int max_knots);
+// Refuses a thread count outside [0, kMaxJobs] (0: all cores); returns the count to use.
+constexpr int kMaxJobs = 1024;
+int Jobs(int requested);
 
 struct OptimizeArgs {
   double speed = 0;

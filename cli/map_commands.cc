@@ -35,12 +35,6 @@ std::string Num(const std::optional<double>& v) {
   return v ? Num(*v) : "";
 }
 
-int Jobs(int requested) {
-  if (requested < 0)
-    throw UsageError("--jobs = " + std::to_string(requested) + ": must be >= 0 (0: all cores)");
-  return requested > 0 ? requested : std::max(1u, std::thread::hardware_concurrency());
-}
-
 void CheckSpeeds(const std::vector<double>& v, const char* name) {
   for (double x : v) {
     if (!(x > 0)) throw UsageError(std::string(name) + ": speed " + Num(x) + " must be positive");
@@ -132,6 +126,13 @@ std::string FiguresScript() {
 }
 
 }  // namespace
+
+int Jobs(int requested) {
+  if (requested < 0 || requested > kMaxJobs)
+    throw UsageError("--jobs = " + std::to_string(requested) + ": must lie in 0.." +
+                     std::to_string(kMaxJobs) + " (0: all cores)");
+  return requested > 0 ? requested : std::max(1u, std::thread::hardware_concurrency());
+}
 
 int RunCollisional(const CollisionalArgs& args) {
   if (!(std::isfinite(args.speed) && args.speed > 0))
@@ -247,8 +248,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
         << Num(ok ? c.cost_extrapolated_quadratic : std::nullopt) << "," << Num(a.walking.cost) << ","
         << (a.walking.feasible ? "true" : "false") << "," << Num(a.impulsive_running) << ","
         << Num(a.pendular_running.cost) << "," << Num(a.pendular_running.angle) << ","
-        << Num(a.flat_walking.cost) << "," << Num(a.optimal_cost) << "," << GaitLabelName(a.optimal)
-        << "," << SolveStatusName(c.status) << "," << Num(c.max_violation) << "," << c.iterations << ","
+        << Num(a.flat_walking.cost) << "," << Num(a.optimal_cost) << "," << GaitLabelName(a.optimal) << ","
+        << SolveStatusName(c.status) << "," << Num(c.max_violation) << "," << c.iterations << ","
         << Num(c.seconds) << "," << Num(ok ? c.observed_order : std::nullopt) << ",";
     for (size_t g = 0; g < c.knots.size(); ++g) csv << (g ? " " : "") << c.knots[g];
     csv << "\n";

@@ -97,22 +97,18 @@ class SparseNlpAdapter : public Ipopt::TNLP {
     return Eigen::Map<const Eigen::VectorXd>(values, nele_hess).allFinite();
   }
 
-  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*,
-                         Index, const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
+  // IPOPT's status and objective are not kept: the caller judges the point by its own recheck.
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
-    solver_return_ = status;
     solution_ = Eigen::Map<const Eigen::VectorXd>(x, n);
-    objective_ = obj_value;
   }
 
   const Eigen::VectorXd& solution() const { return solution_; }
-  double objective() const { return objective_; }
 
  private:
   SparseNlp& nlp_;
   Eigen::VectorXd start_, solution_;
-  Ipopt::SolverReturn solver_return_ = Ipopt::INTERNAL_ERROR;
-  double objective_ = 0;
 };
 
 const char* ReturnStatusName(Ipopt::ApplicationReturnStatus status) {
@@ -132,7 +128,11 @@ const char* ReturnStatusName(Ipopt::ApplicationReturnStatus status) {
     case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
     case Ipopt::Invalid_Option: return "Invalid_Option";
     case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    default: return "IPOPT internal error";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+    default: return "IPOPT: unknown return status";
   }
 }
 

@@ -32,7 +32,9 @@ struct IpoptOptions {
 // One IPOPT solve, judged as the paper's transcription judges an SLSQP result.
 struct IpoptRecord {
   SolveStatus status = SolveStatus::kFailed;
-  std::string ipopt_status;  // IPOPT's ApplicationReturnStatus / SolverReturn, or the exception text
+  // IPOPT's ApplicationReturnStatus by name; an exception in our callbacks (the integrator) shows
+  // as NonIpopt_Exception_Thrown.
+  std::string ipopt_status;
   int iterations = 0;
   double smoothed_cost = 0;  // the objective IPOPT minimised (unscaled)
   double cost = 0;           // exact C of EvaluateGait at z

@@ -76,10 +76,12 @@ std::string Printed(double v) {
 }
 
 // Refuses a stored number that differs from its recomputation by more than kRecomputedTolerance
-// (relative to the larger of the two).
+// relative to the larger of the two, or by more than kRecomputedFloor where both are near zero
+// (a walk's flight fraction, an arc-free pendular fraction), which a rebuild moves by rounding.
+constexpr double kRecomputedFloor = 1e-12;
 void CheckRecomputed(const std::string& field, double stored, double recomputed) {
   if (std::abs(stored - recomputed) >
-      kRecomputedTolerance * std::max(std::abs(stored), std::abs(recomputed))) {
+      std::max(kRecomputedFloor, kRecomputedTolerance * std::max(std::abs(stored), std::abs(recomputed)))) {
     Fail("field '" + field + "' = " + Printed(stored) + " does not match " + Printed(recomputed) +
          " recomputed from 'decision' (relative tolerance 1e-9)");
   }
@@ -340,15 +342,16 @@ GaitFile GaitFileFromJson(const json& j) {
       const std::string where = "grid_solutions[" + std::to_string(i) + "].";
       const double knots_i = Number(g.grid_solutions[i], "knots", where);
       if (knots_i != std::floor(knots_i) || knots_i < std::max(2, 2 * g.problem.end_refinement) ||
-          knots_i > g.problem.intervals || (i > 0 && knots_i <= g.grid_solutions[i - 1]["knots"].get<double>()))
+          knots_i > g.problem.intervals ||
+          (i > 0 && knots_i <= g.grid_solutions[i - 1]["knots"].get<double>()))
         Fail("field '" + where + "knots' is not an increasing grid size up to 'problem.knots'");
       GaitProblem grid = g.problem;
       grid.intervals = static_cast<int>(knots_i);
       sizes.push_back(grid.grid_size());
       costs.push_back(Number(g.grid_solutions[i], "cost", where));
     }
-    const bool finest = !costs.empty() &&
-                        g.grid_solutions.back()["knots"].get<double>() == g.problem.intervals;
+    const bool finest =
+        !costs.empty() && g.grid_solutions.back()["knots"].get<double>() == g.problem.intervals;
     if (finest)
       CheckRecomputed("grid_solutions[" + std::to_string(costs.size() - 1) + "].cost", costs.back(), t.cost);
     const bool fits = finest && g.status == SolveStatus::kConverged;

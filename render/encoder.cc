@@ -111,6 +111,7 @@ Encoder::Encoder(const std::string& path, int width, int height, int fps, bool p
   if (!pipe_) {
     ::close(fds[1]);
     Wait();
+    std::remove(tmp_.c_str());  // ffmpeg may have made it before it read the end of its input
     ClearPending();
     throw std::runtime_error("cannot open the pipe to ffmpeg");
   }

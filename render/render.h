@@ -40,8 +40,8 @@ struct VideoOptions {
   int steps = 3;        // gait steps shown
   bool follow = true;   // camera follows the mass; false: a fixed camera framing all steps
   bool overlay = true;  // the text overlay and the leg-force inset
-  // Frames rendered at once, each thread with its own OSMesa context; 0: all cores. One by default:
-  // llvmpipe already rasterises on every core and ffmpeg encodes in its own process, and on the
+  // Frames rendered at once, each thread with its own OSMesa context; 0: all cores (at most 8). One by
+  // default: llvmpipe already rasterises on every core and ffmpeg encodes in its own process, and on the
   // shared 2-core machine two render threads gave fewer frames per second (bench/render_bench.cc).
   int threads = 1;
   // Called after each frame is handed to ffmpeg, with frames done and total, in order.

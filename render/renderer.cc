@@ -108,11 +108,17 @@ ForceProfile ForceOverOneStep(const GaitProblem& problem, const Eigen::Ref<const
 
 // One renderer: GL context, MuJoCo visual state and its own mjData, pixel buffer. Lives on one
 // thread (the GL context is current on the thread that made it).
+// Frees the renderer's own mjData, also when the GL context after it fails to come up.
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+
 class Renderer {
  public:
   // Draws at `scale` times width x height (Supersampling) and averages scale x scale blocks.
   Renderer(const sim::Model& model, int width, int height, int scale, bool shadows)
       : model_(model.model()), data_(mj_makeData(model_)), gl_(scale * width, scale * height) {
+    if (!data_) throw std::runtime_error("MuJoCo: cannot allocate the renderer's mjData");
     mjv_defaultScene(&scene_);
     mjv_makeScene(model_, &scene_, kMaxGeoms);
     mjv_defaultOption(&option_);
@@ -127,7 +133,6 @@ class Renderer {
     if (context_.currentBuffer != mjFB_OFFSCREEN) {
       mjr_freeContext(&context_);
       mjv_freeScene(&scene_);
-      mj_deleteData(data_);
       throw std::runtime_error("MuJoCo: the off-screen framebuffer is not current");
     }
     shadows_ = shadows;
@@ -145,7 +150,6 @@ class Renderer {
   ~Renderer() {
     mjr_freeContext(&context_);
     mjv_freeScene(&scene_);
-    mj_deleteData(data_);
   }
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -156,13 +160,13 @@ class Renderer {
     data_->qpos[qpos_x_] = s.x;
     data_->qpos[qpos_y_] = s.y;
     data_->mocap_pos[3 * mocap_foot_] = s.foot_x;
-    mj_kinematics(model_, data_);
-    mj_camlight(model_, data_);
+    mj_kinematics(model_, data_.get());
+    mj_camlight(model_, data_.get());
     camera_.lookat[0] = look_x;
     camera_.lookat[1] = 0;
     camera_.lookat[2] = kEyeHeight;
     camera_.distance = distance;
-    mjv_updateScene(model_, data_, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+    mjv_updateScene(model_, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
     // The light falls across the sagittal plane, so shadows are thin streaks behind the feet in a
     // side view, and drawing them doubles a frame's cost in software: videos go without.
     scene_.flags[mjRND_SHADOW] = shadows_;
@@ -267,7 +271,7 @@ class Renderer {
   }
 
   mjModel* model_;
-  mjData* data_;
+  std::unique_ptr<mjData, DataDeleter> data_;
   GlContext gl_;
   mjvScene scene_;
   mjvCamera camera_;
@@ -388,7 +392,7 @@ int RenderVideo(const sim::Model& model, const GaitProblem& problem,
   if (o.fps < 1 || o.fps > 240)
     throw std::runtime_error("fps " + std::to_string(o.fps) + " must be in [1, 240]");
   if (o.slowmo < 0 || !std::isfinite(o.slowmo))
-    throw std::runtime_error("slowmo must be finite and positive");
+    throw std::runtime_error("slowmo must be finite and >= 0 (0: DefaultSlowmo)");
   if (o.steps < 1) throw std::runtime_error("steps must be at least 1");
   if (o.threads < 0) throw std::runtime_error("threads must be at least 0");
   const double duration = CheckDuration(o.steps, problem);
@@ -412,7 +416,8 @@ int RenderVideo(const sim::Model& model, const GaitProblem& problem,
                                   Fixed(slowmo / std::sqrt(1 / 9.81), 1) + "x, 1 m leg)";
   const std::string labels = "gait\n" + CostLabel(caption) + "\ntime\nleg force\nslow motion";
 
-  // Frame f on thread f mod threads; each waits for its turn to hand its frame to ffmpeg.
+  // Frame f on thread f mod threads; each waits for its turn to hand its frame to ffmpeg. At most 8:
+  // each thread holds a GL context with multisampled buffers (~30 MB at 640x480).
   Encoder encoder(path, o.width, o.height, o.fps, false);
   const int threads =
       std::clamp(o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency()), 1,

@@ -364,6 +364,14 @@ ReplayReport Replay(const Model& model, const GaitProblem& problem,
     foot = o.end_x - z[L::kX0];
     touchdown = {z[L::kX0], s.next_touchdown.y, s.next_touchdown.xdot, s.next_touchdown.ydot};
   }
+  // The arrival after the last step is a touchdown too (of step steps + 1, 1-based): a one-step
+  // replay can diverge there and nowhere else.
+  deviation = std::max({std::abs(touchdown.y - periodic.y), std::abs(touchdown.xdot - periodic.xdot),
+                        std::abs(touchdown.ydot - periodic.ydot)});
+  if (divergence_step < 0 && deviation > options.divergence_tolerance) {
+    divergence_step = options.steps;
+    divergence = deviation;
+  }
   const StepReport& first = report.steps.front();
   report.periodicity_residual = first.periodicity_residual;
   report.cost_mujoco = first.cost;

@@ -213,3 +213,6 @@ if(GAITOPT_HAVE_IPOPT)
     gtest_discover_tests(ipopt_${name} DISCOVERY_TIMEOUT 30)
   endforeach()
 endif()
+# A thread count past any machine is bad input, not an abort when threads cannot start.
+gaitopt_cli_test(boundaries_too_many_jobs 2 "--jobs = 1000000: must lie in 0..1024" boundaries --jobs 1000000)
+gaitopt_cli_test(optimize_too_many_jobs 2 "--jobs = 5000: must lie in 0..1024" optimize --speed 0.5 ${ok} --jobs 5000)

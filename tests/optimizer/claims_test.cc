@@ -39,9 +39,11 @@ TEST(PapersClaimsTest, FlatWalkingBeatsWalkingAndImpulsiveRunningNearV085AtD1) {
   const CollisionalGaits slow = Collisional(0.78, step);
   EXPECT_TRUE(slow.walking.feasible && slow.walking.cost < slow.flat_walking.cost);
   EXPECT_LT(Collisional(0.94, step).impulsive_running, Collisional(0.94, step).flat_walking.cost);
-  const double crossing = std::sqrt(std::sqrt(1 - step * step / 4));
-  EXPECT_NEAR(crossing, 0.9306, 1e-4);
+  // The upper end in closed form: the code's two costs cross there, and only there.
+  const double crossing = std::sqrt(std::sqrt(1 - step * step / 4));  // 0.9306
   EXPECT_NEAR(ImpulsiveRunCost(crossing, step), FlatWalking(crossing, step).cost, 1e-14);
+  EXPECT_LT(FlatWalking(crossing * 0.999, step).cost, ImpulsiveRunCost(crossing * 0.999, step));
+  EXPECT_GT(FlatWalking(crossing * 1.001, step).cost, ImpulsiveRunCost(crossing * 1.001, step));
   EXPECT_NEAR(*AnalyticBoundaries(step).walk_feasibility, 0.789, 1e-3);
 }
 

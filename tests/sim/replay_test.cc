@@ -272,6 +272,12 @@ TEST_F(ReplayTest, LongReplayOfAnUnstableWalkWarnsAtTheStepWhereItDiverges) {
     })) << what;
   }
   for (const std::string& w : r.warnings) EXPECT_EQ(w.rfind("step ", 0), 0u) << w;
+  // A replay that ends just before that step still sees the arrival at it: the same warning.
+  options.steps = step - 1;
+  const ReplayReport shorter = Replay(*model_, opt.problem, opt.z, options);
+  EXPECT_TRUE(std::any_of(shorter.warnings.begin(), shorter.warnings.end(), [&](const std::string& w) {
+    return w.rfind("step " + std::to_string(step) + ": the touchdown state departs", 0) == 0;
+  }));
 }
 
 // A requested step too coarse for the tolerance says so (the walk's work error is 1.2e-6 at 0.03).
