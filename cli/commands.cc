@@ -474,6 +474,14 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     throw UsageError(std::string("--") + e.what());
   }
   if (args.video_steps < 1) throw UsageError("--video-steps must be at least 1");
+  // Everything a later stage reads is checked before the first: no minutes of work end in exit 2.
+  if (args.map) MapRanges(args.map_speeds, args.map_steps, "--map-speeds", "--map-steps");
+  if (args.fps < 1 || args.fps > 240) throw UsageError("--fps = " + std::to_string(args.fps) + ": must be in [1, 240]");
+  try {
+    render::CheckFrameSize(*LoadModel(""), args.width, args.height);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
   if (render::FindOnPath("ffmpeg").empty())
     throw UsageError("ffmpeg not found on PATH (Debian package ffmpeg)");
   std::error_code ec;

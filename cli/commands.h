@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "optimizer/optimizer.h"
@@ -32,6 +33,12 @@ void CheckRefineArgs(double refine, int max_knots);
 // Refuses a thread count outside [0, kMaxJobs] (0: all cores); returns the count to use.
 constexpr int kMaxJobs = 1024;
 int Jobs(int requested);
+// Parses and checks a map's speed and step-length ranges (named as the flags that gave them):
+// speeds positive and finite, steps in (0, 2), every V at least D/25.
+std::pair<std::vector<double>, std::vector<double>> MapRanges(const std::string& speeds_text,
+                                                              const std::string& steps_text,
+                                                              const char* speeds_name,
+                                                              const char* steps_name);
 
 struct OptimizeArgs {
   double speed = 0;

@@ -127,6 +127,25 @@ std::string FiguresScript() {
 
 }  // namespace
 
+std::pair<std::vector<double>, std::vector<double>> MapRanges(const std::string& speeds_text,
+                                                              const std::string& steps_text,
+                                                              const char* speeds_name,
+                                                              const char* steps_name) {
+  std::vector<double> speeds = ParseValues(speeds_name, speeds_text);
+  std::vector<double> steps = ParseValues(steps_name, steps_text);
+  CheckSpeeds(speeds, speeds_name);
+  CheckSteps(steps, steps_name);
+  // The closed-form walk's arc time needs V above about D/30 (docs/collisional.md); D/25 keeps a
+  // margin for the cells' comparison.
+  for (double v : speeds) {
+    for (double d : steps) {
+      if (v < d / 25)
+        throw UsageError(std::string(speeds_name) + ": V = " + Num(v) + " is below D/25 for D = " + Num(d));
+    }
+  }
+  return {std::move(speeds), std::move(steps)};
+}
+
 int Jobs(int requested) {
   if (requested < 0 || requested > kMaxJobs)
     throw UsageError("--jobs = " + std::to_string(requested) + ": must lie in 0.." +
@@ -148,7 +167,7 @@ int RunCollisional(const CollisionalArgs& args) {
 }
 
 int RunBoundaries(const BoundariesArgs& args) {
-  const std::vector<double> steps = ParseValues("--steps", args.steps);
+  const std::vector<double> steps = ParseValues("--step-lengths", args.steps);
   CheckSteps(steps, "--steps");
   CheckWritable(args.output);
   const std::string csv = BoundariesCsv(steps, Boundaries(steps, Jobs(args.jobs)));
@@ -161,18 +180,10 @@ int RunBoundaries(const BoundariesArgs& args) {
 }
 
 int RunMap(const MapArgs& args, const std::string& command_line) {
-  const std::vector<double> speeds = ParseValues("--speeds", args.speeds);
-  const std::vector<double> steps = ParseValues("--steps", args.steps);
+  const auto [speeds, steps] = MapRanges(args.speeds, args.steps, "--speeds", "--step-lengths");
   const std::vector<double> curve_steps =
       args.curve_steps.empty() ? std::vector<double>{} : ParseValues("--curve-steps", args.curve_steps);
-  CheckSpeeds(speeds, "--speeds");
-  CheckSteps(steps, "--steps");
   CheckSteps(curve_steps, "--curve-steps");
-  for (double v : speeds) {
-    for (double d : steps) {
-      if (v < d / 25) throw UsageError("--speeds: V = " + Num(v) + " is below D/25 for D = " + Num(d));
-    }
-  }
   CheckSolveArgs(args.knots, args.starts);
   CheckRefineArgs(args.refine, args.max_knots);
   GaitProblem base;

@@ -48,6 +48,10 @@ struct VideoOptions {
   std::function<void(int done, int total)> progress;
 };
 
+// Throws std::runtime_error, naming the size and the limit, unless width x height [pixels] is even,
+// at least 16 x 16 and within the model's off-screen buffer and kMaxFrameSide.
+void CheckFrameSize(const sim::Model& model, int width, int height);
+
 // The default slow motion [video s per time unit] of `steps` steps of a gait with stance time
 // `stance_time`: the smallest round value (1, 1.5, 2, 2.5, 3, 4, 5, 6, 8 times a power of ten) of
 // at least 1 that makes the video last kMinVideoSeconds, raised, where a video of at most 3

@@ -285,8 +285,9 @@ class Renderer {
   std::unique_ptr<mjvFigure> figure_;             // ~800 kB: on the heap
 };
 
-// Checks the frame size before anything is allocated for it.
-void CheckSize(const sim::Model& model, int width, int height) {
+}  // namespace
+
+void CheckFrameSize(const sim::Model& model, int width, int height) {
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   if (width < 16 || height < 16 || width % 2 || height % 2) {
     throw std::runtime_error("frame size " + size + " must be even and at least 16x16");
@@ -301,6 +302,8 @@ void CheckSize(const sim::Model& model, int width, int height) {
                              std::to_string(kMaxFrameSide) + ")");
   }
 }
+
+namespace {
 
 // MuJoCo steps of the replay behind a picture (one sample each).
 constexpr double kSampleStep = 1e-3;
@@ -388,7 +391,7 @@ double DefaultSlowmo(const GaitProblem& problem, double stance_time, int steps, 
 int RenderVideo(const sim::Model& model, const GaitProblem& problem,
                 const Eigen::Ref<const Eigen::VectorXd>& z, const Caption& caption, const VideoOptions& o,
                 const std::string& path) {
-  CheckSize(model, o.width, o.height);
+  CheckFrameSize(model, o.width, o.height);
   if (o.fps < 1 || o.fps > 240)
     throw std::runtime_error("fps " + std::to_string(o.fps) + " must be in [1, 240]");
   if (o.slowmo < 0 || !std::isfinite(o.slowmo))
@@ -480,7 +483,7 @@ int RenderVideo(const sim::Model& model, const GaitProblem& problem,
 void RenderStill(const sim::Model& model, const GaitProblem& problem,
                  const Eigen::Ref<const Eigen::VectorXd>& z, const Caption& caption, const StillOptions& o,
                  const std::string& path) {
-  CheckSize(model, o.width, o.height);
+  CheckFrameSize(model, o.width, o.height);
   if (o.steps < 1 || o.instances < 2)
     throw std::runtime_error("a still needs at least 1 step and 2 instants");
   const double duration = CheckDuration(o.steps, problem);

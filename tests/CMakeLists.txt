@@ -216,3 +216,7 @@ endif()
 # A thread count past any machine is bad input, not an abort when threads cannot start.
 gaitopt_cli_test(boundaries_too_many_jobs 2 "--jobs = 1000000: must lie in 0..1024" boundaries --jobs 1000000)
 gaitopt_cli_test(optimize_too_many_jobs 2 "--jobs = 5000: must lie in 0..1024" optimize --speed 0.5 ${ok} --jobs 5000)
+# run checks what its later stages read before the first: exit 2 at once, nothing written.
+gaitopt_cli_test(run_odd_width 2 "frame size 641x480 must be even" run --out r --width 641)
+gaitopt_cli_test(run_bad_map_speeds 2 "--map-speeds: 'x' is not a finite number" run --out r --map-speeds x)
+gaitopt_cli_test(run_bad_fps 2 "--fps = 0: must be in .1, 240." run --out r --fps 0)
