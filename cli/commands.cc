@@ -16,6 +16,7 @@
 #include "build_info.h"
 #include "cli/provenance.h"
 #include "cli/resources.h"
+#include "cli/solver.h"
 #include "cli/subprocess.h"
 #include "optimizer/gait_file.h"
 #include "optimizer/optimizer.h"
@@ -57,6 +58,16 @@ SolveOptions SolveOptionsFrom(const std::vector<int>& knots, int starts, std::ui
   return o;
 }
 
+// The external solver's settings by name; empty for SLSQP, whose settings are ftol_rel, xtol_rel.
+nlohmann::json SolverSettingsJson(const SolveOptions& o) {
+  nlohmann::json settings = nlohmann::json::object();
+  if (o.solver) {
+    for (const auto& [name, value] : o.solver->settings) settings[name] = value;
+    settings["slsqp_fallback_max_knots"] = o.slsqp_fallback_max_intervals;
+  }
+  return settings;
+}
+
 nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o) {
   return {{"speed", p.speed},
           {"step", p.step_length},
@@ -73,7 +84,9 @@ nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o) {
           {"end_refinement", p.end_refinement},
           {"feasibility_tol", o.feasibility_tol},
           {"ftol_rel", o.ftol_rel},
-          {"xtol_rel", o.xtol_rel}};
+          {"xtol_rel", o.xtol_rel},
+          {"solver", SolverName(o)},
+          {"solver_settings", SolverSettingsJson(o)}};
 }
 
 int ExitStatus(SolveStatus s) {
@@ -102,8 +115,8 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     out("V = %g, D = %g, N = %d (finest, even grid), %zu solves", p.speed, p.step_length, p.intervals,
         r.solves.size());
   }
-  out("  status            %s  (nlopt: %s, start %s)", SolveStatusName(r.status),
-      reported.nlopt_result.c_str(), StartKindName(reported.start));
+  out("  status            %s  (%s: %s, start %s)", SolveStatusName(r.status), reported.solver.c_str(),
+      reported.solver_result.c_str(), StartKindName(reported.start));
   out("  max violation     %.3g", r.max_violation);
   if (r.status == SolveStatus::kConverged) {
     out("  gait              %s  (flight %.3f, stance on arc %.3f, %d force pulse(s))",
@@ -151,7 +164,9 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     }
     out("  answer            %s %.6f%s%s", answer.source, answer.value, error, versus);
   }
-  out("  iterations        %d  (objective evaluations, all solves)", iterations);
+  out("  iterations        %d  (%s, all solves)", iterations,
+      r.options.solver ? "IPOPT iterations, and SLSQP's objective evaluations where it fell back"
+                       : "objective evaluations");
   out("  time              %.3f s", r.seconds);
 }
 
@@ -433,6 +448,7 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
   options.refine_tol = args.refine;
   options.max_intervals = args.max_knots;
   options.jobs = args.jobs;
+  SetSolver(args.solver, options);
 
   const OptimizeResult result = Optimize(problem, options);
   const std::vector<std::string> warnings = OptimizeWarnings(result);
@@ -474,6 +490,8 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     throw UsageError(std::string("--") + e.what());
   }
   if (args.video_steps < 1) throw UsageError("--video-steps must be at least 1");
+  SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
+  SetSolver(args.solver, options);
   // Everything a later stage reads is checked before the first: no minutes of work end in exit 2.
   if (args.map) MapRanges(args.map_speeds, args.map_steps, "--map-speeds", "--map-steps");
   if (args.fps < 1 || args.fps > 240) throw UsageError("--fps = " + std::to_string(args.fps) + ": must be in [1, 240]");
@@ -506,7 +524,6 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
   stage(1, "optimising the walk, the pendular run and the impulsive run");
   // The same refinement as `optimize` and the map; each gait's independent solves on every core
   // (the three gaits run side by side, and the pendular run lasts longest).
-  SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
   options.refine_tol = args.refine;
   options.max_intervals = args.max_knots;
   options.jobs = 0;
@@ -589,6 +606,8 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     map.knots = args.knots;
     map.end_refinement = args.end_refinement;
     map.seed = args.seed;
+    map.max_knots = args.max_knots;
+    map.solver = args.solver;
     map.out_dir = path("map");
     const int map_status = RunMap(map, command_line);
     if (map_status != kExitOk) return map_status;

@@ -15,6 +15,7 @@
 #include "cli/provenance.h"
 #include "cli/ranges.h"
 #include "cli/resources.h"
+#include "cli/solver.h"
 #include "cli/subprocess.h"
 #include "optimizer/gait_file.h"
 #include "optimizer/map_summary.h"
@@ -199,6 +200,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     throw UsageError(std::string("--") + e.what());
   }
   const int jobs = Jobs(args.jobs);
+  SolveOptions solver;
+  SetSolver(args.solver, solver);
   std::error_code ec;
   fs::create_directories(args.out_dir, ec);
   if (ec || !fs::is_directory(args.out_dir))
@@ -216,6 +219,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   spec.solve.starts_on_every_grid = false;
   spec.solve.refine_tol = args.refine;
   spec.solve.max_intervals = args.max_knots;
+  spec.solve.solver = solver.solver;
   spec.jobs = jobs;
   spec.cells_path = path("cells.jsonl");
   std::vector<SweepCell> cells;
@@ -306,7 +310,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
                                                         {"seed", args.seed},
                                                         {"smoothing", args.smoothing},
                                                         {"smoothing_speed", args.smoothing_speed},
-                                                        {"end_refinement", args.end_refinement}});
+                                                        {"end_refinement", args.end_refinement},
+                                                        {"solver", args.solver}});
   WriteFileAtomically(path("summary.json"), summary.dump(1) + "\n");
   std::printf(
       "map: %d cells, %d converged; labels agree with the analytic map on %.1f%% (%d disagreements, %d "

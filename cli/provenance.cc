@@ -6,6 +6,7 @@
 #include <nlopt.hpp>
 
 #include "build_info.h"
+#include "cli/solver.h"
 #include "sim/sim.h"
 
 namespace gaitopt::cli {
@@ -16,7 +17,7 @@ nlohmann::json LibraryVersions() {
   const auto dotted = [](int a, int b, int c) {
     return std::to_string(a) + "." + std::to_string(b) + "." + std::to_string(c);
   };
-  return {
+  nlohmann::json versions = {
       {"gaitopt", GAITOPT_VERSION},
       {"nlopt", dotted(major, minor, bugfix)},
       {"eigen", dotted(EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
@@ -27,6 +28,8 @@ nlohmann::json LibraryVersions() {
       {"mujoco", sim::MujocoVersion()},
       {"compiler", GAITOPT_COMPILER},
   };
+  if (!IpoptVersion().empty()) versions["ipopt"] = IpoptVersion();
+  return versions;
 }
 
 nlohmann::json MakeProvenance(const std::string& command, nlohmann::json options) {

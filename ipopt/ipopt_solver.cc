@@ -3,10 +3,12 @@
 #include "ipopt/ipopt_solver.h"
 
 #include <IpIpoptApplication.hpp>
+#include <IpoptConfig.h>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 
 #include "ipopt/multiple_shooting.h"
 
@@ -15,6 +17,23 @@ namespace {
 
 using Ipopt::Index;
 using Ipopt::Number;
+
+// MUMPS, IPOPT's linear solver in Debian's 3.11.9, is not thread-safe (coin-or/Ipopt#733: 3.14
+// added a lock of its own). Every IPOPT call runs under this lock; our callbacks release it while
+// they integrate, which is where the time of a solve goes.
+std::mutex& IpoptMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// Inside a callback, on the thread that holds IpoptMutex() through OptimizeTNLP.
+class UnlockedWhileEvaluating {
+ public:
+  UnlockedWhileEvaluating() { IpoptMutex().unlock(); }
+  ~UnlockedWhileEvaluating() { IpoptMutex().lock(); }
+  UnlockedWhileEvaluating(const UnlockedWhileEvaluating&) = delete;
+  UnlockedWhileEvaluating& operator=(const UnlockedWhileEvaluating&) = delete;
+};
 
 class SparseNlpAdapter : public Ipopt::TNLP {
  public:
@@ -54,17 +73,20 @@ class SparseNlpAdapter : public Ipopt::TNLP {
   }
 
   bool eval_f(Index n, const Number* x, bool, Number& obj_value) override {
+    const UnlockedWhileEvaluating unlocked;
     obj_value = nlp_.Cost(Eigen::Map<const Eigen::VectorXd>(x, n));
     return std::isfinite(obj_value);
   }
 
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad_f) override {
+    const UnlockedWhileEvaluating unlocked;
     Eigen::Map<Eigen::VectorXd> g(grad_f, n);
     nlp_.CostGradient(Eigen::Map<const Eigen::VectorXd>(x, n), g);
     return g.allFinite();
   }
 
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    const UnlockedWhileEvaluating unlocked;
     Eigen::Map<Eigen::VectorXd> values(g, m);
     nlp_.Constraints(Eigen::Map<const Eigen::VectorXd>(x, n), values);
     return values.allFinite();
@@ -79,6 +101,7 @@ class SparseNlpAdapter : public Ipopt::TNLP {
       }
       return true;
     }
+    const UnlockedWhileEvaluating unlocked;
     nlp_.JacobianValues(Eigen::Map<const Eigen::VectorXd>(x, n), values);
     return Eigen::Map<const Eigen::VectorXd>(values, nele_jac).allFinite();
   }
@@ -92,6 +115,7 @@ class SparseNlpAdapter : public Ipopt::TNLP {
       }
       return true;
     }
+    const UnlockedWhileEvaluating unlocked;
     nlp_.HessianValues(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor,
                        Eigen::Map<const Eigen::VectorXd>(lambda, m), values);
     return Eigen::Map<const Eigen::VectorXd>(values, nele_hess).allFinite();
@@ -143,29 +167,35 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
   IpoptRecord record;
   MultipleShooting nlp(problem);
   const Eigen::VectorXd w0 = ToMultipleShooting(problem, start.z, start.knot_states);
-  Ipopt::SmartPtr<SparseNlpAdapter> adapter = new SparseNlpAdapter(nlp, w0);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetIntegerValue("print_level", options.print_level);
-  app->Options()->SetStringValue("sb", "yes");  // no banner
-  app->Options()->SetNumericValue("obj_scaling_factor", options.obj_scaling_factor);
-  app->Options()->SetStringValue("mu_strategy", "monotone");
-  app->Options()->SetNumericValue("mu_init", options.warm_start ? 1e-9 : options.mu_init);
-  if (options.warm_start) {
-    for (const char* push : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"}) {
-      app->Options()->SetNumericValue(push, 1e-9);
+  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  Eigen::VectorXd w;
+  {
+    // IPOPT's objects are made, used and released under the lock.
+    const std::lock_guard<std::mutex> lock(IpoptMutex());
+    Ipopt::SmartPtr<SparseNlpAdapter> adapter = new SparseNlpAdapter(nlp, w0);
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    app->Options()->SetIntegerValue("print_level", options.print_level);
+    app->Options()->SetStringValue("sb", "yes");  // no banner
+    app->Options()->SetNumericValue("obj_scaling_factor", options.obj_scaling_factor);
+    app->Options()->SetStringValue("mu_strategy", "monotone");
+    app->Options()->SetNumericValue("mu_init", options.warm_start ? options.warm_mu_init : options.mu_init);
+    if (options.warm_start) {
+      for (const char* push : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"}) {
+        app->Options()->SetNumericValue(push, options.warm_bound_push);
+      }
     }
+    // Unrelaxed bounds: relaxed, the leg reaches 1 + 5e-9 and C drops by ~1e-7 relative.
+    app->Options()->SetNumericValue("bound_relax_factor", 0.0);
+    app->Options()->SetNumericValue("tol", options.tol);
+    app->Options()->SetNumericValue("constr_viol_tol", options.constr_viol_tol);
+    app->Options()->SetIntegerValue("max_iter", options.max_iter);
+    status = app->Initialize();
+    if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(adapter);
+    record.ipopt_status = ReturnStatusName(status);
+    if (Ipopt::IsValid(app->Statistics())) record.iterations = app->Statistics()->IterationCount();
+    w = adapter->solution();
   }
-  // Unrelaxed bounds: relaxed, the leg reaches 1 + 5e-9 and C drops by ~1e-7 relative.
-  app->Options()->SetNumericValue("bound_relax_factor", 0.0);
-  app->Options()->SetNumericValue("tol", options.tol);
-  app->Options()->SetNumericValue("constr_viol_tol", options.constr_viol_tol);
-  app->Options()->SetIntegerValue("max_iter", options.max_iter);
-  Ipopt::ApplicationReturnStatus status = app->Initialize();
-  if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(adapter);
-  record.ipopt_status = ReturnStatusName(status);
-  if (Ipopt::IsValid(app->Statistics())) record.iterations = app->Statistics()->IterationCount();
 
-  const Eigen::VectorXd& w = adapter->solution();
   record.smoothed_cost = nlp.Cost(w);
   record.z = ToPaperDecision(problem, w);
   record.knot_states = KnotStates(problem, w);
@@ -182,5 +212,7 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return record;
 }
+
+const char* IpoptVersion() { return IPOPT_VERSION; }
 
 }  // namespace gaitopt

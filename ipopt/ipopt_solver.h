@@ -4,6 +4,7 @@
 #define GAITOPT_IPOPT_IPOPT_SOLVER_H_
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ struct IpoptOptions {
   // From a solved gait (a coarser grid's, resampled): pushes of 1e-9 off the bounds and mu_init
   // 1e-9, so that tau_s stays on an active upper bound (no flight); they hurt cold starts.
   bool warm_start = false;
+  double warm_mu_init = 1e-9;
+  double warm_bound_push = 1e-9;  // bound_push, bound_frac, slack_bound_push, slack_bound_frac
   int print_level = 0;
   // Our own recheck: the single shot of the returned z must meet this (as SolveOptions).
   double feasibility_tol = 1e-7;
@@ -49,6 +52,18 @@ struct IpoptRecord {
 // options.feasibility_tol.
 IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start,
                            const IpoptOptions& options = {});
+
+// IPOPT as the solver of Optimize's solves (SolveOptions::solver), named "ipopt": each start solved
+// by SolveWithIpopt, with the warm-start settings where the start is a solved gait of another grid.
+// Where the single shot of IPOPT's z misses options.feasibility_tol but its knot states close the
+// continuity to within it (a long, unstable stance), the gait is kept as z with the knot states
+// as segment starts, as the paper path's multiple shooting does. Thread-safe: IPOPT and MUMPS
+// (not thread-safe in 3.11.9) run under one process-wide lock that our callbacks release, so that
+// the integration of concurrent solves runs in parallel.
+std::shared_ptr<const ExternalSolver> IpoptSolver(const IpoptOptions& options = {});
+
+// The version of the IPOPT library this was built with, e.g. "3.11.9".
+const char* IpoptVersion();
 
 }  // namespace gaitopt
 

@@ -116,17 +116,21 @@ GaitFile MakeGaitFile(const OptimizeResult& result, json provenance) {
   g.trajectory = result.trajectory;
   g.features = result.features;
   for (const SolveRecord& r : result.solves) {
-    g.solves.push_back({{"knots", r.intervals},
-                        {"shooting_segments", r.segments},
-                        {"start", StartKindName(r.start)},
-                        {"start_index", r.start_index},
-                        {"status", SolveStatusName(r.status)},
-                        {"nlopt_result", r.nlopt_result},
-                        {"cost", r.cost},
-                        {"smoothed_cost", r.smoothed_cost},
-                        {"violation", r.max_violation},
-                        {"iterations", r.evaluations},
-                        {"seconds", r.seconds}});
+    json solve = {{"knots", r.intervals},
+                  {"shooting_segments", r.segments},
+                  {"start", StartKindName(r.start)},
+                  {"start_index", r.start_index},
+                  {"status", SolveStatusName(r.status)},
+                  {"solver", r.solver},
+                  {"solver_result", r.solver_result},
+                  {"cost", r.cost},
+                  {"smoothed_cost", r.smoothed_cost},
+                  {"violation", r.max_violation},
+                  {"iterations", r.evaluations},
+                  {"seconds", r.seconds}};
+    // The key of files before the second solver, kept for the scripts that read it.
+    if (r.solver == "slsqp") solve["nlopt_result"] = r.solver_result;
+    g.solves.push_back(std::move(solve));
   }
   for (size_t k = 0; k < result.best_per_grid.size(); ++k) {
     if (result.best_per_grid[k] < 0) continue;

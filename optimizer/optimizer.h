@@ -12,9 +12,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gaitopt {
@@ -235,6 +237,23 @@ struct StartPoint {
   bool single_shot_misses = false;
 };
 
+struct SolveOptions;
+struct SolveRecord;
+
+// An NLP solver other than the paper's SLSQP for the solves of Optimize, supplied by a library that
+// links one (ipopt/: IpoptSolver). optimizer/ knows only this interface.
+struct ExternalSolver {
+  std::string name;  // recorded in every SolveRecord and gait file, e.g. "ipopt"
+  // Its settings, recorded in the gait file's provenance.
+  std::vector<std::pair<std::string, double>> settings;
+  // One solve of `problem` from `start`; `from_solved_gait` where the start is a solved gait of the
+  // same (V, D) on another grid (a warm start). The record is judged as SolveFrom's: converged only
+  // where the gait it holds meets options.feasibility_tol by our own integration.
+  std::function<SolveRecord(const GaitProblem& problem, const StartPoint& start, bool from_solved_gait,
+                            const SolveOptions& options)>
+      solve;
+};
+
 // Options of the multi-start, multi-grid solve.
 struct SolveOptions {
   std::vector<int> intervals = {8, 16, 32};  // grid sizes N, solved in increasing order
@@ -269,6 +288,11 @@ struct SolveOptions {
   // (apart from the solves' seconds): each solve has its own transcription, and the records keep
   // the order of the starts.
   int jobs = 1;
+  // The solver of every solve; null: the paper's SLSQP. A start it does not converge from is solved
+  // by SLSQP as before (single, then multiple shooting) on grids of at most
+  // slsqp_fallback_max_intervals intervals, where SLSQP's dense algebra is affordable.
+  std::shared_ptr<const ExternalSolver> solver;
+  int slsqp_fallback_max_intervals = 64;
 };
 
 // Record of one solve: one grid, one start.
@@ -278,11 +302,13 @@ struct SolveRecord {
   StartKind start = StartKind::kRandom;
   int start_index = 0;
   SolveStatus status = SolveStatus::kFailed;
-  std::string nlopt_result;  // NLopt's own result code, or the exception text
+  std::string solver = "slsqp";  // "slsqp", or the ExternalSolver's name
+  std::string solver_result;     // the solver's own result code, or the exception text
   double cost = 0;           // exact C at the returned point
   double smoothed_cost = 0;  // the objective NLopt minimised
   double max_violation = 0;
-  int evaluations = 0;  // objective evaluations (SLSQP iterations plus line-search trials)
+  // SLSQP: objective evaluations (iterations plus line-search trials); IPOPT: its iterations.
+  int evaluations = 0;
   double seconds = 0;
   Eigen::VectorXd z;
   // Empty, or the segment starts the gait was judged with (the multiple-shooting point, where the

@@ -379,7 +379,7 @@ void Judge(const GaitProblem& problem, const NlpOutcome& nlp, const SolveOptions
   Transcription transcription(problem);
   record.intervals = problem.intervals;
   record.z = nlp.x.head(DecisionLayout::size(problem.intervals));
-  record.nlopt_result = nlp.result_name;
+  record.solver_result = nlp.result_name;
   record.evaluations += nlp.evaluations;
   record.smoothed_cost = transcription.Evaluate(record.z).cost;
   record.max_violation = transcription.MaxViolation(record.z);
@@ -445,7 +445,7 @@ SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const StartPoi
   record.segments = segments;
   record.evaluations = coarse.evaluations;
   Judge(problem, polished, options, record);
-  record.nlopt_result = "multiple shooting " + coarse.result_name + ", then " + polished.result_name;
+  record.solver_result = "multiple shooting " + coarse.result_name + ", then " + polished.result_name;
 
   // The multiple-shooting point itself, judged by the paper's transcription where its single shot
   // reaches the tolerance. Over the longest slow stances (step periods ~8-19 at V = 0.1) it cannot:
@@ -470,10 +470,10 @@ SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const StartPoi
     kept.max_violation = shooting_violation;
     kept.cost = EvaluateGait(problem, kept.z, kept.segment_starts).cost;
     kept.status = std::isfinite(kept.cost) ? SolveStatus::kConverged : SolveStatus::kFailed;
-    kept.nlopt_result = "multiple shooting " + coarse.result_name + ", judged on its continuity (" + miss +
+    kept.solver_result = "multiple shooting " + coarse.result_name + ", judged on its continuity (" + miss +
                         "; polish " + polished.result_name + ")";
   } else {
-    kept.nlopt_result =
+    kept.solver_result =
         "multiple shooting " + coarse.result_name + ", kept (polish " + polished.result_name + ")";
   }
   // The polish stands unless it failed where the multiple-shooting point converged, or raised
@@ -581,6 +581,11 @@ bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kin
     solves.push_back(std::move(r));
     return solves.back().status == SolveStatus::kConverged;
   };
+  if (options.solver) {
+    const bool from_solved_gait = kind == StartKind::kWarm || kind == StartKind::kFinest;
+    if (record(options.solver->solve(p, start, from_solved_gait, options), index)) return true;
+    if (p.intervals > options.slsqp_fallback_max_intervals) return false;
+  }
   if (!(start.single_shot_misses && shooting) && record(SolveFrom(p, start.z, options), index)) return true;
   return shooting &&
          record(SolveFromMultipleShooting(p, start, ShootingSegments(p, options), options), retry_index);

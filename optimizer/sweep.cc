@@ -26,21 +26,24 @@ std::optional<double> OptionalFrom(const json& j) {
 
 // Everything a cell's result depends on: a file written under other options cannot be resumed.
 json Header(const SweepSpec& s) {
-  return {{"sweep", "gaitopt.sweep/1"},
-          {"speeds", s.speeds},
-          {"steps", s.steps},
-          {"knots", s.solve.intervals},
-          {"starts", s.solve.starts},
-          {"seed", s.solve.seed},
-          {"starts_on_every_grid", s.solve.starts_on_every_grid},
-          {"refine_tol", s.solve.refine_tol},
-          {"max_intervals", s.solve.max_intervals},
-          {"force_max", s.base.force_max},
-          {"force_min", s.base.force_min},
-          {"min_stance", s.base.min_stance},
-          {"smoothing", s.base.smoothing},
-          {"smoothing_speed", s.base.smoothing_speed},
-          {"end_refinement", s.base.end_refinement}};
+  json header = {{"sweep", "gaitopt.sweep/1"},
+                 {"speeds", s.speeds},
+                 {"steps", s.steps},
+                 {"knots", s.solve.intervals},
+                 {"starts", s.solve.starts},
+                 {"seed", s.solve.seed},
+                 {"starts_on_every_grid", s.solve.starts_on_every_grid},
+                 {"refine_tol", s.solve.refine_tol},
+                 {"max_intervals", s.solve.max_intervals},
+                 {"force_max", s.base.force_max},
+                 {"force_min", s.base.force_min},
+                 {"min_stance", s.base.min_stance},
+                 {"smoothing", s.base.smoothing},
+                 {"smoothing_speed", s.base.smoothing_speed},
+                 {"end_refinement", s.base.end_refinement}};
+  // Only where it is not the paper's SLSQP: files written before the second solver resume.
+  if (s.solve.solver) header["solver"] = s.solve.solver->name;
+  return header;
 }
 
 json StatesJson(const std::vector<MassState>& states) {
@@ -120,7 +123,7 @@ std::map<std::pair<int, int>, SweepCell> ReadCells(const SweepSpec& spec) {
     fail("first line is not a sweep header");
   }
   if (header != Header(spec))
-    fail("holds a sweep of other options (speeds, steps, knots, starts, seed or bounds)");
+    fail("holds a sweep of other options (speeds, steps, knots, starts, seed, bounds or solver)");
   std::uintmax_t good_bytes = lines[0].size() + 1;
   for (size_t i = 1; i < lines.size(); ++i) {
     try {

@@ -57,6 +57,23 @@ gaitopt_cli_test(small_solve 0 "status +converged.*max violation +[0-9.]+e-(1[0-
                  optimize --speed 0.5 --step 0.5 --knots 6 --starts 1 -o gait.json)
 set(GAITOPT_EXPECT_FILE "")
 gaitopt_cli_test(infeasible_bound 3 "status +infeasible.*cost C +none" optimize --speed 0.5 --step 0.5 --knots 8 --starts 2 --force-max 0.5)
+# --solver (issue 12): a name this build does not have is one line, exit 2, no file, on every
+# subcommand that takes it.
+gaitopt_cli_test(solver_unknown 2 "^gaitopt: error: --solver snopt: unknown solver" optimize --speed 0.5 ${ok} --solver snopt)
+gaitopt_cli_test(map_solver_unknown 2 "--solver snopt: unknown solver" map --speeds 0.5 --step-lengths 0.5 --solver snopt --out map)
+gaitopt_cli_test(run_solver_unknown 2 "--solver snopt: unknown solver" run --solver snopt --out out)
+if(GAITOPT_HAVE_IPOPT)
+  # The small solve above by IPOPT: the same C at N = 6 as SLSQP's (0.0242311), IPOPT's status
+  # printed as the solver's.
+  set(GAITOPT_EXPECT_FILE gait.json)
+  gaitopt_cli_test(ipopt_small_solve 0 "status +converged +\\(ipopt: Solve.*cost C +0\\.02423[01] "
+                   optimize --speed 0.5 --step 0.5 --knots 6 --starts 1 --solver ipopt -o gait.json)
+  set(GAITOPT_EXPECT_FILE "")
+  gaitopt_cli_test(ipopt_infeasible_bound 3 "status +infeasible.*cost C +none"
+                   optimize --speed 0.5 --step 0.5 --knots 8 --starts 2 --force-max 0.5 --solver ipopt)
+else()
+  gaitopt_cli_test(ipopt_missing 2 "--solver ipopt: this build has no IPOPT" optimize --speed 0.5 ${ok} --solver ipopt)
+endif()
 
 # Values against known answers with stated tolerances (tests/check_values.py; the analytic side
 # from docs/collisional.md evaluated independently in tests/collisional_ref.py).
@@ -207,7 +224,7 @@ set(GAITOPT_EXPECT_FILE "")
 
 # IPOPT on the sparse multiple-shooting transcription (issue 12), only where IPOPT was found.
 if(GAITOPT_HAVE_IPOPT)
-  foreach(name multiple_shooting_test ipopt_solver_test)
+  foreach(name multiple_shooting_test ipopt_solver_test optimize_ipopt_test)
     add_executable(ipopt_${name} ipopt/${name}.cc)
     target_link_libraries(ipopt_${name} PRIVATE gaitopt_ipopt optimizer GTest::gtest_main gaitopt_warnings)
     gtest_discover_tests(ipopt_${name} DISCOVERY_TIMEOUT 30)

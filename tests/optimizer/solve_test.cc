@@ -359,7 +359,7 @@ TEST(SolveTest, ArcKnotStatesLetMultipleShootingCrossALongSlowStance) {
   const GaitTrajectory shot = EvaluateGait(p, start.z);
   EXPECT_GT(std::abs(shot.takeoff.x - start.knot_states.back().x), 0.1);
   const SolveRecord r = SolveFromMultipleShooting(p, start, 16, SolveOptions());
-  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.nlopt_result;
+  ASSERT_EQ(r.status, SolveStatus::kConverged) << r.solver_result;
   EXPECT_EQ(ClassifyGait(p, EvaluateGait(p, r.z)).label, GaitLabel::kPendularRunning);
   // N = 16 spreads each collision over ~1 time unit: within 50 % of the collisional optimum,
   // against ~20 for the impulsive run.
@@ -385,9 +385,9 @@ TEST(SolveTest, TheLongestSlowStanceIsJudgedOnItsContinuityAndSaysSo) {
       if (r.status != SolveStatus::kConverged) continue;
       EXPECT_LE(r.max_violation, o.feasibility_tol);
       Transcription single(p);
-      const bool noted = r.nlopt_result.find("judged on its continuity") != std::string::npos;
-      EXPECT_EQ(noted, !r.segment_starts.empty()) << r.nlopt_result;
-      EXPECT_EQ(noted, single.MaxViolation(r.z) > o.feasibility_tol) << r.nlopt_result;
+      const bool noted = r.solver_result.find("judged on its continuity") != std::string::npos;
+      EXPECT_EQ(noted, !r.segment_starts.empty()) << r.solver_result;
+      EXPECT_EQ(noted, single.MaxViolation(r.z) > o.feasibility_tol) << r.solver_result;
       if (noted) {
         ++judged_on_continuity;
         EXPECT_EQ(static_cast<int>(r.segment_starts.size()), segments - 1);
@@ -429,7 +429,7 @@ TEST(SolveTest, TheResultDoesNotDependOnTheThreadCount) {
     EXPECT_EQ(a.start, b.start) << i;
     EXPECT_EQ(a.start_index, b.start_index) << i;
     EXPECT_EQ(a.status, b.status) << i;
-    EXPECT_EQ(a.nlopt_result, b.nlopt_result) << i;
+    EXPECT_EQ(a.solver_result, b.solver_result) << i;
     EXPECT_EQ(a.cost, b.cost) << i;
     EXPECT_EQ(a.smoothed_cost, b.smoothed_cost) << i;
     EXPECT_EQ(a.max_violation, b.max_violation) << i;

@@ -178,7 +178,7 @@ TEST(StanceTest, SmoothedCostBracketsTheExactCost) {
   slow.speed = 0.6;
   slow.step_length = 0.1;
   const SolveRecord walk = SolveFrom(slow, WalkingStart(slow).z, SolveOptions());
-  ASSERT_EQ(walk.status, SolveStatus::kConverged) << walk.nlopt_result;
+  ASSERT_EQ(walk.status, SolveStatus::kConverged) << walk.solver_result;
   check(slow, walk.z, "walking optimum");
 }
 

@@ -1,0 +1,150 @@
+// Optimize with IPOPT as its solver (SolveOptions::solver) against Optimize with the paper's SLSQP:
+// the same multi-grid continuation from the same starts must reach the same optimum on every grid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <ostream>
+#include <tuple>
+
+#include "ipopt/ipopt_solver.h"
+#include "optimizer/gait_file.h"
+
+namespace gaitopt {
+namespace {
+
+struct Case {
+  double speed, step;
+  int end_refinement;
+  GaitLabel label;  // the paper's region (Fig. 3)
+};
+
+// The canonical walk on both grids, the pendular and the impulsive run, and points across the map:
+// slow and long, fast and short, near the walk-run transition.
+const Case kCases[] = {
+    {0.5, 0.5, 0, GaitLabel::kWalking},         {0.5, 0.5, 2, GaitLabel::kWalking},
+    {0.7, 1.0, 2, GaitLabel::kPendularRunning}, {1.5, 0.5, 2, GaitLabel::kImpulsiveRunning},
+    {0.7, 1.0, 0, GaitLabel::kPendularRunning}, {1.0, 1.5, 2, GaitLabel::kPendularRunning},
+};
+
+SolveOptions Continuation(bool ipopt) {
+  SolveOptions o;
+  o.intervals = {8, 16, 32, 64};
+  o.starts = 3;
+  o.starts_on_every_grid = false;  // the map's continuation in N
+  o.jobs = 0;
+  if (ipopt) o.solver = IpoptSolver();
+  return o;
+}
+
+class SolverAgreementTest : public ::testing::TestWithParam<Case> {};
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << "(V, D) = (" << c.speed << ", " << c.step << "), m = " << c.end_refinement;
+}
+
+// Per grid, on the smoothed objective both minimise: IPOPT's optimum is never dearer than SLSQP's
+// (1e-8 relative, the bound on C(N)), and the cheaper of the two is a fixed point of the
+// other solver: started there, it stays within 1e-8 in cost and 1e-3 of the peak force in every
+// knot force. Where both reached the same optimum this is their agreement; where IPOPT went lower
+// (the impulsive run's pulse shared out among the knots at F_max, SLSQP stopping by ftol
+// 2.6e-4 above), SLSQP confirms that IPOPT's point is an optimum. Labels and C_inf as well.
+TEST_P(SolverAgreementTest, SameOptimumOnEveryGrid) {
+  const Case c = GetParam();
+  GaitProblem base;
+  base.speed = c.speed;
+  base.step_length = c.step;
+  base.end_refinement = c.end_refinement;
+  const OptimizeResult slsqp = Optimize(base, Continuation(false));
+  const OptimizeResult ipopt = Optimize(base, Continuation(true));
+  ASSERT_EQ(slsqp.status, SolveStatus::kConverged);
+  ASSERT_EQ(ipopt.status, SolveStatus::kConverged);
+  EXPECT_EQ(slsqp.features.label, c.label);
+  EXPECT_EQ(ipopt.features.label, c.label);
+  ASSERT_EQ(slsqp.best_per_grid.size(), ipopt.best_per_grid.size());
+  for (size_t g = 0; g < slsqp.best_per_grid.size(); ++g) {
+    ASSERT_GE(slsqp.best_per_grid[g], 0);
+    ASSERT_GE(ipopt.best_per_grid[g], 0);
+    const SolveRecord& a = slsqp.solves[slsqp.best_per_grid[g]];
+    const SolveRecord& b = ipopt.solves[ipopt.best_per_grid[g]];
+    SCOPED_TRACE("N = " + std::to_string(a.intervals));
+    ASSERT_EQ(a.intervals, b.intervals);
+    ASSERT_TRUE(a.segment_starts.empty() && b.segment_starts.empty());
+    EXPECT_EQ(b.solver, "ipopt") << b.solver_result;
+    EXPECT_LE(b.smoothed_cost, a.smoothed_cost * (1 + 1e-8));
+    GaitProblem p = base;
+    p.intervals = a.intervals;
+    const bool ipopt_cheaper = b.smoothed_cost < a.smoothed_cost;
+    const SolveRecord& best = ipopt_cheaper ? b : a;
+    SolveRecord other;
+    if (ipopt_cheaper) {
+      other = SolveFrom(p, best.z, SolveOptions{});
+    } else {
+      IpoptOptions warm;
+      warm.warm_start = true;
+      const IpoptRecord r = SolveWithIpopt(p, SolvedStart(p, best.z), warm);
+      other.status = r.status;
+      other.smoothed_cost = r.smoothed_cost;
+      other.z = r.z;
+    }
+    ASSERT_EQ(other.status, SolveStatus::kConverged);
+    EXPECT_NEAR(other.smoothed_cost, best.smoothed_cost, 1e-8 * best.smoothed_cost);
+    const int n = a.intervals;
+    const Eigen::VectorXd f_best = best.z.segment(DecisionLayout::kForce0, n + 1);
+    const Eigen::VectorXd f_other = other.z.segment(DecisionLayout::kForce0, n + 1);
+    EXPECT_LE((f_best - f_other).cwiseAbs().maxCoeff(), 1e-3 * f_best.maxCoeff());
+  }
+  ASSERT_TRUE(slsqp.cost_extrapolated_quadratic && ipopt.cost_extrapolated_quadratic);
+  EXPECT_NEAR(*ipopt.cost_extrapolated_quadratic, *slsqp.cost_extrapolated_quadratic,
+              1e-3 * *slsqp.cost_extrapolated_quadratic);
+}
+
+INSTANTIATE_TEST_SUITE_P(Map, SolverAgreementTest, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           const Case& c = info.param;
+                           return "V" + std::to_string(static_cast<int>(std::lround(100 * c.speed))) + "_D" +
+                                  std::to_string(static_cast<int>(std::lround(100 * c.step))) + "_m" +
+                                  std::to_string(c.end_refinement);
+                         });
+
+// IPOPT's solves in parallel threads (its MUMPS is not thread-safe; ipopt_solver.cc serialises it)
+// give the result of one thread, bit for bit.
+TEST(IpoptOptimizeTest, SameResultOnOneAndTwoThreads) {
+  GaitProblem base;
+  base.end_refinement = 2;
+  SolveOptions o;
+  o.intervals = {8, 16};
+  o.starts = 4;
+  o.solver = IpoptSolver();
+  o.jobs = 1;
+  const OptimizeResult one = Optimize(base, o);
+  o.jobs = 2;
+  const OptimizeResult two = Optimize(base, o);
+  ASSERT_EQ(one.solves.size(), two.solves.size());
+  for (size_t i = 0; i < one.solves.size(); ++i) {
+    EXPECT_EQ(one.solves[i].solver_result, two.solves[i].solver_result) << i;
+    EXPECT_EQ(one.solves[i].evaluations, two.solves[i].evaluations) << i;
+    EXPECT_EQ(one.solves[i].z, two.solves[i].z) << i;
+  }
+  EXPECT_EQ(one.trajectory.cost, two.trajectory.cost);
+}
+
+// The gait file names the solver of every solve; the key of older files stays on SLSQP's.
+TEST(IpoptOptimizeTest, GaitFileRecordsTheSolver) {
+  GaitProblem base;
+  SolveOptions o;
+  o.intervals = {8};
+  o.starts = 1;
+  o.solver = IpoptSolver();
+  const OptimizeResult r = Optimize(base, o);
+  ASSERT_EQ(r.status, SolveStatus::kConverged);
+  const GaitFile g = MakeGaitFile(r, nlohmann::json::object());
+  ASSERT_FALSE(g.solves.empty());
+  for (const auto& solve : g.solves) {
+    EXPECT_EQ(solve.at("solver"), "ipopt");
+    EXPECT_EQ(solve.at("solver_result"), "Solve_Succeeded");
+    EXPECT_FALSE(solve.contains("nlopt_result"));
+  }
+}
+
+}  // namespace
+}  // namespace gaitopt
