@@ -8,6 +8,8 @@ add_executable(render_bench render_bench.cc)
 target_link_libraries(render_bench PRIVATE render optimizer benchmark::benchmark gaitopt_warnings)
 
 if(GAITOPT_HAVE_IPOPT)
+  target_link_libraries(optimizer_bench PRIVATE gaitopt_ipopt)
+  target_compile_definitions(optimizer_bench PRIVATE GAITOPT_HAVE_IPOPT)
   add_executable(ipopt_bench ipopt_bench.cc)
   target_link_libraries(ipopt_bench PRIVATE gaitopt_ipopt optimizer benchmark::benchmark gaitopt_warnings)
 endif()

@@ -1,12 +1,24 @@
 // Speed of the optimiser: one single-start SLSQP solve per grid size, one full gradient, and the
 // whole multi-start solve on 1 and 2 threads.
-// Run: ./build/bench/optimizer_bench   (figures in README, "Performance")
+// Run: ./build/bench/optimizer_bench [--solver=slsqp|ipopt]   (figures in README, "Performance")
+// --solver sets the solver of the whole multi-grid solves (BM_OptimizeJobs), as gaitopt's --solver.
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+
 #include "optimizer/optimizer.h"
+#ifdef GAITOPT_HAVE_IPOPT
+#include "ipopt/ipopt_solver.h"
+#endif
 
 namespace gaitopt {
 namespace {
+
+// The solver of the multi-grid solves; null: SLSQP.
+std::shared_ptr<const ExternalSolver> g_solver;
 
 GaitProblem Walking(int intervals) {
   GaitProblem p;
@@ -82,6 +94,7 @@ void BM_OptimizeJobs(benchmark::State& state) {
   options.refine_tol = 2.5e-4;
   options.max_intervals = 64;
   options.jobs = static_cast<int>(state.range(2));
+  options.solver = g_solver;
   for (auto _ : state) {
     const OptimizeResult r = Optimize(p, options);
     if (r.status != SolveStatus::kConverged) state.SkipWithError("solve did not converge");
@@ -133,4 +146,31 @@ BENCHMARK(BM_ExactCost)->Arg(32)->Unit(benchmark::kMicrosecond);
 }  // namespace
 }  // namespace gaitopt
 
-BENCHMARK_MAIN();
+// Google Benchmark's main, with --solver taken out of the arguments first.
+int main(int argc, char** argv) {
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--solver=", 9) != 0) {
+      argv[kept++] = argv[i];
+      continue;
+    }
+    const std::string name = argv[i] + 9;
+#ifdef GAITOPT_HAVE_IPOPT
+    if (name == "ipopt") {
+      gaitopt::g_solver = gaitopt::IpoptSolver();
+      continue;
+    }
+#endif
+    if (name != "slsqp") {
+      std::fprintf(stderr, "optimizer_bench: --solver=%s: unknown solver (slsqp or ipopt, if built)\n",
+                   name.c_str());
+      return 2;
+    }
+  }
+  argc = kept;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

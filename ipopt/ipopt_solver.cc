@@ -2,8 +2,9 @@
 // transcription).
 #include "ipopt/ipopt_solver.h"
 
-#include <IpIpoptApplication.hpp>
 #include <IpoptConfig.h>
+
+#include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <chrono>
@@ -213,6 +214,8 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
   return record;
 }
 
-const char* IpoptVersion() { return IPOPT_VERSION; }
+const char* IpoptVersion() {
+  return IPOPT_VERSION;
+}
 
 }  // namespace gaitopt
