@@ -323,8 +323,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   } else {
     std::printf(
         "     quadratic C_inf within %.0e of the analytic optimum on %d of %d walking/pendular cells "
-        "(median %.1e); worst %.2g (linear), %.2g (quadratic, at V = %.3g, D = %.3g)\n",
-        stats.cost_tolerance, stats.within, stats.cost_cells_compared, *stats.median_quadratic,
+        "(1e-4: %d; median %.1e); worst %.2g (linear), %.2g (quadratic, at V = %.3g, D = %.3g)\n",
+        stats.cost_tolerance, stats.within, stats.cost_cells_compared, stats.within_1e4, *stats.median_quadratic,
         stats.worst_linear, stats.worst_quadratic, *stats.worst_quadratic_speed, *stats.worst_quadratic_step);
   }
   std::printf("     wrote %s/{map.csv, boundaries.csv, fig4_curves.csv, fig4_points.csv, summary.json}\n",

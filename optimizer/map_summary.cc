@@ -41,6 +41,14 @@ MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<C
           s.worst_quadratic_step = c.step;
         }
         s.within += quadratic <= cost_tolerance;
+        s.within_1e4 += quadratic <= 1e-4;
+        auto row = std::find_if(s.by_speed.begin(), s.by_speed.end(),
+                                [&](const MapSummary::SpeedRow& r) { return r.speed == c.speed; });
+        if (row == s.by_speed.end()) row = s.by_speed.insert(s.by_speed.end(), {c.speed});
+        ++row->cells;
+        row->within += quadratic <= cost_tolerance;
+        row->within_1e4 += quadratic <= 1e-4;
+        row->worst_quadratic = std::max(row->worst_quadratic, quadratic);
         quadratic_errors.push_back(quadratic);
       }
       continue;
@@ -60,6 +68,8 @@ MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<C
     s.disagreements.push_back(d);
   }
   s.label_agreement = s.cells ? static_cast<double>(s.agree) / s.cells : 0.0;
+  std::sort(s.by_speed.begin(), s.by_speed.end(),
+            [](const MapSummary::SpeedRow& a, const MapSummary::SpeedRow& b) { return a.speed < b.speed; });
   if (!quadratic_errors.empty()) {
     std::sort(quadratic_errors.begin(), quadratic_errors.end());
     const size_t middle = quadratic_errors.size() / 2;
@@ -82,6 +92,14 @@ nlohmann::json MapSummaryJson(const MapSummary& s) {
   const auto optional = [](const std::optional<double>& v) {
     return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
   };
+  nlohmann::json by_speed = nlohmann::json::array();
+  for (const MapSummary::SpeedRow& r : s.by_speed) {
+    by_speed.push_back({{"speed", r.speed},
+                        {"cells", r.cells},
+                        {"within_1e-3", r.within},
+                        {"within_1e-4", r.within_1e4},
+                        {"worst_relative_cost_error_quadratic", r.worst_quadratic}});
+  }
   return {{"cells", s.cells},
           {"converged", s.converged},
           {"label_agreement", s.label_agreement},
@@ -95,7 +113,9 @@ nlohmann::json MapSummaryJson(const MapSummary& s) {
                ? nlohmann::json{{"speed", *s.worst_quadratic_speed}, {"step", *s.worst_quadratic_step}}
                : nlohmann::json(nullptr)},
           {"median_relative_cost_error_quadratic", optional(s.median_quadratic)},
-          {"cost_cells_within_1e-3_quadratic", s.within}};
+          {"cost_cells_within_1e-3_quadratic", s.within},
+          {"cost_cells_within_1e-4_quadratic", s.within_1e4},
+          {"cost_by_speed", by_speed}};
 }
 
 }  // namespace gaitopt

@@ -39,6 +39,15 @@ struct MapSummary {
   std::optional<double> median_quadratic;
   int within = 0;  // compared cells whose quadratic error is at most cost_tolerance
   double cost_tolerance = 1e-3;
+  int within_1e4 = 0;  // compared cells whose quadratic error is at most 1e-4
+  // The comparison row by row in V, slowest first: where the slow corner's error lies.
+  struct SpeedRow {
+    double speed = 0;
+    int cells = 0;  // compared cells at this V
+    int within = 0, within_1e4 = 0;
+    double worst_quadratic = 0;
+  };
+  std::vector<SpeedRow> by_speed;
 };
 
 // Summarises `cells` (any order, each with its chain and speed_index in the sweep's grid) against

@@ -87,8 +87,18 @@ TEST(MapSummaryTest, CostsAreComparedWithTheOptimalCollisionalGait) {
   ASSERT_TRUE(s.median_quadratic.has_value());
   EXPECT_NEAR(*s.median_quadratic, 0.5 * (5e-4 + 2e-5), 1e-8);  // an even count: the mean of the middle two
   EXPECT_EQ(s.within, 2);
-  // At a tolerance between the two errors, one is within.
+  // At a tolerance between the two errors, one is within; so at the fixed 1e-4 of the goal.
   EXPECT_EQ(SummarizeMap(cells, analytic, 1e-4).within, 1);
+  EXPECT_EQ(s.within_1e4, 1);
+  // Row by row, slowest first: the walk at V = 0.5 within 1e-4, the pendular run at 0.7 not.
+  ASSERT_EQ(s.by_speed.size(), 2u);
+  EXPECT_EQ(s.by_speed[0].speed, 0.5);
+  EXPECT_EQ(s.by_speed[0].within_1e4, 1);
+  EXPECT_NEAR(s.by_speed[0].worst_quadratic, 2e-5, 1e-8);
+  EXPECT_EQ(s.by_speed[1].speed, 0.7);
+  EXPECT_EQ(s.by_speed[1].cells, 1);
+  EXPECT_EQ(s.by_speed[1].within, 1);
+  EXPECT_EQ(s.by_speed[1].within_1e4, 0);
   // A cell without the quadratic fit (two grids) is not compared.
   std::vector<SweepCell> two_grids = cells;
   two_grids[1].cost_extrapolated_quadratic.reset();
@@ -158,6 +168,8 @@ TEST(MapSummaryTest, TheJsonCarriesTheNumbers) {
   EXPECT_NEAR(j["worst_relative_cost_error_linear"].get<double>(), 1e-3, 1e-10);
   EXPECT_EQ(j["worst_cell_quadratic"]["speed"], 0.5);
   EXPECT_EQ(j["cost_cells_within_1e-3_quadratic"], 1);
+  EXPECT_EQ(j["cost_cells_within_1e-4_quadratic"], 1);
+  EXPECT_EQ(j["cost_by_speed"].at(0)["within_1e-4"], 1);
   EXPECT_TRUE(j["disagreements"].empty());
   EXPECT_THROW(SummarizeMap({}, {Collisional(0.5, 0.5)}), std::invalid_argument);
 }
