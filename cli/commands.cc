@@ -622,6 +622,10 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
         "l_max = 1.\n\n"
      << "Command: `" << command_line << "`; git revision `" << GAITOPT_GIT_REVISION
      << "`; versions: " << LibraryVersions().dump() << "\n\n"
+     << "Solver: " << SolverName(options)
+     << (options.solver ? " (IPOPT on the sparse multiple-shooting form; SLSQP where it fell back)"
+                        : " (NLopt SLSQP on the paper's single shooting)")
+     << "\n\n"
      << "## The canonical gaits\n\n"
      << "| gait (V, D) | found | status | C at the finest N | the answer (± its estimated error) | analytic "
         "optimum | answer vs optimum | MuJoCo C | periodicity residual | Floquet multipliers (first: free "
