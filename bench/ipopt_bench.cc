@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "ipopt/ipopt_solver.h"
+#include "ipopt/multiple_shooting.h"
 
 namespace gaitopt {
 namespace {
@@ -82,6 +83,21 @@ BENCHMARK(BM_IpoptWarmChain)
     ->ArgNames({"N", "m"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SlsqpWalking)->Apply(Grids)->Iterations(1);
+
+// One MultipleShooting::HessianValues call at the walking start, with sigma = 1 and unit
+// multipliers (the cost does not depend on their values); argument N, even grid.
+void BM_HessianValues(benchmark::State& state) {
+  const GaitProblem p = Walking(static_cast<int>(state.range(0)), 0);
+  MultipleShooting t(p);
+  const Eigen::VectorXd w = ToMultipleShooting(p, WalkingStart(p).z);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(t.num_constraints());
+  std::vector<double> values(t.hessian_rows().size());
+  for (auto _ : state) {
+    t.HessianValues(w, 1.0, lambda, values.data());
+    benchmark::DoNotOptimize(values.data());
+  }
+}
+BENCHMARK(BM_HessianValues)->Arg(8)->Arg(32)->Arg(128)->ArgName("N")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace gaitopt

@@ -1,6 +1,7 @@
 # The sparse multiple-shooting transcription (knows no IPOPT) and its IPOPT TNLP adapter (knows no
 # physics), issue 12.
 add_library(gaitopt_ipopt
+  interval_hessian.cc
   ipopt_solver.cc
   multiple_shooting.cc)
 target_include_directories(gaitopt_ipopt PUBLIC ${PROJECT_SOURCE_DIR})

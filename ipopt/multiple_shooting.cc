@@ -10,16 +10,13 @@
 #include <stdexcept>
 #include <utility>
 
+#include "ipopt/interval_hessian.h"
+
 namespace gaitopt {
 namespace {
 
 using S = ShootingLayout;
 using P = DecisionLayout;
-
-// Relative step of the central differences of the interval gradients. The sensitivities are
-// integrated to 1e-9, so a step of 1e-5 keeps their noise at ~1e-4 of the Hessian entries and the
-// truncation error at ~1e-10: a Newton matrix, not a checked derivative.
-constexpr double kHessianStep = 1e-5;
 
 // Order of x, y, xdot, ydot in DecisionLayout.
 constexpr int kPaperState[4] = {P::kX0, P::kY0, P::kXdot0, P::kYdot0};
@@ -222,40 +219,29 @@ void MultipleShooting::JacobianValues(const Eigen::Ref<const Eigen::VectorXd>& z
   }
 }
 
-void MultipleShooting::LocalGradient(int k, const double* q, double sigma, const double* lambda,
-                                     double* gradient) {
-  Integrate(k, q, scratch_);
-  const Eigen::Map<const Eigen::Matrix<double, 4, stance::kColumns>> s(&scratch_[5]);
-  const double* s_w = &scratch_[5 + 4 * stance::kColumns];
-  for (int j = 0; j < stance::kColumns; ++j) {
-    double g = sigma * s_w[j] / problem_.step_length;
-    for (int i = 0; i < 4; ++i) g += lambda[i] * s(i, j);
-    gradient[j] = j == 6 ? g * weights_[k] : g;
-  }
-}
-
 void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z, double sigma,
                                      const Eigen::Ref<const Eigen::VectorXd>& lambda, double* values) {
   const int n = problem_.intervals;
+  const double tau_s = z[S::stance_time(n)];
   std::fill(values, values + hessian_rows_.size(), 0.0);
+  interval_hessian::State ode;
   for (int k = 0; k < n; ++k) {
-    double q[7] = {z[S::state(k)], z[S::state(k) + 1], z[S::state(k) + 2],  z[S::state(k) + 3],
-                   z[S::force(k)], z[S::force(k + 1)], z[S::stance_time(n)]};
-    double block[7][7];  // block[j][i] = d gradient_i / d q_j
-    double plus[7], minus[7];
-    for (int j = 0; j < 7; ++j) {
-      const double q_j = q[j];
-      const double step = kHessianStep * (1.0 + std::abs(q_j));
-      q[j] = q_j + step;
-      LocalGradient(k, q, sigma, lambda.data() + 4 * k, plus);
-      q[j] = q_j - step;
-      LocalGradient(k, q, sigma, lambda.data() + 4 * k, minus);
-      q[j] = q_j;
-      for (int i = 0; i < 7; ++i) block[j][i] = (plus[i] - minus[i]) / (2 * step);
-    }
+    stance::IntervalParams params;
+    params.delta_per_h = problem_.smoothing_per_h();
+    params.h = weights_[k] * tau_s;
+    params.delta = params.delta_per_h * params.h;
+    params.force_a = z[S::force(k)];
+    params.force_b = z[S::force(k + 1)];
+    const std::array<double, 4> u0 = {z[S::state(k)], z[S::state(k) + 1], z[S::state(k) + 2],
+                                      z[S::state(k) + 3]};
+    Eigen::Matrix<double, 7, 7> block = interval_hessian::LagrangianHessian(
+        params, u0, sigma / problem_.step_length, lambda.data() + 4 * k, ode);
+    // The local variable is tau_s, not h_k = w_k tau_s (T11).
+    block.row(6) *= weights_[k];
+    block.col(6) *= weights_[k];
     const auto& entries = interval_entries_[k];
     for (int a = 0; a < 7; ++a) {
-      for (int b = 0; b <= a; ++b) values[entries[7 * a + b]] += 0.5 * (block[a][b] + block[b][a]);
+      for (int b = 0; b <= a; ++b) values[entries[7 * a + b]] += block(a, b);
     }
   }
   // Flight (eq. 2) with dt_f/dtau_s = -1: d2 x_f/dxdot_N dtau_s = -1; d2 y_f/dydot_N dtau_s = -1 and

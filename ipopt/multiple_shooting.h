@@ -45,9 +45,9 @@ class MultipleShooting : public SparseNlp {
                     Eigen::Ref<Eigen::VectorXd> gradient) override;
   void Constraints(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> g) override;
   void JacobianValues(const Eigen::Ref<const Eigen::VectorXd>& z, double* values) override;
-  // Interval by interval: central differences of the exact gradient of interval k's share of the
-  // Lagrangian over its 7 variables (u_k, F_k, F_k+1, tau_s); the flight's and the leg lengths'
-  // second derivatives in closed form.
+  // Interval by interval: the exact Hessian of interval k's share of the Lagrangian over its 7
+  // variables (u_k, F_k, F_k+1, tau_s) by second-order sensitivities (ipopt/interval_hessian.h);
+  // the flight's and the leg lengths' second derivatives in closed form.
   void HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z, double sigma,
                      const Eigen::Ref<const Eigen::VectorXd>& lambda, double* values) override;
 
@@ -56,15 +56,12 @@ class MultipleShooting : public SparseNlp {
   void Update(const Eigen::Ref<const Eigen::VectorXd>& z);
   // Integrates interval k from local variables q = (u_k, F_k, F_k+1, tau_s) into `ode`.
   void Integrate(int k, const double* q, stance::SensitivityState& ode) const;
-  // Gradient over q of sigma w_k / D + lambda_k^T Phi_k(q), lambda_k the interval's 4 multipliers.
-  void LocalGradient(int k, const double* q, double sigma, const double* lambda, double* gradient);
 
   GaitProblem problem_;
   std::vector<double> weights_;  // h_k / tau_s
   std::vector<stance::SensitivityState> intervals_;
   Eigen::VectorXd cached_z_;
   bool cached_ = false;
-  stance::SensitivityState scratch_{};
   std::vector<int> jacobian_rows_, jacobian_cols_, hessian_rows_, hessian_cols_;
   // Index into the Hessian triplets of each interval's lower-triangle entry (a >= b) of its 7 x 7
   // block, and of the flight and leg-length entries.
