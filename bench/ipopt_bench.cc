@@ -84,12 +84,18 @@ BENCHMARK(BM_IpoptWarmChain)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SlsqpWalking)->Apply(Grids)->Iterations(1);
 
-// One MultipleShooting::HessianValues call at the walking start, with sigma = 1 and unit
-// multipliers (the cost does not depend on their values); argument N, even grid.
+// One MultipleShooting::HessianValues call, with sigma = 1 and unit multipliers (its cost does not
+// depend on their values), at the walking start (point 0) or at IPOPT's optimum from it (point 1),
+// whose sharper leg power takes more integration steps; arguments N, point; even grid.
 void BM_HessianValues(benchmark::State& state) {
   const GaitProblem p = Walking(static_cast<int>(state.range(0)), 0);
   MultipleShooting t(p);
-  const Eigen::VectorXd w = ToMultipleShooting(p, WalkingStart(p).z);
+  const StartPoint start = WalkingStart(p);
+  Eigen::VectorXd w = ToMultipleShooting(p, start.z);
+  if (state.range(1) == 1) {
+    const IpoptRecord r = SolveWithIpopt(p, start);
+    w = ToMultipleShooting(p, r.z, r.knot_states);
+  }
   const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(t.num_constraints());
   std::vector<double> values(t.hessian_rows().size());
   for (auto _ : state) {
@@ -97,7 +103,10 @@ void BM_HessianValues(benchmark::State& state) {
     benchmark::DoNotOptimize(values.data());
   }
 }
-BENCHMARK(BM_HessianValues)->Arg(8)->Arg(32)->Arg(128)->ArgName("N")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HessianValues)
+    ->ArgsProduct({{8, 32, 128}, {0, 1}})
+    ->ArgNames({"N", "point"})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace gaitopt

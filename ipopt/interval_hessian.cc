@@ -15,24 +15,11 @@ namespace odeint = boost::numeric::odeint;
 // As stance.cc: initial step in normalised time, adapted at once.
 constexpr double kFirstStep = 0.05;
 // Error control: Y as stance::kTolerance, the first-order sensitivities as stance.cc's 1e-9, the
-// second-order ones looser: a Newton matrix needs far fewer digits, and the state's own control
-// already resolves the smoothing's kink (T15).
+// second-order ones at 1e-5, a guard that seldom binds: the steps of Y and S already resolve the
+// smoothing's kink, and controlling the second order at 1e-7 nearly doubled the steps of IPOPT's
+// iterates (15 against 8 per interval at N = 32) for no change in its iterations (T16).
 constexpr double kFirstOrderTolerance = 1e-9;
-constexpr double kSecondOrderTolerance = 1e-7;
-
-// (a, b) of every pair, in PairIndex order.
-struct Pairs {
-  int a[kPairs], b[kPairs];
-  constexpr Pairs() : a(), b() {
-    for (int j = 0; j < kColumns; ++j) {
-      for (int i = 0; i <= j; ++i) {
-        a[PairIndex(i, j)] = i;
-        b[PairIndex(i, j)] = j;
-      }
-    }
-  }
-};
-constexpr Pairs kPairList;
+constexpr double kSecondOrderTolerance = 1e-5;
 
 // The right-hand side of Y, of its first-order sensitivities (T5, T6) and of its second-order
 // ones (T13, T14), in normalised time.
@@ -93,24 +80,25 @@ struct SecondOrderRhs {
     }
 
     // Second variations of each pair (T13, T14); T_ab enters only through E T_r and e . T_v.
-    for (int q = 0; q < kPairs; ++q) {
-      const int a = kPairList.a[q], b = kPairList.b[q];
-      const double* t = &y[SecondOrder(a, b)];
-      const double dl_t = ex * t[0] + ey * t[1];
-      const double cross = de[a][0] * dr[b][0] + de[a][1] * dr[b][1];  // dr_b^T E dr_a
-      double d2e[2];
-      d2e[0] = (t[0] - ex * dl_t - de[b][0] * dl[a] - de[a][0] * dl[b] - ex * cross) * il;
-      d2e[1] = (t[1] - ey * dl_t - de[b][1] * dl[a] - de[a][1] * dl[b] - ey * cross) * il;
-      const double d2ldot = d2e[0] * vx + d2e[1] * vy + ex * t[2] + ey * t[3] + de[a][0] * dv[b][0] +
-                            de[a][1] * dv[b][1] + de[b][0] * dv[a][0] + de[b][1] * dv[a][1];
-      const double d2f[4] = {t[2], t[3], force * d2e[0] + dforce[a] * de[b][0] + dforce[b] * de[a][0],
-                             force * d2e[1] + dforce[a] * de[b][1] + dforce[b] * de[a][1]};
-      const double d2p = force * d2ldot + dldot[a] * dforce[b] + dldot[b] * dforce[a];
-      const double d2s = s_pp * dp[a] * dp[b] + s_pd * c * (dp[a] * dh[b] + dp[b] * dh[a]) +
-                         s_dd * c * c * dh[a] * dh[b] + s_p * d2p;
-      double* dt = &dy[SecondOrder(a, b)];
-      for (int i = 0; i < 4; ++i) dt[i] = h * d2f[i] + dh[a] * df[b][i] + dh[b] * df[a][i];
-      dt[4] = h * d2s + dh[a] * ds[b] + dh[b] * ds[a];
+    for (int b = 0; b < kColumns; ++b) {
+      for (int a = 0; a <= b; ++a) {
+        const double* t = &y[SecondOrder(a, b)];
+        const double dl_t = ex * t[0] + ey * t[1];
+        const double cross = de[a][0] * dr[b][0] + de[a][1] * dr[b][1];  // dr_b^T E dr_a
+        double d2e[2];
+        d2e[0] = (t[0] - ex * dl_t - de[b][0] * dl[a] - de[a][0] * dl[b] - ex * cross) * il;
+        d2e[1] = (t[1] - ey * dl_t - de[b][1] * dl[a] - de[a][1] * dl[b] - ey * cross) * il;
+        const double d2ldot = d2e[0] * vx + d2e[1] * vy + ex * t[2] + ey * t[3] + de[a][0] * dv[b][0] +
+                              de[a][1] * dv[b][1] + de[b][0] * dv[a][0] + de[b][1] * dv[a][1];
+        const double d2f[4] = {t[2], t[3], force * d2e[0] + dforce[a] * de[b][0] + dforce[b] * de[a][0],
+                               force * d2e[1] + dforce[a] * de[b][1] + dforce[b] * de[a][1]};
+        const double d2p = force * d2ldot + dldot[a] * dforce[b] + dldot[b] * dforce[a];
+        const double d2s = s_pp * dp[a] * dp[b] + s_pd * c * (dp[a] * dh[b] + dp[b] * dh[a]) +
+                           s_dd * c * c * dh[a] * dh[b] + s_p * d2p;
+        double* dt = &dy[SecondOrder(a, b)];
+        for (int i = 0; i < 4; ++i) dt[i] = h * d2f[i] + dh[a] * df[b][i] + dh[b] * df[a][i];
+        dt[4] = h * d2s + dh[a] * ds[b] + dh[b] * ds[a];
+      }
     }
   }
 };
