@@ -17,16 +17,49 @@ constexpr double kFirstStep = 0.05;
 // Error control: Y as stance::kTolerance, the first-order sensitivities as stance.cc's 1e-9, the
 // second-order ones at 1e-5, a guard that seldom binds: the steps of Y and S already resolve the
 // smoothing's kink, and controlling the second order at 1e-7 nearly doubled the steps of IPOPT's
-// iterates (15 against 8 per interval at N = 32) for no change in its iterations (T16).
+// iterates (15 against 8 per interval at N = 32) for no change in its iterations.
 constexpr double kFirstOrderTolerance = 1e-9;
 constexpr double kSecondOrderTolerance = 1e-5;
 
+// The state's quantities that every pair uses: e, l', the force, the smoothing's derivatives (H5)
+// and the first variations along each column (H3).
+struct Variations {
+  double h, c, force, il, ex, ey, vx, vy, s_p, s_pp, s_pd, s_dd;
+  double dr[kColumns][2], dv[kColumns][2], de[kColumns][2], dl[kColumns];
+  double dldot[kColumns], dp[kColumns], df[kColumns][4], ds[kColumns], dforce[kColumns];
+};
+
+// Right-hand side of pair (a, b)'s second-order sensitivities (H2, H4), t = Y_ab. kForce: the
+// column is F_a or F_b (dF != 0); kStep: the column is h (dh = 1). The u0 columns have neither, and
+// their vanishing explicit terms are compiled out.
+template <bool kForceA, bool kStepA, bool kForceB, bool kStepB>
+void PairRhs(const Variations& v, int a, int b, const double* t, double* dt) {
+  const double dforce_a = kForceA ? v.dforce[a] : 0.0, dforce_b = kForceB ? v.dforce[b] : 0.0;
+  const double dh_a = kStepA ? 1.0 : 0.0, dh_b = kStepB ? 1.0 : 0.0;
+  // T_ab enters through E T_r and e . T_v only.
+  const double dl_t = v.ex * t[0] + v.ey * t[1];
+  const double cross = v.de[a][0] * v.dr[b][0] + v.de[a][1] * v.dr[b][1];  // dr_b^T E dr_a
+  const double d2e[2] = {
+      (t[0] - v.ex * dl_t - v.de[b][0] * v.dl[a] - v.de[a][0] * v.dl[b] - v.ex * cross) * v.il,
+      (t[1] - v.ey * dl_t - v.de[b][1] * v.dl[a] - v.de[a][1] * v.dl[b] - v.ey * cross) * v.il};
+  const double d2ldot = d2e[0] * v.vx + d2e[1] * v.vy + v.ex * t[2] + v.ey * t[3] + v.de[a][0] * v.dv[b][0] +
+                        v.de[a][1] * v.dv[b][1] + v.de[b][0] * v.dv[a][0] + v.de[b][1] * v.dv[a][1];
+  const double d2f[4] = {t[2], t[3], v.force * d2e[0] + dforce_a * v.de[b][0] + dforce_b * v.de[a][0],
+                         v.force * d2e[1] + dforce_a * v.de[b][1] + dforce_b * v.de[a][1]};
+  const double d2p = v.force * d2ldot + v.dldot[a] * dforce_b + v.dldot[b] * dforce_a;
+  const double d2s = v.s_pp * v.dp[a] * v.dp[b] + v.s_pd * v.c * (v.dp[a] * dh_b + v.dp[b] * dh_a) +
+                     v.s_dd * v.c * v.c * dh_a * dh_b + v.s_p * d2p;
+  for (int i = 0; i < 4; ++i) dt[i] = v.h * d2f[i] + dh_a * v.df[b][i] + dh_b * v.df[a][i];
+  dt[4] = v.h * d2s + dh_a * v.ds[b] + dh_b * v.ds[a];
+}
+
 // The right-hand side of Y, of its first-order sensitivities (T5, T6) and of its second-order
-// ones (T13, T14), in normalised time.
+// ones (H2, H4), in normalised time. Columns 0-3 are u0, 4-5 the forces, 6 is h.
 struct SecondOrderRhs {
   const stance::IntervalParams& p;
 
   void operator()(const State& y, State& dy, double sigma) const {
+    Variations v;
     const double h = p.h, c = p.delta_per_h, delta = p.delta;
     const double x = y[0], yy = y[1], vx = y[2], vy = y[3];
     const double force = p.force_a * (1.0 - sigma) + p.force_b * sigma;
@@ -36,7 +69,7 @@ struct SecondOrderRhs {
     const double ldot = ex * vx + ey * vy;   // l' = e . v
     const double f[4] = {vx, vy, force * ex, -1.0 + force * ey};
 
-    // s(p, delta) of (T4) and its derivatives in p and delta (T15).
+    // s(p, delta) of (T4) and its derivatives in p and delta (H5).
     const double power = force * ldot;
     const double r = std::sqrt(power * power + delta * delta);
     const double ir = r > 0 ? 1.0 / r : 0.0;
@@ -44,62 +77,62 @@ struct SecondOrderRhs {
     const double s = 0.5 * (power + r - delta);
     const double s_p = 0.5 * (1.0 + power * ir);
     const double s_d = 0.5 * (r > 0 ? delta * ir - 1.0 : 0.0);
-    const double s_pp = 0.5 * delta * delta * ir3;
-    const double s_pd = -0.5 * power * delta * ir3;
-    const double s_dd = 0.5 * power * power * ir3;
+    v.h = h;
+    v.c = c;
+    v.force = force;
+    v.il = il;
+    v.ex = ex;
+    v.ey = ey;
+    v.vx = vx;
+    v.vy = vy;
+    v.s_p = s_p;
+    v.s_pp = 0.5 * delta * delta * ir3;
+    v.s_pd = -0.5 * power * delta * ir3;
+    v.s_dd = 0.5 * power * power * ir3;
 
     for (int i = 0; i < 4; ++i) dy[i] = h * f[i];
     dy[4] = h * s;
 
-    // First variations along each column j (T12): dr, dv from S_j, the explicit dF_j, dh_j, and
+    // First variations along each column j (H3): dr, dv from S_j, the explicit dF_j, dh_j, and
     // from them de = (dr - e dl) / l, dl' = de . v + e . dv, dp = F dl' + l' dF, df, ds.
-    double dr[kColumns][2], dv[kColumns][2], de[kColumns][2], dl[kColumns];
-    double dldot[kColumns], dp[kColumns], df[kColumns][4], ds[kColumns];
     const double dforce[kColumns] = {0, 0, 0, 0, 1.0 - sigma, sigma, 0};
     const double dh[kColumns] = {0, 0, 0, 0, 0, 0, 1};
     for (int j = 0; j < kColumns; ++j) {
       const double* col = &y[FirstOrder(j)];
-      dr[j][0] = col[0];
-      dr[j][1] = col[1];
-      dv[j][0] = col[2];
-      dv[j][1] = col[3];
-      dl[j] = ex * dr[j][0] + ey * dr[j][1];
-      de[j][0] = (dr[j][0] - ex * dl[j]) * il;
-      de[j][1] = (dr[j][1] - ey * dl[j]) * il;
-      dldot[j] = de[j][0] * vx + de[j][1] * vy + ex * dv[j][0] + ey * dv[j][1];
-      dp[j] = force * dldot[j] + ldot * dforce[j];
-      df[j][0] = dv[j][0];
-      df[j][1] = dv[j][1];
-      df[j][2] = force * de[j][0] + dforce[j] * ex;
-      df[j][3] = force * de[j][1] + dforce[j] * ey;
-      ds[j] = s_p * dp[j] + s_d * c * dh[j];
+      v.dforce[j] = dforce[j];
+      v.dr[j][0] = col[0];
+      v.dr[j][1] = col[1];
+      v.dv[j][0] = col[2];
+      v.dv[j][1] = col[3];
+      v.dl[j] = ex * col[0] + ey * col[1];
+      v.de[j][0] = (col[0] - ex * v.dl[j]) * il;
+      v.de[j][1] = (col[1] - ey * v.dl[j]) * il;
+      v.dldot[j] = v.de[j][0] * vx + v.de[j][1] * vy + ex * col[2] + ey * col[3];
+      v.dp[j] = force * v.dldot[j] + ldot * dforce[j];
+      v.df[j][0] = col[2];
+      v.df[j][1] = col[3];
+      v.df[j][2] = force * v.de[j][0] + dforce[j] * ex;
+      v.df[j][3] = force * v.de[j][1] + dforce[j] * ey;
+      v.ds[j] = s_p * v.dp[j] + s_d * c * dh[j];
       // d(h f)/dv_j and d(h s)/dv_j.
       double* dcol = &dy[FirstOrder(j)];
-      for (int i = 0; i < 4; ++i) dcol[i] = h * df[j][i] + dh[j] * f[i];
-      dcol[4] = h * ds[j] + dh[j] * s;
+      for (int i = 0; i < 4; ++i) dcol[i] = h * v.df[j][i] + dh[j] * f[i];
+      dcol[4] = h * v.ds[j] + dh[j] * s;
     }
 
-    // Second variations of each pair (T13, T14); T_ab enters only through E T_r and e . T_v.
-    for (int b = 0; b < kColumns; ++b) {
-      for (int a = 0; a <= b; ++a) {
-        const double* t = &y[SecondOrder(a, b)];
-        const double dl_t = ex * t[0] + ey * t[1];
-        const double cross = de[a][0] * dr[b][0] + de[a][1] * dr[b][1];  // dr_b^T E dr_a
-        double d2e[2];
-        d2e[0] = (t[0] - ex * dl_t - de[b][0] * dl[a] - de[a][0] * dl[b] - ex * cross) * il;
-        d2e[1] = (t[1] - ey * dl_t - de[b][1] * dl[a] - de[a][1] * dl[b] - ey * cross) * il;
-        const double d2ldot = d2e[0] * vx + d2e[1] * vy + ex * t[2] + ey * t[3] + de[a][0] * dv[b][0] +
-                              de[a][1] * dv[b][1] + de[b][0] * dv[a][0] + de[b][1] * dv[a][1];
-        const double d2f[4] = {t[2], t[3], force * d2e[0] + dforce[a] * de[b][0] + dforce[b] * de[a][0],
-                               force * d2e[1] + dforce[a] * de[b][1] + dforce[b] * de[a][1]};
-        const double d2p = force * d2ldot + dldot[a] * dforce[b] + dldot[b] * dforce[a];
-        const double d2s = s_pp * dp[a] * dp[b] + s_pd * c * (dp[a] * dh[b] + dp[b] * dh[a]) +
-                           s_dd * c * c * dh[a] * dh[b] + s_p * d2p;
-        double* dt = &dy[SecondOrder(a, b)];
-        for (int i = 0; i < 4; ++i) dt[i] = h * d2f[i] + dh[a] * df[b][i] + dh[b] * df[a][i];
-        dt[4] = h * d2s + dh[a] * ds[b] + dh[b] * ds[a];
-      }
+    const auto pair = [&](auto rhs, int a, int b) {
+      rhs(v, a, b, &y[SecondOrder(a, b)], &dy[SecondOrder(a, b)]);
+    };
+    for (int b = 0; b < 4; ++b) {
+      for (int a = 0; a <= b; ++a) pair(PairRhs<false, false, false, false>, a, b);
     }
+    for (int b = 4; b < 6; ++b) {
+      for (int a = 0; a < 4; ++a) pair(PairRhs<false, false, true, false>, a, b);
+      for (int a = 4; a <= b; ++a) pair(PairRhs<true, false, true, false>, a, b);
+    }
+    for (int a = 0; a < 4; ++a) pair(PairRhs<false, false, false, true>, a, 6);
+    for (int a = 4; a < 6; ++a) pair(PairRhs<true, false, false, true>, a, 6);
+    pair(PairRhs<false, true, false, true>, 6, 6);
   }
 };
 

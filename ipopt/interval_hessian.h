@@ -1,6 +1,6 @@
 // Private to ipopt/: the exact Hessian of one stance interval's share of the Lagrangian, by
 // second-order forward sensitivities integrated alongside the first-order ones
-// (docs/transcription.md, "Exact Hessian of the sparse form", eqs. T12-T15).
+// (docs/transcription.md, "Exact Hessian of the sparse form", eqs. H1-H5).
 #ifndef GAITOPT_IPOPT_INTERVAL_HESSIAN_H_
 #define GAITOPT_IPOPT_INTERVAL_HESSIAN_H_
 
