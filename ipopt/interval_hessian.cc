@@ -157,7 +157,7 @@ struct ErrorChecker {
 
 }  // namespace
 
-int Integrate(const stance::IntervalParams& params, const std::array<double, 4>& u0, State& y) {
+void Integrate(const stance::IntervalParams& params, const std::array<double, 4>& u0, State& y) {
   y.fill(0.0);
   for (int i = 0; i < 4; ++i) {
     y[i] = u0[i];
@@ -165,8 +165,7 @@ int Integrate(const stance::IntervalParams& params, const std::array<double, 4>&
   }
   using Stepper = odeint::runge_kutta_dopri5<State>;
   odeint::controlled_runge_kutta<Stepper, ErrorChecker> stepper{ErrorChecker()};
-  return static_cast<int>(
-      odeint::integrate_adaptive(stepper, SecondOrderRhs{params}, y, 0.0, 1.0, kFirstStep));
+  odeint::integrate_adaptive(stepper, SecondOrderRhs{params}, y, 0.0, 1.0, kFirstStep);
 }
 
 Eigen::Matrix<double, kColumns, kColumns> LagrangianHessian(const stance::IntervalParams& params,

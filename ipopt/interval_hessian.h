@@ -36,8 +36,8 @@ constexpr int SecondOrder(int a, int b) {
 // Integrates Y and its first- and second-order sensitivities over one interval (sigma from 0 to 1)
 // from the mass state `u0`, by adaptive Dormand-Prince 5(4): Y at stance::kTolerance, the
 // first-order sensitivities at 1e-9 (as stance::IntegrateWithSensitivities), the second-order ones
-// at 1e-5. Returns the number of accepted steps.
-int Integrate(const stance::IntervalParams& params, const std::array<double, 4>& u0, State& y);
+// at 1e-5.
+void Integrate(const stance::IntervalParams& params, const std::array<double, 4>& u0, State& y);
 
 // The 7 x 7 Hessian over v of cost_weight * w(1) + lambda^T u(1), lambda the 4 multipliers of the
 // interval's continuity rows; `y` receives the integration it is built from.
