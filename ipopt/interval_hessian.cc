@@ -21,8 +21,8 @@ constexpr double kFirstStep = 0.05;
 constexpr double kFirstOrderTolerance = 1e-9;
 constexpr double kSecondOrderTolerance = 1e-5;
 
-// The state's quantities that every pair uses: e, l', the force, the smoothing's derivatives (H5)
-// and the first variations along each column (H3).
+// What every pair's right-hand side uses: h, c', the force, e, v, the smoothing's derivatives
+// (H5) and the first variations along each column (H3).
 struct Variations {
   double h, c, force, il, ex, ey, vx, vy, s_p, s_pp, s_pd, s_dd;
   double dr[kColumns][2], dv[kColumns][2], de[kColumns][2], dl[kColumns];
@@ -170,8 +170,8 @@ void Integrate(const stance::IntervalParams& params, const std::array<double, 4>
 
 Eigen::Matrix<double, kColumns, kColumns> LagrangianHessian(const stance::IntervalParams& params,
                                                             const std::array<double, 4>& u0,
-                                                            double cost_weight, const double* lambda,
-                                                            State& y) {
+                                                            double cost_weight, const double* lambda) {
+  State y;
   Integrate(params, u0, y);
   Eigen::Matrix<double, kColumns, kColumns> hessian;
   for (int b = 0; b < kColumns; ++b) {

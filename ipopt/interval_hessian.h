@@ -40,11 +40,10 @@ constexpr int SecondOrder(int a, int b) {
 void Integrate(const stance::IntervalParams& params, const std::array<double, 4>& u0, State& y);
 
 // The 7 x 7 Hessian over v of cost_weight * w(1) + lambda^T u(1), lambda the 4 multipliers of the
-// interval's continuity rows; `y` receives the integration it is built from.
+// interval's continuity rows (H1).
 Eigen::Matrix<double, kColumns, kColumns> LagrangianHessian(const stance::IntervalParams& params,
                                                             const std::array<double, 4>& u0,
-                                                            double cost_weight, const double* lambda,
-                                                            State& y);
+                                                            double cost_weight, const double* lambda);
 
 }  // namespace gaitopt::interval_hessian
 

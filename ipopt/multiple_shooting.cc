@@ -224,7 +224,6 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
   const int n = problem_.intervals;
   const double tau_s = z[S::stance_time(n)];
   std::fill(values, values + hessian_rows_.size(), 0.0);
-  interval_hessian::State ode;
   for (int k = 0; k < n; ++k) {
     stance::IntervalParams params;
     params.delta_per_h = problem_.smoothing_per_h();
@@ -235,7 +234,7 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
     const std::array<double, 4> u0 = {z[S::state(k)], z[S::state(k) + 1], z[S::state(k) + 2],
                                       z[S::state(k) + 3]};
     Eigen::Matrix<double, 7, 7> block = interval_hessian::LagrangianHessian(
-        params, u0, sigma / problem_.step_length, lambda.data() + 4 * k, ode);
+        params, u0, sigma / problem_.step_length, lambda.data() + 4 * k);
     // The local variable is tau_s, not h_k = w_k tau_s (T11).
     block.row(6) *= weights_[k];
     block.col(6) *= weights_[k];

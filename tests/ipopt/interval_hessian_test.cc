@@ -55,8 +55,7 @@ Eigen::VectorXd StanceGradient(const IntervalCase& c) {
 }
 
 Eigen::MatrixXd ExactHessian(const IntervalCase& c) {
-  ih::State y;
-  return ih::LagrangianHessian(c.params, c.u0, c.cost_weight, c.lambda.data(), y);
+  return ih::LagrangianHessian(c.params, c.u0, c.cost_weight, c.lambda.data());
 }
 
 // Central differences of StanceGradient, symmetrised. Step 1e-5 (1 + |v_j|): the gradients are
