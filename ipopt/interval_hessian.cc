@@ -17,7 +17,8 @@ constexpr double kFirstStep = 0.05;
 // Error control: Y as stance::kTolerance, the first-order sensitivities as stance.cc's 1e-9, the
 // second-order ones at 1e-5, a guard that seldom binds: the steps of Y and S already resolve the
 // smoothing's kink, and controlling the second order at 1e-7 nearly doubled the steps of IPOPT's
-// iterates (15 against 8 per interval at N = 32) for no change in its iterations.
+// iterates (15 against 8 per interval over cold solves at N = 8, 32, 128) for no change in its
+// iterations.
 constexpr double kFirstOrderTolerance = 1e-9;
 constexpr double kSecondOrderTolerance = 1e-5;
 
