@@ -1,6 +1,7 @@
-// Private to ipopt/: the exact Hessian of one stance interval's share of the Lagrangian, by
-// second-order forward sensitivities integrated alongside the first-order ones
-// (docs/transcription.md, "Exact Hessian of the sparse form", eqs. H1-H5).
+// Private to ipopt/: the exact Hessian of one stance interval's share of the Lagrangian, by the
+// adjoint of the interval's integration and second-order quadratures, and, as its check, by
+// second-order forward sensitivities (docs/transcription.md, "Exact Hessian of the sparse form",
+// eqs. H1-H6).
 #ifndef GAITOPT_IPOPT_INTERVAL_HESSIAN_H_
 #define GAITOPT_IPOPT_INTERVAL_HESSIAN_H_
 
@@ -40,10 +41,18 @@ constexpr int SecondOrder(int a, int b) {
 void Integrate(const stance::IntervalParams& params, const std::array<double, 4>& u0, State& y);
 
 // The 7 x 7 Hessian over v of cost_weight * w(1) + lambda^T u(1), lambda the 4 multipliers of the
-// interval's continuity rows (H1).
+// interval's continuity rows (H1), by a backward pass of the adjoint from `forward`, the end of the
+// interval's first-order integration (stance::IntegrateWithSensitivities), with the quadratures of
+// (H6); u, w and S are re-integrated backward alongside.
 Eigen::Matrix<double, kColumns, kColumns> LagrangianHessian(const stance::IntervalParams& params,
-                                                            const std::array<double, 4>& u0,
+                                                            const stance::SensitivityState& forward,
                                                             double cost_weight, const double* lambda);
+
+// The same Hessian from the forward second-order sensitivities of Integrate: three times the work
+// (docs/transcription.md), kept as the adjoint's independent check.
+Eigen::Matrix<double, kColumns, kColumns> ForwardLagrangianHessian(const stance::IntervalParams& params,
+                                                                   const std::array<double, 4>& u0,
+                                                                   double cost_weight, const double* lambda);
 
 }  // namespace gaitopt::interval_hessian
 

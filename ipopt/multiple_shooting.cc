@@ -221,6 +221,9 @@ void MultipleShooting::JacobianValues(const Eigen::Ref<const Eigen::VectorXd>& z
 
 void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z, double sigma,
                                      const Eigen::Ref<const Eigen::VectorXd>& lambda, double* values) {
+  // The adjoint pass starts from each interval's first-order integration, which IPOPT has
+  // evaluated at this z already (the Jacobian's).
+  Update(z);
   const int n = problem_.intervals;
   const double tau_s = z[S::stance_time(n)];
   std::fill(values, values + hessian_rows_.size(), 0.0);
@@ -231,10 +234,8 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
     params.delta = params.delta_per_h * params.h;
     params.force_a = z[S::force(k)];
     params.force_b = z[S::force(k + 1)];
-    const std::array<double, 4> u0 = {z[S::state(k)], z[S::state(k) + 1], z[S::state(k) + 2],
-                                      z[S::state(k) + 3]};
     Eigen::Matrix<double, 7, 7> block = interval_hessian::LagrangianHessian(
-        params, u0, sigma / problem_.step_length, lambda.data() + 4 * k);
+        params, intervals_[k], sigma / problem_.step_length, lambda.data() + 4 * k);
     // The local variable is tau_s, not h_k = w_k tau_s (T11).
     block.row(6) *= weights_[k];
     block.col(6) *= weights_[k];

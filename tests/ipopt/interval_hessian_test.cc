@@ -1,5 +1,6 @@
-// The exact interval Hessian (second-order sensitivities) against central differences of the exact
-// interval gradients of optimizer/stance.cc, an independent code path for the first derivatives.
+// The exact interval Hessian (the adjoint pass) against central differences of the exact interval
+// gradients of optimizer/stance.cc, an independent code path for the first derivatives, and against
+// the forward second-order sensitivities, an independent exact method.
 #include "ipopt/interval_hessian.h"
 
 #include <gtest/gtest.h>
@@ -54,8 +55,12 @@ Eigen::VectorXd StanceGradient(const IntervalCase& c) {
   return g;
 }
 
+// The production Hessian: the adjoint pass from stance.cc's first-order integration.
 Eigen::MatrixXd ExactHessian(const IntervalCase& c) {
-  return ih::LagrangianHessian(c.params, c.u0, c.cost_weight, c.lambda.data());
+  stance::SensitivityState forward{};
+  for (int i = 0; i < 4; ++i) forward[i] = c.u0[i];
+  stance::IntegrateWithSensitivities(c.params, forward);
+  return ih::LagrangianHessian(c.params, forward, c.cost_weight, c.lambda.data());
 }
 
 // Central differences of StanceGradient, symmetrised. Step 1e-5 (1 + |v_j|): the gradients are
@@ -161,6 +166,21 @@ TEST(IntervalHessianTest, MatchesDifferencesWhereTheLegSpeedCrossesZero) {
   ASSERT_LT(ldot, 0);
   ASSERT_GT(ldot_end, 0);
   ExpectHessianAgrees(c, "l' crossing zero");
+}
+
+TEST(IntervalHessianTest, AdjointAgreesWithForwardSecondOrderSensitivities) {
+  // Two exact methods (H2-H5 forward, H6 backward) on different steps: measured at most 8e-6 of a
+  // row's largest entry, the 1e-5 guard on both second-order error controls; asserted 5e-5.
+  for (const int m : {0, 2}) {
+    const std::vector<IntervalCase> cases = GridCases(m);
+    for (size_t k = 0; k < cases.size(); ++k) {
+      const IntervalCase& c = cases[k];
+      const Eigen::MatrixXd forward =
+          ih::ForwardLagrangianHessian(c.params, c.u0, c.cost_weight, c.lambda.data());
+      testing::ExpectRowsAgree(ExactHessian(c), forward, 5e-5, 1e-8 * forward.cwiseAbs().maxCoeff(),
+                               "m = " + std::to_string(m) + ", interval " + std::to_string(k));
+    }
+  }
 }
 
 }  // namespace
