@@ -1,6 +1,7 @@
-// Second-order forward sensitivities of the stance interval (docs/transcription.md, "Exact Hessian
-// of the sparse form"): the ODE is Y' = g(Y, v, sigma) with g = h (f(u, F), s(p, c h)), and every
-// derivative of g is taken along the directions of the sensitivities, so that no tensor is formed.
+// The interval's Hessian of the Lagrangian (docs/transcription.md, "Exact Hessian of the sparse
+// form"): the ODE is Y' = g(Y, v, sigma) with g = h (f(u, F), s(p, c h)). LagrangianHessian runs the
+// adjoint backward with the quadratures of (H6); ForwardLagrangianHessian, its check, integrates the
+// second-order sensitivities forward, every derivative of g taken along the sensitivities' directions.
 #include "ipopt/interval_hessian.h"
 
 #include <algorithm>
@@ -14,8 +15,9 @@ namespace odeint = boost::numeric::odeint;
 
 // As stance.cc: initial step in normalised time, adapted at once.
 constexpr double kFirstStep = 0.05;
-// Error control: Y as stance::kTolerance, the first-order sensitivities as stance.cc's 1e-9, the
-// second-order ones at 1e-5, a guard that seldom binds: the steps of Y and S already resolve the
+// Error control, forward and backward: Y as stance::kTolerance, the first-order sensitivities (and
+// the adjoint) as stance.cc's 1e-9, the second-order ones (and the quadratures) at 1e-5, a guard that
+// seldom binds: the steps of Y and S already resolve the
 // smoothing's kink, and controlling the second order at 1e-7 nearly doubled the steps of IPOPT's
 // iterates (15 against 8 per interval over cold solves at N = 8, 32, 128) for no change in its
 // iterations.
