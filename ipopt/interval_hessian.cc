@@ -16,11 +16,10 @@ namespace odeint = boost::numeric::odeint;
 // As stance.cc: initial step in normalised time, adapted at once.
 constexpr double kFirstStep = 0.05;
 // Error control, forward and backward: Y as stance::kTolerance, the first-order sensitivities (and
-// the adjoint) as stance.cc's 1e-9, the second-order ones (and the quadratures) at 1e-5, a guard that
-// seldom binds: the steps of Y and S already resolve the
-// smoothing's kink, and controlling the second order at 1e-7 nearly doubled the steps of IPOPT's
-// iterates (15 against 8 per interval over cold solves at N = 8, 32, 128) for no change in its
-// iterations.
+// the adjoint) as stance.cc's 1e-9, the second-order ones (and the quadratures) at 1e-5, a guard
+// that seldom binds: the steps of Y and S already resolve the smoothing's kink, and controlling the
+// forward second order at 1e-7 nearly doubled the steps of IPOPT's iterates (15 against 8 per
+// interval over cold solves at N = 8, 32, 128) for no change in its iterations.
 constexpr double kFirstOrderTolerance = 1e-9;
 constexpr double kSecondOrderTolerance = 1e-5;
 
@@ -158,7 +157,7 @@ struct ErrorChecker {
   }
 };
 
-// The backward pass of AdjointLagrangianHessian: u, w and the u rows of S re-integrated from the
+// The backward pass of LagrangianHessian: u, w and the u rows of S re-integrated from the
 // forward pass's end, the adjoint mu_u of u (that of w is the constant cost weight) and the 28
 // quadratures Q_ab' = S^_a^T M S^_b (H6).
 constexpr int kBackwardQuadrature = 5 + 4 * kColumns + 4;
