@@ -2,6 +2,7 @@
 # physics), issue 12.
 add_library(gaitopt_ipopt
   ipopt_external_solver.cc
+  interval_hessian.cc
   ipopt_solver.cc
   multiple_shooting.cc)
 target_include_directories(gaitopt_ipopt PUBLIC ${PROJECT_SOURCE_DIR})
