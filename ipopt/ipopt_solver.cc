@@ -154,6 +154,9 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
     for (const char* push : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"}) {
       app->Options()->SetNumericValue(push, 1e-9);
     }
+  } else {
+    app->Options()->SetNumericValue("bound_push", options.bound_push);
+    app->Options()->SetNumericValue("bound_frac", options.bound_push);
   }
   // Unrelaxed bounds: relaxed, the leg reaches 1 + 5e-9 and C drops by ~1e-7 relative.
   app->Options()->SetNumericValue("bound_relax_factor", 0.0);

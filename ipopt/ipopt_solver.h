@@ -18,6 +18,10 @@ struct IpoptOptions {
   double obj_scaling_factor = 1000.0;
   // A small fixed initial barrier with the monotone (Fiacco-McCormick) strategy.
   double mu_init = 1e-5;
+  // Cold starts: IPOPT's bound_push and bound_frac. The walking and pendular starts have tau_s on
+  // its upper bound D/V (no flight) and forces on F_min; the default 1e-2 moves them off by 1 %,
+  // and then the solves at (0.5, 0.5) took 47-55 iterations at N = 32-128 instead of 13-27.
+  double bound_push = 1e-6;
   double tol = 1e-10;              // IPOPT's scaled NLP error
   double constr_viol_tol = 1e-11;  // unscaled constraint violation
   int max_iter = 500;

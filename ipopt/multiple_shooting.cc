@@ -16,10 +16,12 @@ namespace {
 using S = ShootingLayout;
 using P = DecisionLayout;
 
-// Relative step of the central differences of the interval gradients. The sensitivities are
-// integrated to 1e-9, so a step of 1e-5 keeps their noise at ~1e-4 of the Hessian entries and the
-// truncation error at ~1e-10: a Newton matrix, not a checked derivative.
-constexpr double kHessianStep = 1e-5;
+// Relative step of the central differences of the interval gradients. The perturbed integrations
+// replay the base point's step sequence, so the differences see one smooth map and not the ~1e-9
+// noise of independently adapted sensitivities: the step can be small against the smoothing
+// width delta of the short end intervals. Measured at (0.5, 0.5), cold, N = 64 / 128: 15 / 26
+// IPOPT iterations with 1e-6 against 23 / 27 with 1e-5 and 119 / 122 (restoration failed) with 1e-4.
+constexpr double kHessianStep = 1e-6;
 
 // Order of x, y, xdot, ydot in DecisionLayout.
 constexpr int kPaperState[4] = {P::kX0, P::kY0, P::kXdot0, P::kYdot0};
@@ -31,6 +33,10 @@ MultipleShooting::MultipleShooting(const GaitProblem& problem) : problem_(proble
   const int n = problem.intervals;
   for (int k = 0; k < n; ++k) weights_.push_back(problem.knot_fraction(k + 1) - problem.knot_fraction(k));
   intervals_.resize(n);
+  // Room for the step sequences once, so that adapting one anew allocates nothing (tens of steps
+  // are usual at the tolerance of 1e-12).
+  steps_.resize(n);
+  for (auto& steps : steps_) steps.reserve(256);
   cached_z_.resize(num_variables());
   const int it = S::stance_time(n);
 
@@ -124,15 +130,19 @@ void MultipleShooting::Bounds(Eigen::VectorXd& z_lower, Eigen::VectorXd& z_upper
   g_lower.tail(n + 1).setConstant(-std::numeric_limits<double>::infinity());
 }
 
-void MultipleShooting::Integrate(int k, const double* q, stance::SensitivityState& ode) const {
+stance::IntervalParams MultipleShooting::Params(int k, const double* q) const {
   stance::IntervalParams params;
   params.delta_per_h = problem_.smoothing_per_h();
   params.h = weights_[k] * q[6];
   params.delta = params.delta_per_h * params.h;
   params.force_a = q[4];
   params.force_b = q[5];
+  return params;
+}
+
+void MultipleShooting::Replay(int k, const double* q, stance::SensitivityState& ode) const {
   for (int i = 0; i < 4; ++i) ode[i] = q[i];
-  stance::IntegrateWithSensitivities(params, ode);
+  stance::ReplayWithSensitivities(Params(k, q), steps_[k], ode);
 }
 
 void MultipleShooting::Update(const Eigen::Ref<const Eigen::VectorXd>& z) {
@@ -145,7 +155,8 @@ void MultipleShooting::Update(const Eigen::Ref<const Eigen::VectorXd>& z) {
   for (int k = 0; k < n; ++k) {
     const double q[7] = {z[S::state(k)], z[S::state(k) + 1], z[S::state(k) + 2],  z[S::state(k) + 3],
                          z[S::force(k)], z[S::force(k + 1)], z[S::stance_time(n)]};
-    Integrate(k, q, intervals_[k]);
+    for (int i = 0; i < 4; ++i) intervals_[k][i] = q[i];
+    if (stance::IntegrateSmooth(Params(k, q), intervals_[k], steps_[k])) ++adaptations_;
   }
   cached_z_ = z;
   cached_ = true;
@@ -224,7 +235,7 @@ void MultipleShooting::JacobianValues(const Eigen::Ref<const Eigen::VectorXd>& z
 
 void MultipleShooting::LocalGradient(int k, const double* q, double sigma, const double* lambda,
                                      double* gradient) {
-  Integrate(k, q, scratch_);
+  Replay(k, q, scratch_);
   const Eigen::Map<const Eigen::Matrix<double, 4, stance::kColumns>> s(&scratch_[5]);
   const double* s_w = &scratch_[5 + 4 * stance::kColumns];
   for (int j = 0; j < stance::kColumns; ++j) {
@@ -236,6 +247,7 @@ void MultipleShooting::LocalGradient(int k, const double* q, double sigma, const
 
 void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z, double sigma,
                                      const Eigen::Ref<const Eigen::VectorXd>& lambda, double* values) {
+  Update(z);  // the step sequences of z itself, which the differences replay
   const int n = problem_.intervals;
   std::fill(values, values + hessian_rows_.size(), 0.0);
   for (int k = 0; k < n; ++k) {

@@ -32,6 +32,8 @@ class MultipleShooting : public SparseNlp {
   explicit MultipleShooting(const GaitProblem& problem);
 
   const GaitProblem& problem() const { return problem_; }
+  // How many interval integrations adapted a new step sequence so far (the rest replayed theirs).
+  long adaptations() const { return adaptations_; }
   int num_variables() const override { return ShootingLayout::size(problem_.intervals); }
   int num_constraints() const override { return 5 * problem_.intervals + 5; }
   void Bounds(Eigen::VectorXd& z_lower, Eigen::VectorXd& z_upper, Eigen::VectorXd& g_lower,
@@ -52,16 +54,23 @@ class MultipleShooting : public SparseNlp {
                      const Eigen::Ref<const Eigen::VectorXd>& lambda, double* values) override;
 
  private:
-  // Integrates every interval with sensitivities at z, unless z is the cached point.
+  // Integrates every interval with sensitivities at z, unless z is the cached point: each replays
+  // its kept step sequence (stance::IntegrateSmooth), so that the cost and the constraints are
+  // smooth functions of z and not a new adaptive integration's at every point.
   void Update(const Eigen::Ref<const Eigen::VectorXd>& z);
-  // Integrates interval k from local variables q = (u_k, F_k, F_k+1, tau_s) into `ode`.
-  void Integrate(int k, const double* q, stance::SensitivityState& ode) const;
+  // The stance parameters of interval k at local variables q = (u_k, F_k, F_k+1, tau_s).
+  stance::IntervalParams Params(int k, const double* q) const;
+  // Integrates interval k from q into `ode` by replaying its step sequence as it stands, never
+  // adapting it: the neighbours of a point (the Hessian's differences) see the same map.
+  void Replay(int k, const double* q, stance::SensitivityState& ode) const;
   // Gradient over q of sigma w_k / D + lambda_k^T Phi_k(q), lambda_k the interval's 4 multipliers.
   void LocalGradient(int k, const double* q, double sigma, const double* lambda, double* gradient);
 
   GaitProblem problem_;
   std::vector<double> weights_;  // h_k / tau_s
   std::vector<stance::SensitivityState> intervals_;
+  std::vector<stance::StepSequence> steps_;  // each interval's kept step sequence
+  long adaptations_ = 0;
   Eigen::VectorXd cached_z_;
   bool cached_ = false;
   stance::SensitivityState scratch_{};

@@ -4,6 +4,7 @@
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace gaitopt::stance {
 namespace {
@@ -114,6 +115,14 @@ struct StateErrorChecker {
   }
 };
 
+using SensitivityStepper = odeint::runge_kutta_dopri5<SensitivityState>;
+
+// The initial conditions of the sensitivities: S = [I 0], s_w = 0, w = 0.
+void InitialSensitivities(SensitivityState& y) {
+  for (int i = 4; i < kSensitivityState; ++i) y[i] = 0.0;
+  for (int j = 0; j < 4; ++j) y[5 + 4 * j + j] = 1.0;
+}
+
 template <class State, class Rhs>
 void IntegrateTo(const Rhs& rhs, State& y, double from, double to) {
   auto stepper = odeint::make_controlled(kTolerance, kTolerance, odeint::runge_kutta_dopri5<State>());
@@ -194,11 +203,57 @@ void IntegratePiece(const ExactRhs& rhs, int force_sign, double from, double to,
 }  // namespace
 
 void IntegrateWithSensitivities(const IntervalParams& params, SensitivityState& y) {
-  for (int i = 4; i < kSensitivityState; ++i) y[i] = 0.0;
-  for (int j = 0; j < 4; ++j) y[5 + 4 * j + j] = 1.0;
-  using Stepper = odeint::runge_kutta_dopri5<SensitivityState>;
-  odeint::controlled_runge_kutta<Stepper, StateErrorChecker> stepper{StateErrorChecker()};
+  InitialSensitivities(y);
+  odeint::controlled_runge_kutta<SensitivityStepper, StateErrorChecker> stepper{StateErrorChecker()};
   odeint::integrate_adaptive(stepper, SensitivityRhs{params}, y, 0.0, 1.0, kFirstStep);
+}
+
+void AdaptWithSensitivities(const IntervalParams& params, SensitivityState& y, StepSequence& steps) {
+  InitialSensitivities(y);
+  steps.clear();
+  odeint::controlled_runge_kutta<SensitivityStepper, StateErrorChecker> stepper{StateErrorChecker()};
+  const SensitivityRhs rhs{params};
+  // odeint's integrate_adaptive for a controlled stepper, step by step, keeping the accepted steps.
+  constexpr double kEnd = 1.0;
+  double sigma = 0.0, dsigma = kFirstStep;
+  while (kEnd - sigma > std::numeric_limits<double>::epsilon()) {
+    if (sigma + dsigma - kEnd > std::numeric_limits<double>::epsilon()) dsigma = kEnd - sigma;
+    odeint::failed_step_checker fail_checker;
+    for (;;) {
+      const double tried = dsigma;
+      if (stepper.try_step(rhs, y, sigma, dsigma) == odeint::success) {
+        steps.push_back(tried);
+        break;
+      }
+      fail_checker();
+    }
+  }
+}
+
+double ReplayWithSensitivities(const IntervalParams& params, const StepSequence& steps, SensitivityState& y) {
+  InitialSensitivities(y);
+  SensitivityStepper stepper;
+  const SensitivityRhs rhs{params};
+  odeint::array_algebra algebra;
+  SensitivityState dydsigma, next, next_dydsigma, error;
+  rhs(y, dydsigma, 0.0);
+  double sigma = 0.0, worst = 0.0;
+  for (const double dsigma : steps) {
+    stepper.do_step(rhs, y, dydsigma, sigma, next, next_dydsigma, dsigma, error);
+    worst = std::max(worst, StateErrorChecker().error(algebra, y, dydsigma, error, dsigma));
+    y = next;
+    dydsigma = next_dydsigma;
+    sigma += dsigma;
+  }
+  return worst;
+}
+
+bool IntegrateSmooth(const IntervalParams& params, SensitivityState& y, StepSequence& steps) {
+  const SensitivityState start = y;
+  if (!steps.empty() && ReplayWithSensitivities(params, steps, y) <= kReplayErrorLimit) return false;
+  y = start;
+  AdaptWithSensitivities(params, y, steps);
+  return true;
 }
 
 ExactWork IntegrateExact(double force_a, double force_b, double h, std::array<double, 4>& u) {

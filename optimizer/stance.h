@@ -7,6 +7,7 @@
 #define GAITOPT_OPTIMIZER_STANCE_H_
 
 #include <array>
+#include <vector>
 
 namespace gaitopt::stance {
 
@@ -31,6 +32,31 @@ using SensitivityState = std::array<double, kSensitivityState>;
 // Integrates u, w and their sensitivities over one interval; `y` holds u on entry with w = 0,
 // S = [I 0], s_w = 0 set by this function.
 void IntegrateWithSensitivities(const IntervalParams& params, SensitivityState& y);
+
+// The accepted steps of one adaptive integration of an interval, in normalised time (their sum is 1).
+using StepSequence = std::vector<double>;
+
+// As IntegrateWithSensitivities (the same steps, bit for bit), recording the accepted steps in
+// `steps` (cleared first; it allocates only when it outgrows its capacity).
+void AdaptWithSensitivities(const IntervalParams& params, SensitivityState& y, StepSequence& steps);
+
+// Integrates with the fixed step sequence `steps` (a Dormand-Prince step each, no step-size
+// control), so that u, w and S are smooth functions of (u0, q) for as long as the sequence is kept.
+// Returns the largest embedded error estimate of the steps in units of the controller's tolerance
+// (1: where the adaptive integration would have accepted the step with no margin).
+double ReplayWithSensitivities(const IntervalParams& params, const StepSequence& steps, SensitivityState& y);
+
+// Error estimate (in units of the tolerance) above which IntegrateSmooth gives up a step sequence
+// and adapts a new one: 1, so that a replayed interval is as accurate as an adaptive one. With 10
+// (the prototype's) the optimum's cost at (0.5, 0.5), N = 64, was 1.8e-10 (8e-9 relative) off the
+// adaptive integration's at the same point, with 1 it is 1e-12, for as many IPOPT iterations
+// (docs/transcription.md, "Sparse form (IPOPT)").
+constexpr double kReplayErrorLimit = 1;
+
+// One smooth map per interval (docs/transcription.md, "Sparse form (IPOPT)"): replays `steps` and
+// adapts a new sequence only where it is empty or its error estimate exceeds kReplayErrorLimit.
+// Returns true where it adapted.
+bool IntegrateSmooth(const IntervalParams& params, SensitivityState& y, StepSequence& steps);
 
 // Exact (unsmoothed) integration of one interval: u is advanced in place, and the leg work is
 // split at every zero of the leg power F l' into its positive and negative parts.

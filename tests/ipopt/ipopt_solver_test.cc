@@ -61,9 +61,15 @@ TEST_P(IpoptAgreementTest, SlsqpOptimumHasTheSameCostAndClosesContinuity) {
   EXPECT_LT(g.segment<4>(4 * p.intervals).cwiseAbs().maxCoeff(), 1e-7);  // SLSQP's own periodicity
 }
 
-// IPOPT's optimum matches SLSQP's in the smoothed objective both minimise to 1e-10 relative (the
-// issue asks 1e-8; measured <= 4e-12 at N <= 32), from SLSQP's optimum and cold from the walking
-// start; our own recheck of the single shot holds it feasible to 1e-9. The exact cost (integral
+// Agreement of the smoothed costs of IPOPT's and SLSQP's optima, relative. Both integrate every
+// interval to 1e-12 per step, but IPOPT's map replays the step sequences adapted at an earlier
+// iterate (stance::IntegrateSmooth) where SLSQP's adapts anew at the optimum: the two maps differ
+// by the integration error itself, measured 1.5e-10 ... 2.8e-10 relative at N <= 32 (<= 4e-12
+// when both adapted at every point). 1e-9 here; the issue asks 1e-8.
+constexpr double kCostAgreement = 1e-9;
+
+// IPOPT's optimum matches SLSQP's in the smoothed objective both minimise to kCostAgreement,
+// from SLSQP's optimum and cold from the walking start; our own recheck of the single shot holds it feasible to 1e-9. The exact cost (integral
 // of [F l']^+, not minimised by either) of two points this close on a flat optimum differs more:
 // measured <= 3.4e-8 relative, 1e-7 here.
 TEST_P(IpoptAgreementTest, ReachesSlsqpsCost) {
@@ -74,7 +80,7 @@ TEST_P(IpoptAgreementTest, ReachesSlsqpsCost) {
   for (const StartPoint& start : {warm, WalkingStart(p)}) {
     const IpoptRecord r = SolveWithIpopt(p, start);
     EXPECT_EQ(r.status, SolveStatus::kConverged) << r.ipopt_status << ", N = " << p.intervals;
-    EXPECT_NEAR(r.smoothed_cost, slsqp.smoothed_cost, 1e-10 * slsqp.smoothed_cost)
+    EXPECT_NEAR(r.smoothed_cost, slsqp.smoothed_cost, kCostAgreement * slsqp.smoothed_cost)
         << "N = " << p.intervals << ", m = " << p.end_refinement << ", " << r.iterations << " iterations";
     EXPECT_NEAR(r.cost, slsqp.cost, 1e-7 * slsqp.cost) << "N = " << p.intervals;
     EXPECT_LT(r.max_violation, 1e-9) << "N = " << p.intervals;
@@ -84,7 +90,7 @@ TEST_P(IpoptAgreementTest, ReachesSlsqpsCost) {
 }
 
 // Warm from SLSQP's optimum on N/2, resampled (states by Hermite interpolation), with the
-// warm-start pushes of 1e-9: the same optimum as SLSQP's on N, to 1e-10 relative.
+// warm-start pushes of 1e-9: the same optimum as SLSQP's on N, to kCostAgreement.
 TEST(IpoptWarmStartTest, FromTheCoarserGridReachesSlsqpsCost) {
   for (const int m : {0, 2}) {
     for (const int grid : {1, 2}) {
@@ -98,7 +104,7 @@ TEST(IpoptWarmStartTest, FromTheCoarserGridReachesSlsqpsCost) {
       const IpoptRecord x = SolveWithIpopt(p, start, o);
       EXPECT_EQ(x.status, SolveStatus::kConverged)
           << x.ipopt_status << ", N = " << p.intervals << ", m = " << m;
-      EXPECT_NEAR(x.smoothed_cost, fine.smoothed_cost, 1e-10 * fine.smoothed_cost)
+      EXPECT_NEAR(x.smoothed_cost, fine.smoothed_cost, kCostAgreement * fine.smoothed_cost)
           << "N = " << p.intervals << ", m = " << m;
       EXPECT_LT(x.max_violation, 1e-9);
     }
