@@ -22,7 +22,10 @@ struct IpoptOptions {
   // its upper bound D/V (no flight) and forces on F_min; the default 1e-2 moves them off by 1 %,
   // and then the solves at (0.5, 0.5) took 47-55 iterations at N = 32-128 instead of 13-27.
   double bound_push = 1e-6;
-  double tol = 1e-10;              // IPOPT's scaled NLP error
+  // IPOPT's scaled NLP error. With obj_scaling_factor 1000 this is 1e-11 in the unscaled
+  // gradient of the Lagrangian: 1e-10 asked for more than the Hessian of differences resolves,
+  // and the warm chain at (0.5, 0.5), m = 2, took 77 iterations at N = 256 instead of 31.
+  double tol = 1e-8;
   double constr_viol_tol = 1e-11;  // unscaled constraint violation
   int max_iter = 500;
   // From a solved gait (a coarser grid's, resampled): pushes of 1e-9 off the bounds and mu_init

@@ -103,6 +103,10 @@ struct StateErrorChecker {
   using algebra_type = odeint::array_algebra;
   using operations_type = odeint::default_operations;
 
+  // The tolerances' multiple this checker controls to: 1 for the adaptive integration,
+  // kAdaptFraction where a step sequence is adapted for replay.
+  double fraction = 1.0;
+
   template <class State, class Deriv, class Err, class Time>
   double error(algebra_type&, const State& x_old, const Deriv& dxdt_old, Err& x_err, Time dt) const {
     double worst = 0;
@@ -111,7 +115,7 @@ struct StateErrorChecker {
       const double scale = tol * (1.0 + std::abs(x_old[i]) + std::abs(dt) * std::abs(dxdt_old[i]));
       worst = std::max(worst, std::abs(x_err[i]) / scale);
     }
-    return worst;
+    return worst / fraction;
   }
 };
 
@@ -211,7 +215,7 @@ void IntegrateWithSensitivities(const IntervalParams& params, SensitivityState& 
 void AdaptWithSensitivities(const IntervalParams& params, SensitivityState& y, StepSequence& steps) {
   InitialSensitivities(y);
   steps.clear();
-  odeint::controlled_runge_kutta<SensitivityStepper, StateErrorChecker> stepper{StateErrorChecker()};
+  odeint::controlled_runge_kutta<SensitivityStepper, StateErrorChecker> stepper{StateErrorChecker{kAdaptFraction}};
   const SensitivityRhs rhs{params};
   // odeint's integrate_adaptive for a controlled stepper, step by step, keeping the accepted steps.
   constexpr double kEnd = 1.0;

@@ -36,26 +36,33 @@ void IntegrateWithSensitivities(const IntervalParams& params, SensitivityState& 
 // The accepted steps of one adaptive integration of an interval, in normalised time (their sum is 1).
 using StepSequence = std::vector<double>;
 
-// As IntegrateWithSensitivities (the same steps, bit for bit), recording the accepted steps in
-// `steps` (cleared first; it allocates only when it outgrows its capacity).
-void AdaptWithSensitivities(const IntervalParams& params, SensitivityState& y, StepSequence& steps);
-
-// Integrates with the fixed step sequence `steps` (a Dormand-Prince step each, no step-size
-// control), so that u, w and S are smooth functions of (u0, q) for as long as the sequence is kept.
-// Returns the largest embedded error estimate of the steps in units of the controller's tolerance
-// (1: where the adaptive integration would have accepted the step with no margin).
-double ReplayWithSensitivities(const IntervalParams& params, const StepSequence& steps, SensitivityState& y);
-
-// Error estimate (in units of the tolerance) above which IntegrateSmooth gives up a step sequence
-// and adapts a new one: 1, so that a replayed interval is as accurate as an adaptive one. With 10
-// (the prototype's) the optimum's cost at (0.5, 0.5), N = 64, was 1.8e-10 (8e-9 relative) off the
-// adaptive integration's at the same point, with 1 it is 1e-12, for as many IPOPT iterations
-// (docs/transcription.md, "Sparse form (IPOPT)").
+// A step sequence is adapted to half the tolerances (kAdaptFraction) and replayed for as long as
+// every replayed step's embedded error estimate stays within the tolerances themselves
+// (kReplayErrorLimit, in the tolerances' units). The factor 2 between the two is the hysteresis
+// that keeps the sequence fixed near an optimum: with both at 1, every IPOPT iteration there
+// re-adapted one or two intervals whose steps sat at the limit, the map jumped by ~1e-12, and the
+// solve at (0.5, 0.5), m = 2, N = 256 stalled into a failed restoration. A replayed interval is as
+// accurate as an adaptive one; with a limit of 10 (the prototype's) instead, the optimum's cost
+// there was 1.8e-10 (8e-9 relative) off the adaptive integration's at the same point, at 1 it is
+// <= 3e-12. The price: 2^(1/5) = 15 % more steps per adapted sequence.
+constexpr double kAdaptFraction = 0.5;
 constexpr double kReplayErrorLimit = 1;
 
+// As IntegrateWithSensitivities, but to kAdaptFraction of its tolerances, recording the accepted
+// steps in `steps` (cleared first; it allocates only when it outgrows its capacity).
+void AdaptWithSensitivities(const IntervalParams& params, SensitivityState& y, StepSequence& steps);
+
+// Integrates with the fixed step sequence `steps` (one Dormand-Prince step each, no step-size
+// control), so that u, w and S are smooth functions of (u0, q) for as long as the sequence is kept,
+// and S and s_w the exact derivatives of that map (the variational equations integrated by the
+// same Runge-Kutta steps are the derivative of the steps). Returns the largest embedded error
+// estimate of the steps in units of the tolerances (1: where the adaptive integration would just
+// have accepted the step).
+double ReplayWithSensitivities(const IntervalParams& params, const StepSequence& steps, SensitivityState& y);
+
 // One smooth map per interval (docs/transcription.md, "Sparse form (IPOPT)"): replays `steps` and
-// adapts a new sequence only where it is empty or its error estimate exceeds kReplayErrorLimit.
-// Returns true where it adapted.
+// adapts a new sequence only where it is empty or a replayed step's error estimate exceeds
+// kReplayErrorLimit. Returns true where it adapted.
 bool IntegrateSmooth(const IntervalParams& params, SensitivityState& y, StepSequence& steps);
 
 // Exact (unsmoothed) integration of one interval: u is advanced in place, and the leg work is
