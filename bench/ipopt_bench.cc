@@ -1,5 +1,7 @@
 // IPOPT on the sparse multiple-shooting form beside the paper's SLSQP, in the same run (issue 12):
-// one cold single-start walking solve at (V, D) = (0.5, 0.5) per grid size, one core.
+// one cold single-start walking solve at (V, D) = (0.5, 0.5) per grid size, one core; IPOPT to
+// N = 512, SLSQP to 128 (8.4 s there), so that the speed-up at N = 32, 64, 128 is the ratio of two
+// rows of one run. The warm chains 8 -> 16 -> ... -> 128 and -> 512 on both grids.
 // Run: ./build/bench/ipopt_bench
 #include <benchmark/benchmark.h>
 
@@ -42,13 +44,17 @@ void BM_SlsqpWalking(benchmark::State& state) {
   state.counters["C"] = r.smoothed_cost;
 }
 
+// Grid sizes N up to `finest` on the even (m = 0) and the end-refined (m = 2) grid.
+template <int finest>
 void Grids(benchmark::internal::Benchmark* b) {
   for (const int m : {0, 2}) {
-    for (const int n : {8, 32, 64, 128}) b->Args({n, m});
+    for (const int n : {8, 32, 64, 128, 256, 512}) {
+      if (n <= finest) b->Args({n, m});
+    }
   }
   b->ArgNames({"N", "m"})->Unit(benchmark::kMillisecond);
 }
-BENCHMARK(BM_IpoptWalking)->Apply(Grids);
+BENCHMARK(BM_IpoptWalking)->Apply(Grids<512>);
 
 // The warm chain N = 8 -> 16 -> ... -> range(0), each grid from the previous one's optimum
 // resampled, with the warm-start pushes; argument m as above.
@@ -69,8 +75,9 @@ void BM_IpoptWarmChain(benchmark::State& state) {
       p.intervals = n;
       r = SolveWithIpopt(p, ResampleStart(solved, p), warm);
       iterations += r.iterations;
+      if (r.status != SolveStatus::kConverged)
+        state.SkipWithError("IPOPT did not converge on a grid of the chain");
     }
-    if (r.status != SolveStatus::kConverged) state.SkipWithError("IPOPT did not converge");
     state.counters["C"] = r.smoothed_cost;
   }
   state.counters["iterations"] = iterations;
@@ -79,9 +86,10 @@ BENCHMARK(BM_IpoptWarmChain)
     ->Args({128, 0})
     ->Args({512, 0})
     ->Args({128, 2})
+    ->Args({512, 2})
     ->ArgNames({"N", "m"})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SlsqpWalking)->Apply(Grids)->Iterations(1);
+BENCHMARK(BM_SlsqpWalking)->Apply(Grids<128>)->Iterations(1);
 
 }  // namespace
 }  // namespace gaitopt

@@ -17,11 +17,14 @@ using S = ShootingLayout;
 using P = DecisionLayout;
 
 // Relative step of the central differences of the interval gradients. The perturbed integrations
-// replay the base point's step sequence, so the differences see one smooth map and not the ~1e-9
-// noise of independently adapted sensitivities: the step can be small against the smoothing
-// width delta of the short end intervals. Measured at (0.5, 0.5), cold, N = 64 / 128: 15 / 26
-// IPOPT iterations with 1e-6 against 23 / 27 with 1e-5 and 119 / 122 (restoration failed) with 1e-4.
-constexpr double kHessianStep = 1e-6;
+// replay the base point's step sequence, so the differences see one smooth map whose gradient is
+// exact to rounding, not the ~1e-9 noise of independently adapted sensitivities: the step can be
+// small against the smoothing width delta, which at V = 0.1 is 4e-6 h (T4's speed factor).
+// Measured, warm chains 8 -> ... -> 256 at (0.1, 0.5), m = 2: with 1e-8 every grid converges
+// (521 IPOPT iterations in all), with 1e-7 N = 256 does not in 300, with 1e-6 N = 64 not in 500;
+// at (0.5, 0.5) cold, N = 64 / 128 (even grid): 14 / 20 iterations with 1e-8, 15 / 26 with 1e-6,
+// 23 / 27 with 1e-5 and 119 / 122 (restoration failed) with 1e-4.
+constexpr double kHessianStep = 1e-8;
 
 // Order of x, y, xdot, ydot in DecisionLayout.
 constexpr int kPaperState[4] = {P::kX0, P::kY0, P::kXdot0, P::kYdot0};
