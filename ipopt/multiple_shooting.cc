@@ -20,8 +20,9 @@ using P = DecisionLayout;
 // replay the base point's step sequence, so the differences see one smooth map whose gradient is
 // exact to rounding, not the ~1e-9 noise of independently adapted sensitivities: the step can be
 // small against the smoothing width delta, which at V = 0.1 is 4e-6 h (T4's speed factor).
-// Measured, warm chains 8 -> ... -> 256 at (0.1, 0.5), m = 2: with 1e-8 every grid converges
-// (521 IPOPT iterations in all), with 1e-7 N = 256 does not in 300, with 1e-6 N = 64 not in 500;
+// Measured at (0.1, 0.5): the warm chain 8 -> ... -> 256 (m = 2) converges on every grid with
+// 1e-8 (521 IPOPT iterations in all), with 1e-7 not at N = 256 in 300; with 1e-6 the cold solve
+// (m = 2) and the even grid's warm chain did not converge at N = 64 in 500;
 // at (0.5, 0.5) cold, N = 64 / 128 (even grid): 14 / 20 iterations with 1e-8, 15 / 26 with 1e-6,
 // 23 / 27 with 1e-5 and 119 / 122 (restoration failed) with 1e-4.
 constexpr double kHessianStep = 1e-8;
