@@ -45,6 +45,11 @@ TEST(SmoothMapTest, AReplayedSequenceMatchesTheAdaptiveIntegration) {
   double sum = 0;
   for (const double step : steps) sum += step;
   EXPECT_NEAR(sum, 1.0, 1e-15);
+  // At its own point the replay is the adapted integration, step for step, and every step was
+  // accepted by the controller at kAdaptFraction of the tolerances.
+  stance::SensitivityState again = Start(-0.24, 0.97, 0.45, 0.11);
+  EXPECT_LE(stance::ReplayWithSensitivities(Interval(0.9, 1.3), steps, again), stance::kAdaptFraction);
+  EXPECT_EQ(again, adapted);
 
   const stance::IntervalParams moved = Interval(0.909, 1.287);
   const stance::SensitivityState start = Start(-0.2399, 0.96995, 0.4501, 0.1099);
