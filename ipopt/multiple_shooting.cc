@@ -28,6 +28,10 @@ MultipleShooting::MultipleShooting(const GaitProblem& problem) : problem_(proble
   const int n = problem.intervals;
   for (int k = 0; k < n; ++k) weights_.push_back(problem.knot_fraction(k + 1) - problem.knot_fraction(k));
   intervals_.resize(n);
+  // Room for the step sequences once, so that adapting one anew allocates nothing (tens of steps
+  // are usual at the tolerance of 1e-12).
+  steps_.resize(n);
+  for (auto& steps : steps_) steps.reserve(256);
   cached_z_.resize(num_variables());
   const int it = S::stance_time(n);
 
@@ -121,15 +125,14 @@ void MultipleShooting::Bounds(Eigen::VectorXd& z_lower, Eigen::VectorXd& z_upper
   g_lower.tail(n + 1).setConstant(-std::numeric_limits<double>::infinity());
 }
 
-void MultipleShooting::Integrate(int k, const double* q, stance::SensitivityState& ode) const {
+stance::IntervalParams MultipleShooting::Params(int k, const double* q) const {
   stance::IntervalParams params;
   params.delta_per_h = problem_.smoothing_per_h();
   params.h = weights_[k] * q[6];
   params.delta = params.delta_per_h * params.h;
   params.force_a = q[4];
   params.force_b = q[5];
-  for (int i = 0; i < 4; ++i) ode[i] = q[i];
-  stance::IntegrateWithSensitivities(params, ode);
+  return params;
 }
 
 void MultipleShooting::Update(const Eigen::Ref<const Eigen::VectorXd>& z) {
@@ -142,7 +145,8 @@ void MultipleShooting::Update(const Eigen::Ref<const Eigen::VectorXd>& z) {
   for (int k = 0; k < n; ++k) {
     const double q[7] = {z[S::state(k)], z[S::state(k) + 1], z[S::state(k) + 2],  z[S::state(k) + 3],
                          z[S::force(k)], z[S::force(k + 1)], z[S::stance_time(n)]};
-    Integrate(k, q, intervals_[k]);
+    for (int i = 0; i < 4; ++i) intervals_[k][i] = q[i];
+    if (stance::IntegrateSmooth(Params(k, q), intervals_[k], steps_[k])) ++adaptations_;
   }
   cached_z_ = z;
   cached_ = true;
@@ -228,14 +232,10 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
   const double tau_s = z[S::stance_time(n)];
   std::fill(values, values + hessian_rows_.size(), 0.0);
   for (int k = 0; k < n; ++k) {
-    stance::IntervalParams params;
-    params.delta_per_h = problem_.smoothing_per_h();
-    params.h = weights_[k] * tau_s;
-    params.delta = params.delta_per_h * params.h;
-    params.force_a = z[S::force(k)];
-    params.force_b = z[S::force(k + 1)];
+    const double q[7] = {z[S::state(k)], z[S::state(k) + 1], z[S::state(k) + 2], z[S::state(k) + 3],
+                         z[S::force(k)], z[S::force(k + 1)], tau_s};
     Eigen::Matrix<double, 7, 7> block = interval_hessian::LagrangianHessian(
-        params, intervals_[k], sigma / problem_.step_length, lambda.data() + 4 * k);
+        Params(k, q), intervals_[k], sigma / problem_.step_length, lambda.data() + 4 * k);
     // The local variable is tau_s, not h_k = w_k tau_s (T11).
     block.row(6) *= weights_[k];
     block.col(6) *= weights_[k];
