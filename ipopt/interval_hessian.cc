@@ -138,7 +138,11 @@ struct SecondOrderRhs {
   }
 };
 
-struct ErrorChecker {
+// Step-size control of both passes: the state and work (the first 5 components) at the stance
+// integration's tolerance, then the first-order components, and from index `kSecondOrderStart` on
+// the second-order ones (or quadratures) under their looser guard.
+template <int kSecondOrderStart>
+struct TieredErrorChecker {
   using value_type = double;
   using algebra_type = odeint::array_algebra;
   using operations_type = odeint::default_operations;
@@ -148,7 +152,7 @@ struct ErrorChecker {
     double worst = 0;
     for (size_t i = 0; i < x_old.size(); ++i) {
       const double tol = i < 5                                        ? stance::kTolerance
-                         : i < static_cast<size_t>(SecondOrder(0, 0)) ? kFirstOrderTolerance
+                         : i < static_cast<size_t>(kSecondOrderStart) ? kFirstOrderTolerance
                                                                       : kSecondOrderTolerance;
       const double scale = tol * (1.0 + std::abs(x_old[i]) + std::abs(dt) * std::abs(dxdt_old[i]));
       worst = std::max(worst, std::abs(x_err[i]) / scale);
@@ -287,25 +291,6 @@ struct BackwardRhs {
   }
 };
 
-struct BackwardErrorChecker {
-  using value_type = double;
-  using algebra_type = odeint::array_algebra;
-  using operations_type = odeint::default_operations;
-
-  template <class St, class Deriv, class Err, class Time>
-  double error(algebra_type&, const St& x_old, const Deriv& dxdt_old, Err& x_err, Time dt) const {
-    double worst = 0;
-    for (size_t i = 0; i < x_old.size(); ++i) {
-      const double tol = i < 5                                          ? stance::kTolerance
-                         : i < static_cast<size_t>(kBackwardQuadrature) ? kFirstOrderTolerance
-                                                                        : kSecondOrderTolerance;
-      const double scale = tol * (1.0 + std::abs(x_old[i]) + std::abs(dt) * std::abs(dxdt_old[i]));
-      worst = std::max(worst, std::abs(x_err[i]) / scale);
-    }
-    return worst;
-  }
-};
-
 }  // namespace
 
 void Integrate(const stance::IntervalParams& params, const std::array<double, 4>& u0, State& y) {
@@ -315,6 +300,7 @@ void Integrate(const stance::IntervalParams& params, const std::array<double, 4>
     y[FirstOrder(i) + i] = 1.0;  // S(0) = [I 0]; the second-order blocks start at 0
   }
   using Stepper = odeint::runge_kutta_dopri5<State>;
+  using ErrorChecker = TieredErrorChecker<SecondOrder(0, 0)>;
   odeint::controlled_runge_kutta<Stepper, ErrorChecker> stepper{ErrorChecker()};
   odeint::integrate_adaptive(stepper, SecondOrderRhs{params}, y, 0.0, 1.0, kFirstStep);
 }
@@ -344,7 +330,8 @@ Eigen::Matrix<double, kColumns, kColumns> LagrangianHessian(const stance::Interv
   for (int i = 0; i < 5 + 4 * kColumns; ++i) y[i] = forward[i];
   for (int i = 0; i < 4; ++i) y[5 + 4 * kColumns + i] = lambda[i];
   using Stepper = odeint::runge_kutta_dopri5<BackwardState>;
-  odeint::controlled_runge_kutta<Stepper, BackwardErrorChecker> stepper{BackwardErrorChecker()};
+  using ErrorChecker = TieredErrorChecker<kBackwardQuadrature>;
+  odeint::controlled_runge_kutta<Stepper, ErrorChecker> stepper{ErrorChecker()};
   odeint::integrate_adaptive(stepper, BackwardRhs{params, cost_weight}, y, 1.0, 0.0, -kFirstStep);
   Eigen::Matrix<double, kColumns, kColumns> hessian;
   for (int b = 0; b < kColumns; ++b) {
