@@ -1,0 +1,351 @@
+"""The collisional gaits on a slope (docs/collisional.md, "On a slope", S1-S22), evaluated independently.
+
+Pure Python (no numpy), in the style of tests/collisional_ref.py, from which the level-ground numbers
+are imported for comparison. Ground at angle G (radians, positive uphill); x along the slope in the
+direction of travel, y along the ground normal; gravity g = (-sin G, -cos G). Units m = g = l_max = 1.
+Run it: `python3 tests/collisional_slope_ref.py` prints the self-checks and the tables and exits 1 on
+any failure.
+"""
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import collisional_ref as ref  # noqa: E402
+
+
+def segment_time(c, alpha, beta, panels=200):
+    """int_alpha^beta dpsi / sqrt(c + 4 sin^2(psi/2)) for 0 <= alpha < beta (S6).
+
+    c > 0: sin(psi/2) = (sqrt(c)/2) sinh s; c < 0: sin(psi/2) = (sqrt(-c)/2) cosh s. Either way the
+    integrand becomes 1/cos(psi/2), smooth; Simpson's rule in s, as tests/collisional_ref.py does.
+    """
+    if beta <= alpha:
+        return 0.0
+    if c > 0:
+        r = math.sqrt(c)
+        s_of = lambda psi: math.asinh(2 * math.sin(psi / 2) / r)
+        f = lambda s: 1.0 / math.sqrt(max(1.0 - (0.5 * r * math.sinh(s)) ** 2, 1e-300))
+    else:
+        r = math.sqrt(max(-c, 1e-300))
+        s_of = lambda psi: math.acosh(max(2 * math.sin(psi / 2) / r, 1.0))
+        f = lambda s: 1.0 / math.sqrt(max(1.0 - (0.5 * r * math.cosh(s)) ** 2, 1e-300))
+    lo, hi = s_of(alpha), s_of(beta)
+    h = (hi - lo) / panels
+    total = f(lo) + f(hi)
+    for i in range(1, panels):
+        total += (4 if i % 2 else 2) * f(lo + i * h)
+    return total * h / 3
+
+
+def arc(m, phi, slope):
+    """The stance arc theta in [-phi, phi] of a unit rigid leg under tilted gravity (S4-S6).
+
+    m = the least speed squared on the arc (at psi = 0 if the arc passes the true vertical, else at
+    the end nearer to it). Returns (arc time, v0^2 at heel strike, v1^2 before push-off, c = a - 2).
+    """
+    psi0, psi1 = -phi - slope, phi - slope  # angles from the true vertical, psi = theta - G
+    if psi0 <= 0 <= psi1:  # the arc passes its top: S6a
+        c = m
+        time = segment_time(c, 0.0, -psi0) + segment_time(c, 0.0, psi1)
+    else:  # the whole arc on one side of the vertical: S6b
+        near, far = sorted((abs(psi0), abs(psi1)))
+        c = m - 4 * math.sin(near / 2) ** 2
+        time = segment_time(c, near, far)
+    return time, c + 4 * math.sin(psi0 / 2) ** 2, c + 4 * math.sin(psi1 / 2) ** 2, c
+
+
+def walking(speed, step, slope):
+    """Inverted-pendulum walking on a slope (S3-S12): works, speeds, impulses, feasibility."""
+    phi = math.asin(step / 2)
+    period = step / speed
+    # The arc time falls as the least speed grows (S7): T(m) = D/V by bisection in log m.
+    excess = lambda x: period - arc(math.exp(x), phi, slope)[0]
+    # If the arc passes its top, T -> infinity as m -> 0 and there is always a root; if not, T(0)
+    # is finite and slower walks do not exist (S7).
+    reachable = excess(-30.0) <= 0
+    log_m = ref.bisect(excess, -30.0, 5.0, 56)
+    time, v0sq, v1sq, c = arc(math.exp(log_m), phi, slope)
+    v0, v1 = math.sqrt(v0sq), math.sqrt(v1sq)
+    s2, c2 = step * math.sqrt(1 - step ** 2 / 4), 1 - step ** 2 / 2  # sin 2 phi, cos 2 phi
+    pushoff = (v0 - v1 * c2) / s2  # S9
+    heelstrike = (v1 - v0 * c2) / s2
+    w_pos, w_neg = pushoff ** 2 / 2, -heelstrike ** 2 / 2  # S10
+    force0, force1 = math.cos(phi + slope) - v0sq, math.cos(phi - slope) - v1sq  # S11
+    checks = {"arc": reachable, "pushoff": pushoff >= 0, "heelstrike": heelstrike >= 0,
+              "compressive": min(force0, force1) >= 0}
+    return {"cost": w_pos / step, "w_pos": w_pos, "w_neg": w_neg, "v0": v0, "v1": v1, "angle": phi,
+            "pushoff": pushoff, "heelstrike": heelstrike, "arc_time": time, "top_speed_sq": c,
+            "force_min": min(force0, force1), "checks": checks, "feasible": all(checks.values())}
+
+
+def walking_leg(speed, step, slope, leg):
+    """Walking on a rigid leg of constant length leg <= 1 (S19): the unit-leg walk at (V/sqrt l, D/l)."""
+    w = walking(speed / math.sqrt(leg), step / leg, slope)
+    return dict(w, cost=w["cost"], w_pos=w["w_pos"] * leg, w_neg=w["w_neg"] * leg)
+
+
+def running(speed, step, slope):
+    """Impulsive running on a slope (S13-S16): works of the bounce and the cost."""
+    period = step / speed
+    w_in = speed * math.sin(slope) - period / 2  # velocity along the leg n = -g before the bounce
+    w_out = speed * math.sin(slope) + period / 2  # and after
+    w_pos = (max(0.0, w_out) ** 2 - max(0.0, w_in) ** 2) / 2
+    w_neg = -(max(0.0, -w_in) ** 2 - max(0.0, -w_out) ** 2) / 2
+    return {"cost": w_pos / step, "w_pos": w_pos, "w_neg": w_neg, "impulse": period,
+            "takeoff_velocity": (speed + math.sin(slope) * period / 2, math.cos(slope) * period / 2)}
+
+
+def passive_walking(step, slope):
+    """The walk with no push-off on a downhill slope (S17-S18): exists?, speed, speeds at the ends."""
+    if slope >= 0:
+        return {"exists": False, "speed": None}
+    phi = math.asin(step / 2)
+    s2, c2 = step * math.sqrt(1 - step ** 2 / 4), 1 - step ** 2 / 2
+    v1sq = -2 * step * math.sin(slope) / s2 ** 2
+    v0sq = v1sq * c2 ** 2
+    psi0, psi1 = -phi - slope, phi - slope
+    if psi0 <= 0:  # passes the top: c = v_top^2 must be positive
+        c = v0sq - 4 * math.sin(psi0 / 2) ** 2
+        top_ok = c > 0
+    else:  # falls the whole arc: the least speed, v0, is positive
+        c = v0sq - 4 * math.sin(psi0 / 2) ** 2
+        top_ok = v0sq > 0
+    force_ok = math.cos(phi + slope) - v0sq >= 0 and math.cos(phi - slope) - v1sq >= 0
+    exists = top_ok and force_ok and c2 > 0
+    if not top_ok:
+        return {"exists": False, "speed": None, "v0": math.sqrt(v0sq), "v1": math.sqrt(v1sq)}
+    m = c if psi0 <= 0 else v0sq
+    time = arc(m, phi, slope)[0]
+    return {"exists": exists, "speed": step / time, "arc_time": time, "v0": math.sqrt(v0sq),
+            "v1": math.sqrt(v1sq), "w_neg": step * math.sin(slope), "force_ok": force_ok}
+
+
+def weighted_cost(cost, slope, weights):
+    """C_w from C (S2c): (B1 + B2) C - B2 sin G, valid for any periodic gait on the slope."""
+    b1, b2 = weights
+    return (b1 + b2) * cost - b2 * math.sin(slope)
+
+
+# ---- brute force: integrate the same collisional gaits and apply the impulses -------------------
+
+
+def rk4(f, y, h):
+    k1 = f(y)
+    k2 = f([a + h / 2 * b for a, b in zip(y, k1)])
+    k3 = f([a + h / 2 * b for a, b in zip(y, k2)])
+    k4 = f([a + h * b for a, b in zip(y, k3)])
+    return [a + h / 6 * (p + 2 * q + 2 * r + s) for a, p, q, r, s in zip(y, k1, k2, k3, k4)]
+
+
+def simulate_walk(step, slope, v0, pushoff, h=2e-3):
+    """Integrate the arc (x, y, vx, vy on a rigid leg: leg force from the constraint) from
+    theta = -phi with speed v0 to theta = +phi, apply the push-off impulse along the old leg and a
+    plastic heel strike on the new one. Returns arc time, works, returned velocity, least leg force."""
+    phi = math.asin(step / 2)
+    gx, gy = -math.sin(slope), -math.cos(slope)
+
+    def f(s):  # Cartesian motion about the foot at the origin, leg force F = v^2 - g.r (|r| = 1)
+        x, y, vx, vy = s
+        force = (vx * vx + vy * vy) + (gx * x + gy * y)
+        r = math.hypot(x, y)
+        return [vx, vy, gx - force * x / r, gy - force * y / r]
+
+    def leg_force(s):  # compression F = -g.r - v^2 (radial balance)
+        return -(gx * s[0] + gy * s[1]) - (s[2] ** 2 + s[3] ** 2)
+
+    state = [-math.sin(phi), math.cos(phi), v0 * math.cos(phi), v0 * math.sin(phi)]
+    t, fmin = 0.0, leg_force(state)
+    while True:
+        nxt = rk4(f, state, h)
+        if math.atan2(nxt[0], nxt[1]) >= phi:
+            lo, hi = 0.0, h  # the step that lands exactly on theta = phi
+            for _ in range(60):
+                mid = 0.5 * (lo + hi)
+                if math.atan2(*rk4(f, state, mid)[:2]) >= phi:
+                    hi = mid
+                else:
+                    lo = mid
+            state, t = rk4(f, state, 0.5 * (lo + hi)), t + 0.5 * (lo + hi)
+            break
+        state, t = nxt, t + h
+        fmin = min(fmin, leg_force(state))
+    fmin = min(fmin, leg_force(state))
+    vx, vy = state[2], state[3]
+    ke_end = (vx * vx + vy * vy) / 2
+    vx, vy = vx + pushoff * math.sin(phi), vy + pushoff * math.cos(phi)  # along the old leg
+    ke_mid = (vx * vx + vy * vy) / 2
+    n_new = (-math.sin(phi), math.cos(phi))  # new foot at (D, 0): new leg points foot -> mass
+    approach = vx * n_new[0] + vy * n_new[1]
+    heel = -min(approach, 0.0)  # plastic: remove the approaching component only
+    vx, vy = vx + heel * n_new[0], vy + heel * n_new[1]
+    ke_out = (vx * vx + vy * vy) / 2
+    return {"arc_time": t, "w_pos": ke_mid - ke_end, "w_neg": ke_out - ke_mid, "v_out": (vx, vy),
+            "heel": heel, "force_min": fmin, "v1": math.sqrt(2 * ke_end),
+            "gravity_work": ke_end - v0 * v0 / 2}
+
+
+def simulate_run(speed, step, slope, pieces=200000, h=1e-2):
+    """Fly from a bounce with the formula's take-off velocity for D/V (RK4), then re-apply the bounce
+    impulse in small pieces along n = -g, summing the positive and the negative work."""
+    gx, gy = -math.sin(slope), -math.cos(slope)
+    u = list(running(speed, step, slope)["takeoff_velocity"])
+    period = step / speed
+    f = lambda s: [s[2], s[3], gx, gy]
+    state, n = [0.0, 0.0, u[0], u[1]], int(math.ceil(period / h))
+    for _ in range(n):
+        state = rk4(f, state, period / n)
+    vx, vy = state[2], state[3]
+    jx, jy = u[0] - vx, u[1] - vy  # the impulse the bounce needs
+    impulse = math.hypot(jx, jy)
+    along = (jx * -gx + jy * -gy) / impulse  # cosine to the true vertical
+    w_pos = w_neg = 0.0
+    for _ in range(pieces):
+        ke = (vx * vx + vy * vy) / 2
+        vx, vy = vx + jx / pieces, vy + jy / pieces
+        d = (vx * vx + vy * vy) / 2 - ke
+        if d > 0:
+            w_pos += d
+        else:
+            w_neg += d
+    return {"landing": (state[0], state[1]), "impulse": impulse, "along_vertical": along,
+            "w_pos": w_pos, "w_neg": w_neg, "v_out": (vx, vy), "v_takeoff": tuple(u)}
+
+
+# ---- self-check --------------------------------------------------------------------------------
+
+
+def main():
+    failures = []
+
+    def check(name, value, target, tol):
+        err = abs(value - target) / max(1.0, abs(target))
+        if not err <= tol:
+            failures.append(f"{name}: {value!r} vs {target!r} (err {err:.2e} > {tol:g})")
+
+    # (a) G = 0 is today's problem.
+    for v, d in [(0.3, 0.5), (0.5, 0.5), (0.7, 1.0), (1.0, 0.5), (0.4, 0.8), (1.0, 1.0), (1.2, 1.4)]:
+        w, w_ref = walking(v, d, 0.0), ref.walking(v, d)
+        check(f"walk G=0 cost ({v},{d})", w["cost"], w_ref["cost"], 1e-12)
+        check(f"walk G=0 V_I ({v},{d})", w["v0"], w_ref["pushoff_speed"], 1e-12)
+        check(f"walk G=0 v1 ({v},{d})", w["v1"], w_ref["pushoff_speed"], 1e-12)
+        check(f"walk G=0 W- ({v},{d})", -w["w_neg"] / d, w_ref["cost"], 1e-12)
+        if w["feasible"] != w_ref["feasible"]:
+            failures.append(f"walk G=0 feasibility ({v},{d})")
+        check(f"run G=0 ({v},{d})", running(v, d, 0.0)["cost"], ref.impulsive_running(v, d), 1e-12)
+        check(f"run G=0 W- ({v},{d})", -running(v, d, 0.0)["w_neg"] / d, ref.impulsive_running(v, d), 1e-12)
+    print("(a) G = 0 against tests/collisional_ref.py: done")
+
+    # (b) W+ + W- = D sin G (S1) and (c) against brute-force simulation.
+    points = [(v, d, g) for v in (0.3, 0.5, 1.0) for d in (0.5, 1.0) for g in (-0.2, -0.05, 0.05, 0.2)]
+    points += [(0.45, 0.65, -0.1), (0.4, 0.3, 0.3), (0.6, 0.3, -0.3), (0.8, 1.2, 0.1)]
+    worst = {"identity": 0.0, "walk_sim": 0.0, "run_sim": 0.0}
+    for v, d, g in points:
+        w = walking(v, d, g)
+        check(f"walk identity ({v},{d},{g})", w["w_pos"] + w["w_neg"], d * math.sin(g), 1e-12)
+        worst["identity"] = max(worst["identity"], abs(w["w_pos"] + w["w_neg"] - d * math.sin(g)))
+        r = running(v, d, g)
+        check(f"run identity ({v},{d},{g})", r["w_pos"] + r["w_neg"], d * math.sin(g), 1e-12)
+        if w["checks"]["arc"]:
+            s = simulate_walk(d, g, w["v0"], max(w["pushoff"], 0.0))
+            phi = w["angle"]
+            out = math.hypot(*s["v_out"])
+            tangent = (s["v_out"][0] * -math.sin(phi) + s["v_out"][1] * math.cos(phi))
+            errs = [abs(s["arc_time"] - d / v) / (d / v), abs(s["v1"] - w["v1"]),
+                    abs(s["force_min"] - w["force_min"]), abs(s["gravity_work"] + d * math.sin(g))]
+            if w["pushoff"] >= 0 and w["heelstrike"] >= 0:
+                errs += [abs(out - w["v0"]), abs(tangent), abs(s["w_pos"] - w["w_pos"]),
+                         abs(s["w_neg"] - w["w_neg"]), abs(s["heel"] - w["heelstrike"])]
+            for i, e in enumerate(errs):
+                if not e <= 1e-8:
+                    failures.append(f"walk sim ({v},{d},{g}) quantity {i}: err {e:.2e}")
+            worst["walk_sim"] = max(worst["walk_sim"], max(errs))
+        s = simulate_run(v, d, g)
+        errs = [abs(s["landing"][0] - d), abs(s["landing"][1]), abs(s["impulse"] - r["impulse"]),
+                abs(s["along_vertical"] - 1), abs(s["w_pos"] - r["w_pos"]), abs(s["w_neg"] - r["w_neg"]),
+                abs(s["v_out"][0] - s["v_takeoff"][0]) + abs(s["v_out"][1] - s["v_takeoff"][1])]
+        for i, e in enumerate(errs):
+            if not e <= 1e-8:
+                failures.append(f"run sim ({v},{d},{g}) quantity {i}: err {e:.2e}")
+        worst["run_sim"] = max(worst["run_sim"], max(errs))
+    # The passive walk: no push-off, and its speed gives back P = 0 through the walking solver.
+    for d, g in [(0.5, -0.05), (0.65, -0.1), (0.4, -0.009), (1.0, -0.2), (0.3, -0.3)]:
+        p = passive_walking(d, g)
+        if p["speed"] is None:
+            continue
+        w = walking(p["speed"], d, g)
+        check(f"passive P=0 ({d},{g})", w["pushoff"], 0.0, 1e-9)
+        check(f"passive W- ({d},{g})", w["w_neg"], d * math.sin(g), 1e-9)
+        s = simulate_walk(d, g, p["v0"], 0.0)
+        check(f"passive sim period ({d},{g})", s["arc_time"], p["arc_time"], 1e-8)
+        check(f"passive sim returns ({d},{g})", math.hypot(*s["v_out"]), p["v0"], 1e-8)
+        check(f"passive sim W+ ({d},{g})", s["w_pos"], 0.0, 1e-12)
+    # The weights identity (S2c) on both branches.
+    for v, d, g in points:
+        for gait in (walking(v, d, g), running(v, d, g)):
+            b1, b2 = 4.0, 1 / 1.2
+            direct = (b1 * gait["w_pos"] + b2 * abs(gait["w_neg"])) / d
+            check(f"weights ({v},{d},{g})", weighted_cost(gait["cost"], g, (b1, b2)), direct, 1e-12)
+    print(f"(b) W+ + W- = D sin G: worst {worst['identity']:.1e}")
+    print(f"(c) simulation: walking worst {worst['walk_sim']:.1e}, running worst {worst['run_sim']:.1e}")
+
+    # Garcia et al. 1998 (simplest walker, gamma = 0.009): theta* = 0.20031, dtheta* = -0.19983.
+    d = 2 * math.sin(0.20031)
+    p = passive_walking(d, -0.009)
+    print(f"Garcia check: D = 2 sin(0.20031) at G = -0.009: v0 = {p['v0']:.5f} (Garcia 0.19983), "
+          f"stance time {p['arc_time']:.4f}")
+    for gamma in (1e-3, 1e-4, 1e-5):  # D at which the passive walk's period is Garcia's tau0 = 3.812
+        period = lambda dd: passive_walking(dd, -gamma).get("arc_time") or 1e9
+        lo, hi = 0.5 * gamma ** (1 / 3), 1.999 * gamma ** (1 / 3)
+        dd = ref.bisect(lambda x: period(x) - 3.812, lo, hi, 80)
+        print(f"  gamma {gamma:g}: period 3.812 at D = {dd:.6f}, half angle / gamma^(1/3) = "
+              f"{math.asin(dd / 2) / gamma ** (1 / 3):.4f} (Garcia 0.943)")
+
+    # (d) the table.
+    print("\n(d)   G      D     V    C_walk    feas     C_run    V_passive(D,G)")
+    for g in (-0.2, -0.1, -0.05, 0.0, 0.05, 0.1, 0.2):
+        for d in (0.5, 1.0):
+            p = passive_walking(d, g)
+            ps = (f"{p['speed']:.5f}" + ("" if p["exists"] else " (leg in tension)")) if p.get("speed") else "-"
+            for v in (0.3, 0.5, 1.0):
+                w = walking(v, d, g)
+                bad = ",".join(k for k, ok in w["checks"].items() if not ok) or "yes"
+                cw = f"{w['cost']:.6f}" if w["checks"]["arc"] else "   -    "
+                print(f"    {g:+.2f}  {d:.1f}  {v:.1f}  {cw}  {bad:10s} {running(v, d, g)['cost']:.6f}  {ps}")
+
+    # Section 8: the weighted cost against slope (Minetti's efficiencies 25 %, -120 %).
+    print("\nweighted cost C_w = 4 W+/D + |W-|/(1.2 D) on the walking branch against G")
+    for v, d in [(0.4, 0.6), (0.45, 0.65), (0.5, 0.7), (0.4, 0.7), (0.5, 0.6)]:
+        def cw(g):
+            w = walking(v, d, g)
+            if w["pushoff"] < 0:  # steeper than passive: W+ = 0 is reachable (S20)
+                return weighted_cost(0.0, g, (4, 1 / 1.2)), 0.0
+            return weighted_cost(w["cost"], g, (4, 1 / 1.2)), w["cost"]
+        grid = [-0.3 + 0.002 * i for i in range(301)]
+        vals = [cw(g)[0] for g in grid]
+        i = min(range(len(grid)), key=lambda k: vals[k])
+        a, b = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
+        for _ in range(60):
+            m1, m2 = a + (b - a) / 3, b - (b - a) / 3
+            if cw(m1)[0] < cw(m2)[0]:
+                b = m2
+            else:
+                a = m1
+        gmin = 0.5 * (a + b)
+        gp = ref.bisect(lambda g: walking(v, d, g)["pushoff"], -0.45, 0.0, 60)
+        print(f"  V={v} D={d}: min C_w = {cw(gmin)[0]:.5f} at G = {gmin:+.4f} ({100 * math.tan(gmin):+.1f} % grade);"
+              f" passive slope {gp:+.4f} ({100 * math.tan(gp):+.1f} %); C_w(0) = {cw(0.0)[0]:.5f},"
+              f" C_w(+0.1) = {cw(0.1)[0]:.5f}, C_w(-0.2) = {cw(-0.2)[0]:.5f}")
+        print("    G:   " + " ".join(f"{g:+.2f}" for g in (-0.3, -0.2, -0.15, -0.1, -0.05, 0, 0.05, 0.1, 0.2, 0.3)))
+        print("    C_w: " + " ".join(f"{cw(g)[0]:.3f}" for g in (-0.3, -0.2, -0.15, -0.1, -0.05, 0, 0.05, 0.1, 0.2, 0.3)))
+        print("    C:   " + " ".join(f"{cw(g)[1]:.3f}" for g in (-0.3, -0.2, -0.15, -0.1, -0.05, 0, 0.05, 0.1, 0.2, 0.3)))
+
+    if failures:
+        print("\nFAILED:\n  " + "\n  ".join(failures))
+        return 1
+    print("\nall checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
