@@ -56,7 +56,7 @@ def arc(m, phi, slope):
 
 
 def walking(speed, step, slope):
-    """Inverted-pendulum walking on a slope (S3-S12): works, speeds, impulses, feasibility."""
+    """Inverted-pendulum walking on a slope (S3-S10): works, speeds, impulses, feasibility."""
     phi = math.asin(step / 2)
     period = step / speed
     # The arc time falls as the least speed grows (S7): T(m) = D/V by bisection in log m.
@@ -68,10 +68,10 @@ def walking(speed, step, slope):
     time, v0sq, v1sq, c = arc(math.exp(log_m), phi, slope)
     v0, v1 = math.sqrt(v0sq), math.sqrt(v1sq)
     s2, c2 = step * math.sqrt(1 - step ** 2 / 4), 1 - step ** 2 / 2  # sin 2 phi, cos 2 phi
-    pushoff = (v0 - v1 * c2) / s2  # S9
+    pushoff = (v0 - v1 * c2) / s2  # S8
     heelstrike = (v1 - v0 * c2) / s2
-    w_pos, w_neg = pushoff ** 2 / 2, -heelstrike ** 2 / 2  # S10
-    force0, force1 = math.cos(phi + slope) - v0sq, math.cos(phi - slope) - v1sq  # S11
+    w_pos, w_neg = pushoff ** 2 / 2, -heelstrike ** 2 / 2  # S9
+    force0, force1 = math.cos(phi + slope) - v0sq, math.cos(phi - slope) - v1sq  # S5
     checks = {"arc": reachable, "pushoff": pushoff >= 0, "heelstrike": heelstrike >= 0,
               "compressive": min(force0, force1) >= 0}
     return {"cost": w_pos / step, "w_pos": w_pos, "w_neg": w_neg, "v0": v0, "v1": v1, "angle": phi,
@@ -86,7 +86,7 @@ def walking_leg(speed, step, slope, leg):
 
 
 def running(speed, step, slope):
-    """Impulsive running on a slope (S13-S16): works of the bounce and the cost."""
+    """Impulsive running on a slope (S12-S15): works of the bounce and the cost."""
     period = step / speed
     w_in = speed * math.sin(slope) - period / 2  # velocity along the leg n = -g before the bounce
     w_out = speed * math.sin(slope) + period / 2  # and after
@@ -119,6 +119,47 @@ def passive_walking(step, slope):
     time = arc(m, phi, slope)[0]
     return {"exists": exists, "speed": step / time, "arc_time": time, "v0": math.sqrt(v0sq),
             "v1": math.sqrt(v1sq), "w_neg": step * math.sin(slope), "force_ok": force_ok}
+
+
+def passive_speed_leg(step, slope, leg):
+    """V_passive(D, G; l) = sqrt(l) V_passive(D/l, G) (S19), or None where it does not exist."""
+    p = passive_walking(step / leg, slope)
+    return math.sqrt(leg) * p["speed"] if p.get("exists") else None
+
+
+def passive_leg(speed, step, slope):
+    """A constant leg length l <= 1 whose walk at (V, D, G) has no push-off (S19), or None.
+
+    V_passive(D, G; l) falls with l: scan l down from 1 for a bracket, then bisect."""
+    top = passive_speed_leg(step, slope, 1.0)
+    if top is None or speed > top:
+        return None
+    hi = 1.0
+    for i in range(1, 200):
+        lo = 1.0 - 0.005 * i
+        if lo <= step / 2:
+            return None
+        v = passive_speed_leg(step, slope, lo)
+        if v is None:
+            return None
+        if v <= speed:
+            return ref.bisect(lambda l: (passive_speed_leg(step, slope, l) or 0.0) - speed, lo, hi, 60)
+        hi = lo
+    return None
+
+
+def passive_step_range(slope):
+    """The band of D with a passive walk at slope G < 0 (S18), by a scan and bisection of its ends."""
+    grid = [1e-5 * (1.4142 / 1e-5) ** (i / 2000) for i in range(2001)]
+    ok = [passive_walking(d, slope)["exists"] if passive_walking(d, slope).get("speed") else False for d in grid]
+    idx = [i for i, e in enumerate(ok) if e]
+    if not idx:
+        return None
+    exists = lambda d: bool(passive_walking(d, slope).get("exists"))
+    i0, i1 = idx[0], idx[-1]
+    lo = grid[i0] if i0 == 0 else ref.bisect(lambda d: 1.0 if exists(d) else -1.0, grid[i0 - 1], grid[i0], 50)
+    hi = grid[i1] if i1 == len(grid) - 1 else ref.bisect(lambda d: -1.0 if exists(d) else 1.0, grid[i1], grid[i1 + 1], 50)
+    return lo, hi
 
 
 def weighted_cost(cost, slope, weights):
@@ -286,20 +327,45 @@ def main():
             b1, b2 = 4.0, 1 / 1.2
             direct = (b1 * gait["w_pos"] + b2 * abs(gait["w_neg"])) / d
             check(f"weights ({v},{d},{g})", weighted_cost(gait["cost"], g, (b1, b2)), direct, 1e-12)
+    # Time reversal and mirror (S2e): the walk at -G is this one run backwards, P and H exchanged.
+    for v, d, g in points:
+        a, b = walking(v, d, g), walking(v, d, -g)
+        check(f"mirror P/H ({v},{d},{g})", a["pushoff"], b["heelstrike"], 1e-9)
+        check(f"mirror v0/v1 ({v},{d},{g})", a["v0"], b["v1"], 1e-9)
+        check(f"mirror cost ({v},{d},{g})", a["cost"] - b["cost"], math.sin(g), 1e-9)
+        check(f"mirror run ({v},{d},{g})", running(v, d, g)["cost"] - running(v, d, -g)["cost"], math.sin(g), 1e-12)
+    # The reversed simulation: start at +phi moving backwards with speed v1, on the mirrored slope.
+    for v, d, g in [(0.45, 0.65, 0.08), (0.5, 1.0, -0.2)]:
+        a = walking(v, d, g)
+        s = simulate_walk(d, -g, a["v1"], a["heelstrike"])
+        check(f"reversed sim period ({v},{d},{g})", s["arc_time"], d / v, 1e-8)
+        check(f"reversed sim W+ ({v},{d},{g})", s["w_pos"], -a["w_neg"], 1e-8)
+        check(f"reversed sim W- ({v},{d},{g})", s["w_neg"], -a["w_pos"], 1e-8)
     print(f"(b) W+ + W- = D sin G: worst {worst['identity']:.1e}")
     print(f"(c) simulation: walking worst {worst['walk_sim']:.1e}, running worst {worst['run_sim']:.1e}")
 
-    # Garcia et al. 1998 (simplest walker, gamma = 0.009): theta* = 0.20031, dtheta* = -0.19983.
+    # Garcia et al. 1998 (simplest walker, gamma = 0.009; quoted from memory): theta* = 0.20031,
+    # dtheta* = -0.19983 just after heel strike.
     d = 2 * math.sin(0.20031)
     p = passive_walking(d, -0.009)
     print(f"Garcia check: D = 2 sin(0.20031) at G = -0.009: v0 = {p['v0']:.5f} (Garcia 0.19983), "
           f"stance time {p['arc_time']:.4f}")
-    for gamma in (1e-3, 1e-4, 1e-5):  # D at which the passive walk's period is Garcia's tau0 = 3.812
+    garcia_period = p["arc_time"]
+    for gamma in (1e-3, 1e-4, 1e-5, 1e-6):  # the passive step at that fixed period: phi ~ gamma^(1/3)
         period = lambda dd: passive_walking(dd, -gamma).get("arc_time") or 1e9
         lo, hi = 0.5 * gamma ** (1 / 3), 1.999 * gamma ** (1 / 3)
-        dd = ref.bisect(lambda x: period(x) - 3.812, lo, hi, 80)
-        print(f"  gamma {gamma:g}: period 3.812 at D = {dd:.6f}, half angle / gamma^(1/3) = "
-              f"{math.asin(dd / 2) / gamma ** (1 / 3):.4f} (Garcia 0.943)")
+        dd = ref.bisect(lambda x: period(x) - garcia_period, lo, hi, 80)
+        band = passive_step_range(-gamma)
+        bs = f"; band of D {band[0]:.3e} .. {band[1]:.4f} = {band[0] / gamma:.3f} gamma .. {band[1] / gamma ** (1 / 3):.4f} gamma^(1/3)" if band else ""
+        print(f"  gamma {gamma:g}: period {garcia_period:.4f} at D = {dd:.6f}, phi / gamma^(1/3) = "
+              f"{math.asin(dd / 2) / gamma ** (1 / 3):.4f}{bs}")
+    for g in (-0.05, -0.1, -0.2, -0.3):
+        band = passive_step_range(g)
+        print(f"  passive band at G = {g}: " + (f"D in [{band[0]:.4f}, {band[1]:.4f}]" if band else "none (leg in tension)"))
+    for d, g in [(0.65, -0.15), (0.5, -0.1)]:
+        print(f"  V_passive(D={d}, G={g}; l) for l = 1, 0.9, 0.8, 0.7, 0.6: " +
+              ", ".join(str(None if v is None else round(v, 4)) for v in
+                        (passive_speed_leg(d, g, l) for l in (1.0, 0.9, 0.8, 0.7, 0.6))))
 
     # (d) the table.
     print("\n(d)   G      D     V    C_walk    feas     C_run    V_passive(D,G)")
@@ -318,9 +384,19 @@ def main():
     for v, d in [(0.4, 0.6), (0.45, 0.65), (0.5, 0.7), (0.4, 0.7), (0.5, 0.6)]:
         def cw(g):
             w = walking(v, d, g)
-            if w["pushoff"] < 0:  # steeper than passive: W+ = 0 is reachable (S20)
+            if w["pushoff"] < 0:  # steeper than passive: W+ = 0 with a shorter leg (S19)
                 return weighted_cost(0.0, g, (4, 1 / 1.2)), 0.0
+            if w["heelstrike"] < 0:  # the mirror image (S2e): W- = 0, C = sin G
+                return weighted_cost(math.sin(g), g, (4, 1 / 1.2)), math.sin(g)
             return weighted_cost(w["cost"], g, (4, 1 / 1.2)), w["cost"]
+        flags = []
+        for g in (-0.3, -0.2, -0.15, -0.1, -0.05, 0, 0.05, 0.1, 0.2, 0.3):
+            w = walking(v, d, g)
+            if w["pushoff"] < 0 or w["heelstrike"] < 0:
+                leg = passive_leg(v, d, -abs(g))
+                flags.append("l=%.3f" % leg if leg else "NONE")
+            else:
+                flags.append("ok" if w["feasible"] else ",".join(k for k, o in w["checks"].items() if not o))
         grid = [-0.3 + 0.002 * i for i in range(301)]
         vals = [cw(g)[0] for g in grid]
         i = min(range(len(grid)), key=lambda k: vals[k])
@@ -339,6 +415,9 @@ def main():
         print("    G:   " + " ".join(f"{g:+.2f}" for g in (-0.3, -0.2, -0.15, -0.1, -0.05, 0, 0.05, 0.1, 0.2, 0.3)))
         print("    C_w: " + " ".join(f"{cw(g)[0]:.3f}" for g in (-0.3, -0.2, -0.15, -0.1, -0.05, 0, 0.05, 0.1, 0.2, 0.3)))
         print("    C:   " + " ".join(f"{cw(g)[1]:.3f}" for g in (-0.3, -0.2, -0.15, -0.1, -0.05, 0, 0.05, 0.1, 0.2, 0.3)))
+        print("    gait: " + " ".join(flags))
+        w = walking(v, d, gmin)
+        print(f"    at the minimum: walk feasible {w['feasible']}, C = {w['cost']:.5f}, |W-|/D = {-w['w_neg'] / d:.5f}")
 
     if failures:
         print("\nFAILED:\n  " + "\n  ".join(failures))
