@@ -4,7 +4,7 @@ Pure Python (no numpy), in the style of tests/collisional_ref.py, from which the
 are imported for comparison. Ground at angle G (radians, positive uphill); x along the slope in the
 direction of travel, y along the ground normal; gravity g = (-sin G, -cos G). Units m = g = l_max = 1.
 Run it: `python3 tests/collisional_slope_ref.py` prints the self-checks and the tables and exits 1 on
-any failure.
+any failure (about three minutes; `--quick` does the S21 table at one point only).
 """
 import math
 import os
@@ -94,6 +94,166 @@ def running(speed, step, slope):
     w_neg = -(max(0.0, -w_in) ** 2 - max(0.0, -w_out) ** 2) / 2
     return {"cost": w_pos / step, "w_pos": w_pos, "w_neg": w_neg, "impulse": period,
             "takeoff_velocity": (speed + math.sin(slope) * period / 2, math.cos(slope) * period / 2)}
+
+
+def arc_range(u0, psi_s, psi_e, panels=200):
+    """Time on a unit rigid arc from psi_s to psi_e > psi_s (angles from the true vertical) entered
+    at speed u0 (S6 with an arbitrary range), and the exit speed squared; None if it stalls."""
+    c = u0 * u0 - 4 * math.sin(psi_s / 2) ** 2
+    exit_sq = c + 4 * math.sin(psi_e / 2) ** 2
+    if psi_e <= psi_s:
+        return 0.0, u0 * u0
+    if psi_s <= 0 <= psi_e:
+        if c <= 0:
+            return None
+        return segment_time(c, 0.0, -psi_s, panels) + segment_time(c, 0.0, psi_e, panels), exit_sq
+    if exit_sq <= 0:
+        return None
+    near, far = sorted((abs(psi_s), abs(psi_e)))
+    return segment_time(c, near, far, panels), exit_sq
+
+
+def pendular_member(speed, step, slope, alpha, beta, flight):
+    """The residuals and works of the pendular-running member (alpha, beta, t_f) of S16."""
+    gx, gy = -math.sin(slope), -math.cos(slope)
+    dx, dy = step - math.sin(alpha) - math.sin(beta), math.cos(alpha) - math.cos(beta)
+    ox, oy = dx / flight - gx * flight / 2, dy / flight - gy * flight / 2  # take-off velocity
+    lx, ly = dx / flight + gx * flight / 2, dy / flight + gy * flight / 2  # landing velocity
+    u1 = ox * math.cos(beta) - oy * math.sin(beta)  # tangential part at push-off
+    impulse = ox * math.sin(beta) + oy * math.cos(beta)  # radial part: the push-off
+    u0 = lx * math.cos(alpha) + ly * math.sin(alpha)  # tangential part kept by the heel strike
+    heel = -(lx * -math.sin(alpha) + ly * math.cos(alpha))  # the approaching part removed
+    energy = u1 * u1 - u0 * u0 - 2 * (math.cos(alpha + slope) - math.cos(beta - slope))  # S3
+    arc_t = arc_range(u0, -alpha - slope, beta - slope) if u0 > 0 else None
+    period = (arc_t[0] + flight - step / speed) if arc_t else None
+    return {"energy": energy, "period": period, "u0": u0, "u1": u1, "pushoff": impulse,
+            "heelstrike": heel, "w_pos": impulse ** 2 / 2, "w_neg": -heel ** 2 / 2,
+            "cost": impulse ** 2 / (2 * step), "alpha": alpha, "beta": beta, "flight": flight,
+            "arc_time": arc_t[0] if arc_t else None,
+            "force_min": min(math.cos(alpha + slope) - u0 * u0, math.cos(beta - slope) - u1 * u1)}
+
+
+def pendular_solve(speed, step, slope, flight, guess):
+    """(alpha, beta) for a given flight time by Newton on the energy and period residuals (S16)."""
+    alpha, beta = guess
+    for _ in range(60):
+        m = pendular_member(speed, step, slope, alpha, beta, flight)
+        if m["period"] is None:
+            return None
+        r = (m["energy"], m["period"])
+        if abs(r[0]) < 1e-14 and abs(r[1]) < 1e-13:
+            break
+        h = 1e-7
+        ma = pendular_member(speed, step, slope, alpha + h, beta, flight)
+        mb = pendular_member(speed, step, slope, alpha, beta + h, flight)
+        if ma["period"] is None or mb["period"] is None:
+            return None
+        a11, a21 = (ma["energy"] - r[0]) / h, (ma["period"] - r[1]) / h
+        a12, a22 = (mb["energy"] - r[0]) / h, (mb["period"] - r[1]) / h
+        det = a11 * a22 - a12 * a21
+        if det == 0:
+            return None
+        da, db = (-r[0] * a22 + r[1] * a12) / det, (-a11 * r[1] + a21 * r[0]) / det
+        lam = 1.0
+        while lam > 1e-6 and pendular_member(speed, step, slope, alpha + lam * da, beta + lam * db,
+                                             flight)["period"] is None:
+            lam /= 2
+        alpha, beta = alpha + lam * da, beta + lam * db
+    else:
+        return None
+    m = pendular_member(speed, step, slope, alpha, beta, flight)
+    m["feasible"] = (m["pushoff"] >= 0 and m["heelstrike"] >= 0 and m["u1"] > 0 and
+                     m["force_min"] >= 0 and beta >= -alpha)
+    return m
+
+
+def pendular_family(speed, step, slope, samples=24):
+    """The family from the bounce (alpha = -G, beta = G, t_f = D/V) towards the walk (t_f -> 0), by
+    continuation in the flight time (alpha alone is not monotone along it on a slope: the heel-strike
+    angle can pass asin(D/2)); stops where the Newton solve fails."""
+    members, guess = [], (-slope, slope)
+    for i in range(samples):  # t_f = (D/V)(1 - i/N)^2: small steps towards the walk
+        flight = step / speed * (1 - i / samples) ** 2
+        m = pendular_solve(speed, step, slope, flight, guess)
+        if m is None:
+            break
+        members.append(m)
+        guess = (m["alpha"], m["beta"])
+    return members
+
+
+def optimal_pendular(speed, step, slope, samples=48, iterations=40):
+    """The cheapest feasible member of S16 (a scan in t_f along the family, then golden section), with the
+    two ends (the bounce S15 and the walk S9) as candidates."""
+    fam = [m for m in pendular_family(speed, step, slope, samples)]
+    cands = [(running(speed, step, slope)["cost"], "impulsive_running", None)]
+    w = walking(speed, step, slope)
+    if w["feasible"]:
+        cands.append((w["cost"], "walking", None))
+    feas = [i for i, m in enumerate(fam) if m["feasible"]]
+    if feas:
+        i = min(feas, key=lambda k: fam[k]["cost"])
+        a, b = fam[max(i - 1, 0)]["flight"], fam[min(i + 1, len(fam) - 1)]["flight"]
+        guess = (fam[i]["alpha"], fam[i]["beta"])
+        def cost(flight):
+            m = pendular_solve(speed, step, slope, flight, guess)
+            return (m["cost"] if m and m["feasible"] else math.inf), m
+        g = (math.sqrt(5) - 1) / 2
+        c, d = b - g * (b - a), a + g * (b - a)
+        (fc, mc), (fd, md) = cost(c), cost(d)
+        for _ in range(iterations):
+            if fc < fd:
+                b, d, fd, md = d, c, fc, mc
+                c = b - g * (b - a)
+                fc, mc = cost(c)
+            else:
+                a, c, fc, mc = c, d, fd, md
+                d = a + g * (b - a)
+                fd, md = cost(d)
+        best = min((fam[i]["cost"], fam[i]), (fc, mc), (fd, md), key=lambda t: t[0])
+        cands.append((best[0], "pendular_running", best[1]))
+    return min(cands, key=lambda t: t[0])
+
+
+def simulate_pendular(step, slope, m, h=2e-3):
+    """RK4 through one member of S16: the arc from theta = -alpha at speed u0 to theta = beta, the
+    push-off, the flight for t_f, the heel strike; returns the landing point, velocity and works."""
+    gx, gy = -math.sin(slope), -math.cos(slope)
+    theta = -m["alpha"]
+    state = [theta, m["u0"]]
+    f = lambda y: [y[1], math.sin(y[0] - slope)]  # theta'' = sin(psi), S3
+    t = 0.0
+    if m["beta"] > theta:
+        while True:
+            nxt = rk4(f, state, h)
+            if nxt[0] >= m["beta"]:
+                lo, hi = 0.0, h
+                for _ in range(60):
+                    mid = 0.5 * (lo + hi)
+                    if rk4(f, state, mid)[0] >= m["beta"]:
+                        hi = mid
+                    else:
+                        lo = mid
+                state, t = rk4(f, state, 0.5 * (lo + hi)), t + 0.5 * (lo + hi)
+                break
+            state, t = nxt, t + h
+    b, om = m["beta"], state[1]
+    vx, vy = om * math.cos(b), -om * math.sin(b)
+    ke0 = (vx * vx + vy * vy) / 2
+    vx, vy = vx + m["pushoff"] * math.sin(b), vy + m["pushoff"] * math.cos(b)
+    w_pos = (vx * vx + vy * vy) / 2 - ke0
+    fl = [math.sin(b), math.cos(b), vx, vy]
+    n = max(1, int(math.ceil(m["flight"] / h)))
+    for _ in range(n):
+        fl = rk4(lambda y: [y[2], y[3], gx, gy], fl, m["flight"] / n)
+    a = m["alpha"]
+    en = (-math.sin(a), math.cos(a))
+    ke1 = (fl[2] ** 2 + fl[3] ** 2) / 2
+    approach = fl[2] * en[0] + fl[3] * en[1]
+    vx, vy = fl[2] - approach * en[0], fl[3] - approach * en[1]
+    return {"arc_time": t, "landing": (fl[0], fl[1]), "target": (step - math.sin(a), math.cos(a)),
+            "u_out": math.hypot(vx, vy), "w_pos": w_pos, "w_neg": (vx * vx + vy * vy) / 2 - ke1,
+            "tangential": vx * math.cos(a) + vy * math.sin(a)}
 
 
 def passive_walking(step, slope):
@@ -341,6 +501,36 @@ def main():
         check(f"reversed sim period ({v},{d},{g})", s["arc_time"], d / v, 1e-8)
         check(f"reversed sim W+ ({v},{d},{g})", s["w_pos"], -a["w_neg"], 1e-8)
         check(f"reversed sim W- ({v},{d},{g})", s["w_neg"], -a["w_pos"], 1e-8)
+    # Pendular running (S16): G = 0 against collisional_ref.py, the bounce end, the identity, the
+    # mirror image, and RK4 through members.
+    for v, d in [(0.7, 1.0), (1.0, 0.8), (1.2, 0.6)]:
+        for m in pendular_family(v, d, 0.0, 12)[::3]:
+            r = ref.pendular_run(v, d, m["alpha"])
+            check(f"pendular G=0 ({v},{d},{m['alpha']:.3f})", m["cost"], r["cost"], 1e-10)
+            check(f"pendular G=0 beta ({v},{d})", m["beta"], m["alpha"], 1e-10)
+    worst_pr = 0.0
+    for v, d, g in [(0.7, 1.0, 0.1), (0.7, 1.0, -0.1), (1.0, 0.8, 0.05), (1.2, 0.6, -0.2), (0.9, 1.0, 0.2)]:
+        fam = pendular_family(v, d, g, 12)
+        check(f"pendular bounce end ({v},{d},{g})", fam[0]["cost"], running(v, d, g)["cost"], 1e-12)
+        for m in fam:
+            check(f"pendular identity ({v},{d},{g})", m["w_pos"] + m["w_neg"], d * math.sin(g), 1e-12)
+            mm = pendular_member(v, d, -g, m["beta"], m["alpha"], m["flight"])
+            check(f"pendular mirror energy ({v},{d},{g})", mm["energy"], 0.0, 1e-12)
+            check(f"pendular mirror period ({v},{d},{g})", mm["period"], 0.0, 1e-10)
+            check(f"pendular mirror works ({v},{d},{g})", mm["w_pos"], -m["w_neg"], 1e-12)
+        for m in fam[1::4]:
+            sim = simulate_pendular(d, g, m)
+            errs = [abs(sim["arc_time"] - m["arc_time"]), abs(sim["landing"][0] - sim["target"][0]),
+                    abs(sim["landing"][1] - sim["target"][1]), abs(sim["tangential"] - m["u0"]),
+                    abs(sim["w_pos"] - m["w_pos"]), abs(sim["w_neg"] - m["w_neg"])]
+            worst_pr = max(worst_pr, max(errs))
+            for i, e in enumerate(errs):
+                if not e <= 1e-8:
+                    failures.append(f"pendular sim ({v},{d},{g},{m['alpha']:.3f}) quantity {i}: err {e:.2e}")
+        last = fam[-1]
+        print(f"  pendular ({v},{d},{g}): {len(fam)} members, bounce {fam[0]['cost']:.5f} -> alpha "
+              f"{last['alpha']:.4f} (t_f {last['flight']:.4f}) {last['cost']:.5f}; walk {walking(v, d, g)['cost']:.5f}")
+    print(f"(c) pendular members through RK4: worst {worst_pr:.1e}")
     print(f"(b) W+ + W- = D sin G: worst {worst['identity']:.1e}")
     print(f"(c) simulation: walking worst {worst['walk_sim']:.1e}, running worst {worst['run_sim']:.1e}")
 
@@ -368,7 +558,7 @@ def main():
                         (passive_speed_leg(d, g, l) for l in (1.0, 0.9, 0.8, 0.7, 0.6))))
 
     # (d) the table.
-    print("\n(d)   G      D     V    C_walk    feas     C_run    V_passive(D,G)")
+    print("\n(d)   G      D     V    C_walk    feas     C_run    V_passive(D,G)   optimal collisional")
     for g in (-0.2, -0.1, -0.05, 0.0, 0.05, 0.1, 0.2):
         for d in (0.5, 1.0):
             p = passive_walking(d, g)
@@ -377,47 +567,46 @@ def main():
                 w = walking(v, d, g)
                 bad = ",".join(k for k, ok in w["checks"].items() if not ok) or "yes"
                 cw = f"{w['cost']:.6f}" if w["checks"]["arc"] else "   -    "
-                print(f"    {g:+.2f}  {d:.1f}  {v:.1f}  {cw}  {bad:10s} {running(v, d, g)['cost']:.6f}  {ps}")
+                best = optimal_pendular(v, d, g, 24, 30)
+                print(f"    {g:+.2f}  {d:.1f}  {v:.1f}  {cw}  {bad:10s} {running(v, d, g)['cost']:.6f}  {ps:18s}"
+                      f" {best[1]} {best[0]:.6f}")
 
-    # Section 8: the weighted cost against slope (Minetti's efficiencies 25 %, -120 %).
-    print("\nweighted cost C_w = 4 W+/D + |W-|/(1.2 D) on the walking branch against G")
-    for v, d in [(0.4, 0.6), (0.45, 0.65), (0.5, 0.7), (0.4, 0.7), (0.5, 0.6)]:
-        def cw(g):
-            w = walking(v, d, g)
-            if w["pushoff"] < 0:  # steeper than passive: W+ = 0 with a shorter leg (S19)
-                return weighted_cost(0.0, g, (4, 1 / 1.2)), 0.0
-            if w["heelstrike"] < 0:  # the mirror image (S2e): W- = 0, C = sin G
-                return weighted_cost(math.sin(g), g, (4, 1 / 1.2)), math.sin(g)
-            return weighted_cost(w["cost"], g, (4, 1 / 1.2)), w["cost"]
-        flags = []
-        for g in (-0.3, -0.2, -0.15, -0.1, -0.05, 0, 0.05, 0.1, 0.2, 0.3):
-            w = walking(v, d, g)
-            if w["pushoff"] < 0 or w["heelstrike"] < 0:
-                leg = passive_leg(v, d, -abs(g))
-                flags.append("l=%.3f" % leg if leg else "NONE")
-            else:
-                flags.append("ok" if w["feasible"] else ",".join(k for k, o in w["checks"].items() if not o))
-        grid = [-0.3 + 0.002 * i for i in range(301)]
-        vals = [cw(g)[0] for g in grid]
+    # S21: the weighted cost of the optimal collisional gait against slope (Minetti's efficiencies).
+    points8 = [(0.45, 0.65), (0.4, 0.6), (0.5, 0.7), (0.4, 0.7), (0.5, 0.6)]
+    if "--quick" in sys.argv:
+        points8 = points8[:1]
+    weights = (4.0, 1 / 1.2)
+    print("\nS21: C_w = 4 W+/D + |W-|/(1.2 D) of the optimal collisional gait against G")
+    shown = (-0.3, -0.2, -0.15, -0.1, -0.05, 0.0, 0.05, 0.1, 0.2, 0.3)
+    for v, d in points8:
+        cache = {}
+        def best(g):
+            if g not in cache:
+                cache[g] = optimal_pendular(v, d, g, 16, 24)
+            return cache[g]
+        cw = lambda g: weighted_cost(best(g)[0], g, weights)
+        grid = [-0.3 + 0.01 * i for i in range(61)]
+        vals = [cw(g) for g in grid]
         i = min(range(len(grid)), key=lambda k: vals[k])
-        a, b = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
-        for _ in range(60):
-            m1, m2 = a + (b - a) / 3, b - (b - a) / 3
-            if cw(m1)[0] < cw(m2)[0]:
-                b = m2
+        lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, len(grid) - 1)]
+        for _ in range(30):
+            m1, m2 = lo + (hi - lo) / 3, hi - (hi - lo) / 3
+            if cw(m1) < cw(m2):
+                hi = m2
             else:
-                a = m1
-        gmin = 0.5 * (a + b)
+                lo = m1
+        gmin = 0.5 * (lo + hi)
         gp = ref.bisect(lambda g: walking(v, d, g)["pushoff"], -0.45, 0.0, 60)
-        print(f"  V={v} D={d}: min C_w = {cw(gmin)[0]:.5f} at G = {gmin:+.4f} ({100 * math.tan(gmin):+.1f} % grade);"
-              f" passive slope {gp:+.4f} ({100 * math.tan(gp):+.1f} %); C_w(0) = {cw(0.0)[0]:.5f},"
-              f" C_w(+0.1) = {cw(0.1)[0]:.5f}, C_w(-0.2) = {cw(-0.2)[0]:.5f}")
-        print("    G:   " + " ".join(f"{g:+.2f}" for g in (-0.3, -0.2, -0.15, -0.1, -0.05, 0, 0.05, 0.1, 0.2, 0.3)))
-        print("    C_w: " + " ".join(f"{cw(g)[0]:.3f}" for g in (-0.3, -0.2, -0.15, -0.1, -0.05, 0, 0.05, 0.1, 0.2, 0.3)))
-        print("    C:   " + " ".join(f"{cw(g)[1]:.3f}" for g in (-0.3, -0.2, -0.15, -0.1, -0.05, 0, 0.05, 0.1, 0.2, 0.3)))
-        print("    gait: " + " ".join(flags))
-        w = walking(v, d, gmin)
-        print(f"    at the minimum: walk feasible {w['feasible']}, C = {w['cost']:.5f}, |W-|/D = {-w['w_neg'] / d:.5f}")
+        zero = max((g for g in grid if best(g)[0] < 1e-9), default=None)
+        print(f"  V={v} D={d}: min C_w = {cw(gmin):.5f} at G = {gmin:+.4f} ({100 * math.tan(gmin):+.1f} % grade), "
+              f"gait {best(gmin)[1]}, C = {best(gmin)[0]:.5f}; walk's passive slope {gp:+.4f} "
+              f"({100 * math.tan(gp):+.1f} %); C = 0 on the grid for G <= {zero}")
+        print("    G:    " + " ".join(f"{g:+.3f}" for g in shown))
+        print("    C_w:  " + " ".join(f"{cw(g):.4f}" for g in shown))
+        print("    C:    " + " ".join(f"{best(g)[0]:.4f}" for g in shown))
+        print("    gait: " + " ".join(best(g)[1][:4] for g in shown))
+        for g in shown:  # S2e on the optimum
+            check(f"S2e optimum ({v},{d},{g})", best(g)[0] - best(-g)[0], math.sin(g), 1e-6)
 
     if failures:
         print("\nFAILED:\n  " + "\n  ".join(failures))
