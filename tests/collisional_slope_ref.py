@@ -558,6 +558,7 @@ def main():
                         (passive_speed_leg(d, g, l) for l in (1.0, 0.9, 0.8, 0.7, 0.6))))
 
     # (d) the table.
+    table = {}
     print("\n(d)   G      D     V    C_walk    feas     C_run    V_passive(D,G)   optimal collisional")
     for g in (-0.2, -0.1, -0.05, 0.0, 0.05, 0.1, 0.2):
         for d in (0.5, 1.0):
@@ -568,8 +569,13 @@ def main():
                 bad = ",".join(k for k, ok in w["checks"].items() if not ok) or "yes"
                 cw = f"{w['cost']:.6f}" if w["checks"]["arc"] else "   -    "
                 best = optimal_pendular(v, d, g, 24, 30)
+                table[(g, d, v)] = best[0]
                 print(f"    {g:+.2f}  {d:.1f}  {v:.1f}  {cw}  {bad:10s} {running(v, d, g)['cost']:.6f}  {ps:18s}"
                       f" {best[1]} {best[0]:.6f}")
+
+    for (g, d, v), c in table.items():  # S2e on the optimal collisional gait
+        if g > 0:
+            check(f"S2e table ({v},{d},{g})", c - table[(-g, d, v)], math.sin(g), 1e-6)
 
     # S21: the weighted cost of the optimal collisional gait against slope (Minetti's efficiencies).
     points8 = [(0.45, 0.65), (0.4, 0.6), (0.5, 0.7), (0.4, 0.7), (0.5, 0.6)]
