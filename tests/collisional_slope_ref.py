@@ -440,6 +440,7 @@ def main():
     # (b) W+ + W- = D sin G (S1) and (c) against brute-force simulation.
     points = [(v, d, g) for v in (0.3, 0.5, 1.0) for d in (0.5, 1.0) for g in (-0.2, -0.05, 0.05, 0.2)]
     points += [(0.45, 0.65, -0.1), (0.4, 0.3, 0.3), (0.6, 0.3, -0.3), (0.8, 1.2, 0.1)]
+    points += [(0.2, 0.3, 0.3), (0.2, 0.3, -0.3)]  # S6b with c < 0: the arc never reaches psi = 0
     worst = {"identity": 0.0, "walk_sim": 0.0, "run_sim": 0.0}
     for v, d, g in points:
         w = walking(v, d, g)
@@ -540,6 +541,7 @@ def main():
     p = passive_walking(d, -0.009)
     print(f"Garcia check: D = 2 sin(0.20031) at G = -0.009: v0 = {p['v0']:.5f} (Garcia 0.19983), "
           f"stance time {p['arc_time']:.4f}")
+    check("Garcia theta-dot* at gamma = 0.009", p["v0"], 0.19983, 2e-5)
     garcia_period = p["arc_time"]
     for gamma in (1e-3, 1e-4, 1e-5, 1e-6):  # the passive step at that fixed period: phi ~ gamma^(1/3)
         period = lambda dd: passive_walking(dd, -gamma).get("arc_time") or 1e9
