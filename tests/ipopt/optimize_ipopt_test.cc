@@ -146,5 +146,71 @@ TEST(IpoptOptimizeTest, GaitFileRecordsTheSolver) {
   }
 }
 
+// A start IPOPT does not converge from (here: two iterations allowed) is solved by SLSQP, on grids
+// of at most slsqp_fallback_max_intervals; beyond, it stays failed.
+TEST(IpoptOptimizeTest, SlsqpSolvesWhatIpoptDoesNot) {
+  GaitProblem base;
+  SolveOptions o;
+  o.intervals = {8, 16};
+  o.starts = 1;
+  o.slsqp_fallback_max_intervals = 8;
+  IpoptOptions two_iterations;
+  two_iterations.max_iter = 2;
+  o.solver = IpoptSolver(two_iterations);
+  const OptimizeResult r = Optimize(base, o);
+  // N = 8: IPOPT, then SLSQP; N = 16: IPOPT alone, from the walking start and warm from N = 8.
+  ASSERT_EQ(r.solves.size(), 4u);
+  EXPECT_EQ(r.solves[0].solver, "ipopt");
+  EXPECT_EQ(r.solves[0].solver_result, "Maximum_Iterations_Exceeded");
+  EXPECT_NE(r.solves[0].status, SolveStatus::kConverged);
+  EXPECT_EQ(r.solves[1].solver, "slsqp");
+  EXPECT_EQ(r.solves[1].status, SolveStatus::kConverged);
+  for (const int i : {2, 3}) {
+    EXPECT_EQ(r.solves[i].solver, "ipopt");
+    EXPECT_EQ(r.solves[i].intervals, 16);
+  }
+  EXPECT_NE(r.status, SolveStatus::kConverged);
+  // The fallback's optimum is SLSQP's own from the same start.
+  GaitProblem p = base;
+  p.intervals = 8;
+  SolveOptions slsqp = o;
+  slsqp.solver = nullptr;
+  EXPECT_EQ(r.solves[1].z, SolveFrom(p, WalkingStart(p).z, slsqp).z);
+}
+
+// At (0.1, 1.5) the stance lasts most of a step period of 15: IPOPT closes the continuity of its
+// knot states, but the single shot of z alone amplifies the integration error past 1e-7. The gait
+// is then z restarted from its knot states, as SLSQP's multiple shooting keeps it, and costs what
+// SLSQP finds there (1e-6 relative: two solvers, two transcriptions).
+TEST(IpoptOptimizeTest, LongStanceIsKeptOnItsKnotStates) {
+  GaitProblem base;
+  base.speed = 0.1;
+  base.step_length = 1.5;
+  base.end_refinement = 2;
+  SolveOptions o;
+  o.intervals = {8};
+  o.starts = 1;
+  o.solver = IpoptSolver();
+  const OptimizeResult r = Optimize(base, o);
+  ASSERT_EQ(r.status, SolveStatus::kConverged);
+  const SolveRecord& ipopt = r.solves[r.solve_index];
+  ASSERT_EQ(ipopt.solver, "ipopt");
+  EXPECT_NE(ipopt.solver_result.find("judged on its continuity"), std::string::npos) << ipopt.solver_result;
+  EXPECT_EQ(ipopt.segments, 8);
+  ASSERT_EQ(ipopt.segment_starts.size(), 7u);
+  EXPECT_LE(ipopt.max_violation, o.feasibility_tol);
+  GaitProblem p = base;
+  p.intervals = 8;
+  Transcription single(p);
+  EXPECT_GT(single.MaxViolation(ipopt.z), o.feasibility_tol);  // why it was kept on its knots
+  EXPECT_EQ(r.segment_starts.size(), 7u);
+  EXPECT_DOUBLE_EQ(r.trajectory.cost, EvaluateGait(p, ipopt.z, ipopt.segment_starts).cost);
+  SolveOptions slsqp = o;
+  slsqp.solver = nullptr;
+  const OptimizeResult reference = Optimize(base, slsqp);
+  ASSERT_EQ(reference.status, SolveStatus::kConverged);
+  EXPECT_NEAR(r.trajectory.cost, reference.trajectory.cost, 1e-6 * reference.trajectory.cost);
+}
+
 }  // namespace
 }  // namespace gaitopt
