@@ -64,6 +64,7 @@ nlohmann::json SolverSettingsJson(const SolveOptions& o) {
   if (o.solver) {
     for (const auto& [name, value] : o.solver->settings) settings[name] = value;
     settings["slsqp_fallback_max_knots"] = o.slsqp_fallback_max_intervals;
+    for (const auto& [name, value] : o.solver->user_options) settings["options"][name] = value;
   }
   return settings;
 }
@@ -448,7 +449,7 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
   options.refine_tol = args.refine;
   options.max_intervals = args.max_knots;
   options.jobs = args.jobs;
-  SetSolver(args.solver, options);
+  SetSolver(args.solver, args.ipopt_options, options);
 
   const OptimizeResult result = Optimize(problem, options);
   const std::vector<std::string> warnings = OptimizeWarnings(result);
@@ -491,7 +492,7 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
   }
   if (args.video_steps < 1) throw UsageError("--video-steps must be at least 1");
   SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
-  SetSolver(args.solver, options);
+  SetSolver(args.solver, args.ipopt_options, options);
   // Everything a later stage reads is checked before the first: no minutes of work end in exit 2.
   if (args.map) MapRanges(args.map_speeds, args.map_steps, "--map-speeds", "--map-steps");
   if (args.fps < 1 || args.fps > 240) throw UsageError("--fps = " + std::to_string(args.fps) + ": must be in [1, 240]");
@@ -608,6 +609,7 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     map.seed = args.seed;
     map.max_knots = args.max_knots;
     map.solver = args.solver;
+    map.ipopt_options = args.ipopt_options;
     map.out_dir = path("map");
     const int map_status = RunMap(map, command_line);
     if (map_status != kExitOk) return map_status;

@@ -57,6 +57,7 @@ struct OptimizeArgs {
   int max_knots = 64;                                      // SolveOptions::max_intervals
   int jobs = 0;                                            // SolveOptions::jobs; 0: all cores
   std::string solver = "slsqp";                            // SetSolver (cli/solver.h)
+  std::vector<std::string> ipopt_options;                  // NAME=VALUE, with --solver ipopt
   std::string output;                                      // empty: no file
   bool quiet = false;
   bool simulate = false;  // replay the result in MuJoCo straight away
@@ -113,6 +114,7 @@ struct MapArgs {
   std::uint64_t seed = 1;
   int jobs = 0;  // 0: all cores
   std::string solver = "slsqp";  // SetSolver (cli/solver.h)
+  std::vector<std::string> ipopt_options;
   std::string out_dir = "gaitopt-map";
   bool figures = true;
 };
@@ -127,6 +129,7 @@ struct RunArgs {
   double refine = 2.5e-4;                // SolveOptions::refine_tol of the canonical gaits, as optimize's
   int max_knots = 64;                    // SolveOptions::max_intervals
   std::string solver = "slsqp";          // of the canonical gaits and the map (cli/solver.h)
+  std::vector<std::string> ipopt_options;
   std::string map_speeds = "0.2:1.8:9";  // the coarse map of the main job
   std::string map_steps = "0.2:1.8:9";
   bool map = true;

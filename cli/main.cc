@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
                    "Objective evaluations per solve (0: 300 + 40 N)")
       ->capture_default_str();
   optimize->add_option("--solver", opt.solver, "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse multiple shooting)")->capture_default_str();
+  optimize->add_option("--ipopt-option", opt.ipopt_options, "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
   optimize->add_option("-o,--output", opt.output, "Write the gait file (JSON) here");
   optimize->add_flag("-q,--quiet", opt.quiet, "Print nothing on success");
   optimize->add_flag("--simulate", opt.simulate, "Replay the optimised gait in MuJoCo and print the check");
@@ -160,6 +161,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   map_cmd->add_option("--jobs", map.jobs, "Worker threads (0: all cores)")->capture_default_str();
   map_cmd->add_option("--solver", map.solver, "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse multiple shooting)")->capture_default_str();
+  map_cmd->add_option("--ipopt-option", map.ipopt_options, "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
   map_cmd->add_option("--out", map.out_dir, "Output directory; an unfinished map there is resumed")
       ->capture_default_str();
   map_cmd->add_flag("!--no-figures", map.figures, "Skip the PNG figures");
@@ -189,6 +191,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   run_cmd->add_option("--max-knots", run.max_knots, "Finest grid --refine may add")->capture_default_str();
   run_cmd->add_option("--solver", run.solver, "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse multiple shooting)")->capture_default_str();
+  run_cmd->add_option("--ipopt-option", run.ipopt_options, "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
   run_cmd->add_option("--map-speeds", run.map_speeds, "Speeds of the coarse map")->capture_default_str();
   run_cmd->add_option("--map-steps", run.map_steps, "Step lengths of the coarse map")->capture_default_str();
   run_cmd->add_flag("!--no-map", run.map, "Skip the map and Fig. 3 and 4");

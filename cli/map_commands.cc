@@ -201,7 +201,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   }
   const int jobs = Jobs(args.jobs);
   SolveOptions solver;
-  SetSolver(args.solver, solver);
+  SetSolver(args.solver, args.ipopt_options, solver);
   std::error_code ec;
   fs::create_directories(args.out_dir, ec);
   if (ec || !fs::is_directory(args.out_dir))

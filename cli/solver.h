@@ -4,6 +4,7 @@
 #define GAITOPT_CLI_SOLVER_H_
 
 #include <string>
+#include <vector>
 
 #include "optimizer/optimizer.h"
 
@@ -11,7 +12,9 @@ namespace gaitopt::cli {
 
 // Sets options.solver from a --solver value, "slsqp" (null: the paper's path) or "ipopt". Throws
 // UsageError, naming the value and the solvers this build has, for any other.
-void SetSolver(const std::string& name, SolveOptions& options);
+// `ipopt_options` are IPOPT's own options as NAME=VALUE (--ipopt-option), each checked against
+// IPOPT's registry; they need --solver ipopt.
+void SetSolver(const std::string& name, const std::vector<std::string>& ipopt_options, SolveOptions& options);
 // The name recorded in gait files and maps: "slsqp" or the external solver's.
 std::string SolverName(const SolveOptions& options);
 // IPOPT's version where this build has it, else empty.

@@ -87,6 +87,7 @@ std::shared_ptr<const ExternalSolver> IpoptSolver(const IpoptOptions& options) {
                       {"max_iter", options.max_iter},
                       {"warm_mu_init", options.warm_mu_init},
                       {"warm_bound_push", options.warm_bound_push}};
+  solver->user_options = options.extra;
   solver->solve = [options](const GaitProblem& problem, const StartPoint& start, bool from_solved_gait,
                             const SolveOptions& solve_options) {
     return SolveByIpopt(problem, start, from_solved_gait, solve_options, options);

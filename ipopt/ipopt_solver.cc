@@ -9,6 +9,7 @@
 #include <IpTNLP.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <mutex>
 
 #include "ipopt/multiple_shooting.h"
@@ -136,6 +137,42 @@ class SparseNlpAdapter : public Ipopt::TNLP {
   Eigen::VectorXd start_, solution_;
 };
 
+// Checks `value` against IPOPT's registered option `name` and, if `apply`, sets it on `app`. Empty
+// if valid, else the reason. IPOPT's own setters print their complaints; this says them in one line.
+std::string SetOption(Ipopt::IpoptApplication& app, const std::string& name, const std::string& value,
+                      bool apply) {
+  const Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = app.RegOptions()->GetOption(name);
+  const std::string setting = name + "=" + value;
+  if (!Ipopt::IsValid(option)) return setting + ": IPOPT has no option '" + name + "'";
+  switch (option->Type()) {
+    case Ipopt::OT_Number: {
+      char* end = nullptr;
+      const double number = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0' || !std::isfinite(number))
+        return setting + ": " + name + " takes a number";
+      if (!option->IsValidNumberSetting(number))
+        return setting + ": outside the range IPOPT allows for " + name;
+      if (apply) app.Options()->SetNumericValue(name, number);
+      return "";
+    }
+    case Ipopt::OT_Integer: {
+      char* end = nullptr;
+      const long integer = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0') return setting + ": " + name + " takes an integer";
+      if (!option->IsValidIntegerSetting(static_cast<Ipopt::Index>(integer)))
+        return setting + ": outside the range IPOPT allows for " + name;
+      if (apply) app.Options()->SetIntegerValue(name, static_cast<Ipopt::Index>(integer));
+      return "";
+    }
+    case Ipopt::OT_String:
+      if (!option->IsValidStringSetting(value))
+        return setting + ": not one of the values IPOPT allows for " + name;
+      if (apply) app.Options()->SetStringValue(name, value);
+      return "";
+    default: return "IPOPT option '" + name + "' has an unknown type";
+  }
+}
+
 const char* ReturnStatusName(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
     case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
@@ -193,6 +230,7 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
     app->Options()->SetNumericValue("tol", options.tol);
     app->Options()->SetNumericValue("constr_viol_tol", options.constr_viol_tol);
     app->Options()->SetIntegerValue("max_iter", options.max_iter);
+    for (const auto& [name, value] : options.extra) SetOption(*app, name, value, true);
     status = app->Initialize();
     if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(adapter);
     record.ipopt_status = ReturnStatusName(status);
@@ -215,6 +253,12 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
   }
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return record;
+}
+
+std::string CheckIpoptOption(const std::string& name, const std::string& value) {
+  const std::lock_guard<std::mutex> lock(IpoptMutex());
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  return SetOption(*app, name, value, false);
 }
 
 const char* IpoptVersion() {

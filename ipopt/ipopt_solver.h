@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "optimizer/optimizer.h"
@@ -35,6 +36,9 @@ struct IpoptOptions {
   double warm_mu_init = 1e-9;
   double warm_bound_push = 1e-9;  // bound_push, bound_frac, slack_bound_push, slack_bound_frac
   int print_level = 0;
+  // Further IPOPT options by name and value (IPOPT's own names, e.g. {"max_iter", "1000"}), set after
+  // ours so that they override them; each must pass CheckIpoptOption.
+  std::vector<std::pair<std::string, std::string>> extra;
   // Our own recheck: the single shot of the returned z must meet this (as SolveOptions).
   double feasibility_tol = 1e-7;
 };
@@ -68,6 +72,10 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start,
 // (not thread-safe in 3.11.9) run under one process-wide lock that our callbacks release, so that
 // the integration of concurrent solves runs in parallel.
 std::shared_ptr<const ExternalSolver> IpoptSolver(const IpoptOptions& options = {});
+
+// Empty if IPOPT has an option `name` that accepts `value` (a number, an integer or one of its
+// strings, within its range); else a one-line reason naming both.
+std::string CheckIpoptOption(const std::string& name, const std::string& value);
 
 // The version of the IPOPT library this was built with, e.g. "3.11.9".
 const char* IpoptVersion();

@@ -246,6 +246,8 @@ struct ExternalSolver {
   std::string name;  // recorded in every SolveRecord and gait file, e.g. "ipopt"
   // Its settings, recorded in the gait file's provenance.
   std::vector<std::pair<std::string, double>> settings;
+  // Options a user set by the solver's own names and values (`--ipopt-option`), also recorded.
+  std::vector<std::pair<std::string, std::string>> user_options;
   // One solve of `problem` from `start`; `from_solved_gait` where the start is a solved gait of the
   // same (V, D) on another grid (a warm start). The record is judged as SolveFrom's: converged only
   // where the gait it holds meets options.feasibility_tol by our own integration.

@@ -42,7 +42,10 @@ json Header(const SweepSpec& s) {
                  {"smoothing_speed", s.base.smoothing_speed},
                  {"end_refinement", s.base.end_refinement}};
   // Only where it is not the paper's SLSQP: files written before the second solver resume.
-  if (s.solve.solver) header["solver"] = s.solve.solver->name;
+  if (s.solve.solver) {
+    header["solver"] = s.solve.solver->name;
+    for (const auto& [name, value] : s.solve.solver->user_options) header["solver_options"][name] = value;
+  }
   return header;
 }
 

@@ -71,6 +71,23 @@ if(GAITOPT_HAVE_IPOPT)
   set(GAITOPT_EXPECT_FILE "")
   gaitopt_cli_test(ipopt_infeasible_bound 3 "status +infeasible.*cost C +none"
                    optimize --speed 0.5 --step 0.5 --knots 8 --starts 2 --force-max 0.5 --solver ipopt)
+  # --ipopt-option: IPOPT's own options, checked against its registry before any work.
+  gaitopt_cli_test(ipopt_option_unknown 2 "^gaitopt: error: --ipopt-option bogus=1: IPOPT has no option 'bogus'"
+                   optimize --speed 0.5 ${ok} --solver ipopt --ipopt-option bogus=1)
+  gaitopt_cli_test(ipopt_option_not_a_number 2 "--ipopt-option tol=abc: tol takes a number"
+                   optimize --speed 0.5 ${ok} --solver ipopt --ipopt-option tol=abc)
+  gaitopt_cli_test(ipopt_option_out_of_range 2 "--ipopt-option tol=-1: outside the range IPOPT allows for tol"
+                   map --speeds 0.5 --step-lengths 0.5 --solver ipopt --ipopt-option tol=-1 --out map)
+  gaitopt_cli_test(ipopt_option_bad_string 2 "--ipopt-option mu_strategy=fast: not one of the values"
+                   run --solver ipopt --ipopt-option mu_strategy=fast --out out)
+  gaitopt_cli_test(ipopt_option_no_value 2 "--ipopt-option max_iter: expected NAME=VALUE"
+                   optimize --speed 0.5 ${ok} --solver ipopt --ipopt-option max_iter)
+  gaitopt_cli_test(ipopt_option_without_ipopt 2 "--ipopt-option max_iter=2: needs --solver ipopt"
+                   optimize --speed 0.5 ${ok} --ipopt-option max_iter=2)
+  # An option that takes effect: two iterations are not enough, and SLSQP's fallback reaches
+  # SLSQP's C at N = 6.
+  gaitopt_cli_test(ipopt_option_max_iter 0 "status +converged +\\(slsqp: .*cost C +0\\.02423[01] "
+                   optimize --speed 0.5 --step 0.5 --knots 6 --starts 1 --solver ipopt --ipopt-option max_iter=2)
 else()
   gaitopt_cli_test(ipopt_missing 2 "--solver ipopt: this build has no IPOPT" optimize --speed 0.5 ${ok} --solver ipopt)
 endif()
