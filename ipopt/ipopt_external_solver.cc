@@ -46,6 +46,7 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
     return record;
   }
   record.solver_result = ipopt.ipopt_status;
+  if (ipopt.restarted) record.solver_result += " (restarted once from its stalled point)";
   record.evaluations = ipopt.iterations;
   record.smoothed_cost = ipopt.smoothed_cost;
   record.cost = ipopt.cost;

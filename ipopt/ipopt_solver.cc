@@ -233,9 +233,27 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
     for (const auto& [name, value] : options.extra) SetOption(*app, name, value, true);
     status = app->Initialize();
     if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(adapter);
-    record.ipopt_status = ReturnStatusName(status);
     if (Ipopt::IsValid(app->Statistics())) record.iterations = app->Statistics()->IterationCount();
     w = adapter->solution();
+    // A line search that stalls (near the optimum, at the slow long steps, where which solves
+    // stall changes with the last bits of BLAS and of the compiler's code) is restarted once from
+    // its last point with the warm settings: a fresh filter and barrier, from a point near the
+    // optimum (docs/transcription.md, "Open: IPOPT at the slow, long steps").
+    const bool stalled = status == Ipopt::Restoration_Failed ||
+                         status == Ipopt::Search_Direction_Becomes_Too_Small ||
+                         status == Ipopt::Error_In_Step_Computation;
+    if (stalled && options.restart_when_stalled && w.allFinite()) {
+      Ipopt::SmartPtr<SparseNlpAdapter> again = new SparseNlpAdapter(nlp, w);
+      app->Options()->SetNumericValue("mu_init", options.warm_mu_init);
+      for (const char* push : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"}) {
+        app->Options()->SetNumericValue(push, options.warm_bound_push);
+      }
+      status = app->OptimizeTNLP(again);
+      if (Ipopt::IsValid(app->Statistics())) record.iterations += app->Statistics()->IterationCount();
+      w = again->solution();
+      record.restarted = true;
+    }
+    record.ipopt_status = ReturnStatusName(status);
   }
 
   record.smoothed_cost = nlp.Cost(w);
