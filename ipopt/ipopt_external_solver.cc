@@ -5,6 +5,7 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <string>
 
 #include "ipopt/ipopt_solver.h"
 #include "ipopt/multiple_shooting.h"
@@ -46,7 +47,8 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
     return record;
   }
   record.solver_result = ipopt.ipopt_status;
-  if (ipopt.restarted) record.solver_result += " (restarted once from its stalled point)";
+  if (ipopt.restarts > 0)
+    record.solver_result += " (restarted " + std::to_string(ipopt.restarts) + "x from its stalled point)";
   record.evaluations = ipopt.iterations;
   record.smoothed_cost = ipopt.smoothed_cost;
   record.cost = ipopt.cost;

@@ -236,13 +236,15 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
     if (Ipopt::IsValid(app->Statistics())) record.iterations = app->Statistics()->IterationCount();
     w = adapter->solution();
     // A line search that stalls (near the optimum, at the slow long steps, where which solves
-    // stall changes with the last bits of BLAS and of the compiler's code) is restarted once from
-    // its last point with the warm settings: a fresh filter and barrier, from a point near the
+    // stall changes with the last bits of BLAS and of the compiler's code) is restarted from its
+    // last point with the warm settings: a fresh filter and barrier, from a point near the
     // optimum (docs/transcription.md, "Open: IPOPT at the slow, long steps").
-    const bool stalled = status == Ipopt::Restoration_Failed ||
-                         status == Ipopt::Search_Direction_Becomes_Too_Small ||
-                         status == Ipopt::Error_In_Step_Computation;
-    if (stalled && options.restart_when_stalled && w.allFinite()) {
+    const auto stalled = [](Ipopt::ApplicationReturnStatus s) {
+      return s == Ipopt::Restoration_Failed || s == Ipopt::Search_Direction_Becomes_Too_Small ||
+             s == Ipopt::Error_In_Step_Computation;
+    };
+    for (int restart = 0; restart < options.restarts_when_stalled && stalled(status) && w.allFinite();
+         ++restart) {
       Ipopt::SmartPtr<SparseNlpAdapter> again = new SparseNlpAdapter(nlp, w);
       app->Options()->SetNumericValue("mu_init", options.warm_mu_init);
       for (const char* push : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"}) {
@@ -251,7 +253,7 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
       status = app->OptimizeTNLP(again);
       if (Ipopt::IsValid(app->Statistics())) record.iterations += app->Statistics()->IterationCount();
       w = again->solution();
-      record.restarted = true;
+      ++record.restarts;
     }
     record.ipopt_status = ReturnStatusName(status);
   }

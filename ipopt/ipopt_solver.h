@@ -36,9 +36,9 @@ struct IpoptOptions {
   double warm_mu_init = 1e-9;
   double warm_bound_push = 1e-9;  // bound_push, bound_frac, slack_bound_push, slack_bound_frac
   int print_level = 0;
-  // Restart once from IPOPT's last point, with the warm settings, where its line search stalls
+  // Restarts from IPOPT's last point, with the warm settings, while its line search stalls
   // (Restoration_Failed, Search_Direction_Becomes_Too_Small, Error_In_Step_Computation).
-  bool restart_when_stalled = true;
+  int restarts_when_stalled = 3;
   // Further IPOPT options by name and value (IPOPT's own names, e.g. {"max_iter", "1000"}), set after
   // ours so that they override them; each must pass CheckIpoptOption.
   std::vector<std::pair<std::string, std::string>> extra;
@@ -52,8 +52,8 @@ struct IpoptRecord {
   // IPOPT's ApplicationReturnStatus by name; an exception in our callbacks (the integrator) shows
   // as NonIpopt_Exception_Thrown.
   std::string ipopt_status;
-  int iterations = 0;        // of both runs where it was restarted
-  bool restarted = false;    // IPOPT stalled and was restarted from its last point
+  int iterations = 0;        // of all runs where it was restarted
+  int restarts = 0;          // times IPOPT stalled and was restarted from its last point
   double smoothed_cost = 0;  // the objective IPOPT minimised (unscaled)
   double cost = 0;           // exact C of EvaluateGait at z
   double max_violation = 0;  // Transcription::MaxViolation of z, the paper's single shot
