@@ -56,8 +56,7 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
   record.seconds = ipopt.seconds;
   record.z = ipopt.z;
   record.status = ipopt.status;
-  const bool solved =
-      ipopt.ipopt_status == "Solve_Succeeded" || ipopt.ipopt_status == "Solved_To_Acceptable_Level";
+  const bool solved = ipopt.ipopt_status == "Solve_Succeeded";
   if (!solved || ipopt.status != SolveStatus::kInfeasible) return record;
 
   // IPOPT solved the multiple-shooting form, but the single shot of z alone amplifies the
@@ -88,6 +87,7 @@ std::shared_ptr<const ExternalSolver> IpoptSolver(const IpoptOptions& options) {
                       {"tol", options.tol},
                       {"constr_viol_tol", options.constr_viol_tol},
                       {"max_iter", options.max_iter},
+                      {"mumps_mem_percent", options.mumps_mem_percent},
                       {"warm_mu_init", options.warm_mu_init},
                       {"warm_bound_push", options.warm_bound_push}};
   solver->user_options = options.extra;

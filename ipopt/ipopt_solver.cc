@@ -230,6 +230,7 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
     app->Options()->SetNumericValue("tol", options.tol);
     app->Options()->SetNumericValue("constr_viol_tol", options.constr_viol_tol);
     app->Options()->SetIntegerValue("max_iter", options.max_iter);
+    app->Options()->SetIntegerValue("mumps_mem_percent", options.mumps_mem_percent);
     for (const auto& [name, value] : options.extra) SetOption(*app, name, value, true);
     status = app->Initialize();
     if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(adapter);
@@ -238,10 +239,11 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
     // A line search that stalls (near the optimum, at the slow long steps, where which solves
     // stall changes with the last bits of BLAS and of the compiler's code) is restarted from its
     // last point with the warm settings: a fresh filter and barrier, from a point near the
-    // optimum (docs/transcription.md, "Open: IPOPT at the slow, long steps").
+    // optimum (docs/transcription.md, "Open: IPOPT at the slow, long steps"). So is a solve that
+    // stopped at IPOPT's acceptable level, short of our tolerance.
     const auto stalled = [](Ipopt::ApplicationReturnStatus s) {
       return s == Ipopt::Restoration_Failed || s == Ipopt::Search_Direction_Becomes_Too_Small ||
-             s == Ipopt::Error_In_Step_Computation;
+             s == Ipopt::Error_In_Step_Computation || s == Ipopt::Solved_To_Acceptable_Level;
     };
     for (int restart = 0; restart < options.restarts_when_stalled && stalled(status) && w.allFinite();
          ++restart) {
@@ -265,7 +267,7 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
   Transcription paper(problem);
   record.max_violation = paper.MaxViolation(record.z);
   record.cost = EvaluateGait(problem, record.z).cost;
-  const bool solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  const bool solved = status == Ipopt::Solve_Succeeded;
   if (record.max_violation > options.feasibility_tol) {
     record.status = SolveStatus::kInfeasible;
   } else {

@@ -30,6 +30,11 @@ struct IpoptOptions {
   double tol = 1e-8;
   double constr_viol_tol = 1e-11;  // unscaled constraint violation
   int max_iter = 500;
+  // MUMPS's workspace margin over its own estimate, in percent (IPOPT's default 1000): MUMPS
+  // allocates and clears the workspace at every factorisation, which took a third of a cold solve
+  // at N = 8-32 (docs/transcription.md, "Where a solve's time goes"). IPOPT enlarges it and
+  // factorises again where MUMPS reports it too small.
+  int mumps_mem_percent = 10;
   // From a solved gait (a coarser grid's, resampled): pushes of 1e-9 off the bounds and mu_init
   // 1e-9, so that tau_s stays on an active upper bound (no flight); they hurt cold starts.
   bool warm_start = false;
@@ -37,7 +42,9 @@ struct IpoptOptions {
   double warm_bound_push = 1e-9;  // bound_push, bound_frac, slack_bound_push, slack_bound_frac
   int print_level = 0;
   // Restarts from IPOPT's last point, with the warm settings, while its line search stalls
-  // (Restoration_Failed, Search_Direction_Becomes_Too_Small, Error_In_Step_Computation).
+  // (Restoration_Failed, Search_Direction_Becomes_Too_Small, Error_In_Step_Computation) or it
+  // stops at its "acceptable" level (Solved_To_Acceptable_Level: 1e-6 where we ask 1e-8; such a
+  // point was 3e-5 off in C at (0.1, 1.0)), which is never taken as converged.
   int restarts_when_stalled = 3;
   // Further IPOPT options by name and value (IPOPT's own names, e.g. {"max_iter", "1000"}), set after
   // ours so that they override them; each must pass CheckIpoptOption.
@@ -63,8 +70,8 @@ struct IpoptRecord {
 };
 
 // Solves `problem` by IPOPT from `start` (its knot states, or the single shot of its z, give the
-// initial knot states). Converged only where IPOPT reports success and z's single shot meets
-// options.feasibility_tol.
+// initial knot states). Converged only where IPOPT reports Solve_Succeeded (its acceptable level is
+// not enough) and z's single shot meets options.feasibility_tol.
 IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start,
                            const IpoptOptions& options = {});
 

@@ -138,6 +138,29 @@ TEST(IpoptInfeasibleTest, TheRecheckOverridesIpoptsSuccess) {
   EXPECT_EQ(again.status, SolveStatus::kInfeasible);
 }
 
+// IPOPT's acceptable level, made loose enough to be met after one iteration, is a stop short of
+// our tolerance: each of the restarts stops there again, and the solve is never "converged". From
+// IPOPT's own optimum the stop is feasible (our recheck passes), so only the status rejects it.
+TEST(IpoptAcceptableTest, AnAcceptableStopIsRestartedAndNotConverged) {
+  const GaitProblem p = Walk(8, 0);
+  const IpoptRecord optimum = SolveWithIpopt(p, WalkingStart(p));
+  ASSERT_EQ(optimum.status, SolveStatus::kConverged) << optimum.ipopt_status;
+  StartPoint start;
+  start.z = optimum.z;
+  start.knot_states = optimum.knot_states;
+  IpoptOptions o;
+  o.warm_start = true;  // from a solved gait, as Optimize would
+  o.extra = {{"acceptable_iter", "1"},          {"acceptable_tol", "1e10"},
+             {"acceptable_constr_viol_tol", "1e10"}, {"acceptable_dual_inf_tol", "1e10"},
+             {"acceptable_compl_inf_tol", "1e10"}};
+  for (const auto& [name, value] : o.extra) ASSERT_EQ(CheckIpoptOption(name, value), "");
+  const IpoptRecord r = SolveWithIpopt(p, start, o);
+  EXPECT_EQ(r.ipopt_status, "Solved_To_Acceptable_Level");
+  EXPECT_EQ(r.restarts, o.restarts_when_stalled);
+  EXPECT_LE(r.max_violation, o.feasibility_tol);
+  EXPECT_EQ(r.status, SolveStatus::kFailed);
+}
+
 INSTANTIATE_TEST_SUITE_P(Grids, IpoptAgreementTest,
                          ::testing::Combine(::testing::Values(0, 2), ::testing::Values(0, 1, 2)),
                          [](const auto& info) {
