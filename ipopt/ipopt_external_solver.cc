@@ -49,6 +49,12 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
   record.solver_result = ipopt.ipopt_status;
   if (ipopt.restarts > 0)
     record.solver_result += " (restarted " + std::to_string(ipopt.restarts) + "x from its stalled point)";
+  if (ipopt.converged_within_noise) {
+    char within[128];
+    std::snprintf(within, sizeof within, ", converged: KKT residuals within the noise (stationarity %.1e)",
+                  ipopt.kkt.stationarity);
+    record.solver_result += within;
+  }
   record.evaluations = ipopt.iterations;
   record.smoothed_cost = ipopt.smoothed_cost;
   record.cost = ipopt.cost;
@@ -56,7 +62,7 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
   record.seconds = ipopt.seconds;
   record.z = ipopt.z;
   record.status = ipopt.status;
-  const bool solved = ipopt.ipopt_status == "Solve_Succeeded";
+  const bool solved = ipopt.ipopt_status == "Solve_Succeeded" || ipopt.converged_within_noise;
   if (!solved || ipopt.status != SolveStatus::kInfeasible) return record;
 
   // IPOPT solved the multiple-shooting form, but the single shot of z alone amplifies the
@@ -87,6 +93,8 @@ std::shared_ptr<const ExternalSolver> IpoptSolver(const IpoptOptions& options) {
                       {"tol", options.tol},
                       {"constr_viol_tol", options.constr_viol_tol},
                       {"max_iter", options.max_iter},
+                      {"stall_stationarity_tol", options.stall_stationarity_tol},
+                      {"stall_complementarity_tol", options.stall_complementarity_tol},
                       {"mumps_mem_percent", options.mumps_mem_percent},
                       {"warm_mu_init", options.warm_mu_init},
                       {"warm_bound_push", options.warm_bound_push}};

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 #include <mutex>
 
 #include "ipopt/multiple_shooting.h"
@@ -124,18 +125,68 @@ class SparseNlpAdapter : public Ipopt::TNLP {
   }
 
   // IPOPT's status and objective are not kept: the caller judges the point by its own recheck.
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number, const Ipopt::IpoptData*,
+  // The multipliers are kept for the caller's own KKT check (KktResiduals).
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_l, const Number* z_u,
+                         Index m, const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     solution_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    bound_multipliers_lower_ = Eigen::Map<const Eigen::VectorXd>(z_l, n);
+    bound_multipliers_upper_ = Eigen::Map<const Eigen::VectorXd>(z_u, n);
+    constraint_multipliers_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
   }
 
   const Eigen::VectorXd& solution() const { return solution_; }
+  const Eigen::VectorXd& bound_multipliers_lower() const { return bound_multipliers_lower_; }
+  const Eigen::VectorXd& bound_multipliers_upper() const { return bound_multipliers_upper_; }
+  const Eigen::VectorXd& constraint_multipliers() const { return constraint_multipliers_; }
 
  private:
   SparseNlp& nlp_;
   Eigen::VectorXd start_, solution_;
+  Eigen::VectorXd bound_multipliers_lower_, bound_multipliers_upper_, constraint_multipliers_;
 };
+
+// The first-order optimality residuals of x with IPOPT's multipliers, in the unscaled problem:
+// stationarity max |grad f + J^T lambda - z_l + z_u| (IPOPT's Lagrangian f + lambda^T g, bound
+// multipliers z >= 0), complementarity the largest product of a multiplier and its bound's or
+// inequality's slack.
+KktResiduals Kkt(SparseNlp& nlp, const SparseNlpAdapter& solved) {
+  const Eigen::VectorXd& x = solved.solution();
+  const Eigen::VectorXd& lambda = solved.constraint_multipliers();
+  const Eigen::VectorXd& z_l = solved.bound_multipliers_lower();
+  const Eigen::VectorXd& z_u = solved.bound_multipliers_upper();
+  KktResiduals kkt;
+  if (lambda.size() != nlp.num_constraints() || z_l.size() != x.size() || !x.allFinite()) return kkt;
+  Eigen::VectorXd residual(x.size());
+  nlp.CostGradient(x, residual);
+  std::vector<double> jacobian(nlp.jacobian_rows().size());
+  nlp.JacobianValues(x, jacobian.data());
+  for (size_t e = 0; e < jacobian.size(); ++e) {
+    residual[nlp.jacobian_cols()[e]] += jacobian[e] * lambda[nlp.jacobian_rows()[e]];
+  }
+  residual += z_u - z_l;
+  Eigen::VectorXd x_lower, x_upper, g_lower, g_upper, g(nlp.num_constraints());
+  nlp.Bounds(x_lower, x_upper, g_lower, g_upper);
+  nlp.Constraints(x, g);
+  double complementarity = 0, violation = 0;
+  for (int j = 0; j < g.size(); ++j) violation = std::max({violation, g_lower[j] - g[j], g[j] - g_upper[j]});
+  for (int i = 0; i < x.size(); ++i) violation = std::max({violation, x_lower[i] - x[i], x[i] - x_upper[i]});
+  for (int i = 0; i < x.size(); ++i) {
+    if (std::isfinite(x_lower[i])) complementarity = std::max(complementarity, z_l[i] * (x[i] - x_lower[i]));
+    if (std::isfinite(x_upper[i])) complementarity = std::max(complementarity, z_u[i] * (x_upper[i] - x[i]));
+  }
+  for (int j = 0; j < g.size(); ++j) {
+    if (g_lower[j] == g_upper[j]) continue;  // equality
+    if (std::isfinite(g_upper[j]))
+      complementarity = std::max(complementarity, std::max(lambda[j], 0.0) * (g_upper[j] - g[j]));
+    if (std::isfinite(g_lower[j]))
+      complementarity = std::max(complementarity, std::max(-lambda[j], 0.0) * (g[j] - g_lower[j]));
+  }
+  kkt.stationarity = residual.lpNorm<Eigen::Infinity>();
+  kkt.complementarity = complementarity;
+  kkt.constraint_violation = violation;
+  return kkt;
+}
 
 // Checks `value` against IPOPT's registered option `name` and, if `apply`, sets it on `app`. Empty
 // if valid, else the reason. IPOPT's own setters print their complaints; this says them in one line.
@@ -236,16 +287,23 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
     if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(adapter);
     if (Ipopt::IsValid(app->Statistics())) record.iterations = app->Statistics()->IterationCount();
     w = adapter->solution();
-    // A line search that stalls (near the optimum, at the slow long steps, where which solves
-    // stall changes with the last bits of BLAS and of the compiler's code) is restarted from its
-    // last point with the warm settings: a fresh filter and barrier, from a point near the
-    // optimum (docs/transcription.md, "Open: IPOPT at the slow, long steps"). So is a solve that
-    // stopped at IPOPT's acceptable level, short of our tolerance.
+    record.kkt = Kkt(nlp, *adapter);
+    // A line search that stalls, or a stop at IPOPT's acceptable level, is judged by our own KKT
+    // check: at the fine end-refined grids IPOPT's tolerance lies below the noise of the
+    // integration (docs/transcription.md, "IPOPT's stalls at the noise floor"), and a point whose
+    // residuals are within it is converged. Otherwise the solve is restarted from its last point
+    // with the warm settings: a fresh filter and barrier, from a point near the optimum.
     const auto stalled = [](Ipopt::ApplicationReturnStatus s) {
       return s == Ipopt::Restoration_Failed || s == Ipopt::Search_Direction_Becomes_Too_Small ||
              s == Ipopt::Error_In_Step_Computation || s == Ipopt::Solved_To_Acceptable_Level;
     };
-    for (int restart = 0; restart < options.restarts_when_stalled && stalled(status) && w.allFinite();
+    const auto within_noise = [&options](const KktResiduals& kkt) {
+      return kkt.stationarity <= options.stall_stationarity_tol &&
+             kkt.complementarity <= options.stall_complementarity_tol &&
+             kkt.constraint_violation <= options.constr_viol_tol;
+    };
+    for (int restart = 0; restart < options.restarts_when_stalled && stalled(status) &&
+                          !within_noise(record.kkt) && w.allFinite();
          ++restart) {
       Ipopt::SmartPtr<SparseNlpAdapter> again = new SparseNlpAdapter(nlp, w);
       app->Options()->SetNumericValue("mu_init", options.warm_mu_init);
@@ -255,10 +313,13 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
       status = app->OptimizeTNLP(again);
       if (Ipopt::IsValid(app->Statistics())) record.iterations += app->Statistics()->IterationCount();
       w = again->solution();
+      record.kkt = Kkt(nlp, *again);
       ++record.restarts;
     }
     record.ipopt_status = ReturnStatusName(status);
+    record.converged_within_noise = stalled(status) && within_noise(record.kkt);
   }
+
 
   record.smoothed_cost = nlp.Cost(w);
   record.z = ToPaperDecision(problem, w);
@@ -267,7 +328,7 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
   Transcription paper(problem);
   record.max_violation = paper.MaxViolation(record.z);
   record.cost = EvaluateGait(problem, record.z).cost;
-  const bool solved = status == Ipopt::Solve_Succeeded;
+  const bool solved = status == Ipopt::Solve_Succeeded || record.converged_within_noise;
   if (record.max_violation > options.feasibility_tol) {
     record.status = SolveStatus::kInfeasible;
   } else {

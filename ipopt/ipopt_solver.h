@@ -4,6 +4,7 @@
 #define GAITOPT_IPOPT_IPOPT_SOLVER_H_
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -41,16 +42,29 @@ struct IpoptOptions {
   double warm_mu_init = 1e-9;
   double warm_bound_push = 1e-9;  // bound_push, bound_frac, slack_bound_push, slack_bound_frac
   int print_level = 0;
-  // Restarts from IPOPT's last point, with the warm settings, while its line search stalls
-  // (Restoration_Failed, Search_Direction_Becomes_Too_Small, Error_In_Step_Computation) or it
-  // stops at its "acceptable" level (Solved_To_Acceptable_Level: 1e-6 where we ask 1e-8; such a
-  // point was 3e-5 off in C at (0.1, 1.0)), which is never taken as converged.
+  // Where IPOPT's line search stalls (Restoration_Failed, Search_Direction_Becomes_Too_Small,
+  // Error_In_Step_Computation) or it stops at its loose "acceptable" level
+  // (Solved_To_Acceptable_Level; such a point was 3e-5 off in C at (0.1, 1.0)), its last point is
+  // converged if our own KKT residuals there (unscaled) are within these, which is the noise floor
+  // of the integration at the fine end-refined grids (docs/transcription.md, "IPOPT's stalls at
+  // the noise floor"); the constraints within constr_viol_tol.
+  double stall_stationarity_tol = 1e-9;
+  double stall_complementarity_tol = 1e-11;
+  // Else it restarts from that point with the warm settings, up to this many times.
   int restarts_when_stalled = 3;
   // Further IPOPT options by name and value (IPOPT's own names, e.g. {"max_iter", "1000"}), set after
   // ours so that they override them; each must pass CheckIpoptOption.
   std::vector<std::pair<std::string, std::string>> extra;
   // Our own recheck: the single shot of the returned z must meet this (as SolveOptions).
   double feasibility_tol = 1e-7;
+};
+
+// First-order optimality residuals at IPOPT's last point with its multipliers, in the unscaled
+// problem (C per unit of each variable, and C itself for complementarity); infinite if unknown.
+struct KktResiduals {
+  double stationarity = std::numeric_limits<double>::infinity();
+  double complementarity = std::numeric_limits<double>::infinity();
+  double constraint_violation = std::numeric_limits<double>::infinity();  // constraints and bounds
 };
 
 // One IPOPT solve, judged as the paper's transcription judges an SLSQP result.
@@ -64,14 +78,18 @@ struct IpoptRecord {
   double smoothed_cost = 0;  // the objective IPOPT minimised (unscaled)
   double cost = 0;           // exact C of EvaluateGait at z
   double max_violation = 0;  // Transcription::MaxViolation of z, the paper's single shot
+  KktResiduals kkt;          // at IPOPT's last point
+  // IPOPT stalled, but at a point whose KKT residuals are within the stall tolerances.
+  bool converged_within_noise = false;
   double seconds = 0;
   Eigen::VectorXd z;                   // the paper's decision vector (DecisionLayout)
   std::vector<MassState> knot_states;  // IPOPT's knot states u_0..u_N
 };
 
 // Solves `problem` by IPOPT from `start` (its knot states, or the single shot of its z, give the
-// initial knot states). Converged only where IPOPT reports Solve_Succeeded (its acceptable level is
-// not enough) and z's single shot meets options.feasibility_tol.
+// initial knot states). Converged only where IPOPT reports Solve_Succeeded, or stalls at a point
+// whose own KKT residuals are within the stall tolerances, and z's single shot meets
+// options.feasibility_tol.
 IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start,
                            const IpoptOptions& options = {});
 

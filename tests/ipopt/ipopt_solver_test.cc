@@ -138,27 +138,68 @@ TEST(IpoptInfeasibleTest, TheRecheckOverridesIpoptsSuccess) {
   EXPECT_EQ(again.status, SolveStatus::kInfeasible);
 }
 
-// IPOPT's acceptable level, made loose enough to be met after one iteration, is a stop short of
-// our tolerance: each of the restarts stops there again, and the solve is never "converged". From
-// IPOPT's own optimum the stop is feasible (our recheck passes), so only the status rejects it.
-TEST(IpoptAcceptableTest, AnAcceptableStopIsRestartedAndNotConverged) {
+// IPOPT's acceptable level, made loose enough to be met after one iteration: a start at IPOPT's
+// own optimum, with the warm settings, so that the stop is feasible (our recheck passes).
+IpoptRecord AcceptableStopAtTheOptimum(IpoptOptions o) {
   const GaitProblem p = Walk(8, 0);
   const IpoptRecord optimum = SolveWithIpopt(p, WalkingStart(p));
-  ASSERT_EQ(optimum.status, SolveStatus::kConverged) << optimum.ipopt_status;
+  EXPECT_EQ(optimum.status, SolveStatus::kConverged) << optimum.ipopt_status;
   StartPoint start;
   start.z = optimum.z;
   start.knot_states = optimum.knot_states;
-  IpoptOptions o;
-  o.warm_start = true;  // from a solved gait, as Optimize would
+  o.warm_start = true;
   o.extra = {{"acceptable_iter", "1"},          {"acceptable_tol", "1e10"},
              {"acceptable_constr_viol_tol", "1e10"}, {"acceptable_dual_inf_tol", "1e10"},
              {"acceptable_compl_inf_tol", "1e10"}};
-  for (const auto& [name, value] : o.extra) ASSERT_EQ(CheckIpoptOption(name, value), "");
-  const IpoptRecord r = SolveWithIpopt(p, start, o);
+  for (const auto& [name, value] : o.extra) EXPECT_EQ(CheckIpoptOption(name, value), "");
+  IpoptRecord r = SolveWithIpopt(p, start, o);
   EXPECT_EQ(r.ipopt_status, "Solved_To_Acceptable_Level");
-  EXPECT_EQ(r.restarts, o.restarts_when_stalled);
   EXPECT_LE(r.max_violation, o.feasibility_tol);
+  // The warm barrier (mu 1e-9) lowers the cold optimum's C by its barrier term, ~2.5e-8.
+  EXPECT_NEAR(r.smoothed_cost, optimum.smoothed_cost, 1e-7 * optimum.smoothed_cost);
+  return r;
+}
+
+// One iteration from the optimum leaves IPOPT's multipliers (not carried from the first solve)
+// far from their optimum, so our KKT check refuses the stop: each restart stops there again, and
+// the solve is never "converged", although its point is the optimum.
+TEST(IpoptAcceptableTest, AnAcceptableStopIsRestartedAndNotConverged) {
+  const IpoptRecord r = AcceptableStopAtTheOptimum({});
+  EXPECT_GT(r.kkt.stationarity, IpoptOptions{}.stall_stationarity_tol);
+  EXPECT_EQ(r.restarts, IpoptOptions{}.restarts_when_stalled);
+  EXPECT_FALSE(r.converged_within_noise);
   EXPECT_EQ(r.status, SolveStatus::kFailed);
+}
+
+// The same stop within stall tolerances that admit its residuals is converged, with no restart.
+TEST(IpoptAcceptableTest, AStopWithinTheStallTolerancesIsConverged) {
+  IpoptOptions o;
+  o.stall_stationarity_tol = 1e3;
+  o.stall_complementarity_tol = 1e3;
+  o.constr_viol_tol = 1e-3;
+  const IpoptRecord r = AcceptableStopAtTheOptimum(o);
+  EXPECT_EQ(r.restarts, 0) << r.kkt.stationarity << " " << r.kkt.complementarity << " "
+                           << r.kkt.constraint_violation;
+  EXPECT_TRUE(r.converged_within_noise);
+  EXPECT_EQ(r.status, SolveStatus::kConverged);
+}
+
+// Our own KKT residuals (gradient, Jacobian transpose times IPOPT's multipliers, bound
+// multipliers) vanish at IPOPT's converged points, as IPOPT's own error does (tol 1e-8, scaled by
+// obj_scaling_factor 1000, and mu ~1e-9 of the warm and 1e-12 of the cold runs' ends): 1e-10 and
+// 1e-11 unscaled, two and one orders below the stall tolerances. A sign wrong in any term makes
+// the residual O(1e-2).
+TEST(IpoptKktTest, OurResidualsVanishAtIpoptsOptimum) {
+  for (const int m : {0, 2}) {
+    for (const int n : {8, 32}) {
+      const GaitProblem p = Walk(n, m);
+      const IpoptRecord r = SolveWithIpopt(p, WalkingStart(p));
+      ASSERT_EQ(r.ipopt_status, "Solve_Succeeded") << "N = " << n << ", m = " << m;
+      EXPECT_LT(r.kkt.stationarity, 1e-10) << "N = " << n << ", m = " << m;
+      EXPECT_LT(r.kkt.complementarity, 1e-11) << "N = " << n << ", m = " << m;
+      EXPECT_LT(r.kkt.constraint_violation, 1e-11) << "N = " << n << ", m = " << m;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Grids, IpoptAgreementTest,

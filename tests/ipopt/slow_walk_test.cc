@@ -46,13 +46,14 @@ const Chain& SlowWalkChain() {
   return chain;
 }
 
-// To N = 64. At N = 128 and 256 whether IPOPT's line search stalls depends on rounding: with the
-// reference BLAS every grid converges, with OpenBLAS (a fresh Debian root's) not always, at the
-// same costs (docs/transcription.md, "Open: IPOPT at the slow, long steps"; issue 12 open).
-TEST(SlowWalkTest, EveryGridOfTheWarmChainToN64Converges) {
+// Every grid to N = 256. At N = 128 and 256 IPOPT's line search may stall at the noise floor of the
+// integration, which stalls depending on rounding (the reference BLAS or OpenBLAS); such a point is
+// converged only if its own KKT residuals are within the noise (docs/transcription.md, "IPOPT's
+// stalls at the noise floor"), so every grid must converge whatever the BLAS.
+TEST(SlowWalkTest, EveryGridOfTheWarmChainToN256Converges) {
   const Chain& c = SlowWalkChain();
+  ASSERT_EQ(c.problems.back().intervals, 256);
   for (size_t i = 0; i < c.records.size(); ++i) {
-    if (c.problems[i].intervals > 64) continue;
     const IpoptRecord& r = c.records[i];
     EXPECT_EQ(r.status, SolveStatus::kConverged)
         << r.ipopt_status << ", N = " << c.problems[i].intervals << ", " << r.iterations << " iterations";
@@ -83,6 +84,7 @@ TEST(SlowWalkTest, TheFinestGridsConvergeAsOneOverN) {
   const Chain& c = SlowWalkChain();
   std::vector<double> n, cost;
   for (size_t i = 3; i < c.records.size(); ++i) {
+    ASSERT_EQ(c.records[i].status, SolveStatus::kConverged) << "N = " << c.problems[i].intervals;
     n.push_back(c.problems[i].grid_size());
     cost.push_back(c.records[i].cost);
   }
@@ -91,6 +93,23 @@ TEST(SlowWalkTest, TheFinestGridsConvergeAsOneOverN) {
   const double one_over_n = (1 / n[1] - 1 / n[2]) / (1 / n[0] - 1 / n[1]);
   EXPECT_NEAR(ratio, one_over_n, 0.02)
       << "C(64), C(128), C(256) = " << cost[0] << ", " << cost[1] << ", " << cost[2];
+}
+
+// The quadratic Richardson extrapolation (T8) of C(64), C(128), C(256) is the collisional walk's
+// C_walk = D V_I^2 / (8 - 2 D^2) at (0.1, 0.5), the N -> infinity limit of walking
+// (docs/collisional.md): measured 8.3e-6 (relative) above it, asserted within 2e-5, a fifth of the
+// map's 1e-4 goal; the linear one through C(128), C(256), measured 2.7e-5 below, within 1e-4.
+TEST(SlowWalkTest, ExtrapolatesToTheCollisionalWalk) {
+  const Chain& c = SlowWalkChain();
+  std::vector<double> n, cost;
+  for (size_t i = 3; i < c.records.size(); ++i) {
+    ASSERT_EQ(c.records[i].status, SolveStatus::kConverged) << "N = " << c.problems[i].intervals;
+    n.push_back(c.problems[i].grid_size());
+    cost.push_back(c.records[i].cost);
+  }
+  const double analytic = InvertedPendulumWalk(0.1, 0.5).cost;
+  EXPECT_NEAR(ExtrapolateCost(n, cost, 2), analytic, 2e-5 * analytic);
+  EXPECT_NEAR(ExtrapolateCost({n[1], n[2]}, {cost[1], cost[2]}, 1), analytic, 1e-4 * analytic);
 }
 
 }  // namespace
