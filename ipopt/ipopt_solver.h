@@ -32,9 +32,9 @@ struct IpoptOptions {
   double constr_viol_tol = 1e-11;  // unscaled constraint violation
   int max_iter = 500;
   // MUMPS's workspace margin over its own estimate, in percent (IPOPT's default 1000): MUMPS
-  // allocates and clears the workspace at every factorisation, which took a third of a cold solve
-  // at N = 8-32 (docs/transcription.md, "Where a solve's time goes"). IPOPT enlarges it and
-  // factorises again where MUMPS reports it too small.
+  // allocates and clears the workspace at every factorisation, 3-35 % of a cold solve at N = 8-32
+  // (docs/transcription.md, "Where a solve's time goes"). IPOPT enlarges it and factorises again
+  // where MUMPS reports it too small.
   int mumps_mem_percent = 10;
   // From a solved gait (a coarser grid's, resampled): pushes of 1e-9 off the bounds and mu_init
   // 1e-9, so that tau_s stays on an active upper bound (no flight); they hurt cold starts.
