@@ -46,6 +46,22 @@ const Chain& SlowWalkChain() {
   return chain;
 }
 
+// C(n) of the chain's three finest grids, N = 64, 128, 256 (n = grid_size()), and whether all three
+// converged.
+struct FinestGrids {
+  std::vector<double> n, cost;
+  bool converged = true;
+};
+FinestGrids FinestThree(const Chain& c) {
+  FinestGrids f;
+  for (size_t i = c.records.size() - 3; i < c.records.size(); ++i) {
+    f.converged = f.converged && c.records[i].status == SolveStatus::kConverged;
+    f.n.push_back(c.problems[i].grid_size());
+    f.cost.push_back(c.records[i].cost);
+  }
+  return f;
+}
+
 // Every grid to N = 256. At N = 128 and 256 IPOPT's line search may stall at the noise floor of the
 // integration, which stalls depending on rounding (the reference BLAS or OpenBLAS); such a point is
 // converged only if its own KKT residuals are within the noise (docs/transcription.md, "IPOPT's
@@ -81,14 +97,10 @@ TEST(SlowWalkTest, SlsqpFromIpoptsOptimumAtN32KeepsItsCost) {
 // it, to 3e-7 of 2e-4 (the distance from C(128)). Asserted within 0.02 of the 1/n ratio: a
 // grid that stalled off its optimum, or a solve on the wrong branch, moves it by far more.
 TEST(SlowWalkTest, TheFinestGridsConvergeAsOneOverN) {
-  const Chain& c = SlowWalkChain();
-  std::vector<double> n, cost;
-  for (size_t i = 3; i < c.records.size(); ++i) {
-    ASSERT_EQ(c.records[i].status, SolveStatus::kConverged) << "N = " << c.problems[i].intervals;
-    n.push_back(c.problems[i].grid_size());
-    cost.push_back(c.records[i].cost);
-  }
-  ASSERT_EQ(n.size(), 3u);
+  const FinestGrids f = FinestThree(SlowWalkChain());
+  ASSERT_TRUE(f.converged);
+  const std::vector<double>& n = f.n;
+  const std::vector<double>& cost = f.cost;
   const double ratio = (cost[1] - cost[2]) / (cost[0] - cost[1]);
   const double one_over_n = (1 / n[1] - 1 / n[2]) / (1 / n[0] - 1 / n[1]);
   EXPECT_NEAR(ratio, one_over_n, 0.02)
@@ -100,13 +112,10 @@ TEST(SlowWalkTest, TheFinestGridsConvergeAsOneOverN) {
 // (docs/collisional.md): measured 8.3e-6 (relative) above it, asserted within 2e-5, a fifth of the
 // map's 1e-4 goal; the linear one through C(128), C(256), measured 2.7e-5 below, within 1e-4.
 TEST(SlowWalkTest, ExtrapolatesToTheCollisionalWalk) {
-  const Chain& c = SlowWalkChain();
-  std::vector<double> n, cost;
-  for (size_t i = 3; i < c.records.size(); ++i) {
-    ASSERT_EQ(c.records[i].status, SolveStatus::kConverged) << "N = " << c.problems[i].intervals;
-    n.push_back(c.problems[i].grid_size());
-    cost.push_back(c.records[i].cost);
-  }
+  const FinestGrids f = FinestThree(SlowWalkChain());
+  ASSERT_TRUE(f.converged);
+  const std::vector<double>& n = f.n;
+  const std::vector<double>& cost = f.cost;
   const double analytic = InvertedPendulumWalk(0.1, 0.5).cost;
   EXPECT_NEAR(ExtrapolateCost(n, cost, 2), analytic, 2e-5 * analytic);
   EXPECT_NEAR(ExtrapolateCost({n[1], n[2]}, {cost[1], cost[2]}, 1), analytic, 1e-4 * analytic);
