@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "optimizer/optimizer.h"
 
@@ -235,6 +236,43 @@ TEST(SolveTest, TheEndRefinedPendularRunExtrapolatesToTheOptimumAsTheReadmeSays)
   EXPECT_NEAR(*r.cost_extrapolated_quadratic / optimum - 1, 1.1e-5, 2e-6);
   EXPECT_NEAR(*r.cost_extrapolated / optimum - 1, -1.3e-5, 2e-6);
   EXPECT_GT(r.trajectory.cost, optimum);
+}
+
+// Optimize tells an external solver (SolveOptions::solver, IPOPT's hook) which starts are solved
+// gaits of another grid (warm and finest starts: IPOPT then keeps tau_s on its active bound) and
+// which are guesses. A spy solver, SLSQP's own solve, notes the flag it was called with in
+// solver_result, which Optimize keeps.
+TEST(SolveTest, AnExternalSolverIsToldWhichStartsAreSolvedGaits) {
+  auto spy = std::make_shared<ExternalSolver>();
+  spy->name = "spy";
+  spy->solve = [](const GaitProblem& problem, const StartPoint& start, bool from_solved_gait,
+                  const SolveOptions& options) {
+    SolveOptions slsqp = options;
+    slsqp.solver = nullptr;
+    SolveRecord r = SolveFrom(problem, start.z, slsqp);
+    r.solver = "spy";
+    r.solver_result = from_solved_gait ? "solved gait" : "guess";
+    return r;
+  };
+  GaitProblem p;
+  p.speed = 0.5;
+  p.step_length = 0.5;
+  p.intervals = 16;
+  SolveOptions o;
+  o.intervals = {8, 16};
+  o.starts = 2;
+  o.solver = spy;
+  const OptimizeResult r = Optimize(p, o);
+  int solved_gaits = 0, guesses = 0;
+  for (const SolveRecord& s : r.solves) {
+    ASSERT_EQ(s.solver, "spy");
+    const bool solved_gait = s.start == StartKind::kWarm || s.start == StartKind::kFinest;
+    EXPECT_EQ(s.solver_result, solved_gait ? "solved gait" : "guess")
+        << StartKindName(s.start) << " start, N = " << s.intervals;
+    ++(solved_gait ? solved_gaits : guesses);
+  }
+  EXPECT_GT(solved_gaits, 0);
+  EXPECT_GT(guesses, 0);
 }
 
 TEST(SolveTest, AnImpossibleForceBoundIsReportedNotConverged) {
