@@ -10,8 +10,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <vector>
 #include <mutex>
+#include <vector>
 
 #include "ipopt/multiple_shooting.h"
 
@@ -302,10 +302,14 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
              kkt.complementarity <= options.stall_complementarity_tol &&
              kkt.constraint_violation <= options.constr_viol_tol;
     };
+    // The restarts share the first run's iteration budget (max_iter, ours or the user's).
+    Index max_iter = options.max_iter;
+    app->Options()->GetIntegerValue("max_iter", max_iter, "");
     for (int restart = 0; restart < options.restarts_when_stalled && stalled(status) &&
-                          !within_noise(record.kkt) && w.allFinite();
+                          !within_noise(record.kkt) && w.allFinite() && record.iterations < max_iter;
          ++restart) {
       Ipopt::SmartPtr<SparseNlpAdapter> again = new SparseNlpAdapter(nlp, w);
+      app->Options()->SetIntegerValue("max_iter", max_iter - record.iterations);
       app->Options()->SetNumericValue("mu_init", options.warm_mu_init);
       for (const char* push : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"}) {
         app->Options()->SetNumericValue(push, options.warm_bound_push);
@@ -319,7 +323,6 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
     record.ipopt_status = ReturnStatusName(status);
     record.converged_within_noise = stalled(status) && within_noise(record.kkt);
   }
-
 
   record.smoothed_cost = nlp.Cost(w);
   record.z = ToPaperDecision(problem, w);

@@ -50,7 +50,8 @@ struct IpoptOptions {
   // the noise floor"); the constraints within constr_viol_tol.
   double stall_stationarity_tol = 1e-9;
   double stall_complementarity_tol = 1e-11;
-  // Else it restarts from that point with the warm settings, up to this many times.
+  // Else it restarts from that point with the warm settings, up to this many times, within the
+  // first run's max_iter: the restarts get what it left.
   int restarts_when_stalled = 3;
   // Further IPOPT options by name and value (IPOPT's own names, e.g. {"max_iter", "1000"}), set after
   // ours so that they override them; each must pass CheckIpoptOption.
@@ -73,7 +74,7 @@ struct IpoptRecord {
   // IPOPT's ApplicationReturnStatus by name; an exception in our callbacks (the integrator) shows
   // as NonIpopt_Exception_Thrown.
   std::string ipopt_status;
-  int iterations = 0;        // of all runs where it was restarted
+  int iterations = 0;        // of all runs where it was restarted, at most max_iter
   int restarts = 0;          // times IPOPT stalled and was restarted from its last point
   double smoothed_cost = 0;  // the objective IPOPT minimised (unscaled)
   double cost = 0;           // exact C of EvaluateGait at z

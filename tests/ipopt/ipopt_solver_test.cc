@@ -69,9 +69,9 @@ TEST_P(IpoptAgreementTest, SlsqpOptimumHasTheSameCostAndClosesContinuity) {
 constexpr double kCostAgreement = 1e-9;
 
 // IPOPT's optimum matches SLSQP's in the smoothed objective both minimise to kCostAgreement,
-// from SLSQP's optimum and cold from the walking start; our own recheck of the single shot holds it feasible to 1e-9. The exact cost (integral
-// of [F l']^+, not minimised by either) of two points this close on a flat optimum differs more:
-// measured <= 3.4e-8 relative, 1e-7 here.
+// from SLSQP's optimum and cold from the walking start; our own recheck of the single shot holds it feasible
+// to 1e-9. The exact cost (integral of [F l']^+, not minimised by either) of two points this close on a flat
+// optimum differs more: measured <= 3.4e-8 relative, 1e-7 here.
 TEST_P(IpoptAgreementTest, ReachesSlsqpsCost) {
   const SolveRecord& slsqp = SlsqpBest();
   const GaitProblem p = Problem();
@@ -148,8 +148,10 @@ IpoptRecord AcceptableStopAtTheOptimum(IpoptOptions o) {
   start.z = optimum.z;
   start.knot_states = optimum.knot_states;
   o.warm_start = true;
-  o.extra = {{"acceptable_iter", "1"},          {"acceptable_tol", "1e10"},
-             {"acceptable_constr_viol_tol", "1e10"}, {"acceptable_dual_inf_tol", "1e10"},
+  o.extra = {{"acceptable_iter", "1"},
+             {"acceptable_tol", "1e10"},
+             {"acceptable_constr_viol_tol", "1e10"},
+             {"acceptable_dual_inf_tol", "1e10"},
              {"acceptable_compl_inf_tol", "1e10"}};
   for (const auto& [name, value] : o.extra) EXPECT_EQ(CheckIpoptOption(name, value), "");
   IpoptRecord r = SolveWithIpopt(p, start, o);
@@ -168,6 +170,17 @@ TEST(IpoptAcceptableTest, AnAcceptableStopIsRestartedAndNotConverged) {
   EXPECT_GT(r.kkt.stationarity, IpoptOptions{}.stall_stationarity_tol);
   EXPECT_EQ(r.restarts, IpoptOptions{}.restarts_when_stalled);
   EXPECT_FALSE(r.converged_within_noise);
+  EXPECT_EQ(r.status, SolveStatus::kFailed);
+}
+
+// The restarts share the first run's max_iter: with a budget of two iterations, and a stop after
+// each, there is one restart, not three.
+TEST(IpoptAcceptableTest, TheRestartsShareTheIterationBudget) {
+  IpoptOptions o;
+  o.max_iter = 2;
+  const IpoptRecord r = AcceptableStopAtTheOptimum(o);
+  EXPECT_EQ(r.iterations, 2);
+  EXPECT_EQ(r.restarts, 1);
   EXPECT_EQ(r.status, SolveStatus::kFailed);
 }
 
