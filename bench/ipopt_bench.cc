@@ -1,7 +1,8 @@
 // IPOPT on the sparse multiple-shooting form beside the paper's SLSQP, in the same run (issue 12):
 // one cold single-start walking solve at (V, D) = (0.5, 0.5) per grid size, one core; IPOPT to
 // N = 512, SLSQP to 128 (8.4 s there), so that the speed-up at N = 32, 64, 128 is the ratio of two
-// rows of one run. The warm chains 8 -> 16 -> ... -> 128 and -> 512 on both grids.
+// rows of one run. The warm chains 8 -> 16 -> ... -> 128 and -> 512 on both grids, and to 256 in the
+// slow corner (V = 0.1) with and without the continuation in the smoothing width.
 // Run: ./build/bench/ipopt_bench
 #include <benchmark/benchmark.h>
 
@@ -57,29 +58,35 @@ void Grids(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(BM_IpoptWalking)->Apply(Grids<512>);
 
-// The warm chain N = 8 -> 16 -> ... -> range(0), each grid from the previous one's optimum
-// resampled, with the warm-start pushes; argument m as above.
+// The warm chain N = 8 -> 16 -> ... -> finest from `p` (its N replaced), each grid from the
+// previous one's optimum resampled, with the warm-start pushes; `options` for every solve. Its
+// total iterations; a failure anywhere is reported.
+int WarmChain(benchmark::State& state, GaitProblem p, int finest, const IpoptOptions& options) {
+  p.intervals = 8;
+  IpoptRecord r = SolveWithIpopt(p, WalkingStart(p), options);
+  int iterations = r.iterations;
+  IpoptOptions warm = options;
+  warm.warm_start = true;
+  for (int n = 16; n <= finest; n *= 2) {
+    StartPoint solved;
+    solved.z = r.z;
+    solved.knot_states = r.knot_states;
+    p.intervals = n;
+    r = SolveWithIpopt(p, ResampleStart(solved, p), warm);
+    iterations += r.iterations;
+    if (r.status != SolveStatus::kConverged)
+      state.SkipWithError("IPOPT did not converge on a grid of the chain");
+  }
+  state.counters["C"] = r.smoothed_cost;
+  return iterations;
+}
+
+// The chain at (0.5, 0.5) to range(0); argument m as above.
 void BM_IpoptWarmChain(benchmark::State& state) {
-  const int finest = static_cast<int>(state.range(0));
-  const int m = static_cast<int>(state.range(1));
   int iterations = 0;
   for (auto _ : state) {
-    GaitProblem p = Walking(8, m);
-    IpoptRecord r = SolveWithIpopt(p, WalkingStart(p));
-    iterations = r.iterations;
-    IpoptOptions warm;
-    warm.warm_start = true;
-    for (int n = 16; n <= finest; n *= 2) {
-      StartPoint solved;
-      solved.z = r.z;
-      solved.knot_states = r.knot_states;
-      p.intervals = n;
-      r = SolveWithIpopt(p, ResampleStart(solved, p), warm);
-      iterations += r.iterations;
-      if (r.status != SolveStatus::kConverged)
-        state.SkipWithError("IPOPT did not converge on a grid of the chain");
-    }
-    state.counters["C"] = r.smoothed_cost;
+    iterations =
+        WarmChain(state, Walking(8, static_cast<int>(state.range(1))), static_cast<int>(state.range(0)), {});
   }
   state.counters["iterations"] = iterations;
 }
@@ -90,6 +97,23 @@ BENCHMARK(BM_IpoptWarmChain)
     ->Args({512, 2})
     ->ArgNames({"N", "m"})
     ->Unit(benchmark::kMillisecond);
+// The slow corner: the chain to N = 256 at V = 0.1, D = range(0) / 10, end-refined, with the
+// continuation in the smoothing width (range(1) = 1, the default) or without it (0).
+void BM_IpoptSlowWarmChain(benchmark::State& state) {
+  GaitProblem p = Walking(8, 2);
+  p.speed = 0.1;
+  p.step_length = 0.1 * static_cast<double>(state.range(0));
+  IpoptOptions o;
+  if (state.range(1) == 0) o.smoothing_continuation_ratio = 0;
+  int iterations = 0;
+  for (auto _ : state) iterations = WarmChain(state, p, 256, o);
+  state.counters["iterations"] = iterations;
+}
+BENCHMARK(BM_IpoptSlowWarmChain)
+    ->ArgsProduct({{5, 10, 15}, {0, 1}})
+    ->ArgNames({"D10", "continuation"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(BM_SlsqpWalking)->Apply(Grids<128>)->Iterations(1);
 
 // One MultipleShooting::HessianValues call, with sigma = 1 and unit multipliers (its cost does not

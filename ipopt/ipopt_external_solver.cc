@@ -47,6 +47,10 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
     return record;
   }
   record.solver_result = ipopt.ipopt_status;
+  if (ipopt.continuation_iterations > 0) {
+    record.solver_result += " (after " + std::to_string(ipopt.continuation_iterations) +
+                            " iterations at the smoothing width c h)";
+  }
   if (ipopt.restarts > 0)
     record.solver_result += " (restarted " + std::to_string(ipopt.restarts) + "x from its stalled point)";
   if (ipopt.converged_within_noise) {
@@ -93,6 +97,7 @@ std::shared_ptr<const ExternalSolver> IpoptSolver(const IpoptOptions& options) {
                       {"tol", options.tol},
                       {"constr_viol_tol", options.constr_viol_tol},
                       {"max_iter", options.max_iter},
+                      {"smoothing_continuation_ratio", options.smoothing_continuation_ratio},
                       {"stall_stationarity_tol", options.stall_stationarity_tol},
                       {"stall_complementarity_tol", options.stall_complementarity_tol},
                       {"mumps_mem_percent", options.mumps_mem_percent},

@@ -249,9 +249,8 @@ const char* ReturnStatusName(Ipopt::ApplicationReturnStatus status) {
   }
 }
 
-}  // namespace
-
-IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, const IpoptOptions& options) {
+// One IPOPT solve of `problem` as it is (no continuation in the smoothing).
+IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const IpoptOptions& options) {
   const auto begin = std::chrono::steady_clock::now();
   IpoptRecord record;
   MultipleShooting nlp(problem);
@@ -339,6 +338,33 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
   }
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return record;
+}
+
+}  // namespace
+
+IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, const IpoptOptions& options) {
+  // Below V_s the smoothing width is c (V/V_s)^4 h (T4): at V = 0.1, 4e-4 of c h. The slow optimum
+  // keeps the leg power within that width of zero over most of the stance (the leg hardly changes
+  // length on the arc), where s(p) bends with curvature ~1/delta, and IPOPT's Newton steps on it
+  // took hundreds of iterations. So the problem is solved first with delta = c h, whose optimum
+  // has the same gait and active bounds, and from there, warm, with its own delta
+  // (docs/transcription.md, "Continuation in the smoothing width").
+  if (problem.smoothing > 0 &&
+      problem.smoothing_per_h() < options.smoothing_continuation_ratio * problem.smoothing) {
+    GaitProblem wide = problem;
+    wide.smoothing_speed = 0;  // delta = c h
+    const IpoptRecord first = SolveOnce(wide, start, options);
+    if (first.status == SolveStatus::kConverged) {
+      IpoptOptions warm = options;
+      warm.warm_start = true;
+      IpoptRecord record = SolveOnce(problem, StartPoint{first.z, first.knot_states, false}, warm);
+      record.continuation_iterations = first.iterations;
+      record.iterations += first.iterations;
+      record.seconds += first.seconds;
+      if (record.status == SolveStatus::kConverged) return record;
+    }
+  }
+  return SolveOnce(problem, start, options);
 }
 
 std::string CheckIpoptOption(const std::string& name, const std::string& value) {

@@ -56,6 +56,10 @@ struct IpoptOptions {
   // Further IPOPT options by name and value (IPOPT's own names, e.g. {"max_iter", "1000"}), set after
   // ours so that they override them; each must pass CheckIpoptOption.
   std::vector<std::pair<std::string, std::string>> extra;
+  // Continuation in the smoothing width: where the problem's delta is below this fraction of c h
+  // (T4: below V = 0.39 with V_s = 0.7), it is solved first with delta = c h and then, warm, with its
+  // own (docs/transcription.md, "Continuation in the smoothing width"). 0: never.
+  double smoothing_continuation_ratio = 0.1;
   // Our own recheck: the single shot of the returned z must meet this (as SolveOptions).
   double feasibility_tol = 1e-7;
 };
@@ -74,12 +78,13 @@ struct IpoptRecord {
   // IPOPT's ApplicationReturnStatus by name; an exception in our callbacks (the integrator) shows
   // as NonIpopt_Exception_Thrown.
   std::string ipopt_status;
-  int iterations = 0;        // of all runs where it was restarted, at most max_iter
-  int restarts = 0;          // times IPOPT stalled and was restarted from its last point
-  double smoothed_cost = 0;  // the objective IPOPT minimised (unscaled)
-  double cost = 0;           // exact C of EvaluateGait at z
-  double max_violation = 0;  // Transcription::MaxViolation of z, the paper's single shot
-  KktResiduals kkt;          // at IPOPT's last point
+  int iterations = 0;               // of all runs where it was restarted, at most max_iter
+  int restarts = 0;                 // times IPOPT stalled and was restarted from its last point
+  int continuation_iterations = 0;  // of the first solve at delta = c h, where there was one
+  double smoothed_cost = 0;         // the objective IPOPT minimised (unscaled)
+  double cost = 0;                  // exact C of EvaluateGait at z
+  double max_violation = 0;         // Transcription::MaxViolation of z, the paper's single shot
+  KktResiduals kkt;                 // at IPOPT's last point
   // IPOPT stalled, but at a point whose KKT residuals are within the stall tolerances.
   bool converged_within_noise = false;
   double seconds = 0;
@@ -88,9 +93,9 @@ struct IpoptRecord {
 };
 
 // Solves `problem` by IPOPT from `start` (its knot states, or the single shot of its z, give the
-// initial knot states). Converged only where IPOPT reports Solve_Succeeded, or stalls at a point
-// whose own KKT residuals are within the stall tolerances, and z's single shot meets
-// options.feasibility_tol.
+// initial knot states), through the wider smoothing first where options say so. Converged only where IPOPT
+// reports Solve_Succeeded, or stalls at a point whose own KKT residuals are within the stall tolerances, and
+// z's single shot meets options.feasibility_tol.
 IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start,
                            const IpoptOptions& options = {});
 

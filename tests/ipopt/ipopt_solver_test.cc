@@ -215,6 +215,30 @@ TEST(IpoptKktTest, OurResidualsVanishAtIpoptsOptimum) {
   }
 }
 
+// The continuation in the smoothing width (first delta = c h, then the problem's own) is a way to
+// the same optimum: at the slow walk (0.1, 0.5), where delta is 4e-4 of c h, its C equals the
+// direct solve's to 1e-9 (relative), as the two solvers' agreement; at V = 0.8 (delta = c h
+// already) there is no first solve.
+TEST(IpoptContinuationTest, ReachesTheDirectSolvesOptimum) {
+  for (const int n : {8, 32}) {
+    GaitProblem p = Walk(n, 2);
+    p.speed = 0.1;
+    IpoptOptions direct;
+    direct.smoothing_continuation_ratio = 0;
+    const IpoptRecord a = SolveWithIpopt(p, WalkingStart(p), direct);
+    const IpoptRecord b = SolveWithIpopt(p, WalkingStart(p));
+    ASSERT_EQ(a.status, SolveStatus::kConverged) << a.ipopt_status << ", N = " << n;
+    ASSERT_EQ(b.status, SolveStatus::kConverged) << b.ipopt_status << ", N = " << n;
+    EXPECT_EQ(a.continuation_iterations, 0);
+    EXPECT_GT(b.continuation_iterations, 0);
+    EXPECT_NEAR(b.smoothed_cost, a.smoothed_cost, 1e-9 * a.smoothed_cost) << "N = " << n;
+    EXPECT_NEAR(b.cost, a.cost, 1e-9 * a.cost) << "N = " << n;
+  }
+  GaitProblem fast = Walk(8, 2);
+  fast.speed = 0.8;
+  EXPECT_EQ(SolveWithIpopt(fast, WalkingStart(fast)).continuation_iterations, 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Grids, IpoptAgreementTest,
                          ::testing::Combine(::testing::Values(0, 2), ::testing::Values(0, 1, 2)),
                          [](const auto& info) {
