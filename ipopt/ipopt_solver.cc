@@ -149,8 +149,10 @@ class SparseNlpAdapter : public Ipopt::TNLP {
 // The first-order optimality residuals of x with IPOPT's multipliers, in the unscaled problem:
 // stationarity max |grad f + J^T lambda - z_l + z_u| (IPOPT's Lagrangian f + lambda^T g, bound
 // multipliers z >= 0), complementarity the largest product of a multiplier and its bound's or
-// inequality's slack.
+// inequality's slack. Called under IpoptMutex(), which it releases while it integrates, as the
+// callbacks do.
 KktResiduals Kkt(SparseNlp& nlp, const SparseNlpAdapter& solved) {
+  const UnlockedWhileEvaluating unlocked;
   const Eigen::VectorXd& x = solved.solution();
   const Eigen::VectorXd& lambda = solved.constraint_multipliers();
   const Eigen::VectorXd& z_l = solved.bound_multipliers_lower();
