@@ -351,11 +351,17 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
   // took hundreds of iterations. So the problem is solved first with delta = c h, whose optimum
   // has the same gait and active bounds, and from there, warm, with its own delta
   // (docs/transcription.md, "Continuation in the smoothing width").
+  // Iterations and seconds of a continuation that did not converge still count in the record of
+  // the direct solve that follows it.
+  int spent_iterations = 0;
+  double spent_seconds = 0;
   if (problem.smoothing > 0 &&
       problem.smoothing_per_h() < options.smoothing_continuation_ratio * problem.smoothing) {
     GaitProblem wide = problem;
     wide.smoothing_speed = 0;  // delta = c h
     const IpoptRecord first = SolveOnce(wide, start, options);
+    spent_iterations = first.iterations;
+    spent_seconds = first.seconds;
     if (first.status == SolveStatus::kConverged) {
       IpoptOptions warm = options;
       warm.warm_start = true;
@@ -364,9 +370,14 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
       record.iterations += first.iterations;
       record.seconds += first.seconds;
       if (record.status == SolveStatus::kConverged) return record;
+      spent_iterations = record.iterations;
+      spent_seconds = record.seconds;
     }
   }
-  return SolveOnce(problem, start, options);
+  IpoptRecord record = SolveOnce(problem, start, options);
+  record.iterations += spent_iterations;
+  record.seconds += spent_seconds;
+  return record;
 }
 
 std::string CheckIpoptOption(const std::string& name, const std::string& value) {

@@ -78,7 +78,9 @@ struct IpoptRecord {
   // IPOPT's ApplicationReturnStatus by name; an exception in our callbacks (the integrator) shows
   // as NonIpopt_Exception_Thrown.
   std::string ipopt_status;
-  int iterations = 0;               // of all runs where it was restarted, at most max_iter
+  // Of all IPOPT runs of this solve: the continuation's stages, the restarts, and the direct solve
+  // that follows a continuation which did not converge.
+  int iterations = 0;
   int restarts = 0;                 // times IPOPT stalled and was restarted from its last point
   int continuation_iterations = 0;  // of the first solve at delta = c h, where there was one
   double smoothed_cost = 0;         // the objective IPOPT minimised (unscaled)
@@ -87,7 +89,7 @@ struct IpoptRecord {
   KktResiduals kkt;                 // at IPOPT's last point
   // IPOPT stalled, but at a point whose KKT residuals are within the stall tolerances.
   bool converged_within_noise = false;
-  double seconds = 0;
+  double seconds = 0;                  // of all those runs
   Eigen::VectorXd z;                   // the paper's decision vector (DecisionLayout)
   std::vector<MassState> knot_states;  // IPOPT's knot states u_0..u_N
 };

@@ -239,6 +239,19 @@ TEST(IpoptContinuationTest, ReachesTheDirectSolvesOptimum) {
   EXPECT_EQ(SolveWithIpopt(fast, WalkingStart(fast)).continuation_iterations, 0);
 }
 
+// A continuation that does not converge (two iterations allowed per run) is followed by the
+// direct solve, and its iterations still count: 2 at delta = c h, then 2 direct.
+TEST(IpoptContinuationTest, AFailedContinuationStillCountsItsIterations) {
+  GaitProblem p = Walk(8, 2);
+  p.speed = 0.1;
+  IpoptOptions o;
+  o.max_iter = 2;
+  const IpoptRecord r = SolveWithIpopt(p, WalkingStart(p), o);
+  EXPECT_NE(r.status, SolveStatus::kConverged);
+  EXPECT_EQ(r.continuation_iterations, 0);
+  EXPECT_EQ(r.iterations, 4);
+}
+
 INSTANTIATE_TEST_SUITE_P(Grids, IpoptAgreementTest,
                          ::testing::Combine(::testing::Values(0, 2), ::testing::Values(0, 1, 2)),
                          [](const auto& info) {
