@@ -54,9 +54,16 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
   if (ipopt.restarts > 0)
     record.solver_result += " (restarted " + std::to_string(ipopt.restarts) + "x from its stalled point)";
   if (ipopt.converged_within_noise) {
-    char within[128];
-    std::snprintf(within, sizeof within, ", converged: KKT residuals within the noise (stationarity %.1e)",
-                  ipopt.kkt.stationarity);
+    char within[192];
+    if (ipopt.kkt.stationarity <= settings.stall_stationarity_tol) {
+      std::snprintf(within, sizeof within, ", converged: KKT residuals within the noise (stationarity %.1e)",
+                    ipopt.kkt.stationarity);
+    } else {
+      std::snprintf(within, sizeof within,
+                    ", converged: KKT residuals within the noise (stationarity %.1e, a Newton step would "
+                    "lower C by %.1e of it)",
+                    ipopt.kkt.stationarity, ipopt.kkt.newton_decrease / std::abs(ipopt.kkt.cost));
+    }
     record.solver_result += within;
   }
   record.evaluations = ipopt.iterations;
@@ -100,6 +107,7 @@ std::shared_ptr<const ExternalSolver> IpoptSolver(const IpoptOptions& options) {
                       {"smoothing_continuation_ratio", options.smoothing_continuation_ratio},
                       {"stall_stationarity_tol", options.stall_stationarity_tol},
                       {"stall_complementarity_tol", options.stall_complementarity_tol},
+                      {"stall_decrease_tol", options.stall_decrease_tol},
                       {"mumps_mem_percent", options.mumps_mem_percent},
                       {"warm_mu_init", options.warm_mu_init},
                       {"warm_bound_push", options.warm_bound_push}};

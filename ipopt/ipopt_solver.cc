@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ipopt/multiple_shooting.h"
+#include "ipopt/newton_decrease.h"
 
 namespace gaitopt {
 namespace {
@@ -151,7 +152,7 @@ class SparseNlpAdapter : public Ipopt::TNLP {
 // multipliers z >= 0), complementarity the largest product of a multiplier and its bound's or
 // inequality's slack. Called under IpoptMutex(), which it releases while it integrates, as the
 // callbacks do.
-KktResiduals Kkt(SparseNlp& nlp, const SparseNlpAdapter& solved) {
+KktResiduals Kkt(SparseNlp& nlp, const SparseNlpAdapter& solved, bool with_newton_decrease) {
   const UnlockedWhileEvaluating unlocked;
   const Eigen::VectorXd& x = solved.solution();
   const Eigen::VectorXd& lambda = solved.constraint_multipliers();
@@ -184,9 +185,11 @@ KktResiduals Kkt(SparseNlp& nlp, const SparseNlpAdapter& solved) {
     if (std::isfinite(g_lower[j]))
       complementarity = std::max(complementarity, std::max(-lambda[j], 0.0) * (g[j] - g_lower[j]));
   }
+  kkt.cost = nlp.Cost(x);
   kkt.stationarity = residual.lpNorm<Eigen::Infinity>();
   kkt.complementarity = complementarity;
   kkt.constraint_violation = violation;
+  if (with_newton_decrease) kkt.newton_decrease = NewtonDecrease(nlp, x, lambda, z_l, z_u, residual);
   return kkt;
 }
 
@@ -288,7 +291,6 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
     if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(adapter);
     if (Ipopt::IsValid(app->Statistics())) record.iterations = app->Statistics()->IterationCount();
     w = adapter->solution();
-    record.kkt = Kkt(nlp, *adapter);
     // A line search that stalls, or a stop at IPOPT's acceptable level, is judged by our own KKT
     // check: at the fine end-refined grids IPOPT's tolerance lies below the noise of the
     // integration (docs/transcription.md, "IPOPT's stalls at the noise floor"), and a point whose
@@ -298,11 +300,22 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
       return s == Ipopt::Restoration_Failed || s == Ipopt::Search_Direction_Becomes_Too_Small ||
              s == Ipopt::Error_In_Step_Computation || s == Ipopt::Solved_To_Acceptable_Level;
     };
+    // Within the noise: stationary to stall_stationarity_tol, or, where the curvature of the spike
+    // intervals makes the gradient's rounding floor higher (at V = 0.1, 7e-8 at a point no step
+    // could lower by 3e-13 of C), no Newton step on the active set can lower C by more than
+    // stall_decrease_tol of it, below what the integration resolves.
     const auto within_noise = [&options](const KktResiduals& kkt) {
-      return kkt.stationarity <= options.stall_stationarity_tol &&
-             kkt.complementarity <= options.stall_complementarity_tol &&
+      const bool stationary = kkt.stationarity <= options.stall_stationarity_tol ||
+                              kkt.newton_decrease <= options.stall_decrease_tol * std::abs(kkt.cost);
+      return stationary && kkt.complementarity <= options.stall_complementarity_tol &&
              kkt.constraint_violation <= options.constr_viol_tol;
     };
+    const auto judge = [&](const SparseNlpAdapter& solved) {
+      KktResiduals kkt = Kkt(nlp, solved, false);
+      if (stalled(status) && !within_noise(kkt)) kkt = Kkt(nlp, solved, true);
+      return kkt;
+    };
+    record.kkt = judge(*adapter);
     // The restarts share the first run's iteration budget (max_iter, ours or the user's).
     Index max_iter = options.max_iter;
     app->Options()->GetIntegerValue("max_iter", max_iter, "");
@@ -318,7 +331,7 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
       status = app->OptimizeTNLP(again);
       if (Ipopt::IsValid(app->Statistics())) record.iterations += app->Statistics()->IterationCount();
       w = again->solution();
-      record.kkt = Kkt(nlp, *again);
+      record.kkt = judge(*again);
       ++record.restarts;
     }
     record.ipopt_status = ReturnStatusName(status);

@@ -50,6 +50,9 @@ struct IpoptOptions {
   // the noise floor"); the constraints within constr_viol_tol.
   double stall_stationarity_tol = 1e-9;
   double stall_complementarity_tol = 1e-11;
+  // Or, stationary in the sense that the Newton step of the quadratic model on the active set
+  // predicts a decrease of C below this fraction of C (KktResiduals::newton_decrease).
+  double stall_decrease_tol = 1e-10;
   // Else it restarts from that point with the warm settings, up to this many times, within the
   // first run's max_iter: the restarts get what it left.
   int restarts_when_stalled = 3;
@@ -70,6 +73,10 @@ struct KktResiduals {
   double stationarity = std::numeric_limits<double>::infinity();
   double complementarity = std::numeric_limits<double>::infinity();
   double constraint_violation = std::numeric_limits<double>::infinity();  // constraints and bounds
+  double cost = 0;  // the (smoothed) objective there
+  // The decrease of the cost its Newton step on the active set predicts (NaN: not computed, or the
+  // quadratic model has no minimum there); computed only where a stalled solve needs the judgement.
+  double newton_decrease = std::numeric_limits<double>::quiet_NaN();
 };
 
 // One IPOPT solve, judged as the paper's transcription judges an SLSQP result.

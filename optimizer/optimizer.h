@@ -273,8 +273,9 @@ struct SolveOptions {
   // a fine-grid solve; from a guess, the unscaled problem picks its basin better.
   bool equilibrate_forces = false;
   // Refinement (docs/transcription.md, T9): while the linear and quadratic extrapolations of C
-  // disagree by more than refine_tol (relative), or the finest C is still 1.5 C_inf or more, a grid
-  // twice the finest is added, started from the finest solution, up to max_intervals. 0: the grids
+  // disagree by more than refine_tol (relative), or the finest C is still 1.5 C_inf or more, or
+  // C_inf lies below the least-work collisional gait by more than refine_tol, a grid twice the
+  // finest is added, started from the finest solution, up to max_intervals. 0: the grids
   // of `intervals` only.
   double refine_tol = 0;
   int max_intervals = 64;

@@ -591,6 +591,17 @@ bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kin
          record(SolveFromMultipleShooting(p, start, ShootingSegments(p, options), options), retry_index);
 }
 
+// The collisional gaits of (V, D), whose least cost bounds every grid's C from below (the limit
+// F_max -> infinity of the paper's problem); none where tension is allowed or (V, D) has none.
+std::optional<CollisionalGaits> LeastWorkLimit(const GaitProblem& p) {
+  if (p.force_min < 0) return std::nullopt;
+  try {
+    return Collisional(p.speed, p.step_length);
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+}
+
 }  // namespace
 
 CostAnswer AnswerCost(double finest_cost, std::optional<double> cost_extrapolated,
@@ -620,11 +631,7 @@ std::vector<std::string> OptimizeWarnings(const OptimizeResult& result) {
   if (result.status != SolveStatus::kConverged) return warnings;
   const CostAnswer answer = AnswerCost(result);
   const double error = answer.estimated_error.value_or(0.0);
-  std::optional<CollisionalGaits> analytic;
-  try {
-    if (p.force_min >= 0) analytic = Collisional(p.speed, p.step_length);
-  } catch (const std::invalid_argument&) {
-  }
+  const std::optional<CollisionalGaits> analytic = LeastWorkLimit(p);
   const double optimum = analytic ? analytic->optimal_cost : 0.0;
   const double below = optimum - answer.value;
   if (analytic && below > error + 1e-9 * optimum) {
@@ -764,6 +771,8 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   }
   // Refinement (T9): a grid twice the finest, from the finest solution, while the two fits disagree.
   // A refined grid that does not converge is recorded among the solves but not used.
+  const std::optional<CollisionalGaits> limit =
+      options.refine_tol > 0 ? LeastWorkLimit(base) : std::nullopt;
   while (options.refine_tol > 0 && converged_grids.size() >= 3 && converged_grids.back() == grids.back() &&
          2 * grids.back() <= options.max_intervals) {
     const double linear = ExtrapolateCost(converged_sizes(), converged_costs, 1);
@@ -772,8 +781,12 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     // happen to lie on one power of N that the finer grids leave, and the fits agree by chance
     // (at (0.18, 0.33) to 1e-5, both 2e-3 low).
     const double excess = converged_costs.back() - quadratic;
+    // And where the quadratic fit lies below the least-work collisional gait, a lower bound of the
+    // limit: the fits agree by chance there as well (at (0.27, 0.26) C(8), C(16), C(32) have
+    // p = 1.00005 and both fits are 2.3e-4 low; with 64 and 128 added the quadratic is 1e-6 high).
+    const bool below_bound = limit && quadratic < (1 - options.refine_tol) * limit->optimal_cost;
     if (std::abs(quadratic - linear) <= options.refine_tol * std::abs(quadratic) &&
-        excess <= 0.5 * std::abs(quadratic))
+        excess <= 0.5 * std::abs(quadratic) && !below_bound)
       break;
     const SolveRecord& finest = out.solves[out.best_per_grid.back()];
     GaitProblem fine = base;

@@ -242,7 +242,7 @@ set(GAITOPT_EXPECT_FILE "")
 # IPOPT on the sparse multiple-shooting transcription (issue 12), only where IPOPT was found.
 if(GAITOPT_HAVE_IPOPT)
   foreach(name multiple_shooting_test ipopt_solver_test optimize_ipopt_test interval_hessian_test smooth_map_test
-               slow_walk_test)
+               slow_walk_test newton_decrease_test)
     add_executable(ipopt_${name} ipopt/${name}.cc)
     target_link_libraries(ipopt_${name} PRIVATE gaitopt_ipopt optimizer GTest::gtest_main gaitopt_warnings)
     gtest_discover_tests(ipopt_${name} DISCOVERY_TIMEOUT 30)

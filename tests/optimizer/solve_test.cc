@@ -128,6 +128,33 @@ TEST(SolveTest, RefinementAddsAGridWhereTheTwoFitsDisagreeAndMeetsTheAnalyticCos
   }
 }
 
+
+TEST(SolveTest, RefinementAddsAGridWhereTheFitsAgreeBelowTheCollisionalBound) {
+  // (0.265, 0.257), walking: C(8), C(16), C(32) have observed order 1.00005, so the two fits agree
+  // to 2.8e-6 and T9's first two conditions are met, yet both lie 2.3e-4 below the collisional walk,
+  // which bounds the limit from below. Refinement goes on; with N = 64 the quadratic C_inf is
+  // within 1.2e-5 (docs/transcription.md, T9).
+  const double speed = 0.26521739130434785, step = 0.25652173913043480;
+  const double analytic = InvertedPendulumWalk(speed, step).cost;
+  const auto solve = [&](double refine_tol) {
+    GaitProblem p = At(speed, step);
+    p.end_refinement = 2;  // the map's grid
+    SolveOptions o;
+    o.starts = 3;
+    o.starts_on_every_grid = false;
+    o.refine_tol = refine_tol;
+    return Optimize(p, o);
+  };
+  const OptimizeResult three = solve(0);
+  ASSERT_EQ(three.status, SolveStatus::kConverged);
+  const double linear = *three.cost_extrapolated, quadratic = *three.cost_extrapolated_quadratic;
+  ASSERT_LT(std::abs(quadratic - linear), 2.5e-5 * quadratic);
+  ASSERT_LT(quadratic, (1 - 2e-4) * analytic);
+  const OptimizeResult refined = solve(2.5e-5);
+  ASSERT_EQ(refined.status, SolveStatus::kConverged);
+  EXPECT_EQ(refined.options.intervals, (std::vector<int>{8, 16, 32, 64}));
+  EXPECT_NEAR(*refined.cost_extrapolated_quadratic / analytic, 1.0, 3e-5);
+}
 TEST(SolveTest, ACoarseGridLeftOnADearerBranchIsSolvedAgainFromTheFinest) {
   // (0.93, 1.59), pendular running, with the map's options: the warm start leaves N = 16 at the
   // N = 8 cost (0.187450), above the finest's branch; the observed order of 16, 32, 64 is 2.6 and
