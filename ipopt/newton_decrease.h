@@ -17,7 +17,8 @@ namespace gaitopt {
 // with H the Hessian of the Lagrangian f + lambda^T g and r = grad f + J^T lambda - z_l + z_u the
 // stationarity residual. In units of f. Since A dx = 0, the decrease is also dx^T H dx / 2, the
 // model's curvature along the step: NaN where that is negative (the model has no minimum along the
-// step) or the system is singular.
+// step), where a held inequality's or bound's multiplier changes sign in the step (the model's
+// least lies off that constraint: the active set is wrong), or where the system is singular.
 double NewtonDecrease(SparseNlp& nlp, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
                       const Eigen::VectorXd& z_lower, const Eigen::VectorXd& z_upper,
                       const Eigen::VectorXd& residual);

@@ -135,6 +135,20 @@ TEST(NewtonDecreaseTest, AnActiveInequalityIsHeldAndAnActiveBoundIsNotMoved) {
   EXPECT_NEAR(free_bound - decrease, 8.0, 1e-9);
 }
 
+TEST(NewtonDecreaseTest, IsNotANumberWhereAHeldBoundWouldPullRatherThanPush) {
+  // c_3 = 1: the optimum leaves the bound x_3 >= 0. Held there with a (wrongly) positive z_3, the
+  // step's bound multiplier comes out negative, and the decrease on that active set is no bound
+  // on the true one.
+  QuadraticProgram qp;
+  qp.c[3] = 1;
+  Eigen::VectorXd x(4);
+  x << 0.3, 0.1, 0.6, 0;
+  const Eigen::VectorXd lambda = Eigen::Vector2d(-0.7, 0);
+  const Eigen::VectorXd z_lower = Eigen::Vector4d(0, 0, 0, 4);
+  EXPECT_TRUE(std::isnan(NewtonDecrease(qp, x, lambda, z_lower, Eigen::Vector4d::Zero(),
+                                        Residual(qp, x, lambda, z_lower))));
+}
+
 TEST(NewtonDecreaseTest, IsNotANumberWhereTheModelHasNoMinimumAlongTheStep) {
   // Negative curvature in x_0, x_1 and x_2: the model is concave on x_0 + x_1 + x_2 = 1, and the
   // Newton step from any point that is not stationary goes uphill on it.
