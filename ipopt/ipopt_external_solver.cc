@@ -73,8 +73,7 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
   record.seconds = ipopt.seconds;
   record.z = ipopt.z;
   record.status = ipopt.status;
-  const bool solved = ipopt.ipopt_status == "Solve_Succeeded" || ipopt.converged_within_noise;
-  if (!solved || ipopt.status != SolveStatus::kInfeasible) return record;
+  if (!SolvedByIpopt(ipopt) || ipopt.status != SolveStatus::kInfeasible) return record;
 
   // IPOPT solved the multiple-shooting form, but the single shot of z alone amplifies the
   // integration error past the tolerance (long slow stances, docs/transcription.md): the gait is

@@ -357,6 +357,10 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
 
 }  // namespace
 
+bool SolvedByIpopt(const IpoptRecord& record) {
+  return record.ipopt_status == "Solve_Succeeded" || record.converged_within_noise;
+}
+
 IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, const IpoptOptions& options) {
   // Below V_s the smoothing width is c (V/V_s)^4 h (T4): at V = 0.1, 4e-4 of c h. The slow optimum
   // keeps the leg power within that width of zero over most of the stance (the leg hardly changes
@@ -375,14 +379,17 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
     const IpoptRecord first = SolveOnce(wide, start, options);
     spent_iterations = first.iterations;
     spent_seconds = first.seconds;
-    if (first.status == SolveStatus::kConverged) {
+    // Each stage is judged by IPOPT's own end (or our stall judge), not by the single shot of z:
+    // on the longest slow stances (V = 0.1, D = 1.9: a stance of 19 pendulum times) that misses
+    // the tolerance at every optimum, and the caller judges the gait on its knot states instead.
+    if (SolvedByIpopt(first)) {
       IpoptOptions warm = options;
       warm.warm_start = true;
       IpoptRecord record = SolveOnce(problem, StartPoint{first.z, first.knot_states, false}, warm);
       record.continuation_iterations = first.iterations;
       record.iterations += first.iterations;
       record.seconds += first.seconds;
-      if (record.status == SolveStatus::kConverged) return record;
+      if (SolvedByIpopt(record)) return record;
       spent_iterations = record.iterations;
       spent_seconds = record.seconds;
     }

@@ -108,6 +108,10 @@ struct IpoptRecord {
 IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start,
                            const IpoptOptions& options = {});
 
+// IPOPT ended at an optimum of the multiple-shooting form: Solve_Succeeded, or a stall within the
+// noise (IpoptRecord::converged_within_noise), whatever our recheck of z's single shot says.
+bool SolvedByIpopt(const IpoptRecord& record);
+
 // IPOPT as the solver of Optimize's solves (SolveOptions::solver), named "ipopt": each start solved
 // by SolveWithIpopt, with the warm-start settings where the start is a solved gait of another grid.
 // Where the single shot of IPOPT's z misses options.feasibility_tol but its knot states close the

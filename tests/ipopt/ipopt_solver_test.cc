@@ -252,6 +252,21 @@ TEST(IpoptContinuationTest, AFailedContinuationStillCountsItsIterations) {
   EXPECT_EQ(r.iterations, 4);
 }
 
+// On the longest slow stance of the map, (0.1, 1.9) (19 pendulum times), the single shot of every
+// optimum misses the tolerance, and Optimize judges the gait on its knot states. The continuation's
+// stages are judged by IPOPT's end, not by that single shot: before, the first stage counted as
+// failed there, the continuation was skipped, and the direct solves took hundreds of iterations.
+TEST(IpoptContinuationTest, ALongStanceWhoseSingleShotMissesGoesThroughBothStages) {
+  GaitProblem p = Walk(16, 2);
+  p.speed = 0.1;
+  p.step_length = 1.9;
+  const IpoptRecord r = SolveWithIpopt(p, PendularStart(p));
+  EXPECT_TRUE(SolvedByIpopt(r)) << r.ipopt_status;
+  EXPECT_GT(r.continuation_iterations, 0);
+  EXPECT_EQ(r.status, SolveStatus::kInfeasible);  // the single shot: judged on the knot states instead
+  EXPECT_GT(r.max_violation, 1e-7);
+}
+
 INSTANTIATE_TEST_SUITE_P(Grids, IpoptAgreementTest,
                          ::testing::Combine(::testing::Values(0, 2), ::testing::Values(0, 1, 2)),
                          [](const auto& info) {
