@@ -39,6 +39,7 @@ GaitProblem ProblemFrom(const OptimizeArgs& a) {
   p.smoothing = a.smoothing;
   p.smoothing_speed = a.smoothing_speed;
   p.end_refinement = a.end_refinement;
+  p.slope = a.slope;
   try {
     for (int n : a.knots) {
       p.intervals = n;
@@ -72,6 +73,7 @@ nlohmann::json SolverSettingsJson(const SolveOptions& o) {
 nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o) {
   return {{"speed", p.speed},
           {"step", p.step_length},
+          {"slope", p.slope},
           {"knots", o.intervals},
           {"refine", o.refine_tol},
           {"max_knots", o.max_intervals},
@@ -109,11 +111,13 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     std::snprintf(line, sizeof line, fmt, args...);
     os << line << "\n";
   };
+  char slope[48] = "";
+  if (p.slope != 0) std::snprintf(slope, sizeof slope, ", slope G = %g rad", p.slope);
   if (p.end_refinement > 0) {
-    out("V = %g, D = %g, N = %d (finest, end refinement %d), %zu solves", p.speed, p.step_length, p.intervals,
-        p.end_refinement, r.solves.size());
+    out("V = %g, D = %g%s, N = %d (finest, end refinement %d), %zu solves", p.speed, p.step_length, slope,
+        p.intervals, p.end_refinement, r.solves.size());
   } else {
-    out("V = %g, D = %g, N = %d (finest, even grid), %zu solves", p.speed, p.step_length, p.intervals,
+    out("V = %g, D = %g%s, N = %d (finest, even grid), %zu solves", p.speed, p.step_length, slope, p.intervals,
         r.solves.size());
   }
   out("  status            %s  (%s: %s, start %s)", SolveStatusName(r.status), reported.solver.c_str(),
@@ -125,6 +129,11 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
         r.features.force_pulses);
     out("  cost C            %.6f  (positive work %.6f, negative work %.6f)", r.trajectory.cost,
         r.trajectory.positive_work, r.trajectory.negative_work);
+    if (p.slope != 0) {
+      // The periodic gait is raised by D sin G per step, all of it by the leg (docs/collisional.md, S1).
+      out("  net leg work      %.6f  (W+ + W-; D sin G = %.6f: the lift per step)",
+          r.trajectory.positive_work + r.trajectory.negative_work, p.step_length * std::sin(p.slope));
+    }
     // n = tau_s / h, the grid size the fits use (N on the even grid; T11 in docs/transcription.md).
     if (r.cost_extrapolated) out("  C_inf (1/n)       %.6f  (n = tau_s/h)", *r.cost_extrapolated);
     if (r.cost_extrapolated_quadratic) out("  C_inf (1/n, 1/n2) %.6f", *r.cost_extrapolated_quadratic);
@@ -133,26 +142,29 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   } else {
     out("  cost C            none: the solve did not converge to a feasible gait");
   }
-  try {
-    const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
-    out("  analytic walking  %.6f  (%s)", walk.cost,
-        walk.feasible ? "feasible" : "infeasible: leg would pull");
-  } catch (const std::invalid_argument&) {
-    out("  analytic walking  none: V below the closed-form arc time's range (about D/30)");
-  }
-  out("  analytic running  %.6f", ImpulsiveRunCost(p.speed, p.step_length));
   std::optional<CollisionalGaits> analytic;
-  try {
-    analytic = Collisional(p.speed, p.step_length);
-  } catch (const std::invalid_argument&) {
-  }
-  if (analytic) {
-    // The cheapest collisional gait, the optimum of the pendular family over its angle phi: the
-    // number C_inf converges to (docs/collisional.md).
-    out("  analytic optimum  %.6f  (%s, phi = %.4f rad: the optimal collisional gait)",
-        analytic->optimal_cost, GaitLabelName(analytic->optimal), analytic->pendular_running.angle);
+  if (p.slope != 0) {
+    out("  analytic          none: the collisional gaits are those of level ground (docs/collisional.md)");
   } else {
-    out("  analytic optimum  none: V below the closed-form arc time's range (about D/30)");
+    try {
+      const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
+      out("  analytic walking  %.6f  (%s)", walk.cost, walk.feasible ? "feasible" : "infeasible: leg would pull");
+    } catch (const std::invalid_argument&) {
+      out("  analytic walking  none: V below the closed-form arc time's range (about D/30)");
+    }
+    out("  analytic running  %.6f", ImpulsiveRunCost(p.speed, p.step_length));
+    try {
+      analytic = Collisional(p.speed, p.step_length);
+    } catch (const std::invalid_argument&) {
+    }
+    if (analytic) {
+      // The cheapest collisional gait, the optimum of the pendular family over its angle phi: the
+      // number C_inf converges to (docs/collisional.md).
+      out("  analytic optimum  %.6f  (%s, phi = %.4f rad: the optimal collisional gait)",
+          analytic->optimal_cost, GaitLabelName(analytic->optimal), analytic->pendular_running.angle);
+    } else {
+      out("  analytic optimum  none: V below the closed-form arc time's range (about D/30)");
+    }
   }
   if (r.status == SolveStatus::kConverged) {
     const CostAnswer answer = AnswerCost(r);
@@ -179,6 +191,7 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
   const CostAnswer answer = AnswerCost(r);
   nlohmann::json optimum = nullptr;
   try {
+    if (r.problem.slope != 0) throw std::invalid_argument("the collisional gaits are level ground's");
     const CollisionalGaits a = Collisional(r.problem.speed, r.problem.step_length);
     optimum = {{"gait", GaitLabelName(a.optimal)},
                {"cost", a.optimal_cost},

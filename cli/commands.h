@@ -52,6 +52,7 @@ struct OptimizeArgs {
   double smoothing = GaitProblem{}.smoothing;              // c of (T4), docs/transcription.md
   double smoothing_speed = GaitProblem{}.smoothing_speed;  // V_s of (T4); 0: no speed factor
   int end_refinement = 2;                                  // m of (T11); 0: the paper's even grid
+  double slope = 0;                                        // G [rad], positive uphill
   int max_evaluations = 0;                                 // per solve; 0: 300 + 40 N
   double refine = 2.5e-4;                                  // SolveOptions::refine_tol, as the map's
   int max_knots = 64;                                      // SolveOptions::max_intervals

@@ -56,6 +56,10 @@ int main(int argc, char** argv) {
           "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
       ->capture_default_str();
   optimize
+      ->add_option("--slope", opt.slope,
+                   "Ground angle G [rad], positive uphill, |G| < 0.5; V and D are measured along the ground")
+      ->capture_default_str();
+  optimize
       ->add_option("--refine", opt.refine,
                    "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; "
                    "0: the grids of --knots only); the map's default")

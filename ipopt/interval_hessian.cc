@@ -69,7 +69,7 @@ struct SecondOrderRhs {
     const double il = 1.0 / l;
     const double ex = x * il, ey = yy * il;  // e, the unit vector from foot to mass
     const double ldot = ex * vx + ey * vy;   // l' = e . v
-    const double f[4] = {vx, vy, force * ex, -1.0 + force * ey};
+    const double f[4] = {vx, vy, p.gravity.x + force * ex, p.gravity.y + force * ey};
 
     // s(p, delta) of (T4) and its derivatives in p and delta (H5).
     const double power = force * ldot;
@@ -181,7 +181,7 @@ struct BackwardRhs {
     const double e[2] = {x * il, yy * il};
     const double v[2] = {vx, vy};
     const double ldot = e[0] * vx + e[1] * vy;
-    const double f[4] = {vx, vy, force * e[0], -1.0 + force * e[1]};
+    const double f[4] = {vx, vy, p.gravity.x + force * e[0], p.gravity.y + force * e[1]};
     const double power = force * ldot;
     const double r = std::sqrt(power * power + delta * delta);
     const double ir = r > 0 ? 1.0 / r : 0.0;

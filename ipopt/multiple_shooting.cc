@@ -128,6 +128,7 @@ void MultipleShooting::Bounds(Eigen::VectorXd& z_lower, Eigen::VectorXd& z_upper
 stance::IntervalParams MultipleShooting::Params(int k, const double* q) const {
   stance::IntervalParams params;
   params.delta_per_h = problem_.smoothing_per_h();
+  params.gravity = {problem_.gravity_x(), problem_.gravity_y()};
   params.h = weights_[k] * q[6];
   params.delta = params.delta_per_h * params.h;
   params.force_a = q[4];
@@ -181,13 +182,15 @@ void MultipleShooting::Constraints(const Eigen::Ref<const Eigen::VectorXd>& z,
   for (int k = 0; k < n; ++k) {
     for (int i = 0; i < 4; ++i) g[4 * k + i] = intervals_[k][i] - z[S::state(k + 1) + i];
   }
-  // Ballistic flight (eq. 2) for t_f = D/V - tau_s, then periodicity.
+  // Ballistic flight (eq. 2, gravity (g_x, g_y) = (-sin G, -cos G)) for t_f = D/V - tau_s, then
+  // periodicity.
   const double* u = z.data() + S::state(n);
   const double tf = problem_.step_time() - z[S::stance_time(n)];
-  g[4 * n + 0] = u[0] + u[2] * tf - z[S::state(0)] - problem_.step_length;
-  g[4 * n + 1] = u[1] + u[3] * tf - 0.5 * tf * tf - z[S::state(0) + 1];
-  g[4 * n + 2] = u[2] - z[S::state(0) + 2];
-  g[4 * n + 3] = u[3] - tf - z[S::state(0) + 3];
+  const double gx = problem_.gravity_x(), gy = problem_.gravity_y();
+  g[4 * n + 0] = u[0] + u[2] * tf + 0.5 * gx * tf * tf - z[S::state(0)] - problem_.step_length;
+  g[4 * n + 1] = u[1] + u[3] * tf + 0.5 * gy * tf * tf - z[S::state(0) + 1];
+  g[4 * n + 2] = u[2] + gx * tf - z[S::state(0) + 2];
+  g[4 * n + 3] = u[3] + gy * tf - z[S::state(0) + 3];
   for (int k = 0; k <= n; ++k) g[4 * n + 4 + k] = std::hypot(z[S::state(k)], z[S::state(k) + 1]) - 1.0;
 }
 
@@ -208,10 +211,11 @@ void MultipleShooting::JacobianValues(const Eigen::Ref<const Eigen::VectorXd>& z
   // d(periodicity)/d(u_N, tau_s, u_0); dt_f/dtau_s = -1.
   const double* u = z.data() + S::state(n);
   const double tf = problem_.step_time() - z[S::stance_time(n)];
-  const double rows[4][9] = {{1, 0, tf, 0, -u[2], -1, 0, 0, 0},
-                             {0, 1, 0, tf, -(u[3] - tf), 0, -1, 0, 0},
-                             {0, 0, 1, 0, 0, 0, 0, -1, 0},
-                             {0, 0, 0, 1, 1, 0, 0, 0, -1}};
+  const double gx = problem_.gravity_x(), gy = problem_.gravity_y();
+  const double rows[4][9] = {{1, 0, tf, 0, -(u[2] + gx * tf), -1, 0, 0, 0},
+                             {0, 1, 0, tf, -(u[3] + gy * tf), 0, -1, 0, 0},
+                             {0, 0, 1, 0, -gx, 0, 0, -1, 0},
+                             {0, 0, 0, 1, -gy, 0, 0, 0, -1}};
   for (const auto& row : rows) {
     for (const double entry : row) values[v++] = entry;
   }
@@ -244,12 +248,12 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
       for (int b = 0; b <= a; ++b) values[entries[7 * a + b]] += block(a, b);
     }
   }
-  // Flight (eq. 2) with dt_f/dtau_s = -1: d2 x_f/dxdot_N dtau_s = -1; d2 y_f/dydot_N dtau_s = -1 and
-  // d2 y_f/dtau_s^2 = -1 (from -t_f^2 / 2).
+  // Flight (eq. 2) with dt_f/dtau_s = -1: d2 x_f/dxdot_N dtau_s = -1, d2 y_f/dydot_N dtau_s = -1,
+  // and from g t_f^2 / 2, d2 x_f/dtau_s^2 = g_x, d2 y_f/dtau_s^2 = g_y (-1 on level ground).
   const double* lambda_flight = lambda.data() + 4 * n;
   values[flight_xdot_entry_] -= lambda_flight[0];
   values[flight_ydot_entry_] -= lambda_flight[1];
-  values[flight_tau_entry_] -= lambda_flight[1];
+  values[flight_tau_entry_] += lambda_flight[0] * problem_.gravity_x() + lambda_flight[1] * problem_.gravity_y();
   // Leg length L = |(x, y)|: d2L = (I - e e^T) / L.
   for (int k = 0; k <= n; ++k) {
     const double mu = lambda[4 * n + 4 + k];

@@ -166,17 +166,22 @@ json GaitFileToJson(const GaitFile& g) {
   for (const MassState& s : g.segment_starts) segment_starts.push_back(StateJson(s));
   knots["stance_time"] = t.stance_time;
   knots["flight_time"] = t.flight_time;
-  // The closed-form walk exists for V above about D/30 (docs/collisional.md, W3); null below.
-  json walking = nullptr;
-  try {
-    const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
-    walking = {{"cost", walk.cost}, {"feasible", walk.feasible}, {"pushoff_speed", walk.pushoff_speed}};
-  } catch (const std::invalid_argument&) {
+  // The closed-form walk exists for V above about D/30 (docs/collisional.md, W3); null below. The
+  // level-ground formulas: null on a slope.
+  json walking = nullptr, analytic = nullptr;
+  if (p.slope == 0) {
+    try {
+      const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
+      walking = {{"cost", walk.cost}, {"feasible", walk.feasible}, {"pushoff_speed", walk.pushoff_speed}};
+    } catch (const std::invalid_argument&) {
+    }
+    analytic = {{"walking", walking}, {"impulsive_running", {{"cost", ImpulsiveRunCost(p.speed, p.step_length)}}}};
   }
   return {
       {"schema", kGaitSchema},
       {"speed", p.speed},
       {"step", p.step_length},
+      {"slope", p.slope},
       {"gait", GaitLabelName(g.gait)},
       {"status", SolveStatusName(g.status)},
       {"cost", g.cost},
@@ -186,8 +191,7 @@ json GaitFileToJson(const GaitFile& g) {
       {"max_violation", g.max_violation},
       {"positive_work", t.positive_work},
       {"negative_work", t.negative_work},
-      {"analytic",
-       {{"walking", walking}, {"impulsive_running", {{"cost", ImpulsiveRunCost(p.speed, p.step_length)}}}}},
+      {"analytic", analytic},
       {"features",
        {{"flight_fraction", g.features.flight_fraction},
         {"stance_fraction", g.features.stance_fraction},
@@ -220,6 +224,8 @@ GaitFile GaitFileFromJson(const json& j) {
   GaitFile g;
   g.problem.speed = Number(j, "speed");
   g.problem.step_length = Number(j, "step");
+  // Absent in files written before slopes, which were all on level ground.
+  g.problem.slope = j.contains("slope") ? Number(j, "slope") : 0.0;
   const json& problem = Field(j, "problem", "");
   const double knots = Number(problem, "knots", "problem.");
   if (knots != std::floor(knots) || knots < 2 || knots > 1e6)

@@ -2,11 +2,14 @@
 //
 // Units. Everything is dimensionless with m = g = l_max = 1: lengths in leg lengths, times in
 // sqrt(l_max/g), forces in body weights, work in m g l_max. The stance foot is at x_c = 0, y is
-// height above the ground, x points in the direction of travel.
+// height above the ground, x points in the direction of travel along the ground.
 //
 // The model is a point mass on a massless telescoping leg: during stance (paper eq. 1)
 //   x'' = F x / l,   y'' = -1 + F y / l,   l = sqrt(x^2 + y^2),
 // during flight (eq. 2) x'' = 0, y'' = -1. The cost (eq. 3) is C = (1/D) * integral of [F l']^+ dt.
+// On a slope of angle G (positive uphill; beyond the paper, docs/collisional.md, "On a slope") the
+// frame is the ground's and only gravity turns: x'' = -sin G + F x / l, y'' = -cos G + F y / l, and
+// in flight x'' = -sin G, y'' = -cos G. V and D are measured along the ground.
 #ifndef GAITOPT_OPTIMIZER_OPTIMIZER_H_
 #define GAITOPT_OPTIMIZER_OPTIMIZER_H_
 
@@ -38,11 +41,16 @@ struct GaitProblem {
   // m intervals next to each end of the stance are h/2, h/4, .., h/2^m long toward that end, where
   // every collisional gait has its impulses; the rest are h long. 0 is the paper's even grid.
   int end_refinement = 0;
+  // G, the ground's angle [rad], positive uphill, |G| < 0.5; 0 is the paper's level ground.
+  double slope = 0;
 
   // Step period D / V, the upper bound of tau_s (no flight).
   double step_time() const { return step_length / speed; }
   // d delta / d h = c min(1, (V / V_s)^4).
   double smoothing_per_h() const;
+  // Gravity in the ground's frame [g]: (-sin G, -cos G); exactly (0, -1) at G = 0.
+  double gravity_x() const;
+  double gravity_y() const;
   // tau_s / h, the stance in interior intervals: N - 2m + 2 (1 - 2^-m) (N on the even grid). The
   // variable of the Richardson extrapolation, since every interval is a fixed multiple of h.
   double grid_size() const;

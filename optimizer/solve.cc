@@ -592,14 +592,22 @@ bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kin
 }
 
 // The collisional gaits of (V, D), whose least cost bounds every grid's C from below (the limit
-// F_max -> infinity of the paper's problem); none where tension is allowed or (V, D) has none.
+// F_max -> infinity of the paper's problem); none where tension is allowed, (V, D) has none, or on
+// a slope (the level-ground formulas).
 std::optional<CollisionalGaits> LeastWorkLimit(const GaitProblem& p) {
-  if (p.force_min < 0) return std::nullopt;
+  if (p.force_min < 0 || p.slope != 0) return std::nullopt;
   try {
     return Collisional(p.speed, p.step_length);
   } catch (const std::invalid_argument&) {
     return std::nullopt;
   }
+}
+
+// The scale of C against which the refinement and its warning measure relative errors: C itself,
+// or on a slope, if larger, the lift work sin G per distance, which W+ or |W-| must supply (a
+// passive downhill walk has C = 0).
+double CostScale(const GaitProblem& p, double cost) {
+  return std::max(std::abs(cost), std::abs(std::sin(p.slope)));
 }
 
 }  // namespace
@@ -648,13 +656,13 @@ std::vector<std::string> OptimizeWarnings(const OptimizeResult& result) {
   }
   // Refinement asked for, but stopped before the two fits agreed.
   const double tol = result.options.refine_tol;
-  if (tol > 0 && answer.estimated_error && error > tol * std::abs(answer.value)) {
+  if (tol > 0 && answer.estimated_error && error > tol * CostScale(p, answer.value)) {
     char text[512];
     std::snprintf(
         text, sizeof text,
         "the estimated error of %s, %.2g (relative), is above the refinement tolerance %.2g: the "
         "refinement stopped at N = %d (the finest allowed is %d; a finer grid may not have converged)",
-        answer.source, error / std::abs(answer.value), tol, p.intervals, result.options.max_intervals);
+        answer.source, error / CostScale(p, answer.value), tol, p.intervals, result.options.max_intervals);
     warnings.emplace_back(text);
   }
   return warnings;
@@ -785,8 +793,8 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     // limit: the fits agree by chance there as well (at (0.27, 0.26) C(8), C(16), C(32) have
     // p = 1.00005 and both fits are 2.3e-4 low; with 64 and 128 added the quadratic is 1e-6 high).
     const bool below_bound = limit && quadratic < (1 - options.refine_tol) * limit->optimal_cost;
-    if (std::abs(quadratic - linear) <= options.refine_tol * std::abs(quadratic) &&
-        excess <= 0.5 * std::abs(quadratic) && !below_bound)
+    const double scale = CostScale(base, quadratic);
+    if (std::abs(quadratic - linear) <= options.refine_tol * scale && excess <= 0.5 * scale && !below_bound)
       break;
     const SolveRecord& finest = out.solves[out.best_per_grid.back()];
     GaitProblem fine = base;

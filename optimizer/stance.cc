@@ -30,7 +30,7 @@ struct SensitivityRhs {
     const double ex = x * il, ey = yy * il;  // unit vector from foot to mass
 
     // f(u, F): eq. (1).
-    const double f[4] = {vx, vy, force * ex, -1.0 + force * ey};
+    const double f[4] = {vx, vy, p.gravity.x + force * ex, p.gravity.y + force * ey};
     // A = df/du: only the acceleration rows depend on the position.
     const double axx = force * yy * yy * il3, axy = -force * x * yy * il3;
     const double ayx = axy, ayy = force * x * x * il3;
@@ -72,14 +72,15 @@ using ExactState = std::array<double, 5>;
 
 struct ExactRhs {
   double force_a, force_b, h;
+  Gravity gravity;
 
   void operator()(const ExactState& y, ExactState& dy, double sigma) const {
     const double force = force_a * (1.0 - sigma) + force_b * sigma;
     const double l = std::hypot(y[0], y[1]);
     dy[0] = h * y[2];
     dy[1] = h * y[3];
-    dy[2] = h * force * y[0] / l;
-    dy[3] = h * (-1.0 + force * y[1] / l);
+    dy[2] = h * force * y[0] / l + h * gravity.x;  // as on level ground, bit for bit, at G = 0
+    dy[3] = h * (gravity.y + force * y[1] / l);
     dy[4] = h * force * (y[0] * y[2] + y[1] * y[3]) / l;
   }
 };
@@ -133,13 +134,14 @@ void IntegrateTo(const Rhs& rhs, State& y, double from, double to) {
   odeint::integrate_adaptive(stepper, rhs, y, from, to, std::min(kFirstStep, to - from));
 }
 
-// l'' = F - y/l + (|v|^2 - l'^2)/l: the radial component of the acceleration in eq. (1) plus the
-// centripetal term.
+// l'' = F + g.e + (|v|^2 - l'^2)/l: the radial component of the acceleration in eq. (1) (g.e = -y/l
+// on level ground, e the unit vector from the foot to the mass) plus the centripetal term.
 double LegAcceleration(const ExactRhs& rhs, const ExactState& y, double sigma) {
   const double l = std::hypot(y[0], y[1]);
   const double leg_speed = LegSpeed(y);
   const double force = rhs.force_a * (1.0 - sigma) + rhs.force_b * sigma;
-  return force - y[1] / l + (y[2] * y[2] + y[3] * y[3] - leg_speed * leg_speed) / l;
+  return force + (rhs.gravity.x * y[0] + rhs.gravity.y * y[1]) / l +
+         (y[2] * y[2] + y[3] * y[3] - leg_speed * leg_speed) / l;
 }
 
 // Integrates [from, to] of one interval, on which F has the sign `force_sign` (it may vanish at an
@@ -260,8 +262,8 @@ bool IntegrateSmooth(const IntervalParams& params, SensitivityState& y, StepSequ
   return true;
 }
 
-ExactWork IntegrateExact(double force_a, double force_b, double h, std::array<double, 4>& u) {
-  const ExactRhs rhs{force_a, force_b, h};
+ExactWork IntegrateExact(double force_a, double force_b, double h, Gravity gravity, std::array<double, 4>& u) {
+  const ExactRhs rhs{force_a, force_b, h, gravity};
   ExactState y = {u[0], u[1], u[2], u[3], 0.0};
   ExactWork work;
   // The power F l' vanishes where F does, which can be a step end (F_k = 0 at a knot, as at the

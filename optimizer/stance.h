@@ -14,6 +14,13 @@ namespace gaitopt::stance {
 // Absolute and relative tolerance of the adaptive Dormand-Prince 5(4) stepper.
 constexpr double kTolerance = 1e-12;
 
+// Gravity in the ground's frame (x along the ground in the direction of travel, y normal to it),
+// in units of g: (-sin G, -cos G) on a slope of angle G, positive uphill; (0, -1) on level ground.
+struct Gravity {
+  double x = 0;
+  double y = -1;
+};
+
 // Parameters of one interval: q = (F_a, F_b, h), and delta of the smoothed positive part.
 struct IntervalParams {
   double force_a = 0;
@@ -21,6 +28,7 @@ struct IntervalParams {
   double h = 0;
   double delta = 0;        // smoothing width; delta = c h
   double delta_per_h = 0;  // c = d delta / d h
+  Gravity gravity;          // constant: no column of the sensitivities
 };
 
 // State u = (x, y, xdot, ydot), smoothed work w, sensitivities S = du/d(u0, q) (4 x 7, column
@@ -71,7 +79,7 @@ struct ExactWork {
   double positive = 0;
   double negative = 0;
 };
-ExactWork IntegrateExact(double force_a, double force_b, double h, std::array<double, 4>& u);
+ExactWork IntegrateExact(double force_a, double force_b, double h, Gravity gravity, std::array<double, 4>& u);
 
 }  // namespace gaitopt::stance
 

@@ -46,6 +46,8 @@ void ValidateProblem(const GaitProblem& p) {
   // A period of thousands of pendulum times is far outside the model's range and would only keep
   // the integrator busy (an inverted pendulum grows errors as e^t).
   Require(p.step_time() <= kMaxStepTime, "speed", p.speed, "gives a step period D/V above 1000 time units");
+  Require(std::isfinite(p.slope) && std::abs(p.slope) < 0.5, "slope", p.slope,
+          "must lie in (-0.5, 0.5) radians");
   Require(std::isfinite(p.force_max) && p.force_max > 0, "force-max", p.force_max,
           "must be finite and positive");
   Require(std::isfinite(p.force_min) && p.force_min < p.force_max, "force-min", p.force_min,
@@ -70,6 +72,14 @@ double GaitProblem::smoothing_per_h() const {
   if (smoothing_speed == 0) return smoothing;
   const double ratio = speed / smoothing_speed;
   return ratio >= 1 ? smoothing : smoothing * ratio * ratio * ratio * ratio;
+}
+
+double GaitProblem::gravity_x() const {
+  return -std::sin(slope);
+}
+
+double GaitProblem::gravity_y() const {
+  return -std::cos(slope);
 }
 
 double GaitProblem::grid_size() const {
@@ -127,6 +137,7 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
 
   stance::IntervalParams params;
   params.delta_per_h = problem.smoothing_per_h();
+  params.gravity = {problem.gravity_x(), problem.gravity_y()};
   const int per_segment = intervals / segments;
   for (int k = 0; k < intervals; ++k) {
     if (k > 0 && k % per_segment == 0) {
@@ -172,25 +183,28 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
   values.cost = work / problem.step_length;
   values.cost_gradient = work_gradient / problem.step_length;
 
-  // Ballistic flight (eq. 2) for t_f = D/V - tau_s, then periodicity; dt_f/dtau_s = -1.
+  // Ballistic flight (eq. 2, gravity (g_x, g_y) = (-sin G, -cos G)) for t_f = D/V - tau_s, then
+  // periodicity; dt_f/dtau_s = -1.
   const double tf = problem.step_time() - stance_time;
-  const double x_f = u[0] + u[2] * tf;
-  const double y_f = u[1] + u[3] * tf - 0.5 * tf * tf;
-  const double xdot_f = u[2];
-  const double ydot_f = u[3] - tf;
+  const double gx = problem.gravity_x(), gy = problem.gravity_y();
+  const double x_f = u[0] + u[2] * tf + 0.5 * gx * tf * tf;
+  const double y_f = u[1] + u[3] * tf + 0.5 * gy * tf * tf;
+  const double xdot_f = u[2] + gx * tf;
+  const double ydot_f = u[3] + gy * tf;
   values.equality.head<4>() << x_f - z[L::kX0] - problem.step_length, y_f - z[L::kY0], xdot_f - z[L::kXdot0],
       ydot_f - z[L::kYdot0];
   auto& jac = values.equality_jacobian;
   jac.row(0) = state_jacobian.row(0) + tf * state_jacobian.row(2);
-  jac(0, it) -= u[2];
+  jac(0, it) -= xdot_f;
   jac(0, L::kX0) -= 1;
   jac.row(1) = state_jacobian.row(1) + tf * state_jacobian.row(3);
-  jac(1, it) -= u[3] - tf;
+  jac(1, it) -= ydot_f;
   jac(1, L::kY0) -= 1;
   jac.row(2) = state_jacobian.row(2);
+  jac(2, it) -= gx;
   jac(2, L::kXdot0) -= 1;
   jac.row(3) = state_jacobian.row(3);
-  jac(3, it) += 1;
+  jac(3, it) -= gy;
   jac(3, L::kYdot0) -= 1;
 }
 
@@ -305,9 +319,10 @@ GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const E
     g.leg_speed.push_back((u[0] * u[2] + u[1] * u[3]) / leg);
   };
   record(0);
+  const stance::Gravity gravity{problem.gravity_x(), problem.gravity_y()};
   for (int k = 0; k < intervals; ++k) {
     const double h = g.stance_time * (problem.knot_fraction(k + 1) - problem.knot_fraction(k));
-    const stance::ExactWork w = stance::IntegrateExact(z[L::kForce0 + k], z[L::kForce0 + k + 1], h, u);
+    const stance::ExactWork w = stance::IntegrateExact(z[L::kForce0 + k], z[L::kForce0 + k + 1], h, gravity, u);
     g.positive_work += w.positive;
     g.negative_work += w.negative;
     if ((k + 1) % per_segment == 0 && k + 1 < intervals) {
@@ -318,7 +333,8 @@ GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const E
   }
   g.takeoff = g.knots.back();
   const double tf = g.flight_time;
-  g.touchdown_next = {u[0] + u[2] * tf, u[1] + u[3] * tf - 0.5 * tf * tf, u[2], u[3] - tf};
+  g.touchdown_next = {u[0] + u[2] * tf + 0.5 * gravity.x * tf * tf, u[1] + u[3] * tf + 0.5 * gravity.y * tf * tf,
+                      u[2] + gravity.x * tf, u[3] + gravity.y * tf};
   g.cost = g.positive_work / problem.step_length;
   return g;
 }

@@ -161,7 +161,7 @@ TEST(IntervalHessianTest, MatchesDifferencesWhereTheLegSpeedCrossesZero) {
   c.lambda = {0.3, -0.7, 0.5, 0.2};
   // The power does change sign inside the interval (else this case tests nothing new).
   std::array<double, 4> u_end = c.u0;
-  stance::IntegrateExact(c.params.force_a, c.params.force_b, c.params.h, u_end);
+  stance::IntegrateExact(c.params.force_a, c.params.force_b, c.params.h, c.params.gravity, u_end);
   const double ldot_end = (u_end[0] * u_end[2] + u_end[1] * u_end[3]) / std::hypot(u_end[0], u_end[1]);
   ASSERT_LT(ldot, 0);
   ASSERT_GT(ldot_end, 0);

@@ -6,6 +6,7 @@
 
 #include <random>
 #include <string>
+#include <tuple>
 
 #include "tests/finite_differences.h"
 
@@ -17,12 +18,13 @@ namespace {
 // short end intervals make the smoothed work's third derivative large.
 constexpr double kRelativeTolerance = 1e-6;
 
-GaitProblem Problem(int intervals, int end_refinement) {
+GaitProblem Problem(int intervals, int end_refinement, double slope = 0) {
   GaitProblem p;
   p.speed = 0.5;
   p.step_length = 0.6;
   p.intervals = intervals;
   p.end_refinement = end_refinement;
+  p.slope = slope;
   return p;
 }
 
@@ -62,11 +64,12 @@ Eigen::VectorXd Values(MultipleShooting& t, const Eigen::VectorXd& w) {
   return out;
 }
 
-class SparseDerivativeTest : public ::testing::TestWithParam<int> {};
+// Parameters: the end refinement m, and the slope G (gravity (-sin G, -cos G) in the ground frame).
+class SparseDerivativeTest : public ::testing::TestWithParam<std::tuple<int, double>> {};
 
 TEST_P(SparseDerivativeTest, JacobianMatchesCentralDifferences) {
-  const GaitProblem p = Problem(8, GetParam());
-  const double step = GetParam() == 0 ? 1e-6 : 2e-7;
+  const GaitProblem p = Problem(8, std::get<0>(GetParam()), std::get<1>(GetParam()));
+  const double step = p.end_refinement == 0 ? 1e-6 : 2e-7;
   MultipleShooting t(p);
   const Eigen::VectorXd w = PerturbedStart(p, 11);
   const Eigen::MatrixXd exact = SparseJacobian(t, w);
@@ -79,7 +82,7 @@ TEST_P(SparseDerivativeTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
   // sigma grad f + J^T lambda assembled from the global sparse Jacobian, differenced here, against
   // the interval-by-interval Hessian: checks its blocks, their overlaps and the flight and leg
   // terms. Both are differences of gradients integrated to 1e-9; 1e-4 of the row's largest entry.
-  const GaitProblem p = Problem(8, GetParam());
+  const GaitProblem p = Problem(8, std::get<0>(GetParam()), std::get<1>(GetParam()));
   MultipleShooting t(p);
   const Eigen::VectorXd w = PerturbedStart(p, 5);
   std::mt19937 rng(7);
@@ -110,7 +113,13 @@ TEST_P(SparseDerivativeTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
                            "m = " + std::to_string(p.end_refinement));
 }
 
-INSTANTIATE_TEST_SUITE_P(Grids, SparseDerivativeTest, ::testing::Values(0, 2));
+INSTANTIATE_TEST_SUITE_P(Grids, SparseDerivativeTest,
+                         ::testing::Combine(::testing::Values(0, 2), ::testing::Values(0.0, 0.3, -0.4)),
+                         [](const auto& info) {
+                           const double slope = std::get<1>(info.param);
+                           return "m" + std::to_string(std::get<0>(info.param)) +
+                                  (slope == 0 ? "_level" : slope > 0 ? "_uphill" : "_downhill");
+                         });
 
 TEST(MultipleShootingTest, MappingRoundTrips) {
   const GaitProblem p = Problem(8, 0);
@@ -122,6 +131,29 @@ TEST(MultipleShootingTest, MappingRoundTrips) {
   ASSERT_EQ(knots.size(), shot.size());
   EXPECT_EQ(knots[5].ydot, shot[5].ydot);
   EXPECT_THROW(ToPaperDecision(p, z), std::invalid_argument);
+}
+
+TEST(MultipleShootingTest, AtTheSingleShotItIsThePapersTranscriptionOnASlope) {
+  // Knot states taken from the single shot of z: continuity vanishes, and the periodicity rows,
+  // the leg lengths and the cost are the paper transcription's, uphill and downhill (the flight's
+  // closed form with gravity (-sin G, -cos G) in both).
+  for (const double slope : {0.0, 0.35, -0.35}) {
+    for (const int m : {0, 2}) {
+      const GaitProblem p = Problem(8, m, slope);
+      const Eigen::VectorXd z = RandomStart(p, 17, 0);
+      MultipleShooting sparse(p);
+      Transcription paper(p);
+      const Eigen::VectorXd w = ToMultipleShooting(p, z);
+      Eigen::VectorXd g(sparse.num_constraints());
+      sparse.Constraints(w, g);
+      const TranscriptionValues& v = paper.Evaluate(z);
+      const int n = p.intervals;
+      EXPECT_LT(g.head(4 * n).lpNorm<Eigen::Infinity>(), 1e-9) << "G = " << slope << ", m = " << m;
+      for (int i = 0; i < 4; ++i) EXPECT_NEAR(g[4 * n + i], v.equality[i], 1e-9) << "G = " << slope;
+      for (int k = 0; k <= n; ++k) EXPECT_NEAR(g[4 * n + 4 + k], v.inequality[k], 1e-9) << "G = " << slope;
+      EXPECT_NEAR(sparse.Cost(w), v.cost, 1e-10 * std::abs(v.cost)) << "G = " << slope << ", m = " << m;
+    }
+  }
 }
 
 }  // namespace

@@ -92,6 +92,29 @@ TEST_P(GradientTest, EndRefinedGridMatchesCentralDifferences) {
   CheckGradient(p, RandomStart(p, 4242, 1), 1, step);
 }
 
+TEST_P(GradientTest, OnASlopeMatchesCentralDifferences) {
+  // Gravity (-sin G, -cos G) in the stance, the flight's closed form and its tau_s derivatives,
+  // uphill and downhill, single and multiple shooting, both grids.
+  for (const double slope : {0.3, -0.45}) {
+    GaitProblem p;
+    p.speed = 0.6;
+    p.step_length = 0.9;
+    p.intervals = GetParam();
+    p.slope = slope;
+    CheckGradient(p, RandomStart(p, 99, 0));
+    CheckGradient(p, WalkingStart(p).z);
+    p.end_refinement = 2;
+    CheckGradient(p, RandomStart(p, 99, 1), 1, 2e-7);
+    const int segments = 2;
+    const Eigen::VectorXd z = RandomStart(p, 99, 2);
+    Eigen::VectorXd w(Transcription(p, segments).num_variables());
+    w.head(z.size()) = z;
+    const MassState s = EvaluateGait(p, z).knots[p.intervals / segments];
+    w.tail<4>() << s.x + 0.01, s.y - 0.02, s.xdot + 0.03, s.ydot;
+    CheckGradient(p, w, segments, 2e-7);
+  }
+}
+
 TEST(MultipleShootingTest, OneSegmentIsThePapersTranscription) {
   GaitProblem p;
   p.intervals = 8;

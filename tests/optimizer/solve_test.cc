@@ -302,6 +302,32 @@ TEST(SolveTest, AnExternalSolverIsToldWhichStartsAreSolvedGaits) {
   EXPECT_GT(guesses, 0);
 }
 
+TEST(SolveTest, OnASlopeTheNetLegWorkPerStepIsDSinG) {
+  // A periodic gait returns to its state one step D further along the ground, raised by D sin G:
+  // W+ + W- = D sin G (docs/collisional.md, S1), to the feasibility tolerance 1e-7 of the
+  // periodicity. Uphill costs more positive work than level ground, downhill less.
+  double level = 0;
+  for (const double slope : {0.0, 0.1, -0.1}) {
+    GaitProblem p = At(0.5, 0.5);
+    p.slope = slope;
+    p.end_refinement = 2;
+    SolveOptions o;
+    o.intervals = {8, 16};
+    const OptimizeResult r = Optimize(p, o);
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << "G = " << slope;
+    const GaitTrajectory& t = r.trajectory;
+    EXPECT_NEAR(t.positive_work + t.negative_work, p.step_length * std::sin(slope), 1e-6) << "G = " << slope;
+    EXPECT_GE(t.positive_work, p.step_length * std::max(0.0, std::sin(slope)));
+    if (slope == 0) {
+      level = r.trajectory.cost;
+    } else if (slope > 0) {
+      EXPECT_GT(r.trajectory.cost, level);
+    } else {
+      EXPECT_LT(r.trajectory.cost, level);
+    }
+  }
+}
+
 TEST(SolveTest, AnImpossibleForceBoundIsReportedNotConverged) {
   // The leg must carry the weight on average: F_max below 1 admits no periodic gait.
   GaitProblem p = At(0.5, 0.5);

@@ -128,10 +128,71 @@ TEST(StanceTest, NetLegWorkEqualsTheChangeInMechanicalEnergy) {
   }
 }
 
+// The ground frame of a slope G (x along the ground, uphill for G > 0) turned into the level world
+// frame: X = x cos G - y sin G, Y = x sin G + y cos G.
+MassState ToWorld(const MassState& s, double slope) {
+  const double c = std::cos(slope), n = std::sin(slope);
+  return {c * s.x - n * s.y, n * s.x + c * s.y, c * s.xdot - n * s.ydot, n * s.xdot + c * s.ydot};
+}
+
+TEST(StanceTest, ASlopeIsLevelGroundTurnedByItsAngle) {
+  // Independent of how gravity enters the slope's equations: the stance on a slope G, from a
+  // state in the ground's frame, is the level-ground stance from that state turned into the world
+  // frame (the leg force acts along the leg, which the rotation keeps), turned back; the leg work
+  // is the same. Uphill and downhill, on random starts.
+  for (const double slope : {0.25, -0.4}) {
+    GaitProblem tilted = Problem(16);
+    tilted.slope = slope;
+    const GaitProblem level = Problem(16);
+    for (int index = 0; index < 3; ++index) {
+      const Eigen::VectorXd z = RandomStart(tilted, 21, index);
+      const MassState s0{z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
+      const MassState w0 = ToWorld(s0, slope);
+      Eigen::VectorXd z_world = z;
+      z_world[L::kX0] = w0.x;
+      z_world[L::kY0] = w0.y;
+      z_world[L::kXdot0] = w0.xdot;
+      z_world[L::kYdot0] = w0.ydot;
+      const GaitTrajectory a = EvaluateGait(tilted, z);
+      const GaitTrajectory b = EvaluateGait(level, z_world);
+      for (int i = 0; i <= tilted.intervals; ++i) {
+        const MassState w = ToWorld(a.knots[i], slope);
+        EXPECT_NEAR(w.x, b.knots[i].x, kTolerance) << "G = " << slope << ", knot " << i;
+        EXPECT_NEAR(w.y, b.knots[i].y, kTolerance) << "G = " << slope << ", knot " << i;
+        EXPECT_NEAR(w.xdot, b.knots[i].xdot, kTolerance) << "G = " << slope << ", knot " << i;
+        EXPECT_NEAR(w.ydot, b.knots[i].ydot, kTolerance) << "G = " << slope << ", knot " << i;
+      }
+      const MassState flight = ToWorld(a.touchdown_next, slope);
+      EXPECT_NEAR(flight.x, b.touchdown_next.x, kTolerance) << "G = " << slope;
+      EXPECT_NEAR(flight.y, b.touchdown_next.y, kTolerance) << "G = " << slope;
+      EXPECT_NEAR(flight.xdot, b.touchdown_next.xdot, kTolerance) << "G = " << slope;
+      EXPECT_NEAR(flight.ydot, b.touchdown_next.ydot, kTolerance) << "G = " << slope;
+      EXPECT_NEAR(a.positive_work, b.positive_work, kTolerance) << "G = " << slope;
+      EXPECT_NEAR(a.negative_work, b.negative_work, kTolerance) << "G = " << slope;
+    }
+  }
+}
+
+TEST(StanceTest, NetLegWorkOnASlopeEqualsTheChangeInMechanicalEnergy) {
+  // E = (xdot^2 + ydot^2) / 2 + x sin G + y cos G, the potential of gravity (-sin G, -cos G).
+  const double slope = 0.3;
+  GaitProblem p = Problem(16);
+  p.slope = slope;
+  for (int index = 0; index < 3; ++index) {
+    const GaitTrajectory g = EvaluateGait(p, RandomStart(p, 8, index));
+    const auto energy = [slope](const MassState& s) {
+      return 0.5 * (s.xdot * s.xdot + s.ydot * s.ydot) + s.x * std::sin(slope) + s.y * std::cos(slope);
+    };
+    EXPECT_NEAR(g.positive_work + g.negative_work, energy(g.takeoff) - energy(g.knots.front()), kTolerance);
+  }
+}
+
 TEST(StanceTest, SensitivityPathAgreesWithTheExactPath) {
   // The transcription integrates the same state with its sensitivities appended; the periodicity
-  // residual it reports must be the one the exact trajectory gives.
-  const GaitProblem p = Problem(16);
+  // residual it reports must be the one the exact trajectory gives, on level ground and on a slope.
+  for (const double slope : {0.0, 0.3, -0.3}) {
+  GaitProblem p = Problem(16);
+  p.slope = slope;
   const Eigen::VectorXd z = RandomStart(p, 3, 0);
   const GaitTrajectory g = EvaluateGait(p, z);
   Transcription t(p);
@@ -141,6 +202,7 @@ TEST(StanceTest, SensitivityPathAgreesWithTheExactPath) {
   EXPECT_NEAR(v.equality[2], g.touchdown_next.xdot - z[L::kXdot0], kTolerance);
   EXPECT_NEAR(v.equality[3], g.touchdown_next.ydot - z[L::kYdot0], kTolerance);
   for (int i = 0; i <= p.intervals; ++i) EXPECT_NEAR(v.inequality[i], g.leg_length[i] - 1.0, kTolerance);
+  }
 }
 
 TEST(StanceTest, SmoothingWidthCarriesTheSpeedFactor) {
