@@ -40,6 +40,11 @@ GaitProblem ProblemFrom(const OptimizeArgs& a) {
   p.smoothing_speed = a.smoothing_speed;
   p.end_refinement = a.end_refinement;
   p.slope = a.slope;
+  if (a.work_weights.size() != 2) {
+    throw UsageError("--work-weights: expected two numbers B1,B2, got " + std::to_string(a.work_weights.size()));
+  }
+  p.positive_work_weight = a.work_weights[0];
+  p.negative_work_weight = a.work_weights[1];
   try {
     for (int n : a.knots) {
       p.intervals = n;
@@ -74,6 +79,7 @@ nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o) {
   return {{"speed", p.speed},
           {"step", p.step_length},
           {"slope", p.slope},
+          {"work_weights", {p.positive_work_weight, p.negative_work_weight}},
           {"knots", o.intervals},
           {"refine", o.refine_tol},
           {"max_knots", o.max_intervals},
@@ -129,8 +135,14 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
         r.features.force_pulses);
     out("  cost C            %.6f  (positive work %.6f, negative work %.6f)", r.trajectory.cost,
         r.trajectory.positive_work, r.trajectory.negative_work);
+    if (!p.unweighted()) {
+      out("  cost C_w          %.6f  (B1 C + B2 |W-|/D, B = %g, %g; |W-|/D = %.6f)", r.trajectory.cost_weighted,
+          p.positive_work_weight, p.negative_work_weight, r.trajectory.cost_negative);
+      if (r.cost_weighted_extrapolated_quadratic)
+        out("  C_w,inf           %.6f  (1/n, 1/n2)", *r.cost_weighted_extrapolated_quadratic);
+    }
     if (p.slope != 0) {
-      // The periodic gait is raised by D sin G per step, all of it by the leg (docs/collisional.md, S1).
+      // The periodic gait is raised by D sin G per step, all of it by the leg (docs/collisional.md, S2a).
       out("  net leg work      %.6f  (W+ + W-; D sin G = %.6f: the lift per step)",
           r.trajectory.positive_work + r.trajectory.negative_work, p.step_length * std::sin(p.slope));
     }

@@ -53,6 +53,7 @@ struct OptimizeArgs {
   double smoothing_speed = GaitProblem{}.smoothing_speed;  // V_s of (T4); 0: no speed factor
   int end_refinement = 2;                                  // m of (T11); 0: the paper's even grid
   double slope = 0;                                        // G [rad], positive uphill
+  std::vector<double> work_weights = {1, 0};               // B1, B2 of C_w (S2c)
   int max_evaluations = 0;                                 // per solve; 0: 300 + 40 N
   double refine = 2.5e-4;                                  // SolveOptions::refine_tol, as the map's
   int max_knots = 64;                                      // SolveOptions::max_intervals

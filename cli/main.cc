@@ -60,6 +60,11 @@ int main(int argc, char** argv) {
                    "Ground angle G [rad], positive uphill, |G| < 0.5; V and D are measured along the ground")
       ->capture_default_str();
   optimize
+      ->add_option("--work-weights", opt.work_weights,
+                   "B1,B2: the objective C_w = (B1 W+ + B2 |W-|)/D (1,0: the paper's C; Margaria's 4,0.8333)")
+      ->delimiter(',')
+      ->capture_default_str();
+  optimize
       ->add_option("--refine", opt.refine,
                    "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; "
                    "0: the grids of --knots only); the map's default")

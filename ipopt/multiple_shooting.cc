@@ -99,6 +99,13 @@ MultipleShooting::MultipleShooting(const GaitProblem& problem) : problem_(proble
     leg_entries_.push_back({entry(S::state(k), S::state(k)), entry(S::state(k) + 1, S::state(k)),
                             entry(S::state(k) + 1, S::state(k) + 1)});
   }
+  // Only where weighted, so that the paper's cost keeps its sparsity pattern (and MUMPS its ordering).
+  if (!problem_.unweighted()) {
+    for (int i = 0; i < 2; ++i) {
+      energy_entries_[i] = entry(S::state(0) + 2 + i, S::state(0) + 2 + i);
+      energy_entries_[2 + i] = entry(S::state(n) + 2 + i, S::state(n) + 2 + i);
+    }
+  }
 }
 
 void MultipleShooting::Bounds(Eigen::VectorXd& z_lower, Eigen::VectorXd& z_upper, Eigen::VectorXd& g_lower,
@@ -157,7 +164,15 @@ double MultipleShooting::Cost(const Eigen::Ref<const Eigen::VectorXd>& z) {
   Update(z);
   double work = 0;
   for (const auto& ode : intervals_) work += ode[4];
-  return work / problem_.step_length;
+  if (problem_.unweighted()) return work / problem_.step_length;
+  // C_w (S2c) as in optimizer/transcription.cc, with the net work of the stance the energy change
+  // between the knot states u_0 and u_N (equal to the integrated one where continuity holds).
+  const int n = problem_.intervals;
+  const double* u0 = z.data() + S::state(0);
+  const double* un = z.data() + S::state(n);
+  const double net = problem_.energy(un[0], un[1], un[2], un[3]) - problem_.energy(u0[0], u0[1], u0[2], u0[3]);
+  const double b1 = problem_.positive_work_weight, b2 = problem_.negative_work_weight;
+  return ((b1 + b2) * work - b2 * net) / problem_.step_length;
 }
 
 void MultipleShooting::CostGradient(const Eigen::Ref<const Eigen::VectorXd>& z,
@@ -165,13 +180,25 @@ void MultipleShooting::CostGradient(const Eigen::Ref<const Eigen::VectorXd>& z,
   Update(z);
   const int n = problem_.intervals;
   gradient.setZero();
-  const double scale = 1.0 / problem_.step_length;
+  const double b1 = problem_.positive_work_weight, b2 = problem_.negative_work_weight;
+  const double scale = (b1 + b2) / problem_.step_length;
   for (int k = 0; k < n; ++k) {
     const double* s_w = &intervals_[k][5 + 4 * stance::kColumns];
     for (int j = 0; j < 4; ++j) gradient[S::state(k) + j] += scale * s_w[j];
     gradient[S::force(k)] += scale * s_w[4];
     gradient[S::force(k + 1)] += scale * s_w[5];
     gradient[S::stance_time(n)] += scale * s_w[6] * weights_[k];
+  }
+  if (b2 == 0) return;
+  // -B2/D dE(u_N) + B2/D dE(u_0), dE/du = (-g_x, -g_y, xdot, ydot).
+  const double c = b2 / problem_.step_length;
+  const double gx = problem_.gravity_x(), gy = problem_.gravity_y();
+  for (const auto& [knot, sign] : {std::pair{n, -1.0}, std::pair{0, 1.0}}) {
+    const int i = S::state(knot);
+    gradient[i] += sign * c * -gx;
+    gradient[i + 1] += sign * c * -gy;
+    gradient[i + 2] += sign * c * z[i + 2];
+    gradient[i + 3] += sign * c * z[i + 3];
   }
 }
 
@@ -235,11 +262,12 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
   const int n = problem_.intervals;
   const double tau_s = z[S::stance_time(n)];
   std::fill(values, values + hessian_rows_.size(), 0.0);
+  const double b1 = problem_.positive_work_weight, b2 = problem_.negative_work_weight;
   for (int k = 0; k < n; ++k) {
     const double q[7] = {z[S::state(k)], z[S::state(k) + 1], z[S::state(k) + 2], z[S::state(k) + 3],
                          z[S::force(k)], z[S::force(k + 1)], tau_s};
     Eigen::Matrix<double, 7, 7> block = interval_hessian::LagrangianHessian(
-        Params(k, q), intervals_[k], sigma / problem_.step_length, lambda.data() + 4 * k);
+        Params(k, q), intervals_[k], sigma * (b1 + b2) / problem_.step_length, lambda.data() + 4 * k);
     // The local variable is tau_s, not h_k = w_k tau_s (T11).
     block.row(6) *= weights_[k];
     block.col(6) *= weights_[k];
@@ -247,6 +275,15 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
     for (int a = 0; a < 7; ++a) {
       for (int b = 0; b <= a; ++b) values[entries[7 * a + b]] += block(a, b);
     }
+  }
+  // The weighted cost's energy term: -B2/D E(u_N) + B2/D E(u_0), E's Hessian the unit matrix on the
+  // velocities.
+  if (!problem_.unweighted()) {
+    const double c = sigma * b2 / problem_.step_length;
+    values[energy_entries_[0]] += c;
+    values[energy_entries_[1]] += c;
+    values[energy_entries_[2]] -= c;
+    values[energy_entries_[3]] -= c;
   }
   // Flight (eq. 2) with dt_f/dtau_s = -1: d2 x_f/dxdot_N dtau_s = -1, d2 y_f/dydot_N dtau_s = -1,
   // and from g t_f^2 / 2, d2 x_f/dtau_s^2 = g_x, d2 y_f/dtau_s^2 = g_y (-1 on level ground).

@@ -74,6 +74,8 @@ class MultipleShooting : public SparseNlp {
   std::vector<std::array<int, 49>> interval_entries_;
   std::vector<std::array<int, 3>> leg_entries_;  // (x x), (y x), (y y) of each knot
   int flight_xdot_entry_ = 0, flight_ydot_entry_ = 0, flight_tau_entry_ = 0;
+  // With muscle-work weights, the cost's energy term: (xdot xdot), (ydot ydot) of knots 0 and N.
+  std::array<int, 4> energy_entries_{};
 };
 
 // The paper's decision vector z (DecisionLayout) with the mass states at its N + 1 knots (empty:

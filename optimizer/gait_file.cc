@@ -112,6 +112,8 @@ GaitFile MakeGaitFile(const OptimizeResult& result, json provenance) {
   g.cost_extrapolated = result.cost_extrapolated;
   g.cost_extrapolated_quadratic = result.cost_extrapolated_quadratic;
   g.observed_order = result.observed_order;
+  g.cost_weighted_extrapolated = result.cost_weighted_extrapolated;
+  g.cost_weighted_extrapolated_quadratic = result.cost_weighted_extrapolated_quadratic;
   g.max_violation = result.max_violation;
   g.trajectory = result.trajectory;
   g.features = result.features;
@@ -188,6 +190,10 @@ json GaitFileToJson(const GaitFile& g) {
       {"cost_extrapolated", OptionalNumber(g.cost_extrapolated)},
       {"cost_extrapolated_quadratic", OptionalNumber(g.cost_extrapolated_quadratic)},
       {"observed_order", OptionalNumber(g.observed_order)},
+      {"cost_negative", t.cost_negative},
+      {"cost_weighted", t.cost_weighted},
+      {"cost_weighted_extrapolated", OptionalNumber(g.cost_weighted_extrapolated)},
+      {"cost_weighted_extrapolated_quadratic", OptionalNumber(g.cost_weighted_extrapolated_quadratic)},
       {"max_violation", g.max_violation},
       {"positive_work", t.positive_work},
       {"negative_work", t.negative_work},
@@ -205,7 +211,8 @@ json GaitFileToJson(const GaitFile& g) {
         {"min_stance", p.min_stance},
         {"smoothing", p.smoothing},
         {"smoothing_speed", p.smoothing_speed},
-        {"end_refinement", p.end_refinement}}},
+        {"end_refinement", p.end_refinement},
+        {"work_weights", {p.positive_work_weight, p.negative_work_weight}}}},
       {"decision", std::vector<double>(g.decision.data(), g.decision.data() + g.decision.size())},
       {"segment_starts", segment_starts},
       {"knots", knots},
@@ -238,6 +245,12 @@ GaitFile GaitFileFromJson(const json& j) {
   // Absent in files written before the speed factor, whose smoothing had none.
   g.problem.smoothing_speed =
       problem.contains("smoothing_speed") ? Number(problem, "smoothing_speed", "problem.") : 0.0;
+  // Absent in files written before the work weights: the paper's (1, 0).
+  if (problem.contains("work_weights")) {
+    const std::vector<double> b = Numbers(problem, "work_weights", "problem.", 2);
+    g.problem.positive_work_weight = b[0];
+    g.problem.negative_work_weight = b[1];
+  }
   // Absent in files written before the end refinement, whose grid was the paper's even one.
   if (problem.contains("end_refinement")) {
     const double m = Number(problem, "end_refinement", "problem.");
@@ -260,6 +273,13 @@ GaitFile GaitFileFromJson(const json& j) {
   g.cost_extrapolated = OptionalNumberField(j, "cost_extrapolated");
   g.cost_extrapolated_quadratic = OptionalNumberField(j, "cost_extrapolated_quadratic");
   if (j.contains("observed_order")) g.observed_order = OptionalNumberField(j, "observed_order");
+  // Absent in files written before the work weights, whose cost was the paper's C: C's own fits.
+  g.cost_weighted_extrapolated = j.contains("cost_weighted_extrapolated")
+                                     ? OptionalNumberField(j, "cost_weighted_extrapolated")
+                                     : g.cost_extrapolated;
+  g.cost_weighted_extrapolated_quadratic = j.contains("cost_weighted_extrapolated_quadratic")
+                                               ? OptionalNumberField(j, "cost_weighted_extrapolated_quadratic")
+                                               : g.cost_extrapolated_quadratic;
   g.max_violation = Number(j, "max_violation");
   const std::vector<double> z = Numbers(j, "decision", "", DecisionLayout::size(g.problem.intervals));
   g.decision = Eigen::Map<const Eigen::VectorXd>(z.data(), z.size());

@@ -27,6 +27,9 @@ struct GaitFile {
   std::optional<double> cost_extrapolated;
   std::optional<double> cost_extrapolated_quadratic;
   std::optional<double> observed_order;  // p of C - C_inf ~ N^-p on the three finest grids
+  // C_w's fits (the trajectory holds C_w and |W-|/D at the finest N); C's at the paper's weights.
+  std::optional<double> cost_weighted_extrapolated;
+  std::optional<double> cost_weighted_extrapolated_quadratic;
   double max_violation = 0;
   GaitTrajectory trajectory;
   GaitFeatures features;

@@ -43,6 +43,10 @@ struct GaitProblem {
   int end_refinement = 0;
   // G, the ground's angle [rad], positive uphill, |G| < 0.5; 0 is the paper's level ground.
   double slope = 0;
+  // B1, B2 of the muscle-work cost C_w = (B1 W+ + B2 |W-|) / D, the objective (docs/collisional.md,
+  // S2c); (1, 0) is the paper's C. Margaria's efficiencies give (4, 1/1.2). B1, B2 >= 0, B1 + B2 > 0.
+  double positive_work_weight = 1;
+  double negative_work_weight = 0;
 
   // Step period D / V, the upper bound of tau_s (no flight).
   double step_time() const { return step_length / speed; }
@@ -51,6 +55,13 @@ struct GaitProblem {
   // Gravity in the ground's frame [g]: (-sin G, -cos G); exactly (0, -1) at G = 0.
   double gravity_x() const;
   double gravity_y() const;
+  // Whether the objective is the paper's C (weights (1, 0)).
+  bool unweighted() const { return positive_work_weight == 1 && negative_work_weight == 0; }
+  // Mechanical energy E = |v|^2 / 2 - g . r of a mass state (the potential of gravity in the ground
+  // frame, 0 at the foot), whose change over the stance is the leg's net work there.
+  double energy(double x, double y, double xdot, double ydot) const {
+    return 0.5 * (xdot * xdot + ydot * ydot) - gravity_x() * x - gravity_y() * y;
+  }
   // tau_s / h, the stance in interior intervals: N - 2m + 2 (1 - 2^-m) (N on the even grid). The
   // variable of the Richardson extrapolation, since every interval is a fixed multiple of h.
   double grid_size() const;
@@ -135,6 +146,8 @@ struct GaitTrajectory {
   double positive_work = 0;        // integral of [F l']^+
   double negative_work = 0;        // integral of [F l']^- (<= 0)
   double cost = 0;                 // C = positive_work / D
+  double cost_negative = 0;        // |W-| / D = C - sin G on a periodic gait (S2a)
+  double cost_weighted = 0;        // C_w = (B1 W+ + B2 |W-|) / D (S2c); C at the paper's weights
 };
 
 // Integrates the gait z of `problem` exactly (tolerance 1e-12 per interval). With M - 1 segment
@@ -342,6 +355,9 @@ struct OptimizeResult {
   double max_violation = 0;
   std::optional<double> cost_extrapolated;            // linear fit C = C_inf + a/N on the two finest
   std::optional<double> cost_extrapolated_quadratic;  // C = C_inf + a/N + b/N^2 on the three finest
+  // The same fits of C_w (S2c) through the same grids; C's at the paper's weights (1, 0).
+  std::optional<double> cost_weighted_extrapolated;
+  std::optional<double> cost_weighted_extrapolated_quadratic;
   // p of C = C_inf + a N^-p through the three finest grids: about 1 where the extrapolation in 1/N
   // can be trusted (docs/transcription.md, "Starts, grids and extrapolation", T8).
   std::optional<double> observed_order;

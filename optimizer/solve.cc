@@ -875,6 +875,22 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
       out.cost_extrapolated_quadratic = ExtrapolateCost(converged_sizes(), converged_costs, 2);
       out.observed_order = ObservedOrder(converged_sizes(), converged_costs);
     }
+    out.cost_weighted_extrapolated = out.cost_extrapolated;
+    out.cost_weighted_extrapolated_quadratic = out.cost_extrapolated_quadratic;
+    if (!base.unweighted()) {
+      // C_w of each grid's best gait, fitted as C is (S2c: extrapolation commutes with it).
+      std::vector<double> weighted;
+      for (size_t g = 0; g < grids.size(); ++g) {
+        if (out.best_per_grid[g] < 0) continue;
+        const SolveRecord& best = out.solves[out.best_per_grid[g]];
+        GaitProblem p = base;
+        p.intervals = grids[g];
+        weighted.push_back(EvaluateGait(p, best.z, best.segment_starts).cost_weighted);
+      }
+      if (weighted.size() >= 2) out.cost_weighted_extrapolated = ExtrapolateCost(converged_sizes(), weighted, 1);
+      if (weighted.size() >= 3)
+        out.cost_weighted_extrapolated_quadratic = ExtrapolateCost(converged_sizes(), weighted, 2);
+    }
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -48,6 +48,12 @@ void ValidateProblem(const GaitProblem& p) {
   Require(p.step_time() <= kMaxStepTime, "speed", p.speed, "gives a step period D/V above 1000 time units");
   Require(std::isfinite(p.slope) && std::abs(p.slope) < 0.5, "slope", p.slope,
           "must lie in (-0.5, 0.5) radians");
+  Require(std::isfinite(p.positive_work_weight) && p.positive_work_weight >= 0, "work-weights B1",
+          p.positive_work_weight, "must be finite and >= 0");
+  Require(std::isfinite(p.negative_work_weight) && p.negative_work_weight >= 0, "work-weights B2",
+          p.negative_work_weight, "must be finite and >= 0");
+  Require(p.positive_work_weight + p.negative_work_weight > 0, "work-weights B1 + B2",
+          p.positive_work_weight + p.negative_work_weight, "must be positive");
   Require(std::isfinite(p.force_max) && p.force_max > 0, "force-max", p.force_max,
           "must be finite and positive");
   Require(std::isfinite(p.force_min) && p.force_min < p.force_max, "force-min", p.force_min,
@@ -182,6 +188,24 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
 
   values.cost = work / problem.step_length;
   values.cost_gradient = work_gradient / problem.step_length;
+  if (!problem.unweighted()) {
+    // C_w (S2c) with the smoothed parts: s(p) - s(-p) = p, so B1 W+_s + B2 W-_s is
+    // (B1 + B2) W+_s - B2 W_net, and the net work of the integrated stance is its energy change
+    // E(u_N) - E(u_0) (to the integration's tolerance).
+    const double b1 = problem.positive_work_weight, b2 = problem.negative_work_weight;
+    const double gx = problem.gravity_x(), gy = problem.gravity_y();
+    const double net = problem.energy(u[0], u[1], u[2], u[3]) -
+                       problem.energy(z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]);
+    values.cost = ((b1 + b2) * work - b2 * net) / problem.step_length;
+    // dE/du = (-g_x, -g_y, xdot, ydot), at u_N through its sensitivities, at u_0 directly.
+    const Eigen::RowVector4d energy_gradient(-gx, -gy, u[2], u[3]);
+    const double d = problem.step_length;
+    values.cost_gradient.noalias() = ((b1 + b2) / d) * work_gradient - (b2 / d) * (energy_gradient * state_jacobian);
+    values.cost_gradient[L::kX0] -= b2 / d * gx;
+    values.cost_gradient[L::kY0] -= b2 / d * gy;
+    values.cost_gradient[L::kXdot0] += b2 / d * z[L::kXdot0];
+    values.cost_gradient[L::kYdot0] += b2 / d * z[L::kYdot0];
+  }
 
   // Ballistic flight (eq. 2, gravity (g_x, g_y) = (-sin G, -cos G)) for t_f = D/V - tau_s, then
   // periodicity; dt_f/dtau_s = -1.
@@ -336,6 +360,10 @@ GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const E
   g.touchdown_next = {u[0] + u[2] * tf + 0.5 * gravity.x * tf * tf, u[1] + u[3] * tf + 0.5 * gravity.y * tf * tf,
                       u[2] + gravity.x * tf, u[3] + gravity.y * tf};
   g.cost = g.positive_work / problem.step_length;
+  g.cost_negative = -g.negative_work / problem.step_length;
+  g.cost_weighted = problem.unweighted() ? g.cost
+                                         : problem.positive_work_weight * g.cost +
+                                               problem.negative_work_weight * g.cost_negative;
   return g;
 }
 

@@ -18,6 +18,8 @@ namespace {
 // short end intervals make the smoothed work's third derivative large.
 constexpr double kRelativeTolerance = 1e-6;
 
+// On a slope, with the muscle-work weights (4, 1/1.2) too, whose cost adds the energy change
+// between the end knots (S2c).
 GaitProblem Problem(int intervals, int end_refinement, double slope = 0) {
   GaitProblem p;
   p.speed = 0.5;
@@ -25,6 +27,10 @@ GaitProblem Problem(int intervals, int end_refinement, double slope = 0) {
   p.intervals = intervals;
   p.end_refinement = end_refinement;
   p.slope = slope;
+  if (slope != 0) {
+    p.positive_work_weight = 4;
+    p.negative_work_weight = 1 / 1.2;
+  }
   return p;
 }
 

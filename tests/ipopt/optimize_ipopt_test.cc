@@ -16,6 +16,8 @@ struct Case {
   double speed, step;
   int end_refinement;
   GaitLabel label;  // the paper's region (Fig. 3)
+  double slope = 0;
+  bool margaria_weights = false;  // the muscle-work weights (4, 1/1.2) (S2c)
 };
 
 // The canonical walk on both grids, the pendular and the impulsive run, and points across the map:
@@ -24,6 +26,9 @@ const Case kCases[] = {
     {0.5, 0.5, 0, GaitLabel::kWalking},         {0.5, 0.5, 2, GaitLabel::kWalking},
     {0.7, 1.0, 2, GaitLabel::kPendularRunning}, {1.5, 0.5, 2, GaitLabel::kImpulsiveRunning},
     {0.7, 1.0, 0, GaitLabel::kPendularRunning}, {1.0, 1.5, 2, GaitLabel::kPendularRunning},
+    // Uphill with the muscle-work weights, and downhill (issue 13).
+    {0.5, 0.5, 2, GaitLabel::kWalking, 0.03, true},
+    {0.7, 1.0, 2, GaitLabel::kPendularRunning, -0.05, false},
 };
 
 SolveOptions Continuation(bool ipopt) {
@@ -39,7 +44,8 @@ SolveOptions Continuation(bool ipopt) {
 class SolverAgreementTest : public ::testing::TestWithParam<Case> {};
 
 void PrintTo(const Case& c, std::ostream* os) {
-  *os << "(V, D) = (" << c.speed << ", " << c.step << "), m = " << c.end_refinement;
+  *os << "(V, D) = (" << c.speed << ", " << c.step << "), m = " << c.end_refinement << ", G = " << c.slope
+      << (c.margaria_weights ? ", weights (4, 1/1.2)" : "");
 }
 
 // Per grid, on the smoothed objective both minimise: IPOPT's optimum is never dearer than SLSQP's
@@ -54,6 +60,11 @@ TEST_P(SolverAgreementTest, SameOptimumOnEveryGrid) {
   base.speed = c.speed;
   base.step_length = c.step;
   base.end_refinement = c.end_refinement;
+  base.slope = c.slope;
+  if (c.margaria_weights) {
+    base.positive_work_weight = 4;
+    base.negative_work_weight = 1 / 1.2;
+  }
   const OptimizeResult slsqp = Optimize(base, Continuation(false));
   const OptimizeResult ipopt = Optimize(base, Continuation(true));
   ASSERT_EQ(slsqp.status, SolveStatus::kConverged);
@@ -103,7 +114,9 @@ INSTANTIATE_TEST_SUITE_P(Map, SolverAgreementTest, ::testing::ValuesIn(kCases),
                            const Case& c = info.param;
                            return "V" + std::to_string(static_cast<int>(std::lround(100 * c.speed))) + "_D" +
                                   std::to_string(static_cast<int>(std::lround(100 * c.step))) + "_m" +
-                                  std::to_string(c.end_refinement);
+                                  std::to_string(c.end_refinement) +
+                                  (c.slope == 0 ? "" : c.slope > 0 ? "_uphill" : "_downhill") +
+                                  (c.margaria_weights ? "_weighted" : "");
                          });
 
 // IPOPT's solves in parallel threads (its MUMPS is not thread-safe; ipopt_solver.cc serialises it)

@@ -249,6 +249,46 @@ TEST_F(GaitFileTest, TheEndRefinementRoundTripsAndAnOldFileHasTheEvenGrid) {
   EXPECT_NE(ErrorOf(bad).find("end_refinement"), std::string::npos) << ErrorOf(bad);
 }
 
+TEST_F(GaitFileTest, SlopeAndWorkWeightsRoundTripAndAnOldFileIsLevelAndUnweighted) {
+  GaitProblem p = result_->problem;
+  p.slope = -0.2;
+  p.positive_work_weight = 4;
+  p.negative_work_weight = 1 / 1.2;
+  SolveOptions o;
+  o.intervals = {6, 12};
+  o.starts = 1;
+  const OptimizeResult r = Optimize(p, o);
+  ASSERT_EQ(r.status, SolveStatus::kConverged);
+  const json j = GaitFileToJson(MakeGaitFile(r, {{"test", true}}));
+  EXPECT_EQ(j["slope"], -0.2);
+  EXPECT_EQ(j["problem"]["work_weights"], json({4.0, 1 / 1.2}));
+  // C_w = B1 C + B2 |W-|/D, and |W-|/D = C - sin G (S2a) to the feasibility tolerance.
+  const double c = j["cost"], c_negative = j["cost_negative"], c_weighted = j["cost_weighted"];
+  EXPECT_NEAR(c_weighted, 4 * c + c_negative / 1.2, 1e-15);
+  EXPECT_NEAR(c_negative, c - std::sin(-0.2), 1e-6);
+  EXPECT_FALSE(j["cost_weighted_extrapolated"].is_null());
+  const GaitFile parsed = GaitFileFromJson(j);
+  EXPECT_EQ(parsed.problem.slope, -0.2);
+  EXPECT_EQ(parsed.problem.negative_work_weight, 1 / 1.2);
+  EXPECT_EQ(GaitFileToJson(parsed), j);
+  // Without the keys a file is level and unweighted: a level file still reads, with C_w's fits
+  // those of C; the slope's file is then refused, as its knots are no longer those of its z.
+  json level = Document();
+  for (const char* key : {"slope", "cost_weighted_extrapolated", "cost_weighted_extrapolated_quadratic"})
+    level.erase(key);
+  level["problem"].erase("work_weights");
+  const GaitFile old = GaitFileFromJson(level);
+  EXPECT_EQ(old.problem.slope, 0.0);
+  EXPECT_TRUE(old.problem.unweighted());
+  EXPECT_EQ(old.cost_weighted_extrapolated, old.cost_extrapolated);
+  json stripped = j;
+  stripped.erase("slope");
+  EXPECT_NE(ErrorOf(stripped).find("knots"), std::string::npos) << ErrorOf(stripped);
+  json steep = j;
+  steep["slope"] = 0.6;
+  EXPECT_NE(ErrorOf(steep).find("slope"), std::string::npos) << ErrorOf(steep);
+}
+
 TEST_F(GaitFileTest, ReadsWhatWasWrittenAtomically) {
   const std::string path = ::testing::TempDir() + "gait_file_test.json";
   WriteFileAtomically(path, Document().dump());

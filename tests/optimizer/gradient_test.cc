@@ -95,12 +95,17 @@ TEST_P(GradientTest, EndRefinedGridMatchesCentralDifferences) {
 TEST_P(GradientTest, OnASlopeMatchesCentralDifferences) {
   // Gravity (-sin G, -cos G) in the stance, the flight's closed form and its tau_s derivatives,
   // uphill and downhill, single and multiple shooting, both grids.
+  // The second slope with the muscle-work weights (S2c), whose cost has the stance's energy change.
   for (const double slope : {0.3, -0.45}) {
     GaitProblem p;
     p.speed = 0.6;
     p.step_length = 0.9;
     p.intervals = GetParam();
     p.slope = slope;
+    if (slope < 0) {
+      p.positive_work_weight = 4;
+      p.negative_work_weight = 1 / 1.2;
+    }
     CheckGradient(p, RandomStart(p, 99, 0));
     CheckGradient(p, WalkingStart(p).z);
     p.end_refinement = 2;

@@ -328,6 +328,59 @@ TEST(SolveTest, OnASlopeTheNetLegWorkPerStepIsDSinG) {
   }
 }
 
+TEST(SolveTest, UphillIsDownhillRunBackwards) {
+  // Time reversal, mirrored, maps every gait at G onto one at -G with W+ and |W-| exchanged
+  // (docs/collisional.md, S2e): C*(G) = C*(-G) + sin G. At (0.5, 0.5), G = +-0.03, neither side
+  // passive, the optimiser's extrapolated costs obey it to their own accuracy (the smoothing makes
+  // the transcription at finite N not quite time-symmetric: compare C_inf).
+  const double slope = 0.03;
+  double c[2];
+  for (int side = 0; side < 2; ++side) {
+    GaitProblem p = At(0.5, 0.5);
+    p.slope = side == 0 ? slope : -slope;
+    p.end_refinement = 2;
+    SolveOptions o;
+    o.intervals = {8, 16, 32};
+    const OptimizeResult r = Optimize(p, o);
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << "G = " << p.slope;
+    ASSERT_TRUE(r.cost_extrapolated_quadratic.has_value());
+    c[side] = *r.cost_extrapolated_quadratic;
+  }
+  ASSERT_GT(c[1], 1e-3);  // downhill still needs positive work here: not a passive walk
+  EXPECT_NEAR(c[0] - c[1], std::sin(slope), 1e-6) << c[0] << " " << c[1];  // measured 7.7e-9
+}
+
+TEST(SolveTest, MuscleWorkWeightsChangeTheCostButNotTheGait) {
+  // C_w = (B1 + B2) C - B2 sin G on every periodic gait (docs/collisional.md, S2c), so the weighted
+  // objective has the paper's optimum. With Margaria's weights (4, 1/1.2) at (0.5, 0.5), G = 0.03,
+  // the optimiser minimising C_w lands on the gait that minimises C: C equal to 1e-7 (relative;
+  // the solver's tolerance), forces to 1e-4 of the peak; and its C_w and C_w's fits obey S2c.
+  GaitProblem p = At(0.5, 0.5);
+  p.slope = 0.03;
+  p.end_refinement = 2;
+  SolveOptions o;
+  o.intervals = {8, 16, 32};
+  const OptimizeResult plain = Optimize(p, o);
+  p.positive_work_weight = 4;
+  p.negative_work_weight = 1 / 1.2;
+  const OptimizeResult weighted = Optimize(p, o);
+  ASSERT_EQ(plain.status, SolveStatus::kConverged);
+  ASSERT_EQ(weighted.status, SolveStatus::kConverged);
+  EXPECT_NEAR(weighted.trajectory.cost / plain.trajectory.cost, 1.0, 1e-7);
+  EXPECT_NEAR(*weighted.cost_extrapolated_quadratic / *plain.cost_extrapolated_quadratic, 1.0, 1e-7);
+  ASSERT_EQ(weighted.trajectory.leg_force.size(), plain.trajectory.leg_force.size());
+  const double peak = *std::max_element(plain.trajectory.leg_force.begin(), plain.trajectory.leg_force.end());
+  for (size_t k = 0; k < plain.trajectory.leg_force.size(); ++k)
+    EXPECT_NEAR(weighted.trajectory.leg_force[k], plain.trajectory.leg_force[k], 1e-4 * peak) << "knot " << k;
+  const double b = 4 + 1 / 1.2, sin_g = std::sin(0.03);
+  EXPECT_NEAR(weighted.trajectory.cost_weighted, b * weighted.trajectory.cost - sin_g / 1.2, 1e-7);
+  EXPECT_NEAR(*weighted.cost_weighted_extrapolated_quadratic,
+              b * *weighted.cost_extrapolated_quadratic - sin_g / 1.2, 1e-7);
+  // At the paper's weights C_w is C, and its fits C's.
+  EXPECT_EQ(plain.trajectory.cost_weighted, plain.trajectory.cost);
+  EXPECT_EQ(plain.cost_weighted_extrapolated_quadratic, plain.cost_extrapolated_quadratic);
+}
+
 TEST(SolveTest, AnImpossibleForceBoundIsReportedNotConverged) {
   // The leg must carry the weight on average: F_max below 1 admits no periodic gait.
   GaitProblem p = At(0.5, 0.5);
