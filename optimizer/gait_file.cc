@@ -339,6 +339,9 @@ GaitFile GaitFileFromJson(const json& j) {
     CheckRecomputed("positive_work", Number(j, "positive_work"), t.positive_work);
   if (j.contains("negative_work"))
     CheckRecomputed("negative_work", Number(j, "negative_work"), t.negative_work);
+  // Absent in files written before the work weights.
+  if (j.contains("cost_negative")) CheckRecomputed("cost_negative", Number(j, "cost_negative"), t.cost_negative);
+  if (j.contains("cost_weighted")) CheckRecomputed("cost_weighted", Number(j, "cost_weighted"), t.cost_weighted);
   if (j.contains("features")) {
     const json& f = j["features"];
     CheckRecomputed("features.flight_fraction", Number(f, "flight_fraction", "features."),
