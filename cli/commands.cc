@@ -257,6 +257,8 @@ nlohmann::json ReplayJson(const sim::ReplayReport& r, const sim::ReplayOptions& 
           {"cost_mujoco", r.cost_mujoco},
           {"cost_optimizer", r.cost_optimizer},
           {"work_relative_error", r.work_relative_error},
+          {"net_work", r.net_work},
+          {"net_work_residual", r.net_work_residual},
           {"max_leg_length", r.max_leg_length},
           {"min_leg_force", r.min_leg_force},
           {"floquet_multipliers", multipliers},
@@ -273,6 +275,7 @@ nlohmann::json ReplayJson(const sim::ReplayReport& r, const sim::ReplayOptions& 
           {"gait", GaitLabelName(gait)},
           {"speed", problem.speed},
           {"step", problem.step_length},
+          {"slope", problem.slope},
           {"provenance", std::move(provenance)}};
 }
 
@@ -288,6 +291,8 @@ void PrintReplay(const sim::ReplayReport& r, std::ostream& os) {
       r.steps.back().periodicity_residual);
   out("  cost MuJoCo           %.9f  (optimizer %.9f, relative error %.2g)", r.cost_mujoco, r.cost_optimizer,
       r.work_relative_error);
+  out("  net leg work          %.9f  (W+ + W- per step; off the lift D sin G by %.2g)", r.net_work,
+      r.net_work_residual);
   out("  max leg length        %.9f", r.max_leg_length);
   out("  min leg force         %.6g", r.min_leg_force);
   std::string mu;

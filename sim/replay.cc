@@ -83,6 +83,28 @@ Layout LayoutOf(const mjModel* m) {
   return l;
 }
 
+// The model's gravity and time step for one replay or sampling, restored when it ends (also by an
+// exception). On a slope the replay stays in the ground's frame, as the optimizer does: MuJoCo's x
+// along the ground, z normal to it, gravity (-sin G, 0, -cos G) (docs/mujoco.md, "On a slope").
+class GroundGravity {
+ public:
+  GroundGravity(mjModel* m, const GaitProblem& problem) : m_(m), timestep_(m->opt.timestep) {
+    m_->opt.gravity[0] = problem.gravity_x();
+    m_->opt.gravity[2] = problem.gravity_y();
+  }
+  ~GroundGravity() {
+    m_->opt.gravity[0] = 0;
+    m_->opt.gravity[2] = -1;
+    m_->opt.timestep = timestep_;
+  }
+  GroundGravity(const GroundGravity&) = delete;
+  GroundGravity& operator=(const GroundGravity&) = delete;
+
+ private:
+  mjModel* m_;
+  double timestep_;
+};
+
 // Work from the start of a step to the zero of the power, on the cubic Hermite interpolant
 // W(s) = dw (3s^2 - 2s^3) + m0 (s^3 - 2s^2 + s) + m1 (s^3 - s^2), s in [0, 1], with m = p dt at the
 // ends (opposite signs). W'(s) = a s^2 + b s + m0 has exactly one zero in (0, 1).
@@ -295,7 +317,7 @@ std::vector<TrajectorySample> SampleGait(const Model& model, const GaitProblem& 
   mjModel* m = model.model();
   mjData* d = model.data();
   const Layout l = LayoutOf(m);
-  const double saved_timestep = m->opt.timestep;
+  const GroundGravity ground(m, problem);
   const MassState touchdown{z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
   // A picture needs no more than the time step: no work sub-steps.
   const std::vector<int> sub_steps = StanceSubSteps(problem, z, timestep, 0, 0);
@@ -304,7 +326,6 @@ std::vector<TrajectorySample> SampleGait(const Model& model, const GaitProblem& 
     SimulateStep(m, d, l, problem, z, touchdown, k * problem.step_length, sub_steps, timestep, nullptr,
                  &samples, k * problem.step_time());
   }
-  m->opt.timestep = saved_timestep;
   return samples;
 }
 
@@ -329,12 +350,12 @@ ReplayReport Replay(const Model& model, const GaitProblem& problem,
   mjModel* m = model.model();
   mjData* d = model.data();
   const Layout l = LayoutOf(m);
-  const double saved_timestep = m->opt.timestep;
+  const GroundGravity ground(m, problem);
   warning_count = 0;
 
   ReplayReport report;
   const GaitTrajectory exact = EvaluateGait(problem, z);
-  // The work scale of the split tolerance: W+ = -W- on a periodic gait, their mean otherwise.
+  // The work scale of the split tolerance: the mean of W+ and |W-| (W+ = -W- on level ground).
   const double work_scale = 0.5 * (exact.positive_work - exact.negative_work);
   const std::vector<int> sub_steps =
       StanceSubSteps(problem, z, options.timestep, work_scale, options.split_tolerance);
@@ -376,8 +397,12 @@ ReplayReport Replay(const Model& model, const GaitProblem& problem,
   report.periodicity_residual = first.periodicity_residual;
   report.cost_mujoco = first.cost;
   report.cost_optimizer = exact.cost;
-  report.work_relative_error =
-      std::abs(report.cost_mujoco - report.cost_optimizer) / std::max(report.cost_optimizer, 1e-300);
+  // Relative to C, or on a slope to the lift sin G if larger (a passive walk has C = 0).
+  report.work_relative_error = std::abs(report.cost_mujoco - report.cost_optimizer) /
+                               std::max({report.cost_optimizer, std::abs(std::sin(problem.slope)), 1e-300});
+  // The leg's net work per step is the lift D sin G of a periodic gait (docs/collisional.md, S2a).
+  report.net_work = first.positive_work + first.negative_work;
+  report.net_work_residual = std::abs(report.net_work - problem.step_length * std::sin(problem.slope));
   report.max_leg_length = first.max_leg_length;
   report.min_leg_force = first.min_leg_force;
   report.min_height = first.min_height;
@@ -456,6 +481,10 @@ ReplayReport Replay(const Model& model, const GaitProblem& problem,
          "this gait",
          report.work_relative_error, kWorkAgreement, options.timestep);
   }
+  if (report.net_work_residual > kWorkAgreement * std::max(work_scale, 1e-300) && !gait_misses) {
+    warn(0, "step %d: the net leg work %.9g misses the lift D sin G = %.9g by %.2g", report.net_work,
+         problem.step_length * std::sin(problem.slope), report.net_work_residual);
+  }
   if (report.periodicity_residual > kPeriodicityAgreement) {
     if (gait_misses) {
       warn(
@@ -474,7 +503,6 @@ ReplayReport Replay(const Model& model, const GaitProblem& problem,
   if (report.mujoco_warnings > 0) {
     report.warnings.push_back("MuJoCo raised " + std::to_string(report.mujoco_warnings) + " warning(s)");
   }
-  m->opt.timestep = saved_timestep;
   return report;
 }
 

@@ -90,7 +90,11 @@ struct ReplayReport {
   double periodicity_residual = 0;      // of the first step
   double cost_mujoco = 0;               // of the first step
   double cost_optimizer = 0;            // EvaluateGait's exact cost of the same z
-  double work_relative_error = 0;       // |cost_mujoco - cost_optimizer| / cost_optimizer
+  // |cost_mujoco - cost_optimizer| / cost_optimizer (on a slope, / max(cost_optimizer, |sin G|))
+  double work_relative_error = 0;
+  // First step: MuJoCo's W+ + W-, and its distance from the lift D sin G (S2a in docs/collisional.md).
+  double net_work = 0;
+  double net_work_residual = 0;
   double max_leg_length = 0;            // over all steps
   double min_leg_force = 0;             // over all steps
   double min_height = 0;                // over all steps

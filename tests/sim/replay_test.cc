@@ -42,7 +42,10 @@ class ReplayTest : public ::testing::Test {
     return o;
   }
 
-  static void ExpectKnotsAgree(const GaitProblem& p, const Eigen::VectorXd& z) {
+  // The work's split at a zero of the power is accurate to the replay's split_tolerance (1e-8 of
+  // the work), not to the integration's: `split_tolerance` for the parts; their sum, which the
+  // split does not touch, to kAgreement.
+  static void ExpectKnotsAgree(const GaitProblem& p, const Eigen::VectorXd& z, double split_tolerance = kAgreement) {
     const ReplayReport r = Replay(*model_, p, z, Options());
     const GaitTrajectory g = EvaluateGait(p, z);
     ASSERT_EQ(r.stance_knots.size(), g.knots.size());
@@ -52,8 +55,9 @@ class ReplayTest : public ::testing::Test {
       EXPECT_NEAR(r.stance_knots[i].xdot, g.knots[i].xdot, kAgreement) << "knot " << i;
       EXPECT_NEAR(r.stance_knots[i].ydot, g.knots[i].ydot, kAgreement) << "knot " << i;
     }
-    EXPECT_NEAR(r.steps[0].positive_work, g.positive_work, kAgreement);
-    EXPECT_NEAR(r.steps[0].negative_work, g.negative_work, kAgreement);
+    EXPECT_NEAR(r.steps[0].positive_work, g.positive_work, split_tolerance);
+    EXPECT_NEAR(r.steps[0].negative_work, g.negative_work, split_tolerance);
+    EXPECT_NEAR(r.steps[0].positive_work + r.steps[0].negative_work, g.positive_work + g.negative_work, kAgreement);
     EXPECT_EQ(r.mujoco_warnings, 0);
   }
 
@@ -89,6 +93,50 @@ TEST_F(ReplayTest, RandomPiecewiseLinearForcesAgreeWithTheOptimizerIntegrator) {
     p.intervals = index % 2 ? 8 : 16;
     p.end_refinement = index / 2 ? 3 : 0;  // the even grid and the end-refined one (T11)
     ExpectKnotsAgree(p, RandomStart(p, 99, index));
+  }
+}
+
+TEST_F(ReplayTest, OnASlopeRandomForcesAgreeWithTheOptimizerIntegratorAndGravityIsRestored) {
+  // MuJoCo in the ground's frame with gravity (-sin G, 0, -cos G), against the optimizer's
+  // integrator (itself checked against level ground turned by G), uphill and downhill; after each
+  // replay the model's gravity is level again: a level replay agrees with level ground.
+  for (const double slope : {0.3, -0.35}) {
+    GaitProblem p;
+    p.speed = 0.7;
+    p.step_length = 0.8;
+    p.intervals = 16;
+    p.end_refinement = 2;
+    p.slope = slope;
+    const Eigen::VectorXd z = RandomStart(p, 5, slope > 0 ? 0 : 1);
+    ExpectKnotsAgree(p, z, 1e-8);
+    p.slope = 0;
+    ExpectKnotsAgree(p, z, 1e-8);
+  }
+}
+
+TEST_F(ReplayTest, OptimisedGaitsOnASlopeMeetBothAgreementsAndLiftTheMassBySinG) {
+  // Uphill (0.5, 0.5, 0.1), whose optimum does exactly the lift D sin G with no negative work; its
+  // mirror downhill, a passive walk (C = 0); and (0.7, 1.0, -0.05), pendular running downhill with
+  // both works. MuJoCo's net leg work per step is D sin G (S2a) to the work agreement.
+  const struct {
+    double speed, step, slope;
+  } cases[] = {{0.5, 0.5, 0.1}, {0.5, 0.5, -0.1}, {0.7, 1.0, -0.05}};
+  for (const auto& c : cases) {
+    GaitProblem p;
+    p.speed = c.speed;
+    p.step_length = c.step;
+    p.end_refinement = 2;
+    p.slope = c.slope;
+    SolveOptions o;
+    o.intervals = {8, 16};
+    o.starts = 2;
+    const OptimizeResult opt = Optimize(p, o);
+    ASSERT_EQ(opt.status, SolveStatus::kConverged) << "G = " << c.slope;
+    const ReplayReport r = Replay(*model_, opt.problem, opt.z, Options(true));
+    EXPECT_LE(r.work_relative_error, kWorkAgreement) << "G = " << c.slope;
+    EXPECT_LE(r.periodicity_residual, kPeriodicityAgreement) << "G = " << c.slope;
+    EXPECT_NEAR(r.net_work, c.step * std::sin(c.slope), 1e-9) << "G = " << c.slope;
+    EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
   }
 }
 
