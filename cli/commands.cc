@@ -156,7 +156,21 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   }
   std::optional<CollisionalGaits> analytic;
   if (p.slope != 0) {
-    out("  analytic          none: the collisional gaits are those of level ground (docs/collisional.md)");
+    // The slope's collisional gaits (docs/collisional.md, S3-S18); pendular running on a slope is
+    // not computed yet, so there is no optimum to compare with.
+    try {
+      const SlopeWalk walk = InvertedPendulumWalkOnSlope(p.speed, p.step_length, p.slope);
+      out("  analytic walking  %.6f  (%s; |W-|/D %.6f)", walk.cost,
+          walk.feasible ? "feasible" : walk.pushoff_impulse < 0 ? "infeasible: the push-off would pull"
+                                                                 : "infeasible",
+          -walk.negative_work / p.step_length);
+    } catch (const std::invalid_argument&) {
+      out("  analytic walking  none: V below the arc's slowest traverse at this slope");
+    }
+    out("  analytic running  %.6f", ImpulsiveRunOnSlope(p.speed, p.step_length, p.slope).cost);
+    const PassiveWalk passive = PassiveWalking(p.step_length, p.slope);
+    if (passive.exists) out("  passive walking   at V = %.6f (no push-off; C = 0 there)", *passive.speed);
+    out("  lower bound       %.6f  (max(0, sin G), S2b)", std::max(0.0, std::sin(p.slope)));
   } else {
     try {
       const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);

@@ -92,6 +92,7 @@ int RunRender(const RenderArgs& args);
 struct CollisionalArgs {
   double speed = 0;
   double step = 0;
+  double slope = 0;  // G [rad], positive uphill
 };
 int RunCollisional(const CollisionalArgs& args);
 

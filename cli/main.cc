@@ -125,6 +125,9 @@ int main(int argc, char** argv) {
       app.add_subcommand("collisional", "Analytic costs of the collisional gaits at (V, D), as JSON");
   collisional->add_option("--speed", col.speed, "Dimensionless speed V")->required();
   collisional->add_option("--step", col.step, "Dimensionless step length D, in (0, 2)")->required();
+  collisional
+      ->add_option("--slope", col.slope, "Ground angle G [rad], positive uphill, |G| < 0.5 (V and D along the ground)")
+      ->capture_default_str();
 
   BoundariesArgs bounds;
   CLI::App* boundaries =

@@ -69,6 +69,50 @@ nlohmann::json CollisionalJson(const CollisionalGaits& g) {
           {"optimal", GaitLabelName(g.optimal)}};
 }
 
+// The collisional gaits on a slope (docs/collisional.md, S3-S18) as JSON: walking and impulsive
+// running with both works, passive walking, and the lower bound of S2b. Pendular running on a
+// slope (S16) is not computed yet: it and the optimum are null.
+nlohmann::json SlopeCollisionalJson(double speed, double step, double slope) {
+  nlohmann::json walking = nullptr;
+  try {
+    const SlopeWalk w = InvertedPendulumWalkOnSlope(speed, step, slope);
+    walking = {{"cost", w.cost},
+               {"cost_negative", -w.negative_work / step},
+               {"positive_work", w.positive_work},
+               {"negative_work", w.negative_work},
+               {"pushoff_impulse", w.pushoff_impulse},
+               {"heelstrike_impulse", w.heelstrike_impulse},
+               {"heelstrike_speed", w.heelstrike_speed},
+               {"pushoff_speed", w.pushoff_speed},
+               {"least_leg_force", w.least_leg_force},
+               {"arc_passes_top", w.arc_passes_top},
+               {"angle", w.half_angle},
+               {"feasible", w.feasible}};
+  } catch (const std::invalid_argument&) {
+  }
+  const SlopeRun r = ImpulsiveRunOnSlope(speed, step, slope);
+  const PassiveWalk p = PassiveWalking(step, slope);
+  return {{"speed", speed},
+          {"step", step},
+          {"slope", slope},
+          {"walking", walking},
+          {"impulsive_running",
+           {{"cost", r.cost},
+            {"cost_negative", -r.negative_work / step},
+            {"positive_work", r.positive_work},
+            {"negative_work", r.negative_work},
+            {"feasible", true}}},
+          {"passive_walking",
+           {{"exists", p.exists},
+            {"speed", p.speed ? nlohmann::json(*p.speed) : nlohmann::json()},
+            {"heelstrike_speed", p.heelstrike_speed},
+            {"pushoff_speed", p.pushoff_speed}}},
+          {"lower_bound", std::max(0.0, std::sin(slope))},
+          {"pendular_running", nullptr},
+          {"flat_walking", nullptr},
+          {"optimal", nullptr}};
+}
+
 // Boundaries on every step length, in parallel, in order.
 std::vector<GaitBoundaries> Boundaries(const std::vector<double>& steps, int jobs) {
   std::vector<GaitBoundaries> out(steps.size());
@@ -160,9 +204,17 @@ int RunCollisional(const CollisionalArgs& args) {
   if (!(args.step > 0 && args.step < 2))
     throw UsageError("--step = " + Num(args.step) + ": must lie in (0, 2)");
   if (args.speed < args.step / 25) throw UsageError("--speed: the arc-time solution needs V > D/25");
+  if (!(std::isfinite(args.slope) && std::abs(args.slope) < 0.5))
+    throw UsageError("--slope = " + Num(args.slope) + ": must lie in (-0.5, 0.5) radians");
+  if (args.slope != 0) {
+    std::cout << SlopeCollisionalJson(args.speed, args.step, args.slope).dump(2) << "\n";
+    return kExitOk;
+  }
   nlohmann::json j = CollisionalJson(Collisional(args.speed, args.step));
   j["speed"] = args.speed;
   j["step"] = args.step;
+  j["slope"] = 0.0;
+  j["passive_walking"] = {{"exists", false}, {"speed", nullptr}};
   std::cout << j.dump(2) << "\n";
   return kExitOk;
 }

@@ -2,6 +2,7 @@
 add_library(optimizer
   classify.cc
   collisional.cc
+  collisional_slope.cc
   gait_file.cc
   map_summary.cc
   solve.cc

@@ -168,17 +168,23 @@ json GaitFileToJson(const GaitFile& g) {
   for (const MassState& s : g.segment_starts) segment_starts.push_back(StateJson(s));
   knots["stance_time"] = t.stance_time;
   knots["flight_time"] = t.flight_time;
-  // The closed-form walk exists for V above about D/30 (docs/collisional.md, W3); null below. The
-  // level-ground formulas: null on a slope.
-  json walking = nullptr, analytic = nullptr;
-  if (p.slope == 0) {
-    try {
+  // The closed-form walk exists for V above about D/30 (docs/collisional.md, W3); null below. On a
+  // slope, the slope's walk and run (S3-S15).
+  json walking = nullptr;
+  double running = 0;
+  try {
+    if (p.slope == 0) {
       const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
       walking = {{"cost", walk.cost}, {"feasible", walk.feasible}, {"pushoff_speed", walk.pushoff_speed}};
-    } catch (const std::invalid_argument&) {
+    } else {
+      const SlopeWalk walk = InvertedPendulumWalkOnSlope(p.speed, p.step_length, p.slope);
+      walking = {{"cost", walk.cost}, {"feasible", walk.feasible}, {"pushoff_speed", walk.pushoff_speed}};
     }
-    analytic = {{"walking", walking}, {"impulsive_running", {{"cost", ImpulsiveRunCost(p.speed, p.step_length)}}}};
+  } catch (const std::invalid_argument&) {
   }
+  running = p.slope == 0 ? ImpulsiveRunCost(p.speed, p.step_length)
+                         : ImpulsiveRunOnSlope(p.speed, p.step_length, p.slope).cost;
+  const json analytic = {{"walking", walking}, {"impulsive_running", {{"cost", running}}}};
   return {
       {"schema", kGaitSchema},
       {"speed", p.speed},

@@ -227,6 +227,48 @@ struct CollisionalGaits {
 };
 CollisionalGaits Collisional(double speed, double step_length);
 
+// The collisional gaits on a slope G (radians, positive uphill; docs/collisional.md, S3-S18),
+// in the ground's frame with gravity (-sin G, -cos G). At G = 0 they are the level ground's.
+//
+// Inverted-pendulum walking: heel strike at -phi, the unit rigid leg's arc to +phi (not symmetric
+// on a slope: faster at the lower end), push-off. Its works are the two impulses' (S9); on a
+// periodic walk W+ + W- = D sin G.
+struct SlopeWalk {
+  double cost = 0;                // W+ / D
+  double positive_work = 0;       // P^2 / 2, the push-off's
+  double negative_work = 0;       // -H^2 / 2, the heel strike's
+  double pushoff_impulse = 0;     // P (S8); >= 0 for a push
+  double heelstrike_impulse = 0;  // H; >= 0 for a compressive collision
+  double heelstrike_speed = 0;    // v0, at the start of the arc
+  double pushoff_speed = 0;       // v1, at its end
+  double half_angle = 0;          // phi = asin(D/2)
+  double least_leg_force = 0;     // min over the arc of F = cos psi - v^2 (S5), at an end
+  bool arc_passes_top = false;    // the arc crosses the true vertical
+  bool feasible = false;          // P >= 0, H >= 0 and F >= 0 (S10)
+};
+// Throws std::invalid_argument where no arc is that slow (an arc that does not pass the top has a
+// slowest traverse, S7) or the arguments are out of range.
+SlopeWalk InvertedPendulumWalkOnSlope(double speed, double step_length, double slope);
+
+// Impulsive running (S12-S15): one flight of D/V and an instantaneous bounce along the vertical.
+struct SlopeRun {
+  double cost = 0;  // W+ / D
+  double positive_work = 0;
+  double negative_work = 0;
+};
+SlopeRun ImpulsiveRunOnSlope(double speed, double step_length, double slope);
+
+// Passive downhill walking (S17-S18): the walk with no push-off, whose heel strike dissipates just
+// gravity's work D |sin G|. It exists at one speed V_passive(D, G) for G < 0 and D within a band;
+// below that speed gaits with no positive work still exist (S19: a shorter rigid leg).
+struct PassiveWalk {
+  bool exists = false;
+  std::optional<double> speed;  // V_passive, where the arc is traversed at all
+  double heelstrike_speed = 0;  // v0 = v1 cos 2 phi
+  double pushoff_speed = 0;     // v1, v1^2 = 2 |sin G| / (D (1 - D^2 / 4))
+};
+PassiveWalk PassiveWalking(double step_length, double slope);
+
 // Boundaries of the analytic gait map at one step length, as speeds V; empty where none exists
 // in the speed range searched (docs/gait-map.md, "Analytic boundaries").
 struct GaitBoundaries {

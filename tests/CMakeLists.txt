@@ -140,6 +140,19 @@ set(GAITOPT_EXPECT_FILE "")
 # The map: analytic subcommands, bad ranges, and a kill-and-resume run.
 add_test(NAME cli.collisional_keys COMMAND ${check_values} collisional $<TARGET_FILE:gaitopt>)
 gaitopt_cli_test(collisional_bad_step 2 "step = 2" collisional --speed 0.7 --step 2)
+# On a slope (issue 13): the slope's collisional gaits against the independent reference, and
+# passive walking's speed at (D, G) = (0.5, -0.1), docs/collisional.md S18.
+add_test(NAME cli.collisional_slope_reference
+         COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/collisional_slope_check.py $<TARGET_FILE:gaitopt>)
+gaitopt_cli_test(collisional_slope_passive 0 "\"speed\": 0.5696" collisional --speed 0.5 --step 0.5 --slope -0.1)
+gaitopt_cli_test(collisional_bad_slope 2 "--slope = 0.6: must lie in .-0.5, 0.5. radians" collisional --speed 0.5
+                 --step 0.5 --slope 0.6)
+gaitopt_cli_test(optimize_bad_slope 2 "--slope = -0.7: must lie in .-0.5, 0.5. radians" optimize --speed 0.5 ${ok}
+                 --slope -0.7)
+gaitopt_cli_test(optimize_work_weights_one 2 "--work-weights: expected two numbers B1,B2, got 1" optimize --speed 0.5
+                 ${ok} --work-weights 1)
+gaitopt_cli_test(optimize_work_weights_negative 2 "--work-weights B2 = -1: must be finite and >= 0" optimize
+                 --speed 0.5 ${ok} --work-weights 1,-1)
 gaitopt_cli_test(boundaries_list 0 "step,walk_to_pendular,pendular_to_impulsive,walk_feasibility\n0.5,0.86[0-9]+,1.00[0-9]+,0.95[0-9]+\n1,0.43[0-9]+,"
                  boundaries --steps 0.5,1.0)
 gaitopt_cli_test(map_stop_below_start 2 "--speeds: stop 0 is below start 1" map --speeds 1:0:5 --out m)

@@ -224,5 +224,93 @@ TEST(CollisionalTest, RejectsImpossibleGeometry) {
   EXPECT_THROW(InvertedPendulumWalk(-1.0, 0.5), std::invalid_argument);
 }
 
+// ---- On a slope (docs/collisional.md, S3-S18) ------------------------------------------------
+
+// Points uphill and downhill, steep enough that the arc does not pass its top at G = 0.45 (phi of
+// D = 0.6 is 0.30).
+const double kSlopePoints[][3] = {{0.5, 0.5, 0.03}, {0.5, 0.5, -0.1}, {0.3, 0.6, -0.3}, {0.4, 1.0, 0.3},
+                                  {0.8, 1.3, -0.2}, {0.35, 0.6, 0.45}, {0.9, 0.6, -0.45}};
+
+TEST(CollisionalSlopeTest, TheWalksArcTimeIsThePeriodByQuadrature) {
+  // The arc from psi0 = -phi - G to psi1 = phi - G (from the true vertical) with energy
+  // v^2 + 2 cos psi conserved (S3): T = int dpsi / sqrt(v0^2 + 2 (cos psi0 - cos psi)) = D/V, by
+  // tanh-sinh quadrature, independent of the elliptic and substituted forms; and S4,
+  // v0^2 - v1^2 = 2 D sin G.
+  boost::math::quadrature::tanh_sinh<double> quadrature;
+  for (const auto& [speed, step, slope] : kSlopePoints) {
+    const SlopeWalk w = InvertedPendulumWalkOnSlope(speed, step, slope);
+    const double psi0 = -w.half_angle - slope, psi1 = w.half_angle - slope;
+    const double v0 = w.heelstrike_speed;
+    const double time = quadrature.integrate(
+        [&](double psi) { return 1.0 / std::sqrt(v0 * v0 + 2.0 * (std::cos(psi0) - std::cos(psi))); }, psi0, psi1);
+    EXPECT_NEAR(time, step / speed, 1e-9 * step / speed) << "V = " << speed << ", D = " << step << ", G = " << slope;
+    EXPECT_NEAR(v0 * v0 - w.pushoff_speed * w.pushoff_speed, 2 * step * std::sin(slope), 1e-12);
+  }
+}
+
+TEST(CollisionalSlopeTest, TheWalksWorksAreItsImpulsesAsVectors) {
+  // In the ground frame: before push-off the mass at (D/2, h) from the old foot moves at v1
+  // across the old leg; the push-off P along the old leg, then the heel strike that removes the
+  // velocity along the new leg (foot at (D, 0)) must leave v0 across the new leg, the arc's start
+  // speed. Each impulse's kinetic-energy change is its work; W+ + W- = D sin G (S2a).
+  for (const auto& [speed, step, slope] : kSlopePoints) {
+    const SlopeWalk w = InvertedPendulumWalkOnSlope(speed, step, slope);
+    const double h = std::sqrt(1 - 0.25 * step * step);
+    const Eigen::Vector2d e_old(0.5 * step, h), e_new(-0.5 * step, h);
+    const Eigen::Vector2d before = w.pushoff_speed * Eigen::Vector2d(h, -0.5 * step);
+    const Eigen::Vector2d pushed = before + w.pushoff_impulse * e_old;
+    const Eigen::Vector2d landed = pushed - pushed.dot(e_new) * e_new;
+    SCOPED_TRACE("V = " + std::to_string(speed) + ", D = " + std::to_string(step) + ", G = " + std::to_string(slope));
+    EXPECT_NEAR(landed.norm(), w.heelstrike_speed, 1e-12);
+    EXPECT_NEAR(pushed.dot(e_new), -w.heelstrike_impulse, 1e-12);
+    EXPECT_NEAR(0.5 * (pushed.squaredNorm() - before.squaredNorm()), w.positive_work, 1e-12);
+    EXPECT_NEAR(0.5 * (landed.squaredNorm() - pushed.squaredNorm()), w.negative_work, 1e-12);
+    EXPECT_NEAR(w.positive_work + w.negative_work, step * std::sin(slope), 1e-12);
+  }
+}
+
+TEST(CollisionalSlopeTest, AtZeroSlopeTheyAreLevelGroundsAndUphillIsDownhillPlusSinG) {
+  for (const auto& [speed, step] : {std::pair{0.5, 0.5}, std::pair{0.3, 1.2}, std::pair{0.9, 0.3}}) {
+    const SlopeWalk w = InvertedPendulumWalkOnSlope(speed, step, 0);
+    const CollisionalWalk level = InvertedPendulumWalk(speed, step);
+    EXPECT_NEAR(w.cost, level.cost, 1e-14 * level.cost);
+    EXPECT_NEAR(w.pushoff_speed, level.pushoff_speed, 1e-14);
+    EXPECT_EQ(w.feasible, level.feasible);
+    EXPECT_NEAR(ImpulsiveRunOnSlope(speed, step, 0).cost, ImpulsiveRunCost(speed, step), 1e-15);
+    EXPECT_FALSE(PassiveWalking(step, 0).exists);
+  }
+  // S2e, branch by branch: C(G) - C(-G) = sin G.
+  for (const auto& [speed, step, slope] : kSlopePoints) {
+    EXPECT_NEAR(InvertedPendulumWalkOnSlope(speed, step, slope).cost -
+                    InvertedPendulumWalkOnSlope(speed, step, -slope).cost,
+                std::sin(slope), 1e-11);
+    EXPECT_NEAR(ImpulsiveRunOnSlope(speed, step, slope).cost - ImpulsiveRunOnSlope(speed, step, -slope).cost,
+                std::sin(slope), 1e-14);
+  }
+}
+
+TEST(CollisionalSlopeTest, ThePassiveWalkHasNoPushOffAtItsSpeedAndLiesInItsBand) {
+  // At V_passive(D, G) the walk's push-off vanishes and so does C (S17); the speeds and the band of
+  // D are docs/collisional.md's (S18, from tests/collisional_slope_ref.py, 4 digits).
+  const double table[][3] = {{0.5, -0.1, 0.5697}, {0.5, -0.2, 0.8297}, {1.0, -0.2, 0.2799}};
+  for (const auto& [step, slope, speed] : table) {
+    const PassiveWalk p = PassiveWalking(step, slope);
+    ASSERT_TRUE(p.exists) << "D = " << step << ", G = " << slope;
+    EXPECT_NEAR(*p.speed, speed, 5e-5);
+    const SlopeWalk w = InvertedPendulumWalkOnSlope(*p.speed, step, slope);
+    EXPECT_NEAR(w.pushoff_impulse, 0.0, 1e-9);
+    EXPECT_NEAR(w.cost, 0.0, 1e-15);
+    EXPECT_NEAR(w.heelstrike_speed, p.heelstrike_speed, 1e-9);
+    EXPECT_TRUE(w.feasible || w.pushoff_impulse > -1e-9);
+  }
+  EXPECT_FALSE(PassiveWalking(1.0, -0.1).exists);  // above the band at G = -0.1
+  EXPECT_FALSE(PassiveWalking(0.5, 0.1).exists);   // uphill
+  // The band at G = -0.05: D in [0.1007, 0.6981].
+  EXPECT_FALSE(PassiveWalking(0.095, -0.05).exists);
+  EXPECT_TRUE(PassiveWalking(0.105, -0.05).exists);
+  EXPECT_TRUE(PassiveWalking(0.69, -0.05).exists);
+  EXPECT_FALSE(PassiveWalking(0.71, -0.05).exists);
+}
+
 }  // namespace
 }  // namespace gaitopt

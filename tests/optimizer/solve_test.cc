@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <memory>
 
 #include "optimizer/optimizer.h"
@@ -379,6 +380,50 @@ TEST(SolveTest, MuscleWorkWeightsChangeTheCostButNotTheGait) {
   // At the paper's weights C_w is C, and its fits C's.
   EXPECT_EQ(plain.trajectory.cost_weighted, plain.trajectory.cost);
   EXPECT_EQ(plain.cost_weighted_extrapolated_quadratic, plain.cost_extrapolated_quadratic);
+}
+
+OptimizeResult SolveOnASlope(double speed, double step, double slope) {
+  GaitProblem p = At(speed, step);
+  p.slope = slope;
+  p.end_refinement = 2;
+  return Optimize(p, SolveOptions{});
+}
+
+TEST(SolveTest, OnASlopeWalksAndRunsExtrapolateToTheirCollisionalGaits) {
+  // C_inf (quadratic, N = 8, 16, 32) against the slope's collisional walk (S3-S10) uphill and
+  // downhill, within 1e-3 as on level ground (measured -5.8e-6, -1.6e-5, +1.7e-4); the impulsive
+  // runs within 1 %, the bias of the stance held at epsilon = 1e-3 (measured +0.07 %, +0.34 %).
+  for (const auto& [speed, step, slope] : {std::tuple{0.5, 0.5, 0.03}, std::tuple{0.6, 0.5, -0.03},
+                                           std::tuple{0.4, 0.6, 0.05}}) {
+    const OptimizeResult r = SolveOnASlope(speed, step, slope);
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << "G = " << slope;
+    EXPECT_EQ(r.features.label, GaitLabel::kWalking) << "G = " << slope;
+    const SlopeWalk walk = InvertedPendulumWalkOnSlope(speed, step, slope);
+    ASSERT_TRUE(walk.feasible);
+    EXPECT_NEAR(*r.cost_extrapolated_quadratic / walk.cost, 1.0, 1e-3) << "V = " << speed << ", G = " << slope;
+  }
+  for (const double slope : {0.05, -0.05}) {
+    const OptimizeResult r = SolveOnASlope(1.5, 0.5, slope);
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << "G = " << slope;
+    EXPECT_EQ(r.features.label, GaitLabel::kImpulsiveRunning) << "G = " << slope;
+    EXPECT_NEAR(*r.cost_extrapolated_quadratic / ImpulsiveRunOnSlope(1.5, 0.5, slope).cost, 1.0, 1e-2)
+        << "G = " << slope;
+  }
+}
+
+TEST(SolveTest, DownhillAtAndBelowThePassiveSpeedTheOptimumHasNoPositiveWork) {
+  // At V_passive(0.5, -0.1) = 0.5697 the collisional walk has no push-off (S17); there and below
+  // it (S19: gaits with a shorter leg) the optimiser's C_inf is 0 to 1e-4 of the lift sin G
+  // (measured -3.1e-6 absolute at V_passive, where C(N) falls to 0 as 1/n and the quadratic fit
+  // overshoots), and all the work is negative, D sin G.
+  const double slope = -0.1, step = 0.5;
+  const double passive = *PassiveWalking(step, slope).speed;
+  for (const double speed : {passive, 0.5}) {
+    const OptimizeResult r = SolveOnASlope(speed, step, slope);
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << "V = " << speed;
+    EXPECT_NEAR(*r.cost_extrapolated_quadratic, 0.0, 1e-4 * std::abs(std::sin(slope))) << "V = " << speed;
+    EXPECT_NEAR(r.trajectory.negative_work, step * std::sin(slope), 1e-4 * step) << "V = " << speed;
+  }
 }
 
 TEST(SolveTest, AnImpossibleForceBoundIsReportedNotConverged) {

@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""`gaitopt collisional --slope` against the independent reference tests/collisional_slope_ref.py.
+
+The reference evaluates docs/collisional.md's slope derivations (S3-S18) its own way (Simpson's
+rule on substituted integrals, bisection) where the C++ uses elliptic integrals, Gauss-Kronrod and
+TOMS 748. Walking (both arc cases: over the top and, at |G| > phi, on one side), impulsive running
+and passive walking, uphill and downhill, to 1e-8. Usage: collisional_slope_check.py GAITOPT
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import collisional_slope_ref as ref  # noqa: E402
+
+POINTS = [(0.5, 0.5, 0.03), (0.5, 0.5, -0.1), (0.3, 0.6, -0.3), (0.4, 1.0, 0.3), (0.8, 1.3, -0.2),
+          (0.35, 0.6, 0.45), (0.9, 0.6, -0.45), (1.5, 0.5, 0.05)]
+
+
+def close(a, b, tol=1e-8):
+    return abs(a - b) <= tol * max(1.0, abs(b))
+
+
+def main():
+    gaitopt = sys.argv[1]
+    failures = []
+    for speed, step, slope in POINTS:
+        out = subprocess.run([gaitopt, "collisional", "--speed", str(speed), "--step", str(step), "--slope",
+                              str(slope)], check=True, capture_output=True, text=True).stdout
+        got = json.loads(out)
+        walk, run, passive = ref.walking(speed, step, slope), ref.running(speed, step, slope), \
+            ref.passive_walking(step, slope)
+        where = f"(V, D, G) = ({speed}, {step}, {slope})"
+        pairs = [("walking.cost", got["walking"]["cost"], walk["cost"]),
+                 ("walking.negative_work", got["walking"]["negative_work"], walk["w_neg"]),
+                 ("walking.pushoff_impulse", got["walking"]["pushoff_impulse"], walk["pushoff"]),
+                 ("walking.heelstrike_speed", got["walking"]["heelstrike_speed"], walk["v0"]),
+                 ("impulsive_running.cost", got["impulsive_running"]["cost"], run["cost"]),
+                 ("impulsive_running.negative_work", got["impulsive_running"]["negative_work"], run["w_neg"]),
+                 ("lower_bound", got["lower_bound"], max(0.0, math.sin(slope)))]
+        for name, a, b in pairs:
+            if not close(a, b):
+                failures.append(f"{where}: {name} {a!r}, reference {b!r}")
+        if got["walking"]["feasible"] != walk["feasible"]:
+            failures.append(f"{where}: walking.feasible {got['walking']['feasible']}, reference {walk['feasible']}")
+        if got["passive_walking"]["exists"] != bool(passive.get("exists")):
+            failures.append(f"{where}: passive_walking.exists {got['passive_walking']['exists']}")
+        elif passive.get("exists") and not close(got["passive_walking"]["speed"], passive["speed"]):
+            failures.append(f"{where}: passive_walking.speed {got['passive_walking']['speed']}, "
+                            f"reference {passive['speed']}")
+    for f in failures:
+        print(f)
+    print(f"{len(POINTS)} points, {len(failures)} disagreements")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
