@@ -156,20 +156,22 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   }
   std::optional<CollisionalGaits> analytic;
   if (p.slope != 0) {
-    // The slope's collisional gaits (docs/collisional.md, S3-S18); pendular running on a slope is
-    // not computed yet, so there is no optimum to compare with.
-    try {
-      const SlopeWalk walk = InvertedPendulumWalkOnSlope(p.speed, p.step_length, p.slope);
+    // The slope's collisional gaits (docs/collisional.md, S3-S18).
+    const SlopeCollisionalGaits gaits = CollisionalOnSlope(p.speed, p.step_length, p.slope);
+    if (gaits.walking) {
+      const SlopeWalk& walk = *gaits.walking;
       out("  analytic walking  %.6f  (%s; |W-|/D %.6f)", walk.cost,
           walk.feasible ? "feasible" : walk.pushoff_impulse < 0 ? "infeasible: the push-off would pull"
                                                                  : "infeasible",
           -walk.negative_work / p.step_length);
-    } catch (const std::invalid_argument&) {
+    } else {
       out("  analytic walking  none: V below the arc's slowest traverse at this slope");
     }
-    out("  analytic running  %.6f", ImpulsiveRunOnSlope(p.speed, p.step_length, p.slope).cost);
-    const PassiveWalk passive = PassiveWalking(p.step_length, p.slope);
-    if (passive.exists) out("  passive walking   at V = %.6f (no push-off; C = 0 there)", *passive.speed);
+    out("  analytic running  %.6f", gaits.impulsive_running.cost);
+    if (gaits.passive_walking.exists)
+      out("  passive walking   at V = %.6f (no push-off; C = 0 there)", *gaits.passive_walking.speed);
+    out("  analytic optimum  %.6f  (%s: the cheapest collisional gait on the slope)", gaits.optimal_cost,
+        GaitLabelName(gaits.optimal));
     out("  lower bound       %.6f  (max(0, sin G), S2b)", std::max(0.0, std::sin(p.slope)));
   } else {
     try {
@@ -200,6 +202,11 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     if (analytic) {
       std::snprintf(versus, sizeof versus, "  (%+.1e relative to the analytic optimum)",
                     answer.value / analytic->optimal_cost - 1);
+    } else if (p.slope != 0) {
+      // Against the optimum, or on the scale of the lift sin G where that is larger (C = 0 passive).
+      const double optimum = CollisionalOnSlope(p.speed, p.step_length, p.slope).optimal_cost;
+      std::snprintf(versus, sizeof versus, "  (%+.1e relative to the analytic optimum)",
+                    (answer.value - optimum) / std::max(optimum, std::abs(std::sin(p.slope))));
     }
     out("  answer            %s %.6f%s%s", answer.source, answer.value, error, versus);
   }
@@ -217,11 +224,19 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
   const CostAnswer answer = AnswerCost(r);
   nlohmann::json optimum = nullptr;
   try {
-    if (r.problem.slope != 0) throw std::invalid_argument("the collisional gaits are level ground's");
-    const CollisionalGaits a = Collisional(r.problem.speed, r.problem.step_length);
-    optimum = {{"gait", GaitLabelName(a.optimal)},
-               {"cost", a.optimal_cost},
-               {"relative_error", answer.value / a.optimal_cost - 1}};
+    const GaitProblem& p = r.problem;
+    if (p.slope != 0) {
+      const SlopeCollisionalGaits a = CollisionalOnSlope(p.speed, p.step_length, p.slope);
+      optimum = {{"gait", GaitLabelName(a.optimal)},
+                 {"cost", a.optimal_cost},
+                 {"relative_error", (answer.value - a.optimal_cost) /
+                                        std::max(a.optimal_cost, std::abs(std::sin(p.slope)))}};
+    } else {
+      const CollisionalGaits a = Collisional(p.speed, p.step_length);
+      optimum = {{"gait", GaitLabelName(a.optimal)},
+                 {"cost", a.optimal_cost},
+                 {"relative_error", answer.value / a.optimal_cost - 1}};
+    }
   } catch (const std::invalid_argument&) {
   }
   j["answer"] = {

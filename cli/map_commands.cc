@@ -69,13 +69,13 @@ nlohmann::json CollisionalJson(const CollisionalGaits& g) {
           {"optimal", GaitLabelName(g.optimal)}};
 }
 
-// The collisional gaits on a slope (docs/collisional.md, S3-S18) as JSON: walking and impulsive
-// running with both works, passive walking, and the lower bound of S2b. Pendular running on a
-// slope (S16) is not computed yet: it and the optimum are null.
+// The collisional gaits on a slope (docs/collisional.md, S3-S18) as JSON: walking, pendular and
+// impulsive running with both works, passive walking, the optimum and the lower bound of S2b.
 nlohmann::json SlopeCollisionalJson(double speed, double step, double slope) {
-  nlohmann::json walking = nullptr;
-  try {
-    const SlopeWalk w = InvertedPendulumWalkOnSlope(speed, step, slope);
+  const SlopeCollisionalGaits gaits = CollisionalOnSlope(speed, step, slope);
+  nlohmann::json walking = nullptr, pendular = nullptr;
+  if (gaits.walking) {
+    const SlopeWalk& w = *gaits.walking;
     walking = {{"cost", w.cost},
                {"cost_negative", -w.negative_work / step},
                {"positive_work", w.positive_work},
@@ -88,10 +88,24 @@ nlohmann::json SlopeCollisionalJson(double speed, double step, double slope) {
                {"arc_passes_top", w.arc_passes_top},
                {"angle", w.half_angle},
                {"feasible", w.feasible}};
-  } catch (const std::invalid_argument&) {
   }
-  const SlopeRun r = ImpulsiveRunOnSlope(speed, step, slope);
-  const PassiveWalk p = PassiveWalking(step, slope);
+  if (gaits.pendular_running) {
+    const SlopePendularRun& m = *gaits.pendular_running;
+    pendular = {{"cost", m.cost},
+                {"cost_negative", -m.negative_work / step},
+                {"positive_work", m.positive_work},
+                {"negative_work", m.negative_work},
+                {"heelstrike_angle", m.heelstrike_angle},
+                {"pushoff_angle", m.pushoff_angle},
+                {"flight_fraction", m.flight_fraction},
+                {"pushoff_impulse", m.pushoff_impulse},
+                {"heelstrike_impulse", m.heelstrike_impulse},
+                {"arc_entry_speed", m.arc_entry_speed},
+                {"arc_exit_speed", m.arc_exit_speed},
+                {"feasible", m.feasible}};
+  }
+  const SlopeRun& r = gaits.impulsive_running;
+  const PassiveWalk& p = gaits.passive_walking;
   return {{"speed", speed},
           {"step", step},
           {"slope", slope},
@@ -108,9 +122,10 @@ nlohmann::json SlopeCollisionalJson(double speed, double step, double slope) {
             {"heelstrike_speed", p.heelstrike_speed},
             {"pushoff_speed", p.pushoff_speed}}},
           {"lower_bound", std::max(0.0, std::sin(slope))},
-          {"pendular_running", nullptr},
+          {"pendular_running", pendular},
           {"flat_walking", nullptr},
-          {"optimal", nullptr}};
+          {"optimal", GaitLabelName(gaits.optimal)},
+          {"optimal_cost", gaits.optimal_cost}};
 }
 
 // Boundaries on every step length, in parallel, in order.

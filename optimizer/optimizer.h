@@ -269,6 +269,39 @@ struct PassiveWalk {
 };
 PassiveWalk PassiveWalking(double step_length, double slope);
 
+// Pendular running on a slope (S16): heel strike at theta = -alpha, a rigid unit arc to beta (not
+// symmetric on a slope), push-off, a flight of t_f; the family over t_f in (0, D/V] joins the walk
+// (t_f -> 0) to the bounce (t_f = D/V, alpha = -G, beta = G).
+struct SlopePendularRun {
+  double cost = 0;  // J^2 / (2 D)
+  double positive_work = 0;
+  double negative_work = 0;
+  double heelstrike_angle = 0;    // alpha [rad], from the ground's normal
+  double pushoff_angle = 0;       // beta
+  double flight_time = 0;         // t_f
+  double flight_fraction = 0;     // t_f / (D/V)
+  double pushoff_impulse = 0;     // J
+  double heelstrike_impulse = 0;  // H
+  double arc_entry_speed = 0;     // u0
+  double arc_exit_speed = 0;      // u1
+  bool feasible = false;          // J, H >= 0, u1 > 0, compressive at both ends
+};
+// The cheapest feasible member (the reference's continuation and golden section); none where no
+// member is feasible.
+std::optional<SlopePendularRun> OptimalPendularRunOnSlope(double speed, double step_length, double slope);
+
+// All collisional gaits at (V, D, G) and the cheapest feasible of walking, pendular running and
+// impulsive running. (Gaits with no positive work below V_passive, S19, are not among them.)
+struct SlopeCollisionalGaits {
+  std::optional<SlopeWalk> walking;  // none where no arc is that slow
+  SlopeRun impulsive_running;
+  std::optional<SlopePendularRun> pendular_running;
+  PassiveWalk passive_walking;
+  GaitLabel optimal = GaitLabel::kOther;
+  double optimal_cost = 0;
+};
+SlopeCollisionalGaits CollisionalOnSlope(double speed, double step_length, double slope);
+
 // Boundaries of the analytic gait map at one step length, as speeds V; empty where none exists
 // in the speed range searched (docs/gait-map.md, "Analytic boundaries").
 struct GaitBoundaries {

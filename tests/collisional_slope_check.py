@@ -4,7 +4,8 @@
 The reference evaluates docs/collisional.md's slope derivations (S3-S18) its own way (Simpson's
 rule on substituted integrals, bisection) where the C++ uses elliptic integrals, Gauss-Kronrod and
 TOMS 748. Walking (both arc cases: over the top and, at |G| > phi, on one side), impulsive running
-and passive walking, uphill and downhill, to 1e-8. Usage: collisional_slope_check.py GAITOPT
+passive walking, and the optimum with the pendular family's (S16; its angles to 1e-6, the minimum
+being flat), uphill and downhill, to 1e-8. Usage: collisional_slope_check.py GAITOPT
 """
 import json
 import math
@@ -16,7 +17,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import collisional_slope_ref as ref  # noqa: E402
 
 POINTS = [(0.5, 0.5, 0.03), (0.5, 0.5, -0.1), (0.3, 0.6, -0.3), (0.4, 1.0, 0.3), (0.8, 1.3, -0.2),
-          (0.35, 0.6, 0.45), (0.9, 0.6, -0.45), (1.5, 0.5, 0.05)]
+          (0.35, 0.6, 0.45), (0.9, 0.6, -0.45), (1.5, 0.5, 0.05), (0.7, 1.0, -0.05), (1.0, 0.5, -0.2)]
 
 
 def close(a, b, tol=1e-8):
@@ -43,6 +44,14 @@ def main():
         for name, a, b in pairs:
             if not close(a, b):
                 failures.append(f"{where}: {name} {a!r}, reference {b!r}")
+        best = ref.optimal_pendular(speed, step, slope)
+        if not close(got["optimal_cost"], best[0]) or got["optimal"] != best[1]:
+            failures.append(f"{where}: optimal {got['optimal']} {got['optimal_cost']!r}, reference {best[1]} {best[0]!r}")
+        if best[1] == "pendular_running":
+            for key, ref_key in (("heelstrike_angle", "alpha"), ("pushoff_angle", "beta")):
+                if not close(got["pendular_running"][key], best[2][ref_key], 1e-6):
+                    failures.append(f"{where}: pendular_running.{key} {got['pendular_running'][key]!r}, "
+                                    f"reference {best[2][ref_key]!r}")
         if got["walking"]["feasible"] != walk["feasible"]:
             failures.append(f"{where}: walking.feasible {got['walking']['feasible']}, reference {walk['feasible']}")
         if got["passive_walking"]["exists"] != bool(passive.get("exists")):

@@ -5,6 +5,8 @@
 #include <boost/numeric/odeint.hpp>
 #include <Eigen/Core>
 #include <cmath>
+#include <optional>
+#include <tuple>
 #include <utility>
 
 #include "optimizer/optimizer.h"
@@ -310,6 +312,31 @@ TEST(CollisionalSlopeTest, ThePassiveWalkHasNoPushOffAtItsSpeedAndLiesInItsBand)
   EXPECT_TRUE(PassiveWalking(0.105, -0.05).exists);
   EXPECT_TRUE(PassiveWalking(0.69, -0.05).exists);
   EXPECT_FALSE(PassiveWalking(0.71, -0.05).exists);
+}
+
+TEST(CollisionalSlopeTest, ThePendularFamilyIsLevelGroundsAtZeroSlopeAndMirrorsUnderReversal) {
+  // At G = 0 the optimum over t_f is P1-P4's over phi (alpha = beta = phi), found independently
+  // (Brent in phi); S2e: the member at -G is (beta, alpha) with the works exchanged, so the
+  // optima differ by sin G; W+ + W- = D sin G on every member.
+  for (const auto& [speed, step] : {std::pair{0.7, 1.0}, std::pair{0.8, 1.3}, std::pair{1.0, 1.5}}) {
+    const std::optional<SlopePendularRun> r = OptimalPendularRunOnSlope(speed, step, 0);
+    ASSERT_TRUE(r.has_value());
+    const PendularRun level = OptimalPendularRun(speed, step);
+    EXPECT_NEAR(r->cost, level.cost, 1e-9 * level.cost) << "V = " << speed << ", D = " << step;
+    EXPECT_NEAR(r->heelstrike_angle, r->pushoff_angle, 1e-9);
+    EXPECT_NEAR(r->heelstrike_angle, level.angle, 1e-4);  // a flat minimum: the angle to ~sqrt(eps)
+  }
+  for (const auto& [speed, step, slope] : {std::tuple{0.7, 1.0, 0.05}, std::tuple{0.8, 1.3, 0.2}}) {
+    const std::optional<SlopePendularRun> up = OptimalPendularRunOnSlope(speed, step, slope);
+    const std::optional<SlopePendularRun> down = OptimalPendularRunOnSlope(speed, step, -slope);
+    ASSERT_TRUE(up && down);
+    EXPECT_NEAR(up->cost - down->cost, std::sin(slope), 1e-9);
+    EXPECT_NEAR(up->heelstrike_angle, down->pushoff_angle, 1e-6);
+    EXPECT_NEAR(up->positive_work, -down->negative_work, 1e-9);
+    for (const auto* m : {&*up, &*down}) {
+      EXPECT_NEAR(m->positive_work + m->negative_work, step * std::sin(m == &*up ? slope : -slope), 1e-12);
+    }
+  }
 }
 
 }  // namespace

@@ -402,6 +402,16 @@ TEST(SolveTest, OnASlopeWalksAndRunsExtrapolateToTheirCollisionalGaits) {
     ASSERT_TRUE(walk.feasible);
     EXPECT_NEAR(*r.cost_extrapolated_quadratic / walk.cost, 1.0, 1e-3) << "V = " << speed << ", G = " << slope;
   }
+  // Pendular running uphill and downhill against the slope's family optimum (S16; measured
+  // -4.3e-5 downhill).
+  for (const double slope : {0.05, -0.05}) {
+    const OptimizeResult r = SolveOnASlope(0.7, 1.0, slope);
+    ASSERT_EQ(r.status, SolveStatus::kConverged) << "G = " << slope;
+    EXPECT_EQ(r.features.label, GaitLabel::kPendularRunning) << "G = " << slope;
+    const SlopeCollisionalGaits gaits = CollisionalOnSlope(0.7, 1.0, slope);
+    ASSERT_EQ(gaits.optimal, GaitLabel::kPendularRunning);
+    EXPECT_NEAR(*r.cost_extrapolated_quadratic / gaits.optimal_cost, 1.0, 1e-3) << "G = " << slope;
+  }
   for (const double slope : {0.05, -0.05}) {
     const OptimizeResult r = SolveOnASlope(1.5, 0.5, slope);
     ASSERT_EQ(r.status, SolveStatus::kConverged) << "G = " << slope;
