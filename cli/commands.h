@@ -100,6 +100,7 @@ struct BoundariesArgs {
   std::string steps = "0.05:1.9:186";
   std::string output;  // empty: standard output
   int jobs = 0;        // 0: all cores
+  double slope = 0;    // G [rad], positive uphill
 };
 int RunBoundaries(const BoundariesArgs& args);
 
@@ -114,6 +115,7 @@ struct MapArgs {
   double smoothing = GaitProblem{}.smoothing;
   double smoothing_speed = GaitProblem{}.smoothing_speed;
   int end_refinement = 2;  // m of (T11); 0: the paper's even grid
+  double slope = 0;        // G [rad], positive uphill
   std::uint64_t seed = 1;
   int jobs = 0;  // 0: all cores
   std::string solver = "slsqp";  // SetSolver (cli/solver.h)

@@ -136,6 +136,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   boundaries->add_option("-o,--output", bounds.output, "Write the CSV here (default: standard output)");
   boundaries->add_option("--jobs", bounds.jobs, "Worker threads (0: all cores)")->capture_default_str();
+  boundaries->add_option("--slope", bounds.slope, "Ground angle G [rad], positive uphill, |G| < 0.5")
+      ->capture_default_str();
 
   MapArgs map;
   CLI::App* map_cmd = app.add_subcommand(
@@ -170,6 +172,8 @@ int main(int argc, char** argv) {
       ->add_option(
           "--end-refinement", map.end_refinement,
           "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
+      ->capture_default_str();
+  map_cmd->add_option("--slope", map.slope, "Ground angle G [rad], positive uphill, |G| < 0.5 (V and D along the ground)")
       ->capture_default_str();
   map_cmd->add_option("--jobs", map.jobs, "Worker threads (0: all cores)")->capture_default_str();
   map_cmd->add_option("--solver", map.solver, "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse multiple shooting)")->capture_default_str();

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <future>
@@ -128,14 +129,37 @@ nlohmann::json SlopeCollisionalJson(double speed, double step, double slope) {
           {"optimal_cost", gaits.optimal_cost}};
 }
 
+// The slope's collisional gaits in the level map's columns: the walk's cost and feasibility, the
+// bounce's, the pendular optimum's cost and mean angle (alpha + beta)/2; flat walking is not
+// derived on a slope (NaN). The optimum is CollisionalOnSlope's.
+CollisionalGaits MapAnalytic(double speed, double step, double slope) {
+  if (slope == 0) return Collisional(speed, step);
+  const SlopeCollisionalGaits s = CollisionalOnSlope(speed, step, slope);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CollisionalGaits g;
+  g.walking.cost = s.walking ? s.walking->cost : nan;
+  g.walking.feasible = s.walking && s.walking->feasible;
+  g.walking.half_angle = std::asin(0.5 * step);
+  g.impulsive_running = s.impulsive_running.cost;
+  g.pendular_running.cost = s.pendular_running ? s.pendular_running->cost : nan;
+  g.pendular_running.angle =
+      s.pendular_running ? 0.5 * (s.pendular_running->heelstrike_angle + s.pendular_running->pushoff_angle) : nan;
+  g.pendular_running.feasible = s.pendular_running.has_value();
+  g.flat_walking.cost = nan;
+  g.flat_walking.feasible = false;
+  g.optimal = s.optimal;
+  g.optimal_cost = s.optimal_cost;
+  return g;
+}
+
 // Boundaries on every step length, in parallel, in order.
-std::vector<GaitBoundaries> Boundaries(const std::vector<double>& steps, int jobs) {
+std::vector<GaitBoundaries> Boundaries(const std::vector<double>& steps, int jobs, double slope) {
   std::vector<GaitBoundaries> out(steps.size());
   std::atomic<size_t> next{0};
   std::vector<std::thread> threads;
   for (int j = 0; j < jobs; ++j) {
     threads.emplace_back([&] {
-      for (size_t i = next++; i < steps.size(); i = next++) out[i] = AnalyticBoundaries(steps[i]);
+      for (size_t i = next++; i < steps.size(); i = next++) out[i] = AnalyticBoundaries(steps[i], slope);
     });
   }
   for (std::thread& t : threads) t.join();
@@ -238,7 +262,9 @@ int RunBoundaries(const BoundariesArgs& args) {
   const std::vector<double> steps = ParseValues("--step-lengths", args.steps);
   CheckSteps(steps, "--steps");
   CheckWritable(args.output);
-  const std::string csv = BoundariesCsv(steps, Boundaries(steps, Jobs(args.jobs)));
+  if (!(std::isfinite(args.slope) && std::abs(args.slope) < 0.5))
+    throw UsageError("--slope = " + Num(args.slope) + ": must lie in (-0.5, 0.5) radians");
+  const std::string csv = BoundariesCsv(steps, Boundaries(steps, Jobs(args.jobs), args.slope));
   if (args.output.empty()) {
     std::cout << csv;
   } else {
@@ -258,6 +284,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   base.smoothing = args.smoothing;
   base.smoothing_speed = args.smoothing_speed;
   base.end_refinement = args.end_refinement;
+  base.slope = args.slope;
   try {
     for (const int n : args.knots) {
       base.intervals = n;
@@ -311,7 +338,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     for (int j = 0; j < jobs; ++j) {
       threads.emplace_back([&] {
         for (size_t i = next++; i < cells.size(); i = next++)
-          analytic[i] = Collisional(cells[i].speed, cells[i].step);
+          analytic[i] = MapAnalytic(cells[i].speed, cells[i].step, args.slope);
       });
     }
     for (std::thread& t : threads) t.join();
@@ -336,12 +363,12 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     for (size_t g = 0; g < c.knots.size(); ++g) csv << (g ? " " : "") << c.knots[g];
     csv << "\n";
   }
-  const MapSummary stats = SummarizeMap(cells, analytic);
+  const MapSummary stats = SummarizeMap(cells, analytic, 1e-3, args.slope);
   WriteFileAtomically(path("map.csv"), csv.str());
 
   std::vector<double> fine_steps;
   for (int i = 0; i < 186; ++i) fine_steps.push_back(0.05 + (1.9 - 0.05) * i / 185);
-  WriteFileAtomically(path("boundaries.csv"), BoundariesCsv(fine_steps, Boundaries(fine_steps, jobs)));
+  WriteFileAtomically(path("boundaries.csv"), BoundariesCsv(fine_steps, Boundaries(fine_steps, jobs, args.slope)));
 
   // Fig. 4: analytic cost curves on a fine speed list, and the optimiser's points.
   std::ostringstream curves, points;
@@ -349,7 +376,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   for (double d : curve_steps) {
     for (int i = 0; i <= 380; ++i) {
       const double v = std::max(0.1, d / 25) + (2.0 - std::max(0.1, d / 25)) * i / 380;
-      const CollisionalGaits g = Collisional(v, d);
+      const CollisionalGaits g = MapAnalytic(v, d, args.slope);
       curves << Num(d) << "," << Num(v) << "," << Num(g.walking.cost) << ","
              << (g.walking.feasible ? "true" : "false") << "," << Num(g.impulsive_running) << ","
              << Num(g.pendular_running.cost) << "," << Num(g.flat_walking.cost) << "\n";
@@ -378,6 +405,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
                                                         {"smoothing", args.smoothing},
                                                         {"smoothing_speed", args.smoothing_speed},
                                                         {"end_refinement", args.end_refinement},
+                                                        {"slope", args.slope},
                                                         {"solver", args.solver}});
   WriteFileAtomically(path("summary.json"), summary.dump(1) + "\n");
   std::printf(

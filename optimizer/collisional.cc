@@ -164,25 +164,11 @@ double BisectSpeed(double lo, double hi, const std::function<bool(double)>& belo
   return 0.5 * (lo + hi);
 }
 
-}  // namespace
-
-CollisionalGaits Collisional(double speed, double step_length) {
-  CollisionalGaits g;
-  g.walking = InvertedPendulumWalk(speed, step_length);
-  g.impulsive_running = ImpulsiveRunCost(speed, step_length);
-  g.pendular_running = OptimalPendularRun(speed, step_length);
-  g.flat_walking = FlatWalking(speed, step_length);
-  g.optimal = OptimalLabel(g.pendular_running, step_length);
-  g.optimal_cost = g.pendular_running.cost;
-  return g;
-}
-
-GaitBoundaries AnalyticBoundaries(double step_length) {
-  CheckSpeedAndStep(1.0, step_length, "gait boundaries");
+// The boundaries of one step length from the optimal label and the leg's pull as functions of V:
+// a scan for the first change of label, then bisection; the arc-time solver supports V > D/30.
+GaitBoundaries ScanBoundaries(double step_length, const std::function<GaitLabel(double)>& label,
+                              const std::function<bool(double)>& pulls) {
   GaitBoundaries b;
-  const auto label = [&](double v) { return OptimalLabel(OptimalPendularRun(v, step_length), step_length); };
-  // Scan for the first change of label, then bisect it.
-  // The arc-time solver supports V > D/30.
   const double slowest = std::max(kBoundarySpeedMin, step_length / 25.0);
   double previous_v = slowest;
   GaitLabel previous = label(previous_v);
@@ -201,16 +187,51 @@ GaitBoundaries AnalyticBoundaries(double step_length) {
     previous_v = v;
     previous = now;
   }
-  // Compression-only walking: V_I(V)^2 - cos(phi) increases with V.
-  const double cos_phi = std::cos(std::asin(0.5 * step_length));
-  const auto pulls = [&](double v) {
-    const CollisionalWalk w = InvertedPendulumWalk(v, step_length);
-    return w.pushoff_speed * w.pushoff_speed > cos_phi;
-  };
   if (!pulls(slowest) && pulls(kBoundarySpeedMax)) {
     b.walk_feasibility = BisectSpeed(slowest, kBoundarySpeedMax, [&](double v) { return !pulls(v); });
   }
   return b;
+}
+
+}  // namespace
+
+CollisionalGaits Collisional(double speed, double step_length) {
+  CollisionalGaits g;
+  g.walking = InvertedPendulumWalk(speed, step_length);
+  g.impulsive_running = ImpulsiveRunCost(speed, step_length);
+  g.pendular_running = OptimalPendularRun(speed, step_length);
+  g.flat_walking = FlatWalking(speed, step_length);
+  g.optimal = OptimalLabel(g.pendular_running, step_length);
+  g.optimal_cost = g.pendular_running.cost;
+  return g;
+}
+
+GaitBoundaries AnalyticBoundaries(double step_length) {
+  CheckSpeedAndStep(1.0, step_length, "gait boundaries");
+  // Compression-only walking: V_I(V)^2 - cos(phi) increases with V.
+  const double cos_phi = std::cos(std::asin(0.5 * step_length));
+  return ScanBoundaries(
+      step_length, [&](double v) { return OptimalLabel(OptimalPendularRun(v, step_length), step_length); },
+      [&](double v) {
+        const CollisionalWalk w = InvertedPendulumWalk(v, step_length);
+        return w.pushoff_speed * w.pushoff_speed > cos_phi;
+      });
+}
+
+GaitBoundaries AnalyticBoundaries(double step_length, double slope) {
+  if (slope == 0) return AnalyticBoundaries(step_length);
+  CheckSpeedAndStep(1.0, step_length, "gait boundaries");
+  // On a slope (docs/collisional.md, S10): the walk's leg pulls where F = cos psi - v^2 < 0 at an
+  // end of the arc, which also grows with V.
+  return ScanBoundaries(
+      step_length, [&](double v) { return CollisionalOnSlope(v, step_length, slope).optimal; },
+      [&](double v) {
+        try {
+          return InvertedPendulumWalkOnSlope(v, step_length, slope).least_leg_force < 0;
+        } catch (const std::invalid_argument&) {
+          return false;
+        }
+      });
 }
 
 }  // namespace gaitopt

@@ -9,7 +9,7 @@
 namespace gaitopt {
 
 MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<CollisionalGaits>& analytic,
-                        double cost_tolerance) {
+                        double cost_tolerance, double slope) {
   if (cells.size() != analytic.size())
     throw std::invalid_argument("SummarizeMap: " + std::to_string(cells.size()) + " cells but " +
                                 std::to_string(analytic.size()) + " analytic gaits");
@@ -31,8 +31,12 @@ MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<C
       if ((a.optimal == GaitLabel::kWalking || a.optimal == GaitLabel::kPendularRunning) &&
           c.cost_extrapolated && c.cost_extrapolated_quadratic) {
         const double truth = a.optimal_cost;
-        const double linear = std::abs(*c.cost_extrapolated / truth - 1);
-        const double quadratic = std::abs(*c.cost_extrapolated_quadratic / truth - 1);
+        const auto relative = [&](double cost) {
+          return slope == 0 ? std::abs(cost / truth - 1)
+                            : std::abs(cost - truth) / std::max(truth, std::abs(std::sin(slope)));
+        };
+        const double linear = relative(*c.cost_extrapolated);
+        const double quadratic = relative(*c.cost_extrapolated_quadratic);
         ++s.cost_cells_compared;
         s.worst_linear = std::max(s.worst_linear, linear);
         if (quadratic >= s.worst_quadratic) {

@@ -53,8 +53,10 @@ struct MapSummary {
 // Summarises `cells` (any order, each with its chain and speed_index in the sweep's grid) against
 // `analytic`, the collisional gaits at the same cells (analytic[k] at cells[k]). Throws
 // std::invalid_argument if the sizes differ.
+// On a slope the relative errors are against max(C_opt, |sin G|), the scale of the lift (a passive
+// walk has C_opt = 0); `slope` 0 keeps |C_inf / C_opt - 1|.
 MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<CollisionalGaits>& analytic,
-                        double cost_tolerance = 1e-3);
+                        double cost_tolerance = 1e-3, double slope = 0);
 
 // The keys of summary.json (docs/gait-map.md), without provenance.
 nlohmann::json MapSummaryJson(const MapSummary& summary);

@@ -310,6 +310,9 @@ struct GaitBoundaries {
   std::optional<double> walk_feasibility;       // V_I^2 = cos(phi): compression-only walking ends
 };
 GaitBoundaries AnalyticBoundaries(double step_length);
+// The same on a slope G, from CollisionalOnSlope's optimum; walk_feasibility is where the walk's
+// leg starts to pull at an end of its arc.
+GaitBoundaries AnalyticBoundaries(double step_length, double slope);
 
 // Outcome of one NLopt solve.
 enum class SolveStatus { kConverged, kInfeasible, kFailed };

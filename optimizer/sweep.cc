@@ -41,6 +41,8 @@ json Header(const SweepSpec& s) {
                  {"smoothing", s.base.smoothing},
                  {"smoothing_speed", s.base.smoothing_speed},
                  {"end_refinement", s.base.end_refinement}};
+  // Only off level ground: files written before slopes resume.
+  if (s.base.slope != 0) header["slope"] = s.base.slope;
   // Only where it is not the paper's SLSQP: files written before the second solver resume.
   if (s.solve.solver) {
     header["solver"] = s.solve.solver->name;

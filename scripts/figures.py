@@ -8,6 +8,7 @@ Figure so that a test can check them.
 """
 import argparse
 import csv
+import json
 import os
 import sys
 
@@ -50,7 +51,7 @@ def edges(values):
     return [2 * values[0] - mids[0]] + mids + [2 * values[-1] - mids[-1]]
 
 
-def build_fig3(cells, bounds):
+def build_fig3(cells, bounds, slope=0.0):
     """Fig. 3: the optimiser's gait labels over (V, D) with the analytic boundaries; returns the Figure."""
     speeds = sorted({float(c["speed"]) for c in cells})
     steps = sorted({float(c["step"]) for c in cells})
@@ -73,7 +74,7 @@ def build_fig3(cells, bounds):
     # from the mark, anchored in axes fractions and aligned inward, so it stays inside the axes.
     v, d = HUMAN_TRANSITION
     (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
-    if x0 < v < x1 and y0 < d < y1:
+    if slope == 0 and x0 < v < x1 and y0 < d < y1:  # measured on level ground
         ax.add_patch(Ellipse((v, d), 0.12, 0.16, fill=False, ec="black", lw=1.4, label="_human transition"))
         fx, fy = (v - x0) / (x1 - x0), (d - y0) / (y1 - y0)
         right = fx < 0.55
@@ -89,11 +90,12 @@ def build_fig3(cells, bounds):
               bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
     ax.set_xlabel(r"dimensionless speed $V = v/\sqrt{g\,l_{max}}$")
     ax.set_ylabel(r"dimensionless step length $D = d/l_{max}$")
-    ax.set_title("Fig. 3: optimal gaits (colours: direct optimisation; lines: collisional analysis)", fontsize=9)
+    ax.set_title("Fig. 3: optimal gaits (colours: direct optimisation; lines: collisional analysis)"
+                 + slope_text(slope), fontsize=9)
     return fig
 
 
-def build_fig4(curves, points):
+def build_fig4(curves, points, slope=0.0):
     """Fig. 4: analytic cost curves and optimised costs against V, one panel per D; returns the
     Figure, or None when the map has no curve steps."""
     steps = sorted({float(c["step"]) for c in curves})
@@ -133,9 +135,23 @@ def build_fig4(curves, points):
             handles.setdefault(label, h)
     axes[0][-1].legend(handles.values(), handles.keys(), fontsize=8, loc="upper left", bbox_to_anchor=(1.03, 1.0),
                        borderaxespad=0.0)
-    fig.suptitle("Fig. 4: cost against speed (lines: analytic; markers: direct optimisation, extrapolated)",
-                 fontsize=9)
+    fig.suptitle("Fig. 4: cost against speed (lines: analytic; markers: direct optimisation, extrapolated)"
+                 + slope_text(slope), fontsize=9)
     return fig
+
+
+def slope_text(slope):
+    """The title's note of a map on a slope (gaitopt map --slope G), empty on level ground."""
+    return "" if slope == 0 else f", on a slope G = {slope:g} rad ({'uphill' if slope > 0 else 'downhill'})"
+
+
+def map_slope(directory):
+    """G of the map in DIR from its summary.json (0: level ground, or a map from before slopes)."""
+    try:
+        with open(os.path.join(directory, "summary.json"), encoding="utf-8") as f:
+            return float(json.load(f).get("provenance", {}).get("options", {}).get("slope", 0.0))
+    except (OSError, ValueError):
+        return 0.0
 
 
 def main(argv=None):
@@ -152,8 +168,9 @@ def main(argv=None):
         parser.exit(2, f"figures.py: error: {out}: output directory does not exist\n")
     try:
         tables = read_map(args.directory)
-        fig3 = build_fig3(tables["map"], tables["boundaries"])
-        fig4 = build_fig4(tables["fig4_curves"], tables["fig4_points"])
+        slope = map_slope(args.directory)
+        fig3 = build_fig3(tables["map"], tables["boundaries"], slope)
+        fig4 = build_fig4(tables["fig4_curves"], tables["fig4_points"], slope)
     except OSError as e:
         parser.exit(2, f"figures.py: error: {e.filename}: {e.strerror}\n")
     except (KeyError, ValueError) as e:

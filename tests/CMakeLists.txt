@@ -147,6 +147,11 @@ add_test(NAME cli.collisional_slope_reference
 gaitopt_cli_test(collisional_slope_passive 0 "\"speed\": 0.5696" collisional --speed 0.5 --step 0.5 --slope -0.1)
 gaitopt_cli_test(collisional_bad_slope 2 "--slope = 0.6: must lie in .-0.5, 0.5. radians" collisional --speed 0.5
                  --step 0.5 --slope 0.6)
+# A map on a slope: labels against the slope's collisional map; the cells file names the slope,
+# so a resume under another slope is refused.
+gaitopt_cli_test(map_tiny_slope 0 "labels agree with the analytic map on 100.0%" map --slope -0.05 --speeds 0.7
+                 --step-lengths 1.0 --curve-steps 1.0 --knots 6 --starts 1 --refine 0 --out ms --no-figures)
+gaitopt_cli_test(boundaries_slope 0 "^step,walk_to_pendular" boundaries --slope 0.05 --step-lengths 0.6)
 gaitopt_cli_test(optimize_bad_slope 2 "--slope = -0.7: must lie in .-0.5, 0.5. radians" optimize --speed 0.5 ${ok}
                  --slope -0.7)
 gaitopt_cli_test(optimize_work_weights_one 2 "--work-weights: expected two numbers B1,B2, got 1" optimize --speed 0.5

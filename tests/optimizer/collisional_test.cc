@@ -339,5 +339,23 @@ TEST(CollisionalSlopeTest, ThePendularFamilyIsLevelGroundsAtZeroSlopeAndMirrorsU
   }
 }
 
+TEST(CollisionalSlopeTest, BoundariesSeparateTheSlopesLabels) {
+  // On a slope the same scan of CollisionalOnSlope's labels, and at G = 0 the level one.
+  for (const double slope : {0.05, -0.05}) {
+    const GaitBoundaries b = AnalyticBoundaries(0.6, slope);
+    ASSERT_TRUE(b.walk_to_pendular && b.pendular_to_impulsive) << "G = " << slope;
+    EXPECT_EQ(CollisionalOnSlope(*b.walk_to_pendular * 0.999, 0.6, slope).optimal, GaitLabel::kWalking);
+    EXPECT_EQ(CollisionalOnSlope(*b.walk_to_pendular * 1.001, 0.6, slope).optimal, GaitLabel::kPendularRunning);
+    EXPECT_EQ(CollisionalOnSlope(*b.pendular_to_impulsive * 0.999, 0.6, slope).optimal,
+              GaitLabel::kPendularRunning);
+    EXPECT_EQ(CollisionalOnSlope(*b.pendular_to_impulsive * 1.001, 0.6, slope).optimal,
+              GaitLabel::kImpulsiveRunning);
+    ASSERT_TRUE(b.walk_feasibility.has_value());
+    EXPECT_GE(InvertedPendulumWalkOnSlope(*b.walk_feasibility * 0.999, 0.6, slope).least_leg_force, 0);
+    EXPECT_LT(InvertedPendulumWalkOnSlope(*b.walk_feasibility * 1.001, 0.6, slope).least_leg_force, 0);
+  }
+  EXPECT_EQ(*AnalyticBoundaries(0.6, 0.0).walk_to_pendular, *AnalyticBoundaries(0.6).walk_to_pendular);
+}
+
 }  // namespace
 }  // namespace gaitopt
