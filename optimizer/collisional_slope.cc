@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <vector>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "optimizer/optimizer.h"
 
@@ -42,7 +42,7 @@ double SegmentTime(double c, double alpha, double beta) {
     return 1.0 / std::sqrt(std::max(1.0 - half * half, 1e-300));
   };
   return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(integrand, s_of(alpha), s_of(beta), 15,
-                                                                        1e-14);
+                                                                       1e-14);
 }
 
 // The unit rigid leg's arc from theta = -phi to +phi under tilted gravity (S3-S6) at least speed
@@ -62,7 +62,8 @@ SlopeArc ArcOnSlope(double m, double phi, double slope) {
   if (arc.passes_top) {
     arc.time = TimeFromTop(c, -psi0) + TimeFromTop(c, psi1);
   } else {
-    const double near = std::min(std::abs(psi0), std::abs(psi1)), far = std::max(std::abs(psi0), std::abs(psi1));
+    const double near = std::min(std::abs(psi0), std::abs(psi1)),
+                 far = std::max(std::abs(psi0), std::abs(psi1));
     const double s = std::sin(0.5 * near);
     c = m - 4.0 * s * s;
     arc.time = SegmentTime(c, near, far);
@@ -74,8 +75,8 @@ SlopeArc ArcOnSlope(double m, double phi, double slope) {
 }
 
 void CheckSlope(double speed, double step_length, double slope, const char* what) {
-  if (!(speed > 0) || !std::isfinite(speed) || !(step_length > 0 && step_length < 2) || !std::isfinite(slope) ||
-      !(std::abs(slope) < 0.5)) {
+  if (!(speed > 0) || !std::isfinite(speed) || !(step_length > 0 && step_length < 2) ||
+      !std::isfinite(slope) || !(std::abs(slope) < 0.5)) {
     throw std::invalid_argument(std::string(what) + " needs V > 0, 0 < D < 2 and |G| < 0.5");
   }
 }
@@ -103,7 +104,8 @@ bool ArcRange(double u0, double psi_s, double psi_e, double& time, double& exit_
     return true;
   }
   if (exit_speed2 <= 0) return false;
-  time = SegmentTime(c, std::min(std::abs(psi_s), std::abs(psi_e)), std::max(std::abs(psi_s), std::abs(psi_e)));
+  time =
+      SegmentTime(c, std::min(std::abs(psi_s), std::abs(psi_e)), std::max(std::abs(psi_s), std::abs(psi_e)));
   return true;
 }
 
@@ -115,7 +117,8 @@ struct PendularMember {
   double u0 = 0, u1 = 0, pushoff = 0, heelstrike = 0, least_leg_force = 0;
 };
 
-bool Member(double speed, double step, double slope, double alpha, double beta, double flight, PendularMember& m) {
+bool Member(double speed, double step, double slope, double alpha, double beta, double flight,
+            PendularMember& m) {
   const double gx = -std::sin(slope), gy = -std::cos(slope);
   const double dx = step - std::sin(alpha) - std::sin(beta), dy = std::cos(alpha) - std::cos(beta);
   const double ox = dx / flight - 0.5 * gx * flight, oy = dy / flight - 0.5 * gy * flight;  // take-off
@@ -145,7 +148,8 @@ std::optional<SlopePendularRun> SolveMember(double speed, double step, double sl
       break;
     }
     const double h = 1e-7;
-    if (!Member(speed, step, slope, alpha + h, beta, flight, ma) || !Member(speed, step, slope, alpha, beta + h, flight, mb))
+    if (!Member(speed, step, slope, alpha + h, beta, flight, ma) ||
+        !Member(speed, step, slope, alpha, beta + h, flight, mb))
       return std::nullopt;
     const double a11 = (ma.energy - m.energy) / h, a21 = (ma.period - m.period) / h;
     const double a12 = (mb.energy - m.energy) / h, a22 = (mb.period - m.period) / h;
@@ -154,7 +158,8 @@ std::optional<SlopePendularRun> SolveMember(double speed, double step, double sl
     const double da = (-m.energy * a22 + m.period * a12) / det, db = (-a11 * m.period + a21 * m.energy) / det;
     double lambda = 1.0;
     PendularMember trial;
-    while (lambda > 1e-6 && !Member(speed, step, slope, alpha + lambda * da, beta + lambda * db, flight, trial))
+    while (lambda > 1e-6 &&
+           !Member(speed, step, slope, alpha + lambda * da, beta + lambda * db, flight, trial))
       lambda *= 0.5;
     alpha += lambda * da;
     beta += lambda * db;
@@ -185,20 +190,23 @@ SlopeWalk InvertedPendulumWalkOnSlope(double speed, double step_length, double s
   const double period = step_length / speed;
   // The arc time falls as its least speed grows (S7): T(m) = D/V in log m. Where the arc passes
   // its top T grows without bound as m -> 0; where it does not, T(0) is the slowest walk.
-  const auto residual = [&](double log_m) { return ArcOnSlope(std::exp(log_m), walk.half_angle, slope).time - period; };
+  const auto residual = [&](double log_m) {
+    return ArcOnSlope(std::exp(log_m), walk.half_angle, slope).time - period;
+  };
   if (residual(kLowestLogLeastSpeed2) < 0) {
     throw std::invalid_argument("walking on a slope: V below the arc's slowest traverse at this slope");
   }
   double hi = 0.0;
   while (residual(hi) > 0) hi += 2.0;
   std::uintmax_t iterations = 200;
-  const auto root = boost::math::tools::toms748_solve(residual, kLowestLogLeastSpeed2, hi,
-                                                      boost::math::tools::eps_tolerance<double>(52), iterations);
+  const auto root = boost::math::tools::toms748_solve(
+      residual, kLowestLogLeastSpeed2, hi, boost::math::tools::eps_tolerance<double>(52), iterations);
   const SlopeArc arc = ArcOnSlope(std::exp(0.5 * (root.first + root.second)), walk.half_angle, slope);
   walk.arc_passes_top = arc.passes_top;
   walk.heelstrike_speed = std::sqrt(arc.heelstrike_speed2);
   walk.pushoff_speed = std::sqrt(arc.pushoff_speed2);
-  Transfer(step_length, walk.heelstrike_speed, walk.pushoff_speed, walk.pushoff_impulse, walk.heelstrike_impulse);
+  Transfer(step_length, walk.heelstrike_speed, walk.pushoff_speed, walk.pushoff_impulse,
+           walk.heelstrike_impulse);
   // S9: each impulse along its leg does its kinetic energy's change.
   walk.positive_work = 0.5 * walk.pushoff_impulse * walk.pushoff_impulse;
   walk.negative_work = -0.5 * walk.heelstrike_impulse * walk.heelstrike_impulse;

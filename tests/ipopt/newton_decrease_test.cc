@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
-
 #include <cmath>
 #include <vector>
 
@@ -49,8 +48,8 @@ class QuadraticProgram : public SparseNlp {
     const double v[] = {1, 1, 1, 1, -1};
     std::copy(v, v + 5, values);
   }
-  void HessianValues(const Eigen::Ref<const Eigen::VectorXd>&, double sigma, const Eigen::Ref<const Eigen::VectorXd>&,
-                     double* values) override {
+  void HessianValues(const Eigen::Ref<const Eigen::VectorXd>&, double sigma,
+                     const Eigen::Ref<const Eigen::VectorXd>&, double* values) override {
     const double v[] = {sigma * a[0], sigma * b, sigma * a[1], sigma * a[2], sigma * a[3]};
     std::copy(v, v + 5, values);
   }
@@ -98,8 +97,9 @@ TEST(NewtonDecreaseTest, IsTheExactDecreaseOfAQuadraticProgramOnItsActiveSet) {
   EXPECT_NEAR(decrease, exact, 1e-12 * exact);
   // At the optimum itself it vanishes.
   const Eigen::VectorXd lambda_star = Eigen::Vector2d(-solution[3], 0);
-  EXPECT_NEAR(NewtonDecrease(qp, optimum, lambda_star, z_lower, z_upper, Residual(qp, optimum, lambda_star, z_lower)),
-              0.0, 1e-14);
+  EXPECT_NEAR(
+      NewtonDecrease(qp, optimum, lambda_star, z_lower, z_upper, Residual(qp, optimum, lambda_star, z_lower)),
+      0.0, 1e-14);
 }
 
 TEST(NewtonDecreaseTest, AnActiveInequalityIsHeldAndAnActiveBoundIsNotMoved) {
@@ -123,15 +123,15 @@ TEST(NewtonDecreaseTest, AnActiveInequalityIsHeldAndAnActiveBoundIsNotMoved) {
   x << 0.2, 0.2, 0.6, 0;
   const Eigen::VectorXd lambda = Eigen::Vector2d(-0.5, 0.8);
   const Eigen::VectorXd z_lower = Eigen::Vector4d(0, 0, 0, 4);
-  const double decrease = NewtonDecrease(qp, x, lambda, z_lower, Eigen::Vector4d::Zero(),
-                                         Residual(qp, x, lambda, z_lower));
+  const double decrease =
+      NewtonDecrease(qp, x, lambda, z_lower, Eigen::Vector4d::Zero(), Residual(qp, x, lambda, z_lower));
   EXPECT_NEAR(decrease, f(0.2) - f(s_star), 1e-12);
   // A bound whose multiplier is small against its slack is not active: x_3 = 1 may then move to
   // its unconstrained optimum c_3 = -1 too, which lowers f by a_3 (1 - c_3)^2 / 2 = 8 more.
   x[3] = 1;
   const Eigen::VectorXd z_small = Eigen::Vector4d(0, 0, 0, 1e-12);
-  const double free_bound = NewtonDecrease(qp, x, lambda, z_small, Eigen::Vector4d::Zero(),
-                                           Residual(qp, x, lambda, z_small));
+  const double free_bound =
+      NewtonDecrease(qp, x, lambda, z_small, Eigen::Vector4d::Zero(), Residual(qp, x, lambda, z_small));
   EXPECT_NEAR(free_bound - decrease, 8.0, 1e-9);
 }
 
@@ -145,8 +145,8 @@ TEST(NewtonDecreaseTest, IsNotANumberWhereAHeldBoundWouldPullRatherThanPush) {
   x << 0.3, 0.1, 0.6, 0;
   const Eigen::VectorXd lambda = Eigen::Vector2d(-0.7, 0);
   const Eigen::VectorXd z_lower = Eigen::Vector4d(0, 0, 0, 4);
-  EXPECT_TRUE(std::isnan(NewtonDecrease(qp, x, lambda, z_lower, Eigen::Vector4d::Zero(),
-                                        Residual(qp, x, lambda, z_lower))));
+  EXPECT_TRUE(std::isnan(
+      NewtonDecrease(qp, x, lambda, z_lower, Eigen::Vector4d::Zero(), Residual(qp, x, lambda, z_lower))));
 }
 
 TEST(NewtonDecreaseTest, IsNotANumberWhereTheModelHasNoMinimumAlongTheStep) {
@@ -159,8 +159,8 @@ TEST(NewtonDecreaseTest, IsNotANumberWhereTheModelHasNoMinimumAlongTheStep) {
   x << 0.3, 0.1, 0.6, 0;
   const Eigen::VectorXd lambda = Eigen::Vector2d(0, 0);
   const Eigen::VectorXd z_lower = Eigen::Vector4d(0, 0, 0, 4);
-  EXPECT_TRUE(std::isnan(NewtonDecrease(qp, x, lambda, z_lower, Eigen::Vector4d::Zero(),
-                                        Residual(qp, x, lambda, z_lower))));
+  EXPECT_TRUE(std::isnan(
+      NewtonDecrease(qp, x, lambda, z_lower, Eigen::Vector4d::Zero(), Residual(qp, x, lambda, z_lower))));
 }
 
 }  // namespace
