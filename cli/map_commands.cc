@@ -243,6 +243,8 @@ int RunCollisional(const CollisionalArgs& args) {
   if (!(args.step > 0 && args.step < 2))
     throw UsageError("--step = " + Num(args.step) + ": must lie in (0, 2)");
   if (args.speed < args.step / 25) throw UsageError("--speed: the arc-time solution needs V > D/25");
+  // Beyond it the arc's top speed squared overflows the solve's range and the costs come out null.
+  if (args.speed > 1e3) throw UsageError("--speed = " + Num(args.speed) + ": the arc-time solution needs V <= 1000");
   if (!(std::isfinite(args.slope) && std::abs(args.slope) < 0.5))
     throw UsageError("--slope = " + Num(args.slope) + ": must lie in (-0.5, 0.5) radians");
   if (args.slope != 0) {

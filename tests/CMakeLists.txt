@@ -140,6 +140,8 @@ set(GAITOPT_EXPECT_FILE "")
 # The map: analytic subcommands, bad ranges, and a kill-and-resume run.
 add_test(NAME cli.collisional_keys COMMAND ${check_values} collisional $<TARGET_FILE:gaitopt>)
 gaitopt_cli_test(collisional_bad_step 2 "step = 2" collisional --speed 0.7 --step 2)
+gaitopt_cli_test(collisional_huge_speed 2 "--speed = 1e.308: the arc-time solution needs V <= 1000" collisional
+                 --speed 1e308 --step 0.5)
 # On a slope (issue 13): the slope's collisional gaits against the independent reference, and
 # passive walking's speed at (D, G) = (0.5, -0.1), docs/collisional.md S18.
 add_test(NAME cli.collisional_slope_reference
