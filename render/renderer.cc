@@ -14,6 +14,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "render/encoder.h"
@@ -115,9 +116,16 @@ struct DataDeleter {
 
 class Renderer {
  public:
-  // Draws at `scale` times width x height (Supersampling) and averages scale x scale blocks.
-  Renderer(const sim::Model& model, int width, int height, int scale, bool shadows)
-      : model_(model.model()), data_(mj_makeData(model_)), gl_(scale * width, scale * height) {
+  // Draws at `scale` times width x height (Supersampling) and averages scale x scale blocks. On a
+  // slope G every point of the gait (given in the ground's frame, as the replay's) is turned by G
+  // into the world, and so is the ground plane in the scene, so that the screen shows the slope
+  // rising (G > 0) or falling to the right; the model itself is not touched.
+  Renderer(const sim::Model& model, int width, int height, int scale, bool shadows, double slope = 0)
+      : model_(model.model()),
+        data_(mj_makeData(model_)),
+        gl_(scale * width, scale * height),
+        cos_slope_(std::cos(slope)),
+        sin_slope_(std::sin(slope)) {
     if (!data_) throw std::runtime_error("MuJoCo: cannot allocate the renderer's mjData");
     mjv_defaultScene(&scene_);
     mjv_makeScene(model_, &scene_, kMaxGeoms);
@@ -143,6 +151,7 @@ class Renderer {
     qpos_x_ = model_->jnt_qposadr[mj_name2id(model_, mjOBJ_JOINT, "x")];
     qpos_y_ = model_->jnt_qposadr[mj_name2id(model_, mjOBJ_JOINT, "y")];
     mocap_foot_ = model_->body_mocapid[mj_name2id(model_, mjOBJ_BODY, "foot")];
+    ground_geom_ = mj_name2id(model_, mjOBJ_GEOM, "ground");
     drawn_.resize(static_cast<size_t>(viewport_.width) * viewport_.height * 3);
     rgb_.resize(static_cast<size_t>(width) * height * 3);
   }
@@ -157,16 +166,21 @@ class Renderer {
   // Puts the mass at `s` and the foot at its contact point, and fills the scene from MuJoCo. Only
   // kinematics: no callbacks run (they are process-wide and belong to the replay).
   void Pose(const sim::TrajectorySample& s, double look_x, double distance) {
-    data_->qpos[qpos_x_] = s.x;
-    data_->qpos[qpos_y_] = s.y;
-    data_->mocap_pos[3 * mocap_foot_] = s.foot_x;
+    const auto [mass_x, mass_z] = World(s.x, s.y);
+    const auto [foot_x, foot_z] = World(s.foot_x, 0);
+    data_->qpos[qpos_x_] = mass_x;
+    data_->qpos[qpos_y_] = mass_z;
+    data_->mocap_pos[3 * mocap_foot_] = foot_x;
+    data_->mocap_pos[3 * mocap_foot_ + 2] = foot_z;
     mj_kinematics(model_, data_.get());
     mj_camlight(model_, data_.get());
-    camera_.lookat[0] = look_x;
+    const auto [eye_x, eye_z] = World(look_x, kEyeHeight);
+    camera_.lookat[0] = eye_x;
     camera_.lookat[1] = 0;
-    camera_.lookat[2] = kEyeHeight;
+    camera_.lookat[2] = eye_z;
     camera_.distance = distance;
     mjv_updateScene(model_, data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+    if (sin_slope_ != 0) TiltGround();
     // The light falls across the sagittal plane, so shadows are thin streaks behind the feet in a
     // side view, and drawing them doubles a frame's cost in software: videos go without.
     scene_.flags[mjRND_SHADOW] = shadows_;
@@ -174,7 +188,8 @@ class Renderer {
 
   void Sphere(double x, double y, double radius, const float rgba[4]) {
     if (scene_.ngeom >= scene_.maxgeom) return;
-    const mjtNum size[3] = {radius, radius, radius}, pos[3] = {x, 0, y};
+    const auto [world_x, world_z] = World(x, y);
+    const mjtNum size[3] = {radius, radius, radius}, pos[3] = {world_x, 0, world_z};
     mjv_initGeom(&scene_.geoms[scene_.ngeom++], mjGEOM_SPHERE, size, pos, nullptr, rgba);
   }
 
@@ -267,7 +282,26 @@ class Renderer {
     if (scene_.ngeom >= scene_.maxgeom) return;
     mjvGeom* g = &scene_.geoms[scene_.ngeom++];
     mjv_initGeom(g, type, nullptr, nullptr, nullptr, rgba);
-    mjv_makeConnector(g, type, width, x0, 0, y0, x1, 0, y1);
+    const auto [a_x, a_z] = World(x0, y0);
+    const auto [b_x, b_z] = World(x1, y1);
+    mjv_makeConnector(g, type, width, a_x, 0, a_z, b_x, 0, b_z);
+  }
+
+  // A point (x along the ground, y normal to it) in the world's (x, z): turned by G about the y axis.
+  std::pair<double, double> World(double x, double y) const {
+    return {cos_slope_ * x - sin_slope_ * y, sin_slope_ * x + cos_slope_ * y};
+  }
+
+  // The scene's copy of the ground plane turned by G, as the gait's points are.
+  void TiltGround() {
+    for (int i = 0; i < scene_.ngeom; ++i) {
+      mjvGeom& g = scene_.geoms[i];
+      if (g.objtype != mjOBJ_GEOM || g.objid != ground_geom_) continue;
+      // Its frame's x axis along the slope, z along the ground's normal (columns of mat).
+      const float c = static_cast<float>(cos_slope_), n = static_cast<float>(sin_slope_);
+      const float mat[9] = {c, 0, -n, 0, 1, 0, n, 0, c};
+      std::copy(mat, mat + 9, g.mat);
+    }
   }
 
   mjModel* model_;
@@ -281,6 +315,8 @@ class Renderer {
   bool shadows_ = true;
   int scale_ = 1, width_ = 0, height_ = 0;
   int qpos_x_ = 0, qpos_y_ = 0, mocap_foot_ = 0;  // checked by sim::Model when it loaded
+  int ground_geom_ = -1;
+  double cos_slope_ = 1, sin_slope_ = 0;
   std::vector<unsigned char> drawn_, rgb_;        // at scale x the size, and the frame
   std::unique_ptr<mjvFigure> figure_;             // ~800 kB: on the heap
 };
@@ -323,6 +359,13 @@ std::string Fixed(double v, int digits) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
+}
+
+// The overlay's gait line: label, V, D, and the slope G where there is one.
+std::string GaitText(const Caption& caption, double slope) {
+  std::string text = caption.gait + ", V " + Fixed(caption.speed, 3) + ", D " + Fixed(caption.step, 3);
+  if (slope != 0) text += ", G " + Fixed(slope, 3) + (slope > 0 ? " (uphill)" : " (downhill)");
+  return text;
 }
 
 std::string CostLabel(const Caption& c) {
@@ -431,7 +474,8 @@ int RenderVideo(const sim::Model& model, const GaitProblem& problem,
   std::exception_ptr failure;
   const auto work = [&](int first) {
     try {
-      Renderer renderer(model, o.width, o.height, Supersampling(model.model(), o.width, o.height), false);
+      Renderer renderer(model, o.width, o.height, Supersampling(model.model(), o.width, o.height), false,
+                        problem.slope);
       for (int f = first; f < frames; f += threads) {
         const Frame& frame = plan[f];
         const sim::TrajectorySample& s = frame.sample;
@@ -449,8 +493,7 @@ int RenderVideo(const sim::Model& model, const GaitProblem& problem,
         renderer.Render();
         if (o.overlay) {
           const std::string phase = frame.impulse ? "impulse" : s.stance ? "stance" : "flight";
-          const std::string values = caption.gait + ", V " + Fixed(caption.speed, 3) + ", D " +
-                                     Fixed(caption.step, 3) + "\n" + Fixed(caption.cost, 6) + "\n" +
+          const std::string values = GaitText(caption, problem.slope) + "\n" + Fixed(caption.cost, 6) + "\n" +
                                      Fixed(s.time, 3) + " (" + phase + ")\n" + Fixed(s.leg_force, 3) +
                                      " mg\n" + slowmo_text;
           renderer.ForceInset(force, std::fmod(s.time, problem.step_time()));
@@ -489,7 +532,8 @@ void RenderStill(const sim::Model& model, const GaitProblem& problem,
   const double duration = CheckDuration(o.steps, problem);
   const std::vector<sim::TrajectorySample> samples = sim::SampleGait(model, problem, z, o.steps, kSampleStep);
   const double span = o.steps * problem.step_length;
-  Renderer renderer(model, o.width, o.height, Supersampling(model.model(), o.width, o.height), true);
+  Renderer renderer(model, o.width, o.height, Supersampling(model.model(), o.width, o.height), true,
+                    problem.slope);
   // The last instant is MuJoCo's own mass; the others are drawn, fading towards the past. MuJoCo's
   // field of view fixes the view's height, so a picture narrower than 1.6:1 moves the camera back
   // until the steps fit across it.
@@ -512,9 +556,7 @@ void RenderStill(const sim::Model& model, const GaitProblem& problem,
   Encoder encoder(path, o.width, o.height, 1, true);
   renderer.Render();
   if (o.overlay) {
-    renderer.Overlay("gait\n" + CostLabel(caption), caption.gait + ", V " + Fixed(caption.speed, 3) + ", D " +
-                                                        Fixed(caption.step, 3) + "\n" +
-                                                        Fixed(caption.cost, 6));
+    renderer.Overlay("gait\n" + CostLabel(caption), GaitText(caption, problem.slope) + "\n" + Fixed(caption.cost, 6));
   }
   encoder.Write(renderer.Read());
   encoder.Finish();

@@ -141,6 +141,42 @@ TEST_F(RenderTest, StillIsAPng) {
       "png,320,120\n");
 }
 
+// The row where the sky ends and the grey ground begins in column x of an RGB picture (top row 0).
+int HorizonRow(const std::string& rgb, int width, int height, int x) {
+  for (int y = 0; y < height; ++y) {
+    const auto* p = reinterpret_cast<const unsigned char*>(rgb.data()) + 3 * (y * width + x);
+    if (std::abs(p[0] - p[1]) < 14 && std::abs(p[1] - p[2]) < 14 && p[2] < 200) return y;
+  }
+  return height;
+}
+
+TEST_F(RenderTest, OnASlopeTheGroundIsTiltedOnScreen) {
+  // The still of a gait on G = -0.3 (downhill to the right) shows the ground's edge against the
+  // sky falling from left to right by about tan(0.3) of the width (the view is not orthographic:
+  // asserted at a quarter of it); on level ground it is level to 2 pixels.
+  StillOptions o;
+  o.width = 320;
+  o.height = 240;
+  o.overlay = false;
+  int drop[2] = {0, 0};
+  for (int tilted = 0; tilted < 2; ++tilted) {
+    GaitProblem p = problem_;
+    SolveOptions so;
+    so.intervals = {8};
+    so.starts = 1;
+    p.slope = tilted ? -0.3 : 0.0;
+    const OptimizeResult r = Optimize(p, so);
+    ASSERT_EQ(r.status, SolveStatus::kConverged);
+    const std::string path = ::testing::TempDir() + "slope_still.png";
+    RenderStill(*model_, r.problem, r.z, {"walking", 0.5, 0.5, 0.0, "C"}, o, path);
+    const std::string rgb = DecodeRgb(path);
+    ASSERT_EQ(rgb.size(), 320u * 240u * 3u);
+    drop[tilted] = HorizonRow(rgb, 320, 240, 316) - HorizonRow(rgb, 320, 240, 3);
+  }
+  EXPECT_LE(std::abs(drop[0]), 2) << "level ground";
+  EXPECT_GT(drop[1], 0.25 * std::tan(0.3) * 320) << "downhill";
+}
+
 TEST_F(RenderTest, FailuresLeaveNoFileBehind) {
   VideoOptions odd;
   odd.width = 161;
