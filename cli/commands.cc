@@ -155,9 +155,11 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     out("  cost C            none: the solve did not converge to a feasible gait");
   }
   std::optional<CollisionalGaits> analytic;
+  std::optional<double> slope_optimum;
   if (p.slope != 0) {
     // The slope's collisional gaits (docs/collisional.md, S3-S18).
     const SlopeCollisionalGaits gaits = CollisionalOnSlope(p.speed, p.step_length, p.slope);
+    slope_optimum = gaits.optimal_cost;
     if (gaits.walking) {
       const SlopeWalk& walk = *gaits.walking;
       out("  analytic walking  %.6f  (%s; |W-|/D %.6f)", walk.cost,
@@ -202,11 +204,9 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     if (analytic) {
       std::snprintf(versus, sizeof versus, "  (%+.1e relative to the analytic optimum)",
                     answer.value / analytic->optimal_cost - 1);
-    } else if (p.slope != 0) {
-      // Against the optimum, or on the scale of the lift sin G where that is larger (C = 0 passive).
-      const double optimum = CollisionalOnSlope(p.speed, p.step_length, p.slope).optimal_cost;
+    } else if (slope_optimum) {
       std::snprintf(versus, sizeof versus, "  (%+.1e relative to the analytic optimum)",
-                    (answer.value - optimum) / std::max(optimum, std::abs(std::sin(p.slope))));
+                    (answer.value - *slope_optimum) / CostErrorScale(*slope_optimum, p.slope));
     }
     out("  answer            %s %.6f%s%s", answer.source, answer.value, error, versus);
   }
@@ -229,8 +229,7 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
       const SlopeCollisionalGaits a = CollisionalOnSlope(p.speed, p.step_length, p.slope);
       optimum = {{"gait", GaitLabelName(a.optimal)},
                  {"cost", a.optimal_cost},
-                 {"relative_error", (answer.value - a.optimal_cost) /
-                                        std::max(a.optimal_cost, std::abs(std::sin(p.slope)))}};
+                 {"relative_error", (answer.value - a.optimal_cost) / CostErrorScale(a.optimal_cost, p.slope)}};
     } else {
       const CollisionalGaits a = Collisional(p.speed, p.step_length);
       optimum = {{"gait", GaitLabelName(a.optimal)},

@@ -302,7 +302,7 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
     };
     // Within the noise: stationary to stall_stationarity_tol, or, where the curvature of the spike
     // intervals makes the gradient's rounding floor higher (at V = 0.1, 7e-8 at a point no step
-    // could lower by 3e-13 of C), no Newton step on the active set can lower C by more than
+    // could lower by 6e-14 of C), no Newton step on the active set can lower C by more than
     // stall_decrease_tol of it, below what the integration resolves.
     const auto within_noise = [&options](const KktResiduals& kkt) {
       const bool stationary = kkt.stationarity <= options.stall_stationarity_tol ||

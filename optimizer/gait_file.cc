@@ -171,7 +171,6 @@ json GaitFileToJson(const GaitFile& g) {
   // The closed-form walk exists for V above about D/30 (docs/collisional.md, W3); null below. On a
   // slope, the slope's walk and run (S3-S15).
   json walking = nullptr;
-  double running = 0;
   try {
     if (p.slope == 0) {
       const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
@@ -182,8 +181,8 @@ json GaitFileToJson(const GaitFile& g) {
     }
   } catch (const std::invalid_argument&) {
   }
-  running = p.slope == 0 ? ImpulsiveRunCost(p.speed, p.step_length)
-                         : ImpulsiveRunOnSlope(p.speed, p.step_length, p.slope).cost;
+  const double running = p.slope == 0 ? ImpulsiveRunCost(p.speed, p.step_length)
+                                      : ImpulsiveRunOnSlope(p.speed, p.step_length, p.slope).cost;
   const json analytic = {{"walking", walking}, {"impulsive_running", {{"cost", running}}}};
   return {
       {"schema", kGaitSchema},

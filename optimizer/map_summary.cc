@@ -33,7 +33,7 @@ MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<C
         const double truth = a.optimal_cost;
         const auto relative = [&](double cost) {
           return slope == 0 ? std::abs(cost / truth - 1)
-                            : std::abs(cost - truth) / std::max(truth, std::abs(std::sin(slope)));
+                            : std::abs(cost - truth) / CostErrorScale(truth, slope);
         };
         const double linear = relative(*c.cost_extrapolated);
         const double quadratic = relative(*c.cost_extrapolated_quadratic);

@@ -69,6 +69,11 @@ struct GaitProblem {
   double knot_fraction(int knot) const;
 };
 
+// The scale against which relative errors of a cost C are stated: |C|, or on a slope G, if larger,
+// the lift per distance |sin G| that W+ or |W-| must supply (a passive downhill walk has C = 0;
+// docs/collisional.md, S2b). |C| on level ground.
+double CostErrorScale(double cost, double slope);
+
 // Throws std::invalid_argument, naming the field and its value, if `problem` is not well posed.
 void ValidateProblem(const GaitProblem& problem);
 

@@ -603,13 +603,6 @@ std::optional<CollisionalGaits> LeastWorkLimit(const GaitProblem& p) {
   }
 }
 
-// The scale of C against which the refinement and its warning measure relative errors: C itself,
-// or on a slope, if larger, the lift work sin G per distance, which W+ or |W-| must supply (a
-// passive downhill walk has C = 0).
-double CostScale(const GaitProblem& p, double cost) {
-  return std::max(std::abs(cost), std::abs(std::sin(p.slope)));
-}
-
 }  // namespace
 
 CostAnswer AnswerCost(double finest_cost, std::optional<double> cost_extrapolated,
@@ -656,13 +649,13 @@ std::vector<std::string> OptimizeWarnings(const OptimizeResult& result) {
   }
   // Refinement asked for, but stopped before the two fits agreed.
   const double tol = result.options.refine_tol;
-  if (tol > 0 && answer.estimated_error && error > tol * CostScale(p, answer.value)) {
+  if (tol > 0 && answer.estimated_error && error > tol * CostErrorScale(answer.value, p.slope)) {
     char text[512];
     std::snprintf(
         text, sizeof text,
         "the estimated error of %s, %.2g (relative), is above the refinement tolerance %.2g: the "
         "refinement stopped at N = %d (the finest allowed is %d; a finer grid may not have converged)",
-        answer.source, error / CostScale(p, answer.value), tol, p.intervals, result.options.max_intervals);
+        answer.source, error / CostErrorScale(answer.value, p.slope), tol, p.intervals, result.options.max_intervals);
     warnings.emplace_back(text);
   }
   return warnings;
@@ -793,7 +786,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     // limit: the fits agree by chance there as well (at (0.27, 0.26) C(8), C(16), C(32) have
     // p = 1.00005 and both fits are 2.3e-4 low; with 64 and 128 added the quadratic is 1e-6 high).
     const bool below_bound = limit && quadratic < (1 - options.refine_tol) * limit->optimal_cost;
-    const double scale = CostScale(base, quadratic);
+    const double scale = CostErrorScale(quadratic, base.slope);
     if (std::abs(quadratic - linear) <= options.refine_tol * scale && excess <= 0.5 * scale && !below_bound)
       break;
     const SolveRecord& finest = out.solves[out.best_per_grid.back()];

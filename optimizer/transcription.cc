@@ -80,6 +80,10 @@ double GaitProblem::smoothing_per_h() const {
   return ratio >= 1 ? smoothing : smoothing * ratio * ratio * ratio * ratio;
 }
 
+double CostErrorScale(double cost, double slope) {
+  return std::max(std::abs(cost), std::abs(std::sin(slope)));
+}
+
 double GaitProblem::gravity_x() const {
   return -std::sin(slope);
 }

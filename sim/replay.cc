@@ -399,7 +399,7 @@ ReplayReport Replay(const Model& model, const GaitProblem& problem,
   report.cost_optimizer = exact.cost;
   // Relative to C, or on a slope to the lift sin G if larger (a passive walk has C = 0).
   report.work_relative_error = std::abs(report.cost_mujoco - report.cost_optimizer) /
-                               std::max({report.cost_optimizer, std::abs(std::sin(problem.slope)), 1e-300});
+                               std::max(CostErrorScale(report.cost_optimizer, problem.slope), 1e-300);
   // The leg's net work per step is the lift D sin G of a periodic gait (docs/collisional.md, S2a).
   report.net_work = first.positive_work + first.negative_work;
   report.net_work_residual = std::abs(report.net_work - problem.step_length * std::sin(problem.slope));

@@ -303,7 +303,6 @@ TEST(CollisionalSlopeTest, ThePassiveWalkHasNoPushOffAtItsSpeedAndLiesInItsBand)
     EXPECT_NEAR(w.pushoff_impulse, 0.0, 1e-9);
     EXPECT_NEAR(w.cost, 0.0, 1e-15);
     EXPECT_NEAR(w.heelstrike_speed, p.heelstrike_speed, 1e-9);
-    EXPECT_TRUE(w.feasible || w.pushoff_impulse > -1e-9);
   }
   EXPECT_FALSE(PassiveWalking(1.0, -0.1).exists);  // above the band at G = -0.1
   EXPECT_FALSE(PassiveWalking(0.5, 0.1).exists);   // uphill
