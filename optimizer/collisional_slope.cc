@@ -2,6 +2,7 @@
 // walking, impulsive running and passive downhill walking, in the ground's frame (gravity
 // (-sin G, -cos G)). Angles psi are measured from the true vertical: the stance leg at theta from
 // the ground's normal is at psi = theta - G.
+#include <algorithm>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
@@ -337,6 +338,92 @@ SlopeCollisionalGaits CollisionalOnSlope(double speed, double step_length, doubl
     gaits.optimal_cost = gaits.pendular_running->cost;
   }
   return gaits;
+}
+
+std::optional<double> PassiveSlope(double speed, double step_length) {
+  CheckSlope(speed, step_length, 0.0, "the passive slope");
+  // P(G) of the unit-leg walk at (V, D): positive on level ground where walking needs push-off,
+  // falling as the slope steepens downhill. Scanned from G = 0 down for the first sign change
+  // (the walk does not exist where no arc is that slow), then bracketed to full precision.
+  const auto pushoff = [&](double slope) -> std::optional<double> {
+    try {
+      return InvertedPendulumWalkOnSlope(speed, step_length, slope).pushoff_impulse;
+    } catch (const std::invalid_argument&) {
+      return std::nullopt;
+    }
+  };
+  constexpr int kScan = 100;
+  constexpr double kSteepest = -0.4999;
+  std::optional<double> upper = pushoff(0.0);
+  double g_upper = 0.0;
+  for (int i = 1; i <= kScan; ++i) {
+    const double g = kSteepest * i / kScan;
+    const std::optional<double> p = pushoff(g);
+    if (upper && p && *upper > 0 && *p <= 0) {
+      std::uintmax_t iterations = 200;
+      const auto root = boost::math::tools::toms748_solve([&](double s) { return *pushoff(s); }, g, g_upper, *p,
+                                                          *upper, boost::math::tools::eps_tolerance<double>(50),
+                                                          iterations);
+      return 0.5 * (root.first + root.second);
+    }
+    upper = p;
+    g_upper = g;
+  }
+  return std::nullopt;
+}
+
+WeightedSlopeMinimum LeastWeightedCostOverSlopes(double speed, double step_length, double positive_work_weight,
+                                                 double negative_work_weight, double slope_lo, double slope_hi) {
+  if (!(slope_lo <= slope_hi)) throw std::invalid_argument("the least weighted cost: needs slope_lo <= slope_hi");
+  CheckSlope(speed, step_length, slope_lo, "the least weighted cost over slopes");
+  CheckSlope(speed, step_length, slope_hi, "the least weighted cost over slopes");
+  const auto at = [&](double slope) {
+    const SlopeCollisionalGaits g = CollisionalOnSlope(speed, step_length, slope);
+    WeightedSlopeMinimum m;
+    m.slope = slope;
+    m.cost = g.optimal_cost;
+    m.gait = g.optimal;
+    // S2c: C_w = (B1 + B2) C - B2 sin G on every periodic gait.
+    m.cost_weighted = (positive_work_weight + negative_work_weight) * g.optimal_cost -
+                      negative_work_weight * std::sin(slope);
+    return m;
+  };
+  // C_w* is piecewise smooth in G (a kink where the optimal family changes); the grid finds the
+  // right piece, the golden section its minimum, as the reference (S21) does by ternary search.
+  const int intervals = std::max(1, static_cast<int>(std::ceil((slope_hi - slope_lo) / 0.01)));
+  WeightedSlopeMinimum best = at(slope_lo);
+  int best_index = 0;
+  for (int i = 1; i <= intervals; ++i) {
+    const WeightedSlopeMinimum m = at(slope_lo + (slope_hi - slope_lo) * i / intervals);
+    if (m.cost_weighted < best.cost_weighted) {
+      best = m;
+      best_index = i;
+    }
+  }
+  double lo = slope_lo + (slope_hi - slope_lo) * std::max(best_index - 1, 0) / intervals;
+  double hi = slope_lo + (slope_hi - slope_lo) * std::min(best_index + 1, intervals) / intervals;
+  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = hi - ratio * (hi - lo), b = lo + ratio * (hi - lo);
+  WeightedSlopeMinimum fa = at(a), fb = at(b);
+  for (int k = 0; k < 60 && hi - lo > 1e-10; ++k) {
+    if (fa.cost_weighted < fb.cost_weighted) {
+      hi = b;
+      b = a;
+      fb = fa;
+      a = hi - ratio * (hi - lo);
+      fa = at(a);
+    } else {
+      lo = a;
+      a = b;
+      fa = fb;
+      b = lo + ratio * (hi - lo);
+      fb = at(b);
+    }
+  }
+  for (const WeightedSlopeMinimum& m : {fa, fb}) {
+    if (m.cost_weighted < best.cost_weighted) best = m;
+  }
+  return best;
 }
 
 }  // namespace gaitopt

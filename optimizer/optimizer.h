@@ -307,6 +307,23 @@ struct SlopeCollisionalGaits {
 };
 SlopeCollisionalGaits CollisionalOnSlope(double speed, double step_length, double slope);
 
+// The walk's passive slope G_p < 0 at (V, D): the downhill slope on which the unit-leg walk at
+// this speed needs no push-off (P = 0, S17), i.e. V_passive(D, G_p) = V. None where no slope in
+// (-0.5, 0) gives it. Its mirror -G_p is the uphill slope whose walk has no heel-strike loss (S2e).
+std::optional<double> PassiveSlope(double speed, double step_length);
+
+// The least weighted cost over slopes (S21): the minimum over G in [slope_lo, slope_hi] of
+// C_w*(G) = (B1 + B2) C*(G) - B2 sin G (S2c), C* the optimal collisional cost (CollisionalOnSlope),
+// by a grid of spacing at most 0.01 and a golden section around its least sample.
+struct WeightedSlopeMinimum {
+  double slope = 0;          // G [rad] at the minimum
+  double cost_weighted = 0;  // C_w* there
+  double cost = 0;           // C* there
+  GaitLabel gait = GaitLabel::kOther;
+};
+WeightedSlopeMinimum LeastWeightedCostOverSlopes(double speed, double step_length, double positive_work_weight,
+                                                 double negative_work_weight, double slope_lo, double slope_hi);
+
 // Boundaries of the analytic gait map at one step length, as speeds V; empty where none exists
 // in the speed range searched (docs/gait-map.md, "Analytic boundaries").
 struct GaitBoundaries {

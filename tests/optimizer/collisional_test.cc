@@ -356,5 +356,46 @@ TEST(CollisionalSlopeTest, BoundariesSeparateTheSlopesLabels) {
   EXPECT_EQ(*AnalyticBoundaries(0.6, 0.0).walk_to_pendular, *AnalyticBoundaries(0.6).walk_to_pendular);
 }
 
+
+// G_p is defined by the walk's push-off vanishing (S8); S17 gives the passive walk's speed by a
+// different route (the heel strike's loss equal to gravity's work). They must agree.
+TEST(CollisionalSlopeTest, ThePassiveSlopeIsWhereThePassiveWalkHasThatSpeed) {
+  for (const auto& [v, d] : {std::pair{0.45, 0.65}, {0.4, 0.6}, {0.5, 0.5}, {0.3, 0.4}}) {
+    const std::optional<double> g = PassiveSlope(v, d);
+    ASSERT_TRUE(g) << v << " " << d;
+    EXPECT_LT(*g, 0);
+    EXPECT_NEAR(InvertedPendulumWalkOnSlope(v, d, *g).pushoff_impulse, 0, 1e-12);
+    const PassiveWalk passive = PassiveWalking(d, *g);
+    ASSERT_TRUE(passive.speed);
+    EXPECT_NEAR(*passive.speed, v, 1e-9) << v << " " << d;
+  }
+  // docs/collisional.md, S21's table (the Python reference): G_p = -0.104 at (0.45, 0.65).
+  EXPECT_NEAR(*PassiveSlope(0.45, 0.65), -0.104, 5e-4);
+  // Faster than the passive walk on the steepest slope (V_passive(0.5, -0.5) = 1.31): none.
+  EXPECT_FALSE(PassiveSlope(2.0, 0.5));
+}
+
+// S21's table, computed by the independent Python reference (tests/collisional_slope_ref.py),
+// to the digits docs/collisional.md prints: Margaria's weights (4, 1/1.2), G in [-0.3, 0.3].
+TEST(CollisionalSlopeTest, TheLeastWeightedCostOverSlopesIsTheReferencesTable) {
+  struct Row {
+    double speed, step, slope, cost_weighted, level_cost_weighted;
+  };
+  for (const Row& row : {Row{0.40, 0.60, -0.050, 0.0522, 0.0914}, Row{0.45, 0.65, -0.068, 0.0716, 0.1255},
+                         Row{0.50, 0.70, -0.091, 0.0959, 0.1682}, Row{0.40, 0.70, -0.067, 0.0706, 0.1238},
+                         Row{0.50, 0.60, -0.070, 0.0730, 0.1280}}) {
+    const WeightedSlopeMinimum m = LeastWeightedCostOverSlopes(row.speed, row.step, 4.0, 1 / 1.2, -0.3, 0.3);
+    EXPECT_NEAR(m.slope, row.slope, 1e-3) << row.speed << " " << row.step;
+    EXPECT_NEAR(m.cost_weighted, row.cost_weighted, 1e-4) << row.speed << " " << row.step;
+    EXPECT_EQ(m.gait, GaitLabel::kWalking);
+    // S2c at the minimum, and the minimum lies between the passive slope and level ground.
+    EXPECT_NEAR(m.cost_weighted, (4.0 + 1 / 1.2) * m.cost - std::sin(m.slope) / 1.2, 1e-15);
+    EXPECT_GT(m.slope, *PassiveSlope(row.speed, row.step));
+    const SlopeCollisionalGaits level = CollisionalOnSlope(row.speed, row.step, 0.0);
+    EXPECT_NEAR((4.0 + 1 / 1.2) * level.optimal_cost, row.level_cost_weighted, 1e-4);
+    EXPECT_LT(m.cost_weighted, (4.0 + 1 / 1.2) * level.optimal_cost);
+  }
+}
+
 }  // namespace
 }  // namespace gaitopt
