@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "build_info.h"
+#include "cli/gait_output.h"
 #include "cli/provenance.h"
 #include "cli/resources.h"
 #include "cli/solver.h"
@@ -75,6 +76,8 @@ nlohmann::json SolverSettingsJson(const SolveOptions& o) {
   return settings;
 }
 
+}  // namespace
+
 nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o) {
   return {{"speed", p.speed},
           {"step", p.step_length},
@@ -97,6 +100,8 @@ nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o) {
           {"solver", SolverName(o)},
           {"solver_settings", SolverSettingsJson(o)}};
 }
+
+namespace {
 
 int ExitStatus(SolveStatus s) {
   switch (s) {
@@ -216,6 +221,8 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   out("  time              %.3f s", r.seconds);
 }
 
+}  // namespace
+
 // The gait file of `r` (docs/gait-file.md) with "the answer" (AnswerCost) next to the analytic
 // optimum, and the warnings of OptimizeWarnings.
 nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
@@ -246,6 +253,8 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
   j["warnings"] = warnings;
   return j;
 }
+
+namespace {
 
 // Writes each warning to stderr as one line.
 void PrintWarnings(const std::vector<std::string>& warnings, const char* what) {
@@ -538,15 +547,31 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
 int RunMainJob(const RunArgs& args, const std::string& command_line) {
   CheckSolveArgs(args.knots, args.starts);
   CheckRefineArgs(args.refine, args.max_knots);
-  try {
-    GaitProblem grid;
-    grid.end_refinement = args.end_refinement;
-    for (const int n : args.knots) {
-      grid.intervals = n;
-      ValidateProblem(grid);
-    }
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--") + e.what());
+  // The canonical gaits, one point well inside each region of the paper's Fig. 3, on --slope; and
+  // the walk uphill and downhill (--slope-gaits), where the slope's own physics shows (S2, S17).
+  struct Canonical {
+    std::string name;
+    double speed, step, slope;
+  };
+  std::vector<Canonical> gaits = {{"walking", 0.5, 0.5, args.slope},
+                                  {"pendular_running", 0.7, 1.0, args.slope},
+                                  {"impulsive_running", 1.5, 0.5, args.slope}};
+  if (!std::isfinite(args.slope_gaits) || !(std::abs(args.slope_gaits) < 0.5))
+    throw UsageError("--slope-gaits = " + std::to_string(args.slope_gaits) + ": must satisfy |G| < 0.5 rad");
+  if (args.slope_gaits != 0) {
+    gaits.push_back({"walking_uphill", 0.5, 0.5, std::abs(args.slope_gaits)});
+    gaits.push_back({"walking_downhill", 0.5, 0.5, -std::abs(args.slope_gaits)});
+  }
+  std::vector<GaitProblem> problems;
+  for (const Canonical& c : gaits) {
+    OptimizeArgs o;
+    o.speed = c.speed;
+    o.step = c.step;
+    o.slope = c.slope;
+    o.knots = args.knots;
+    o.end_refinement = args.end_refinement;
+    o.work_weights = args.work_weights;
+    problems.push_back(ProblemFrom(o));  // UsageError on a bad slope, weights or grid
   }
   if (args.video_steps < 1) throw UsageError("--video-steps must be at least 1");
   SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
@@ -573,25 +598,15 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     std::fflush(stdout);
   };
 
-  // The three canonical gaits, one point well inside each region of the paper's Fig. 3.
-  struct Canonical {
-    const char* name;
-    double speed, step;
-  };
-  const Canonical gaits[] = {
-      {"walking", 0.5, 0.5}, {"pendular_running", 0.7, 1.0}, {"impulsive_running", 1.5, 0.5}};
-  stage(1, "optimising the walk, the pendular run and the impulsive run");
+  stage(1, args.slope_gaits != 0 ? "optimising the walk, the pendular run and the impulsive run; the walk uphill and downhill"
+                                  : "optimising the walk, the pendular run and the impulsive run");
   // The same refinement as `optimize` and the map; each gait's independent solves on every core
-  // (the three gaits run side by side, and the pendular run lasts longest).
+  // (the gaits run side by side, and the pendular run lasts longest).
   options.refine_tol = args.refine;
   options.max_intervals = args.max_knots;
   options.jobs = 0;
   std::vector<std::future<OptimizeResult>> jobs;
-  for (const Canonical& c : gaits) {
-    GaitProblem p;
-    p.speed = c.speed;
-    p.step_length = c.step;
-    p.end_refinement = args.end_refinement;
+  for (const GaitProblem& p : problems) {
     jobs.push_back(std::async(std::launch::async, [p, options] { return Optimize(p, options); }));
   }
   std::vector<OptimizeResult> results;
@@ -605,7 +620,7 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     WriteFileAtomically(base.string() + ".json", GaitJson(r, provenance, warnings).dump(1) + "\n");
     std::cout << gaits[i].name << " -> " << base.string() << ".json\n";
     PrintSummary(r, std::cout);
-    PrintWarnings(warnings, (std::string(gaits[i].name) + ": ").c_str());
+    PrintWarnings(warnings, (gaits[i].name + ": ").c_str());
     if (r.status != SolveStatus::kConverged) status = std::max(status, ExitStatus(r.status));
   }
 
@@ -668,6 +683,7 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     map.max_knots = args.max_knots;
     map.solver = args.solver;
     map.ipopt_options = args.ipopt_options;
+    map.slope = args.slope;
     map.out_dir = path("map");
     const int map_status = RunMap(map, command_line);
     if (map_status != kExitOk) return map_status;
@@ -686,12 +702,22 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
      << (options.solver ? " (IPOPT on the sparse multiple-shooting form; SLSQP where it fell back)"
                         : " (NLopt SLSQP on the paper's single shooting)")
      << "\n\n"
-     << "## The canonical gaits\n\n"
+     << "## The gaits\n\n"
+     << "The walk, the pendular run and the impulsive run at one point well inside each region of the paper's "
+        "Fig. 3";
+  if (args.slope != 0) md << ", on the slope G = " << args.slope << " rad";
+  if (args.slope_gaits != 0) {
+    md << "; and the walk at the same (V, D) uphill and downhill, G = ±" << std::abs(args.slope_gaits)
+       << " rad (docs/collisional.md, \"On a slope\"): on a slope the leg's net work per step is D sin G (S2a), "
+          "and downhill the walk may need no positive work at all (S17)";
+  }
+  const bool weighted = args.work_weights != std::vector<double>{1, 0};
+  md << ".\n\n"
      << "| gait (V, D) | found | status | C at the finest N | the answer (± its estimated error) | analytic "
-        "optimum | answer vs optimum | MuJoCo C | periodicity residual | Floquet multipliers (first: free "
-        "position) | video | still | files |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  char buf[512];
+        "optimum | answer vs optimum | net leg work per step (D sin G) |"
+     << (weighted ? " C_w (the answer's fit) |" : "")
+     << " MuJoCo C | periodicity residual | Floquet multipliers (first: free position) | video | still | files |\n"
+     << "|---|---|---|---|---|---|---|---|" << (weighted ? "---|" : "") << "---|---|---|---|---|---|\n";
   const auto fmt = [](const char* f, double v) {
     char out[64];
     std::snprintf(out, sizeof out, f, v);
@@ -699,40 +725,52 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
   };
   for (size_t i = 0; i < results.size(); ++i) {
     const OptimizeResult& r = results[i];
-    const CollisionalGaits a = Collisional(r.problem.speed, r.problem.step_length);
+    const GaitProblem& p = r.problem;
+    // The analytic optimum, on level ground (S1-F3) or on the slope (S3-S18).
+    double optimal_cost = 0;
+    GaitLabel optimal = GaitLabel::kOther;
+    if (p.slope == 0) {
+      const CollisionalGaits a = Collisional(p.speed, p.step_length);
+      optimal_cost = a.optimal_cost;
+      optimal = a.optimal;
+    } else {
+      const SlopeCollisionalGaits a = CollisionalOnSlope(p.speed, p.step_length, p.slope);
+      optimal_cost = a.optimal_cost;
+      optimal = a.optimal;
+    }
     const bool ok = r.status == SolveStatus::kConverged;
     std::string mu = "–";
     if (replays[i]) {
       mu.clear();
-      for (const auto& m : replays[i]->floquet_multipliers) {
-        std::snprintf(buf, sizeof buf, "%s%.3g", mu.empty() ? "" : ", ", std::abs(m));
-        mu += buf;
-      }
+      for (const auto& m : replays[i]->floquet_multipliers) mu += (mu.empty() ? "" : ", ") + fmt("%.3g", std::abs(m));
     }
     // The answer as `optimize` prints it (AnswerCost): the quadratic C∞ where three grids converged.
     const CostAnswer answer = AnswerCost(r);
-    std::string answer_cell = "–", versus = "–";
+    std::string answer_cell = "–", versus = "–", net_work = "–", weighted_cell = "–";
     if (ok) {
-      std::snprintf(buf, sizeof buf, "%.6f", answer.value);
-      answer_cell = buf;
+      answer_cell = fmt("%.6f", answer.value);
       if (answer.estimated_error) answer_cell += fmt(" ± %.1e", *answer.estimated_error);
       answer_cell += std::string(" (") + answer.source + ")";
-      versus = fmt("%+.1e", answer.value / a.optimal_cost - 1);
+      versus = fmt("%+.1e", (answer.value - optimal_cost) / CostErrorScale(optimal_cost, p.slope));
+      // Rounding leaves |W+ + W-| ~ 1e-17 on level ground: shown as 0, not as -0.000000.
+      const double net = r.trajectory.positive_work + r.trajectory.negative_work;
+      net_work = fmt("%.6f", std::abs(net) < 5e-7 ? 0.0 : net) + fmt(" (%.6f)", p.step_length * std::sin(p.slope));
+      weighted_cell = fmt("%.6f", AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
+                                             r.cost_weighted_extrapolated_quadratic)
+                                      .value);
     }
-    const std::string finest =
-        ok ? fmt("%.6f", r.trajectory.cost) + " (N = " + std::to_string(r.problem.intervals) + ")" : "–";
-    std::snprintf(
-        buf, sizeof buf,
-        "| %s (%g, %g) | %s | %s | %s | %s | %.6f (%s) | %s | %s | %s | %s | %s | %s | [gait](%s.json), "
-        "[replay](%s.replay.json) |\n",
-        gaits[i].name, r.problem.speed, r.problem.step_length, ok ? GaitLabelName(r.features.label) : "–",
-        SolveStatusName(r.status), finest.c_str(), answer_cell.c_str(), a.optimal_cost,
-        GaitLabelName(a.optimal), versus.c_str(),
-        replays[i] ? fmt("%.6f", replays[i]->cost_mujoco).c_str() : "–",
-        replays[i] ? fmt("%.1e", replays[i]->periodicity_residual).c_str() : "–", mu.c_str(),
-        ok ? ("[mp4](" + std::string(gaits[i].name) + ".mp4)").c_str() : "–",
-        ok ? ("![](" + std::string(gaits[i].name) + ".png)").c_str() : "–", gaits[i].name, gaits[i].name);
-    md << buf;
+    const std::string& name = gaits[i].name;
+    std::string where = fmt("%g", p.speed) + ", " + fmt("%g", p.step_length);
+    if (p.slope != 0) where += ", G = " + fmt("%+g", p.slope);
+    md << "| " << name << " (" << where << ") | " << (ok ? GaitLabelName(r.features.label) : "–") << " | "
+       << SolveStatusName(r.status) << " | "
+       << (ok ? fmt("%.6f", r.trajectory.cost) + " (N = " + std::to_string(p.intervals) + ")" : "–") << " | "
+       << answer_cell << " | " << fmt("%.6f", optimal_cost) << " (" << GaitLabelName(optimal) << ") | " << versus
+       << " | " << net_work << " | " << (weighted ? weighted_cell + " | " : "")
+       << (replays[i] ? fmt("%.6f", replays[i]->cost_mujoco) : "–") << " | "
+       << (replays[i] ? fmt("%.1e", replays[i]->periodicity_residual) : "–") << " | " << mu << " | "
+       << (ok ? "[mp4](" + name + ".mp4)" : "–") << " | " << (ok ? "![](" + name + ".png)" : "–") << " | [gait]("
+       << name << ".json), [replay](" << name << ".replay.json) |\n";
   }
   md << "\n## Figures\n\n![Fig. 2: force and leg length](fig2_profiles.png)\n\n";
   if (args.map) {
@@ -746,6 +784,7 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
           map_summary.value("cost_cells_within_1e-3_quadratic", 0), compared,
           map_summary.value("worst_relative_cost_error_quadratic", 0.0));
     }
+    char buf[512];
     std::snprintf(buf, sizeof buf,
                   "Map (%s × %s): %d cells, optimised labels agree with the analytic labels on %.1f%%; %s. "
                   "Data: [map.csv](map/map.csv), [boundaries.csv](map/boundaries.csv), "

@@ -3,6 +3,7 @@
 #define GAITOPT_CLI_COMMANDS_H_
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -138,10 +139,33 @@ struct RunArgs {
   std::string map_speeds = "0.2:1.8:9";  // the coarse map of the main job
   std::string map_steps = "0.2:1.8:9";
   bool map = true;
+  double slope = 0;                      // G [rad] of the canonical gaits and the map
+  double slope_gaits = 0.1;              // the walk at (0.5, 0.5) also uphill at +G and downhill at -G; 0: not
+  std::vector<double> work_weights = {1, 0};  // B1, B2 of C_w (S2c), of every gait
   int width = 640, height = 480, fps = 30;
   int video_steps = 3;
 };
 int RunMainJob(const RunArgs& args, const std::string& command_line);
+
+struct SlopesArgs {
+  std::optional<double> speed, step;  // both or neither; neither: a walking and a running point
+  std::string slopes = "-0.3:0.3:25";  // G [rad], start:stop:count or a,b,c
+  std::vector<double> work_weights = {4.0, 1.0 / 1.2};  // Margaria's efficiencies (S21)
+  std::vector<int> knots = {8, 16, 32};
+  int starts = 4;
+  std::uint64_t seed = 1;
+  double refine = 2.5e-4;
+  int max_knots = 64;
+  int end_refinement = 2;
+  int jobs = 0;  // slopes solved side by side; 0: all cores
+  std::string solver = "slsqp";
+  std::vector<std::string> ipopt_options;
+  std::string out_dir = "gaitopt-slopes";
+  bool figures = true;
+};
+// The optimum and its costs against slope at fixed (V, D) (docs/collisional.md, S21-S22):
+// DIR/slopes.csv, slopes_analytic.csv, slopes.json, gaits/, fig5_slope.png.
+int RunSlopes(const SlopesArgs& args, const std::string& command_line);
 
 struct PlotArgs {
   std::string gait_file;

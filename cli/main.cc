@@ -211,10 +211,55 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--map-speeds", run.map_speeds, "Speeds of the coarse map")->capture_default_str();
   run_cmd->add_option("--map-steps", run.map_steps, "Step lengths of the coarse map")->capture_default_str();
   run_cmd->add_flag("!--no-map", run.map, "Skip the map and Fig. 3 and 4");
+  run_cmd
+      ->add_option("--slope", run.slope,
+                   "Ground angle G [rad] of the canonical gaits and the map, positive uphill, |G| < 0.5")
+      ->capture_default_str();
+  run_cmd
+      ->add_option("--slope-gaits", run.slope_gaits,
+                   "Also the walk at V = D = 0.5 uphill at +G and downhill at -G [rad], with videos (0: not)")
+      ->capture_default_str();
+  run_cmd
+      ->add_option("--work-weights", run.work_weights,
+                   "B1,B2: every gait's objective C_w = (B1 W+ + B2 |W-|)/D (1,0: the paper's C)")
+      ->delimiter(',')
+      ->capture_default_str();
   run_cmd->add_option("--width", run.width, "Video width [pixels, even]")->capture_default_str();
   run_cmd->add_option("--height", run.height, "Video height [pixels, even]")->capture_default_str();
   run_cmd->add_option("--fps", run.fps, "Video frames per second")->capture_default_str();
   run_cmd->add_option("--video-steps", run.video_steps, "Gait steps per video")->capture_default_str();
+
+  SlopesArgs slopes;
+  CLI::App* slopes_cmd = app.add_subcommand(
+      "slopes", "The least-work gait against the ground's slope at fixed (V, D), with Fig. 5 (slopes.csv, fig5_slope.png)");
+  slopes_cmd->add_option("--speed", slopes.speed, "Dimensionless speed V along the ground (with --step; neither: V, D = 0.45, 0.65 and 1.1, 1.2)");
+  slopes_cmd->add_option("--step", slopes.step, "Dimensionless step length D along the ground, in (0, 2)");
+  slopes_cmd->add_option("--slopes", slopes.slopes, "Slopes G [rad]: start:stop:count or a,b,c, each |G| < 0.5 (write --slopes=-0.3:0.3:25)")
+      ->capture_default_str();
+  slopes_cmd
+      ->add_option("--work-weights", slopes.work_weights,
+                   "B1,B2 of C_w = (B1 W+ + B2 |W-|)/D; Margaria's muscle efficiencies by default (1,0: the paper's C)")
+      ->delimiter(',')
+      ->capture_default_str();
+  slopes_cmd->add_option("--knots", slopes.knots, "Grid sizes N, comma separated")->delimiter(',')->capture_default_str();
+  slopes_cmd->add_option("--starts", slopes.starts, "Seeded starts per grid: walking-, running-, pendular-like, then random")
+      ->capture_default_str();
+  slopes_cmd->add_option("--seed", slopes.seed, "Seed of the random starts")->capture_default_str();
+  slopes_cmd
+      ->add_option("--refine", slopes.refine,
+                   "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; 0: off)")
+      ->capture_default_str();
+  slopes_cmd->add_option("--max-knots", slopes.max_knots, "Finest grid --refine may add")->capture_default_str();
+  slopes_cmd
+      ->add_option("--end-refinement", slopes.end_refinement,
+                   "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
+      ->capture_default_str();
+  slopes_cmd->add_option("--jobs", slopes.jobs, "Slopes solved side by side (0: all cores); the result does not depend on it")
+      ->capture_default_str();
+  slopes_cmd->add_option("--solver", slopes.solver, "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse multiple shooting)")->capture_default_str();
+  slopes_cmd->add_option("--ipopt-option", slopes.ipopt_options, "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
+  slopes_cmd->add_option("--out", slopes.out_dir, "Output directory (created if missing)")->capture_default_str();
+  slopes_cmd->add_flag("!--no-figures", slopes.figures, "Skip fig5_slope.png");
 
   PlotArgs plot;
   CLI::App* plot_cmd = app.add_subcommand(
@@ -255,6 +300,7 @@ int main(int argc, char** argv) {
     if (*map_cmd) return RunMap(map, command_line);
     if (*run_cmd) return RunMainJob(run, command_line);
     if (*plot_cmd) return RunPlot(plot);
+    if (*slopes_cmd) return RunSlopes(slopes, command_line);
   } catch (const UsageError& e) {
     std::cerr << "gaitopt: error: " << e.what() << "\n";
     return kExitUsage;

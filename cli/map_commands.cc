@@ -1,6 +1,4 @@
 // The gait map: analytic collisional gaits and boundaries, the optimiser's sweep, and the figures.
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -13,6 +11,7 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "cli/provenance.h"
 #include "cli/ranges.h"
 #include "cli/resources.h"
@@ -175,34 +174,6 @@ std::string BoundariesCsv(const std::vector<double>& steps, const std::vector<Ga
   }
   return csv.str();
 }
-
-// Progress on stderr: a bar redrawn in place on a terminal, a plain line every 10% otherwise.
-class ProgressPrinter {
- public:
-  explicit ProgressPrinter(std::string what) : what_(std::move(what)), tty_(::isatty(STDERR_FILENO)) {}
-
-  void operator()(const SweepProgress& p) {
-    const int fresh = p.done - p.resumed, left = p.total - p.done;
-    const double eta = fresh > 0 ? p.seconds / fresh * left : 0.0;
-    char line[160];
-    if (tty_) {
-      const int width = 30, filled = p.total ? width * p.done / p.total : width;
-      std::snprintf(line, sizeof line, "\r%s [%-*s] %d/%d cells, %d not converged, ETA %.0f s ",
-                    what_.c_str(), width, std::string(filled, '#').c_str(), p.done, p.total, p.failed, eta);
-      std::cerr << line << (p.done == p.total ? "\n" : "") << std::flush;
-    } else if (p.done == p.total || p.done * 10 / p.total != last_decile_) {
-      last_decile_ = p.done * 10 / p.total;
-      std::snprintf(line, sizeof line, "%s: %d/%d cells, %d not converged, %.0f s elapsed, ETA %.0f s",
-                    what_.c_str(), p.done, p.total, p.failed, p.seconds, eta);
-      std::cerr << line << "\n";
-    }
-  }
-
- private:
-  std::string what_;
-  bool tty_;
-  int last_decile_ = -1;
-};
 
 // The figures script gaitopt ships.
 std::string FiguresScript() {

@@ -213,45 +213,63 @@ def edited_gait(gaitopt, gait, work):
           f"a relabelled gait: exit {p.returncode}: {p.stderr}")
 
 
-REPORT_GAITS = {"walking": (0.5, 0.5), "pendular_running": (0.7, 1.0), "impulsive_running": (1.5, 0.5)}
+REPORT_GAITS = {"walking": (0.5, 0.5, 0.0), "pendular_running": (0.7, 1.0, 0.0), "impulsive_running": (1.5, 0.5, 0.0),
+                "walking_uphill": (0.5, 0.5, 0.1), "walking_downhill": (0.5, 0.5, -0.1)}
 
 
 def report(work):
-    """The canonical-gait table and the map line of report.md against the gait and replay files,
-    MuJoCo, and the analytic optimum (the tiny run: one grid N = 6, one start)."""
+    """The gait table and the map line of report.md against the gait and replay files, MuJoCo, and
+    the analytic optimum on level ground and on the slope (the tiny run: one grid N = 6, one start)."""
+    import collisional_slope_ref as slope_ref
+
     with open(os.path.join(work, "report.md")) as f:
         text = f.read()
     table = [l for l in text.splitlines() if l.startswith("|")]
     header = [c.strip() for c in table[0].strip("|").split("|")]
     column = lambda prefix: next(i for i, h in enumerate(header) if h.startswith(prefix))
     rows = [[c.strip() for c in l.strip("|").split("|")] for l in table[2:]]
-    check(len(rows) == 3, f"{len(rows)} rows in the gait table")
+    check(len(rows) == 5, f"{len(rows)} rows in the gait table")
     for r in rows:
         name = r[column("gait")].split(" ")[0]
-        v, d = REPORT_GAITS[name]
-        check(r[column("gait")] == f"{name} ({v:g}, {d:g})", "gait column " + r[column("gait")])
-        check(r[column("found")] == name, f"{name}: found {r[column('found')]}")
+        v, d, g = REPORT_GAITS[name]
+        where = f"{v:g}, {d:g}" + (f", G = {g:+g}" if g else "")
+        check(r[column("gait")] == f"{name} ({where})", "gait column " + r[column("gait")])
+        check(r[column("found")] == ("walking" if g else name), f"{name}: found {r[column('found')]}")
         check(r[column("status")] == "converged", f"{name}: status {r[column('status')]}")
         with open(os.path.join(work, name + ".json")) as f:
-            g = json.load(f)
+            gait = json.load(f)
         with open(os.path.join(work, name + ".replay.json")) as f:
             replay = json.load(f)
+        check(gait["slope"] == g, f"{name}: the gait file's slope {gait['slope']}")
         cost = float(r[column("C at")].split()[0])
-        near(cost, g["cost"], 5e-7, f"{name}: C in the report against the gait file")
+        near(cost, gait["cost"], 5e-7, f"{name}: C in the report against the gait file")
         # One grid: the answer is C of the finest grid, and the report shows the gait file's.
         answer = r[column("the answer")]
         check(answer.endswith("(C (finest grid))"), f"{name}: answer column '{answer}'")
-        near(float(answer.split()[0]), g["answer"]["cost"], 5e-7, f"{name}: the answer against the gait file")
-        label, optimum = ref.optimal(v, d)
+        near(float(answer.split()[0]), gait["answer"]["cost"], 5e-7, f"{name}: the answer against the gait file")
+        if g:
+            optimum, label, _ = slope_ref.optimal_pendular(v, d, g, 16, 24)
+        else:
+            label, optimum = ref.optimal(v, d)
         m = re.match(r"([0-9.]+) \((\w+)\)", r[column("analytic optimum")])
         check(m is not None, f"{name}: analytic optimum column '{r[column('analytic optimum')]}'")
         if m:
             near(float(m.group(1)), optimum, 5e-7, f"{name}: analytic optimum against the reference")
-            check(m.group(2) == label == name, f"{name}: analytic label {m.group(2)}, reference {label}")
+            check(m.group(2) == label, f"{name}: analytic label {m.group(2)}, reference {label}")
         # N = 6 lies above the optimum: the walk and the pendular run by < 30 %, the impulsive run
-        # (stance at epsilon) by < 0.5 %.
-        excess = cost / optimum - 1
-        check(0 < excess < (5e-3 if name == "impulsive_running" else 0.3), f"{name}: C(6) {cost} vs optimum {optimum}")
+        # (stance at epsilon) by < 0.5 %; on a slope relative to max(C, |sin G|), where the optimum
+        # is the bound of S2b (C = sin G uphill, 0 downhill), by < 1e-4.
+        excess = (gait["cost"] - optimum) / max(optimum, abs(math.sin(g)))
+        limit = 1e-4 if g else 5e-3 if name == "impulsive_running" else 0.3
+        check(-1e-9 < excess < limit, f"{name}: C(6) {cost} vs optimum {optimum}")
+        # S2a: the net leg work per step is D sin G, in the report and in the gait file.
+        m = re.match(r"(-?[0-9.]+) \((-?[0-9.]+)\)", r[column("net leg work")])
+        check(m is not None, f"{name}: net work column '{r[column('net leg work')]}'")
+        if m:
+            near(float(m.group(2)), d * math.sin(g), 5e-7, f"{name}: D sin G in the report")
+            near(float(m.group(1)), d * math.sin(g), 1e-6, f"{name}: W+ + W- against D sin G")
+            near(float(m.group(1)), gait["positive_work"] + gait["negative_work"], 5e-7,
+                 f"{name}: net work against the gait file")
         # MuJoCo integrates the same forces independently (docs/mujoco.md): the printed 6 digits agree.
         near(float(r[column("MuJoCo C")]), cost, 2e-6, f"{name}: MuJoCo C against C")
         near(float(r[column("MuJoCo C")]), replay["cost_mujoco"], 5e-7, f"{name}: MuJoCo C against the replay file")

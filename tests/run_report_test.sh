@@ -13,7 +13,7 @@ for link in $links; do
   [ -s "$work/$link" ] || { echo "FAIL: report links to $link, which is missing or empty"; exit 1; }
   count=$((count + 1))
 done
-[ "$count" -ge 14 ] || { echo "FAIL: only $count links in the report"; exit 1; }
+[ "$count" -ge 22 ] || { echo "FAIL: only $count links in the report"; exit 1; }
 for stage in 1 2 3 4 5 6; do
   grep -q "\[stage $stage/6" "$work.log" || { echo "FAIL: no progress line for stage $stage"; exit 1; }
 done
