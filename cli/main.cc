@@ -234,7 +234,7 @@ int main(int argc, char** argv) {
       "slopes", "The least-work gait against the ground's slope at fixed (V, D), with Fig. 5 (slopes.csv, fig5_slope.png)");
   slopes_cmd->add_option("--speed", slopes.speed, "Dimensionless speed V along the ground (with --step; neither: V, D = 0.45, 0.65 and 1.1, 1.2)");
   slopes_cmd->add_option("--step", slopes.step, "Dimensionless step length D along the ground, in (0, 2)");
-  slopes_cmd->add_option("--slopes", slopes.slopes, "Slopes G [rad]: start:stop:count or a,b,c, each |G| < 0.5 (write --slopes=-0.3:0.3:25)")
+  slopes_cmd->add_option("--slopes", slopes.slopes, "Slopes G [rad]: start:stop:count or a,b,c, each |G| < 0.5")
       ->capture_default_str();
   slopes_cmd
       ->add_option("--work-weights", slopes.work_weights,

@@ -37,9 +37,10 @@ constexpr double kRunningPoint[2] = {1.1, 1.2};
 // Samples of the analytic curves over the slope range.
 constexpr int kAnalyticSamples = 241;
 
+// 15 significant digits: the identities of S2 can be checked on the file to ~1e-14.
 std::string Num(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
+  std::snprintf(buf, sizeof buf, "%.15g", v);
   return buf;
 }
 std::string Num(const std::optional<double>& v) { return v ? Num(*v) : ""; }

@@ -196,6 +196,20 @@ add_test(NAME cli.map_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map_resume
 add_test(NAME cli.map_tiny_with_figures
          COMMAND ${check_values} map $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/cli/map_tiny_with_figures)
 
+# gaitopt slopes: three slopes at (0.5, 0.5) with Margaria's weights against the Python reference and
+# S2a-S2c (tests/check_values.py slopes), and its bad input (exit 2 before any solve).
+add_test(NAME cli.slopes_small
+         COMMAND ${check_values} slopes $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/cli/slopes_small)
+gaitopt_cli_test(slopes_speed_without_step 2 "--speed and --step go together" slopes --speed 0.5 --out s)
+gaitopt_cli_test(slopes_too_steep 2 "--slopes: G = 0.6 must satisfy .G. < 0.5 rad" slopes --slopes 0,0.6 --out s)
+gaitopt_cli_test(slopes_bad_range 2 "--slopes: count '0' must be a whole number" slopes --slopes 0:0.1:0 --out s)
+gaitopt_cli_test(slopes_one_weight 2 "--work-weights: expected two numbers B1,B2, got 1" slopes --work-weights 1
+                 --out s)
+gaitopt_cli_test(slopes_negative_weight 2 "--work-weights B2 = -1: must be finite and >= 0" slopes --work-weights
+                 1,-1 --out s)
+gaitopt_cli_test(slopes_bad_step 2 "step" slopes --speed 0.5 --step 2.5 --out s)
+gaitopt_cli_test(slopes_unwritable 2 "cannot create output directory" slopes --out /proc/gaitopt-slopes)
+
 # render: a short clip, and the bad inputs.
 set(GAITOPT_EXPECT_FILE walk.png)
 # One step of the walk at (0.5, 0.5) lasts 1 time unit: the default slow motion of 4 s per unit

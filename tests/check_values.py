@@ -7,6 +7,8 @@
                                               recomputed from map.csv and collisional_ref.py
   check_values.py edited_gait GAITOPT GAIT WORK   a gait file with an edited cost is refused (exit 2)
   check_values.py report WORK                 the tables of a `gaitopt run` report.md
+  check_values.py slopes GAITOPT WORK         `gaitopt slopes` at (0.5, 0.5) on three slopes against
+                                              collisional_slope_ref.py and the identities S2a-S2c
   check_values.py default_map DIR             the README's statistics of the default map, on a DIR
                                               made by `gaitopt map --out DIR` (95 s on 2 cores; not
                                               in ctest)
@@ -321,6 +323,83 @@ def default_map(out):
     near(max(quadratic), summary["worst_relative_cost_error_quadratic"], 1e-8, "worst recomputed from map.csv (10 digits)")
 
 
+SLOPES_ARGS = ["slopes", "--speed", "0.5", "--step", "0.5", "--slopes", "-0.1,0,0.1", "--starts", "2",
+               "--work-weights", "4,0.8333333333333334", "--out", "s"]
+
+
+def slopes(gaitopt, work):
+    """`gaitopt slopes` at (0.5, 0.5), G = -0.1, 0, 0.1, Margaria's weights: each row's optimum against
+    the analytic one (the Python reference, collisional_slope_ref.py), S2a, S2b and S2c on the
+    optimiser's numbers, the analytic curves, the passive slope, and the files it links."""
+    import collisional_slope_ref as slope_ref
+
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    p = run([gaitopt] + SLOPES_ARGS, cwd=work)
+    check(p.returncode == 0, f"slopes exit status {p.returncode}: {p.stderr[-2000:]}")
+    out = os.path.join(work, "s")
+    with open(os.path.join(out, "slopes.csv")) as f:
+        rows = list(csv.DictReader(f))
+    with open(os.path.join(out, "slopes_analytic.csv")) as f:
+        curves = list(csv.DictReader(f))
+    with open(os.path.join(out, "slopes.json")) as f:
+        summary = json.load(f)
+    b1, b2 = 4.0, 1 / 1.2
+    check(summary["work_weights"] == [b1, b2], f"weights {summary['work_weights']}")
+    check(summary["provenance"]["git_revision"] != "", "slopes.json records the git revision")
+    check(len(rows) == 3 and [float(r["slope"]) for r in rows] == [-0.1, 0.0, 0.1], "three rows, in order")
+    for r in rows:
+        g = float(r["slope"])
+        check(r["status"] == "converged", f"G = {g}: status {r['status']}")
+        optimum, label, _ = slope_ref.optimal_pendular(0.5, 0.5, g, 16, 24)
+        if g == 0:
+            label, optimum = ref.optimal(0.5, 0.5)
+        near(float(r["analytic_cost"]), optimum, 1e-8, f"G = {g}: analytic optimum against the reference")
+        check(r["analytic_label"] == label, f"G = {g}: analytic label {r['analytic_label']}, reference {label}")
+        scale = max(optimum, abs(math.sin(g)))
+        # C_inf within 1e-3 of the analytic optimum, as on level ground (the issue's tolerance).
+        near(float(r["answer"]), optimum, 1e-3 * scale, f"G = {g}: C_inf {r['answer']} against the optimum {optimum}")
+        near(float(r["relative_error"]), (float(r["answer"]) - optimum) / scale, 1e-8, f"G = {g}: relative_error")
+        # S2a on the finest grid: W+ + W- = D sin G.
+        near(float(r["net_work_per_distance"]), math.sin(g), 1e-8, f"G = {g}: net work per distance")
+        # S2b: no gait below the bound (to the extrapolation's error); S2c on the finest grid and its fits.
+        check(float(r["cost"]) >= max(0.0, math.sin(g)) - 1e-9, f"G = {g}: C below max(0, sin G)")
+        near(float(r["lower_bound"]), max(0.0, math.sin(g)), 1e-12, f"G = {g}: lower bound")
+        near(float(r["lower_bound_weighted"]), b1 * max(0.0, math.sin(g)) + b2 * max(0.0, -math.sin(g)), 1e-12,
+             f"G = {g}: weighted lower bound")
+        near(float(r["cost_weighted"]), (b1 + b2) * float(r["cost"]) - b2 * math.sin(g), 1e-8,
+             f"G = {g}: C_w = (B1 + B2) C - B2 sin G on the finest grid")
+        near(float(r["answer_weighted"]), (b1 + b2) * float(r["answer"]) - b2 * math.sin(g), 1e-6,
+             f"G = {g}: the weighted answer against S2c on the answer")
+        near(float(r["cost_negative"]), float(r["cost"]) - math.sin(g), 1e-8, f"G = {g}: |W-|/D = C - sin G")
+        with open(os.path.join(out, r["gait_file"])) as f:
+            gait = json.load(f)
+        check(gait["slope"] == g and gait["problem"]["work_weights"] == [b1, b2], f"G = {g}: the gait file's problem")
+        near(gait["cost"], float(r["cost"]), 1e-9, f"G = {g}: the gait file's cost", True)
+    # The analytic curves: 241 samples over [-0.1, 0.1], never below the bound, the reference at G = 0.05.
+    check(len(curves) == 241, f"{len(curves)} analytic samples")
+    for c in curves:
+        g = float(c["slope"])
+        check(float(c["analytic_cost"]) >= max(0.0, math.sin(g)) - 1e-12, f"analytic cost below the bound at G = {g}")
+    mid = next(c for c in curves if abs(float(c["slope"]) - 0.05) < 1e-12)
+    near(float(mid["walking_cost"]), slope_ref.walking(0.5, 0.5, 0.05)["cost"], 1e-8, "walking at G = 0.05", True)
+    near(float(mid["impulsive_running_cost"]), slope_ref.running(0.5, 0.5, 0.05)["cost"], 1e-10,
+         "impulsive running at G = 0.05", True)
+    # The walk's passive slope: the reference's push-off bisection; the least weighted cost: the
+    # least C_w* on [-0.1, 0.1] lies between G_p and 0 (S21).
+    point = summary["points"][0]
+    gp = slope_ref.ref.bisect(lambda g: slope_ref.walking(0.5, 0.5, g)["pushoff"], -0.45, 0.0, 60)
+    near(point["passive_slope"], gp, 1e-8, "passive slope against the reference")
+    least = point["analytic_least_weighted"]
+    check(gp < least["slope"] < 0 and not least["at_range_end"], f"least C_w at G = {least['slope']}")
+    check(least["cost_weighted"] <= min(float(c["analytic_cost_weighted"]) for c in curves) + 1e-12,
+          "the least C_w is no more than every sample's")
+    best = min((r for r in rows), key=lambda r: float(r["answer_weighted"]))
+    near(point["optimised_least_weighted"]["cost_weighted"], float(best["answer_weighted"]), 1e-9,
+         "optimised least C_w is the least row's")
+    check(os.path.getsize(os.path.join(out, "fig5_slope.png")) > 20000, "fig5_slope.png missing or tiny")
+
+
 def main():
     command = sys.argv[1]
     if command == "collisional":
@@ -331,6 +410,8 @@ def main():
         edited_gait(sys.argv[2], sys.argv[3], sys.argv[4])
     elif command == "report":
         report(sys.argv[2])
+    elif command == "slopes":
+        slopes(sys.argv[2], sys.argv[3])
     elif command == "default_map":
         default_map(sys.argv[2])
     else:

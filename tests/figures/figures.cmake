@@ -14,10 +14,17 @@ add_test(NAME figures.make_tiny_map
                  --starts 1 --refine 0 --no-figures --out ${figures_work}/map)
 set_tests_properties(figures.make_tiny_map PROPERTIES FIXTURES_SETUP tiny_map)
 
+# gaitopt slopes at its two default points on three slopes, one coarse grid (Fig. 5 needs its files).
+add_test(NAME figures.make_tiny_slopes
+         COMMAND $<TARGET_FILE:gaitopt> slopes --slopes -0.2,0,0.2 --knots 6 --starts 1 --refine 0 --no-figures
+                 --out ${figures_work}/slopes)
+set_tests_properties(figures.make_tiny_slopes PROPERTIES FIXTURES_SETUP tiny_slopes)
+
 add_test(NAME figures.layout
          COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/figures/check_figures.py --scripts
-                 ${PROJECT_SOURCE_DIR}/scripts --map ${figures_work}/map --gait ${fixture_gait} --gait ${impulsive_gait})
-set_tests_properties(figures.layout PROPERTIES FIXTURES_REQUIRED "tiny_map;impulsive_gait;gait_file")
+                 ${PROJECT_SOURCE_DIR}/scripts --map ${figures_work}/map --gait ${fixture_gait} --gait ${impulsive_gait}
+                 --slopes ${figures_work}/slopes)
+set_tests_properties(figures.layout PROPERTIES FIXTURES_REQUIRED "tiny_map;impulsive_gait;gait_file;tiny_slopes")
 
 function(gaitopt_plot_test name width height)
   add_test(NAME cli.${name}
@@ -45,7 +52,7 @@ set_tests_properties(cli.plot_unwritable cli.plot_output_directory cli.plot_bad_
                      cli.plot_huge_height cli.plot_no_output PROPERTIES FIXTURES_REQUIRED gait_file)
 
 # The scripts' own interface: --help prints the usage and exits 0 (it once ended in a traceback).
-foreach(script figures fig2_profiles)
+foreach(script figures fig2_profiles fig5_slope)
   add_test(NAME figures.${script}_help COMMAND ${GAITOPT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/${script}.py --help)
   set_tests_properties(figures.${script}_help PROPERTIES PASS_REGULAR_EXPRESSION "^usage: ${script}.py \\[-h\\]")
 endforeach()
