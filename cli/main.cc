@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   optimize
       ->add_option("--max-evaluations", opt.max_evaluations,
-                   "Objective evaluations per solve (0: 300 + 40 N)")
+                   "Objective evaluations per solve (0: 300 + 40 N, four times that on a slope)")
       ->capture_default_str();
   optimize->add_option("--solver", opt.solver, "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse multiple shooting)")->capture_default_str();
   optimize->add_option("--ipopt-option", opt.ipopt_options, "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");

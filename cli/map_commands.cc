@@ -130,7 +130,8 @@ nlohmann::json SlopeCollisionalJson(double speed, double step, double slope) {
 
 // The slope's collisional gaits in the level map's columns: the walk's cost and feasibility, the
 // bounce's, the pendular optimum's cost and mean angle (alpha + beta)/2; flat walking is not
-// derived on a slope (NaN). The optimum is CollisionalOnSlope's.
+// derived on a slope (NaN). The optimum is CollisionalOnSlope's, flagged where it is the lower
+// bound (its label then undetermined) or only an upper bound.
 CollisionalGaits MapAnalytic(double speed, double step, double slope) {
   if (slope == 0) return Collisional(speed, step);
   const SlopeCollisionalGaits s = CollisionalOnSlope(speed, step, slope);
@@ -148,6 +149,8 @@ CollisionalGaits MapAnalytic(double speed, double step, double slope) {
   g.flat_walking.feasible = false;
   g.optimal = s.optimal;
   g.optimal_cost = s.optimal_cost;
+  g.optimum_at_lower_bound = s.optimal_cost - std::max(0.0, std::sin(slope)) <= 1e-9 * CostErrorScale(s.optimal_cost, slope);
+  g.optimum_is_upper_bound = s.pendular_running && !s.pendular_running->complete;
   return g;
 }
 
@@ -320,7 +323,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   csv << "speed,step,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,walking_cost,walking_feasible,"
          "impulsive_running_cost,pendular_running_cost,pendular_running_angle,flat_walking_cost,analytic_"
          "cost,"
-         "analytic_label,status,max_violation,iterations,seconds,observed_order,knots\n";
+         "analytic_label,status,max_violation,iterations,seconds,observed_order,knots,analytic_at_lower_bound,"
+         "analytic_upper_bound_only\n";
   for (size_t k = 0; k < cells.size(); ++k) {
     const SweepCell& c = cells[k];
     const CollisionalGaits& a = analytic[k];
@@ -334,7 +338,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
         << SolveStatusName(c.status) << "," << Num(c.max_violation) << "," << c.iterations << ","
         << Num(c.seconds) << "," << Num(ok ? c.observed_order : std::nullopt) << ",";
     for (size_t g = 0; g < c.knots.size(); ++g) csv << (g ? " " : "") << c.knots[g];
-    csv << "\n";
+    csv << "," << (a.optimum_at_lower_bound ? "true" : "false") << ","
+        << (a.optimum_is_upper_bound ? "true" : "false") << "\n";
   }
   const MapSummary stats = SummarizeMap(cells, analytic, 1e-3, args.slope);
   WriteFileAtomically(path("map.csv"), csv.str());
@@ -386,6 +391,14 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
       "not next to a boundary)\n",
       stats.cells, stats.converged, 100.0 * stats.label_agreement,
       static_cast<int>(stats.disagreements.size()), stats.disagreements_not_next_to_boundary);
+  if (stats.labels_undetermined > 0) {
+    std::printf(
+        "     %d cells without a determined label: %d where the optimum is the lower bound max(0, sin G) "
+        "(quadratic C_inf within %.0e of it on %d of %d converged), %d where the analytic optimum is "
+        "only an upper bound\n",
+        stats.labels_undetermined, stats.at_lower_bound, stats.cost_tolerance, stats.at_lower_bound_within,
+        stats.at_lower_bound_converged, stats.upper_bound_only);
+  }
   if (stats.cost_cells_compared == 0) {
     std::printf("     extrapolated costs not compared: that needs three grids in --knots\n");
   } else {

@@ -142,7 +142,7 @@ std::optional<SlopePendularRun> SolveMember(double speed, double step, double sl
                                             double& alpha, double& beta) {
   PendularMember m, ma, mb;
   bool converged = false;
-  for (int iteration = 0; iteration < 60; ++iteration) {
+  for (int iteration = 0; iteration < 20; ++iteration) {
     if (!Member(speed, step, slope, alpha, beta, flight, m)) return std::nullopt;
     if (std::abs(m.energy) < 1e-14 && std::abs(m.period) < 1e-13) {
       converged = true;
@@ -157,6 +157,13 @@ std::optional<SlopePendularRun> SolveMember(double speed, double step, double sl
     const double det = a11 * a22 - a12 * a21;
     if (det == 0) return std::nullopt;
     const double da = (-m.energy * a22 + m.period * a12) / det, db = (-a11 * m.period + a21 * m.energy) / det;
+    // Rounding-limited: near the top of a slow arc its time is so sensitive to the angles that the
+    // period residual cannot fall below ~1e-11 D/V; a Newton step below 1e-13 rad is converged.
+    if (std::abs(da) + std::abs(db) < 1e-13 && std::abs(m.energy) < 1e-12 &&
+        std::abs(m.period) < 1e-9 * std::max(1.0, step / speed)) {
+      converged = true;
+      break;
+    }
     double lambda = 1.0;
     PendularMember trial;
     while (lambda > 1e-6 &&
@@ -269,13 +276,34 @@ std::optional<SlopePendularRun> OptimalPendularRunOnSlope(double speed, double s
   std::vector<SlopePendularRun> family;
   std::vector<std::pair<double, double>> angles;
   double alpha = -slope, beta = slope;
+  double reached = period;  // the flight time of the last member solved
   for (int i = 0; i < kSamples; ++i) {
-    const double flight = period * (1.0 - double(i) / kSamples) * (1.0 - double(i) / kSamples);
-    const std::optional<SlopePendularRun> m = SolveMember(speed, step_length, slope, flight, alpha, beta);
-    if (!m) break;
+    const double target = period * (1.0 - double(i) / kSamples) * (1.0 - double(i) / kSamples);
+    // Where Newton fails from the last member's angles (slow speeds: the arc barely clears its top),
+    // approach the sample in smaller steps of t_f; the continuation ends where even 1/16 of the
+    // step between samples fails (there t_f turns back along the family, SlopePendularRun::complete).
+    std::optional<SlopePendularRun> m;
+    double stride = target - reached;
+    const double smallest = std::abs(stride) / 16;
+    while (true) {
+      const double flight = std::abs(target - reached) <= std::abs(stride) ? target : reached + stride;
+      double a = alpha, b = beta;
+      m = SolveMember(speed, step_length, slope, flight, a, b);
+      if (m) {
+        alpha = a;
+        beta = b;
+        reached = flight;
+        if (flight == target) break;
+        stride *= 2;
+      } else if (std::abs(stride *= 0.5) < smallest) {
+        break;
+      }
+    }
+    if (!m || reached != target) break;
     family.push_back(*m);
     angles.emplace_back(alpha, beta);
   }
+  const bool complete = static_cast<int>(family.size()) == kSamples;
   int best = -1;
   for (int i = 0; i < static_cast<int>(family.size()); ++i) {
     if (family[i].feasible && (best < 0 || family[i].cost < family[best].cost)) best = i;
@@ -313,6 +341,7 @@ std::optional<SlopePendularRun> OptimalPendularRunOnSlope(double speed, double s
   SlopePendularRun out = family[best];
   if (cost(mc) < out.cost) out = *mc;
   if (cost(md) < out.cost) out = *md;
+  out.complete = complete;
   return out;
 }
 

@@ -26,6 +26,20 @@ MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<C
     const CollisionalGaits& a = analytic[k];
     const bool ok = c.status == SolveStatus::kConverged;
     s.converged += ok;
+    if (a.optimum_at_lower_bound || a.optimum_is_upper_bound) {
+      // The label is not determined here; at the bound the cost still is, whatever the gait.
+      ++s.labels_undetermined;
+      if (a.optimum_at_lower_bound) {
+        ++s.at_lower_bound;
+        s.at_lower_bound_converged += ok;
+        s.at_lower_bound_within += ok && c.cost_extrapolated_quadratic &&
+                                   std::abs(*c.cost_extrapolated_quadratic - a.optimal_cost) <=
+                                       cost_tolerance * CostErrorScale(a.optimal_cost, slope);
+      } else {
+        ++s.upper_bound_only;
+      }
+      continue;
+    }
     if (ok && c.gait == a.optimal) {
       ++s.agree;
       if ((a.optimal == GaitLabel::kWalking || a.optimal == GaitLabel::kPendularRunning) &&
@@ -71,7 +85,8 @@ MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<C
     s.disagreements_not_next_to_boundary += !d.next_to_boundary;
     s.disagreements.push_back(d);
   }
-  s.label_agreement = s.cells ? static_cast<double>(s.agree) / s.cells : 0.0;
+  const int determined = s.cells - s.labels_undetermined;
+  s.label_agreement = determined ? static_cast<double>(s.agree) / determined : 0.0;
   std::sort(s.by_speed.begin(), s.by_speed.end(),
             [](const MapSummary::SpeedRow& a, const MapSummary::SpeedRow& b) { return a.speed < b.speed; });
   if (!quadratic_errors.empty()) {
@@ -107,6 +122,11 @@ nlohmann::json MapSummaryJson(const MapSummary& s) {
   return {{"cells", s.cells},
           {"converged", s.converged},
           {"label_agreement", s.label_agreement},
+          {"labels_undetermined", s.labels_undetermined},
+          {"cells_at_lower_bound", s.at_lower_bound},
+          {"cells_at_lower_bound_converged", s.at_lower_bound_converged},
+          {"cells_at_lower_bound_within_tolerance", s.at_lower_bound_within},
+          {"cells_analytic_upper_bound_only", s.upper_bound_only},
           {"disagreements_not_next_to_boundary", s.disagreements_not_next_to_boundary},
           {"disagreements", disagreements},
           {"cost_cells_compared", s.cost_cells_compared},

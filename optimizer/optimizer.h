@@ -229,6 +229,11 @@ struct CollisionalGaits {
   // are impulsive running (phi = 0) and inverted-pendulum walking (2 sin phi = D). The number every
   // optimised C_inf is compared with.
   double optimal_cost = 0;
+  // Set only for a slope's gaits in these columns (a map on a slope): the optimum reaches the
+  // lower bound max(0, sin G) of S2b, where many gaits tie and the label is not determined (S19);
+  // or the pendular family's continuation stopped early, so optimal_cost is an upper bound.
+  bool optimum_at_lower_bound = false;
+  bool optimum_is_upper_bound = false;
 };
 CollisionalGaits Collisional(double speed, double step_length);
 
@@ -290,6 +295,10 @@ struct SlopePendularRun {
   double arc_entry_speed = 0;     // u0
   double arc_exit_speed = 0;      // u1
   bool feasible = false;          // J, H >= 0, u1 > 0, compressive at both ends
+  // The continuation reached the walk (t_f -> 0). Where it stops early (at slow speeds and long
+  // steps t_f turns back along the family), cost is that of the cheapest member found: an upper
+  // bound on the family's optimum.
+  bool complete = true;
 };
 // The cheapest feasible member (the reference's continuation and golden section); none where no
 // member is feasible.
@@ -383,7 +392,7 @@ struct SolveOptions {
   int starts = 4;                 // K seeded starts per grid: walking-, running-, pendular-like, then random
   std::uint64_t seed = 1;         // seed of the random starts
   double feasibility_tol = 1e-7;  // max violation above which a result is labelled infeasible
-  int max_evaluations = 0;        // per solve; 0 means 300 + 40 N
+  int max_evaluations = 0;        // per solve; 0 means 300 + 40 N, on a slope 4 (300 + 40 N)
   double ftol_rel = 1e-10;
   double xtol_rel = 1e-10;
   // Seeded and extra starts on every grid (true), or on the coarsest only, the finer grids then

@@ -351,7 +351,11 @@ NlpOutcome RunSlsqp(Transcription& transcription, const Eigen::Ref<const Eigen::
                                  std::vector<double>(problem.intervals + 1, 1e-10));
   opt.set_ftol_rel(options.ftol_rel);
   opt.set_xtol_rel(options.xtol_rel);
-  opt.set_maxeval(options.max_evaluations > 0 ? options.max_evaluations : 300 + 40 * problem.intervals);
+  // On a slope four times the level budget: a downhill bounce's positive work is a few per cent of
+  // its negative work, and SLSQP needs several thousand evaluations to resolve it (at
+  // (1.09, 0.57, -0.1), N = 8: 620 stop short of ftol, 2000 reach it).
+  const int budget = (problem.slope == 0 ? 1 : 4) * (300 + 40 * problem.intervals);
+  opt.set_maxeval(options.max_evaluations > 0 ? options.max_evaluations : budget);
 
   std::vector<double> x(n);
   for (int i = 0; i < n; ++i) x[i] = std::clamp(x0[i] / callbacks.scale[i], lbs[i], ubs[i]);

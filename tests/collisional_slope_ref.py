@@ -141,7 +141,7 @@ def pendular_solve(speed, step, slope, flight, guess):
         if m["period"] is None:
             return None
         r = (m["energy"], m["period"])
-        if abs(r[0]) < 1e-14 and abs(r[1]) < 1e-13:
+        if abs(r[0]) < 1e-14 and abs(r[1]) < 1e-13 * max(1.0, step / speed):  # rounding grows with D/V
             break
         h = 1e-7
         ma = pendular_member(speed, step, slope, alpha + h, beta, flight)

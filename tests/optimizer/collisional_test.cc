@@ -397,5 +397,29 @@ TEST(CollisionalSlopeTest, TheLeastWeightedCostOverSlopesIsTheReferencesTable) {
   }
 }
 
+
+// At slow speeds and long steps the period residual is a difference of times of order D/V, and
+// near the top of a slow arc its rounding floor grows: the family's continuation once stopped at
+// t_f = 0.92 D/V there and reported a pendular run 120 times too dear. Near level ground it must be
+// the level family's optimum (by phi, docs/collisional.md S16 at G = 0), and complete.
+TEST(CollisionalSlopeTest, SlowLongStepsFollowTheFamilyToTheLevelOptimum) {
+  // At (0.1, 1.35) the continuation passes the optimum (t_f = 0.026 D/V) but stops before the walk.
+  for (const auto& [speed, step, complete] : {std::tuple{0.1, 1.35, false}, {0.15, 1.2, true}, {0.2, 1.5, true}}) {
+    const PendularRun level = OptimalPendularRun(speed, step);
+    for (double slope : {-1e-4, 1e-4}) {
+      const std::optional<SlopePendularRun> run = OptimalPendularRunOnSlope(speed, step, slope);
+      ASSERT_TRUE(run) << speed << " " << step << " " << slope;
+      EXPECT_EQ(run->complete, complete) << speed << " " << step << " " << slope;
+      // dC/dG is of order 1 here (S2e: C(G) - C(-G) = sin G), so 1e-4 of slope moves C by ~1e-4.
+      EXPECT_NEAR(run->cost, level.cost, 1e-3 * level.cost + 2e-4) << speed << " " << step << " " << slope;
+    }
+  }
+  // Slower and longer still, t_f turns back along the family: the cheapest member found is
+  // reported and flagged as only an upper bound.
+  const std::optional<SlopePendularRun> folded = OptimalPendularRunOnSlope(0.1, 1.9, -0.1);
+  ASSERT_TRUE(folded);
+  EXPECT_FALSE(folded->complete);
+}
+
 }  // namespace
 }  // namespace gaitopt
