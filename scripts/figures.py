@@ -9,6 +9,7 @@ Figure so that a test can check them.
 import argparse
 import csv
 import json
+import math
 import os
 import sys
 
@@ -67,6 +68,20 @@ def build_fig3(cells, bounds, slope=0.0):
         pts = [(number(b[key]), float(b["step"])) for b in bounds if b[key] != ""]
         if pts:
             ax.plot([p[0] for p in pts], [p[1] for p in pts], style, lw=1.6, label=label)
+    # On a slope, hatch the cells whose analytic optimum is the lower bound max(0, sin G) (S2b):
+    # many gaits reach it there (S19), so the label drawn is one of them, not a prediction.
+    e_v, e_d = edges(speeds), edges(steps)
+    bound = [[0] * len(speeds) for _ in steps]
+    for c in cells:
+        if c.get("analytic_at_lower_bound") == "true":
+            bound[steps.index(float(c["step"]))][speeds.index(float(c["speed"]))] = 1
+    if any(any(row) for row in bound):
+        ax.contourf([0.5 * (a + b) for a, b in zip(e_v, e_v[1:])], [0.5 * (a + b) for a, b in zip(e_d, e_d[1:])],
+                    bound, levels=[0.5, 1.5], colors="none", hatches=["//"])
+        handles_bound = [Patch(facecolor="none", edgecolor="black", hatch="//",
+                               label="optimum at the bound: label open")]
+    else:
+        handles_bound = []
     ax.set_xlim(edges(speeds)[0], edges(speeds)[-1])
     ax.set_ylim(edges(steps)[0], edges(steps)[-1])
 
@@ -86,7 +101,7 @@ def build_fig3(cells, bounds, slope=0.0):
 
     present = sorted({g for row in grid for g in row})
     handles = [Patch(color=COLOURS[GAITS[g]], label=NAMES[GAITS[g]] + " (optimised)") for g in present]
-    ax.legend(handles=handles + ax.get_legend_handles_labels()[0], fontsize=8, loc="upper left",
+    ax.legend(handles=handles + handles_bound + ax.get_legend_handles_labels()[0], fontsize=8, loc="upper left",
               bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
     ax.set_xlabel(r"dimensionless speed $V = v/\sqrt{g\,l_{max}}$")
     ax.set_ylabel(r"dimensionless step length $D = d/l_{max}$")
@@ -112,7 +127,9 @@ def build_fig4(curves, points, slope=0.0):
         ax.plot(v, walk_pulling, color=COLOURS["walking"], lw=1, ls=":", label="walking, leg would pull")
         ax.plot(v, [float(c["impulsive_running"]) for c in rows], color=COLOURS["impulsive_running"], lw=2,
                 label="impulsive running")
-        ax.plot(v, [float(c["flat_walking"]) for c in rows], color="#3c9a4a", lw=2, label="flat (level) walking")
+        flat = [float(c["flat_walking"]) for c in rows]
+        if any(math.isfinite(f) for f in flat):  # not derived on a slope (NaN there)
+            ax.plot(v, flat, color="#3c9a4a", lw=2, label="flat (level) walking")
         ax.plot(v, [float(c["pendular_running"]) for c in rows], color="#6a3d9a", lw=1.2, ls="--",
                 label="optimal collisional gait")
         for g in ["walking", "pendular_running", "impulsive_running", "other"]:

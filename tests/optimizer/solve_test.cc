@@ -318,7 +318,8 @@ TEST(SolveTest, OnASlopeTheNetLegWorkPerStepIsDSinG) {
     ASSERT_EQ(r.status, SolveStatus::kConverged) << "G = " << slope;
     const GaitTrajectory& t = r.trajectory;
     EXPECT_NEAR(t.positive_work + t.negative_work, p.step_length * std::sin(slope), 1e-6) << "G = " << slope;
-    EXPECT_GE(t.positive_work, p.step_length * std::max(0.0, std::sin(slope)));
+    // S2b, to the same tolerance: uphill at (0.5, 0.5) the optimum reaches the bound (no negative work).
+    EXPECT_GE(t.positive_work, p.step_length * std::max(0.0, std::sin(slope)) - 1e-6) << "G = " << slope;
     if (slope == 0) {
       level = r.trajectory.cost;
     } else if (slope > 0) {
