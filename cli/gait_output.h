@@ -16,7 +16,8 @@ nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o);
 
 // The gait file of `r` (docs/gait-file.md) with "the answer" (AnswerCost) next to the analytic
 // optimum (on level ground or the slope's), and `warnings` (OptimizeWarnings).
-nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance, const std::vector<std::string>& warnings);
+nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
+                        const std::vector<std::string>& warnings);
 
 }  // namespace gaitopt::cli
 

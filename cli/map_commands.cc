@@ -394,7 +394,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   if (stats.labels_undetermined > 0) {
     std::printf(
         "     %d cells without a determined label: %d where the optimum is the lower bound max(0, sin G) "
-        "(quadratic C_inf within %.0e of it on %d of %d converged), %d where the analytic optimum is "
+        "(C_inf within %.0e of it on %d of %d converged), %d where the analytic optimum is "
         "only an upper bound\n",
         stats.labels_undetermined, stats.at_lower_bound, stats.cost_tolerance, stats.at_lower_bound_within,
         stats.at_lower_bound_converged, stats.upper_bound_only);

@@ -18,13 +18,13 @@ void ProgressPrinter::operator()(const SweepProgress& p) {
   char line[200];
   if (tty_) {
     const int width = 30, filled = p.total ? width * p.done / p.total : width;
-    std::snprintf(line, sizeof line, "\r%s [%-*s] %d/%d %s, %d not converged, ETA %.0f s ", what_.c_str(), width,
-                  std::string(filled, '#').c_str(), p.done, p.total, unit_.c_str(), p.failed, eta);
+    std::snprintf(line, sizeof line, "\r%s [%-*s] %d/%d %s, %d not converged, ETA %.0f s ", what_.c_str(),
+                  width, std::string(filled, '#').c_str(), p.done, p.total, unit_.c_str(), p.failed, eta);
     std::cerr << line << (p.done == p.total ? "\n" : "") << std::flush;
   } else if (p.done == p.total || p.done * 10 / p.total != last_decile_) {
     last_decile_ = p.done * 10 / p.total;
-    std::snprintf(line, sizeof line, "%s: %d/%d %s, %d not converged, %.0f s elapsed, ETA %.0f s", what_.c_str(),
-                  p.done, p.total, unit_.c_str(), p.failed, p.seconds, eta);
+    std::snprintf(line, sizeof line, "%s: %d/%d %s, %d not converged, %.0f s elapsed, ETA %.0f s",
+                  what_.c_str(), p.done, p.total, unit_.c_str(), p.failed, p.seconds, eta);
     std::cerr << line << "\n";
   }
 }

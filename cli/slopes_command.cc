@@ -43,16 +43,24 @@ std::string Num(double v) {
   std::snprintf(buf, sizeof buf, "%.15g", v);
   return buf;
 }
-std::string Num(const std::optional<double>& v) { return v ? Num(*v) : ""; }
-nlohmann::json Json(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+std::string Num(const std::optional<double>& v) {
+  return v ? Num(*v) : "";
+}
+nlohmann::json Json(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
 
 // S2b and S2d: the least C and C_w any periodic gait on slope G can have.
-double LowerBound(double slope) { return std::max(0.0, std::sin(slope)); }
+double LowerBound(double slope) {
+  return std::max(0.0, std::sin(slope));
+}
 double WeightedLowerBound(double slope, double b1, double b2) {
   return b1 * std::max(0.0, std::sin(slope)) + b2 * std::max(0.0, -std::sin(slope));
 }
 // S2c: C_w of any periodic gait of cost C on slope G.
-double Weighted(double cost, double slope, double b1, double b2) { return (b1 + b2) * cost - b2 * std::sin(slope); }
+double Weighted(double cost, double slope, double b1, double b2) {
+  return (b1 + b2) * cost - b2 * std::sin(slope);
+}
 
 // One row of slopes.csv: the optimum at (V, D, G) and the analytic gaits there.
 struct SlopeRow {
@@ -91,11 +99,11 @@ std::string AnalyticCsv(const std::vector<std::pair<double, double>>& points, do
         pendular_weighted = Num(Weighted(a.pendular_running->cost, g, b1, b2));
       }
       csv << Num(v) << "," << Num(d) << "," << Num(g) << "," << Num(std::tan(g)) << "," << walk << ","
-          << (a.walking && a.walking->feasible ? "true" : "false") << "," << Num(a.impulsive_running.cost) << ","
-          << pendular << "," << Num(a.optimal_cost) << "," << GaitLabelName(a.optimal) << ","
-          << Num(LowerBound(g)) << "," << walk_weighted << "," << Num(Weighted(a.impulsive_running.cost, g, b1, b2))
-          << "," << pendular_weighted << "," << Num(Weighted(a.optimal_cost, g, b1, b2)) << ","
-          << Num(WeightedLowerBound(g, b1, b2)) << "\n";
+          << (a.walking && a.walking->feasible ? "true" : "false") << "," << Num(a.impulsive_running.cost)
+          << "," << pendular << "," << Num(a.optimal_cost) << "," << GaitLabelName(a.optimal) << ","
+          << Num(LowerBound(g)) << "," << walk_weighted << ","
+          << Num(Weighted(a.impulsive_running.cost, g, b1, b2)) << "," << pendular_weighted << ","
+          << Num(Weighted(a.optimal_cost, g, b1, b2)) << "," << Num(WeightedLowerBound(g, b1, b2)) << "\n";
       if (lo == hi) break;
     }
   }
@@ -142,7 +150,8 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
   CheckSolveArgs(args.knots, args.starts);
   CheckRefineArgs(args.refine, args.max_knots);
   if (args.work_weights.size() != 2)
-    throw UsageError("--work-weights: expected two numbers B1,B2, got " + std::to_string(args.work_weights.size()));
+    throw UsageError("--work-weights: expected two numbers B1,B2, got " +
+                     std::to_string(args.work_weights.size()));
   for (const auto& [v, d] : points) {
     for (double g : slopes) MakeProblem(args, v, d, g);  // throws UsageError on a bad V, D or weights
   }
@@ -203,9 +212,12 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
 
   // The gait files, then the table.
   std::ostringstream csv;
-  csv << "speed,step,slope,grade,gait,status,cost,cost_extrapolated,cost_extrapolated_quadratic,cost_negative,"
-         "cost_weighted,cost_weighted_extrapolated,cost_weighted_extrapolated_quadratic,answer,answer_weighted,"
-         "net_work_per_distance,lower_bound,lower_bound_weighted,analytic_walking_cost,analytic_walking_feasible,"
+  csv << "speed,step,slope,grade,gait,status,cost,cost_extrapolated,cost_extrapolated_quadratic,cost_"
+         "negative,"
+         "cost_weighted,cost_weighted_extrapolated,cost_weighted_extrapolated_quadratic,answer,answer_"
+         "weighted,"
+         "net_work_per_distance,lower_bound,lower_bound_weighted,analytic_walking_cost,analytic_walking_"
+         "feasible,"
          "analytic_impulsive_running_cost,analytic_pendular_running_cost,analytic_cost,analytic_label,"
          "analytic_cost_weighted,relative_error,max_violation,knots,seconds,gait_file\n";
   int converged = 0;
@@ -226,18 +238,19 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
       relative_error = (*answer - a.optimal_cost) / CostErrorScale(a.optimal_cost, row.slope);
     }
     const auto when_ok = [&](double v) { return ok ? Num(v) : std::string(); };
-    csv << Num(row.speed) << "," << Num(row.step) << "," << Num(row.slope) << "," << Num(std::tan(row.slope)) << ","
-        << (ok ? GaitLabelName(r.features.label) : "") << "," << SolveStatusName(r.status) << ","
+    csv << Num(row.speed) << "," << Num(row.step) << "," << Num(row.slope) << "," << Num(std::tan(row.slope))
+        << "," << (ok ? GaitLabelName(r.features.label) : "") << "," << SolveStatusName(r.status) << ","
         << when_ok(r.trajectory.cost) << "," << Num(ok ? r.cost_extrapolated : std::nullopt) << ","
-        << Num(ok ? r.cost_extrapolated_quadratic : std::nullopt) << "," << when_ok(r.trajectory.cost_negative) << ","
-        << when_ok(r.trajectory.cost_weighted) << "," << Num(ok ? r.cost_weighted_extrapolated : std::nullopt)
-        << "," << Num(ok ? r.cost_weighted_extrapolated_quadratic : std::nullopt) << "," << Num(answer) << ","
+        << Num(ok ? r.cost_extrapolated_quadratic : std::nullopt) << ","
+        << when_ok(r.trajectory.cost_negative) << "," << when_ok(r.trajectory.cost_weighted) << ","
+        << Num(ok ? r.cost_weighted_extrapolated : std::nullopt) << ","
+        << Num(ok ? r.cost_weighted_extrapolated_quadratic : std::nullopt) << "," << Num(answer) << ","
         << Num(answer_weighted) << ","
         << when_ok((r.trajectory.positive_work + r.trajectory.negative_work) / row.step) << ","
         << Num(LowerBound(row.slope)) << "," << Num(WeightedLowerBound(row.slope, b1, b2)) << ","
         << Num(a.walking ? std::optional(a.walking->cost) : std::nullopt) << ","
-        << (a.walking && a.walking->feasible ? "true" : "false") << "," << Num(a.impulsive_running.cost) << ","
-        << Num(a.pendular_running ? std::optional(a.pendular_running->cost) : std::nullopt) << ","
+        << (a.walking && a.walking->feasible ? "true" : "false") << "," << Num(a.impulsive_running.cost)
+        << "," << Num(a.pendular_running ? std::optional(a.pendular_running->cost) : std::nullopt) << ","
         << Num(a.optimal_cost) << "," << GaitLabelName(a.optimal) << ","
         << Num(Weighted(a.optimal_cost, row.slope, b1, b2)) << "," << Num(relative_error) << ","
         << Num(r.max_violation) << ",";
@@ -267,14 +280,17 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
                                    r.cost_weighted_extrapolated_quadratic)
                             .value;
       if (optimised.is_null() || cw < optimised["cost_weighted"].get<double>()) {
-        optimised = {{"slope", row.slope}, {"grade", std::tan(row.slope)}, {"cost_weighted", cw},
+        optimised = {{"slope", row.slope},
+                     {"grade", std::tan(row.slope)},
+                     {"cost_weighted", cw},
                      {"gait", GaitLabelName(r.features.label)}};
       }
       worst = std::max(worst, std::abs((AnswerCost(r).value - row.analytic.optimal_cost) /
                                        CostErrorScale(row.analytic.optimal_cost, row.slope)));
       // S2a at the finest grid: W+ + W- = D sin G.
       worst_net_work = std::max(
-          worst_net_work, std::abs(r.trajectory.positive_work + r.trajectory.negative_work - d * std::sin(row.slope)));
+          worst_net_work,
+          std::abs(r.trajectory.positive_work + r.trajectory.negative_work - d * std::sin(row.slope)));
     }
     point_summaries.push_back(
         {{"speed", v},
@@ -294,7 +310,8 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
            {"gait", GaitLabelName(least.gait)}}},
          {"optimised_least_weighted", optimised},
          {"worst_relative_error", point_converged ? nlohmann::json(worst) : nlohmann::json(nullptr)},
-         {"worst_net_work_error", point_converged ? nlohmann::json(worst_net_work) : nlohmann::json(nullptr)}});
+         {"worst_net_work_error",
+          point_converged ? nlohmann::json(worst_net_work) : nlohmann::json(nullptr)}});
   }
   nlohmann::json summary = {
       {"schema", "gaitopt.slopes/1"},
@@ -317,26 +334,31 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
   WriteFileAtomically(path("slopes_analytic.csv"), AnalyticCsv(points, lo, hi, b1, b2));
   WriteFileAtomically(path("slopes.json"), summary.dump(1) + "\n");
 
-  std::printf("slopes: %d of %zu gaits converged; weights B1 = %g, B2 = %g\n", converged, rows.size(), b1, b2);
+  std::printf("slopes: %d of %zu gaits converged; weights B1 = %g, B2 = %g\n", converged, rows.size(), b1,
+              b2);
   for (const nlohmann::json& s : point_summaries) {
     const nlohmann::json& least = s["analytic_least_weighted"];
-    std::printf("  V = %g, D = %g: least analytic C_w %.4f at G = %+.4f (%+.1f %% grade, %s%s)", s["speed"].get<double>(),
-                s["step"].get<double>(), least["cost_weighted"].get<double>(), least["slope"].get<double>(),
-                100 * least["grade"].get<double>(), least["gait"].get<std::string>().c_str(),
+    std::printf("  V = %g, D = %g: least analytic C_w %.4f at G = %+.4f (%+.1f %% grade, %s%s)",
+                s["speed"].get<double>(), s["step"].get<double>(), least["cost_weighted"].get<double>(),
+                least["slope"].get<double>(), 100 * least["grade"].get<double>(),
+                least["gait"].get<std::string>().c_str(),
                 least["at_range_end"].get<bool>() ? "; at the end of --slopes" : "");
     if (!s["optimised_least_weighted"].is_null()) {
-      std::printf("; optimised %.4f at G = %+.4f", s["optimised_least_weighted"]["cost_weighted"].get<double>(),
+      std::printf("; optimised %.4f at G = %+.4f",
+                  s["optimised_least_weighted"]["cost_weighted"].get<double>(),
                   s["optimised_least_weighted"]["slope"].get<double>());
     }
     std::printf("\n");
     if (!s["passive_slope"].is_null()) {
-      std::printf("    the walk's passive slope G_p = %+.4f (%+.1f %% grade)\n", s["passive_slope"].get<double>(),
-                  100 * s["passive_slope_grade"].get<double>());
+      std::printf("    the walk's passive slope G_p = %+.4f (%+.1f %% grade)\n",
+                  s["passive_slope"].get<double>(), 100 * s["passive_slope_grade"].get<double>());
     }
     if (!s["worst_relative_error"].is_null()) {
-      std::printf("    C_inf against the analytic optimum: worst %.1e (of max(C, |sin G|)); net work against D sin G: "
-                  "worst %.1e\n",
-                  s["worst_relative_error"].get<double>(), s["worst_net_work_error"].get<double>());
+      std::printf(
+          "    C_inf against the analytic optimum: worst %.1e (of max(C, |sin G|)); net work against D sin "
+          "G: "
+          "worst %.1e\n",
+          s["worst_relative_error"].get<double>(), s["worst_net_work_error"].get<double>());
     }
   }
   std::printf("  wrote %s/{slopes.csv, slopes_analytic.csv, slopes.json, gaits/}\n", args.out_dir.c_str());

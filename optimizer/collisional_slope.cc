@@ -4,6 +4,7 @@
 // the ground's normal is at psi = theta - G.
 #include <algorithm>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
 #include <cstdint>
@@ -418,7 +419,7 @@ WeightedSlopeMinimum LeastWeightedCostOverSlopes(double speed, double step_lengt
     return m;
   };
   // C_w* is piecewise smooth in G (a kink where the optimal family changes); the grid finds the
-  // right piece, the golden section its minimum, as the reference (S21) does by ternary search.
+  // right piece, Brent's method its minimum (the reference, S21, a ternary search).
   const int intervals = std::max(1, static_cast<int>(std::ceil((slope_hi - slope_lo) / 0.01)));
   WeightedSlopeMinimum best = at(slope_lo);
   int best_index = 0;
@@ -429,29 +430,12 @@ WeightedSlopeMinimum LeastWeightedCostOverSlopes(double speed, double step_lengt
       best_index = i;
     }
   }
-  double lo = slope_lo + (slope_hi - slope_lo) * std::max(best_index - 1, 0) / intervals;
-  double hi = slope_lo + (slope_hi - slope_lo) * std::min(best_index + 1, intervals) / intervals;
-  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
-  double a = hi - ratio * (hi - lo), b = lo + ratio * (hi - lo);
-  WeightedSlopeMinimum fa = at(a), fb = at(b);
-  for (int k = 0; k < 60 && hi - lo > 1e-10; ++k) {
-    if (fa.cost_weighted < fb.cost_weighted) {
-      hi = b;
-      b = a;
-      fb = fa;
-      a = hi - ratio * (hi - lo);
-      fa = at(a);
-    } else {
-      lo = a;
-      a = b;
-      fa = fb;
-      b = lo + ratio * (hi - lo);
-      fb = at(b);
-    }
-  }
-  for (const WeightedSlopeMinimum& m : {fa, fb}) {
-    if (m.cost_weighted < best.cost_weighted) best = m;
-  }
+  const double lo = slope_lo + (slope_hi - slope_lo) * std::max(best_index - 1, 0) / intervals;
+  const double hi = slope_lo + (slope_hi - slope_lo) * std::min(best_index + 1, intervals) / intervals;
+  std::uintmax_t iterations = 200;
+  const auto [slope, cost_weighted] = boost::math::tools::brent_find_minima(
+      [&](double g) { return at(g).cost_weighted; }, lo, hi, std::numeric_limits<double>::digits / 2, iterations);
+  if (cost_weighted < best.cost_weighted) best = at(slope);
   return best;
 }
 

@@ -29,8 +29,9 @@ struct MapSummary {
   double label_agreement = 0;  // agree / (cells - labels_undetermined)
   // On a slope, cells whose analytic label is left out of the label comparison: the optimum is
   // the lower bound max(0, sin G), which many gaits reach (CollisionalGaits::optimum_at_lower_bound),
-  // or only an upper bound (optimum_is_upper_bound). Of the former, the converged cells with a
-  // quadratic C_inf within cost_tolerance of the bound (relative to max(C_opt, |sin G|)).
+  // or only an upper bound (optimum_is_upper_bound). Of the former, the converged cells whose
+  // answer (AnswerCost: the quadratic C_inf where there is one) is within cost_tolerance of the
+  // bound (relative to max(C_opt, |sin G|)).
   int labels_undetermined = 0;
   int at_lower_bound = 0, at_lower_bound_converged = 0, at_lower_bound_within = 0;
   int upper_bound_only = 0;

@@ -323,7 +323,7 @@ std::optional<double> PassiveSlope(double speed, double step_length);
 
 // The least weighted cost over slopes (S21): the minimum over G in [slope_lo, slope_hi] of
 // C_w*(G) = (B1 + B2) C*(G) - B2 sin G (S2c), C* the optimal collisional cost (CollisionalOnSlope),
-// by a grid of spacing at most 0.01 and a golden section around its least sample.
+// by a grid of spacing at most 0.01 and Brent's method around its least sample.
 struct WeightedSlopeMinimum {
   double slope = 0;          // G [rad] at the minimum
   double cost_weighted = 0;  // C_w* there
