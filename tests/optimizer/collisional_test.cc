@@ -4,6 +4,7 @@
 #include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/numeric/odeint.hpp>
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <tuple>
@@ -419,6 +420,60 @@ TEST(CollisionalSlopeTest, SlowLongStepsFollowTheFamilyToTheLevelOptimum) {
   const std::optional<SlopePendularRun> folded = OptimalPendularRunOnSlope(0.1, 1.9, -0.1);
   ASSERT_TRUE(folded);
   EXPECT_FALSE(folded->complete);
+}
+
+
+// One whole step of a slope's pendular run (S16), simulated: the rigid unit arc by Dormand-Prince
+// from the heel strike at theta = -alpha with speed u0 to the push-off angle beta (theta'' =
+// sin(theta - G) in the ground's frame, gravity (-sin G, -cos G)), the push-off J along the leg, the
+// ballistic flight of t_f, and the heel strike on the next foot D along the ground. The flight must
+// land the mass at leg length 1 and angle -alpha there, with tangential speed u0 again (periodic),
+// after the step period D/V; the works are the impulses' kinetic energies, and add up to D sin G.
+TEST(CollisionalSlopeTest, ASimulatedStepOfThePendularRunIsPeriodic) {
+  namespace odeint = boost::numeric::odeint;
+  using State = std::array<double, 2>;
+  for (const auto& [speed, step, slope] :
+       {std::tuple{0.7, 1.0, 0.05}, {0.7, 1.0, -0.05}, {1.0, 0.5, -0.2}, {0.8, 0.8, 0.1}, {0.5, 0.5, -0.1}}) {
+    const std::optional<SlopePendularRun> run = OptimalPendularRunOnSlope(speed, step, slope);
+    ASSERT_TRUE(run) << speed << " " << step << " " << slope;
+    const double alpha = run->heelstrike_angle, beta = run->pushoff_angle;
+    // The arc, to the push-off angle.
+    State y = {-alpha, run->arc_entry_speed};
+    double t = 0;
+    auto stepper = odeint::make_dense_output(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>());
+    const auto arc = [slope](const State& s, State& ds, double) { ds = {s[1], std::sin(s[0] - slope)}; };
+    stepper.initialize(y, 0.0, 1e-3);
+    while (stepper.current_state()[0] < beta) stepper.do_step(arc);
+    // Locate theta = beta inside the last step by bisection on the dense output.
+    double lo = stepper.previous_time(), hi = stepper.current_time();
+    for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      stepper.calc_state(mid, y);
+      (y[0] < beta ? lo : hi) = mid;
+    }
+    t = 0.5 * (lo + hi);
+    stepper.calc_state(t, y);
+    EXPECT_NEAR(y[1], run->arc_exit_speed, 1e-9);
+    // Push-off along the leg, flight under gravity, landing on the next foot at (D, 0).
+    const double gx = -std::sin(slope), gy = -std::cos(slope), tf = run->flight_time;
+    const double vx = y[1] * std::cos(beta) + run->pushoff_impulse * std::sin(beta);
+    const double vy = -y[1] * std::sin(beta) + run->pushoff_impulse * std::cos(beta);
+    const double x = std::sin(beta) + vx * tf + 0.5 * gx * tf * tf, yy = std::cos(beta) + vy * tf + 0.5 * gy * tf * tf;
+    EXPECT_NEAR(x, step - std::sin(alpha), 1e-9) << speed << " " << step << " " << slope;
+    EXPECT_NEAR(yy, std::cos(alpha), 1e-9) << speed << " " << step << " " << slope;
+    EXPECT_NEAR(t + tf, step / speed, 1e-8 * step / speed);
+    const double wx = vx + gx * tf, wy = vy + gy * tf;
+    // At the new foot the leg points from it to the mass, (-sin alpha, cos alpha); theta grows along
+    // (cos alpha, sin alpha).
+    const double tangential = wx * std::cos(alpha) + wy * std::sin(alpha);
+    const double inward = -(-wx * std::sin(alpha) + wy * std::cos(alpha));
+    EXPECT_NEAR(tangential, run->arc_entry_speed, 1e-9);
+    EXPECT_NEAR(inward, run->heelstrike_impulse, 1e-9);
+    EXPECT_NEAR(run->positive_work, 0.5 * run->pushoff_impulse * run->pushoff_impulse, 1e-15);
+    EXPECT_NEAR(run->negative_work, -0.5 * inward * inward, 1e-9);
+    EXPECT_NEAR(run->positive_work + run->negative_work, step * std::sin(slope), 1e-9);
+    EXPECT_TRUE(run->feasible);
+  }
 }
 
 }  // namespace
