@@ -47,6 +47,6 @@ if "$gaitopt" map --speeds 0.4:1.3:6 --steps 0.3:1.2:4 --knots 8,16 --starts 1 -
   exit 1
 fi
 grep -q "other options" "$work/err.txt" || { echo "FAIL: unclear error: $(cat "$work/err.txt")"; exit 1; }
-refined=$(grep -c ",4 8 16 32$" "$work/a/map.csv" || true)
+refined=$(grep -c ",4 8 16 32," "$work/a/map.csv" || true)  # the knots column
 [ "$refined" -gt 0 ] || { echo "FAIL: no cell was refined to N = 32"; exit 1; }
 echo "map resume: ${refined} cells refined to N = 32; killed at ${at_kill} lines, resumed to 20 cells, identical to the one-job map"
