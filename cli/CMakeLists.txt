@@ -2,7 +2,7 @@
 # The figures need Debian's matplotlib, which belongs to Debian's interpreter, not to whatever
 # python3 comes first on PATH.
 set(GAITOPT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib, for the figures")
-add_executable(gaitopt main.cc commands.cc map_commands.cc plot_command.cc progress.cc provenance.cc ranges.cc resources.cc slopes_command.cc solver.cc subprocess.cc)
+add_executable(gaitopt main.cc commands.cc map_commands.cc parallel.cc plot_command.cc progress.cc provenance.cc ranges.cc resources.cc slopes_command.cc solver.cc subprocess.cc)
 add_dependencies(gaitopt gaitopt_build_info)
 target_include_directories(gaitopt PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(gaitopt PRIVATE GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

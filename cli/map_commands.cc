@@ -1,6 +1,5 @@
 // The gait map: analytic collisional gaits and boundaries, the optimiser's sweep, and the figures.
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <cstdio>
@@ -11,6 +10,7 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/parallel.h"
 #include "cli/progress.h"
 #include "cli/provenance.h"
 #include "cli/ranges.h"
@@ -157,14 +157,7 @@ CollisionalGaits MapAnalytic(double speed, double step, double slope) {
 // Boundaries on every step length, in parallel, in order.
 std::vector<GaitBoundaries> Boundaries(const std::vector<double>& steps, int jobs, double slope) {
   std::vector<GaitBoundaries> out(steps.size());
-  std::atomic<size_t> next{0};
-  std::vector<std::thread> threads;
-  for (int j = 0; j < jobs; ++j) {
-    threads.emplace_back([&] {
-      for (size_t i = next++; i < steps.size(); i = next++) out[i] = AnalyticBoundaries(steps[i], slope);
-    });
-  }
-  for (std::thread& t : threads) t.join();
+  ParallelFor(steps.size(), jobs, [&](size_t i) { out[i] = AnalyticBoundaries(steps[i], slope); });
   return out;
 }
 
@@ -308,17 +301,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
 
   // The analytic side, cell by cell, and the comparison.
   std::vector<CollisionalGaits> analytic(cells.size());
-  {
-    std::atomic<size_t> next{0};
-    std::vector<std::thread> threads;
-    for (int j = 0; j < jobs; ++j) {
-      threads.emplace_back([&] {
-        for (size_t i = next++; i < cells.size(); i = next++)
-          analytic[i] = MapAnalytic(cells[i].speed, cells[i].step, args.slope);
-      });
-    }
-    for (std::thread& t : threads) t.join();
-  }
+  ParallelFor(cells.size(), jobs,
+              [&](size_t i) { analytic[i] = MapAnalytic(cells[i].speed, cells[i].step, args.slope); });
   std::ostringstream csv;
   csv << "speed,step,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,walking_cost,walking_feasible,"
          "impulsive_running_cost,pendular_running_cost,pendular_running_angle,flat_walking_cost,analytic_"

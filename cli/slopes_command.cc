@@ -2,7 +2,6 @@
 // beside the slope's analytic gaits, the lower bound of S2b/S2d and the walk's passive slope
 // (docs/collisional.md, S2, S17, S21-S22).
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,11 +9,11 @@
 #include <iostream>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
 #include "build_info.h"
 #include "cli/commands.h"
 #include "cli/gait_output.h"
+#include "cli/parallel.h"
 #include "cli/progress.h"
 #include "cli/provenance.h"
 #include "cli/ranges.h"
@@ -190,24 +189,17 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
     SweepProgress state;
     state.total = static_cast<int>(rows.size());
     std::mutex mutex;
-    std::atomic<size_t> next{0};
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<std::thread> threads;
-    for (int j = 0; j < std::min<int>(jobs, rows.size()); ++j) {
-      threads.emplace_back([&] {
-        for (size_t i = next++; i < rows.size(); i = next++) {
-          SlopeRow& row = rows[i];
-          row.result = Optimize(MakeProblem(args, row.speed, row.step, row.slope), options);
-          row.analytic = CollisionalOnSlope(row.speed, row.step, row.slope);
-          const std::lock_guard<std::mutex> lock(mutex);
-          ++state.done;
-          if (row.result.status != SolveStatus::kConverged) ++state.failed;
-          state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          progress(state);
-        }
-      });
-    }
-    for (std::thread& t : threads) t.join();
+    ParallelFor(rows.size(), jobs, [&](size_t i) {
+      SlopeRow& row = rows[i];
+      row.result = Optimize(MakeProblem(args, row.speed, row.step, row.slope), options);
+      row.analytic = CollisionalOnSlope(row.speed, row.step, row.slope);
+      const std::lock_guard<std::mutex> lock(mutex);
+      ++state.done;
+      if (row.result.status != SolveStatus::kConverged) ++state.failed;
+      state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      progress(state);
+    });
   }
 
   // The gait files, then the table.
