@@ -42,7 +42,8 @@ GaitProblem ProblemFrom(const OptimizeArgs& a) {
   p.end_refinement = a.end_refinement;
   p.slope = a.slope;
   if (a.work_weights.size() != 2) {
-    throw UsageError("--work-weights: expected two numbers B1,B2, got " + std::to_string(a.work_weights.size()));
+    throw UsageError("--work-weights: expected two numbers B1,B2, got " +
+                     std::to_string(a.work_weights.size()));
   }
   p.positive_work_weight = a.work_weights[0];
   p.negative_work_weight = a.work_weights[1];
@@ -128,8 +129,8 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     out("V = %g, D = %g%s, N = %d (finest, end refinement %d), %zu solves", p.speed, p.step_length, slope,
         p.intervals, p.end_refinement, r.solves.size());
   } else {
-    out("V = %g, D = %g%s, N = %d (finest, even grid), %zu solves", p.speed, p.step_length, slope, p.intervals,
-        r.solves.size());
+    out("V = %g, D = %g%s, N = %d (finest, even grid), %zu solves", p.speed, p.step_length, slope,
+        p.intervals, r.solves.size());
   }
   out("  status            %s  (%s: %s, start %s)", SolveStatusName(r.status), reported.solver.c_str(),
       reported.solver_result.c_str(), StartKindName(reported.start));
@@ -141,8 +142,9 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     out("  cost C            %.6f  (positive work %.6f, negative work %.6f)", r.trajectory.cost,
         r.trajectory.positive_work, r.trajectory.negative_work);
     if (!p.unweighted()) {
-      out("  cost C_w          %.6f  (B1 C + B2 |W-|/D, B = %g, %g; |W-|/D = %.6f)", r.trajectory.cost_weighted,
-          p.positive_work_weight, p.negative_work_weight, r.trajectory.cost_negative);
+      out("  cost C_w          %.6f  (B1 C + B2 |W-|/D, B = %g, %g; |W-|/D = %.6f)",
+          r.trajectory.cost_weighted, p.positive_work_weight, p.negative_work_weight,
+          r.trajectory.cost_negative);
       if (r.cost_weighted_extrapolated_quadratic)
         out("  C_w,inf           %.6f  (1/n, 1/n2)", *r.cost_weighted_extrapolated_quadratic);
     }
@@ -168,8 +170,9 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     if (gaits.walking) {
       const SlopeWalk& walk = *gaits.walking;
       out("  analytic walking  %.6f  (%s; |W-|/D %.6f)", walk.cost,
-          walk.feasible ? "feasible" : walk.pushoff_impulse < 0 ? "infeasible: the push-off would pull"
-                                                                 : "infeasible",
+          walk.feasible              ? "feasible"
+          : walk.pushoff_impulse < 0 ? "infeasible: the push-off would pull"
+                                     : "infeasible",
           -walk.negative_work / p.step_length);
     } else {
       out("  analytic walking  none: V below the arc's slowest traverse at this slope");
@@ -183,7 +186,8 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   } else {
     try {
       const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
-      out("  analytic walking  %.6f  (%s)", walk.cost, walk.feasible ? "feasible" : "infeasible: leg would pull");
+      out("  analytic walking  %.6f  (%s)", walk.cost,
+          walk.feasible ? "feasible" : "infeasible: leg would pull");
     } catch (const std::invalid_argument&) {
       out("  analytic walking  none: V below the closed-form arc time's range (about D/30)");
     }
@@ -234,9 +238,10 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
     const GaitProblem& p = r.problem;
     if (p.slope != 0) {
       const SlopeCollisionalGaits a = CollisionalOnSlope(p.speed, p.step_length, p.slope);
-      optimum = {{"gait", GaitLabelName(a.optimal)},
-                 {"cost", a.optimal_cost},
-                 {"relative_error", (answer.value - a.optimal_cost) / CostErrorScale(a.optimal_cost, p.slope)}};
+      optimum = {
+          {"gait", GaitLabelName(a.optimal)},
+          {"cost", a.optimal_cost},
+          {"relative_error", (answer.value - a.optimal_cost) / CostErrorScale(a.optimal_cost, p.slope)}};
     } else {
       const CollisionalGaits a = Collisional(p.speed, p.step_length);
       optimum = {{"gait", GaitLabelName(a.optimal)},
@@ -466,9 +471,9 @@ int RunRender(const RenderArgs& args) {
   }
   char line[240];
   std::snprintf(line, sizeof line,
-                "%d frames, %dx%d at %d fps, slow motion %g s per time unit (%.2f s); overlay %s %.6f", frames,
-                args.width, args.height, args.fps, slowmo, (frames - 1) / static_cast<double>(args.fps),
-                caption.cost_source.c_str(), caption.cost);
+                "%d frames, %dx%d at %d fps, slow motion %g s per time unit (%.2f s); overlay %s %.6f",
+                frames, args.width, args.height, args.fps, slowmo,
+                (frames - 1) / static_cast<double>(args.fps), caption.cost_source.c_str(), caption.cost);
   std::cout << args.output << ": " << line << (args.still.empty() ? "" : ", still " + args.still) << "\n";
   return kExitOk;
 }
@@ -490,10 +495,11 @@ int RunSimulate(const SimulateArgs& args, const std::string& command_line) {
   if (!args.output.empty()) {
     nlohmann::json j = ReplayJson(
         report, options, gait.gait, gait.problem,
-        MakeProvenance(command_line, {{"steps", args.steps},
-                                      {"timestep", args.timestep},
-                                      {"model", args.model.empty() ? DataPath("models/point_mass_leg.xml") : args.model},
-                                      {"gait_provenance", gait.provenance}}));
+        MakeProvenance(command_line,
+                       {{"steps", args.steps},
+                        {"timestep", args.timestep},
+                        {"model", args.model.empty() ? DataPath("models/point_mass_leg.xml") : args.model},
+                        {"gait_provenance", gait.provenance}}));
     j["gait_file"] = args.gait_file;
     WriteFileAtomically(args.output, j.dump(1) + "\n");
   }
@@ -578,7 +584,8 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
   SetSolver(args.solver, args.ipopt_options, options);
   // Everything a later stage reads is checked before the first: no minutes of work end in exit 2.
   if (args.map) MapRanges(args.map_speeds, args.map_steps, "--map-speeds", "--map-steps");
-  if (args.fps < 1 || args.fps > 240) throw UsageError("--fps = " + std::to_string(args.fps) + ": must be in [1, 240]");
+  if (args.fps < 1 || args.fps > 240)
+    throw UsageError("--fps = " + std::to_string(args.fps) + ": must be in [1, 240]");
   try {
     render::CheckFrameSize(*LoadModel(""), args.width, args.height);
   } catch (const std::runtime_error& e) {
@@ -598,8 +605,9 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     std::fflush(stdout);
   };
 
-  stage(1, args.slope_gaits != 0 ? "optimising the walk, the pendular run and the impulsive run; the walk uphill and downhill"
-                                  : "optimising the walk, the pendular run and the impulsive run");
+  stage(1, args.slope_gaits != 0
+               ? "optimising the walk, the pendular run and the impulsive run; the walk uphill and downhill"
+               : "optimising the walk, the pendular run and the impulsive run");
   // The same refinement as `optimize` and the map; each gait's independent solves on every core
   // (the gaits run side by side, and the pendular run lasts longest).
   options.refine_tol = args.refine;
@@ -703,12 +711,14 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
                         : " (NLopt SLSQP on the paper's single shooting)")
      << "\n\n"
      << "## The gaits\n\n"
-     << "The walk, the pendular run and the impulsive run at one point well inside each region of the paper's "
+     << "The walk, the pendular run and the impulsive run at one point well inside each region of the "
+        "paper's "
         "Fig. 3";
   if (args.slope != 0) md << ", on the slope G = " << args.slope << " rad";
   if (args.slope_gaits != 0) {
     md << "; and the walk at the same (V, D) uphill and downhill, G = ±" << std::abs(args.slope_gaits)
-       << " rad (docs/collisional.md, \"On a slope\"): on a slope the leg's net work per step is D sin G (S2a), "
+       << " rad (docs/collisional.md, \"On a slope\"): on a slope the leg's net work per step is D sin G "
+          "(S2a), "
           "and downhill the walk may need no positive work at all (S17)";
   }
   const bool weighted = args.work_weights != std::vector<double>{1, 0};
@@ -716,7 +726,8 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
      << "| gait (V, D) | found | status | C at the finest N | the answer (± its estimated error) | analytic "
         "optimum | answer vs optimum | net leg work per step (D sin G) |"
      << (weighted ? " C_w (the answer's fit) |" : "")
-     << " MuJoCo C | periodicity residual | Floquet multipliers (first: free position) | video | still | files |\n"
+     << " MuJoCo C | periodicity residual | Floquet multipliers (first: free position) | video | still | "
+        "files |\n"
      << "|---|---|---|---|---|---|---|---|" << (weighted ? "---|" : "") << "---|---|---|---|---|---|\n";
   const auto fmt = [](const char* f, double v) {
     char out[64];
@@ -742,7 +753,8 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     std::string mu = "–";
     if (replays[i]) {
       mu.clear();
-      for (const auto& m : replays[i]->floquet_multipliers) mu += (mu.empty() ? "" : ", ") + fmt("%.3g", std::abs(m));
+      for (const auto& m : replays[i]->floquet_multipliers)
+        mu += (mu.empty() ? "" : ", ") + fmt("%.3g", std::abs(m));
     }
     // The answer as `optimize` prints it (AnswerCost): the quadratic C∞ where three grids converged.
     const CostAnswer answer = AnswerCost(r);
@@ -754,7 +766,8 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
       versus = fmt("%+.1e", (answer.value - optimal_cost) / CostErrorScale(optimal_cost, p.slope));
       // Rounding leaves |W+ + W-| ~ 1e-17 on level ground: shown as 0, not as -0.000000.
       const double net = r.trajectory.positive_work + r.trajectory.negative_work;
-      net_work = fmt("%.6f", std::abs(net) < 5e-7 ? 0.0 : net) + fmt(" (%.6f)", p.step_length * std::sin(p.slope));
+      net_work =
+          fmt("%.6f", std::abs(net) < 5e-7 ? 0.0 : net) + fmt(" (%.6f)", p.step_length * std::sin(p.slope));
       weighted_cell = fmt("%.6f", AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
                                              r.cost_weighted_extrapolated_quadratic)
                                       .value);
@@ -765,12 +778,12 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     md << "| " << name << " (" << where << ") | " << (ok ? GaitLabelName(r.features.label) : "–") << " | "
        << SolveStatusName(r.status) << " | "
        << (ok ? fmt("%.6f", r.trajectory.cost) + " (N = " + std::to_string(p.intervals) + ")" : "–") << " | "
-       << answer_cell << " | " << fmt("%.6f", optimal_cost) << " (" << GaitLabelName(optimal) << ") | " << versus
-       << " | " << net_work << " | " << (weighted ? weighted_cell + " | " : "")
+       << answer_cell << " | " << fmt("%.6f", optimal_cost) << " (" << GaitLabelName(optimal) << ") | "
+       << versus << " | " << net_work << " | " << (weighted ? weighted_cell + " | " : "")
        << (replays[i] ? fmt("%.6f", replays[i]->cost_mujoco) : "–") << " | "
        << (replays[i] ? fmt("%.1e", replays[i]->periodicity_residual) : "–") << " | " << mu << " | "
-       << (ok ? "[mp4](" + name + ".mp4)" : "–") << " | " << (ok ? "![](" + name + ".png)" : "–") << " | [gait]("
-       << name << ".json), [replay](" << name << ".replay.json) |\n";
+       << (ok ? "[mp4](" + name + ".mp4)" : "–") << " | " << (ok ? "![](" + name + ".png)" : "–")
+       << " | [gait](" << name << ".json), [replay](" << name << ".replay.json) |\n";
   }
   md << "\n## Figures\n\n![Fig. 2: force and leg length](fig2_profiles.png)\n\n";
   if (args.map) {

@@ -118,7 +118,7 @@ struct MapArgs {
   int end_refinement = 2;  // m of (T11); 0: the paper's even grid
   double slope = 0;        // G [rad], positive uphill
   std::uint64_t seed = 1;
-  int jobs = 0;  // 0: all cores
+  int jobs = 0;                  // 0: all cores
   std::string solver = "slsqp";  // SetSolver (cli/solver.h)
   std::vector<std::string> ipopt_options;
   std::string out_dir = "gaitopt-map";
@@ -131,16 +131,16 @@ struct RunArgs {
   std::vector<int> knots = {8, 16, 32};
   int starts = 4;
   std::uint64_t seed = 1;
-  int end_refinement = 2;                // m of (T11)
-  double refine = 2.5e-4;                // SolveOptions::refine_tol of the canonical gaits, as optimize's
-  int max_knots = 64;                    // SolveOptions::max_intervals
-  std::string solver = "slsqp";          // of the canonical gaits and the map (cli/solver.h)
+  int end_refinement = 2;        // m of (T11)
+  double refine = 2.5e-4;        // SolveOptions::refine_tol of the canonical gaits, as optimize's
+  int max_knots = 64;            // SolveOptions::max_intervals
+  std::string solver = "slsqp";  // of the canonical gaits and the map (cli/solver.h)
   std::vector<std::string> ipopt_options;
   std::string map_speeds = "0.2:1.8:9";  // the coarse map of the main job
   std::string map_steps = "0.2:1.8:9";
   bool map = true;
-  double slope = 0;                      // G [rad] of the canonical gaits and the map
-  double slope_gaits = 0.1;              // the walk at (0.5, 0.5) also uphill at +G and downhill at -G; 0: not
+  double slope = 0;          // G [rad] of the canonical gaits and the map
+  double slope_gaits = 0.1;  // the walk at (0.5, 0.5) also uphill at +G and downhill at -G; 0: not
   std::vector<double> work_weights = {1, 0};  // B1, B2 of C_w (S2c), of every gait
   int width = 640, height = 480, fps = 30;
   int video_steps = 3;
@@ -148,7 +148,7 @@ struct RunArgs {
 int RunMainJob(const RunArgs& args, const std::string& command_line);
 
 struct SlopesArgs {
-  std::optional<double> speed, step;  // both or neither; neither: a walking and a running point
+  std::optional<double> speed, step;   // both or neither; neither: a walking and a running point
   std::string slopes = "-0.3:0.3:25";  // G [rad], start:stop:count or a,b,c
   std::vector<double> work_weights = {4.0, 1.0 / 1.2};  // Margaria's efficiencies (S21)
   std::vector<int> knots = {8, 16, 32};

@@ -78,8 +78,13 @@ int main(int argc, char** argv) {
       ->add_option("--max-evaluations", opt.max_evaluations,
                    "Objective evaluations per solve (0: 300 + 40 N, four times that on a slope)")
       ->capture_default_str();
-  optimize->add_option("--solver", opt.solver, "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse multiple shooting)")->capture_default_str();
-  optimize->add_option("--ipopt-option", opt.ipopt_options, "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
+  optimize
+      ->add_option("--solver", opt.solver,
+                   "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse "
+                   "multiple shooting)")
+      ->capture_default_str();
+  optimize->add_option("--ipopt-option", opt.ipopt_options,
+                       "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
   optimize->add_option("-o,--output", opt.output, "Write the gait file (JSON) here");
   optimize->add_flag("-q,--quiet", opt.quiet, "Print nothing on success");
   optimize->add_flag("--simulate", opt.simulate, "Replay the optimised gait in MuJoCo and print the check");
@@ -126,7 +131,8 @@ int main(int argc, char** argv) {
   collisional->add_option("--speed", col.speed, "Dimensionless speed V")->required();
   collisional->add_option("--step", col.step, "Dimensionless step length D, in (0, 2)")->required();
   collisional
-      ->add_option("--slope", col.slope, "Ground angle G [rad], positive uphill, |G| < 0.5 (V and D along the ground)")
+      ->add_option("--slope", col.slope,
+                   "Ground angle G [rad], positive uphill, |G| < 0.5 (V and D along the ground)")
       ->capture_default_str();
 
   BoundariesArgs bounds;
@@ -173,11 +179,18 @@ int main(int argc, char** argv) {
           "--end-refinement", map.end_refinement,
           "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
       ->capture_default_str();
-  map_cmd->add_option("--slope", map.slope, "Ground angle G [rad], positive uphill, |G| < 0.5 (V and D along the ground)")
+  map_cmd
+      ->add_option("--slope", map.slope,
+                   "Ground angle G [rad], positive uphill, |G| < 0.5 (V and D along the ground)")
       ->capture_default_str();
   map_cmd->add_option("--jobs", map.jobs, "Worker threads (0: all cores)")->capture_default_str();
-  map_cmd->add_option("--solver", map.solver, "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse multiple shooting)")->capture_default_str();
-  map_cmd->add_option("--ipopt-option", map.ipopt_options, "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
+  map_cmd
+      ->add_option("--solver", map.solver,
+                   "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse "
+                   "multiple shooting)")
+      ->capture_default_str();
+  map_cmd->add_option("--ipopt-option", map.ipopt_options,
+                      "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
   map_cmd->add_option("--out", map.out_dir, "Output directory; an unfinished map there is resumed")
       ->capture_default_str();
   map_cmd->add_flag("!--no-figures", map.figures, "Skip the PNG figures");
@@ -206,8 +219,13 @@ int main(int argc, char** argv) {
                    "this (relative; 0: off)")
       ->capture_default_str();
   run_cmd->add_option("--max-knots", run.max_knots, "Finest grid --refine may add")->capture_default_str();
-  run_cmd->add_option("--solver", run.solver, "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse multiple shooting)")->capture_default_str();
-  run_cmd->add_option("--ipopt-option", run.ipopt_options, "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
+  run_cmd
+      ->add_option("--solver", run.solver,
+                   "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse "
+                   "multiple shooting)")
+      ->capture_default_str();
+  run_cmd->add_option("--ipopt-option", run.ipopt_options,
+                      "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
   run_cmd->add_option("--map-speeds", run.map_speeds, "Speeds of the coarse map")->capture_default_str();
   run_cmd->add_option("--map-steps", run.map_steps, "Step lengths of the coarse map")->capture_default_str();
   run_cmd->add_flag("!--no-map", run.map, "Skip the map and Fig. 3 and 4");
@@ -230,35 +248,55 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--video-steps", run.video_steps, "Gait steps per video")->capture_default_str();
 
   SlopesArgs slopes;
-  CLI::App* slopes_cmd = app.add_subcommand(
-      "slopes", "The least-work gait against the ground's slope at fixed (V, D), with Fig. 5 (slopes.csv, fig5_slope.png)");
-  slopes_cmd->add_option("--speed", slopes.speed, "Dimensionless speed V along the ground (with --step; neither: V, D = 0.45, 0.65 and 1.1, 1.2)");
+  CLI::App* slopes_cmd = app.add_subcommand("slopes",
+                                            "The least-work gait against the ground's slope at fixed (V, D), "
+                                            "with Fig. 5 (slopes.csv, fig5_slope.png)");
+  slopes_cmd->add_option(
+      "--speed", slopes.speed,
+      "Dimensionless speed V along the ground (with --step; neither: V, D = 0.45, 0.65 and 1.1, 1.2)");
   slopes_cmd->add_option("--step", slopes.step, "Dimensionless step length D along the ground, in (0, 2)");
-  slopes_cmd->add_option("--slopes", slopes.slopes, "Slopes G [rad]: start:stop:count or a,b,c, each |G| < 0.5")
+  slopes_cmd
+      ->add_option("--slopes", slopes.slopes, "Slopes G [rad]: start:stop:count or a,b,c, each |G| < 0.5")
       ->capture_default_str();
   slopes_cmd
       ->add_option("--work-weights", slopes.work_weights,
-                   "B1,B2 of C_w = (B1 W+ + B2 |W-|)/D; Margaria's muscle efficiencies by default (1,0: the paper's C)")
+                   "B1,B2 of C_w = (B1 W+ + B2 |W-|)/D; Margaria's muscle efficiencies by default (1,0: the "
+                   "paper's C)")
       ->delimiter(',')
       ->capture_default_str();
-  slopes_cmd->add_option("--knots", slopes.knots, "Grid sizes N, comma separated")->delimiter(',')->capture_default_str();
-  slopes_cmd->add_option("--starts", slopes.starts, "Seeded starts per grid: walking-, running-, pendular-like, then random")
+  slopes_cmd->add_option("--knots", slopes.knots, "Grid sizes N, comma separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  slopes_cmd
+      ->add_option("--starts", slopes.starts,
+                   "Seeded starts per grid: walking-, running-, pendular-like, then random")
       ->capture_default_str();
   slopes_cmd->add_option("--seed", slopes.seed, "Seed of the random starts")->capture_default_str();
   slopes_cmd
-      ->add_option("--refine", slopes.refine,
-                   "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; 0: off)")
+      ->add_option(
+          "--refine", slopes.refine,
+          "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; 0: off)")
       ->capture_default_str();
-  slopes_cmd->add_option("--max-knots", slopes.max_knots, "Finest grid --refine may add")->capture_default_str();
+  slopes_cmd->add_option("--max-knots", slopes.max_knots, "Finest grid --refine may add")
+      ->capture_default_str();
   slopes_cmd
-      ->add_option("--end-refinement", slopes.end_refinement,
-                   "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
+      ->add_option(
+          "--end-refinement", slopes.end_refinement,
+          "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
       ->capture_default_str();
-  slopes_cmd->add_option("--jobs", slopes.jobs, "Slopes solved side by side (0: all cores); the result does not depend on it")
+  slopes_cmd
+      ->add_option("--jobs", slopes.jobs,
+                   "Slopes solved side by side (0: all cores); the result does not depend on it")
       ->capture_default_str();
-  slopes_cmd->add_option("--solver", slopes.solver, "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse multiple shooting)")->capture_default_str();
-  slopes_cmd->add_option("--ipopt-option", slopes.ipopt_options, "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
-  slopes_cmd->add_option("--out", slopes.out_dir, "Output directory (created if missing)")->capture_default_str();
+  slopes_cmd
+      ->add_option("--solver", slopes.solver,
+                   "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse "
+                   "multiple shooting)")
+      ->capture_default_str();
+  slopes_cmd->add_option("--ipopt-option", slopes.ipopt_options,
+                         "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
+  slopes_cmd->add_option("--out", slopes.out_dir, "Output directory (created if missing)")
+      ->capture_default_str();
   slopes_cmd->add_flag("!--no-figures", slopes.figures, "Skip fig5_slope.png");
 
   PlotArgs plot;

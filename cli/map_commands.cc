@@ -1,11 +1,11 @@
 // The gait map: analytic collisional gaits and boundaries, the optimiser's sweep, and the figures.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <future>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -143,13 +143,15 @@ CollisionalGaits MapAnalytic(double speed, double step, double slope) {
   g.impulsive_running = s.impulsive_running.cost;
   g.pendular_running.cost = s.pendular_running ? s.pendular_running->cost : nan;
   g.pendular_running.angle =
-      s.pendular_running ? 0.5 * (s.pendular_running->heelstrike_angle + s.pendular_running->pushoff_angle) : nan;
+      s.pendular_running ? 0.5 * (s.pendular_running->heelstrike_angle + s.pendular_running->pushoff_angle)
+                         : nan;
   g.pendular_running.feasible = s.pendular_running.has_value();
   g.flat_walking.cost = nan;
   g.flat_walking.feasible = false;
   g.optimal = s.optimal;
   g.optimal_cost = s.optimal_cost;
-  g.optimum_at_lower_bound = s.optimal_cost - std::max(0.0, std::sin(slope)) <= 1e-9 * CostErrorScale(s.optimal_cost, slope);
+  g.optimum_at_lower_bound =
+      s.optimal_cost - std::max(0.0, std::sin(slope)) <= 1e-9 * CostErrorScale(s.optimal_cost, slope);
   g.optimum_is_upper_bound = s.pendular_running && !s.pendular_running->complete;
   return g;
 }
@@ -211,7 +213,8 @@ int RunCollisional(const CollisionalArgs& args) {
     throw UsageError("--step = " + Num(args.step) + ": must lie in (0, 2)");
   if (args.speed < args.step / 25) throw UsageError("--speed: the arc-time solution needs V > D/25");
   // Beyond it the arc's top speed squared overflows the solve's range and the costs come out null.
-  if (args.speed > 1e3) throw UsageError("--speed = " + Num(args.speed) + ": the arc-time solution needs V <= 1000");
+  if (args.speed > 1e3)
+    throw UsageError("--speed = " + Num(args.speed) + ": the arc-time solution needs V <= 1000");
   if (!(std::isfinite(args.slope) && std::abs(args.slope) < 0.5))
     throw UsageError("--slope = " + Num(args.slope) + ": must lie in (-0.5, 0.5) radians");
   if (args.slope != 0) {
@@ -307,7 +310,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   csv << "speed,step,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,walking_cost,walking_feasible,"
          "impulsive_running_cost,pendular_running_cost,pendular_running_angle,flat_walking_cost,analytic_"
          "cost,"
-         "analytic_label,status,max_violation,iterations,seconds,observed_order,knots,analytic_at_lower_bound,"
+         "analytic_label,status,max_violation,iterations,seconds,observed_order,knots,analytic_at_lower_"
+         "bound,"
          "analytic_upper_bound_only\n";
   for (size_t k = 0; k < cells.size(); ++k) {
     const SweepCell& c = cells[k];
@@ -330,7 +334,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
 
   std::vector<double> fine_steps;
   for (int i = 0; i < 186; ++i) fine_steps.push_back(0.05 + (1.9 - 0.05) * i / 185);
-  WriteFileAtomically(path("boundaries.csv"), BoundariesCsv(fine_steps, Boundaries(fine_steps, jobs, args.slope)));
+  WriteFileAtomically(path("boundaries.csv"),
+                      BoundariesCsv(fine_steps, Boundaries(fine_steps, jobs, args.slope)));
 
   // Fig. 4: analytic cost curves on a fine speed list, and the optimiser's points.
   std::ostringstream curves, points;
@@ -389,8 +394,9 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     std::printf(
         "     quadratic C_inf within %.0e of the analytic optimum on %d of %d walking/pendular cells "
         "(1e-4: %d; median %.1e); worst %.2g (linear), %.2g (quadratic, at V = %.3g, D = %.3g)\n",
-        stats.cost_tolerance, stats.within, stats.cost_cells_compared, stats.within_1e4, *stats.median_quadratic,
-        stats.worst_linear, stats.worst_quadratic, *stats.worst_quadratic_speed, *stats.worst_quadratic_step);
+        stats.cost_tolerance, stats.within, stats.cost_cells_compared, stats.within_1e4,
+        *stats.median_quadratic, stats.worst_linear, stats.worst_quadratic, *stats.worst_quadratic_speed,
+        *stats.worst_quadratic_step);
   }
   std::printf("     wrote %s/{map.csv, boundaries.csv, fig4_curves.csv, fig4_points.csv, summary.json}\n",
               args.out_dir.c_str());

@@ -73,7 +73,7 @@ struct KktResiduals {
   double stationarity = std::numeric_limits<double>::infinity();
   double complementarity = std::numeric_limits<double>::infinity();
   double constraint_violation = std::numeric_limits<double>::infinity();  // constraints and bounds
-  double cost = 0;  // the (smoothed) objective there
+  double cost = 0;                                                        // the (smoothed) objective there
   // The decrease of the cost its Newton step on the active set predicts (NaN: not computed, or the
   // quadratic model has no minimum there); computed only where a stalled solve needs the judgement.
   double newton_decrease = std::numeric_limits<double>::quiet_NaN();

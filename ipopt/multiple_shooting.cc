@@ -170,7 +170,8 @@ double MultipleShooting::Cost(const Eigen::Ref<const Eigen::VectorXd>& z) {
   const int n = problem_.intervals;
   const double* u0 = z.data() + S::state(0);
   const double* un = z.data() + S::state(n);
-  const double net = problem_.energy(un[0], un[1], un[2], un[3]) - problem_.energy(u0[0], u0[1], u0[2], u0[3]);
+  const double net =
+      problem_.energy(un[0], un[1], un[2], un[3]) - problem_.energy(u0[0], u0[1], u0[2], u0[3]);
   const double b1 = problem_.positive_work_weight, b2 = problem_.negative_work_weight;
   return ((b1 + b2) * work - b2 * net) / problem_.step_length;
 }
@@ -264,8 +265,13 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
   std::fill(values, values + hessian_rows_.size(), 0.0);
   const double b1 = problem_.positive_work_weight, b2 = problem_.negative_work_weight;
   for (int k = 0; k < n; ++k) {
-    const double q[7] = {z[S::state(k)], z[S::state(k) + 1], z[S::state(k) + 2], z[S::state(k) + 3],
-                         z[S::force(k)], z[S::force(k + 1)], tau_s};
+    const double q[7] = {z[S::state(k)],
+                         z[S::state(k) + 1],
+                         z[S::state(k) + 2],
+                         z[S::state(k) + 3],
+                         z[S::force(k)],
+                         z[S::force(k + 1)],
+                         tau_s};
     Eigen::Matrix<double, 7, 7> block = interval_hessian::LagrangianHessian(
         Params(k, q), intervals_[k], sigma * (b1 + b2) / problem_.step_length, lambda.data() + 4 * k);
     // The local variable is tau_s, not h_k = w_k tau_s (T11).
@@ -290,7 +296,8 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
   const double* lambda_flight = lambda.data() + 4 * n;
   values[flight_xdot_entry_] -= lambda_flight[0];
   values[flight_ydot_entry_] -= lambda_flight[1];
-  values[flight_tau_entry_] += lambda_flight[0] * problem_.gravity_x() + lambda_flight[1] * problem_.gravity_y();
+  values[flight_tau_entry_] +=
+      lambda_flight[0] * problem_.gravity_x() + lambda_flight[1] * problem_.gravity_y();
   // Leg length L = |(x, y)|: d2L = (I - e e^T) / L.
   for (int k = 0; k <= n; ++k) {
     const double mu = lambda[4 * n + 4 + k];

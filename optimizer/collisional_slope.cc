@@ -391,9 +391,9 @@ std::optional<double> PassiveSlope(double speed, double step_length) {
     const std::optional<double> p = pushoff(g);
     if (upper && p && *upper > 0 && *p <= 0) {
       std::uintmax_t iterations = 200;
-      const auto root = boost::math::tools::toms748_solve([&](double s) { return *pushoff(s); }, g, g_upper, *p,
-                                                          *upper, boost::math::tools::eps_tolerance<double>(50),
-                                                          iterations);
+      const auto root =
+          boost::math::tools::toms748_solve([&](double s) { return *pushoff(s); }, g, g_upper, *p, *upper,
+                                            boost::math::tools::eps_tolerance<double>(50), iterations);
       return 0.5 * (root.first + root.second);
     }
     upper = p;
@@ -402,9 +402,11 @@ std::optional<double> PassiveSlope(double speed, double step_length) {
   return std::nullopt;
 }
 
-WeightedSlopeMinimum LeastWeightedCostOverSlopes(double speed, double step_length, double positive_work_weight,
-                                                 double negative_work_weight, double slope_lo, double slope_hi) {
-  if (!(slope_lo <= slope_hi)) throw std::invalid_argument("the least weighted cost: needs slope_lo <= slope_hi");
+WeightedSlopeMinimum LeastWeightedCostOverSlopes(double speed, double step_length,
+                                                 double positive_work_weight, double negative_work_weight,
+                                                 double slope_lo, double slope_hi) {
+  if (!(slope_lo <= slope_hi))
+    throw std::invalid_argument("the least weighted cost: needs slope_lo <= slope_hi");
   CheckSlope(speed, step_length, slope_lo, "the least weighted cost over slopes");
   CheckSlope(speed, step_length, slope_hi, "the least weighted cost over slopes");
   const auto at = [&](double slope) {
@@ -433,8 +435,9 @@ WeightedSlopeMinimum LeastWeightedCostOverSlopes(double speed, double step_lengt
   const double lo = slope_lo + (slope_hi - slope_lo) * std::max(best_index - 1, 0) / intervals;
   const double hi = slope_lo + (slope_hi - slope_lo) * std::min(best_index + 1, intervals) / intervals;
   std::uintmax_t iterations = 200;
-  const auto [slope, cost_weighted] = boost::math::tools::brent_find_minima(
-      [&](double g) { return at(g).cost_weighted; }, lo, hi, std::numeric_limits<double>::digits / 2, iterations);
+  const auto [slope, cost_weighted] =
+      boost::math::tools::brent_find_minima([&](double g) { return at(g).cost_weighted; }, lo, hi,
+                                            std::numeric_limits<double>::digits / 2, iterations);
   if (cost_weighted < best.cost_weighted) best = at(slope);
   return best;
 }

@@ -282,9 +282,10 @@ GaitFile GaitFileFromJson(const json& j) {
   g.cost_weighted_extrapolated = j.contains("cost_weighted_extrapolated")
                                      ? OptionalNumberField(j, "cost_weighted_extrapolated")
                                      : g.cost_extrapolated;
-  g.cost_weighted_extrapolated_quadratic = j.contains("cost_weighted_extrapolated_quadratic")
-                                               ? OptionalNumberField(j, "cost_weighted_extrapolated_quadratic")
-                                               : g.cost_extrapolated_quadratic;
+  g.cost_weighted_extrapolated_quadratic =
+      j.contains("cost_weighted_extrapolated_quadratic")
+          ? OptionalNumberField(j, "cost_weighted_extrapolated_quadratic")
+          : g.cost_extrapolated_quadratic;
   g.max_violation = Number(j, "max_violation");
   const std::vector<double> z = Numbers(j, "decision", "", DecisionLayout::size(g.problem.intervals));
   g.decision = Eigen::Map<const Eigen::VectorXd>(z.data(), z.size());
@@ -345,8 +346,10 @@ GaitFile GaitFileFromJson(const json& j) {
   if (j.contains("negative_work"))
     CheckRecomputed("negative_work", Number(j, "negative_work"), t.negative_work);
   // Absent in files written before the work weights.
-  if (j.contains("cost_negative")) CheckRecomputed("cost_negative", Number(j, "cost_negative"), t.cost_negative);
-  if (j.contains("cost_weighted")) CheckRecomputed("cost_weighted", Number(j, "cost_weighted"), t.cost_weighted);
+  if (j.contains("cost_negative"))
+    CheckRecomputed("cost_negative", Number(j, "cost_negative"), t.cost_negative);
+  if (j.contains("cost_weighted"))
+    CheckRecomputed("cost_weighted", Number(j, "cost_weighted"), t.cost_weighted);
   if (j.contains("features")) {
     const json& f = j["features"];
     CheckRecomputed("features.flight_fraction", Number(f, "flight_fraction", "features."),

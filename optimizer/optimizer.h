@@ -330,8 +330,9 @@ struct WeightedSlopeMinimum {
   double cost = 0;           // C* there
   GaitLabel gait = GaitLabel::kOther;
 };
-WeightedSlopeMinimum LeastWeightedCostOverSlopes(double speed, double step_length, double positive_work_weight,
-                                                 double negative_work_weight, double slope_lo, double slope_hi);
+WeightedSlopeMinimum LeastWeightedCostOverSlopes(double speed, double step_length,
+                                                 double positive_work_weight, double negative_work_weight,
+                                                 double slope_lo, double slope_hi);
 
 // Boundaries of the analytic gait map at one step length, as speeds V; empty where none exists
 // in the speed range searched (docs/gait-map.md, "Analytic boundaries").
@@ -437,8 +438,8 @@ struct SolveRecord {
   SolveStatus status = SolveStatus::kFailed;
   std::string solver = "slsqp";  // "slsqp", or the ExternalSolver's name
   std::string solver_result;     // the solver's own result code, or the exception text
-  double cost = 0;           // exact C at the returned point
-  double smoothed_cost = 0;  // the objective NLopt minimised
+  double cost = 0;               // exact C at the returned point
+  double smoothed_cost = 0;      // the objective NLopt minimised
   double max_violation = 0;
   // SLSQP: objective evaluations (iterations plus line-search trials); IPOPT: its iterations.
   int evaluations = 0;

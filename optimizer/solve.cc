@@ -475,7 +475,7 @@ SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const StartPoi
     kept.cost = EvaluateGait(problem, kept.z, kept.segment_starts).cost;
     kept.status = std::isfinite(kept.cost) ? SolveStatus::kConverged : SolveStatus::kFailed;
     kept.solver_result = "multiple shooting " + coarse.result_name + ", judged on its continuity (" + miss +
-                        "; polish " + polished.result_name + ")";
+                         "; polish " + polished.result_name + ")";
   } else {
     kept.solver_result =
         "multiple shooting " + coarse.result_name + ", kept (polish " + polished.result_name + ")";
@@ -659,7 +659,8 @@ std::vector<std::string> OptimizeWarnings(const OptimizeResult& result) {
         text, sizeof text,
         "the estimated error of %s, %.2g (relative), is above the refinement tolerance %.2g: the "
         "refinement stopped at N = %d (the finest allowed is %d; a finer grid may not have converged)",
-        answer.source, error / CostErrorScale(answer.value, p.slope), tol, p.intervals, result.options.max_intervals);
+        answer.source, error / CostErrorScale(answer.value, p.slope), tol, p.intervals,
+        result.options.max_intervals);
     warnings.emplace_back(text);
   }
   return warnings;
@@ -776,8 +777,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   }
   // Refinement (T9): a grid twice the finest, from the finest solution, while the two fits disagree.
   // A refined grid that does not converge is recorded among the solves but not used.
-  const std::optional<CollisionalGaits> limit =
-      options.refine_tol > 0 ? LeastWorkLimit(base) : std::nullopt;
+  const std::optional<CollisionalGaits> limit = options.refine_tol > 0 ? LeastWorkLimit(base) : std::nullopt;
   while (options.refine_tol > 0 && converged_grids.size() >= 3 && converged_grids.back() == grids.back() &&
          2 * grids.back() <= options.max_intervals) {
     const double linear = ExtrapolateCost(converged_sizes(), converged_costs, 1);
@@ -884,7 +884,8 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
         p.intervals = grids[g];
         weighted.push_back(EvaluateGait(p, best.z, best.segment_starts).cost_weighted);
       }
-      if (weighted.size() >= 2) out.cost_weighted_extrapolated = ExtrapolateCost(converged_sizes(), weighted, 1);
+      if (weighted.size() >= 2)
+        out.cost_weighted_extrapolated = ExtrapolateCost(converged_sizes(), weighted, 1);
       if (weighted.size() >= 3)
         out.cost_weighted_extrapolated_quadratic = ExtrapolateCost(converged_sizes(), weighted, 2);
     }

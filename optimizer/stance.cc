@@ -217,7 +217,8 @@ void IntegrateWithSensitivities(const IntervalParams& params, SensitivityState& 
 void AdaptWithSensitivities(const IntervalParams& params, SensitivityState& y, StepSequence& steps) {
   InitialSensitivities(y);
   steps.clear();
-  odeint::controlled_runge_kutta<SensitivityStepper, StateErrorChecker> stepper{StateErrorChecker{kAdaptFraction}};
+  odeint::controlled_runge_kutta<SensitivityStepper, StateErrorChecker> stepper{
+      StateErrorChecker{kAdaptFraction}};
   const SensitivityRhs rhs{params};
   // odeint's integrate_adaptive for a controlled stepper, step by step, keeping the accepted steps.
   constexpr double kEnd = 1.0;
@@ -262,7 +263,8 @@ bool IntegrateSmooth(const IntervalParams& params, SensitivityState& y, StepSequ
   return true;
 }
 
-ExactWork IntegrateExact(double force_a, double force_b, double h, Gravity gravity, std::array<double, 4>& u) {
+ExactWork IntegrateExact(double force_a, double force_b, double h, Gravity gravity,
+                         std::array<double, 4>& u) {
   const ExactRhs rhs{force_a, force_b, h, gravity};
   ExactState y = {u[0], u[1], u[2], u[3], 0.0};
   ExactWork work;

@@ -28,7 +28,7 @@ struct IntervalParams {
   double h = 0;
   double delta = 0;        // smoothing width; delta = c h
   double delta_per_h = 0;  // c = d delta / d h
-  Gravity gravity;          // constant: no column of the sensitivities
+  Gravity gravity;         // constant: no column of the sensitivities
 };
 
 // State u = (x, y, xdot, ydot), smoothed work w, sensitivities S = du/d(u0, q) (4 x 7, column

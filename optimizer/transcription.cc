@@ -204,7 +204,8 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
     // dE/du = (-g_x, -g_y, xdot, ydot), at u_N through its sensitivities, at u_0 directly.
     const Eigen::RowVector4d energy_gradient(-gx, -gy, u[2], u[3]);
     const double d = problem.step_length;
-    values.cost_gradient.noalias() = ((b1 + b2) / d) * work_gradient - (b2 / d) * (energy_gradient * state_jacobian);
+    values.cost_gradient.noalias() =
+        ((b1 + b2) / d) * work_gradient - (b2 / d) * (energy_gradient * state_jacobian);
     values.cost_gradient[L::kX0] -= b2 / d * gx;
     values.cost_gradient[L::kY0] -= b2 / d * gy;
     values.cost_gradient[L::kXdot0] += b2 / d * z[L::kXdot0];
@@ -350,7 +351,8 @@ GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const E
   const stance::Gravity gravity{problem.gravity_x(), problem.gravity_y()};
   for (int k = 0; k < intervals; ++k) {
     const double h = g.stance_time * (problem.knot_fraction(k + 1) - problem.knot_fraction(k));
-    const stance::ExactWork w = stance::IntegrateExact(z[L::kForce0 + k], z[L::kForce0 + k + 1], h, gravity, u);
+    const stance::ExactWork w =
+        stance::IntegrateExact(z[L::kForce0 + k], z[L::kForce0 + k + 1], h, gravity, u);
     g.positive_work += w.positive;
     g.negative_work += w.negative;
     if ((k + 1) % per_segment == 0 && k + 1 < intervals) {
@@ -361,8 +363,9 @@ GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const E
   }
   g.takeoff = g.knots.back();
   const double tf = g.flight_time;
-  g.touchdown_next = {u[0] + u[2] * tf + 0.5 * gravity.x * tf * tf, u[1] + u[3] * tf + 0.5 * gravity.y * tf * tf,
-                      u[2] + gravity.x * tf, u[3] + gravity.y * tf};
+  g.touchdown_next = {u[0] + u[2] * tf + 0.5 * gravity.x * tf * tf,
+                      u[1] + u[3] * tf + 0.5 * gravity.y * tf * tf, u[2] + gravity.x * tf,
+                      u[3] + gravity.y * tf};
   g.cost = g.positive_work / problem.step_length;
   g.cost_negative = -g.negative_work / problem.step_length;
   g.cost_weighted = problem.unweighted() ? g.cost

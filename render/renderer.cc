@@ -317,8 +317,8 @@ class Renderer {
   int qpos_x_ = 0, qpos_y_ = 0, mocap_foot_ = 0;  // checked by sim::Model when it loaded
   int ground_geom_ = -1;
   double cos_slope_ = 1, sin_slope_ = 0;
-  std::vector<unsigned char> drawn_, rgb_;        // at scale x the size, and the frame
-  std::unique_ptr<mjvFigure> figure_;             // ~800 kB: on the heap
+  std::vector<unsigned char> drawn_, rgb_;  // at scale x the size, and the frame
+  std::unique_ptr<mjvFigure> figure_;       // ~800 kB: on the heap
 };
 
 }  // namespace
@@ -556,7 +556,8 @@ void RenderStill(const sim::Model& model, const GaitProblem& problem,
   Encoder encoder(path, o.width, o.height, 1, true);
   renderer.Render();
   if (o.overlay) {
-    renderer.Overlay("gait\n" + CostLabel(caption), GaitText(caption, problem.slope) + "\n" + Fixed(caption.cost, 6));
+    renderer.Overlay("gait\n" + CostLabel(caption),
+                     GaitText(caption, problem.slope) + "\n" + Fixed(caption.cost, 6));
   }
   encoder.Write(renderer.Read());
   encoder.Finish();

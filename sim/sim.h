@@ -95,9 +95,9 @@ struct ReplayReport {
   // First step: MuJoCo's W+ + W-, and its distance from the lift D sin G (S2a in docs/collisional.md).
   double net_work = 0;
   double net_work_residual = 0;
-  double max_leg_length = 0;            // over all steps
-  double min_leg_force = 0;             // over all steps
-  double min_height = 0;                // over all steps
+  double max_leg_length = 0;  // over all steps
+  double min_leg_force = 0;   // over all steps
+  double min_height = 0;      // over all steps
   // Eigenvalues of d(next touchdown)/d(touchdown) in (x, y, xdot, ydot) with the next foot placed
   // at the body's nominal offset; the first is the trivial 1 of the free horizontal position.
   std::vector<std::complex<double>> floquet_multipliers;

@@ -124,7 +124,9 @@ INSTANTIATE_TEST_SUITE_P(Grids, SparseDerivativeTest,
                          [](const auto& info) {
                            const double slope = std::get<1>(info.param);
                            return "m" + std::to_string(std::get<0>(info.param)) +
-                                  (slope == 0 ? "_level" : slope > 0 ? "_uphill" : "_downhill");
+                                  (slope == 0  ? "_level"
+                                   : slope > 0 ? "_uphill"
+                                               : "_downhill");
                          });
 
 TEST(MultipleShootingTest, MappingRoundTrips) {

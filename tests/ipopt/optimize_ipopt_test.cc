@@ -23,9 +23,12 @@ struct Case {
 // The canonical walk on both grids, the pendular and the impulsive run, and points across the map:
 // slow and long, fast and short, near the walk-run transition.
 const Case kCases[] = {
-    {0.5, 0.5, 0, GaitLabel::kWalking},         {0.5, 0.5, 2, GaitLabel::kWalking},
-    {0.7, 1.0, 2, GaitLabel::kPendularRunning}, {1.5, 0.5, 2, GaitLabel::kImpulsiveRunning},
-    {0.7, 1.0, 0, GaitLabel::kPendularRunning}, {1.0, 1.5, 2, GaitLabel::kPendularRunning},
+    {0.5, 0.5, 0, GaitLabel::kWalking},
+    {0.5, 0.5, 2, GaitLabel::kWalking},
+    {0.7, 1.0, 2, GaitLabel::kPendularRunning},
+    {1.5, 0.5, 2, GaitLabel::kImpulsiveRunning},
+    {0.7, 1.0, 0, GaitLabel::kPendularRunning},
+    {1.0, 1.5, 2, GaitLabel::kPendularRunning},
     // Uphill with the muscle-work weights, and downhill (issue 13).
     {0.5, 0.5, 2, GaitLabel::kWalking, 0.03, true},
     {0.7, 1.0, 2, GaitLabel::kPendularRunning, -0.05, false},
@@ -115,7 +118,9 @@ INSTANTIATE_TEST_SUITE_P(Map, SolverAgreementTest, ::testing::ValuesIn(kCases),
                            return "V" + std::to_string(static_cast<int>(std::lround(100 * c.speed))) + "_D" +
                                   std::to_string(static_cast<int>(std::lround(100 * c.step))) + "_m" +
                                   std::to_string(c.end_refinement) +
-                                  (c.slope == 0 ? "" : c.slope > 0 ? "_uphill" : "_downhill") +
+                                  (c.slope == 0  ? ""
+                                   : c.slope > 0 ? "_uphill"
+                                                 : "_downhill") +
                                   (c.margaria_weights ? "_weighted" : "");
                          });
 

@@ -1,10 +1,10 @@
 // The analytic collisional costs against independent computations.
 #include <gtest/gtest.h>
 
-#include <boost/math/quadrature/tanh_sinh.hpp>
-#include <boost/numeric/odeint.hpp>
 #include <Eigen/Core>
 #include <array>
+#include <boost/math/quadrature/tanh_sinh.hpp>
+#include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <optional>
 #include <tuple>
@@ -40,7 +40,8 @@ TEST(CollisionalTest, WalkCostIsThePushOffWorkOfTheCollisionsAsVectors) {
   for (const auto& [speed, step] : {std::pair{0.6, 0.7}, std::pair{0.4, 1.2}, std::pair{0.9, 0.3}}) {
     const CollisionalWalk walk = InvertedPendulumWalk(speed, step);
     const double vi = walk.pushoff_speed, h = std::sqrt(1 - 0.25 * step * step);
-    const Eigen::Vector2d e_old(0.5 * step, h), e_new(-0.5 * step, h), before = vi * Eigen::Vector2d(h, -0.5 * step);
+    const Eigen::Vector2d e_old(0.5 * step, h), e_new(-0.5 * step, h),
+        before = vi * Eigen::Vector2d(h, -0.5 * step);
     const auto after = [&](double impulse) {
       const Eigen::Vector2d v1 = before + impulse * e_old;
       return std::pair{v1, Eigen::Vector2d(v1 - v1.dot(e_new) * e_new)};
@@ -51,7 +52,8 @@ TEST(CollisionalTest, WalkCostIsThePushOffWorkOfTheCollisionsAsVectors) {
       (after(mid).second.norm() < vi ? lo : hi) = mid;
     }
     const auto [v1, v2] = after(0.5 * (lo + hi));
-    const double pushoff = 0.5 * (v1.squaredNorm() - vi * vi), heel_strike = 0.5 * (v2.squaredNorm() - v1.squaredNorm());
+    const double pushoff = 0.5 * (v1.squaredNorm() - vi * vi),
+                 heel_strike = 0.5 * (v2.squaredNorm() - v1.squaredNorm());
     EXPECT_NEAR(pushoff / step, walk.cost, 1e-12 * walk.cost) << "V = " << speed << ", D = " << step;
     EXPECT_NEAR(heel_strike, -pushoff, 1e-12 * pushoff);
     EXPECT_NEAR(v1.y(), 0.0, 1e-12);  // the intermediate velocity is horizontal (W1)
@@ -77,9 +79,12 @@ TEST(CollisionalTest, RunCostIsTheBounceEnergyOfASimulatedFlight) {
     const double step = 0.6, period = step / speed;
     const auto landing_height = [&](double vy) {
       std::array<double, 2> s = {0.0, vy};
-      odeint::integrate_adaptive(odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<std::array<double, 2>>()),
-                                 [](const std::array<double, 2>& u, std::array<double, 2>& du, double) { du = {u[1], -1.0}; },
-                                 s, 0.0, period, 1e-3);
+      odeint::integrate_adaptive(
+          odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<std::array<double, 2>>()),
+          [](const std::array<double, 2>& u, std::array<double, 2>& du, double) {
+            du = {u[1], -1.0};
+          },
+          s, 0.0, period, 1e-3);
       return s[0];
     };
     double lo = 0, hi = 10;
@@ -132,8 +137,8 @@ TEST(CollisionalTest, OptimalPendularRunIsNoWorseThanItsLimits) {
 // A level walk at height h simulated: eq. (1) integrated with the leg force F = l / h that holds
 // y at h (vertical balance, F1) from x = -D/2 to +D/2, with mid-stance speed v_mid.
 struct LevelWalk {
-  double positive_work = 0;    // accumulated [F l']^+
-  double max_leg_length = 0;   // over the whole stance
+  double positive_work = 0;   // accumulated [F l']^+
+  double max_leg_length = 0;  // over the whole stance
   double x_end = 0, y_end = 0;
 };
 LevelWalk SimulateLevelWalk(double step, double h, double v_mid) {
@@ -148,8 +153,8 @@ LevelWalk SimulateLevelWalk(double step, double h, double v_mid) {
     ds = {s[2], s[3], force * s[0] / l, -1 + force * s[1] / l, std::max(power, 0.0)};
   };
   LevelWalk w;
-  odeint::integrate_adaptive(odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>()), rhs, y,
-                             -t_half, t_half, 1e-3, [&](const State& s, double) {
+  odeint::integrate_adaptive(odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>()), rhs,
+                             y, -t_half, t_half, 1e-3, [&](const State& s, double) {
                                w.max_leg_length = std::max(w.max_leg_length, std::hypot(s[0], s[1]));
                              });
   w.positive_work = y[4];
@@ -175,7 +180,8 @@ TEST(CollisionalTest, FlatWalkIsTheHighestLevelWalkAndItsCostMatchesASimulation)
     EXPECT_GT(SimulateLevelWalk(step, h * (1 + 1e-6), 0.6).max_leg_length, 1.0 + 1e-7) << "D = " << step;
     // The same work at twice the mid-stance speed (another V), more work lower down.
     EXPECT_NEAR(SimulateLevelWalk(step, h, 1.2).positive_work / step, flat.cost, 1e-9) << "D = " << step;
-    EXPECT_GT(SimulateLevelWalk(step, 0.95 * h, 0.6).positive_work / step, flat.cost * 1.01) << "D = " << step;
+    EXPECT_GT(SimulateLevelWalk(step, 0.95 * h, 0.6).positive_work / step, flat.cost * 1.01)
+        << "D = " << step;
   }
   // The paper's printed D / (8 sqrt(1 - D^2)) would be infinite at D = 1, where its Fig. 4b draws
   // a finite flat-walk cost below walking and running (docs/collisional.md, F4).
@@ -231,7 +237,7 @@ TEST(CollisionalTest, RejectsImpossibleGeometry) {
 
 // Points uphill and downhill, steep enough that the arc does not pass its top at G = 0.45 (phi of
 // D = 0.6 is 0.30).
-const double kSlopePoints[][3] = {{0.5, 0.5, 0.03}, {0.5, 0.5, -0.1}, {0.3, 0.6, -0.3}, {0.4, 1.0, 0.3},
+const double kSlopePoints[][3] = {{0.5, 0.5, 0.03}, {0.5, 0.5, -0.1},  {0.3, 0.6, -0.3}, {0.4, 1.0, 0.3},
                                   {0.8, 1.3, -0.2}, {0.35, 0.6, 0.45}, {0.9, 0.6, -0.45}};
 
 TEST(CollisionalSlopeTest, TheWalksArcTimeIsThePeriodByQuadrature) {
@@ -245,8 +251,10 @@ TEST(CollisionalSlopeTest, TheWalksArcTimeIsThePeriodByQuadrature) {
     const double psi0 = -w.half_angle - slope, psi1 = w.half_angle - slope;
     const double v0 = w.heelstrike_speed;
     const double time = quadrature.integrate(
-        [&](double psi) { return 1.0 / std::sqrt(v0 * v0 + 2.0 * (std::cos(psi0) - std::cos(psi))); }, psi0, psi1);
-    EXPECT_NEAR(time, step / speed, 1e-9 * step / speed) << "V = " << speed << ", D = " << step << ", G = " << slope;
+        [&](double psi) { return 1.0 / std::sqrt(v0 * v0 + 2.0 * (std::cos(psi0) - std::cos(psi))); }, psi0,
+        psi1);
+    EXPECT_NEAR(time, step / speed, 1e-9 * step / speed)
+        << "V = " << speed << ", D = " << step << ", G = " << slope;
     EXPECT_NEAR(v0 * v0 - w.pushoff_speed * w.pushoff_speed, 2 * step * std::sin(slope), 1e-12);
   }
 }
@@ -263,7 +271,8 @@ TEST(CollisionalSlopeTest, TheWalksWorksAreItsImpulsesAsVectors) {
     const Eigen::Vector2d before = w.pushoff_speed * Eigen::Vector2d(h, -0.5 * step);
     const Eigen::Vector2d pushed = before + w.pushoff_impulse * e_old;
     const Eigen::Vector2d landed = pushed - pushed.dot(e_new) * e_new;
-    SCOPED_TRACE("V = " + std::to_string(speed) + ", D = " + std::to_string(step) + ", G = " + std::to_string(slope));
+    SCOPED_TRACE("V = " + std::to_string(speed) + ", D = " + std::to_string(step) +
+                 ", G = " + std::to_string(slope));
     EXPECT_NEAR(landed.norm(), w.heelstrike_speed, 1e-12);
     EXPECT_NEAR(pushed.dot(e_new), -w.heelstrike_impulse, 1e-12);
     EXPECT_NEAR(0.5 * (pushed.squaredNorm() - before.squaredNorm()), w.positive_work, 1e-12);
@@ -345,7 +354,8 @@ TEST(CollisionalSlopeTest, BoundariesSeparateTheSlopesLabels) {
     const GaitBoundaries b = AnalyticBoundaries(0.6, slope);
     ASSERT_TRUE(b.walk_to_pendular && b.pendular_to_impulsive) << "G = " << slope;
     EXPECT_EQ(CollisionalOnSlope(*b.walk_to_pendular * 0.999, 0.6, slope).optimal, GaitLabel::kWalking);
-    EXPECT_EQ(CollisionalOnSlope(*b.walk_to_pendular * 1.001, 0.6, slope).optimal, GaitLabel::kPendularRunning);
+    EXPECT_EQ(CollisionalOnSlope(*b.walk_to_pendular * 1.001, 0.6, slope).optimal,
+              GaitLabel::kPendularRunning);
     EXPECT_EQ(CollisionalOnSlope(*b.pendular_to_impulsive * 0.999, 0.6, slope).optimal,
               GaitLabel::kPendularRunning);
     EXPECT_EQ(CollisionalOnSlope(*b.pendular_to_impulsive * 1.001, 0.6, slope).optimal,
@@ -356,7 +366,6 @@ TEST(CollisionalSlopeTest, BoundariesSeparateTheSlopesLabels) {
   }
   EXPECT_EQ(*AnalyticBoundaries(0.6, 0.0).walk_to_pendular, *AnalyticBoundaries(0.6).walk_to_pendular);
 }
-
 
 // G_p is defined by the walk's push-off vanishing (S8); S17 gives the passive walk's speed by a
 // different route (the heel strike's loss equal to gravity's work). They must agree.
@@ -398,14 +407,14 @@ TEST(CollisionalSlopeTest, TheLeastWeightedCostOverSlopesIsTheReferencesTable) {
   }
 }
 
-
 // At slow speeds and long steps the period residual is a difference of times of order D/V, and
 // near the top of a slow arc its rounding floor grows: the family's continuation once stopped at
 // t_f = 0.92 D/V there and reported a pendular run 120 times too dear. Near level ground it must be
 // the level family's optimum (by phi, docs/collisional.md S16 at G = 0), and complete.
 TEST(CollisionalSlopeTest, SlowLongStepsFollowTheFamilyToTheLevelOptimum) {
   // At (0.1, 1.35) the continuation passes the optimum (t_f = 0.026 D/V) but stops before the walk.
-  for (const auto& [speed, step, complete] : {std::tuple{0.1, 1.35, false}, {0.15, 1.2, true}, {0.2, 1.5, true}}) {
+  for (const auto& [speed, step, complete] :
+       {std::tuple{0.1, 1.35, false}, {0.15, 1.2, true}, {0.2, 1.5, true}}) {
     const PendularRun level = OptimalPendularRun(speed, step);
     for (double slope : {-1e-4, 1e-4}) {
       const std::optional<SlopePendularRun> run = OptimalPendularRunOnSlope(speed, step, slope);
@@ -421,7 +430,6 @@ TEST(CollisionalSlopeTest, SlowLongStepsFollowTheFamilyToTheLevelOptimum) {
   ASSERT_TRUE(folded);
   EXPECT_FALSE(folded->complete);
 }
-
 
 // One whole step of a slope's pendular run (S16), simulated: the rigid unit arc by Dormand-Prince
 // from the heel strike at theta = -alpha with speed u0 to the push-off angle beta (theta'' =
@@ -458,7 +466,8 @@ TEST(CollisionalSlopeTest, ASimulatedStepOfThePendularRunIsPeriodic) {
     const double gx = -std::sin(slope), gy = -std::cos(slope), tf = run->flight_time;
     const double vx = y[1] * std::cos(beta) + run->pushoff_impulse * std::sin(beta);
     const double vy = -y[1] * std::sin(beta) + run->pushoff_impulse * std::cos(beta);
-    const double x = std::sin(beta) + vx * tf + 0.5 * gx * tf * tf, yy = std::cos(beta) + vy * tf + 0.5 * gy * tf * tf;
+    const double x = std::sin(beta) + vx * tf + 0.5 * gx * tf * tf,
+                 yy = std::cos(beta) + vy * tf + 0.5 * gy * tf * tf;
     EXPECT_NEAR(x, step - std::sin(alpha), 1e-9) << speed << " " << step << " " << slope;
     EXPECT_NEAR(yy, std::cos(alpha), 1e-9) << speed << " " << step << " " << slope;
     EXPECT_NEAR(t + tf, step / speed, 1e-8 * step / speed);

@@ -143,7 +143,8 @@ TEST_F(GaitFileTest, RefusesAnEditedNumberNamingTheFieldAndBothValues) {
   for (const double knots : {1e300, 6.5, 24.0, 1.0}) {
     json bad = original;
     bad["grid_solutions"][0]["knots"] = knots;
-    EXPECT_NE(ErrorOf(bad).find("grid_solutions[0].knots"), std::string::npos) << knots << ": " << ErrorOf(bad);
+    EXPECT_NE(ErrorOf(bad).find("grid_solutions[0].knots"), std::string::npos)
+        << knots << ": " << ErrorOf(bad);
   }
   // A file written before grid_solutions existed keeps its extrapolation unchecked.
   json old = original;

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 #include <memory>
+#include <tuple>
 
 #include "optimizer/optimizer.h"
 
@@ -128,7 +128,6 @@ TEST(SolveTest, RefinementAddsAGridWhereTheTwoFitsDisagreeAndMeetsTheAnalyticCos
     EXPECT_EQ(refined.solves[refined.best_per_grid[g]].cost, plain.solves[plain.best_per_grid[g]].cost);
   }
 }
-
 
 TEST(SolveTest, RefinementAddsAGridWhereTheFitsAgreeBelowTheCollisionalBound) {
   // (0.265, 0.257), walking: C(8), C(16), C(32) have observed order 1.00005, so the two fits agree
@@ -394,14 +393,15 @@ TEST(SolveTest, OnASlopeWalksAndRunsExtrapolateToTheirCollisionalGaits) {
   // C_inf (quadratic, N = 8, 16, 32) against the slope's collisional walk (S3-S10) uphill and
   // downhill, within 1e-3 as on level ground (measured -5.8e-6, -1.6e-5, +1.7e-4); the impulsive
   // runs within 1 %, the bias of the stance held at epsilon = 1e-3 (measured +0.07 %, +0.34 %).
-  for (const auto& [speed, step, slope] : {std::tuple{0.5, 0.5, 0.03}, std::tuple{0.6, 0.5, -0.03},
-                                           std::tuple{0.4, 0.6, 0.05}}) {
+  for (const auto& [speed, step, slope] :
+       {std::tuple{0.5, 0.5, 0.03}, std::tuple{0.6, 0.5, -0.03}, std::tuple{0.4, 0.6, 0.05}}) {
     const OptimizeResult r = SolveOnASlope(speed, step, slope);
     ASSERT_EQ(r.status, SolveStatus::kConverged) << "G = " << slope;
     EXPECT_EQ(r.features.label, GaitLabel::kWalking) << "G = " << slope;
     const SlopeWalk walk = InvertedPendulumWalkOnSlope(speed, step, slope);
     ASSERT_TRUE(walk.feasible);
-    EXPECT_NEAR(*r.cost_extrapolated_quadratic / walk.cost, 1.0, 1e-3) << "V = " << speed << ", G = " << slope;
+    EXPECT_NEAR(*r.cost_extrapolated_quadratic / walk.cost, 1.0, 1e-3)
+        << "V = " << speed << ", G = " << slope;
   }
   // Pendular running uphill and downhill against the slope's family optimum (S16; measured
   // -4.3e-5 downhill).
@@ -717,17 +717,17 @@ TEST(SolveTest, StartsFollowFromTheSeedAlone) {
   // the default problem (V = D = 0.5, N = 16), seed 42 start 3 and a seed above 2^32, start 0.
   const GaitProblem p;
   const std::vector<double> seed42_start3 = {
-      -0.29940263981282644, 0.403109218569611, 0.7409400585889612, 0.12962307772108705, 2.4612382459414586,
-      2.890102871392296, 2.1098749117053783, 1.3521165738684788, 0.4826837440413744, 0.2095496586466925,
-      1.6173886061377152, 1.7843654980551367, 1.2838993142254975, 1.7088573577161352, 1.7708803042970331,
-      2.0725392945220094, 0.699550372047535, 1.1918422382514582, 1.0217056442595687, 2.8696796598850516,
-      2.244491369902287, 0.6718745516463789};
+      -0.29940263981282644, 0.403109218569611,  0.7409400585889612, 0.12962307772108705, 2.4612382459414586,
+      2.890102871392296,    2.1098749117053783, 1.3521165738684788, 0.4826837440413744,  0.2095496586466925,
+      1.6173886061377152,   1.7843654980551367, 1.2838993142254975, 1.7088573577161352,  1.7708803042970331,
+      2.0725392945220094,   0.699550372047535,  1.1918422382514582, 1.0217056442595687,  2.8696796598850516,
+      2.244491369902287,    0.6718745516463789};
   const std::vector<double> seed_above_2_32 = {
       -0.4417320931820361, 0.33464411244297704, 0.7483472948057396, -0.2758470224830887, 0.9031711270247916,
-      0.239799751847516, 1.9622821182746548, 2.9136521841400382, 2.5084003672727726, 3.121332652091994,
-      1.8284930189710893, 0.1196013380671614, 1.5377463957361064, 0.687417937573174, 0.6491712228857197,
-      1.5543076798876663, 0.6098751275142259, 2.4296177862918773, 2.6447903287073222, 1.8434969111326969,
-      1.8582637071084602, 0.5964701085599278};
+      0.239799751847516,   1.9622821182746548,  2.9136521841400382, 2.5084003672727726,  3.121332652091994,
+      1.8284930189710893,  0.1196013380671614,  1.5377463957361064, 0.687417937573174,   0.6491712228857197,
+      1.5543076798876663,  0.6098751275142259,  2.4296177862918773, 2.6447903287073222,  1.8434969111326969,
+      1.8582637071084602,  0.5964701085599278};
   const auto expect = [](const Eigen::VectorXd& z, const std::vector<double>& expected) {
     ASSERT_EQ(z.size(), static_cast<Eigen::Index>(expected.size()));
     for (size_t i = 0; i < expected.size(); ++i) EXPECT_DOUBLE_EQ(z[i], expected[i]) << "z[" << i << "]";

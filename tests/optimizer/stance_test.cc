@@ -191,17 +191,17 @@ TEST(StanceTest, SensitivityPathAgreesWithTheExactPath) {
   // The transcription integrates the same state with its sensitivities appended; the periodicity
   // residual it reports must be the one the exact trajectory gives, on level ground and on a slope.
   for (const double slope : {0.0, 0.3, -0.3}) {
-  GaitProblem p = Problem(16);
-  p.slope = slope;
-  const Eigen::VectorXd z = RandomStart(p, 3, 0);
-  const GaitTrajectory g = EvaluateGait(p, z);
-  Transcription t(p);
-  const TranscriptionValues& v = t.Evaluate(z);
-  EXPECT_NEAR(v.equality[0], g.touchdown_next.x - z[L::kX0] - p.step_length, kTolerance);
-  EXPECT_NEAR(v.equality[1], g.touchdown_next.y - z[L::kY0], kTolerance);
-  EXPECT_NEAR(v.equality[2], g.touchdown_next.xdot - z[L::kXdot0], kTolerance);
-  EXPECT_NEAR(v.equality[3], g.touchdown_next.ydot - z[L::kYdot0], kTolerance);
-  for (int i = 0; i <= p.intervals; ++i) EXPECT_NEAR(v.inequality[i], g.leg_length[i] - 1.0, kTolerance);
+    GaitProblem p = Problem(16);
+    p.slope = slope;
+    const Eigen::VectorXd z = RandomStart(p, 3, 0);
+    const GaitTrajectory g = EvaluateGait(p, z);
+    Transcription t(p);
+    const TranscriptionValues& v = t.Evaluate(z);
+    EXPECT_NEAR(v.equality[0], g.touchdown_next.x - z[L::kX0] - p.step_length, kTolerance);
+    EXPECT_NEAR(v.equality[1], g.touchdown_next.y - z[L::kY0], kTolerance);
+    EXPECT_NEAR(v.equality[2], g.touchdown_next.xdot - z[L::kXdot0], kTolerance);
+    EXPECT_NEAR(v.equality[3], g.touchdown_next.ydot - z[L::kYdot0], kTolerance);
+    for (int i = 0; i <= p.intervals; ++i) EXPECT_NEAR(v.inequality[i], g.leg_length[i] - 1.0, kTolerance);
   }
 }
 

@@ -45,7 +45,8 @@ class ReplayTest : public ::testing::Test {
   // The work's split at a zero of the power is accurate to the replay's split_tolerance (1e-8 of
   // the work), not to the integration's: `split_tolerance` for the parts; their sum, which the
   // split does not touch, to kAgreement.
-  static void ExpectKnotsAgree(const GaitProblem& p, const Eigen::VectorXd& z, double split_tolerance = kAgreement) {
+  static void ExpectKnotsAgree(const GaitProblem& p, const Eigen::VectorXd& z,
+                               double split_tolerance = kAgreement) {
     const ReplayReport r = Replay(*model_, p, z, Options());
     const GaitTrajectory g = EvaluateGait(p, z);
     ASSERT_EQ(r.stance_knots.size(), g.knots.size());
@@ -57,7 +58,8 @@ class ReplayTest : public ::testing::Test {
     }
     EXPECT_NEAR(r.steps[0].positive_work, g.positive_work, split_tolerance);
     EXPECT_NEAR(r.steps[0].negative_work, g.negative_work, split_tolerance);
-    EXPECT_NEAR(r.steps[0].positive_work + r.steps[0].negative_work, g.positive_work + g.negative_work, kAgreement);
+    EXPECT_NEAR(r.steps[0].positive_work + r.steps[0].negative_work, g.positive_work + g.negative_work,
+                kAgreement);
     EXPECT_EQ(r.mujoco_warnings, 0);
   }
 
