@@ -164,6 +164,58 @@ StartPoint ScaleToSpeed(const GaitProblem& neighbour, const SweepCell& cell, dou
 
 }  // namespace
 
+SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index, const std::optional<SweepCell>& neighbour) {
+  GaitProblem p = spec.base;
+  p.speed = spec.speeds[speed_index];
+  p.step_length = spec.steps[chain];
+  SolveOptions o = spec.solve;
+  // Cell seeds differ, and depend only on the cell.
+  o.seed = spec.solve.seed * 1000003u + static_cast<std::uint64_t>(chain) * 1009u + speed_index;
+  if (neighbour) {
+    GaitProblem neighbour_problem = p;
+    neighbour_problem.speed = neighbour->speed;
+    neighbour_problem.intervals = static_cast<int>(neighbour->decision.size()) - 6;
+    o.extra_starts.push_back(ScaleToSpeed(neighbour_problem, *neighbour, p.speed));
+  }
+  SweepCell cell;
+  cell.chain = chain;
+  cell.speed_index = speed_index;
+  cell.speed = p.speed;
+  cell.step = p.step_length;
+  const OptimizeResult r = Optimize(p, o);
+  cell.gait = r.features.label;
+  cell.status = r.status;
+  cell.cost = r.trajectory.cost;
+  cell.cost_extrapolated = r.cost_extrapolated;
+  cell.cost_extrapolated_quadratic = r.cost_extrapolated_quadratic;
+  cell.observed_order = r.observed_order;
+  cell.knots = r.options.intervals;
+  for (const int best : r.best_per_grid)
+    cell.grid_costs.push_back(best >= 0 ? std::optional<double>(r.solves[best].cost) : std::nullopt);
+  cell.max_violation = r.max_violation;
+  for (const SolveRecord& s : r.solves) cell.iterations += s.evaluations;
+  cell.seconds = r.seconds;
+  cell.decision = r.z;
+  cell.segment_starts = r.segment_starts;
+  return cell;
+}
+
+void SolveChain(const SweepSpec& spec, int chain, const std::map<int, SweepCell>& finished,
+                const std::function<void(const SweepCell&)>& on_cell) {
+  std::optional<SweepCell> neighbour;  // the chain's last converged cell so far
+  for (int i = 0; i < static_cast<int>(spec.speeds.size()); ++i) {
+    const auto it = finished.find(i);
+    SweepCell cell = it != finished.end() ? it->second : SolveCell(spec, chain, i, neighbour);
+    if (it == finished.end()) on_cell(cell);
+    if (cell.status == SolveStatus::kConverged) neighbour = std::move(cell);
+  }
+}
+
+nlohmann::json SweepHeaderJson(const SweepSpec& spec) { return Header(spec); }
+nlohmann::json SweepCellJson(const SweepCell& cell) { return CellJson(cell); }
+SweepCell SweepCellFromJson(const nlohmann::json& json) { return CellFrom(json); }
+std::map<std::pair<int, int>, SweepCell> ReadSweepCells(const SweepSpec& spec) { return ReadCells(spec); }
+
 std::vector<SweepCell> RunSweep(const SweepSpec& spec,
                                 const std::function<void(const SweepProgress&)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -187,64 +239,25 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
   const auto worker = [&] {
     try {
       for (int chain = next_chain++; chain < chains; chain = next_chain++) {
-        std::optional<SweepCell> neighbour;
-        GaitProblem neighbour_problem = spec.base;
-        neighbour_problem.step_length = spec.steps[chain];
-        for (int i = 0; i < per_chain; ++i) {
-          SweepCell cell;
-          bool cached = false;
-          {
-            std::lock_guard<std::mutex> lock(mutex);
-            const auto it = done.find({chain, i});
-            if (it != done.end()) cell = it->second, cached = true;
-          }
-          if (!cached) {
-            GaitProblem p = spec.base;
-            p.speed = spec.speeds[i];
-            p.step_length = spec.steps[chain];
-            SolveOptions o = spec.solve;
-            // Cell seeds differ, and depend only on the cell.
-            o.seed = spec.solve.seed * 1000003u + static_cast<std::uint64_t>(chain) * 1009u + i;
-            if (neighbour) o.extra_starts.push_back(ScaleToSpeed(neighbour_problem, *neighbour, p.speed));
-            const OptimizeResult r = Optimize(p, o);
-            cell.chain = chain;
-            cell.speed_index = i;
-            cell.speed = p.speed;
-            cell.step = p.step_length;
-            cell.gait = r.features.label;
-            cell.status = r.status;
-            cell.cost = r.trajectory.cost;
-            cell.cost_extrapolated = r.cost_extrapolated;
-            cell.cost_extrapolated_quadratic = r.cost_extrapolated_quadratic;
-            cell.observed_order = r.observed_order;
-            cell.knots = r.options.intervals;
-            for (const int best : r.best_per_grid) {
-              cell.grid_costs.push_back(best >= 0 ? std::optional<double>(r.solves[best].cost)
-                                                  : std::nullopt);
-            }
-            cell.max_violation = r.max_violation;
-            for (const SolveRecord& s : r.solves) cell.iterations += s.evaluations;
-            cell.seconds = r.seconds;
-            cell.decision = r.z;
-            cell.segment_starts = r.segment_starts;
-            std::lock_guard<std::mutex> lock(mutex);
-            out << CellJson(cell).dump() << "\n" << std::flush;
-            if (!out) throw std::runtime_error(spec.cells_path + ": write failed");
-            done.emplace(std::make_pair(chain, i), cell);
-            ++state.done;
-            state.failed += cell.status != SolveStatus::kConverged;
-            state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            if (progress) progress(state);
-          }
-          if (cell.status == SolveStatus::kConverged) {
-            neighbour = cell;
-            neighbour_problem.speed = cell.speed;
-            neighbour_problem.intervals = static_cast<int>(cell.decision.size()) - 6;
-          }
+        std::map<int, SweepCell> finished;
+        {
+          const std::lock_guard<std::mutex> lock(mutex);
+          for (auto it = done.lower_bound({chain, 0}); it != done.end() && it->first.first == chain; ++it)
+            finished.emplace(it->first.second, it->second);
         }
+        SolveChain(spec, chain, finished, [&](const SweepCell& cell) {
+          const std::lock_guard<std::mutex> lock(mutex);
+          out << CellJson(cell).dump() << "\n" << std::flush;
+          if (!out) throw std::runtime_error(spec.cells_path + ": write failed");
+          done.emplace(std::make_pair(cell.chain, cell.speed_index), cell);
+          ++state.done;
+          state.failed += cell.status != SolveStatus::kConverged;
+          state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          if (progress) progress(state);
+        });
       }
     } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
+      const std::lock_guard<std::mutex> lock(mutex);
       if (!error) error = std::current_exception();
       next_chain = chains;
     }

@@ -4,8 +4,11 @@
 #define GAITOPT_OPTIMIZER_SWEEP_H_
 
 #include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "optimizer/optimizer.h"
@@ -49,6 +52,25 @@ struct SweepProgress {
   int resumed = 0;                      // cells read back from cells_path
   double seconds = 0;                   // since this run started
 };
+
+// One cell: the optimiser at (speeds[speed_index], steps[chain]) with the cell's own seed and, if
+// given, `neighbour` (the chain's last converged cell before it) scaled to its speed as an extra
+// start. It depends on nothing else, so a cell is the same whichever thread or process solves it.
+SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index, const std::optional<SweepCell>& neighbour);
+
+// Solves the cells of `chain` that are not in `finished` (keyed by speed index), in increasing
+// speed, each from the last converged cell before it; `on_cell` gets each new cell as it finishes.
+void SolveChain(const SweepSpec& spec, int chain, const std::map<int, SweepCell>& finished,
+                const std::function<void(const SweepCell&)>& on_cell);
+
+// The cells file's lines: its first line (every option a cell depends on), and one finished cell,
+// with round-trip precision; and the cells a file of `spec` holds (a last line cut short by a kill
+// is dropped and cut from the file). Throws std::runtime_error for a file of other options or
+// damaged elsewhere.
+nlohmann::json SweepHeaderJson(const SweepSpec& spec);
+nlohmann::json SweepCellJson(const SweepCell& cell);
+SweepCell SweepCellFromJson(const nlohmann::json& json);
+std::map<std::pair<int, int>, SweepCell> ReadSweepCells(const SweepSpec& spec);
 
 // Runs (or resumes) the sweep; returns every cell, ordered by chain then speed. `progress` is
 // called after each cell, from worker threads but never concurrently. Throws std::runtime_error
