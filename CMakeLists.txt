@@ -51,9 +51,26 @@ if(GAITOPT_IPOPT)
   endif()
 endif()
 
+# Open MPI (Debian libopenmpi-dev, openmpi-bin) for `gaitopt map` under mpirun or srun (mpi/,
+# issue 14). Optional: without it `gaitopt map` runs on one machine's threads, as it does anyway
+# when not started by mpirun.
+option(GAITOPT_MPI "Build gaitopt map's MPI sweep (mpi/)" ON)
+set(GAITOPT_HAVE_MPI OFF)
+if(GAITOPT_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(GAITOPT_HAVE_MPI ON)
+  else()
+    message(WARNING "MPI (Debian libopenmpi-dev) not found: gaitopt map is built without MPI")
+  endif()
+endif()
+
 add_subdirectory(optimizer)
 if(GAITOPT_HAVE_IPOPT)
   add_subdirectory(ipopt)
+endif()
+if(GAITOPT_HAVE_MPI)
+  add_subdirectory(mpi)
 endif()
 add_subdirectory(sim)
 add_subdirectory(render)

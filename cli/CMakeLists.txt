@@ -8,6 +8,10 @@ target_include_directories(gaitopt PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_
 target_compile_definitions(gaitopt PRIVATE GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GAITOPT_PYTHON="${GAITOPT_PYTHON}")
 target_link_libraries(gaitopt PRIVATE optimizer sim render CLI11::CLI11 NLopt::nlopt Boost::headers Threads::Threads gaitopt_warnings)
+if(GAITOPT_HAVE_MPI)
+  target_link_libraries(gaitopt PRIVATE gaitopt_mpi)
+  target_compile_definitions(gaitopt PRIVATE GAITOPT_HAVE_MPI)
+endif()
 if(GAITOPT_HAVE_IPOPT)
   target_link_libraries(gaitopt PRIVATE gaitopt_ipopt)
   target_compile_definitions(gaitopt PRIVATE GAITOPT_HAVE_IPOPT)

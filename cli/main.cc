@@ -2,9 +2,13 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <optional>
 
 #include "build_info.h"
 #include "cli/commands.h"
+#ifdef GAITOPT_HAVE_MPI
+#include "mpi/mpi_sweep.h"
+#endif
 
 namespace {
 
@@ -329,22 +333,48 @@ int main(int argc, char** argv) {
   }
 
   const std::string command_line = CommandLine(argc, argv);
+#ifdef GAITOPT_HAVE_MPI
+  // Started by mpirun or srun: MPI for the whole run. Only `map` shares its work across ranks; an
+  // error on any rank ends them all (none is left waiting for the scheduler).
+  std::optional<gaitopt::mpi::Session> session;
+  if (gaitopt::mpi::LaunchedByMpi()) {
+    try {
+      session.emplace(&argc, &argv);
+    } catch (const std::exception& e) {
+      std::cerr << "gaitopt: error: " << e.what() << "\n";
+      return kExitInternal;
+    }
+  }
+  const bool ranks = session && session->size() > 1;
+  const auto finish = [&](int status) {
+    if (ranks && status != kExitOk) gaitopt::mpi::Session::Abort(status);
+    return status;
+  };
+  if (ranks && !*map_cmd) {
+    if (session->rank() == 0) std::cerr << "gaitopt: error: only 'gaitopt map' runs on several MPI ranks\n";
+    return finish(kExitUsage);
+  }
+  const bool speaks = !session || session->rank() == 0;
+#else
+  const auto finish = [](int status) { return status; };
+  const bool speaks = true;
+#endif
   try {
     if (*optimize) return RunOptimize(opt, command_line);
     if (*simulate) return RunSimulate(sim, command_line);
     if (*render) return RunRender(ren);
     if (*collisional) return RunCollisional(col);
     if (*boundaries) return RunBoundaries(bounds);
-    if (*map_cmd) return RunMap(map, command_line);
+    if (*map_cmd) return finish(RunMap(map, command_line));
     if (*run_cmd) return RunMainJob(run, command_line);
     if (*plot_cmd) return RunPlot(plot);
     if (*slopes_cmd) return RunSlopes(slopes, command_line);
   } catch (const UsageError& e) {
-    std::cerr << "gaitopt: error: " << e.what() << "\n";
-    return kExitUsage;
+    if (speaks) std::cerr << "gaitopt: error: " << e.what() << "\n";
+    return finish(kExitUsage);
   } catch (const std::exception& e) {
     std::cerr << "gaitopt: internal error: " << e.what() << "\n";
-    return kExitInternal;
+    return finish(kExitInternal);
   }
   return kExitInternal;
 }

@@ -21,6 +21,9 @@
 #include "optimizer/map_summary.h"
 #include "optimizer/optimizer.h"
 #include "optimizer/sweep.h"
+#ifdef GAITOPT_HAVE_MPI
+#include "mpi/mpi_sweep.h"
+#endif
 
 namespace gaitopt::cli {
 namespace {
@@ -268,11 +271,21 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   const int jobs = Jobs(args.jobs);
   SolveOptions solver;
   SetSolver(args.solver, args.ipopt_options, solver);
+  // Under mpirun every rank solves and rank 0 alone schedules and writes (mpi/mpi_sweep.h).
+#ifdef GAITOPT_HAVE_MPI
+  const bool distributed = mpi::Size() > 1;
+  const bool root = mpi::Rank() == 0;
+#else
+  [[maybe_unused]] const bool distributed = false;
+  const bool root = true;
+#endif
   std::error_code ec;
-  fs::create_directories(args.out_dir, ec);
-  if (ec || !fs::is_directory(args.out_dir))
-    throw UsageError(args.out_dir + ": cannot create output directory");
-  CheckWritable((fs::path(args.out_dir) / "map.csv").string());
+  if (root) {
+    fs::create_directories(args.out_dir, ec);
+    if (ec || !fs::is_directory(args.out_dir))
+      throw UsageError(args.out_dir + ": cannot create output directory");
+    CheckWritable((fs::path(args.out_dir) / "map.csv").string());
+  }
   const auto path = [&](const char* name) { return (fs::path(args.out_dir) / name).string(); };
 
   SweepSpec spec;
@@ -290,17 +303,36 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   spec.cells_path = path("cells.jsonl");
   std::vector<SweepCell> cells;
   std::vector<SweepCell> curve_cells;
+  nlohmann::json rank_loads = nullptr;
+  const auto sweep = [&](const SweepSpec& s, const char* what) {
+#ifdef GAITOPT_HAVE_MPI
+    if (distributed) {
+      std::vector<mpi::RankLoad> loads;
+      std::vector<SweepCell> out =
+          mpi::RunSweepOnRanks(s, root ? std::function<void(const SweepProgress&)>(ProgressPrinter(what)) : nullptr,
+                               &loads);
+      if (root) {
+        if (rank_loads.is_null()) rank_loads = nlohmann::json::array();
+        for (const mpi::RankLoad& l : loads)
+          rank_loads.push_back({{"sweep", what}, {"rank", l.rank}, {"cells", l.cells}, {"core_seconds", l.seconds}});
+      }
+      return out;
+    }
+#endif
+    return RunSweep(s, ProgressPrinter(what));
+  };
   try {
-    cells = RunSweep(spec, ProgressPrinter("map"));
+    cells = sweep(spec, "map");
     if (!curve_steps.empty()) {
       SweepSpec curves = spec;
       curves.steps = curve_steps;
       curves.cells_path = path("fig4_cells.jsonl");
-      curve_cells = RunSweep(curves, ProgressPrinter("fig4"));
+      curve_cells = sweep(curves, "fig4");
     }
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
+  if (!root) return kExitOk;  // rank 0 writes everything
 
   // The analytic side, cell by cell, and the comparison.
   std::vector<CollisionalGaits> analytic(cells.size());
@@ -361,6 +393,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   WriteFileAtomically(path("fig4_points.csv"), points.str());
 
   nlohmann::json summary = MapSummaryJson(stats);
+  // Under MPI: each rank's share of the cells solved in this run, and their solves' seconds.
+  summary["ranks"] = rank_loads;
   summary["provenance"] = MakeProvenance(command_line, {{"speeds", speeds},
                                                         {"steps", steps},
                                                         {"curve_steps", curve_steps},

@@ -7,6 +7,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev python3 python3-matplotlib
   libgtest-dev libgmock-dev libbenchmark-dev
   coinor-libipopt-dev
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -189,6 +189,11 @@ gaitopt_cli_test(map_step_lengths_checked 2 "step 2.5 must lie in" map --step-le
 # The installed program: `cmake --install` to a fresh prefix, run from there with its own data.
 add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
                                   ${CMAKE_CURRENT_BINARY_DIR}/install)
+# gaitopt map under mpirun -np 2 and -np 3 against the threaded map, and a killed job resumed on
+# another number of ranks (tests/mpi_map_test.sh; skipped without MPI).
+add_test(NAME cli.map_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_map_test.sh $<TARGET_FILE:gaitopt>
+                                      ${CMAKE_CURRENT_BINARY_DIR}/map_mpi ${GAITOPT_HAVE_MPI})
+set_tests_properties(cli.map_mpi PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli.map_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map_resume_test.sh $<TARGET_FILE:gaitopt>
                                           ${CMAKE_CURRENT_BINARY_DIR}/map_resume)
 # A 3 x 2 map with its figures: labels, costs, Fig. 4 data and summary.json against the reference,

@@ -1,0 +1,203 @@
+#include "mpi/mpi_sweep.h"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace gaitopt::mpi {
+namespace {
+
+using nlohmann::json;
+
+// Messages, all JSON text. To rank 0, on one tag so that a thread's messages arrive in the order
+// it sent them (MPI keeps that order only within a tag): {"request": thread} asks for work, and
+// {"cell": line} brings each cell a thread finishes, at once, as a cells-file line. Rank 0
+// answers a request on kWork + thread with {"chain", "finished": [cells]} or {"done": true}.
+// Each sweep of a run (the map, then Fig. 4's curves) has tags of its own, so that a rank done
+// with one sweep can ask for the next one's work while rank 0 still schedules the first.
+constexpr int kToRoot = 1, kWork = 2, kTagsPerSweep = 1 << 11;  // 15 sweeps x 2048 < 32767, MPI's least MPI_TAG_UB
+constexpr int kRoot = 0;
+
+void Send(const std::string& text, int to, int tag) {
+  MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD);
+}
+
+// Waits for a message by polling, sleeping between looks: Open MPI's blocking probe spins and
+// would take a core from the solvers.
+std::string Receive(int from, int tag, MPI_Status* status) {
+  MPI_Status probe;
+  for (int arrived = 0; MPI_Iprobe(from, tag, MPI_COMM_WORLD, &arrived, &probe), !arrived;)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  int count = 0;
+  MPI_Get_count(&probe, MPI_CHAR, &count);
+  std::string text(count, '\0');
+  MPI_Recv(text.data(), count, MPI_CHAR, probe.MPI_SOURCE, probe.MPI_TAG, MPI_COMM_WORLD, status);
+  return text;
+}
+
+// One solving thread on any rank: chains from rank 0 until it says done.
+void Solver(const SweepSpec& spec, int tags, int thread) {
+  while (true) {
+    Send(json{{"request", thread}}.dump(), kRoot, tags + kToRoot);
+    const json work = json::parse(Receive(kRoot, tags + kWork + thread, MPI_STATUS_IGNORE));
+    if (work.contains("done")) return;
+    std::map<int, SweepCell> finished;
+    for (const json& c : work["finished"]) {
+      SweepCell cell = SweepCellFromJson(c);
+      finished.emplace(cell.speed_index, std::move(cell));
+    }
+    SolveChain(spec, work["chain"].get<int>(), finished,
+               [&](const SweepCell& cell) { Send(json{{"cell", SweepCellJson(cell)}}.dump(), kRoot, tags + kToRoot); });
+  }
+}
+
+}  // namespace
+
+bool LaunchedByMpi() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("PMI_RANK");
+}
+
+int Rank() {
+  int initialised = 0, rank = 0;
+  MPI_Initialized(&initialised);
+  if (initialised) MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  return rank;
+}
+
+int Size() {
+  int initialised = 0, size = 1;
+  MPI_Initialized(&initialised);
+  if (initialised) MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return size;
+}
+
+Session::Session(int* argc, char*** argv) {
+  int provided = 0;
+  MPI_Init_thread(argc, argv, MPI_THREAD_MULTIPLE, &provided);
+  if (provided < MPI_THREAD_MULTIPLE) {
+    MPI_Finalize();
+    throw std::runtime_error("MPI does not provide MPI_THREAD_MULTIPLE, which gaitopt map needs");
+  }
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+Session::~Session() { MPI_Finalize(); }
+
+void Session::Abort(int status) {
+  MPI_Abort(MPI_COMM_WORLD, status);
+  std::exit(status);
+}
+
+std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec, const std::function<void(const SweepProgress&)>& progress,
+                                       std::vector<RankLoad>* load) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const int threads_per_rank = std::max(1, spec.jobs);
+  static int sweeps = 0;  // every rank runs the same sweeps in the same order
+  const int tags = kTagsPerSweep * (++sweeps % 15);
+  std::vector<std::thread> solvers;
+  if (rank != kRoot) {
+    for (int t = 0; t < threads_per_rank; ++t) solvers.emplace_back(Solver, std::cref(spec), tags, t);
+    for (std::thread& t : solvers) t.join();
+    return {};
+  }
+
+  // The scheduling rank: what a previous run (of any K) finished, and the chains still to solve.
+  const auto t0 = std::chrono::steady_clock::now();
+  if (spec.speeds.empty() || spec.steps.empty()) throw std::invalid_argument("sweep: no cells");
+  std::map<std::pair<int, int>, SweepCell> done = ReadSweepCells(spec);
+  std::ofstream out(spec.cells_path, std::ios::app);
+  if (!out) throw std::runtime_error(spec.cells_path + ": cannot write");
+  if (std::filesystem::file_size(spec.cells_path) == 0) out << SweepHeaderJson(spec).dump() << "\n" << std::flush;
+  const int chains = static_cast<int>(spec.steps.size()), per_chain = static_cast<int>(spec.speeds.size());
+  std::deque<int> pending;
+  for (int c = 0; c < chains; ++c) {
+    int have = 0;
+    for (int i = 0; i < per_chain; ++i) have += done.count({c, i});
+    if (have < per_chain) pending.push_back(c);
+  }
+  SweepProgress state;
+  state.total = chains * per_chain;
+  state.done = state.resumed = static_cast<int>(done.size());
+  for (const auto& [key, c] : done) state.failed += c.status != SolveStatus::kConverged;
+  std::vector<RankLoad> loads(size);
+  for (int r = 0; r < size; ++r) loads[r].rank = r;
+
+  // The schedule, shared by this rank's own solvers (in process: MPI messages to oneself can
+  // stall a threaded Open MPI) and the other ranks' (through this thread).
+  std::mutex mutex;
+  const auto next_work = [&]() -> json {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (pending.empty()) return {{"done", true}};
+    const int chain = pending.front();
+    pending.pop_front();
+    json finished = json::array();
+    for (auto it = done.lower_bound({chain, 0}); it != done.end() && it->first.first == chain; ++it)
+      finished.push_back(SweepCellJson(it->second));
+    return {{"chain", chain}, {"finished", finished}};
+  };
+  const auto add_cell = [&](const json& line, int source) {
+    const SweepCell cell = SweepCellFromJson(line);
+    const std::lock_guard<std::mutex> lock(mutex);
+    out << line.dump() << "\n" << std::flush;
+    if (!out) throw std::runtime_error(spec.cells_path + ": write failed");
+    done.emplace(std::make_pair(cell.chain, cell.speed_index), cell);
+    ++loads[source].cells;
+    loads[source].seconds += cell.seconds;
+    ++state.done;
+    state.failed += cell.status != SolveStatus::kConverged;
+    state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (progress) progress(state);
+  };
+  std::exception_ptr error;
+  for (int t = 0; t < threads_per_rank; ++t) {
+    solvers.emplace_back([&] {
+      try {
+        for (json work = next_work(); !work.contains("done"); work = next_work()) {
+          std::map<int, SweepCell> finished;
+          for (const json& c : work["finished"]) {
+            SweepCell cell = SweepCellFromJson(c);
+            finished.emplace(cell.speed_index, std::move(cell));
+          }
+          SolveChain(spec, work["chain"].get<int>(), finished,
+                     [&](const SweepCell& cell) { add_cell(SweepCellJson(cell), kRoot); });
+        }
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+      }
+    });
+  }
+  int finished_threads = 0;
+  while (finished_threads < (size - 1) * threads_per_rank) {
+    MPI_Status status;
+    const json message = json::parse(Receive(MPI_ANY_SOURCE, tags + kToRoot, &status));
+    const int source = status.MPI_SOURCE;
+    if (message.contains("request")) {
+      const json work = next_work();
+      finished_threads += work.contains("done");
+      Send(work.dump(), source, tags + kWork + message["request"].get<int>());
+    } else {
+      add_cell(message["cell"], source);
+    }
+  }
+  for (std::thread& t : solvers) t.join();
+  if (error) std::rethrow_exception(error);
+  if (load) *load = loads;
+  std::vector<SweepCell> cells;
+  for (auto& [key, c] : done) cells.push_back(std::move(c));
+  return cells;
+}
+
+}  // namespace gaitopt::mpi

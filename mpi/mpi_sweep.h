@@ -1,0 +1,55 @@
+// gaitopt map across processes under MPI (Open MPI; issue 14): one rank schedules, every rank
+// solves, and the cells are exactly those of the threaded sweep (optimizer/sweep.h).
+#ifndef GAITOPT_MPI_MPI_SWEEP_H_
+#define GAITOPT_MPI_MPI_SWEEP_H_
+
+#include <functional>
+#include <vector>
+
+#include "optimizer/sweep.h"
+
+namespace gaitopt::mpi {
+
+// True when this process was started by mpirun (Open MPI) or srun (PMI/PMIx): only then is MPI
+// initialised, so that a plain `gaitopt map` works exactly as without MPI.
+bool LaunchedByMpi();
+
+// MPI for the life of the process, with MPI_THREAD_MULTIPLE (every solving thread talks to the
+// scheduling rank itself). Throws std::runtime_error if MPI cannot give that.
+class Session {
+ public:
+  Session(int* argc, char*** argv);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  // Ends every process of the job with `status` (after an error on one rank, so none waits).
+  [[noreturn]] static void Abort(int status);
+
+ private:
+  int rank_ = 0, size_ = 1;
+};
+
+// This process's rank and the job's size; 0 and 1 where MPI was not initialised (no Session).
+int Rank();
+int Size();
+
+// What each rank solved in a sweep: cells, and the seconds those cells' solves took.
+struct RankLoad {
+  int rank = 0;
+  int cells = 0;
+  double seconds = 0;
+};
+
+// RunSweep over all ranks of MPI_COMM_WORLD, spec.jobs solving threads on each. Rank 0 reads and
+// appends spec.cells_path (resuming whatever K wrote it), hands out chains one at a time as
+// threads ask for them (fast and slow chains balance), calls `progress` as cells arrive, and
+// returns every cell, ordered as RunSweep's, and each rank's load. Other ranks write nothing and
+// return an empty list. Every rank must call it with the same spec.
+std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec, const std::function<void(const SweepProgress&)>& progress,
+                                       std::vector<RankLoad>* load);
+
+}  // namespace gaitopt::mpi
+
+#endif  // GAITOPT_MPI_MPI_SWEEP_H_
