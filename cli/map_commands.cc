@@ -308,13 +308,13 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
 #ifdef GAITOPT_HAVE_MPI
     if (distributed) {
       std::vector<mpi::RankLoad> loads;
-      std::vector<SweepCell> out =
-          mpi::RunSweepOnRanks(s, root ? std::function<void(const SweepProgress&)>(ProgressPrinter(what)) : nullptr,
-                               &loads);
+      std::vector<SweepCell> out = mpi::RunSweepOnRanks(
+          s, root ? std::function<void(const SweepProgress&)>(ProgressPrinter(what)) : nullptr, &loads);
       if (root) {
         if (rank_loads.is_null()) rank_loads = nlohmann::json::array();
         for (const mpi::RankLoad& l : loads)
-          rank_loads.push_back({{"sweep", what}, {"rank", l.rank}, {"cells", l.cells}, {"core_seconds", l.seconds}});
+          rank_loads.push_back(
+              {{"sweep", what}, {"rank", l.rank}, {"cells", l.cells}, {"core_seconds", l.seconds}});
       }
       return out;
     }

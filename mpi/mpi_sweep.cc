@@ -24,7 +24,8 @@ using nlohmann::json;
 // answers a request on kWork + thread with {"chain", "finished": [cells]} or {"done": true}.
 // Each sweep of a run (the map, then Fig. 4's curves) has tags of its own, so that a rank done
 // with one sweep can ask for the next one's work while rank 0 still schedules the first.
-constexpr int kToRoot = 1, kWork = 2, kTagsPerSweep = 1 << 11;  // 15 sweeps x 2048 < 32767, MPI's least MPI_TAG_UB
+constexpr int kToRoot = 1, kWork = 2,
+              kTagsPerSweep = 1 << 11;  // 15 sweeps x 2048 < 32767, MPI's least MPI_TAG_UB
 constexpr int kRoot = 0;
 
 void Send(const std::string& text, int to, int tag) {
@@ -55,8 +56,9 @@ void Solver(const SweepSpec& spec, int tags, int thread) {
       SweepCell cell = SweepCellFromJson(c);
       finished.emplace(cell.speed_index, std::move(cell));
     }
-    SolveChain(spec, work["chain"].get<int>(), finished,
-               [&](const SweepCell& cell) { Send(json{{"cell", SweepCellJson(cell)}}.dump(), kRoot, tags + kToRoot); });
+    SolveChain(spec, work["chain"].get<int>(), finished, [&](const SweepCell& cell) {
+      Send(json{{"cell", SweepCellJson(cell)}}.dump(), kRoot, tags + kToRoot);
+    });
   }
 }
 
@@ -91,14 +93,17 @@ Session::Session(int* argc, char*** argv) {
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
 
-Session::~Session() { MPI_Finalize(); }
+Session::~Session() {
+  MPI_Finalize();
+}
 
 void Session::Abort(int status) {
   MPI_Abort(MPI_COMM_WORLD, status);
   std::exit(status);
 }
 
-std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec, const std::function<void(const SweepProgress&)>& progress,
+std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec,
+                                       const std::function<void(const SweepProgress&)>& progress,
                                        std::vector<RankLoad>* load) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -119,7 +124,8 @@ std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec, const std::functio
   std::map<std::pair<int, int>, SweepCell> done = ReadSweepCells(spec);
   std::ofstream out(spec.cells_path, std::ios::app);
   if (!out) throw std::runtime_error(spec.cells_path + ": cannot write");
-  if (std::filesystem::file_size(spec.cells_path) == 0) out << SweepHeaderJson(spec).dump() << "\n" << std::flush;
+  if (std::filesystem::file_size(spec.cells_path) == 0)
+    out << SweepHeaderJson(spec).dump() << "\n" << std::flush;
   const int chains = static_cast<int>(spec.steps.size()), per_chain = static_cast<int>(spec.speeds.size());
   std::deque<int> pending;
   for (int c = 0; c < chains; ++c) {

@@ -47,7 +47,8 @@ struct RankLoad {
 // threads ask for them (fast and slow chains balance), calls `progress` as cells arrive, and
 // returns every cell, ordered as RunSweep's, and each rank's load. Other ranks write nothing and
 // return an empty list. Every rank must call it with the same spec.
-std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec, const std::function<void(const SweepProgress&)>& progress,
+std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec,
+                                       const std::function<void(const SweepProgress&)>& progress,
                                        std::vector<RankLoad>* load);
 
 }  // namespace gaitopt::mpi

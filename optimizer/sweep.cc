@@ -164,7 +164,8 @@ StartPoint ScaleToSpeed(const GaitProblem& neighbour, const SweepCell& cell, dou
 
 }  // namespace
 
-SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index, const std::optional<SweepCell>& neighbour) {
+SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index,
+                    const std::optional<SweepCell>& neighbour) {
   GaitProblem p = spec.base;
   p.speed = spec.speeds[speed_index];
   p.step_length = spec.steps[chain];
@@ -211,10 +212,18 @@ void SolveChain(const SweepSpec& spec, int chain, const std::map<int, SweepCell>
   }
 }
 
-nlohmann::json SweepHeaderJson(const SweepSpec& spec) { return Header(spec); }
-nlohmann::json SweepCellJson(const SweepCell& cell) { return CellJson(cell); }
-SweepCell SweepCellFromJson(const nlohmann::json& json) { return CellFrom(json); }
-std::map<std::pair<int, int>, SweepCell> ReadSweepCells(const SweepSpec& spec) { return ReadCells(spec); }
+nlohmann::json SweepHeaderJson(const SweepSpec& spec) {
+  return Header(spec);
+}
+nlohmann::json SweepCellJson(const SweepCell& cell) {
+  return CellJson(cell);
+}
+SweepCell SweepCellFromJson(const nlohmann::json& json) {
+  return CellFrom(json);
+}
+std::map<std::pair<int, int>, SweepCell> ReadSweepCells(const SweepSpec& spec) {
+  return ReadCells(spec);
+}
 
 std::vector<SweepCell> RunSweep(const SweepSpec& spec,
                                 const std::function<void(const SweepProgress&)>& progress) {

@@ -56,7 +56,8 @@ struct SweepProgress {
 // One cell: the optimiser at (speeds[speed_index], steps[chain]) with the cell's own seed and, if
 // given, `neighbour` (the chain's last converged cell before it) scaled to its speed as an extra
 // start. It depends on nothing else, so a cell is the same whichever thread or process solves it.
-SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index, const std::optional<SweepCell>& neighbour);
+SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index,
+                    const std::optional<SweepCell>& neighbour);
 
 // Solves the cells of `chain` that are not in `finished` (keyed by speed index), in increasing
 // speed, each from the last converged cell before it; `on_cell` gets each new cell as it finishes.
