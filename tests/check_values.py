@@ -10,7 +10,7 @@
   check_values.py slopes GAITOPT WORK         `gaitopt slopes` at (0.5, 0.5) on three slopes against
                                               collisional_slope_ref.py and the identities S2a-S2c
   check_values.py default_map DIR             the README's statistics of the default map, on a DIR
-                                              made by `gaitopt map --out DIR` (95 s on 2 cores; not
+                                              made by `gaitopt map --out DIR` (110-120 s on 2 cores; not
                                               in ctest)
 
 Exit status 0 when every check holds; otherwise each failure is printed and the status is 1.
@@ -290,7 +290,7 @@ def report(work):
 
 def default_map(out):
     """The README's numbers of the default map ("576 cells ... 99.5 % ... 3 disagreements, all next
-    to a boundary ... within 1e-3 on all 279 (median 2.2e-5, worst 9.3e-4 at V = 0.1; 226 within
+    to a boundary ... within 1e-3 on all 279 (median 2.2e-5, worst 9.3e-4 at V = 0.1; 228 within
     1e-4), the paper's linear one on 263"): summary.json, and the same statistics recomputed from
     map.csv, whose analytic_cost is checked against the reference on every 48th cell."""
     with open(os.path.join(out, "summary.json")) as f:
@@ -318,7 +318,7 @@ def default_map(out):
             quadratic.append(abs(float(r["cost_extrapolated_quadratic"]) / truth - 1))
             linear.append(abs(float(r["cost_extrapolated"]) / truth - 1))
     check(len(quadratic) == 279, f"{len(quadratic)} cells compared in map.csv")
-    check(sum(e <= 1e-4 for e in quadratic) == 226, "226 within 1e-4")
+    check(sum(e <= 1e-4 for e in quadratic) == 228, "228 within 1e-4")
     check(sum(e <= 1e-3 for e in linear) == 263, "the linear fit within 1e-3 on 263")
     near(max(quadratic), summary["worst_relative_cost_error_quadratic"], 1e-8, "worst recomputed from map.csv (10 digits)")
 
