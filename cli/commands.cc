@@ -182,6 +182,8 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
       out("  passive walking   at V = %.6f (no push-off; C = 0 there)", *gaits.passive_walking.speed);
     out("  analytic optimum  %.6f  (%s: the cheapest collisional gait on the slope)", gaits.optimal_cost,
         GaitLabelName(gaits.optimal));
+    if (gaits.pendular_running && !gaits.pendular_running->complete)
+      out("                    (an upper bound: the pendular family's continuation stopped early, S16)");
     out("  lower bound       %.6f  (max(0, sin G), S2b)", std::max(0.0, std::sin(p.slope)));
   } else {
     try {

@@ -105,7 +105,8 @@ nlohmann::json SlopeCollisionalJson(double speed, double step, double slope) {
                 {"heelstrike_impulse", m.heelstrike_impulse},
                 {"arc_entry_speed", m.arc_entry_speed},
                 {"arc_exit_speed", m.arc_exit_speed},
-                {"feasible", m.feasible}};
+                {"feasible", m.feasible},
+                {"complete", m.complete}};  // false: the cost is only an upper bound (S16)
   }
   const SlopeRun& r = gaits.impulsive_running;
   const PassiveWalk& p = gaits.passive_walking;

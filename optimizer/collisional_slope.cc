@@ -390,10 +390,11 @@ std::optional<double> PassiveSlope(double speed, double step_length) {
     const double g = kSteepest * i / kScan;
     const std::optional<double> p = pushoff(g);
     if (upper && p && *upper > 0 && *p <= 0) {
+      // Inside the bracket a slope with no walk that slow counts as past the root (P < 0).
       std::uintmax_t iterations = 200;
-      const auto root =
-          boost::math::tools::toms748_solve([&](double s) { return *pushoff(s); }, g, g_upper, *p, *upper,
-                                            boost::math::tools::eps_tolerance<double>(50), iterations);
+      const auto root = boost::math::tools::toms748_solve(
+          [&](double s) { return pushoff(s).value_or(-1.0); }, g, g_upper, *p, *upper,
+          boost::math::tools::eps_tolerance<double>(50), iterations);
       return 0.5 * (root.first + root.second);
     }
     upper = p;
