@@ -118,6 +118,7 @@ struct MapArgs {
   int end_refinement = 2;  // m of (T11); 0: the paper's even grid
   double slope = 0;        // G [rad], positive uphill
   std::uint64_t seed = 1;
+  int piece_length = 0;          // SweepSpec::piece_length; 0: whole chains
   int jobs = 0;                  // 0: all cores
   std::string solver = "slsqp";  // SetSolver (cli/solver.h)
   std::vector<std::string> ipopt_options;

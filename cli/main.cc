@@ -187,6 +187,11 @@ int main(int argc, char** argv) {
       ->add_option("--slope", map.slope,
                    "Ground angle G [rad], positive uphill, |G| < 0.5 (V and D along the ground)")
       ->capture_default_str();
+  map_cmd
+      ->add_option("--piece-length", map.piece_length,
+                   "Cut each D's chain in V into pieces of this many speeds, solved independently, for more "
+                   "threads or MPI ranks than step lengths (0: whole chains)")
+      ->capture_default_str();
   map_cmd->add_option("--jobs", map.jobs, "Worker threads (0: all cores)")->capture_default_str();
   map_cmd
       ->add_option("--solver", map.solver,

@@ -256,6 +256,9 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   CheckSteps(curve_steps, "--curve-steps");
   CheckSolveArgs(args.knots, args.starts);
   CheckRefineArgs(args.refine, args.max_knots);
+  if (args.piece_length < 0)
+    throw UsageError("--piece-length = " + std::to_string(args.piece_length) +
+                     ": must be >= 0 (0: whole chains)");
   GaitProblem base;
   base.smoothing = args.smoothing;
   base.smoothing_speed = args.smoothing_speed;
@@ -300,6 +303,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   spec.solve.refine_tol = args.refine;
   spec.solve.max_intervals = args.max_knots;
   spec.solve.solver = solver.solver;
+  spec.piece_length = args.piece_length;
   spec.jobs = jobs;
   spec.cells_path = path("cells.jsonl");
   std::vector<SweepCell> cells;
@@ -315,7 +319,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
         if (rank_loads.is_null()) rank_loads = nlohmann::json::array();
         for (const mpi::RankLoad& l : loads)
           rank_loads.push_back(
-              {{"sweep", what}, {"rank", l.rank}, {"cells", l.cells}, {"core_seconds", l.seconds}});
+              {{"sweep", what}, {"rank", l.rank}, {"cells", l.cells}, {"core_seconds", l.core_seconds}});
       }
       return out;
     }
@@ -394,6 +398,16 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   WriteFileAtomically(path("fig4_points.csv"), points.str());
 
   nlohmann::json summary = MapSummaryJson(stats);
+  // Cells whose solver threw (SolveCell): failed, with the reason, and the sweep went on.
+  nlohmann::json cell_errors = nlohmann::json::array();
+  for (const std::vector<SweepCell>* list : {&cells, &curve_cells})
+    for (const SweepCell& c : *list)
+      if (!c.error.empty())
+        cell_errors.push_back({{"sweep", list == &cells ? "map" : "fig4"},
+                               {"speed", c.speed},
+                               {"step", c.step},
+                               {"error", c.error}});
+  summary["cell_errors"] = cell_errors;
   // Under MPI: each rank's share of the cells solved in this run, and their solves' seconds.
   summary["ranks"] = rank_loads;
   summary["provenance"] = MakeProvenance(command_line, {{"speeds", speeds},
@@ -408,6 +422,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
                                                         {"smoothing_speed", args.smoothing_speed},
                                                         {"end_refinement", args.end_refinement},
                                                         {"slope", args.slope},
+                                                        {"piece_length", args.piece_length},
                                                         {"solver", args.solver}});
   WriteFileAtomically(path("summary.json"), summary.dump(1) + "\n");
   std::printf(
@@ -432,6 +447,11 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
         stats.cost_tolerance, stats.within, stats.cost_cells_compared, stats.within_1e4,
         *stats.median_quadratic, stats.worst_linear, stats.worst_quadratic, *stats.worst_quadratic_speed,
         *stats.worst_quadratic_step);
+  }
+  if (!cell_errors.empty()) {
+    std::printf("     %zu cells failed because the solver threw, the first at V = %.3g, D = %.3g: %s\n",
+                cell_errors.size(), cell_errors[0]["speed"].get<double>(),
+                cell_errors[0]["step"].get<double>(), cell_errors[0]["error"].get<std::string>().c_str());
   }
   std::printf("     wrote %s/{map.csv, boundaries.csv, fig4_curves.csv, fig4_points.csv, summary.json}\n",
               args.out_dir.c_str());

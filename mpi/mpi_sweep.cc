@@ -21,7 +21,8 @@ using nlohmann::json;
 // Messages, all JSON text. To rank 0, on one tag so that a thread's messages arrive in the order
 // it sent them (MPI keeps that order only within a tag): {"request": thread} asks for work, and
 // {"cell": line} brings each cell a thread finishes, at once, as a cells-file line. Rank 0
-// answers a request on kWork + thread with {"chain", "finished": [cells]} or {"done": true}.
+// answers a request on kWork + thread with {"piece": [chain, first, end], "finished": [cells]}
+// or {"done": true}.
 // Each sweep of a run (the map, then Fig. 4's curves) has tags of its own, so that a rank done
 // with one sweep can ask for the next one's work while rank 0 still schedules the first.
 constexpr int kToRoot = 1, kWork = 2,
@@ -45,18 +46,26 @@ std::string Receive(int from, int tag, MPI_Status* status) {
   return text;
 }
 
-// One solving thread on any rank: chains from rank 0 until it says done.
+// Solves a piece of work as rank 0 described it, passing each new cell to `on_cell`.
+void SolveWork(const SweepSpec& spec, const json& work,
+               const std::function<void(const SweepCell&)>& on_cell) {
+  const SweepPiece piece{work["piece"][0].get<int>(), work["piece"][1].get<int>(),
+                         work["piece"][2].get<int>()};
+  std::map<int, SweepCell> finished;
+  for (const json& c : work["finished"]) {
+    SweepCell cell = SweepCellFromJson(c);
+    finished.emplace(cell.speed_index, std::move(cell));
+  }
+  SolvePiece(spec, piece, finished, on_cell);
+}
+
+// One solving thread on any rank but 0: pieces from rank 0 until it says done.
 void Solver(const SweepSpec& spec, int tags, int thread) {
   while (true) {
     Send(json{{"request", thread}}.dump(), kRoot, tags + kToRoot);
     const json work = json::parse(Receive(kRoot, tags + kWork + thread, MPI_STATUS_IGNORE));
     if (work.contains("done")) return;
-    std::map<int, SweepCell> finished;
-    for (const json& c : work["finished"]) {
-      SweepCell cell = SweepCellFromJson(c);
-      finished.emplace(cell.speed_index, std::move(cell));
-    }
-    SolveChain(spec, work["chain"].get<int>(), finished, [&](const SweepCell& cell) {
+    SolveWork(spec, work, [&](const SweepCell& cell) {
       Send(json{{"cell", SweepCellJson(cell)}}.dump(), kRoot, tags + kToRoot);
     });
   }
@@ -126,15 +135,14 @@ std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec,
   if (!out) throw std::runtime_error(spec.cells_path + ": cannot write");
   if (std::filesystem::file_size(spec.cells_path) == 0)
     out << SweepHeaderJson(spec).dump() << "\n" << std::flush;
-  const int chains = static_cast<int>(spec.steps.size()), per_chain = static_cast<int>(spec.speeds.size());
-  std::deque<int> pending;
-  for (int c = 0; c < chains; ++c) {
+  std::deque<SweepPiece> pending;
+  for (const SweepPiece& piece : SweepPieces(spec)) {
     int have = 0;
-    for (int i = 0; i < per_chain; ++i) have += done.count({c, i});
-    if (have < per_chain) pending.push_back(c);
+    for (int i = piece.first; i < piece.end; ++i) have += done.count({piece.chain, i});
+    if (have < piece.end - piece.first) pending.push_back(piece);
   }
   SweepProgress state;
-  state.total = chains * per_chain;
+  state.total = static_cast<int>(spec.steps.size() * spec.speeds.size());
   state.done = state.resumed = static_cast<int>(done.size());
   for (const auto& [key, c] : done) state.failed += c.status != SolveStatus::kConverged;
   std::vector<RankLoad> loads(size);
@@ -146,12 +154,13 @@ std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec,
   const auto next_work = [&]() -> json {
     const std::lock_guard<std::mutex> lock(mutex);
     if (pending.empty()) return {{"done", true}};
-    const int chain = pending.front();
+    const SweepPiece piece = pending.front();
     pending.pop_front();
     json finished = json::array();
-    for (auto it = done.lower_bound({chain, 0}); it != done.end() && it->first.first == chain; ++it)
+    for (auto it = done.lower_bound({piece.chain, piece.first});
+         it != done.end() && it->first.first == piece.chain && it->first.second < piece.end; ++it)
       finished.push_back(SweepCellJson(it->second));
-    return {{"chain", chain}, {"finished", finished}};
+    return {{"piece", {piece.chain, piece.first, piece.end}}, {"finished", finished}};
   };
   const auto add_cell = [&](const json& line, int source) {
     const SweepCell cell = SweepCellFromJson(line);
@@ -160,7 +169,7 @@ std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec,
     if (!out) throw std::runtime_error(spec.cells_path + ": write failed");
     done.emplace(std::make_pair(cell.chain, cell.speed_index), cell);
     ++loads[source].cells;
-    loads[source].seconds += cell.seconds;
+    loads[source].core_seconds += cell.core_seconds;
     ++state.done;
     state.failed += cell.status != SolveStatus::kConverged;
     state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -170,15 +179,8 @@ std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec,
   for (int t = 0; t < threads_per_rank; ++t) {
     solvers.emplace_back([&] {
       try {
-        for (json work = next_work(); !work.contains("done"); work = next_work()) {
-          std::map<int, SweepCell> finished;
-          for (const json& c : work["finished"]) {
-            SweepCell cell = SweepCellFromJson(c);
-            finished.emplace(cell.speed_index, std::move(cell));
-          }
-          SolveChain(spec, work["chain"].get<int>(), finished,
-                     [&](const SweepCell& cell) { add_cell(SweepCellJson(cell), kRoot); });
-        }
+        for (json work = next_work(); !work.contains("done"); work = next_work())
+          SolveWork(spec, work, [&](const SweepCell& cell) { add_cell(SweepCellJson(cell), kRoot); });
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (!error) error = std::current_exception();

@@ -35,16 +35,16 @@ class Session {
 int Rank();
 int Size();
 
-// What each rank solved in a sweep: cells, and the seconds those cells' solves took.
+// What each rank solved in a sweep: cells, and the CPU seconds those cells' solves took.
 struct RankLoad {
   int rank = 0;
   int cells = 0;
-  double seconds = 0;
+  double core_seconds = 0;
 };
 
 // RunSweep over all ranks of MPI_COMM_WORLD, spec.jobs solving threads on each. Rank 0 reads and
-// appends spec.cells_path (resuming whatever K wrote it), hands out chains one at a time as
-// threads ask for them (fast and slow chains balance), calls `progress` as cells arrive, and
+// appends spec.cells_path (resuming whatever K wrote it), hands out pieces (SweepPieces) one at a
+// time as threads ask for them (fast and slow pieces balance), calls `progress` as cells arrive, and
 // returns every cell, ordered as RunSweep's, and each rank's load. Other ranks write nothing and
 // return an empty list. Every rank must call it with the same spec.
 std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec,

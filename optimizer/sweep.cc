@@ -1,6 +1,6 @@
 #include "optimizer/sweep.h"
 
-#include <unistd.h>
+#include <time.h>
 
 #include <atomic>
 #include <chrono>
@@ -41,6 +41,8 @@ json Header(const SweepSpec& s) {
                  {"smoothing", s.base.smoothing},
                  {"smoothing_speed", s.base.smoothing_speed},
                  {"end_refinement", s.base.end_refinement}};
+  // Only where chains are cut: files written before pieces resume.
+  if (s.piece_length > 0) header["piece_length"] = s.piece_length;
   // Only off level ground: files written before slopes resume.
   if (s.base.slope != 0) header["slope"] = s.base.slope;
   // Only where it is not the paper's SLSQP: files written before the second solver resume.
@@ -64,23 +66,26 @@ json GridCostsJson(const std::vector<std::optional<double>>& costs) {
 }
 
 json CellJson(const SweepCell& c) {
-  return {{"chain", c.chain},
-          {"speed_index", c.speed_index},
-          {"speed", c.speed},
-          {"step", c.step},
-          {"gait", GaitLabelName(c.gait)},
-          {"status", SolveStatusName(c.status)},
-          {"cost", c.cost},
-          {"cost_extrapolated", OptionalJson(c.cost_extrapolated)},
-          {"cost_extrapolated_quadratic", OptionalJson(c.cost_extrapolated_quadratic)},
-          {"observed_order", OptionalJson(c.observed_order)},
-          {"knots", c.knots},
-          {"grid_costs", GridCostsJson(c.grid_costs)},
-          {"max_violation", c.max_violation},
-          {"iterations", c.iterations},
-          {"seconds", c.seconds},
-          {"decision", std::vector<double>(c.decision.data(), c.decision.data() + c.decision.size())},
-          {"segment_starts", StatesJson(c.segment_starts)}};
+  json j = {{"chain", c.chain},
+            {"speed_index", c.speed_index},
+            {"speed", c.speed},
+            {"step", c.step},
+            {"gait", GaitLabelName(c.gait)},
+            {"status", SolveStatusName(c.status)},
+            {"cost", c.cost},
+            {"cost_extrapolated", OptionalJson(c.cost_extrapolated)},
+            {"cost_extrapolated_quadratic", OptionalJson(c.cost_extrapolated_quadratic)},
+            {"observed_order", OptionalJson(c.observed_order)},
+            {"knots", c.knots},
+            {"grid_costs", GridCostsJson(c.grid_costs)},
+            {"max_violation", c.max_violation},
+            {"iterations", c.iterations},
+            {"seconds", c.seconds},
+            {"core_seconds", c.core_seconds},
+            {"decision", std::vector<double>(c.decision.data(), c.decision.data() + c.decision.size())},
+            {"segment_starts", StatesJson(c.segment_starts)}};
+  if (!c.error.empty()) j["error"] = c.error;
+  return j;
 }
 
 SweepCell CellFrom(const json& j) {
@@ -100,6 +105,8 @@ SweepCell CellFrom(const json& j) {
   c.max_violation = j.at("max_violation").get<double>();
   c.iterations = j.at("iterations").get<int>();
   c.seconds = j.at("seconds").get<double>();
+  c.core_seconds = j.value("core_seconds", c.seconds);  // files of before it: one thread per cell
+  c.error = j.value("error", "");
   const std::vector<double> z = j.at("decision").get<std::vector<double>>();
   c.decision = Eigen::Map<const Eigen::VectorXd>(z.data(), z.size());
   for (const json& s : j.value("segment_starts", json::array())) {
@@ -162,6 +169,13 @@ StartPoint ScaleToSpeed(const GaitProblem& neighbour, const SweepCell& cell, dou
   return start;
 }
 
+// CPU seconds of the calling thread so far.
+double ThreadSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
 }  // namespace
 
 SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index,
@@ -183,7 +197,17 @@ SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index,
   cell.speed_index = speed_index;
   cell.speed = p.speed;
   cell.step = p.step_length;
-  const OptimizeResult r = Optimize(p, o);
+  const double cpu0 = ThreadSeconds();
+  OptimizeResult r;
+  try {
+    r = Optimize(p, o);
+  } catch (const std::exception& e) {
+    cell.status = SolveStatus::kFailed;
+    cell.error = e.what();
+    cell.core_seconds = ThreadSeconds() - cpu0;
+    return cell;
+  }
+  cell.core_seconds = ThreadSeconds() - cpu0;
   cell.gait = r.features.label;
   cell.status = r.status;
   cell.cost = r.trajectory.cost;
@@ -201,12 +225,22 @@ SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index,
   return cell;
 }
 
-void SolveChain(const SweepSpec& spec, int chain, const std::map<int, SweepCell>& finished,
+std::vector<SweepPiece> SweepPieces(const SweepSpec& spec) {
+  const int speeds = static_cast<int>(spec.speeds.size());
+  const int length = spec.piece_length > 0 ? spec.piece_length : speeds;
+  std::vector<SweepPiece> pieces;
+  for (int chain = 0; chain < static_cast<int>(spec.steps.size()); ++chain)
+    for (int first = 0; first < speeds; first += length)
+      pieces.push_back({chain, first, std::min(first + length, speeds)});
+  return pieces;
+}
+
+void SolvePiece(const SweepSpec& spec, const SweepPiece& piece, const std::map<int, SweepCell>& finished,
                 const std::function<void(const SweepCell&)>& on_cell) {
-  std::optional<SweepCell> neighbour;  // the chain's last converged cell so far
-  for (int i = 0; i < static_cast<int>(spec.speeds.size()); ++i) {
+  std::optional<SweepCell> neighbour;  // the piece's last converged cell so far
+  for (int i = piece.first; i < piece.end; ++i) {
     const auto it = finished.find(i);
-    SweepCell cell = it != finished.end() ? it->second : SolveCell(spec, chain, i, neighbour);
+    SweepCell cell = it != finished.end() ? it->second : SolveCell(spec, piece.chain, i, neighbour);
     if (it == finished.end()) on_cell(cell);
     if (cell.status == SolveStatus::kConverged) neighbour = std::move(cell);
   }
@@ -229,8 +263,8 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
                                 const std::function<void(const SweepProgress&)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   if (spec.speeds.empty() || spec.steps.empty()) throw std::invalid_argument("sweep: no cells");
-  const int chains = static_cast<int>(spec.steps.size());
-  const int per_chain = static_cast<int>(spec.speeds.size());
+  if (spec.piece_length < 0) throw std::invalid_argument("sweep: piece_length < 0");
+  const std::vector<SweepPiece> pieces = SweepPieces(spec);
   std::map<std::pair<int, int>, SweepCell> done = ReadCells(spec);
 
   std::ofstream out(spec.cells_path, std::ios::app);
@@ -239,22 +273,26 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
 
   std::mutex mutex;
   SweepProgress state;
-  state.total = chains * per_chain;
+  state.total = static_cast<int>(spec.steps.size() * spec.speeds.size());
   state.done = state.resumed = static_cast<int>(done.size());
   for (const auto& [key, c] : done) state.failed += c.status != SolveStatus::kConverged;
 
-  std::atomic<int> next_chain{0};
+  const int piece_count = static_cast<int>(pieces.size());
+  std::atomic<int> next_piece{0};
   std::exception_ptr error;
   const auto worker = [&] {
     try {
-      for (int chain = next_chain++; chain < chains; chain = next_chain++) {
+      for (int k = next_piece++; k < piece_count; k = next_piece++) {
+        const SweepPiece& piece = pieces[k];
         std::map<int, SweepCell> finished;
         {
           const std::lock_guard<std::mutex> lock(mutex);
-          for (auto it = done.lower_bound({chain, 0}); it != done.end() && it->first.first == chain; ++it)
+          for (auto it = done.lower_bound({piece.chain, piece.first});
+               it != done.end() && it->first.first == piece.chain && it->first.second < piece.end; ++it)
             finished.emplace(it->first.second, it->second);
         }
-        SolveChain(spec, chain, finished, [&](const SweepCell& cell) {
+        if (static_cast<int>(finished.size()) == piece.end - piece.first) continue;
+        SolvePiece(spec, piece, finished, [&](const SweepCell& cell) {
           const std::lock_guard<std::mutex> lock(mutex);
           out << CellJson(cell).dump() << "\n" << std::flush;
           if (!out) throw std::runtime_error(spec.cells_path + ": write failed");
@@ -268,11 +306,11 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
     } catch (...) {
       const std::lock_guard<std::mutex> lock(mutex);
       if (!error) error = std::current_exception();
-      next_chain = chains;
+      next_piece = piece_count;
     }
   };
   std::vector<std::thread> threads;
-  for (int j = 0; j < std::max(1, std::min(spec.jobs, chains)); ++j) threads.emplace_back(worker);
+  for (int j = 0; j < std::max(1, std::min(spec.jobs, piece_count)); ++j) threads.emplace_back(worker);
   for (std::thread& t : threads) t.join();
   if (error) std::rethrow_exception(error);
 

@@ -16,15 +16,25 @@
 namespace gaitopt {
 
 // What to sweep. Each step length is a chain solved in increasing speed, every cell also started
-// from its slower neighbour's solution (scaled to the new speed); chains run in parallel. A cell depends only
-// on its chain predecessor, so the result does not depend on the number of jobs.
+// from its slower neighbour's solution (scaled to the new speed). A chain may be cut into pieces of
+// piece_length speeds, each piece's first cell started without a neighbour, so that more threads or
+// ranks than step lengths share the work. A cell depends only on its predecessors in its piece, so
+// the sweep depends on piece_length but never on the number of threads or ranks, nor on the order
+// in which pieces are solved.
 struct SweepSpec {
   std::vector<double> speeds;
   std::vector<double> steps;
   GaitProblem base;        // bounds; speed, step and N are set per cell
   SolveOptions solve;      // grids and starts of each cell
+  int piece_length = 0;    // speeds per piece; 0: each chain is one piece
   int jobs = 1;            // worker threads
   std::string cells_path;  // JSON Lines file: read to resume, appended as cells finish
+};
+
+// The cells [first, end) in speed of one step length's chain, solved in order by one thread.
+struct SweepPiece {
+  int chain = 0;  // index into steps
+  int first = 0, end = 0;
 };
 
 // One finished cell.
@@ -41,9 +51,12 @@ struct SweepCell {
   std::vector<int> knots;  // the grids solved: the sweep's, and any added by refinement
   std::vector<std::optional<double>> grid_costs;  // exact C of the best converged solve per grid
   double max_violation = 0;
-  int iterations = 0;  // objective evaluations, all solves of the cell
-  double seconds = 0;
-  Eigen::VectorXd decision;               // finest-grid z
+  int iterations = 0;        // objective evaluations, all solves of the cell
+  double seconds = 0;        // wall-clock seconds of the cell's solves
+  double core_seconds = 0;   // CPU seconds of the thread that solved the cell (the sweep's solves are
+                             // single-threaded, so this is the cell's cost on one core)
+  std::string error;         // why the solver threw, for a failed cell; empty otherwise
+  Eigen::VectorXd decision;  // finest-grid z
   std::vector<MassState> segment_starts;  // its segment starts, if it was judged with them
 };
 
@@ -54,14 +67,19 @@ struct SweepProgress {
 };
 
 // One cell: the optimiser at (speeds[speed_index], steps[chain]) with the cell's own seed and, if
-// given, `neighbour` (the chain's last converged cell before it) scaled to its speed as an extra
+// given, `neighbour` (its piece's last converged cell before it) scaled to its speed as an extra
 // start. It depends on nothing else, so a cell is the same whichever thread or process solves it.
+// A solver that throws gives a failed cell whose `error` says why; the sweep goes on.
 SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index,
                     const std::optional<SweepCell>& neighbour);
 
-// Solves the cells of `chain` that are not in `finished` (keyed by speed index), in increasing
-// speed, each from the last converged cell before it; `on_cell` gets each new cell as it finishes.
-void SolveChain(const SweepSpec& spec, int chain, const std::map<int, SweepCell>& finished,
+// The sweep's pieces, chain by chain in increasing speed: the order in which they are handed out.
+std::vector<SweepPiece> SweepPieces(const SweepSpec& spec);
+
+// Solves the cells of `piece` that are not in `finished` (keyed by speed index), in increasing
+// speed, each from the piece's last converged cell before it; `on_cell` gets each new cell as it
+// finishes.
+void SolvePiece(const SweepSpec& spec, const SweepPiece& piece, const std::map<int, SweepCell>& finished,
                 const std::function<void(const SweepCell&)>& on_cell);
 
 // The cells file's lines: its first line (every option a cell depends on), and one finished cell,

@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # One test program per source file of optimizer/, as MuJoCo mirrors src/ in test/.
-foreach(name stance_test gradient_test collisional_test solve_test gait_file_test classify_test map_summary_test
+foreach(name stance_test gradient_test collisional_test solve_test gait_file_test classify_test map_summary_test sweep_test
              claims_test)
   add_executable(optimizer_${name} optimizer/${name}.cc)
   target_link_libraries(optimizer_${name} PRIVATE optimizer Boost::headers GTest::gtest_main gaitopt_warnings)

@@ -1,0 +1,135 @@
+// The sweep (optimizer/sweep.h): pieces of chains, a cell that throws, and cells that do not
+// depend on the number of threads, on the order of the pieces or on a resume.
+#include "optimizer/sweep.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace gaitopt {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A sweep of small cells (N = 8, one seeded start, no refinement: ~10 ms each).
+SweepSpec SmallSweep(const std::string& name, std::vector<double> speeds, std::vector<double> steps) {
+  SweepSpec spec;
+  spec.speeds = std::move(speeds);
+  spec.steps = std::move(steps);
+  spec.solve.intervals = {8};
+  spec.solve.starts = 1;
+  spec.solve.starts_on_every_grid = false;
+  const fs::path dir = fs::path(testing::TempDir()) / "gaitopt_sweep_test";
+  fs::create_directories(dir);
+  spec.cells_path = (dir / (name + ".jsonl")).string();
+  fs::remove(spec.cells_path);
+  return spec;
+}
+
+// Everything of a cell but its seconds, exactly.
+void ExpectSameCell(const SweepCell& a, const SweepCell& b) {
+  SCOPED_TRACE("cell (" + std::to_string(a.chain) + ", " + std::to_string(a.speed_index) + ")");
+  EXPECT_EQ(a.chain, b.chain);
+  EXPECT_EQ(a.speed_index, b.speed_index);
+  EXPECT_EQ(a.gait, b.gait);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.knots, b.knots);
+  EXPECT_EQ(a.grid_costs, b.grid_costs);
+  EXPECT_EQ(a.max_violation, b.max_violation);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.error, b.error);
+  EXPECT_EQ(a.decision, b.decision);
+}
+
+TEST(SweepTest, PiecesCoverEveryCellOnceChainByChain) {
+  SweepSpec spec = SmallSweep("pieces", std::vector<double>(10, 1.0), {0.5, 1.0});
+  spec.piece_length = 4;
+  const std::vector<SweepPiece> pieces = SweepPieces(spec);
+  const std::vector<std::array<int, 3>> expected = {{0, 0, 4}, {0, 4, 8}, {0, 8, 10},
+                                                    {1, 0, 4}, {1, 4, 8}, {1, 8, 10}};
+  ASSERT_EQ(pieces.size(), expected.size());
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    EXPECT_EQ(pieces[k].chain, expected[k][0]);
+    EXPECT_EQ(pieces[k].first, expected[k][1]);
+    EXPECT_EQ(pieces[k].end, expected[k][2]);
+  }
+  spec.piece_length = 0;  // whole chains
+  ASSERT_EQ(SweepPieces(spec).size(), 2u);
+  EXPECT_EQ(SweepPieces(spec)[1].end, 10);
+}
+
+// A cell whose solver throws (here: a speed ValidateProblem refuses) is a failed cell that says
+// why; the chain goes on from its last converged cell.
+TEST(SweepTest, ASolverExceptionIsAFailedCellAndTheChainGoesOn) {
+  const SweepSpec spec = SmallSweep("throws", {0.4, -1.0, 0.5}, {0.5});
+  const std::vector<SweepCell> cells = RunSweep(spec, nullptr);
+  ASSERT_EQ(cells.size(), 3u);
+  EXPECT_EQ(cells[0].status, SolveStatus::kConverged);
+  EXPECT_EQ(cells[1].status, SolveStatus::kFailed);
+  EXPECT_NE(cells[1].error.find("speed = -1"), std::string::npos) << cells[1].error;
+  ASSERT_EQ(cells[2].status, SolveStatus::kConverged);
+  ExpectSameCell(cells[2], SolveCell(spec, 0, 2, cells[0]));
+  // The error survives the cells file, so a resumed map reports it too.
+  const SweepCell back = SweepCellFromJson(SweepCellJson(cells[1]));
+  EXPECT_EQ(back.error, cells[1].error);
+  EXPECT_EQ(back.status, SolveStatus::kFailed);
+}
+
+// Pieces of 3 on 7 speeds: the same cells on 1 and 3 threads; a piece's first cell is solved
+// without a neighbour, the next from it.
+TEST(SweepTest, CellsDependOnThePieceLengthOnlyNotOnThreads) {
+  const std::vector<double> speeds = {0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
+  SweepSpec one = SmallSweep("threads1", speeds, {0.5, 0.8});
+  SweepSpec three = SmallSweep("threads3", speeds, {0.5, 0.8});
+  one.piece_length = three.piece_length = 3;
+  one.jobs = 1;
+  three.jobs = 3;
+  const std::vector<SweepCell> a = RunSweep(one, nullptr);
+  const std::vector<SweepCell> b = RunSweep(three, nullptr);
+  ASSERT_EQ(a.size(), 14u);
+  ASSERT_EQ(b.size(), 14u);
+  for (size_t k = 0; k < a.size(); ++k) ExpectSameCell(a[k], b[k]);
+  // Chain 1, speeds 3..5 are a piece: its first cell has no neighbour, its second starts from it.
+  const SweepCell& first = a[7 + 3];
+  ExpectSameCell(first, SolveCell(one, 1, 3, std::nullopt));
+  ASSERT_EQ(first.status, SolveStatus::kConverged);
+  ExpectSameCell(a[7 + 4], SolveCell(one, 1, 4, first));
+  EXPECT_GT(first.core_seconds, 0);
+}
+
+// A sweep cut short (whole lines and half a line) and run again has the uninterrupted cells; a
+// file of another piece length is not resumed.
+TEST(SweepTest, AResumedSweepHasTheUninterruptedCells) {
+  SweepSpec spec = SmallSweep("resume", {0.4, 0.5, 0.6, 0.7}, {0.5, 0.9});
+  spec.piece_length = 2;
+  const std::vector<SweepCell> whole = RunSweep(spec, nullptr);
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(spec.cells_path);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  ASSERT_EQ(lines.size(), 9u);  // the header and 8 cells
+  {
+    std::ofstream out(spec.cells_path, std::ios::trunc);
+    for (int k = 0; k < 4; ++k) out << lines[k] << "\n";
+    out << lines[4].substr(0, lines[4].size() / 2);  // killed while writing
+  }
+  int resumed = -1;
+  const std::vector<SweepCell> again = RunSweep(spec, [&](const SweepProgress& p) {
+    if (resumed < 0) resumed = p.resumed;
+  });
+  EXPECT_EQ(resumed, 3);
+  ASSERT_EQ(again.size(), whole.size());
+  for (size_t k = 0; k < whole.size(); ++k) ExpectSameCell(whole[k], again[k]);
+
+  SweepSpec other = spec;
+  other.piece_length = 0;
+  EXPECT_THROW(RunSweep(other, nullptr), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace gaitopt
