@@ -194,6 +194,18 @@ add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.
 add_test(NAME cli.map_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_map_test.sh $<TARGET_FILE:gaitopt>
                                       ${CMAKE_CURRENT_BINARY_DIR}/map_mpi ${GAITOPT_HAVE_MPI})
 set_tests_properties(cli.map_mpi PROPERTIES SKIP_RETURN_CODE 77)
+# RunSweepOnRanks itself on 2 ranks: the threaded sweep's cells, and a cell that throws on a rank.
+if(GAITOPT_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  add_executable(mpi_sweep_test mpi/mpi_sweep_test.cc)
+  target_link_libraries(mpi_sweep_test PRIVATE gaitopt_mpi MPI::MPI_CXX GTest::gtest gaitopt_warnings)
+  add_test(NAME mpi.sweep_on_two_ranks COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS}
+                                               $<TARGET_FILE:mpi_sweep_test> ${MPIEXEC_POSTFLAGS})
+  # As root Open MPI needs these; 2 ranks on 1 core need oversubscription.
+  set_tests_properties(
+    mpi.sweep_on_two_ranks
+    PROPERTIES ENVIRONMENT
+               "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif()
 add_test(NAME cli.map_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/map_resume_test.sh $<TARGET_FILE:gaitopt>
                                           ${CMAKE_CURRENT_BINARY_DIR}/map_resume)
 # A 3 x 2 map with its figures: labels, costs, Fig. 4 data and summary.json against the reference,
