@@ -167,14 +167,56 @@ std::vector<GaitBoundaries> Boundaries(const std::vector<double>& steps, int job
   return out;
 }
 
+constexpr const char* kBoundariesHeader = "step,walk_to_pendular,pendular_to_impulsive,walk_feasibility\n";
+std::string BoundariesRow(double step, const GaitBoundaries& b) {
+  return Num(step) + "," + Num(b.walk_to_pendular) + "," + Num(b.pendular_to_impulsive) + "," +
+         Num(b.walk_feasibility) + "\n";
+}
 std::string BoundariesCsv(const std::vector<double>& steps, const std::vector<GaitBoundaries>& b) {
-  std::ostringstream csv;
-  csv << "step,walk_to_pendular,pendular_to_impulsive,walk_feasibility\n";
-  for (size_t i = 0; i < steps.size(); ++i) {
-    csv << Num(steps[i]) << "," << Num(b[i].walk_to_pendular) << "," << Num(b[i].pendular_to_impulsive) << ","
-        << Num(b[i].walk_feasibility) << "\n";
-  }
-  return csv.str();
+  std::string csv = kBoundariesHeader;
+  for (size_t i = 0; i < steps.size(); ++i) csv += BoundariesRow(steps[i], b[i]);
+  return csv;
+}
+
+// The analytic columns of one map cell (all that map.csv and SummarizeMap read) as JSON and back,
+// so that any rank can compute them; NaN (a gait a slope does not have) travels as null.
+nlohmann::json MapAnalyticJson(const CollisionalGaits& g) {
+  const auto number = [](double x) { return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x); };
+  return {number(g.walking.cost),           g.walking.feasible,
+          number(g.impulsive_running),      number(g.pendular_running.cost),
+          number(g.pendular_running.angle), number(g.flat_walking.cost),
+          GaitLabelName(g.optimal),         number(g.optimal_cost),
+          g.optimum_at_lower_bound,         g.optimum_is_upper_bound};
+}
+CollisionalGaits MapAnalyticFromJson(const nlohmann::json& j) {
+  const auto number = [&](int k) {
+    return j[k].is_null() ? std::numeric_limits<double>::quiet_NaN() : j[k].get<double>();
+  };
+  CollisionalGaits g;
+  g.walking.cost = number(0);
+  g.walking.feasible = j[1].get<bool>();
+  g.impulsive_running = number(2);
+  g.pendular_running.cost = number(3);
+  g.pendular_running.angle = number(4);
+  g.flat_walking.cost = number(5);
+  g.optimal = ParseGaitLabel(j[6].get<std::string>()).value_or(GaitLabel::kOther);
+  g.optimal_cost = number(7);
+  g.optimum_at_lower_bound = j[8].get<bool>();
+  g.optimum_is_upper_bound = j[9].get<bool>();
+  return g;
+}
+
+// Independent items of the map's analytic side, as texts in order: spread over every rank under
+// MPI (the solving ranks would idle otherwise), else on `jobs` threads. Results are the same
+// either way.
+std::vector<std::string> ShareWork(size_t count, int jobs, const std::function<std::string(size_t)>& task) {
+#ifdef GAITOPT_HAVE_MPI
+  if (mpi::Size() > 1)
+    return mpi::ShareOnRanks(static_cast<int>(count), jobs, [&](int k) { return task(k); });
+#endif
+  std::vector<std::string> out(count);
+  ParallelFor(count, jobs, [&](size_t i) { out[i] = task(i); });
+  return out;
 }
 
 // The figures script gaitopt ships.
@@ -337,12 +379,34 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
+  // The analytic side, on every rank: each cell of the grid (in the sweep's order, chain by chain),
+  // the boundaries on a fine list of D, and Fig. 4's curves on a fine list of V.
+  const size_t grid = speeds.size() * steps.size();
+  const std::vector<std::string> analytic_text = ShareWork(grid, jobs, [&](size_t i) {
+    return MapAnalyticJson(MapAnalytic(speeds[i % speeds.size()], steps[i / speeds.size()], args.slope))
+        .dump();
+  });
+  std::vector<double> fine_steps;
+  for (int i = 0; i < 186; ++i) fine_steps.push_back(0.05 + (1.9 - 0.05) * i / 185);
+  const std::vector<std::string> boundary_rows = ShareWork(fine_steps.size(), jobs, [&](size_t i) {
+    return BoundariesRow(fine_steps[i], AnalyticBoundaries(fine_steps[i], args.slope));
+  });
+  constexpr int kCurveSpeeds = 381;
+  const std::vector<std::string> curve_rows =
+      ShareWork(curve_steps.size() * kCurveSpeeds, jobs, [&](size_t k) {
+        const double d = curve_steps[k / kCurveSpeeds];
+        const double v_min = std::max(0.1, d / 25);
+        const double v = v_min + (2.0 - v_min) * static_cast<double>(k % kCurveSpeeds) / (kCurveSpeeds - 1);
+        const CollisionalGaits g = MapAnalytic(v, d, args.slope);
+        return Num(d) + "," + Num(v) + "," + Num(g.walking.cost) + "," +
+               (g.walking.feasible ? "true" : "false") + "," + Num(g.impulsive_running) + "," +
+               Num(g.pendular_running.cost) + "," + Num(g.flat_walking.cost) + "\n";
+      });
   if (!root) return kExitOk;  // rank 0 writes everything
-
-  // The analytic side, cell by cell, and the comparison.
-  std::vector<CollisionalGaits> analytic(cells.size());
-  ParallelFor(cells.size(), jobs,
-              [&](size_t i) { analytic[i] = MapAnalytic(cells[i].speed, cells[i].step, args.slope); });
+  if (cells.size() != grid) throw std::logic_error("map: the sweep returned an incomplete grid");
+  std::vector<CollisionalGaits> analytic;
+  for (const std::string& text : analytic_text)
+    analytic.push_back(MapAnalyticFromJson(nlohmann::json::parse(text)));
   std::ostringstream csv;
   csv << "speed,step,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,walking_cost,walking_feasible,"
          "impulsive_running_cost,pendular_running_cost,pendular_running_angle,flat_walking_cost,analytic_"
@@ -369,23 +433,14 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   const MapSummary stats = SummarizeMap(cells, analytic, 1e-3, args.slope);
   WriteFileAtomically(path("map.csv"), csv.str());
 
-  std::vector<double> fine_steps;
-  for (int i = 0; i < 186; ++i) fine_steps.push_back(0.05 + (1.9 - 0.05) * i / 185);
-  WriteFileAtomically(path("boundaries.csv"),
-                      BoundariesCsv(fine_steps, Boundaries(fine_steps, jobs, args.slope)));
+  std::string boundaries = kBoundariesHeader;
+  for (const std::string& row : boundary_rows) boundaries += row;
+  WriteFileAtomically(path("boundaries.csv"), boundaries);
 
   // Fig. 4: analytic cost curves on a fine speed list, and the optimiser's points.
   std::ostringstream curves, points;
   curves << "step,speed,walking,walking_feasible,impulsive_running,pendular_running,flat_walking\n";
-  for (double d : curve_steps) {
-    for (int i = 0; i <= 380; ++i) {
-      const double v = std::max(0.1, d / 25) + (2.0 - std::max(0.1, d / 25)) * i / 380;
-      const CollisionalGaits g = MapAnalytic(v, d, args.slope);
-      curves << Num(d) << "," << Num(v) << "," << Num(g.walking.cost) << ","
-             << (g.walking.feasible ? "true" : "false") << "," << Num(g.impulsive_running) << ","
-             << Num(g.pendular_running.cost) << "," << Num(g.flat_walking.cost) << "\n";
-    }
-  }
+  for (const std::string& row : curve_rows) curves << row;
   points << "step,speed,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,status\n";
   for (const SweepCell& c : curve_cells) {
     const bool ok = c.status == SolveStatus::kConverged;

@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <deque>
@@ -103,6 +104,12 @@ Session::Session(int* argc, char*** argv) {
 }
 
 Session::~Session() {
+  // A rank done before rank 0 (which writes the outputs and figures) waits here with the polling
+  // barrier, not in MPI_Finalize's, which spins.
+  MPI_Request barrier;
+  MPI_Ibarrier(MPI_COMM_WORLD, &barrier);
+  for (int done = 0; MPI_Test(&barrier, &done, MPI_STATUS_IGNORE), !done;)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   MPI_Finalize();
 }
 
@@ -206,6 +213,51 @@ std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec,
   std::vector<SweepCell> cells;
   for (auto& [key, c] : done) cells.push_back(std::move(c));
   return cells;
+}
+
+std::vector<std::string> ShareOnRanks(int count, int jobs, const std::function<std::string(int)>& task) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  // This rank's items, k = rank + j size, on its threads.
+  const int mine = count > rank ? (count - rank + size - 1) / size : 0;
+  std::vector<std::string> results(mine);
+  std::atomic<int> next{0};
+  std::exception_ptr error;
+  std::mutex mutex;
+  const auto worker = [&] {
+    try {
+      for (int j = next++; j < mine; j = next++) results[j] = task(rank + j * size);
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      next = mine;
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < std::max(1, std::min(jobs, mine)); ++t) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+
+  // Gathered on rank 0 as one JSON array of texts per rank.
+  const std::string text = json(results).dump();
+  const int length = static_cast<int>(text.size());
+  std::vector<int> lengths(rank == kRoot ? size : 0), offsets(rank == kRoot ? size : 0);
+  MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, kRoot, MPI_COMM_WORLD);
+  std::string all;
+  if (rank == kRoot) {
+    for (int r = 1; r < size; ++r) offsets[r] = offsets[r - 1] + lengths[r - 1];
+    all.resize(offsets[size - 1] + lengths[size - 1]);
+  }
+  MPI_Gatherv(text.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, kRoot,
+              MPI_COMM_WORLD);
+  if (rank != kRoot) return {};
+  std::vector<std::string> out(count);
+  for (int r = 0; r < size; ++r) {
+    const json part = json::parse(all.substr(offsets[r], lengths[r]));
+    for (size_t j = 0; j < part.size(); ++j) out[r + j * size] = part[j].get<std::string>();
+  }
+  return out;
 }
 
 }  // namespace gaitopt::mpi

@@ -4,6 +4,7 @@
 #define GAITOPT_MPI_MPI_SWEEP_H_
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "optimizer/sweep.h"
@@ -50,6 +51,13 @@ struct RankLoad {
 std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec,
                                        const std::function<void(const SweepProgress&)>& progress,
                                        std::vector<RankLoad>* load);
+
+// Calls task(k) for every k in [0, count) spread over all ranks (rank r takes k = r, r + K, ...),
+// on `jobs` threads per rank, and returns the results on rank 0 in order of k; other ranks get an
+// empty list. Collective: every rank calls it with the same count. For independent work with
+// small text results, such as the map's analytic side. Rethrows the first exception of a task
+// (the caller then ends the job: the other ranks would wait for this one).
+std::vector<std::string> ShareOnRanks(int count, int jobs, const std::function<std::string(int)>& task);
 
 }  // namespace gaitopt::mpi
 

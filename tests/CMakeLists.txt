@@ -194,6 +194,8 @@ add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.
 add_test(NAME cli.map_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_map_test.sh $<TARGET_FILE:gaitopt>
                                       ${CMAKE_CURRENT_BINARY_DIR}/map_mpi ${GAITOPT_HAVE_MPI})
 set_tests_properties(cli.map_mpi PROPERTIES SKIP_RETURN_CODE 77)
+# The cluster prediction from a map's cells (scripts/map_schedule.py) against schedules worked by hand.
+add_test(NAME scripts.map_schedule COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/map_schedule_test.py)
 # RunSweepOnRanks itself on 2 ranks: the threaded sweep's cells, and a cell that throws on a rank.
 if(GAITOPT_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   add_executable(mpi_sweep_test mpi/mpi_sweep_test.cc)

@@ -17,9 +17,9 @@ mkdir -p "$work"
 cd "$work"
 args=(--speeds 0.4:1.3:10 --steps 0.3:1.2:4 --knots 8,16 --starts 1 --curve-steps 0.5 --no-figures)
 "$gaitopt" map "${args[@]}" --out a > a.log 2>&1 || { cat a.log; exit 1; }
-same() {  # every column but seconds (the 18th), and Fig. 4's points
+same() {  # every column but seconds (the 18th), Fig. 4's points and the analytic side shared by the ranks
   diff <(cut -d, -f1-17,19- a/map.csv) <(cut -d, -f1-17,19- "$1/map.csv") &&
-    diff a/fig4_points.csv "$1/fig4_points.csv"
+    for f in fig4_points.csv fig4_curves.csv boundaries.csv; do diff a/$f "$1/$f" || return 1; done
 }
 for k in 2 3; do
   mpirun -np "$k" "$gaitopt" map "${args[@]}" --jobs 1 --out "np$k" > "np$k.log" 2>&1 || { cat "np$k.log"; exit 1; }

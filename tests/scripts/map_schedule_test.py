@@ -1,0 +1,63 @@
+#!/usr/bin/python3
+"""scripts/map_schedule.py: pieces cut as SweepPieces cuts them, the list schedule worked by hand,
+and bad input as one line and exit 2."""
+import contextlib
+import io
+import json
+import os
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import map_schedule  # noqa: E402
+
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+
+
+def write_cells(path, speeds, steps, piece_length, seconds, drop=0):
+    header = {"sweep": "gaitopt.sweep/1", "speeds": speeds, "steps": steps, "piece_length": piece_length}
+    with open(path, "w") as f:
+        f.write(json.dumps(header) + "\n")
+        cells = [(chain, i) for chain in range(len(steps)) for i in range(len(speeds))]
+        for chain, i in cells[:len(cells) - drop]:
+            f.write(json.dumps({"chain": chain, "speed_index": i, "seconds": 99,
+                                "core_seconds": seconds[chain][i]}) + "\n")
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    path = os.path.join(tmp, "cells.jsonl")
+    # Two chains of five speeds; pieces of 2: (1+2, 3+4, 5) then (1+1, 1+1, 1).
+    write_cells(path, [0.1 * k for k in range(1, 6)], [0.5, 1.0], 2, [[1, 2, 3, 4, 5], [1, 1, 1, 1, 1]])
+    header, cells = map_schedule.read_cells(path)
+    check(map_schedule.piece_seconds(header, cells, 2) == [3, 7, 5, 2, 2, 1], "pieces of 2")
+    check(map_schedule.piece_seconds(header, cells, 0) == [15, 5], "whole chains")
+    # Two threads take 3 | 7, then 5 at t = 3 (-> 8), 2 at 7 (-> 9), 2 at 8 (-> 10), 1 at 9 (-> 10).
+    check(map_schedule.list_schedule([3, 7, 5, 2, 2, 1], 2) == 10, "the list schedule on 2 threads")
+    check(map_schedule.list_schedule([3, 7, 5, 2, 2, 1], 1) == 20, "one thread: the sum")
+    p = map_schedule.predict([3, 7, 5, 2, 2, 1], 2)
+    check(p["efficiency"] == 1.0 and p["bound_seconds"] == 10, f"prediction {p}")
+    check(map_schedule.predict([15, 5], 4)["efficiency"] == 20 / 60, "whole chains on 4 threads")
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        status = map_schedule.main([path, "--ranks", "1,2", "--json"])
+    rows = json.loads(out.getvalue())["predictions"]
+    check(status == 0 and [r["wall_seconds"] for r in rows] == [20, 10, 20, 15]
+          and [r["exact"] for r in rows] == [True, True, False, False], f"main --json: {rows}")
+    # An unfinished map, and a file that is not a sweep: one line on stderr, exit 2.
+    write_cells(path, [0.1, 0.2], [0.5], 0, [[1, 1]], drop=1)
+    for bad in (path, os.path.join(tmp, "missing.jsonl")):
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            status = map_schedule.main([bad])
+        check(status == 2 and err.getvalue().count("\n") == 1 and "error" in err.getvalue(),
+              f"bad input {bad}: status {status}, {err.getvalue()!r}")
+
+for f in failures:
+    print("FAIL:", f)
+print("map_schedule: %d failures" % len(failures))
+sys.exit(1 if failures else 0)
