@@ -194,6 +194,10 @@ add_test(NAME cli.install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.
 add_test(NAME cli.map_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_map_test.sh $<TARGET_FILE:gaitopt>
                                       ${CMAKE_CURRENT_BINARY_DIR}/map_mpi ${GAITOPT_HAVE_MPI})
 set_tests_properties(cli.map_mpi PROPERTIES SKIP_RETURN_CODE 77)
+# docs/slurm/map96.sbatch on a small grid, srun standing in as mpirun -np 2 (skipped without MPI).
+add_test(NAME docs.slurm_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_script_test.sh $<TARGET_FILE:gaitopt>
+                                        ${CMAKE_CURRENT_BINARY_DIR}/slurm_script ${GAITOPT_HAVE_MPI})
+set_tests_properties(docs.slurm_script PROPERTIES SKIP_RETURN_CODE 77)
 # The cluster prediction from a map's cells (scripts/map_schedule.py) against schedules worked by hand.
 add_test(NAME scripts.map_schedule COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/map_schedule_test.py)
 # RunSweepOnRanks itself on 2 ranks: the threaded sweep's cells, and a cell that throws on a rank.
