@@ -13,3 +13,6 @@ if(GAITOPT_HAVE_IPOPT)
   add_executable(ipopt_bench ipopt_bench.cc)
   target_link_libraries(ipopt_bench PRIVATE gaitopt_ipopt optimizer benchmark::benchmark gaitopt_warnings)
 endif()
+
+add_executable(sweep_bench sweep_bench.cc)
+target_link_libraries(sweep_bench PRIVATE optimizer benchmark::benchmark gaitopt_warnings)

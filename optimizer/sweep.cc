@@ -228,9 +228,12 @@ SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index,
 std::vector<SweepPiece> SweepPieces(const SweepSpec& spec) {
   const int speeds = static_cast<int>(spec.speeds.size());
   const int length = spec.piece_length > 0 ? spec.piece_length : speeds;
+  // Slowest speeds first: their cells cost the most (long periods, an unstable stance, refinement;
+  // ~8 times the mean on the 96 x 96 map, docs/gait-map.md), so the cheap ones fill the end of the
+  // schedule. The order changes no cell: pieces are independent.
   std::vector<SweepPiece> pieces;
-  for (int chain = 0; chain < static_cast<int>(spec.steps.size()); ++chain)
-    for (int first = 0; first < speeds; first += length)
+  for (int first = 0; first < speeds; first += length)
+    for (int chain = 0; chain < static_cast<int>(spec.steps.size()); ++chain)
       pieces.push_back({chain, first, std::min(first + length, speeds)});
   return pieces;
 }

@@ -73,7 +73,8 @@ struct SweepProgress {
 SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index,
                     const std::optional<SweepCell>& neighbour);
 
-// The sweep's pieces, chain by chain in increasing speed: the order in which they are handed out.
+// The sweep's pieces in the order they are handed out: the slowest speeds' pieces of every chain
+// first, then the next speeds' (whole chains: chain by chain).
 std::vector<SweepPiece> SweepPieces(const SweepSpec& spec);
 
 // Solves the cells of `piece` that are not in `finished` (keyed by speed index), in increasing

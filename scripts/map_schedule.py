@@ -2,8 +2,9 @@
 """Predicts the wall time of a `gaitopt map` on many MPI ranks from a finished map's cells.jsonl.
 
 Every cell records its core seconds (the CPU time of the thread that solved it). The map is cut
-into pieces as gaitopt cuts it (SweepPieces in optimizer/sweep.h: chain by chain in increasing D,
-each D's speeds in pieces of `piece_length`), and the scheduling rank hands the next piece to
+into pieces as gaitopt cuts it (SweepPieces in optimizer/sweep.h: each D's speeds in pieces of
+`piece_length`, handed out slowest speeds first, chain by chain within each), and the scheduling
+rank hands the next piece to
 whichever solving thread is free first (mpi/mpi_sweep.cc); every rank, the scheduling one
 included, runs --jobs solving threads. This replays that list schedule with the measured seconds:
 
@@ -53,7 +54,7 @@ def piece_seconds(header, cells, piece_length):
         raise ValueError(f"the map is not finished: {len(seconds)} of {speeds * steps} cells")
     length = piece_length if piece_length > 0 else speeds
     return [sum(seconds[(chain, i)] for i in range(first, min(first + length, speeds)))
-            for chain in range(steps) for first in range(0, speeds, length)]
+            for first in range(0, speeds, length) for chain in range(steps)]
 
 
 def list_schedule(durations, workers):

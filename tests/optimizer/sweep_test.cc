@@ -45,12 +45,12 @@ void ExpectSameCell(const SweepCell& a, const SweepCell& b) {
   EXPECT_EQ(a.decision, b.decision);
 }
 
-TEST(SweepTest, PiecesCoverEveryCellOnceChainByChain) {
+TEST(SweepTest, PiecesCoverEveryCellOnceSlowestSpeedsFirst) {
   SweepSpec spec = SmallSweep("pieces", std::vector<double>(10, 1.0), {0.5, 1.0});
   spec.piece_length = 4;
   const std::vector<SweepPiece> pieces = SweepPieces(spec);
-  const std::vector<std::array<int, 3>> expected = {{0, 0, 4}, {0, 4, 8}, {0, 8, 10},
-                                                    {1, 0, 4}, {1, 4, 8}, {1, 8, 10}};
+  const std::vector<std::array<int, 3>> expected = {{0, 0, 4}, {1, 0, 4},  {0, 4, 8},
+                                                    {1, 4, 8}, {0, 8, 10}, {1, 8, 10}};
   ASSERT_EQ(pieces.size(), expected.size());
   for (size_t k = 0; k < pieces.size(); ++k) {
     EXPECT_EQ(pieces[k].chain, expected[k][0]);

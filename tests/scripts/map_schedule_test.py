@@ -31,15 +31,18 @@ def write_cells(path, speeds, steps, piece_length, seconds, drop=0):
 
 with tempfile.TemporaryDirectory() as tmp:
     path = os.path.join(tmp, "cells.jsonl")
-    # Two chains of five speeds; pieces of 2: (1+2, 3+4, 5) then (1+1, 1+1, 1).
+    # Two chains of five speeds; pieces of 2, slowest speeds first: 1+2 and 1+1, 3+4 and 1+1, 5 and 1.
     write_cells(path, [0.1 * k for k in range(1, 6)], [0.5, 1.0], 2, [[1, 2, 3, 4, 5], [1, 1, 1, 1, 1]])
     header, cells = map_schedule.read_cells(path)
-    check(map_schedule.piece_seconds(header, cells, 2) == [3, 7, 5, 2, 2, 1], "pieces of 2")
+    check(map_schedule.piece_seconds(header, cells, 2) == [3, 2, 7, 2, 5, 1], "pieces of 2")
     check(map_schedule.piece_seconds(header, cells, 0) == [15, 5], "whole chains")
-    # Two threads take 3 | 7, then 5 at t = 3 (-> 8), 2 at 7 (-> 9), 2 at 8 (-> 10), 1 at 9 (-> 10).
-    check(map_schedule.list_schedule([3, 7, 5, 2, 2, 1], 2) == 10, "the list schedule on 2 threads")
-    check(map_schedule.list_schedule([3, 7, 5, 2, 2, 1], 1) == 20, "one thread: the sum")
-    p = map_schedule.predict([3, 7, 5, 2, 2, 1], 2)
+    # Two threads take 3 | 2, then 7 at t = 2 (-> 9), 2 at 3 (-> 5), 5 at 5 (-> 10), 1 at 9 (-> 10).
+    check(map_schedule.list_schedule([3, 2, 7, 2, 5, 1], 2) == 10, "the list schedule on 2 threads")
+    check(map_schedule.list_schedule([3, 2, 7, 2, 5, 1], 1) == 20, "one thread: the sum")
+    # In another order the same pieces leave a tail: 7 | 5, 3 at 5 (-> 8), 2 at 7 (-> 9), 2 at 8, 1 at 9.
+    check(map_schedule.list_schedule([7, 5, 3, 2, 2, 1], 2) == 10, "another order")
+    check(map_schedule.list_schedule([1, 2, 2, 3, 5, 7], 2) == 12, "the largest last")
+    p = map_schedule.predict([3, 2, 7, 2, 5, 1], 2)
     check(p["efficiency"] == 1.0 and p["bound_seconds"] == 10, f"prediction {p}")
     check(map_schedule.predict([15, 5], 4)["efficiency"] == 20 / 60, "whole chains on 4 threads")
     out = io.StringIO()
