@@ -348,37 +348,47 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   spec.piece_length = args.piece_length;
   spec.jobs = jobs;
   spec.cells_path = path("cells.jsonl");
-  std::vector<SweepCell> cells;
-  std::vector<SweepCell> curve_cells;
+  // The map's sweep, and Fig. 4's on the curves' step lengths (in a file of its own).
+  std::vector<SweepSpec> sweeps = {spec};
+  std::vector<const char*> names = {"map"};
+  if (!curve_steps.empty()) {
+    SweepSpec curves = spec;
+    curves.steps = curve_steps;
+    curves.cells_path = path("fig4_cells.jsonl");
+    sweeps.push_back(curves);
+    names.push_back("fig4");
+  }
+  std::vector<std::vector<SweepCell>> results;
   nlohmann::json rank_loads = nullptr;
-  const auto sweep = [&](const SweepSpec& s, const char* what) {
+  try {
 #ifdef GAITOPT_HAVE_MPI
     if (distributed) {
-      std::vector<mpi::RankLoad> loads;
-      std::vector<SweepCell> out = mpi::RunSweepOnRanks(
-          s, root ? std::function<void(const SweepProgress&)>(ProgressPrinter(what)) : nullptr, &loads);
+      // One schedule for both sweeps: Fig. 4's pieces fill the map's tail on many ranks.
+      std::vector<std::function<void(const SweepProgress&)>> printers;
+      if (root)
+        for (const char* name : names) printers.emplace_back(ProgressPrinter(name));
+      std::vector<std::vector<mpi::RankLoad>> loads;
+      results = mpi::RunSweepsOnRanks(sweeps, printers, &loads);
       if (root) {
-        if (rank_loads.is_null()) rank_loads = nlohmann::json::array();
-        for (const mpi::RankLoad& l : loads)
-          rank_loads.push_back(
-              {{"sweep", what}, {"rank", l.rank}, {"cells", l.cells}, {"core_seconds", l.core_seconds}});
+        rank_loads = nlohmann::json::array();
+        for (size_t s = 0; s < loads.size(); ++s)
+          for (const mpi::RankLoad& l : loads[s])
+            rank_loads.push_back({{"sweep", names[s]},
+                                  {"rank", l.rank},
+                                  {"cells", l.cells},
+                                  {"core_seconds", l.core_seconds}});
       }
-      return out;
     }
 #endif
-    return RunSweep(s, ProgressPrinter(what));
-  };
-  try {
-    cells = sweep(spec, "map");
-    if (!curve_steps.empty()) {
-      SweepSpec curves = spec;
-      curves.steps = curve_steps;
-      curves.cells_path = path("fig4_cells.jsonl");
-      curve_cells = sweep(curves, "fig4");
-    }
+    if (!distributed)
+      for (size_t s = 0; s < sweeps.size(); ++s)
+        results.push_back(RunSweep(sweeps[s], ProgressPrinter(names[s])));
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
+  const std::vector<SweepCell> cells = root ? results[0] : std::vector<SweepCell>{};
+  const std::vector<SweepCell> curve_cells =
+      root && results.size() > 1 ? results[1] : std::vector<SweepCell>{};
   // The analytic side, on every rank: each cell of the grid (in the sweep's order, chain by chain),
   // the boundaries on a fine list of D, and Fig. 4's curves on a fine list of V.
   const size_t grid = speeds.size() * steps.size();

@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -21,13 +22,11 @@ using nlohmann::json;
 
 // Messages, all JSON text. To rank 0, on one tag so that a thread's messages arrive in the order
 // it sent them (MPI keeps that order only within a tag): {"request": thread} asks for work, and
-// {"cell": line} brings each cell a thread finishes, at once, as a cells-file line. Rank 0
-// answers a request on kWork + thread with {"piece": [chain, first, end], "finished": [cells]}
-// or {"done": true}.
-// Each sweep of a run (the map, then Fig. 4's curves) has tags of its own, so that a rank done
-// with one sweep can ask for the next one's work while rank 0 still schedules the first.
-constexpr int kToRoot = 1, kWork = 2,
-              kTagsPerSweep = 1 << 11;  // 15 sweeps x 2048 < 32767, MPI's least MPI_TAG_UB
+// {"sweep": s, "cell": line} brings each cell a thread finishes, at once, as a cells-file line.
+// Rank 0 answers a request on kWork + thread with {"sweep": s, "piece": [chain, first, end],
+// "finished": [cells]} or {"done": true}. Several sweeps (the map and Fig. 4's curves) share one
+// schedule, so that the second fills the first one's tail.
+constexpr int kToRoot = 1, kWork = 2;
 constexpr int kRoot = 0;
 
 void Send(const std::string& text, int to, int tag) {
@@ -48,7 +47,7 @@ std::string Receive(int from, int tag, MPI_Status* status) {
 }
 
 // Solves a piece of work as rank 0 described it, passing each new cell to `on_cell`.
-void SolveWork(const SweepSpec& spec, const json& work,
+void SolveWork(const std::vector<SweepSpec>& sweeps, const json& work,
                const std::function<void(const SweepCell&)>& on_cell) {
   const SweepPiece piece{work["piece"][0].get<int>(), work["piece"][1].get<int>(),
                          work["piece"][2].get<int>()};
@@ -57,17 +56,17 @@ void SolveWork(const SweepSpec& spec, const json& work,
     SweepCell cell = SweepCellFromJson(c);
     finished.emplace(cell.speed_index, std::move(cell));
   }
-  SolvePiece(spec, piece, finished, on_cell);
+  SolvePiece(sweeps.at(work["sweep"].get<size_t>()), piece, finished, on_cell);
 }
 
 // One solving thread on any rank but 0: pieces from rank 0 until it says done.
-void Solver(const SweepSpec& spec, int tags, int thread) {
+void Solver(const std::vector<SweepSpec>& sweeps, int thread) {
   while (true) {
-    Send(json{{"request", thread}}.dump(), kRoot, tags + kToRoot);
-    const json work = json::parse(Receive(kRoot, tags + kWork + thread, MPI_STATUS_IGNORE));
+    Send(json{{"request", thread}}.dump(), kRoot, kToRoot);
+    const json work = json::parse(Receive(kRoot, kWork + thread, MPI_STATUS_IGNORE));
     if (work.contains("done")) return;
-    SolveWork(spec, work, [&](const SweepCell& cell) {
-      Send(json{{"cell", SweepCellJson(cell)}}.dump(), kRoot, tags + kToRoot);
+    SolveWork(sweeps, work, [&](const SweepCell& cell) {
+      Send(json{{"sweep", work["sweep"]}, {"cell", SweepCellJson(cell)}}.dump(), kRoot, kToRoot);
     });
   }
 }
@@ -118,42 +117,57 @@ void Session::Abort(int status) {
   std::exit(status);
 }
 
-std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec,
-                                       const std::function<void(const SweepProgress&)>& progress,
-                                       std::vector<RankLoad>* load) {
+std::vector<std::vector<SweepCell>> RunSweepsOnRanks(
+    const std::vector<SweepSpec>& sweeps,
+    const std::vector<std::function<void(const SweepProgress&)>>& progress,
+    std::vector<std::vector<RankLoad>>* load) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
-  const int threads_per_rank = std::max(1, spec.jobs);
-  static int sweeps = 0;  // every rank runs the same sweeps in the same order
-  const int tags = kTagsPerSweep * (++sweeps % 15);
+  const int threads_per_rank = std::max(1, sweeps.empty() ? 1 : sweeps[0].jobs);
   std::vector<std::thread> solvers;
   if (rank != kRoot) {
-    for (int t = 0; t < threads_per_rank; ++t) solvers.emplace_back(Solver, std::cref(spec), tags, t);
+    for (int t = 0; t < threads_per_rank; ++t) solvers.emplace_back(Solver, std::cref(sweeps), t);
     for (std::thread& t : solvers) t.join();
     return {};
   }
 
-  // The scheduling rank: what a previous run (of any K) finished, and the chains still to solve.
+  // The scheduling rank. Per sweep: what a previous run (of any K) finished, its cells file open
+  // for appending, and its progress; then the pieces still to solve, of all sweeps together.
   const auto t0 = std::chrono::steady_clock::now();
-  if (spec.speeds.empty() || spec.steps.empty()) throw std::invalid_argument("sweep: no cells");
-  std::map<std::pair<int, int>, SweepCell> done = ReadSweepCells(spec);
-  std::ofstream out(spec.cells_path, std::ios::app);
-  if (!out) throw std::runtime_error(spec.cells_path + ": cannot write");
-  if (std::filesystem::file_size(spec.cells_path) == 0)
-    out << SweepHeaderJson(spec).dump() << "\n" << std::flush;
-  std::deque<SweepPiece> pending;
-  for (const SweepPiece& piece : SweepPieces(spec)) {
-    int have = 0;
-    for (int i = piece.first; i < piece.end; ++i) have += done.count({piece.chain, i});
-    if (have < piece.end - piece.first) pending.push_back(piece);
+  const size_t n = sweeps.size();
+  std::vector<std::map<std::pair<int, int>, SweepCell>> done(n);
+  std::vector<std::ofstream> out(n);
+  std::vector<SweepProgress> state(n);
+  std::vector<std::vector<RankLoad>> loads(n, std::vector<RankLoad>(size));
+  struct Work {
+    size_t sweep;
+    SweepPiece piece;
+  };
+  std::vector<Work> todo;
+  for (size_t s = 0; s < n; ++s) {
+    const SweepSpec& spec = sweeps[s];
+    if (spec.speeds.empty() || spec.steps.empty()) throw std::invalid_argument("sweep: no cells");
+    done[s] = ReadSweepCells(spec);
+    out[s].open(spec.cells_path, std::ios::app);
+    if (!out[s]) throw std::runtime_error(spec.cells_path + ": cannot write");
+    if (std::filesystem::file_size(spec.cells_path) == 0)
+      out[s] << SweepHeaderJson(spec).dump() << "\n" << std::flush;
+    for (const SweepPiece& piece : SweepPieces(spec)) {
+      int have = 0;
+      for (int i = piece.first; i < piece.end; ++i) have += done[s].count({piece.chain, i});
+      if (have < piece.end - piece.first) todo.push_back({s, piece});
+    }
+    state[s].total = static_cast<int>(spec.steps.size() * spec.speeds.size());
+    state[s].done = state[s].resumed = static_cast<int>(done[s].size());
+    for (const auto& [key, c] : done[s]) state[s].failed += c.status != SolveStatus::kConverged;
+    for (int r = 0; r < size; ++r) loads[s][r].rank = r;
   }
-  SweepProgress state;
-  state.total = static_cast<int>(spec.steps.size() * spec.speeds.size());
-  state.done = state.resumed = static_cast<int>(done.size());
-  for (const auto& [key, c] : done) state.failed += c.status != SolveStatus::kConverged;
-  std::vector<RankLoad> loads(size);
-  for (int r = 0; r < size; ++r) loads[r].rank = r;
+  // Slowest speeds first across the sweeps too (SweepPieces orders each one so); stable, so
+  // within a speed the sweeps keep their order.
+  std::stable_sort(todo.begin(), todo.end(),
+                   [](const Work& a, const Work& b) { return a.piece.first < b.piece.first; });
+  std::deque<Work> pending(todo.begin(), todo.end());
 
   // The schedule, shared by this rank's own solvers (in process: MPI messages to oneself can
   // stall a threaded Open MPI) and the other ranks' (through this thread).
@@ -161,33 +175,38 @@ std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec,
   const auto next_work = [&]() -> json {
     const std::lock_guard<std::mutex> lock(mutex);
     if (pending.empty()) return {{"done", true}};
-    const SweepPiece piece = pending.front();
+    const Work work = pending.front();
     pending.pop_front();
+    const SweepPiece& piece = work.piece;
     json finished = json::array();
-    for (auto it = done.lower_bound({piece.chain, piece.first});
-         it != done.end() && it->first.first == piece.chain && it->first.second < piece.end; ++it)
+    const auto& cells = done[work.sweep];
+    for (auto it = cells.lower_bound({piece.chain, piece.first});
+         it != cells.end() && it->first.first == piece.chain && it->first.second < piece.end; ++it)
       finished.push_back(SweepCellJson(it->second));
-    return {{"piece", {piece.chain, piece.first, piece.end}}, {"finished", finished}};
+    return {{"sweep", work.sweep}, {"piece", {piece.chain, piece.first, piece.end}}, {"finished", finished}};
   };
-  const auto add_cell = [&](const json& line, int source) {
+  const auto add_cell = [&](size_t s, const json& line, int source) {
     const SweepCell cell = SweepCellFromJson(line);
     const std::lock_guard<std::mutex> lock(mutex);
-    out << line.dump() << "\n" << std::flush;
-    if (!out) throw std::runtime_error(spec.cells_path + ": write failed");
-    done.emplace(std::make_pair(cell.chain, cell.speed_index), cell);
-    ++loads[source].cells;
-    loads[source].core_seconds += cell.core_seconds;
-    ++state.done;
-    state.failed += cell.status != SolveStatus::kConverged;
-    state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (progress) progress(state);
+    out[s] << line.dump() << "\n" << std::flush;
+    if (!out[s]) throw std::runtime_error(sweeps[s].cells_path + ": write failed");
+    done[s].emplace(std::make_pair(cell.chain, cell.speed_index), cell);
+    ++loads[s][source].cells;
+    loads[s][source].core_seconds += cell.core_seconds;
+    SweepProgress& p = state[s];
+    ++p.done;
+    p.failed += cell.status != SolveStatus::kConverged;
+    p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (s < progress.size() && progress[s]) progress[s](p);
   };
   std::exception_ptr error;
   for (int t = 0; t < threads_per_rank; ++t) {
     solvers.emplace_back([&] {
       try {
-        for (json work = next_work(); !work.contains("done"); work = next_work())
-          SolveWork(spec, work, [&](const SweepCell& cell) { add_cell(SweepCellJson(cell), kRoot); });
+        for (json work = next_work(); !work.contains("done"); work = next_work()) {
+          const size_t s = work["sweep"].get<size_t>();
+          SolveWork(sweeps, work, [&](const SweepCell& cell) { add_cell(s, SweepCellJson(cell), kRoot); });
+        }
       } catch (...) {
         const std::lock_guard<std::mutex> lock(mutex);
         if (!error) error = std::current_exception();
@@ -197,21 +216,22 @@ std::vector<SweepCell> RunSweepOnRanks(const SweepSpec& spec,
   int finished_threads = 0;
   while (finished_threads < (size - 1) * threads_per_rank) {
     MPI_Status status;
-    const json message = json::parse(Receive(MPI_ANY_SOURCE, tags + kToRoot, &status));
+    const json message = json::parse(Receive(MPI_ANY_SOURCE, kToRoot, &status));
     const int source = status.MPI_SOURCE;
     if (message.contains("request")) {
       const json work = next_work();
       finished_threads += work.contains("done");
-      Send(work.dump(), source, tags + kWork + message["request"].get<int>());
+      Send(work.dump(), source, kWork + message["request"].get<int>());
     } else {
-      add_cell(message["cell"], source);
+      add_cell(message["sweep"].get<size_t>(), message["cell"], source);
     }
   }
   for (std::thread& t : solvers) t.join();
   if (error) std::rethrow_exception(error);
   if (load) *load = loads;
-  std::vector<SweepCell> cells;
-  for (auto& [key, c] : done) cells.push_back(std::move(c));
+  std::vector<std::vector<SweepCell>> cells(n);
+  for (size_t s = 0; s < n; ++s)
+    for (auto& [key, c] : done[s]) cells[s].push_back(std::move(c));
   return cells;
 }
 

@@ -200,7 +200,7 @@ add_test(NAME docs.slurm_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_s
 set_tests_properties(docs.slurm_script PROPERTIES SKIP_RETURN_CODE 77)
 # The cluster prediction from a map's cells (scripts/map_schedule.py) against schedules worked by hand.
 add_test(NAME scripts.map_schedule COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/map_schedule_test.py)
-# RunSweepOnRanks itself on 2 ranks: the threaded sweep's cells, and a cell that throws on a rank.
+# RunSweepsOnRanks itself on 2 ranks: the threaded sweep's cells, and a cell that throws on a rank.
 if(GAITOPT_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   add_executable(mpi_sweep_test mpi/mpi_sweep_test.cc)
   target_link_libraries(mpi_sweep_test PRIVATE gaitopt_mpi MPI::MPI_CXX GTest::gtest gaitopt_warnings)

@@ -1,6 +1,6 @@
-// RunSweepOnRanks (mpi/mpi_sweep.h), run by ctest under `mpirun -np 2`: the cells are the threaded
-// sweep's, pieces included, and a cell whose solver throws on any rank comes back as a failed
-// cell with its error while the job goes on.
+// RunSweepsOnRanks (mpi/mpi_sweep.h), run by ctest under `mpirun -np 2`: the cells of two sweeps
+// scheduled together are each threaded sweep's, pieces included, and a cell whose solver throws on any rank
+// comes back as a failed cell with its error while the job goes on.
 #include "mpi/mpi_sweep.h"
 
 #include <gtest/gtest.h>
@@ -34,16 +34,33 @@ SweepSpec SmallSweep(const std::string& name) {
 TEST(MpiSweepTest, SameCellsAsTheThreadedSweepAndAThrowingCellFails) {
   ASSERT_GE(Size(), 2) << "run under mpirun -np 2 or more";
   const SweepSpec spec = SmallSweep("ranks");
-  std::vector<RankLoad> load;
-  const std::vector<SweepCell> cells = RunSweepOnRanks(spec, nullptr, &load);
+  SweepSpec second = SmallSweep("ranks_second");
+  second.steps = {0.6};
+  std::vector<std::vector<RankLoad>> load;
+  const std::vector<std::vector<SweepCell>> both = RunSweepsOnRanks({spec, second}, {}, &load);
   if (Rank() != 0) {
-    EXPECT_TRUE(cells.empty());
+    EXPECT_TRUE(both.empty());
     return;
   }
-  ASSERT_EQ(load.size(), static_cast<size_t>(Size()));
+  ASSERT_EQ(both.size(), 2u);
+  ASSERT_EQ(load.size(), 2u);
+  ASSERT_EQ(load[0].size(), static_cast<size_t>(Size()));
   int solved = 0;
-  for (const RankLoad& l : load) solved += l.cells;
+  for (const RankLoad& l : load[0]) solved += l.cells;
   EXPECT_EQ(solved, 15);
+  // The second sweep, scheduled with the first, is its own threaded sweep.
+  const SweepSpec second_threaded = [&] {
+    SweepSpec s = SmallSweep("threaded_second");
+    s.steps = {0.6};
+    return s;
+  }();
+  const std::vector<SweepCell> second_expected = RunSweep(second_threaded, nullptr);
+  ASSERT_EQ(both[1].size(), second_expected.size());
+  for (size_t k = 0; k < both[1].size(); ++k) {
+    EXPECT_EQ(both[1][k].cost, second_expected[k].cost);
+    EXPECT_EQ(both[1][k].decision, second_expected[k].decision);
+  }
+  const std::vector<SweepCell>& cells = both[0];
 
   const SweepSpec threaded = SmallSweep("threaded");
   const std::vector<SweepCell> expected = RunSweep(threaded, nullptr);
