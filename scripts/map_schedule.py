@@ -14,7 +14,8 @@ A cell's seconds depend a little on the piece length (a piece's first cell has n
 start from), so only the file's own piece length is replayed exactly; other lengths regroup the
 same cells. Usage:
 
-  scripts/map_schedule.py DIR/cells.jsonl [--ranks 16,64,256] [--jobs 1] [--piece-lengths 0,8,4]
+  scripts/map_schedule.py DIR/cells.jsonl [DIR/fig4_cells.jsonl] [--ranks 16,64,256] [--jobs 1]
+                          [--piece-lengths 0,8,4]
 """
 import argparse
 import heapq
@@ -46,15 +47,29 @@ def cell_seconds(cell):
     return cell.get("core_seconds", cell["seconds"])
 
 
-def piece_seconds(header, cells, piece_length):
-    """Seconds of each piece, in the order the scheduling rank hands them out (0: whole chains)."""
+def pieces(header, cells, piece_length):
+    """(first speed index, seconds) of each piece, in the order the scheduling rank hands them out
+    (0: whole chains)."""
     speeds, steps = len(header["speeds"]), len(header["steps"])
     seconds = {(c["chain"], c["speed_index"]): cell_seconds(c) for c in cells}
     if len(seconds) != speeds * steps:
         raise ValueError(f"the map is not finished: {len(seconds)} of {speeds * steps} cells")
     length = piece_length if piece_length > 0 else speeds
-    return [sum(seconds[(chain, i)] for i in range(first, min(first + length, speeds)))
+    return [(first, sum(seconds[(chain, i)] for i in range(first, min(first + length, speeds))))
             for first in range(0, speeds, length) for chain in range(steps)]
+
+
+def piece_seconds(header, cells, piece_length):
+    """Seconds of each piece of one sweep, in the order they are handed out."""
+    return [d for _, d in pieces(header, cells, piece_length)]
+
+
+def merged_seconds(sweeps, piece_length):
+    """Seconds of the pieces of several sweeps ([(header, cells)], the map's first) scheduled
+    together, as RunSweepsOnRanks does: slowest speeds first, the sweeps in order within a speed."""
+    tagged = [(first, s, k, d) for s, (header, cells) in enumerate(sweeps)
+              for k, (first, d) in enumerate(pieces(header, cells, piece_length))]
+    return [d for *_, d in sorted(tagged, key=lambda t: (t[0], t[1], t[2]))]
 
 
 def list_schedule(durations, workers):
@@ -74,7 +89,8 @@ def predict(durations, workers):
 
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("cells")
+    parser.add_argument("cells", nargs="+",
+                        help="the map's cells.jsonl, and optionally its fig4_cells.jsonl (scheduled together)")
     parser.add_argument("--ranks", default="1,16,64,256")
     parser.add_argument("--jobs", type=int, default=1, help="solving threads per rank")
     parser.add_argument("--piece-lengths", default=None,
@@ -82,7 +98,9 @@ def main(argv):
     parser.add_argument("--json", action="store_true", help="print JSON instead of a table")
     args = parser.parse_args(argv)
     try:
-        header, cells = read_cells(args.cells)
+        sweeps = [read_cells(path) for path in args.cells]
+        header = sweeps[0][0]
+        cells = [c for _, sweep_cells in sweeps for c in sweep_cells]
         ranks = [int(r) for r in args.ranks.split(",")]
         if args.jobs < 1 or min(ranks) < 1:
             raise ValueError("--ranks and --jobs must be positive")
@@ -91,7 +109,7 @@ def main(argv):
                    else sorted({own, 0}, key=lambda x: x != own))
         rows = []
         for length in lengths:
-            durations = piece_seconds(header, cells, length)
+            durations = merged_seconds(sweeps, length)
             for r in ranks:
                 row = predict(durations, r * args.jobs)
                 row.update(ranks=r, jobs=args.jobs, piece_length=length, pieces=len(durations),

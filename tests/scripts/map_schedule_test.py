@@ -51,6 +51,11 @@ with tempfile.TemporaryDirectory() as tmp:
     rows = json.loads(out.getvalue())["predictions"]
     check(status == 0 and [r["wall_seconds"] for r in rows] == [20, 10, 20, 15]
           and [r["exact"] for r in rows] == [True, True, False, False], f"main --json: {rows}")
+    # A second sweep (one chain: 6, then 1) is merged in by first speed, after the map's: 3 2 6 | 7 2 1 | 5 1.
+    second = os.path.join(tmp, "fig4_cells.jsonl")
+    write_cells(second, [0.1 * k for k in range(1, 6)], [0.7], 2, [[3, 3, 1, 0, 0]])
+    both = [map_schedule.read_cells(path), map_schedule.read_cells(second)]
+    check(map_schedule.merged_seconds(both, 2) == [3, 2, 6, 7, 2, 1, 5, 1, 0], "two sweeps merged")
     # An unfinished map, and a file that is not a sweep: one line on stderr, exit 2.
     write_cells(path, [0.1, 0.2], [0.5], 0, [[1, 1]], drop=1)
     for bad in (path, os.path.join(tmp, "missing.jsonl")):
