@@ -44,7 +44,7 @@ def read_cells(path):
 
 def cell_seconds(cell):
     # Files from before core_seconds: the wall seconds of a single-threaded solve.
-    return cell.get("core_seconds", cell["seconds"])
+    return cell["core_seconds"] if "core_seconds" in cell else cell["seconds"]
 
 
 def pieces(header, cells, piece_length):

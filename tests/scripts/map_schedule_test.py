@@ -65,6 +65,17 @@ with tempfile.TemporaryDirectory() as tmp:
         check(status == 2 and err.getvalue().count("\n") == 1 and "error" in err.getvalue(),
               f"bad input {bad}: status {status}, {err.getvalue()!r}")
 
+# Files with core_seconds only (docs/data), and files from before it (seconds only).
+check(map_schedule.cell_seconds({"core_seconds": 2}) == 2 and map_schedule.cell_seconds({"seconds": 3}) == 3,
+      "cell_seconds")
+# docs/gait-map.md's prediction, from the 96 x 96 map's cell times in docs/data: pieces of 2 on 256
+# ranks, the map and Fig. 4 scheduled together, 11.0 s at 90 %.
+data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "docs", "data")
+sweeps = [map_schedule.read_cells(os.path.join(data, name))
+          for name in ("map96_piece2_cells.jsonl", "map96_piece2_fig4_cells.jsonl")]
+p = map_schedule.predict(map_schedule.merged_seconds(sweeps, 2), 256)
+check(round(p["wall_seconds"], 1) == 11.0 and round(p["efficiency"], 2) == 0.90, f"the documented prediction: {p}")
+
 for f in failures:
     print("FAIL:", f)
 print("map_schedule: %d failures" % len(failures))
