@@ -37,9 +37,12 @@ diff <(cut -d, -f1-17,19- p/map.csv) <(cut -d, -f1-17,19- np3p/map.csv) ||
 # another K. Slower cells (three grids, two starts) so that the kill lands inside the map.
 slow=(--speeds 0.4:1.3:10 --steps 0.3:1.2:4 --knots 8,16,32 --starts 2 --curve-steps 0.5 --no-figures)
 "$gaitopt" map "${slow[@]}" --out b > b.log 2>&1 || { cat b.log; exit 1; }
-rank_pid() {  # the pid of rank $2 among mpirun $1's processes
-  for p in $(pgrep -P "$1"); do
-    tr '\0' '\n' < "/proc/$p/environ" 2> /dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$2" && echo "$p"
+rank_pid() {  # the pid of rank $2 among mpirun $1's children, from /proc (no procps on a minimal system)
+  local d ppid
+  for d in /proc/[0-9]*; do
+    read -r _ _ _ ppid _ < "$d/stat" 2> /dev/null || continue
+    [ "$ppid" = "$1" ] || continue
+    tr '\0' '\n' < "$d/environ" 2> /dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$2" && echo "${d#/proc/}"
   done
   return 0
 }
