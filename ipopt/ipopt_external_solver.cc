@@ -34,6 +34,7 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
   IpoptOptions o = settings;
   o.warm_start = from_solved_gait;
   o.feasibility_tol = options.feasibility_tol;
+  o.stop = options.stop;
   SolveRecord record;
   record.solver = "ipopt";
   record.intervals = problem.intervals;

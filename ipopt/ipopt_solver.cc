@@ -41,8 +41,15 @@ class UnlockedWhileEvaluating {
 
 class SparseNlpAdapter : public Ipopt::TNLP {
  public:
-  SparseNlpAdapter(SparseNlp& nlp, const Eigen::VectorXd& start)
-      : nlp_(nlp), start_(start), solution_(start) {}
+  SparseNlpAdapter(SparseNlp& nlp, const Eigen::VectorXd& start, const std::atomic<bool>* stop)
+      : nlp_(nlp), start_(start), solution_(start), stop_(stop) {}
+
+  // Called by IPOPT once per iteration: false ends the solve (User_Requested_Stop).
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number,
+                             Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    return !StopRequested(stop_);
+  }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -144,6 +151,7 @@ class SparseNlpAdapter : public Ipopt::TNLP {
  private:
   SparseNlp& nlp_;
   Eigen::VectorXd start_, solution_;
+  const std::atomic<bool>* stop_;
   Eigen::VectorXd bound_multipliers_lower_, bound_multipliers_upper_, constraint_multipliers_;
 };
 
@@ -265,7 +273,7 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
   {
     // IPOPT's objects are made, used and released under the lock.
     const std::lock_guard<std::mutex> lock(IpoptMutex());
-    Ipopt::SmartPtr<SparseNlpAdapter> adapter = new SparseNlpAdapter(nlp, w0);
+    Ipopt::SmartPtr<SparseNlpAdapter> adapter = new SparseNlpAdapter(nlp, w0, options.stop);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->Options()->SetIntegerValue("print_level", options.print_level);
     app->Options()->SetStringValue("sb", "yes");  // no banner
@@ -322,7 +330,7 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
     for (int restart = 0; restart < options.restarts_when_stalled && stalled(status) &&
                           !within_noise(record.kkt) && w.allFinite() && record.iterations < max_iter;
          ++restart) {
-      Ipopt::SmartPtr<SparseNlpAdapter> again = new SparseNlpAdapter(nlp, w);
+      Ipopt::SmartPtr<SparseNlpAdapter> again = new SparseNlpAdapter(nlp, w, options.stop);
       app->Options()->SetIntegerValue("max_iter", max_iter - record.iterations);
       app->Options()->SetNumericValue("mu_init", options.warm_mu_init);
       for (const char* push : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"}) {

@@ -65,6 +65,8 @@ struct IpoptOptions {
   double smoothing_continuation_ratio = 0.1;
   // Our own recheck: the single shot of the returned z must meet this (as SolveOptions).
   double feasibility_tol = 1e-7;
+  // Not a setting: when set, IPOPT stops at its next iteration (SolveOptions::stop).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // First-order optimality residuals at IPOPT's last point with its multipliers, in the unscaled

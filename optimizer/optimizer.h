@@ -14,10 +14,12 @@
 #define GAITOPT_OPTIMIZER_OPTIMIZER_H_
 
 #include <Eigen/Core>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -387,6 +389,15 @@ struct ExternalSolver {
       solve;
 };
 
+// Thrown where SolveOptions::stop was set: the work was abandoned, not failed, so nothing of it is
+// reported as a result (a sweep records no cell for it).
+struct Interrupted : std::runtime_error {
+  Interrupted() : std::runtime_error("interrupted") {}
+};
+inline bool StopRequested(const std::atomic<bool>* stop) {
+  return stop && stop->load(std::memory_order_relaxed);
+}
+
 // Options of the multi-start, multi-grid solve.
 struct SolveOptions {
   std::vector<int> intervals = {8, 16, 32};  // grid sizes N, solved in increasing order
@@ -422,6 +433,9 @@ struct SolveOptions {
   // (apart from the solves' seconds): each solve has its own transcription, and the records keep
   // the order of the starts.
   int jobs = 1;
+  // Set from any thread (a Ctrl-C handler, a Python caller) to abandon the work: every solve stops
+  // at its next evaluation and Optimize throws Interrupted. Null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
   // The solver of every solve; null: the paper's SLSQP. A start it does not converge from is solved
   // by SLSQP as before (single, then multiple shooting) on grids of at most
   // slsqp_fallback_max_intervals intervals, where SLSQP's dense algebra is affordable.

@@ -34,6 +34,7 @@ struct Callbacks {
   Transcription* transcription;
   Eigen::VectorXd scale;
   Eigen::VectorXd z;  // z of the last evaluation, kept to avoid an allocation per call
+  const std::atomic<bool>* stop = nullptr;
   int evaluations = 0;
 
   const TranscriptionValues& Eval(unsigned n, const double* x) {
@@ -42,6 +43,7 @@ struct Callbacks {
   }
   static double Objective(unsigned n, const double* x, double* grad, void* data) {
     auto* self = static_cast<Callbacks*>(data);
+    if (StopRequested(self->stop)) throw nlopt::forced_stop();  // NLopt ends the run and rethrows
     const TranscriptionValues& v = self->Eval(n, x);
     ++self->evaluations;
     if (grad) Eigen::Map<Eigen::RowVectorXd>(grad, n) = v.cost_gradient.cwiseProduct(self->scale.transpose());
@@ -327,7 +329,7 @@ NlpOutcome RunSlsqp(Transcription& transcription, const Eigen::Ref<const Eigen::
   const GaitProblem& problem = transcription.problem();
   const Eigen::VectorXd lb = transcription.lower_bounds(), ub = transcription.upper_bounds();
   const int equalities = 4 * transcription.segments();
-  Callbacks callbacks{&transcription, Eigen::VectorXd::Ones(n), Eigen::VectorXd(n)};
+  Callbacks callbacks{&transcription, Eigen::VectorXd::Ones(n), Eigen::VectorXd(n), options.stop};
   if (options.equilibrate_forces) {
     // F_k = s u_k with s = 1 / median_k |de/dF_k| at the start, e the continuity residual (T10).
     Eigen::VectorXd start(n);
@@ -372,6 +374,7 @@ NlpOutcome RunSlsqp(Transcription& transcription, const Eigen::Ref<const Eigen::
     out.result = nlopt::FAILURE;
     out.result_name = std::string("exception: ") + e.what();
   }
+  if (StopRequested(options.stop)) throw Interrupted();
   out.x = callbacks.scale.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(x.data(), n));
   out.evaluations = callbacks.evaluations;
   return out;
@@ -579,7 +582,10 @@ void ParallelFor(int count, int jobs, const Task& task) {
 bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kind, int index, int retry_index,
                     const SolveOptions& options, std::vector<SolveRecord>& solves) {
   const bool shooting = options.shooting_segments > 1;
+  if (StopRequested(options.stop)) throw Interrupted();
   const auto record = [&](SolveRecord r, int start_index) {
+    // An external solver stopped by options.stop returns a record; it is not a result.
+    if (StopRequested(options.stop)) throw Interrupted();
     r.start = kind;
     r.start_index = start_index;
     solves.push_back(std::move(r));

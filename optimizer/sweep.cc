@@ -201,6 +201,8 @@ SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index,
   OptimizeResult r;
   try {
     r = Optimize(p, o);
+  } catch (const Interrupted&) {
+    throw;  // abandoned, not failed: no cell
   } catch (const std::exception& e) {
     cell.status = SolveStatus::kFailed;
     cell.error = e.what();

@@ -69,7 +69,8 @@ struct SweepProgress {
 // One cell: the optimiser at (speeds[speed_index], steps[chain]) with the cell's own seed and, if
 // given, `neighbour` (its piece's last converged cell before it) scaled to its speed as an extra
 // start. It depends on nothing else, so a cell is the same whichever thread or process solves it.
-// A solver that throws gives a failed cell whose `error` says why; the sweep goes on.
+// A solver that throws gives a failed cell whose `error` says why; the sweep goes on. Throws
+// Interrupted where spec.solve.stop was set.
 SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index,
                     const std::optional<SweepCell>& neighbour);
 
@@ -94,7 +95,9 @@ std::map<std::pair<int, int>, SweepCell> ReadSweepCells(const SweepSpec& spec);
 
 // Runs (or resumes) the sweep; returns every cell, ordered by chain then speed. `progress` is
 // called after each cell, from worker threads but never concurrently. Throws std::runtime_error
-// if cells_path holds a sweep of other options or is damaged other than in its last line.
+// if cells_path holds a sweep of other options or is damaged other than in its last line, and
+// Interrupted where spec.solve.stop was set: the cells finished by then are in cells_path, so the
+// sweep resumes from there.
 std::vector<SweepCell> RunSweep(const SweepSpec& spec,
                                 const std::function<void(const SweepProgress&)>& progress);
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <map>
 #include <tuple>
 
@@ -122,6 +123,19 @@ TEST(IpoptInfeasibleTest, TooWeakALegIsNotConverged) {
   const IpoptRecord r = SolveWithIpopt(p, start);
   EXPECT_NE(r.status, SolveStatus::kConverged) << r.ipopt_status;
   EXPECT_GT(r.max_violation, 1e-7) << r.ipopt_status;
+}
+
+// IpoptOptions::stop already set: the iteration callback ends IPOPT's first iteration, and the
+// solve is not converged.
+TEST(IpoptStopTest, TheIterationCallbackEndsTheSolve) {
+  const GaitProblem p = Walk(32, 0);
+  std::atomic<bool> stop{true};
+  IpoptOptions o;
+  o.stop = &stop;
+  const IpoptRecord r = SolveWithIpopt(p, WalkingStart(p), o);
+  EXPECT_EQ(r.ipopt_status, "User_Requested_Stop");
+  EXPECT_LE(r.iterations, 1);
+  EXPECT_NE(r.status, SolveStatus::kConverged);
 }
 
 // Our recheck decides, not IPOPT: the same (deterministic) solve judged with a feasibility

@@ -2,8 +2,11 @@
 // the same multi-grid continuation from the same starts must reach the same optimum on every grid.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <ostream>
+#include <thread>
 #include <tuple>
 
 #include "ipopt/ipopt_solver.h"
@@ -228,6 +231,25 @@ TEST(IpoptOptimizeTest, LongStanceIsKeptOnItsKnotStates) {
   const OptimizeResult reference = Optimize(base, slsqp);
   ASSERT_EQ(reference.status, SolveStatus::kConverged);
   EXPECT_NEAR(r.trajectory.cost, reference.trajectory.cost, 1e-6 * reference.trajectory.cost);
+}
+
+// SolveOptions::stop set by another thread during IPOPT's solves: its iteration callback ends the
+// solve and Optimize throws Interrupted.
+TEST(OptimizeIpoptTest, TheStopFlagEndsIpoptsSolve) {
+  GaitProblem p;
+  p.speed = 0.3;
+  p.step_length = 1.5;
+  SolveOptions o;
+  o.intervals = {8, 16, 32, 64, 128};
+  o.solver = IpoptSolver();
+  std::atomic<bool> stop{false};
+  o.stop = &stop;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    stop = true;
+  });
+  EXPECT_THROW(Optimize(p, o), Interrupted);
+  stopper.join();
 }
 
 }  // namespace

@@ -2,8 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <memory>
+#include <thread>
 #include <tuple>
 
 #include "optimizer/optimizer.h"
@@ -269,6 +272,56 @@ TEST(SolveTest, TheEndRefinedPendularRunExtrapolatesToTheOptimumAsTheReadmeSays)
 // gaits of another grid (warm and finest starts: IPOPT then keeps tau_s on its active bound) and
 // which are guesses. A spy solver, SLSQP's own solve, notes the flag it was called with in
 // solver_result, which Optimize keeps.
+// SolveOptions::stop: set before the call, Optimize throws Interrupted before any solve; set by
+// another thread during a solve of several seconds, SLSQP's next evaluation ends it and Optimize
+// throws Interrupted rather than returning the solves made so far.
+TEST(SolveTest, TheStopFlagAbandonsOptimizeWithInterrupted) {
+  GaitProblem p;
+  p.speed = 0.3;
+  p.step_length = 1.5;
+  SolveOptions o;
+  o.intervals = {8, 16, 32, 64};
+  std::atomic<bool> stop{true};
+  o.stop = &stop;
+  EXPECT_THROW(Optimize(p, o), Interrupted);
+  stop = false;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    stop = true;
+  });
+  EXPECT_THROW(Optimize(p, o), Interrupted);
+  stopper.join();
+}
+
+// An external solver that stops the work in its first solve (as IPOPT's iteration callback does):
+// no further solve is made.
+TEST(SolveTest, AnExternalSolverStoppedMidSolveEndsOptimize) {
+  std::atomic<bool> stop{false};
+  int calls = 0;
+  auto stopping = std::make_shared<ExternalSolver>();
+  stopping->name = "stopping";
+  stopping->solve = [&](const GaitProblem& problem, const StartPoint& start, bool,
+                        const SolveOptions& options) {
+    ++calls;
+    SolveOptions slsqp = options;
+    slsqp.solver = nullptr;
+    slsqp.stop = nullptr;
+    SolveRecord r = SolveFrom(problem, start.z, slsqp);
+    stop = true;
+    return r;
+  };
+  GaitProblem p;
+  p.speed = 0.5;
+  p.step_length = 0.5;
+  SolveOptions o;
+  o.intervals = {8, 16};
+  o.starts = 3;
+  o.solver = stopping;
+  o.stop = &stop;
+  EXPECT_THROW(Optimize(p, o), Interrupted);
+  EXPECT_EQ(calls, 1);
+}
+
 TEST(SolveTest, AnExternalSolverIsToldWhichStartsAreSolvedGaits) {
   auto spy = std::make_shared<ExternalSolver>();
   spy->name = "spy";

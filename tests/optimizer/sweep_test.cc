@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -129,6 +130,23 @@ TEST(SweepTest, AResumedSweepHasTheUninterruptedCells) {
   SweepSpec other = spec;
   other.piece_length = 0;
   EXPECT_THROW(RunSweep(other, nullptr), std::runtime_error);
+}
+
+// SolveOptions::stop set after the first cell (from the progress call, so exactly there): the sweep
+// throws Interrupted, the file holds that one cell and nothing of the abandoned one, and the sweep
+// resumed without the flag has the uninterrupted cells.
+TEST(SweepTest, AStoppedSweepKeepsItsFinishedCellsAndResumes) {
+  const SweepSpec whole_spec = SmallSweep("unstopped", {0.4, 0.5, 0.6}, {0.5, 0.9});
+  const std::vector<SweepCell> whole = RunSweep(whole_spec, nullptr);
+  std::atomic<bool> stop{false};
+  SweepSpec spec = SmallSweep("stopped", {0.4, 0.5, 0.6}, {0.5, 0.9});
+  spec.solve.stop = &stop;
+  EXPECT_THROW(RunSweep(spec, [&](const SweepProgress& p) { stop = p.done >= 1; }), Interrupted);
+  EXPECT_EQ(ReadSweepCells(spec).size(), 1u);
+  stop = false;
+  const std::vector<SweepCell> again = RunSweep(spec, nullptr);
+  ASSERT_EQ(again.size(), whole.size());
+  for (size_t k = 0; k < whole.size(); ++k) ExpectSameCell(whole[k], again[k]);
 }
 
 }  // namespace
