@@ -7,8 +7,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <deque>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -132,13 +130,10 @@ std::vector<std::vector<SweepCell>> RunSweepsOnRanks(
     return {};
   }
 
-  // The scheduling rank. Per sweep: what a previous run (of any K) finished, its cells file open
-  // for appending, and its progress; then the pieces still to solve, of all sweeps together.
-  const auto t0 = std::chrono::steady_clock::now();
+  // The scheduling rank: a ledger per sweep (what a previous run of any K finished, the file open
+  // for appending, the progress), and the pieces still to solve, of all sweeps together.
   const size_t n = sweeps.size();
-  std::vector<std::map<std::pair<int, int>, SweepCell>> done(n);
-  std::vector<std::ofstream> out(n);
-  std::vector<SweepProgress> state(n);
+  std::deque<SweepLedger> ledgers;
   std::vector<std::vector<RankLoad>> loads(n, std::vector<RankLoad>(size));
   struct Work {
     size_t sweep;
@@ -146,21 +141,8 @@ std::vector<std::vector<SweepCell>> RunSweepsOnRanks(
   };
   std::vector<Work> todo;
   for (size_t s = 0; s < n; ++s) {
-    const SweepSpec& spec = sweeps[s];
-    if (spec.speeds.empty() || spec.steps.empty()) throw std::invalid_argument("sweep: no cells");
-    done[s] = ReadSweepCells(spec);
-    out[s].open(spec.cells_path, std::ios::app);
-    if (!out[s]) throw std::runtime_error(spec.cells_path + ": cannot write");
-    if (std::filesystem::file_size(spec.cells_path) == 0)
-      out[s] << SweepHeaderJson(spec).dump() << "\n" << std::flush;
-    for (const SweepPiece& piece : SweepPieces(spec)) {
-      int have = 0;
-      for (int i = piece.first; i < piece.end; ++i) have += done[s].count({piece.chain, i});
-      if (have < piece.end - piece.first) todo.push_back({s, piece});
-    }
-    state[s].total = static_cast<int>(spec.steps.size() * spec.speeds.size());
-    state[s].done = state[s].resumed = static_cast<int>(done[s].size());
-    for (const auto& [key, c] : done[s]) state[s].failed += c.status != SolveStatus::kConverged;
+    ledgers.emplace_back(sweeps[s]);
+    for (const SweepPiece& piece : ledgers[s].PendingPieces()) todo.push_back({s, piece});
     for (int r = 0; r < size; ++r) loads[s][r].rank = r;
   }
   // Slowest speeds first across the sweeps too (SweepPieces orders each one so); stable, so
@@ -179,25 +161,18 @@ std::vector<std::vector<SweepCell>> RunSweepsOnRanks(
     pending.pop_front();
     const SweepPiece& piece = work.piece;
     json finished = json::array();
-    const auto& cells = done[work.sweep];
-    for (auto it = cells.lower_bound({piece.chain, piece.first});
-         it != cells.end() && it->first.first == piece.chain && it->first.second < piece.end; ++it)
-      finished.push_back(SweepCellJson(it->second));
+    for (const auto& [index, cell] : ledgers[work.sweep].Finished(piece))
+      finished.push_back(SweepCellJson(cell));
     return {{"sweep", work.sweep}, {"piece", {piece.chain, piece.first, piece.end}}, {"finished", finished}};
   };
   const auto add_cell = [&](size_t s, const json& line, int source) {
     const SweepCell cell = SweepCellFromJson(line);
+    const std::string text = line.dump();
     const std::lock_guard<std::mutex> lock(mutex);
-    out[s] << line.dump() << "\n" << std::flush;
-    if (!out[s]) throw std::runtime_error(sweeps[s].cells_path + ": write failed");
-    done[s].emplace(std::make_pair(cell.chain, cell.speed_index), cell);
+    const SweepProgress& state = ledgers.at(s).Add(cell, text);
     ++loads[s][source].cells;
     loads[s][source].core_seconds += cell.core_seconds;
-    SweepProgress& p = state[s];
-    ++p.done;
-    p.failed += cell.status != SolveStatus::kConverged;
-    p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (s < progress.size() && progress[s]) progress[s](p);
+    if (s < progress.size() && progress[s]) progress[s](state);
   };
   std::exception_ptr error;
   for (int t = 0; t < threads_per_rank; ++t) {
@@ -229,9 +204,8 @@ std::vector<std::vector<SweepCell>> RunSweepsOnRanks(
   for (std::thread& t : solvers) t.join();
   if (error) std::rethrow_exception(error);
   if (load) *load = loads;
-  std::vector<std::vector<SweepCell>> cells(n);
-  for (size_t s = 0; s < n; ++s)
-    for (auto& [key, c] : done[s]) cells[s].push_back(std::move(c));
+  std::vector<std::vector<SweepCell>> cells;
+  for (SweepLedger& ledger : ledgers) cells.push_back(ledger.TakeCells());
   return cells;
 }
 

@@ -251,9 +251,6 @@ void SolvePiece(const SweepSpec& spec, const SweepPiece& piece, const std::map<i
   }
 }
 
-nlohmann::json SweepHeaderJson(const SweepSpec& spec) {
-  return Header(spec);
-}
 nlohmann::json SweepCellJson(const SweepCell& cell) {
   return CellJson(cell);
 }
@@ -264,47 +261,70 @@ std::map<std::pair<int, int>, SweepCell> ReadSweepCells(const SweepSpec& spec) {
   return ReadCells(spec);
 }
 
-std::vector<SweepCell> RunSweep(const SweepSpec& spec,
-                                const std::function<void(const SweepProgress&)>& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
+SweepLedger::SweepLedger(const SweepSpec& spec) : spec_(spec), start_(std::chrono::steady_clock::now()) {
   if (spec.speeds.empty() || spec.steps.empty()) throw std::invalid_argument("sweep: no cells");
   if (spec.piece_length < 0) throw std::invalid_argument("sweep: piece_length < 0");
-  const std::vector<SweepPiece> pieces = SweepPieces(spec);
-  std::map<std::pair<int, int>, SweepCell> done = ReadCells(spec);
+  done_ = ReadCells(spec);
+  out_.open(spec.cells_path, std::ios::app);
+  if (!out_) throw std::runtime_error(spec.cells_path + ": cannot write");
+  if (std::filesystem::file_size(spec.cells_path) == 0) out_ << Header(spec).dump() << "\n" << std::flush;
+  progress_.total = static_cast<int>(spec.steps.size() * spec.speeds.size());
+  progress_.done = progress_.resumed = static_cast<int>(done_.size());
+  for (const auto& [key, c] : done_) progress_.failed += c.status != SolveStatus::kConverged;
+}
 
-  std::ofstream out(spec.cells_path, std::ios::app);
-  if (!out) throw std::runtime_error(spec.cells_path + ": cannot write");
-  if (std::filesystem::file_size(spec.cells_path) == 0) out << Header(spec).dump() << "\n" << std::flush;
+std::vector<SweepPiece> SweepLedger::PendingPieces() const {
+  std::vector<SweepPiece> pending;
+  for (const SweepPiece& piece : SweepPieces(spec_))
+    if (static_cast<int>(Finished(piece).size()) < piece.end - piece.first) pending.push_back(piece);
+  return pending;
+}
 
-  std::mutex mutex;
-  SweepProgress state;
-  state.total = static_cast<int>(spec.steps.size() * spec.speeds.size());
-  state.done = state.resumed = static_cast<int>(done.size());
-  for (const auto& [key, c] : done) state.failed += c.status != SolveStatus::kConverged;
+std::map<int, SweepCell> SweepLedger::Finished(const SweepPiece& piece) const {
+  std::map<int, SweepCell> finished;
+  for (auto it = done_.lower_bound({piece.chain, piece.first});
+       it != done_.end() && it->first.first == piece.chain && it->first.second < piece.end; ++it)
+    finished.emplace(it->first.second, it->second);
+  return finished;
+}
 
+const SweepProgress& SweepLedger::Add(const SweepCell& cell, const std::string& line) {
+  out_ << line << "\n" << std::flush;
+  if (!out_) throw std::runtime_error(spec_.cells_path + ": write failed");
+  done_.emplace(std::make_pair(cell.chain, cell.speed_index), cell);
+  ++progress_.done;
+  progress_.failed += cell.status != SolveStatus::kConverged;
+  progress_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return progress_;
+}
+
+std::vector<SweepCell> SweepLedger::TakeCells() {
+  std::vector<SweepCell> cells;
+  for (auto& [key, c] : done_) cells.push_back(std::move(c));
+  done_.clear();
+  return cells;
+}
+
+std::vector<SweepCell> RunSweep(const SweepSpec& spec,
+                                const std::function<void(const SweepProgress&)>& progress) {
+  SweepLedger ledger(spec);
+  const std::vector<SweepPiece> pieces = ledger.PendingPieces();
   const int piece_count = static_cast<int>(pieces.size());
+  std::mutex mutex;
   std::atomic<int> next_piece{0};
   std::exception_ptr error;
   const auto worker = [&] {
     try {
       for (int k = next_piece++; k < piece_count; k = next_piece++) {
-        const SweepPiece& piece = pieces[k];
         std::map<int, SweepCell> finished;
         {
           const std::lock_guard<std::mutex> lock(mutex);
-          for (auto it = done.lower_bound({piece.chain, piece.first});
-               it != done.end() && it->first.first == piece.chain && it->first.second < piece.end; ++it)
-            finished.emplace(it->first.second, it->second);
+          finished = ledger.Finished(pieces[k]);
         }
-        if (static_cast<int>(finished.size()) == piece.end - piece.first) continue;
-        SolvePiece(spec, piece, finished, [&](const SweepCell& cell) {
+        SolvePiece(spec, pieces[k], finished, [&](const SweepCell& cell) {
+          const std::string line = CellJson(cell).dump();
           const std::lock_guard<std::mutex> lock(mutex);
-          out << CellJson(cell).dump() << "\n" << std::flush;
-          if (!out) throw std::runtime_error(spec.cells_path + ": write failed");
-          done.emplace(std::make_pair(cell.chain, cell.speed_index), cell);
-          ++state.done;
-          state.failed += cell.status != SolveStatus::kConverged;
-          state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const SweepProgress& state = ledger.Add(cell, line);
           if (progress) progress(state);
         });
       }
@@ -318,10 +338,7 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
   for (int j = 0; j < std::max(1, std::min(spec.jobs, piece_count)); ++j) threads.emplace_back(worker);
   for (std::thread& t : threads) t.join();
   if (error) std::rethrow_exception(error);
-
-  std::vector<SweepCell> cells;
-  for (auto& [key, c] : done) cells.push_back(std::move(c));
-  return cells;
+  return ledger.TakeCells();
 }
 
 }  // namespace gaitopt

@@ -3,6 +3,8 @@
 #ifndef GAITOPT_OPTIMIZER_SWEEP_H_
 #define GAITOPT_OPTIMIZER_SWEEP_H_
 
+#include <chrono>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -84,14 +86,42 @@ std::vector<SweepPiece> SweepPieces(const SweepSpec& spec);
 void SolvePiece(const SweepSpec& spec, const SweepPiece& piece, const std::map<int, SweepCell>& finished,
                 const std::function<void(const SweepCell&)>& on_cell);
 
-// The cells file's lines: its first line (every option a cell depends on), and one finished cell,
-// with round-trip precision; and the cells a file of `spec` holds (a last line cut short by a kill
-// is dropped and cut from the file). Throws std::runtime_error for a file of other options or
-// damaged elsewhere.
-nlohmann::json SweepHeaderJson(const SweepSpec& spec);
+// A line of the cells file: one finished cell, with round-trip precision, and back. And the cells
+// a file of `spec` holds (a last line cut short by a kill is dropped and cut from the file); throws
+// std::runtime_error for a file whose first line (every option a cell depends on) is not spec's,
+// or one damaged elsewhere.
 nlohmann::json SweepCellJson(const SweepCell& cell);
 SweepCell SweepCellFromJson(const nlohmann::json& json);
 std::map<std::pair<int, int>, SweepCell> ReadSweepCells(const SweepSpec& spec);
+
+// A sweep's record, on disk and in memory: its cells file read back (a resume) and open for
+// appending, the finished cells and the progress. The threaded and the MPI sweeps keep one each.
+// Not thread-safe: its owner serialises the calls. Keeps a reference to its spec.
+class SweepLedger {
+ public:
+  // Reads spec.cells_path as ReadSweepCells does and opens it for appending, with the header
+  // first in a new file; the clock of the progress starts here. Throws std::runtime_error as
+  // ReadSweepCells, or where the file cannot be written; std::invalid_argument for a spec with no
+  // cells or a negative piece length.
+  explicit SweepLedger(const SweepSpec& spec);
+  // The pieces with a cell still to solve, in SweepPieces' order.
+  std::vector<SweepPiece> PendingPieces() const;
+  // The finished cells of `piece`, keyed by speed index.
+  std::map<int, SweepCell> Finished(const SweepPiece& piece) const;
+  // Records a new cell: appends `line` (its SweepCellJson text) to the file, flushed at once.
+  // Returns the progress after it.
+  const SweepProgress& Add(const SweepCell& cell, const std::string& line);
+  const SweepProgress& progress() const { return progress_; }
+  // Every cell, ordered by chain then speed; the ledger is empty afterwards.
+  std::vector<SweepCell> TakeCells();
+
+ private:
+  const SweepSpec& spec_;
+  std::map<std::pair<int, int>, SweepCell> done_;
+  std::ofstream out_;
+  SweepProgress progress_;
+  std::chrono::steady_clock::time_point start_;
+};
 
 // Runs (or resumes) the sweep; returns every cell, ordered by chain then speed. `progress` is
 // called after each cell, from worker threads but never concurrently. Throws std::runtime_error
