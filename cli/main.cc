@@ -316,31 +316,10 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("--width", plot.width, "Image width [pixels]")->capture_default_str();
   plot_cmd->add_option("--height", plot.height, "Image height [pixels]")->capture_default_str();
 
-  // CLI11 reads an unknown first word as a stray positional and only says a subcommand is missing.
-  if (argc > 1 && argv[1][0] != '-') {
-    std::string known;
-    bool found = false;
-    for (const CLI::App* sub : app.get_subcommands({})) {
-      known += (known.empty() ? "" : ", ") + sub->get_name();
-      found = found || sub->get_name() == argv[1];
-    }
-    if (!found) {
-      std::cerr << "gaitopt: error: unknown subcommand '" << argv[1] << "' (one of: " << known << ")\n";
-      return kExitUsage;
-    }
-  }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "gaitopt: error: " << e.what() << " (see --help)\n";
-    return kExitUsage;
-  }
-
-  const std::string command_line = CommandLine(argc, argv);
 #ifdef GAITOPT_HAVE_MPI
-  // Started by mpirun or srun: MPI for the whole run. Only `map` shares its work across ranks; an
-  // error on any rank ends them all (none is left waiting for the scheduler).
+  // Started by mpirun or srun: MPI for the whole run, from before the command line is read, so
+  // that only rank 0 reports a mistake in it. Only `map` shares its work across ranks; an error
+  // on any rank ends them all (none is left waiting for the scheduler).
   std::optional<gaitopt::mpi::Session> session;
   if (gaitopt::mpi::LaunchedByMpi()) {
     try {
@@ -350,19 +329,47 @@ int main(int argc, char** argv) {
       return kExitInternal;
     }
   }
+  const bool speaks = !session || session->rank() == 0;
+#else
+  const bool speaks = true;
+#endif
+
+  // CLI11 reads an unknown first word as a stray positional and only says a subcommand is missing.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+      found = found || sub->get_name() == argv[1];
+    }
+    if (!found) {
+      if (speaks)
+        std::cerr << "gaitopt: error: unknown subcommand '" << argv[1] << "' (one of: " << known << ")\n";
+      return kExitUsage;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return speaks ? app.exit(e) : 0;  // --help, --version
+    if (speaks) std::cerr << "gaitopt: error: " << e.what() << " (see --help)\n";
+    return kExitUsage;
+  }
+
+  const std::string command_line = CommandLine(argc, argv);
+#ifdef GAITOPT_HAVE_MPI
   const bool ranks = session && session->size() > 1;
   const auto finish = [&](int status) {
     if (ranks && status != kExitOk) gaitopt::mpi::Session::Abort(status);
     return status;
   };
   if (ranks && !*map_cmd) {
-    if (session->rank() == 0) std::cerr << "gaitopt: error: only 'gaitopt map' runs on several MPI ranks\n";
-    return finish(kExitUsage);
+    // Every rank finds this, so all can end alike, without MPI_Abort.
+    if (speaks) std::cerr << "gaitopt: error: only 'gaitopt map' runs on several MPI ranks\n";
+    return kExitUsage;
   }
-  const bool speaks = !session || session->rank() == 0;
 #else
   const auto finish = [](int status) { return status; };
-  const bool speaks = true;
 #endif
   try {
     if (*optimize) return RunOptimize(opt, command_line);

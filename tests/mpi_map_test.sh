@@ -15,6 +15,14 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
+# A mistake on the command line, or another subcommand than map, is one line from rank 0 and exit 2.
+for bad in "map --bogus 1" "optimize --speed 0.5 --step 0.5"; do
+  status=0
+  # shellcheck disable=SC2086
+  mpirun -np 2 "$gaitopt" $bad > bad.out 2> bad.err || status=$?
+  lines=$(grep -c "^gaitopt: error" bad.err || true)
+  [ "$status" -eq 2 ] && [ "$lines" -eq 1 ] || { echo "FAIL: mpirun -np 2 gaitopt $bad: exit $status, $lines error lines"; cat bad.err; exit 1; }
+done
 args=(--speeds 0.4:1.3:10 --steps 0.3:1.2:4 --knots 8,16 --starts 1 --curve-steps 0.5 --no-figures)
 "$gaitopt" map "${args[@]}" --out a > a.log 2>&1 || { cat a.log; exit 1; }
 same() {  # every column but seconds (the 18th), Fig. 4's points and the analytic side shared by the ranks
