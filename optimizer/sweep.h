@@ -1,5 +1,5 @@
-// A sweep of the optimiser over a grid of (V, D): parallel over step lengths, resumable from a
-// JSON Lines file in which every finished cell is written at once.
+// A sweep of the optimiser over a grid of (V, D): parallel over pieces of its chains in speed,
+// resumable from a JSON Lines file in which every finished cell is written at once.
 #ifndef GAITOPT_OPTIMIZER_SWEEP_H_
 #define GAITOPT_OPTIMIZER_SWEEP_H_
 
