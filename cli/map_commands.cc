@@ -3,11 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <future>
 #include <iostream>
 #include <limits>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include "cli/commands.h"
 #include "cli/parallel.h"
@@ -386,9 +386,11 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
-  const std::vector<SweepCell> cells = root ? results[0] : std::vector<SweepCell>{};
-  const std::vector<SweepCell> curve_cells =
-      root && results.size() > 1 ? results[1] : std::vector<SweepCell>{};
+  std::vector<SweepCell> cells, curve_cells;  // rank 0's; the other ranks have none
+  if (root) {
+    cells = std::move(results[0]);
+    if (results.size() > 1) curve_cells = std::move(results[1]);
+  }
   // The analytic side, on every rank: each cell of the grid (in the sweep's order, chain by chain),
   // the boundaries on a fine list of D, and Fig. 4's curves on a fine list of V.
   const size_t grid = speeds.size() * steps.size();
@@ -473,7 +475,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
                                {"step", c.step},
                                {"error", c.error}});
   summary["cell_errors"] = cell_errors;
-  // Under MPI: each rank's share of the cells solved in this run, and their solves' seconds.
+  // Under MPI: each rank's share of the cells solved in this run, and their solves' core-seconds.
   summary["ranks"] = rank_loads;
   summary["provenance"] = MakeProvenance(command_line, {{"speeds", speeds},
                                                         {"steps", steps},

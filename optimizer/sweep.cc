@@ -135,7 +135,9 @@ std::map<std::pair<int, int>, SweepCell> ReadCells(const SweepSpec& spec) {
     fail("first line is not a sweep header");
   }
   if (header != Header(spec))
-    fail("holds a sweep of other options (speeds, steps, knots, starts, seed, bounds or solver)");
+    fail(
+        "holds a sweep of other options (speeds, steps, knots, starts, seed, bounds, slope, piece length or "
+        "solver)");
   std::uintmax_t good_bytes = lines[0].size() + 1;
   for (size_t i = 1; i < lines.size(); ++i) {
     try {

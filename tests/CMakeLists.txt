@@ -165,6 +165,7 @@ gaitopt_cli_test(boundaries_list 0 "step,walk_to_pendular,pendular_to_impulsive,
 gaitopt_cli_test(map_stop_below_start 2 "--speeds: stop 0 is below start 1" map --speeds 1:0:5 --out m)
 gaitopt_cli_test(map_zero_cells 2 "zero cells" map --steps 0.5:1:0 --out m)
 gaitopt_cli_test(map_not_a_number 2 "'fast' is not a finite number" map --speeds fast,1 --out m)
+gaitopt_cli_test(map_piece_length_negative 2 "--piece-length = -1: must be >= 0" map --piece-length -1 --out m)
 gaitopt_cli_test(map_bad_range_form 2 "not start:stop:count" map --speeds 0.1:1 --out m)
 gaitopt_cli_test(map_step_out_of_range 2 "step 2.5 must lie in" map --steps 0.5,2.5 --out m)
 gaitopt_cli_test(map_smoothing_not_finite 2 "smoothing = nan" map --smoothing nan --out m)
