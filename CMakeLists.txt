@@ -65,6 +65,30 @@ if(GAITOPT_MPI)
   endif()
 endif()
 
+# The Python package (python/, issue 15): pybind11 (Debian pybind11-dev) on Debian's python3
+# (python3-dev; python3-numpy at run time). Optional: without it the rest builds and the Python
+# tests report that they are skipped.
+# The figures and the Python package use Debian's interpreter, to which Debian's matplotlib, NumPy
+# and pytest belong, not whatever python3 comes first on PATH.
+set(GAITOPT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib, for the figures and the Python package")
+option(GAITOPT_PYTHON_BINDINGS "Build the Python package gaitopt (python/)" ON)
+set(GAITOPT_HAVE_PYTHON OFF)
+if(GAITOPT_PYTHON_BINDINGS)
+  set(Python_EXECUTABLE ${GAITOPT_PYTHON})
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    set(GAITOPT_HAVE_PYTHON ON)
+    # Our static libraries link into the extension module, a shared object.
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(WARNING "pybind11 (Debian pybind11-dev) or the headers of ${GAITOPT_PYTHON} (python3-dev) not found: the Python package is not built")
+  endif()
+endif()
+
 add_subdirectory(optimizer)
 if(GAITOPT_HAVE_IPOPT)
   add_subdirectory(ipopt)
@@ -75,6 +99,9 @@ endif()
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(cli)
+if(GAITOPT_HAVE_PYTHON)
+  add_subdirectory(python)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

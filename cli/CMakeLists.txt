@@ -1,20 +1,32 @@
 # The gaitopt command line: parses, calls the libraries, prints. No physics here.
-# The figures need Debian's matplotlib, which belongs to Debian's interpreter, not to whatever
-# python3 comes first on PATH.
-set(GAITOPT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib, for the figures")
-add_executable(gaitopt main.cc commands.cc map_commands.cc parallel.cc plot_command.cc progress.cc provenance.cc ranges.cc resources.cc slopes_command.cc solver.cc subprocess.cc)
+# The subcommands as a library, for the executable and for the Python bindings (python/), which
+# call the same code; position-independent so that it links into the extension module.
+add_library(gaitopt_commands STATIC commands.cc map_commands.cc parallel.cc plot_command.cc progress.cc
+            provenance.cc ranges.cc resources.cc slopes_command.cc solver.cc subprocess.cc)
+set_target_properties(gaitopt_commands PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_dependencies(gaitopt_commands gaitopt_build_info)
+target_include_directories(gaitopt_commands PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(gaitopt_commands PRIVATE GAITOPT_VERSION="${PROJECT_VERSION}"
+  GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GAITOPT_PYTHON="${GAITOPT_PYTHON}")
+target_link_libraries(gaitopt_commands PUBLIC optimizer sim render nlohmann_json::nlohmann_json
+  PRIVATE NLopt::nlopt Boost::headers Threads::Threads gaitopt_warnings)
+if(GAITOPT_HAVE_MPI)
+  target_link_libraries(gaitopt_commands PRIVATE gaitopt_mpi)
+  target_compile_definitions(gaitopt_commands PRIVATE GAITOPT_HAVE_MPI)
+endif()
+if(GAITOPT_HAVE_IPOPT)
+  target_link_libraries(gaitopt_commands PRIVATE gaitopt_ipopt)
+  target_compile_definitions(gaitopt_commands PRIVATE GAITOPT_HAVE_IPOPT)
+endif()
+
+add_executable(gaitopt main.cc)
 add_dependencies(gaitopt gaitopt_build_info)
-target_include_directories(gaitopt PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_compile_definitions(gaitopt PRIVATE GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  GAITOPT_PYTHON="${GAITOPT_PYTHON}")
-target_link_libraries(gaitopt PRIVATE optimizer sim render CLI11::CLI11 NLopt::nlopt Boost::headers Threads::Threads gaitopt_warnings)
+target_include_directories(gaitopt PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(gaitopt PRIVATE GAITOPT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(gaitopt PRIVATE gaitopt_commands CLI11::CLI11 gaitopt_warnings)
 if(GAITOPT_HAVE_MPI)
   target_link_libraries(gaitopt PRIVATE gaitopt_mpi)
   target_compile_definitions(gaitopt PRIVATE GAITOPT_HAVE_MPI)
-endif()
-if(GAITOPT_HAVE_IPOPT)
-  target_link_libraries(gaitopt PRIVATE gaitopt_ipopt)
-  target_compile_definitions(gaitopt PRIVATE GAITOPT_HAVE_IPOPT)
 endif()
 
 # `cmake --install build --prefix P` puts gaitopt on P/bin and what it reads at run time under

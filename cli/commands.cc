@@ -364,13 +364,6 @@ GaitFile ReadGait(const std::string& path) {
   }
 }
 
-std::unique_ptr<sim::Model> LoadModel(const std::string& path) {
-  try {
-    return std::make_unique<sim::Model>(path.empty() ? DataPath("models/point_mass_leg.xml") : path);
-  } catch (const std::runtime_error& e) {
-    throw UsageError(e.what());
-  }
-}
 
 // The video overlay's caption: the gait and "the answer" (AnswerCost) with its source.
 render::Caption CaptionOf(const std::string& gait, const GaitProblem& problem, double cost,
@@ -402,6 +395,14 @@ std::function<void(int, int)> FrameProgress(const std::string& name) {
 
 }  // namespace
 
+std::unique_ptr<sim::Model> LoadModel(const std::string& path) {
+  try {
+    return std::make_unique<sim::Model>(path.empty() ? DataPath("models/point_mass_leg.xml") : path);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+}
+
 // Refuses an output path whose directory is missing or not writable, before any work is done.
 void CheckWritable(const std::string& path) {
   if (path.empty()) return;
@@ -431,7 +432,10 @@ void CheckRefineArgs(double refine, int max_knots) {
     throw UsageError("--max-knots = " + std::to_string(max_knots) + ": must be in [2, 4096]");
 }
 
-int RunRender(const RenderArgs& args) {
+namespace {
+
+// The checks of `render` and `simulate` that need no gait, made before its file is read.
+void CheckRenderArgs(const RenderArgs& args) {
   if (args.steps < 1 || args.steps > 1000) {
     throw UsageError("--steps = " + std::to_string(args.steps) + ": must be in [1, 1000]");
   }
@@ -440,11 +444,27 @@ int RunRender(const RenderArgs& args) {
     std::snprintf(value, sizeof value, "%g", args.slowmo);
     throw UsageError("--slowmo = " + std::string(value) + ": must be finite and positive (0: per gait)");
   }
+  if (args.camera != "follow" && args.camera != "fixed")
+    throw UsageError("--camera " + args.camera + ": must be follow or fixed");
   CheckWritable(args.output);
   CheckWritable(args.still);
   if (render::FindOnPath("ffmpeg").empty())
     throw UsageError("ffmpeg not found on PATH (Debian package ffmpeg)");
-  const GaitFile gait = ReadGait(args.gait_file);
+}
+void CheckSimulateArgs(const SimulateArgs& args) {
+  if (args.steps < 1 || args.steps > 100000) {
+    throw UsageError("--steps = " + std::to_string(args.steps) + ": must be in [1, 100000]");
+  }
+  if (!(args.timestep > 0) || !std::isfinite(args.timestep) || args.timestep > 0.1) {
+    throw UsageError("--timestep = " + std::to_string(args.timestep) + ": must be in (0, 0.1]");
+  }
+  CheckWritable(args.output);
+}
+
+}  // namespace
+
+std::string RenderGait(const RenderArgs& args, const GaitFile& gait) {
+  CheckRenderArgs(args);
   const auto model = LoadModel(args.model);
   const render::Caption caption = CaptionOf(GaitLabelName(gait.gait), gait.problem, gait.cost,
                                             gait.cost_extrapolated, gait.cost_extrapolated_quadratic);
@@ -476,32 +496,40 @@ int RunRender(const RenderArgs& args) {
                 "%d frames, %dx%d at %d fps, slow motion %g s per time unit (%.2f s); overlay %s %.6f",
                 frames, args.width, args.height, args.fps, slowmo,
                 (frames - 1) / static_cast<double>(args.fps), caption.cost_source.c_str(), caption.cost);
-  std::cout << args.output << ": " << line << (args.still.empty() ? "" : ", still " + args.still) << "\n";
+  return args.output + ": " + line + (args.still.empty() ? "" : ", still " + args.still);
+}
+
+int RunRender(const RenderArgs& args) {
+  CheckRenderArgs(args);
+  std::cout << RenderGait(args, ReadGait(args.gait_file)) << "\n";
   return kExitOk;
 }
 
-int RunSimulate(const SimulateArgs& args, const std::string& command_line) {
-  if (args.steps < 1 || args.steps > 100000) {
-    throw UsageError("--steps = " + std::to_string(args.steps) + ": must be in [1, 100000]");
-  }
-  if (!(args.timestep > 0) || !std::isfinite(args.timestep) || args.timestep > 0.1) {
-    throw UsageError("--timestep = " + std::to_string(args.timestep) + ": must be in (0, 0.1]");
-  }
-  CheckWritable(args.output);
-  const GaitFile gait = ReadGait(args.gait_file);
+nlohmann::json SimulateGait(const SimulateArgs& args, const GaitFile& gait, const std::string& command_line,
+                            sim::ReplayReport* report) {
+  CheckSimulateArgs(args);
   const auto model = LoadModel(args.model);
   sim::ReplayOptions options;
   options.steps = args.steps;
   options.timestep = args.timestep;
-  const sim::ReplayReport report = sim::Replay(*model, gait.problem, gait.decision, options);
+  sim::ReplayReport replay = sim::Replay(*model, gait.problem, gait.decision, options);
+  nlohmann::json j = ReplayJson(
+      replay, options, gait.gait, gait.problem,
+      MakeProvenance(command_line,
+                     {{"steps", args.steps},
+                      {"timestep", args.timestep},
+                      {"model", args.model.empty() ? DataPath("models/point_mass_leg.xml") : args.model},
+                      {"gait_provenance", gait.provenance}}));
+  if (report) *report = std::move(replay);
+  return j;
+}
+
+int RunSimulate(const SimulateArgs& args, const std::string& command_line) {
+  CheckSimulateArgs(args);
+  const GaitFile gait = ReadGait(args.gait_file);
+  sim::ReplayReport report;
+  nlohmann::json j = SimulateGait(args, gait, command_line, &report);
   if (!args.output.empty()) {
-    nlohmann::json j = ReplayJson(
-        report, options, gait.gait, gait.problem,
-        MakeProvenance(command_line,
-                       {{"steps", args.steps},
-                        {"timestep", args.timestep},
-                        {"model", args.model.empty() ? DataPath("models/point_mass_leg.xml") : args.model},
-                        {"gait_provenance", gait.provenance}}));
     j["gait_file"] = args.gait_file;
     WriteFileAtomically(args.output, j.dump(1) + "\n");
   }
@@ -509,14 +537,10 @@ int RunSimulate(const SimulateArgs& args, const std::string& command_line) {
   return kExitOk;
 }
 
-int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
+std::pair<GaitProblem, SolveOptions> OptimizeSetup(const OptimizeArgs& args) {
   CheckSolveArgs(args.knots, args.starts);
   CheckRefineArgs(args.refine, args.max_knots);
-  const GaitProblem problem = ProblemFrom(args);
-  CheckWritable(args.output);
-  if (!args.report.empty() && !args.simulate) throw UsageError("--report needs --simulate");
-  CheckWritable(args.report);
-  const auto model = args.simulate ? LoadModel("") : nullptr;
+  GaitProblem problem = ProblemFrom(args);
   if (args.max_evaluations < 0) throw UsageError("--max-evaluations must be >= 0");
   Jobs(args.jobs);
   SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
@@ -525,15 +549,26 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
   options.max_intervals = args.max_knots;
   options.jobs = args.jobs;
   SetSolver(args.solver, args.ipopt_options, options);
+  return {std::move(problem), std::move(options)};
+}
+
+nlohmann::json OptimizeGaitJson(const OptimizeResult& result, const std::string& command_line) {
+  return GaitJson(result, MakeProvenance(command_line, OptionsJson(result.problem, result.options)),
+                  OptimizeWarnings(result));
+}
+
+int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
+  const auto [problem, options] = OptimizeSetup(args);
+  CheckWritable(args.output);
+  if (!args.report.empty() && !args.simulate) throw UsageError("--report needs --simulate");
+  CheckWritable(args.report);
+  const auto model = args.simulate ? LoadModel("") : nullptr;
 
   const OptimizeResult result = Optimize(problem, options);
   const std::vector<std::string> warnings = OptimizeWarnings(result);
   // A solve that did not converge leaves no gait file: it holds no gait.
-  if (!args.output.empty() && result.status == SolveStatus::kConverged) {
-    const nlohmann::json j =
-        GaitJson(result, MakeProvenance(command_line, OptionsJson(problem, result.options)), warnings);
-    WriteFileAtomically(args.output, j.dump(1) + "\n");
-  }
+  if (!args.output.empty() && result.status == SolveStatus::kConverged)
+    WriteFileAtomically(args.output, OptimizeGaitJson(result, command_line).dump(1) + "\n");
   if (!args.quiet || result.status != SolveStatus::kConverged) PrintSummary(result, std::cout);
   PrintWarnings(warnings, "");
   if (!args.output.empty() && result.status != SolveStatus::kConverged)

@@ -2,14 +2,19 @@
 #ifndef GAITOPT_CLI_COMMANDS_H_
 #define GAITOPT_CLI_COMMANDS_H_
 
+#include <atomic>
 #include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "optimizer/gait_file.h"
 #include "optimizer/optimizer.h"
+#include "sim/sim.h"
 
 namespace gaitopt::cli {
 
@@ -68,6 +73,13 @@ struct OptimizeArgs {
 };
 int RunOptimize(const OptimizeArgs& args, const std::string& command_line);
 
+// The problem and the solver's options `optimize` solves, after every check of RunOptimize
+// (UsageError naming the flag).
+std::pair<GaitProblem, SolveOptions> OptimizeSetup(const OptimizeArgs& args);
+// The gait file `optimize -o` writes of `result` (docs/gait-file.md), its provenance naming
+// `command_line`. Of a solve that did not converge too, though the CLI writes none of it.
+nlohmann::json OptimizeGaitJson(const OptimizeResult& result, const std::string& command_line);
+
 struct SimulateArgs {
   std::string gait_file;
   int steps = 1;
@@ -76,6 +88,13 @@ struct SimulateArgs {
   std::string output;  // empty: no report file
 };
 int RunSimulate(const SimulateArgs& args, const std::string& command_line);
+
+// Replays `gait` in MuJoCo as `simulate` does, after its checks of `args` (UsageError): the replay
+// report `simulate -o` writes (without its `gait_file`), and the report itself in `report`.
+nlohmann::json SimulateGait(const SimulateArgs& args, const GaitFile& gait, const std::string& command_line,
+                            sim::ReplayReport* report = nullptr);
+// The shipped MJCF model where `path` is empty, else `path`; UsageError if MuJoCo refuses it.
+std::unique_ptr<sim::Model> LoadModel(const std::string& path);
 
 struct RenderArgs {
   std::string gait_file;
@@ -89,6 +108,9 @@ struct RenderArgs {
   std::string model;
 };
 int RunRender(const RenderArgs& args);
+// Renders `gait` as `render` does, after its checks of `args` (UsageError); returns the line
+// `render` prints about what it wrote.
+std::string RenderGait(const RenderArgs& args, const GaitFile& gait);
 
 struct CollisionalArgs {
   double speed = 0;
@@ -96,6 +118,9 @@ struct CollisionalArgs {
   double slope = 0;  // G [rad], positive uphill
 };
 int RunCollisional(const CollisionalArgs& args);
+// What `collisional` prints: every collisional gait's cost at (V, D, G) (docs/collisional.md),
+// after its checks (UsageError).
+nlohmann::json CollisionalReport(const CollisionalArgs& args);
 
 struct BoundariesArgs {
   std::string steps = "0.05:1.9:186";
@@ -104,6 +129,9 @@ struct BoundariesArgs {
   double slope = 0;    // G [rad], positive uphill
 };
 int RunBoundaries(const BoundariesArgs& args);
+// The step lengths of `args` and the analytic boundaries at each, as `boundaries` prints them, after
+// its checks (UsageError; the output path is not checked).
+std::pair<std::vector<double>, std::vector<GaitBoundaries>> BoundariesTable(const BoundariesArgs& args);
 
 struct MapArgs {
   std::string speeds = "0.1:2.0:24";
@@ -124,6 +152,9 @@ struct MapArgs {
   std::vector<std::string> ipopt_options;
   std::string out_dir = "gaitopt-map";
   bool figures = true;
+  // Set from another thread to abandon the sweep: RunMap then throws Interrupted, and the cells
+  // finished so far stay in out_dir for a resume. Null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
 };
 int RunMap(const MapArgs& args, const std::string& command_line);
 

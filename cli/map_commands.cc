@@ -252,7 +252,7 @@ int Jobs(int requested) {
   return requested > 0 ? requested : std::max(1u, std::thread::hardware_concurrency());
 }
 
-int RunCollisional(const CollisionalArgs& args) {
+nlohmann::json CollisionalReport(const CollisionalArgs& args) {
   if (!(std::isfinite(args.speed) && args.speed > 0))
     throw UsageError("--speed = " + Num(args.speed) + ": must be finite and positive");
   if (!(args.step > 0 && args.step < 2))
@@ -263,26 +263,33 @@ int RunCollisional(const CollisionalArgs& args) {
     throw UsageError("--speed = " + Num(args.speed) + ": the arc-time solution needs V <= 1000");
   if (!(std::isfinite(args.slope) && std::abs(args.slope) < 0.5))
     throw UsageError("--slope = " + Num(args.slope) + ": must lie in (-0.5, 0.5) radians");
-  if (args.slope != 0) {
-    std::cout << SlopeCollisionalJson(args.speed, args.step, args.slope).dump(2) << "\n";
-    return kExitOk;
-  }
+  if (args.slope != 0) return SlopeCollisionalJson(args.speed, args.step, args.slope);
   nlohmann::json j = CollisionalJson(Collisional(args.speed, args.step));
   j["speed"] = args.speed;
   j["step"] = args.step;
   j["slope"] = 0.0;
   j["passive_walking"] = {{"exists", false}, {"speed", nullptr}};
-  std::cout << j.dump(2) << "\n";
+  return j;
+}
+
+int RunCollisional(const CollisionalArgs& args) {
+  std::cout << CollisionalReport(args).dump(2) << "\n";
   return kExitOk;
 }
 
-int RunBoundaries(const BoundariesArgs& args) {
-  const std::vector<double> steps = ParseValues("--step-lengths", args.steps);
+std::pair<std::vector<double>, std::vector<GaitBoundaries>> BoundariesTable(const BoundariesArgs& args) {
+  std::vector<double> steps = ParseValues("--step-lengths", args.steps);
   CheckSteps(steps, "--steps");
-  CheckWritable(args.output);
   if (!(std::isfinite(args.slope) && std::abs(args.slope) < 0.5))
     throw UsageError("--slope = " + Num(args.slope) + ": must lie in (-0.5, 0.5) radians");
-  const std::string csv = BoundariesCsv(steps, Boundaries(steps, Jobs(args.jobs), args.slope));
+  std::vector<GaitBoundaries> boundaries = Boundaries(steps, Jobs(args.jobs), args.slope);
+  return {std::move(steps), std::move(boundaries)};
+}
+
+int RunBoundaries(const BoundariesArgs& args) {
+  CheckWritable(args.output);
+  const auto [steps, boundaries] = BoundariesTable(args);
+  const std::string csv = BoundariesCsv(steps, boundaries);
   if (args.output.empty()) {
     std::cout << csv;
   } else {
@@ -345,6 +352,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   spec.solve.refine_tol = args.refine;
   spec.solve.max_intervals = args.max_knots;
   spec.solve.solver = solver.solver;
+  spec.solve.stop = args.stop;
   spec.piece_length = args.piece_length;
   spec.jobs = jobs;
   spec.cells_path = path("cells.jsonl");
@@ -383,6 +391,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
     if (!distributed)
       for (size_t s = 0; s < sweeps.size(); ++s)
         results.push_back(RunSweep(sweeps[s], ProgressPrinter(names[s])));
+  } catch (const Interrupted&) {
+    throw;  // not bad input: the finished cells are on file for a resume
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }

@@ -7,8 +7,8 @@
 namespace gaitopt::cli {
 
 // Path of `relative` (e.g. "models/point_mass_leg.xml", "scripts/figures.py") among gaitopt's data:
-// under <prefix>/share/gaitopt when the running binary is an installed <prefix>/bin/gaitopt that
-// has it there, else in the source tree the binary was built from.
+// under <prefix>/share/gaitopt when the program or the Python module running it was installed
+// under <prefix> (`cmake --install`), else in the source tree it was built from.
 std::string DataPath(const std::string& relative);
 
 }  // namespace gaitopt::cli

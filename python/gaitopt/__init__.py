@@ -1,0 +1,213 @@
+"""gaitopt: least-work periodic gaits of a point mass on a massless telescoping leg.
+
+After Srinivasan & Ruina, "Computer optimization of a minimal biped model discovers walking and
+running", Nature 439, 72-75 (2006). Units everywhere: m = g = l_max = 1 (V = v/sqrt(g l_max),
+D = d/l_max, forces in body weights, times in sqrt(l_max/g)).
+
+The same C++ code as the `gaitopt` command line, with the same numbers:
+
+    optimize(speed, step, ...) -> Gait      the least-work gait at (V, D)    (gaitopt optimize)
+    load(path) -> Gait, Gait.save(path)     gait files                       (docs/gait-file.md)
+    simulate(gait, ...) -> Replay           a MuJoCo replay                  (gaitopt simulate)
+    render(gait, path, ...)                 an MP4 (and a PNG) off-screen    (gaitopt render)
+    collisional(speed, step) -> dict        the analytic collisional gaits   (gaitopt collisional)
+    boundaries(steps) -> dict of arrays     the analytic map's boundaries    (gaitopt boundaries)
+    map(speeds, steps, ...) -> dict         the gait map, map.csv's columns  (gaitopt map)
+
+Bad arguments raise ValueError with the CLI's message; a solver or MuJoCo failure raises
+RuntimeError. Long calls release the GIL, and Ctrl-C stops optimize and map within a second
+(KeyboardInterrupt; a map's directory then resumes).
+"""
+
+import json
+import os
+import sys
+import tempfile
+import warnings as _warnings
+
+from . import _gaitopt
+from ._gait import Gait, Replay, load
+from ._map import read_map_csv
+
+__all__ = ["optimize", "Gait", "load", "simulate", "Replay", "render", "collisional", "boundaries", "map",
+           "versions"]
+
+_OPTIMIZE = _gaitopt.OptimizeArgs()
+_MAP = _gaitopt.MapArgs()
+_SIMULATE = _gaitopt.SimulateArgs()
+_RENDER = _gaitopt.RenderArgs()
+
+
+def versions():
+    """gaitopt's version and those of every library it was built against, as gait files record them."""
+    return json.loads(_gaitopt.versions())
+
+
+def _command(name, arguments):
+    """The call as provenance records it, in place of the CLI's command line."""
+    shown = ", ".join(f"{k}={v!r}" for k, v in arguments.items())
+    return f"gaitopt.{name}({shown}) [Python {sys.version.split()[0]}]"
+
+
+def _values(values):
+    """A list of numbers as the CLI's a,b,c (exact: repr round-trips), or a start:stop:count text."""
+    if isinstance(values, str):
+        return values
+    try:
+        items = [float(v) for v in values]
+    except TypeError:
+        items = [float(values)]
+    return ",".join(repr(v) for v in items)
+
+
+def _jobs(jobs):
+    return 0 if jobs is None else int(jobs)
+
+
+def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts, seed=_OPTIMIZE.seed,
+             force_max=_OPTIMIZE.force_max, force_min=_OPTIMIZE.force_min, min_stance=_OPTIMIZE.min_stance,
+             end_refinement=_OPTIMIZE.end_refinement, smoothing=_OPTIMIZE.smoothing,
+             smoothing_speed=_OPTIMIZE.smoothing_speed, slope=_OPTIMIZE.slope,
+             work_weights=tuple(_OPTIMIZE.work_weights), refine=_OPTIMIZE.refine, max_knots=_OPTIMIZE.max_knots,
+             max_evaluations=_OPTIMIZE.max_evaluations, solver=_OPTIMIZE.solver, ipopt_options=None, jobs=None):
+    """The least-positive-work periodic gait at speed V and step length D (`gaitopt optimize`).
+
+    speed, step: V and D along the ground (D in (0, 2)). knots: the grids N solved, coarse to fine,
+    each warm-started from the last; starts: seeded starts on every grid (walking-, running-,
+    pendular-like, then random from `seed`). force_max, force_min: bounds on the leg force [body
+    weights]; min_stance: the shortest stance. end_refinement: m of (T11), the grid intervals at
+    each end of the stance halved toward it (0: the paper's even grid). smoothing, smoothing_speed:
+    c and V_s of the smoothed positive work (T4). slope: G [rad], positive uphill. work_weights:
+    B1, B2 of C_w = (B1 W+ + B2 |W-|)/D. refine: grids 2N are added, up to max_knots, while the
+    linear and quadratic C_inf differ by more than this (0: off). max_evaluations: per solve (0:
+    300 + 40 N). solver: "slsqp" (NLopt, the paper's single shooting) or "ipopt" (sparse multiple
+    shooting), with ipopt_options {name: value} by IPOPT's names. jobs: threads (None: all cores);
+    the result does not depend on it.
+
+    Returns a Gait; a solve that did not converge is a Gait whose status says so and whose costs
+    are None. Warnings (OptimizeWarnings) are issued as RuntimeWarning.
+    """
+    called = dict(speed=speed, step=step, knots=tuple(knots), starts=starts, seed=seed, force_max=force_max,
+                  force_min=force_min, min_stance=min_stance, end_refinement=end_refinement,
+                  smoothing=smoothing, smoothing_speed=smoothing_speed, slope=slope,
+                  work_weights=tuple(work_weights), refine=refine, max_knots=max_knots,
+                  max_evaluations=max_evaluations, solver=solver, ipopt_options=ipopt_options, jobs=jobs)
+    a = _gaitopt.OptimizeArgs()
+    a.speed, a.step, a.knots, a.starts, a.seed = speed, step, list(knots), starts, seed
+    a.force_max, a.force_min, a.min_stance = force_max, force_min, min_stance
+    a.end_refinement, a.smoothing, a.smoothing_speed = end_refinement, smoothing, smoothing_speed
+    a.slope, a.work_weights = slope, list(work_weights)
+    a.refine, a.max_knots, a.max_evaluations = refine, max_knots, max_evaluations
+    a.solver, a.ipopt_options = solver, [f"{k}={v}" for k, v in (ipopt_options or {}).items()]
+    a.jobs = _jobs(jobs)
+    gait = Gait(json.loads(_gaitopt.optimize(a, _command("optimize", called))))
+    for w in gait.warnings:
+        _warnings.warn(w, RuntimeWarning, stacklevel=2)
+    return gait
+
+
+def _gait_text(gait):
+    if isinstance(gait, (str, os.PathLike)):
+        gait = load(gait)
+    if not isinstance(gait, Gait):
+        raise ValueError(f"gait: expected a Gait or a gait file's path, got {type(gait).__name__}")
+    if not gait.converged:
+        raise ValueError(f"gait: the solve {gait.status}: there is no gait to replay or render")
+    return json.dumps(gait.data, allow_nan=False)
+
+
+def simulate(gait, steps=_SIMULATE.steps, timestep=_SIMULATE.timestep, model=None):
+    """Replays a gait in MuJoCo (`gaitopt simulate`): periodicity, work and stability.
+
+    gait: a Gait or a gait file's path. steps: gait steps replayed; timestep: the largest RK4 step
+    (each grid interval gets a whole number). model: an MJCF file (None: the shipped
+    models/point_mass_leg.xml). Returns a Replay.
+    """
+    a = _gaitopt.SimulateArgs()
+    a.steps, a.timestep, a.model = steps, timestep, "" if model is None else str(model)
+    called = dict(steps=steps, timestep=timestep, model=model)
+    text, knot_state, trajectory = _gaitopt.simulate(a, _gait_text(gait), _command("simulate", called))
+    return Replay(json.loads(text), knot_state, trajectory)
+
+
+def render(gait, path, steps=_RENDER.steps, width=_RENDER.width, height=_RENDER.height, fps=_RENDER.fps,
+           still=None, slowmo=_RENDER.slowmo, camera=_RENDER.camera, model=None):
+    """Renders a gait off-screen to an MP4 at `path` (`gaitopt render`), and a stroboscopic PNG at `still`.
+
+    steps: gait steps shown; width, height: pixels (even); fps: frames per second; slowmo: video
+    seconds per time unit sqrt(l_max/g) (0: per gait); camera: "follow" or "fixed". Needs ffmpeg.
+    Returns the line `gaitopt render` prints.
+    """
+    a = _gaitopt.RenderArgs()
+    a.output, a.still = str(path), "" if still is None else str(still)
+    a.steps, a.width, a.height, a.fps, a.slowmo, a.camera = steps, width, height, fps, slowmo, camera
+    a.model = "" if model is None else str(model)
+    return _gaitopt.render(a, _gait_text(gait))
+
+
+def collisional(speed, step, slope=0.0):
+    """The collisional gaits' costs at (V, D) on slope G (`gaitopt collisional`, docs/collisional.md).
+
+    A dict: walking, impulsive_running, pendular_running (cost, feasibility and geometry each),
+    flat_walking, passive_walking, optimal (the cheapest gait's label) and more on a slope.
+    """
+    a = _gaitopt.CollisionalArgs()
+    a.speed, a.step, a.slope = speed, step, slope
+    return json.loads(_gaitopt.collisional(a))
+
+
+def boundaries(steps, slope=0.0, jobs=None):
+    """The analytic gait map's boundaries at each step length D (`gaitopt boundaries`).
+
+    steps: a list of D, or "start:stop:count". A dict of arrays: step, walk_to_pendular (the speed
+    where walking stops being optimal), pendular_to_impulsive, walk_feasibility (NaN where a
+    boundary does not exist at that D).
+    """
+    a = _gaitopt.BoundariesArgs()
+    a.steps, a.slope, a.jobs = _values(steps), slope, _jobs(jobs)
+    return _gaitopt.boundaries(a)
+
+
+def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.refine,
+        max_knots=_MAP.max_knots, smoothing=_MAP.smoothing, smoothing_speed=_MAP.smoothing_speed,
+        end_refinement=_MAP.end_refinement, slope=_MAP.slope, seed=_MAP.seed, curve_steps=(),
+        piece_length=_MAP.piece_length, solver=_MAP.solver, ipopt_options=None, figures=False, out=None,
+        jobs=None):
+    """The optimiser's gait map over (V, D) next to the analytic one (`gaitopt map`).
+
+    speeds, steps: lists, or "start:stop:count" as the CLI takes them. Each D's speeds are solved
+    as a chain, each cell warm-started from its neighbour (piece_length > 0 cuts the chains).
+    curve_steps: the D of Fig. 4's curves, solved too (the CLI's default is 0.5, 1.0; here none).
+    The other arguments are optimize's. figures: draw fig3_map.png and fig4_costs.png into out.
+
+    out: the map's directory (cells.jsonl, map.csv, summary.json, ...; docs/gait-map.md). A map
+    left unfinished there, by Ctrl-C or otherwise, is resumed with the same arguments. None: a
+    temporary directory, removed afterwards.
+
+    Returns map.csv's columns as a dict of arrays, one row per cell (step length major): floats
+    (NaN where empty, as the costs of a cell that did not converge), bools for the flags, strings
+    for the labels, statuses and knots.
+    """
+    called = dict(speeds=speeds, steps=steps, knots=tuple(knots), starts=starts, refine=refine,
+                  max_knots=max_knots, smoothing=smoothing, smoothing_speed=smoothing_speed,
+                  end_refinement=end_refinement, slope=slope, seed=seed, curve_steps=curve_steps,
+                  piece_length=piece_length, solver=solver, ipopt_options=ipopt_options, figures=figures,
+                  out=out, jobs=jobs)
+    a = _gaitopt.MapArgs()
+    a.speeds, a.steps = _values(speeds), _values(steps)
+    a.curve_steps = _values(curve_steps) if len(curve_steps) else ""
+    a.knots, a.starts, a.refine, a.max_knots = list(knots), starts, refine, max_knots
+    a.smoothing, a.smoothing_speed, a.end_refinement = smoothing, smoothing_speed, end_refinement
+    a.slope, a.seed, a.piece_length = slope, seed, piece_length
+    a.solver, a.ipopt_options = solver, [f"{k}={v}" for k, v in (ipopt_options or {}).items()]
+    a.figures, a.jobs = figures, _jobs(jobs)
+    if out is not None:
+        a.out_dir = str(out)
+        _gaitopt.map(a, _command("map", called))
+        return read_map_csv(os.path.join(a.out_dir, "map.csv"))
+    if figures:
+        raise ValueError("figures: needs out, the directory to draw them in")
+    with tempfile.TemporaryDirectory(prefix="gaitopt-map-") as directory:
+        a.out_dir = directory
+        _gaitopt.map(a, _command("map", called))
+        return read_map_csv(os.path.join(directory, "map.csv"))
