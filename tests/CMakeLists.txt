@@ -313,3 +313,24 @@ gaitopt_cli_test(optimize_too_many_jobs 2 "--jobs = 5000: must lie in 0..1024" o
 gaitopt_cli_test(run_odd_width 2 "frame size 641x480 must be even" run --out r --width 641)
 gaitopt_cli_test(run_bad_map_speeds 2 "--map-speeds: 'x' is not a finite number" run --out r --map-speeds x)
 gaitopt_cli_test(run_bad_fps 2 "--fps = 0: must be in .1, 240." run --out r --fps 0)
+
+# The Python package (issue 15), by pytest on the build tree's package, against this build's CLI;
+# the examples as a user runs them. Without the package (GAITOPT_PYTHON_BINDINGS off, or pybind11
+# or python3-dev missing) each reports itself skipped.
+foreach(name api interrupt examples)
+  if(GAITOPT_HAVE_PYTHON)
+    if(name STREQUAL "examples")
+      add_test(NAME python.examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/examples_test.sh
+                                            ${GAITOPT_PYTHON} ${PROJECT_SOURCE_DIR}/examples)
+    else()
+      add_test(NAME python.${name} COMMAND ${GAITOPT_PYTHON} -m pytest -q -p no:cacheprovider
+                                           ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
+    endif()
+    set_tests_properties(python.${name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GAITOPT=$<TARGET_FILE:gaitopt>;PYTHONDONTWRITEBYTECODE=1")
+  else()
+    add_test(NAME python.${name} COMMAND sh -c
+             "echo 'skipped: this build has no Python package (GAITOPT_PYTHON_BINDINGS=OFF, or pybind11-dev or python3-dev missing)'; exit 77")
+    set_tests_properties(python.${name} PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+endforeach()

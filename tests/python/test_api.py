@@ -1,0 +1,240 @@
+"""The package against the CLI on the same inputs: the same numbers to the last digit.
+
+Run by ctest (python.api) with PYTHONPATH on the build tree's package and GAITOPT the program.
+"""
+
+import csv
+import json
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import gaitopt
+from conftest import WALK, cli, cli_error, without_run_details
+
+
+def test_optimize_gives_the_clis_gait_file(walk, cli_walk):
+    _, expected = cli_walk
+    assert without_run_details(walk.data) == without_run_details(expected)
+    assert walk.status == "converged" and walk.gait == "walking"
+    assert walk.cost == expected["cost"]
+    assert walk.cost_extrapolated == expected["cost_extrapolated"]
+    assert walk.cost_extrapolated_quadratic is None  # two grids: no quadratic fit
+    assert "gaitopt.optimize(speed=0.5, step=0.5" in walk.data["provenance"]["command"]
+    assert walk.data["provenance"]["options"] == expected["provenance"]["options"]
+
+
+def test_a_gaits_arrays_are_its_finest_grids_knots(walk, cli_walk):
+    _, expected = cli_walk
+    n = expected["problem"]["knots"]
+    knots = expected["knots"]
+    for name, key in [("time", "t"), ("leg_force", "F"), ("leg_length", "leg_length"),
+                      ("leg_speed", "leg_speed")]:
+        array = getattr(walk, name)
+        assert array.shape == (n + 1,) and array.dtype == np.float64
+        assert array.tolist() == knots[key]
+    assert walk.state.shape == (n + 1, 4)
+    assert walk.state[:, 1].tolist() == knots["y"]
+    # The leg is the foot-to-mass distance: l = sqrt(x^2 + y^2) at every knot (foot at the origin).
+    np.testing.assert_allclose(np.hypot(walk.state[:, 0], walk.state[:, 1]), walk.leg_length, rtol=0, atol=1e-12)
+
+
+def test_save_writes_the_clis_bytes_and_load_reads_them_back(walk, cli_walk, tmp_path):
+    cli_path, expected = cli_walk
+    path = tmp_path / "walk.json"
+    walk.save(path)
+    text = path.read_text()
+    # The same layout as the CLI's file: strip the two provenance objects and the seconds, and
+    # the texts are equal.
+    saved = json.loads(text)
+    assert without_run_details(saved) == without_run_details(expected)
+    again = gaitopt.load(path)
+    assert again.data == walk.data
+    again.save(tmp_path / "again.json")
+    assert (tmp_path / "again.json").read_text() == text
+    assert text.endswith("}\n") and text.startswith('{\n "')
+    # And the CLI reads what the package wrote.
+    assert "periodicity residual" in cli("simulate", path).stdout
+    cli_loaded = gaitopt.load(cli_path)
+    assert cli_loaded.data == expected
+
+
+def test_simulate_gives_the_clis_replay_report(cli_walk, tmp_path):
+    cli_path, expected_gait = cli_walk
+    report = tmp_path / "replay.json"
+    cli("simulate", cli_path, "--steps", 2, "-o", report)
+    expected = json.loads(report.read_text())
+    replay = gaitopt.simulate(cli_path, steps=2)
+    ours = dict(replay.data)
+    assert without_run_details(ours) == without_run_details({k: v for k, v in expected.items() if k != "gait_file"})
+    assert replay.cost_mujoco == expected["cost_mujoco"]
+    assert replay.periodicity_residual < 1e-9
+    # MuJoCo's knot states of the first step against the optimiser's (docs/mujoco.md: ~1e-14).
+    np.testing.assert_allclose(replay.knot_state, gaitopt.load(cli_path).state, rtol=0, atol=1e-9)
+    # The trajectory: two steps of stance and flight, the mass above the ground, F = 0 in flight.
+    assert replay.time.shape == replay.x.shape == replay.stance.shape == replay.leg_force.shape
+    # Two steps of period D/V each; time runs on across a step's end (to round-off: each step's
+    # clock restarts at k D/V).
+    assert np.all(np.diff(replay.time) > -1e-12)
+    assert replay.time[-1] == pytest.approx(2 * expected_gait["step"] / expected_gait["speed"], abs=1e-12)
+    assert np.all(replay.y > 0)
+    assert np.all(replay.leg_force[~replay.stance] == 0)
+
+
+def test_collisional_gives_the_clis_json():
+    for speed, step, slope in [(0.8, 1.3, 0.0), (0.5, 0.5, 0.0), (0.45, 0.65, -0.1), (1.1, 1.2, 0.2)]:
+        expected = json.loads(cli("collisional", "--speed", speed, "--step", step, "--slope", slope).stdout)
+        assert gaitopt.collisional(speed, step, slope=slope) == expected
+
+
+def test_boundaries_give_the_clis_csv():
+    steps = [0.2, 0.5, 0.95, 1.0, 1.4]
+    rows = list(csv.DictReader(cli("boundaries", "--step-lengths", "0.2,0.5,0.95,1.0,1.4").stdout.splitlines()))
+    table = gaitopt.boundaries(steps)
+    assert table["step"].tolist() == steps
+    for key in ["walk_to_pendular", "pendular_to_impulsive", "walk_feasibility"]:
+        # The CSV prints %.10g, and an empty field where the boundary does not exist.
+        printed = ["" if np.isnan(v) else f"{v:.10g}" for v in table[key]]
+        assert printed == [row[key] for row in rows], key
+    # The same from the CLI's own range syntax, and on a slope.
+    np.testing.assert_array_equal(gaitopt.boundaries("0.2:1.4:4")["step"], np.linspace(0.2, 1.4, 4))
+    sloped = list(csv.DictReader(cli("boundaries", "--steps", "0.5,1.0", "--slope", -0.1).stdout.splitlines()))
+    ours = gaitopt.boundaries([0.5, 1.0], slope=-0.1)
+    assert [f"{v:.10g}" for v in ours["walk_to_pendular"]] == [r["walk_to_pendular"] for r in sloped]
+
+
+def read_csv_columns(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {name: [row[name] for row in rows] for name in rows[0]}
+
+
+def test_map_gives_the_clis_map_csv(tmp_path):
+    args = ["--speeds", "0.3,0.6,1.2", "--step-lengths", "0.5,1.0", "--knots", "8,16", "--curve-steps", "",
+            "--no-figures", "--jobs", 2]
+    cli("map", *args, "--out", tmp_path / "cli")
+    expected = read_csv_columns(tmp_path / "cli" / "map.csv")
+    table = gaitopt.map([0.3, 0.6, 1.2], [0.5, 1.0], knots=(8, 16), jobs=2, out=tmp_path / "py")
+    ours = read_csv_columns(tmp_path / "py" / "map.csv")
+    assert set(table) == set(expected)
+    for name, column in expected.items():
+        if name != "seconds":
+            assert ours[name] == column, name
+    # The arrays are the file's columns: numbers as parsed, labels as text, flags as bools.
+    assert table["speed"].tolist() == [0.3, 0.6, 1.2, 0.3, 0.6, 1.2]
+    np.testing.assert_array_equal(table["cost"], [float(v) if v else np.nan for v in expected["cost"]])
+    assert table["gait"].tolist() == expected["gait"]
+    assert table["walking_feasible"].tolist() == [v == "true" for v in expected["walking_feasible"]]
+    assert table["iterations"].tolist() == [int(v) for v in expected["iterations"]]
+    # out=None: the same map from a temporary directory, removed afterwards.
+    again = gaitopt.map("0.3,0.6,1.2", "0.5,1.0", knots=(8, 16), jobs=1)
+    np.testing.assert_array_equal(again["cost"], table["cost"])
+
+
+def test_render_writes_the_clis_video(cli_walk, tmp_path):
+    cli_path, _ = cli_walk
+    expected = cli("render", cli_path, "-o", tmp_path / "cli.mp4", "--steps", 1, "--width", 160, "--height", 120,
+                   "--fps", 10).stdout.strip()
+    line = gaitopt.render(cli_path, tmp_path / "py.mp4", steps=1, width=160, height=120, fps=10,
+                          still=tmp_path / "py.png")
+    assert line.split(": ", 1)[1].split(", still")[0] == expected.split(": ", 1)[1]
+    frames = int(line.split(": ")[1].split()[0])
+    probed = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                             "stream=nb_read_frames,width,height", "-of", "json", str(tmp_path / "py.mp4")],
+                            capture_output=True, text=True, check=True)
+    stream = json.loads(probed.stdout)["streams"][0]
+    assert (int(stream["nb_read_frames"]), stream["width"], stream["height"]) == (frames, 160, 120)
+    assert (tmp_path / "py.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.mark.parametrize("call, flags", [
+    (lambda: gaitopt.optimize(-1, 0.5), ["optimize", "--speed", -1, "--step", 0.5]),
+    (lambda: gaitopt.optimize(0.5, 2.5), ["optimize", "--speed", 0.5, "--step", 2.5]),
+    (lambda: gaitopt.optimize(0.5, 0.5, knots=(8, 1)), ["optimize", "--speed", 0.5, "--step", 0.5, "--knots", "8,1"]),
+    (lambda: gaitopt.optimize(0.5, 0.5, starts=0), ["optimize", "--speed", 0.5, "--step", 0.5, "--starts", 0]),
+    (lambda: gaitopt.optimize(0.5, 0.5, solver="snopt"), ["optimize", "--speed", 0.5, "--step", 0.5, "--solver", "snopt"]),
+    (lambda: gaitopt.optimize(0.5, 0.5, work_weights=(1, 2, 3)),
+     ["optimize", "--speed", 0.5, "--step", 0.5, "--work-weights", "1,2,3"]),
+    (lambda: gaitopt.collisional(0.5, 0.5, slope=0.7), ["collisional", "--speed", 0.5, "--step", 0.5, "--slope", 0.7]),
+    (lambda: gaitopt.boundaries([0.5, 2.5]), ["boundaries", "--steps", "0.5,2.5"]),
+    (lambda: gaitopt.map([0.01], [1.0]), ["map", "--speeds", "0.01", "--step-lengths", "1.0"]),
+    (lambda: gaitopt.map([0.5], [1.0], piece_length=-1), ["map", "--speeds", "0.5", "--step-lengths", "1.0",
+                                                          "--piece-length", -1]),
+])
+def test_bad_arguments_raise_value_error_with_the_clis_message(call, flags, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    expected = cli_error(*flags)
+    with pytest.raises(ValueError) as raised:
+        call()
+    assert str(raised.value) == expected
+    assert list(tmp_path.iterdir()) == []  # nothing written
+
+
+def test_bad_gaits_and_replay_arguments_raise_value_error(walk, cli_walk, tmp_path):
+    cli_path, expected = cli_walk
+    with pytest.raises(ValueError, match="cannot open gait file"):
+        gaitopt.load(tmp_path / "missing.json")
+    edited = dict(expected, cost=expected["cost"] * 1.01)
+    (tmp_path / "edited.json").write_text(json.dumps(edited))
+    message = cli_error("simulate", tmp_path / "edited.json")
+    with pytest.raises(ValueError) as raised:
+        gaitopt.load(tmp_path / "edited.json")
+    assert str(raised.value) == message
+    assert str(raised.value).startswith(f"{tmp_path / 'edited.json'}: ")
+    for call, flags in [(lambda: gaitopt.simulate(walk, timestep=1.0), ["--timestep", 1.0]),
+                        (lambda: gaitopt.simulate(walk, steps=0), ["--steps", 0]),
+                        (lambda: gaitopt.simulate(walk, model=tmp_path / "none.xml"), ["--model", tmp_path / "none.xml"])]:
+        expected_message = cli_error("simulate", cli_path, *flags)
+        with pytest.raises(ValueError) as raised:
+            call()
+        assert str(raised.value) == expected_message
+    with pytest.raises(ValueError, match="does not exist"):
+        gaitopt.render(walk, tmp_path / "missing" / "walk.mp4")
+    with pytest.raises(ValueError, match="camera"):
+        gaitopt.render(walk, tmp_path / "walk.mp4", camera="overhead")
+    with pytest.raises(ValueError, match="expected a Gait"):
+        gaitopt.simulate(42)
+    assert not (tmp_path / "walk.mp4").exists()
+
+
+def test_a_failed_solve_is_a_gait_without_a_cost(tmp_path):
+    # 40 evaluations cannot converge at N = 8 (300 + 40 N is the default): NLopt's maxeval.
+    failed = gaitopt.optimize(0.5, 0.5, knots=(8,), starts=1, max_evaluations=40)
+    done = cli("optimize", "--speed", 0.5, "--step", 0.5, "--knots", 8, "--starts", 1, "--max-evaluations", 40,
+               check=False)
+    assert done.returncode == 4 and "cost C            none" in done.stdout
+    assert failed.status == "failed" and not failed.converged
+    assert failed.cost is None and failed.cost_extrapolated is None and failed.answer is None
+    assert "cost=None" in repr(failed)
+    with pytest.raises(RuntimeError, match="not written: the solve failed"):
+        failed.save(tmp_path / "failed.json")
+    assert not (tmp_path / "failed.json").exists()
+    with pytest.raises(ValueError, match="no gait to replay"):
+        gaitopt.simulate(failed)
+    # Infeasible: the leg cannot hold the body up with F <= 0.5 (cli.infeasible_bound).
+    infeasible = gaitopt.optimize(0.5, 0.5, knots=(8,), starts=2, force_max=0.5)
+    assert infeasible.status == "infeasible" and infeasible.cost is None
+    with pytest.raises(RuntimeError, match="ended infeasible"):
+        infeasible.save(tmp_path / "infeasible.json")
+
+
+def test_optimize_runs_without_the_gil():
+    # While optimize runs on another Python thread, this one keeps running Python: with the GIL
+    # held for the whole solve it could not count at all until the solve ended.
+    result = {}
+    worker = threading.Thread(target=lambda: result.update(gait=gaitopt.optimize(0.7, 1.0, knots=(8, 16), jobs=1)))
+    counted = 0
+    worker.start()
+    while worker.is_alive():
+        counted += 1
+    worker.join()
+    assert result["gait"].converged
+    assert counted > 10000, counted
+
+
+def test_versions_name_the_libraries(walk):
+    versions = gaitopt.versions()
+    assert versions == walk.data["provenance"]["versions"]
+    assert {"gaitopt", "mujoco", "nlopt", "eigen"} <= set(versions)

@@ -1,0 +1,86 @@
+"""Ctrl-C in the package: a running optimize or map ends with KeyboardInterrupt, and a map's
+directory resumes to the uninterrupted map (ctest python.interrupt)."""
+
+import _thread
+import csv
+import json
+import os
+import signal
+import threading
+import time
+
+import pytest
+
+import gaitopt
+
+# A map of 2 x 10 cells on three grids: tens of seconds on 2 cores, so that 1.5 s lands in the
+# sweep (its analytic side, which is not interrupted, takes ~0.1 s).
+MAP = dict(speeds="0.3:1.5:10", steps="0.5,1.0", knots=(8, 16, 32), jobs=2)
+
+# How long after the interrupt the call must have returned. The poll is 50 ms and a solve stops at
+# its next evaluation (< 10 ms at N = 64); the bound leaves room for a loaded machine.
+LATENCY_BOUND = 1.0
+
+
+def interrupt_after(seconds, how):
+    """Interrupts the main thread after `seconds`, by `how` ('thread': _thread.interrupt_main from
+    another thread; 'signal': SIGINT to this process); returns a dict that gets the time it did."""
+    sent = {}
+
+    def fire():
+        sent["at"] = time.monotonic()
+        if how == "thread":
+            _thread.interrupt_main()
+        else:
+            os.kill(os.getpid(), signal.SIGINT)
+
+    threading.Timer(seconds, fire).start()
+    return sent
+
+
+def cells_on_file(path):
+    with open(path) as f:
+        lines = [json.loads(line) for line in f if line.strip()]
+    return [line for line in lines if "speed" in line]
+
+
+def map_rows(path):
+    with open(path, newline="") as f:
+        return [{k: v for k, v in row.items() if k != "seconds"} for row in csv.DictReader(f)]
+
+
+@pytest.fixture(scope="module")
+def whole_map(tmp_path_factory):
+    """map.csv of the same map, uninterrupted."""
+    out = tmp_path_factory.mktemp("whole")
+    gaitopt.map(out=out, **MAP)
+    return map_rows(out / "map.csv")
+
+
+@pytest.mark.parametrize("how", ["thread", "signal"])
+def test_an_interrupted_map_raises_keyboard_interrupt_and_resumes(tmp_path, how, whole_map):
+    out = tmp_path / "map"
+    sent = interrupt_after(1.5, how)
+    with pytest.raises(KeyboardInterrupt):
+        gaitopt.map(out=out, **MAP)
+    latency = time.monotonic() - sent["at"]
+    assert latency < LATENCY_BOUND, f"KeyboardInterrupt {latency:.2f} s after the interrupt"
+    # The directory holds the finished cells and no map yet.
+    finished = cells_on_file(out / "cells.jsonl")
+    assert 0 < len(finished) < 20
+    assert not (out / "map.csv").exists()
+    # Resumed, it is the map of an uninterrupted run: the finished cells are not solved again.
+    resumed = gaitopt.map(out=out, **MAP)
+    assert len(resumed["speed"]) == 20
+    assert len(cells_on_file(out / "cells.jsonl")) == 20
+    assert map_rows(out / "map.csv") == whole_map
+
+
+def test_an_interrupted_optimize_raises_keyboard_interrupt():
+    sent = interrupt_after(1.0, "signal")
+    with pytest.raises(KeyboardInterrupt):
+        # The pendular run refined to N = 64: several seconds.
+        gaitopt.optimize(0.7, 1.0, knots=(8, 16, 32, 64), jobs=1)
+    assert time.monotonic() - sent["at"] < LATENCY_BOUND
+    # The package is usable afterwards.
+    assert gaitopt.optimize(0.5, 0.5, knots=(6,), starts=1).converged
