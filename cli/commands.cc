@@ -475,7 +475,10 @@ std::string RenderGait(const RenderArgs& args, const GaitFile& gait) {
   video.slowmo = args.slowmo;
   video.steps = args.steps;
   video.follow = args.camera == "follow";
-  video.progress = FrameProgress(args.output);
+  video.progress = [progress = FrameProgress(args.output), stop = args.stop](int done, int total) mutable {
+    if (StopRequested(stop)) throw Interrupted();  // RenderVideo removes its temporary file
+    progress(done, total);
+  };
   const double stance_time = gait.decision[DecisionLayout::stance_time(gait.problem.intervals)];
   const double slowmo =
       args.slowmo > 0 ? args.slowmo : render::DefaultSlowmo(gait.problem, stance_time, args.steps, args.fps);

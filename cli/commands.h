@@ -106,6 +106,9 @@ struct RenderArgs {
   double slowmo = 0;  // video seconds per time unit; 0: per gait (render::DefaultSlowmo)
   std::string camera = "follow";
   std::string model;
+  // Set from another thread to abandon the video: RenderGait then throws Interrupted at the next
+  // frame and leaves no file. Null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
 };
 int RunRender(const RenderArgs& args);
 // Renders `gait` as `render` does, after its checks of `args` (UsageError); returns the line

@@ -19,11 +19,23 @@ foreach(source ${GAITOPT_PYTHON_SOURCES})
 endforeach()
 add_custom_target(gaitopt_python ALL DEPENDS ${_copied} _gaitopt)
 
-# Debian's interpreter looks for packages of a prefix under lib/python3.X/dist-packages (its
-# posix_local scheme, sysconfig's "platlib" relative to the prefix).
-set(GAITOPT_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
-    CACHE STRING "Where under the install prefix the gaitopt Python package goes")
-install(TARGETS _gaitopt LIBRARY DESTINATION ${GAITOPT_PYTHON_INSTALL_DIR}/gaitopt)
+# `cmake --install build --prefix P` puts the package where Debian's interpreter looks for a
+# prefix's packages: P/lib/python3.X/site-packages for the user's prefix (~/.local, site.USER_BASE),
+# P/lib/python3.X/dist-packages for any other (/usr/local: Debian's posix_local scheme). Set
+# GAITOPT_PYTHON_INSTALL_DIR (relative to the prefix) to choose another.
+set(GAITOPT_PYTHON_INSTALL_DIR "" CACHE STRING "Where under the install prefix the gaitopt package goes (empty: as Debian's python3 looks)")
+set(_sources)
 foreach(source ${GAITOPT_PYTHON_SOURCES})
-  install(FILES gaitopt/${source} DESTINATION ${GAITOPT_PYTHON_INSTALL_DIR}/gaitopt)
+  list(APPEND _sources "${CMAKE_CURRENT_SOURCE_DIR}/gaitopt/${source}")
 endforeach()
+install(CODE "
+  set(_dir \"${GAITOPT_PYTHON_INSTALL_DIR}\")
+  if(NOT _dir)
+    set(_dir lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages)
+    if(CMAKE_INSTALL_PREFIX STREQUAL \"\$ENV{HOME}/.local\")
+      set(_dir lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages)
+    endif()
+  endif()
+  file(INSTALL DESTINATION \"\${CMAKE_INSTALL_PREFIX}/\${_dir}/gaitopt\" TYPE FILE
+       FILES \"$<TARGET_FILE:_gaitopt>\" ${_sources})
+")

@@ -139,9 +139,12 @@ py::tuple Simulate(const cli::SimulateArgs& args, const std::string& gait_text, 
   return py::make_tuple(json, knots, trajectory);
 }
 
-std::string Render(const cli::RenderArgs& args, const std::string& gait_text) {
+std::string Render(cli::RenderArgs args, const std::string& gait_text) {
   const GaitFile gait = GaitFromText(gait_text);
-  return RunReleased([&](const std::atomic<bool>*) { return cli::RenderGait(args, gait); });
+  return RunReleased([&](const std::atomic<bool>* stop) {
+    args.stop = stop;
+    return cli::RenderGait(args, gait);
+  });
 }
 
 std::string Collisional(const cli::CollisionalArgs& args) {

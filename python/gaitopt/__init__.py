@@ -15,8 +15,9 @@ The same C++ code as the `gaitopt` command line, with the same numbers:
     map(speeds, steps, ...) -> dict         the gait map, map.csv's columns  (gaitopt map)
 
 Bad arguments raise ValueError with the CLI's message; a solver or MuJoCo failure raises
-RuntimeError. Long calls release the GIL, and Ctrl-C stops optimize and map within a second
-(KeyboardInterrupt; a map's directory then resumes).
+RuntimeError. Long calls release the GIL, and Ctrl-C stops optimize, map and render within a
+second (KeyboardInterrupt; a map's directory then resumes; a video leaves no file). simulate is
+not stopped midway: the KeyboardInterrupt follows when its replay ends.
 """
 
 import json

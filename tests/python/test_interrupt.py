@@ -84,3 +84,13 @@ def test_an_interrupted_optimize_raises_keyboard_interrupt():
     assert time.monotonic() - sent["at"] < LATENCY_BOUND
     # The package is usable afterwards.
     assert gaitopt.optimize(0.5, 0.5, knots=(6,), starts=1).converged
+
+
+def test_an_interrupted_render_raises_keyboard_interrupt_and_leaves_no_file(tmp_path):
+    gait = gaitopt.optimize(0.5, 0.5, knots=(8,), starts=1)
+    sent = interrupt_after(1.0, "thread")
+    with pytest.raises(KeyboardInterrupt):
+        # 200 steps at 30 fps: about 100 s of video, far longer than a second to render.
+        gaitopt.render(gait, tmp_path / "long.mp4", steps=200, width=160, height=120)
+    assert time.monotonic() - sent["at"] < LATENCY_BOUND
+    assert list(tmp_path.iterdir()) == []  # neither the video nor its temporary file
