@@ -48,8 +48,11 @@ solve()  # warm-up
 alone = statistics.median(one() for _ in range(3))
 paired = statistics.median(two_threads() for _ in range(3))
 print(f"one optimize: {alone:.2f} s; two in two threads: {paired:.2f} s (ratio {paired / alone:.2f})")
-optimize_latency = statistics.median(
-    interrupt_latency(lambda: gaitopt.optimize(0.7, 1.0, knots=(8, 16, 32, 64), jobs=1)) for _ in range(3))
-map_latency = statistics.median(
-    interrupt_latency(lambda: gaitopt.map("0.3:1.5:10", "0.5,1.0", jobs=2)) for _ in range(3))
-print(f"Ctrl-C to KeyboardInterrupt: optimize {1000 * optimize_latency:.0f} ms, map {1000 * map_latency:.0f} ms")
+# Interrupts sent at staggered times, so that they fall anywhere in the 50 ms poll.
+optimize_latency = [interrupt_latency(lambda: gaitopt.optimize(0.7, 1.0, knots=(8, 16, 32, 64), jobs=1),
+                                      after=0.5 + 0.011 * k) for k in range(5)]
+map_latency = [interrupt_latency(lambda: gaitopt.map("0.3:1.5:10", "0.5,1.0", jobs=2), after=1.0 + 0.011 * k)
+               for k in range(5)]
+print("Ctrl-C to KeyboardInterrupt, 5 interrupts each: optimize "
+      f"{1000 * min(optimize_latency):.0f}-{1000 * max(optimize_latency):.0f} ms, map "
+      f"{1000 * min(map_latency):.0f}-{1000 * max(map_latency):.0f} ms")
