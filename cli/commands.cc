@@ -364,7 +364,6 @@ GaitFile ReadGait(const std::string& path) {
   }
 }
 
-
 // The video overlay's caption: the gait and "the answer" (AnswerCost) with its source.
 render::Caption CaptionOf(const std::string& gait, const GaitProblem& problem, double cost,
                           std::optional<double> cost_extrapolated,

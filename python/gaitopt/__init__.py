@@ -65,12 +65,22 @@ def _jobs(jobs):
     return 0 if jobs is None else int(jobs)
 
 
+def _ipopt_options(options):
+    """IPOPT's options as the CLI's NAME=VALUE texts, from a dict or from such texts."""
+    if options is None:
+        return []
+    if isinstance(options, dict):
+        return [f"{name}={value}" for name, value in options.items()]
+    return [str(option) for option in options]
+
+
 def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts, seed=_OPTIMIZE.seed,
              force_max=_OPTIMIZE.force_max, force_min=_OPTIMIZE.force_min, min_stance=_OPTIMIZE.min_stance,
              end_refinement=_OPTIMIZE.end_refinement, smoothing=_OPTIMIZE.smoothing,
              smoothing_speed=_OPTIMIZE.smoothing_speed, slope=_OPTIMIZE.slope,
-             work_weights=tuple(_OPTIMIZE.work_weights), refine=_OPTIMIZE.refine, max_knots=_OPTIMIZE.max_knots,
-             max_evaluations=_OPTIMIZE.max_evaluations, solver=_OPTIMIZE.solver, ipopt_options=None, jobs=None):
+             work_weights=tuple(_OPTIMIZE.work_weights), refine=_OPTIMIZE.refine,
+             max_knots=_OPTIMIZE.max_knots, max_evaluations=_OPTIMIZE.max_evaluations,
+             solver=_OPTIMIZE.solver, ipopt_options=None, jobs=None):
     """The least-positive-work periodic gait at speed V and step length D (`gaitopt optimize`).
 
     speed, step: V and D along the ground (D in (0, 2)). knots: the grids N solved, coarse to fine,
@@ -82,8 +92,8 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
     B1, B2 of C_w = (B1 W+ + B2 |W-|)/D. refine: grids 2N are added, up to max_knots, while the
     linear and quadratic C_inf differ by more than this (0: off). max_evaluations: per solve (0:
     300 + 40 N). solver: "slsqp" (NLopt, the paper's single shooting) or "ipopt" (sparse multiple
-    shooting), with ipopt_options {name: value} by IPOPT's names. jobs: threads (None: all cores);
-    the result does not depend on it.
+    shooting), with ipopt_options by IPOPT's names ({name: value}, or ["name=value", ...]).
+    jobs: threads (None: all cores); the result does not depend on it.
 
     Returns a Gait; a solve that did not converge is a Gait whose status says so and whose costs
     are None. Warnings (OptimizeWarnings) are issued as RuntimeWarning.
@@ -99,8 +109,7 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
     a.end_refinement, a.smoothing, a.smoothing_speed = end_refinement, smoothing, smoothing_speed
     a.slope, a.work_weights = slope, list(work_weights)
     a.refine, a.max_knots, a.max_evaluations = refine, max_knots, max_evaluations
-    a.solver, a.ipopt_options = solver, [f"{k}={v}" for k, v in (ipopt_options or {}).items()]
-    a.jobs = _jobs(jobs)
+    a.solver, a.ipopt_options, a.jobs = solver, _ipopt_options(ipopt_options), _jobs(jobs)
     gait = Gait(json.loads(_gaitopt.optimize(a, _command("optimize", called))))
     for w in gait.warnings:
         _warnings.warn(w, RuntimeWarning, stacklevel=2)
@@ -200,7 +209,7 @@ def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.
     a.knots, a.starts, a.refine, a.max_knots = list(knots), starts, refine, max_knots
     a.smoothing, a.smoothing_speed, a.end_refinement = smoothing, smoothing_speed, end_refinement
     a.slope, a.seed, a.piece_length = slope, seed, piece_length
-    a.solver, a.ipopt_options = solver, [f"{k}={v}" for k, v in (ipopt_options or {}).items()]
+    a.solver, a.ipopt_options = solver, _ipopt_options(ipopt_options)
     a.figures, a.jobs = figures, _jobs(jobs)
     if out is not None:
         a.out_dir = str(out)

@@ -47,7 +47,8 @@ class Gait:
     gait = property(lambda self: self.data["gait"], doc="the gait's label")
     status = property(lambda self: self.data["status"], doc="converged, infeasible or failed")
     cost = property(lambda self: self._cost("cost"), doc="exact C at the finest grid, or None")
-    cost_extrapolated = property(lambda self: self._cost("cost_extrapolated"), doc="linear C_inf, or None")
+    cost_extrapolated = property(lambda self: self._cost("cost_extrapolated"),
+                                 doc="linear C_inf, or None")
     cost_extrapolated_quadratic = property(
         lambda self: self._cost("cost_extrapolated_quadratic"), doc="quadratic C_inf, or None")
     max_violation = property(lambda self: float(self.data["max_violation"]),
@@ -58,7 +59,7 @@ class Gait:
 
     @property
     def answer(self):
-        """The answer (docs/gait-file.md): a dict with cost, source, estimated_error; None if not converged."""
+        """The answer (docs/gait-file.md): cost, source, estimated_error; None if not converged."""
         return self.data.get("answer") if self.converged else None
 
     def _knots(self, key):
@@ -76,10 +77,12 @@ class Gait:
 
     @property
     def stance_time(self):
+        """tau_s, the stance's duration [sqrt(l_max/g)]."""
         return float(self.data["knots"]["stance_time"])
 
     @property
     def flight_time(self):
+        """The flight's duration, D/V - tau_s (0 for a walk)."""
         return float(self.data["knots"]["flight_time"])
 
     def save(self, path):
@@ -88,7 +91,8 @@ class Gait:
         Raises RuntimeError for a solve that did not converge: a gait file holds a gait.
         """
         if not self.converged:
-            raise RuntimeError(f"{path} not written: the solve {'ended infeasible' if self.status == 'infeasible' else 'failed'}")
+            ended = "ended infeasible" if self.status == "infeasible" else "failed"
+            raise RuntimeError(f"{path} not written: the solve {ended}")
         _gaitopt.write_gait(json.dumps(self.data, allow_nan=False), str(path))
 
     def __repr__(self):

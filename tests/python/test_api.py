@@ -38,7 +38,8 @@ def test_a_gaits_arrays_are_its_finest_grids_knots(walk, cli_walk):
     assert walk.state.shape == (n + 1, 4)
     assert walk.state[:, 1].tolist() == knots["y"]
     # The leg is the foot-to-mass distance: l = sqrt(x^2 + y^2) at every knot (foot at the origin).
-    np.testing.assert_allclose(np.hypot(walk.state[:, 0], walk.state[:, 1]), walk.leg_length, rtol=0, atol=1e-12)
+    leg = np.hypot(walk.state[:, 0], walk.state[:, 1])
+    np.testing.assert_allclose(leg, walk.leg_length, rtol=0, atol=1e-12)
 
 
 def test_save_writes_the_clis_bytes_and_load_reads_them_back(walk, cli_walk, tmp_path):
@@ -68,7 +69,8 @@ def test_simulate_gives_the_clis_replay_report(cli_walk, tmp_path):
     expected = json.loads(report.read_text())
     replay = gaitopt.simulate(cli_path, steps=2)
     ours = dict(replay.data)
-    assert without_run_details(ours) == without_run_details({k: v for k, v in expected.items() if k != "gait_file"})
+    expected_but_its_path = {k: v for k, v in expected.items() if k != "gait_file"}
+    assert without_run_details(ours) == without_run_details(expected_but_its_path)
     assert replay.cost_mujoco == expected["cost_mujoco"]
     assert replay.periodicity_residual < 1e-9
     # MuJoCo's knot states of the first step against the optimiser's (docs/mujoco.md: ~1e-14).
@@ -91,7 +93,8 @@ def test_collisional_gives_the_clis_json():
 
 def test_boundaries_give_the_clis_csv():
     steps = [0.2, 0.5, 0.95, 1.0, 1.4]
-    rows = list(csv.DictReader(cli("boundaries", "--step-lengths", "0.2,0.5,0.95,1.0,1.4").stdout.splitlines()))
+    printed = cli("boundaries", "--step-lengths", "0.2,0.5,0.95,1.0,1.4").stdout
+    rows = list(csv.DictReader(printed.splitlines()))
     table = gaitopt.boundaries(steps)
     assert table["step"].tolist() == steps
     for key in ["walk_to_pendular", "pendular_to_impulsive", "walk_feasibility"]:
@@ -100,7 +103,8 @@ def test_boundaries_give_the_clis_csv():
         assert printed == [row[key] for row in rows], key
     # The same from the CLI's own range syntax, and on a slope.
     np.testing.assert_array_equal(gaitopt.boundaries("0.2:1.4:4")["step"], np.linspace(0.2, 1.4, 4))
-    sloped = list(csv.DictReader(cli("boundaries", "--steps", "0.5,1.0", "--slope", -0.1).stdout.splitlines()))
+    printed = cli("boundaries", "--steps", "0.5,1.0", "--slope", -0.1).stdout
+    sloped = list(csv.DictReader(printed.splitlines()))
     ours = gaitopt.boundaries([0.5, 1.0], slope=-0.1)
     assert [f"{v:.10g}" for v in ours["walk_to_pendular"]] == [r["walk_to_pendular"] for r in sloped]
 
@@ -135,29 +139,32 @@ def test_map_gives_the_clis_map_csv(tmp_path):
 
 def test_render_writes_the_clis_video(cli_walk, tmp_path):
     cli_path, _ = cli_walk
-    expected = cli("render", cli_path, "-o", tmp_path / "cli.mp4", "--steps", 1, "--width", 160, "--height", 120,
-                   "--fps", 10).stdout.strip()
+    expected = cli("render", cli_path, "-o", tmp_path / "cli.mp4", "--steps", 1, "--width", 160,
+                   "--height", 120, "--fps", 10).stdout.strip()
     line = gaitopt.render(cli_path, tmp_path / "py.mp4", steps=1, width=160, height=120, fps=10,
                           still=tmp_path / "py.png")
     assert line.split(": ", 1)[1].split(", still")[0] == expected.split(": ", 1)[1]
     frames = int(line.split(": ")[1].split()[0])
-    probed = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
-                             "stream=nb_read_frames,width,height", "-of", "json", str(tmp_path / "py.mp4")],
-                            capture_output=True, text=True, check=True)
+    probed = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                             "-show_entries", "stream=nb_read_frames,width,height", "-of", "json",
+                             str(tmp_path / "py.mp4")], capture_output=True, text=True, check=True)
     stream = json.loads(probed.stdout)["streams"][0]
     assert (int(stream["nb_read_frames"]), stream["width"], stream["height"]) == (frames, 160, 120)
     assert (tmp_path / "py.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+WALK_FLAGS = ["--speed", 0.5, "--step", 0.5]
+
+
 @pytest.mark.parametrize("call, flags", [
     (lambda: gaitopt.optimize(-1, 0.5), ["optimize", "--speed", -1, "--step", 0.5]),
     (lambda: gaitopt.optimize(0.5, 2.5), ["optimize", "--speed", 0.5, "--step", 2.5]),
-    (lambda: gaitopt.optimize(0.5, 0.5, knots=(8, 1)), ["optimize", "--speed", 0.5, "--step", 0.5, "--knots", "8,1"]),
-    (lambda: gaitopt.optimize(0.5, 0.5, starts=0), ["optimize", "--speed", 0.5, "--step", 0.5, "--starts", 0]),
-    (lambda: gaitopt.optimize(0.5, 0.5, solver="snopt"), ["optimize", "--speed", 0.5, "--step", 0.5, "--solver", "snopt"]),
+    (lambda: gaitopt.optimize(0.5, 0.5, knots=(8, 1)), ["optimize", *WALK_FLAGS, "--knots", "8,1"]),
+    (lambda: gaitopt.optimize(0.5, 0.5, starts=0), ["optimize", *WALK_FLAGS, "--starts", 0]),
+    (lambda: gaitopt.optimize(0.5, 0.5, solver="snopt"), ["optimize", *WALK_FLAGS, "--solver", "snopt"]),
     (lambda: gaitopt.optimize(0.5, 0.5, work_weights=(1, 2, 3)),
-     ["optimize", "--speed", 0.5, "--step", 0.5, "--work-weights", "1,2,3"]),
-    (lambda: gaitopt.collisional(0.5, 0.5, slope=0.7), ["collisional", "--speed", 0.5, "--step", 0.5, "--slope", 0.7]),
+     ["optimize", *WALK_FLAGS, "--work-weights", "1,2,3"]),
+    (lambda: gaitopt.collisional(0.5, 0.5, slope=0.7), ["collisional", *WALK_FLAGS, "--slope", 0.7]),
     (lambda: gaitopt.boundaries([0.5, 2.5]), ["boundaries", "--steps", "0.5,2.5"]),
     (lambda: gaitopt.map([0.01], [1.0]), ["map", "--speeds", "0.01", "--step-lengths", "1.0"]),
     (lambda: gaitopt.map([0.5], [1.0], piece_length=-1), ["map", "--speeds", "0.5", "--step-lengths", "1.0",
@@ -185,7 +192,8 @@ def test_bad_gaits_and_replay_arguments_raise_value_error(walk, cli_walk, tmp_pa
     assert str(raised.value).startswith(f"{tmp_path / 'edited.json'}: ")
     for call, flags in [(lambda: gaitopt.simulate(walk, timestep=1.0), ["--timestep", 1.0]),
                         (lambda: gaitopt.simulate(walk, steps=0), ["--steps", 0]),
-                        (lambda: gaitopt.simulate(walk, model=tmp_path / "none.xml"), ["--model", tmp_path / "none.xml"])]:
+                        (lambda: gaitopt.simulate(walk, model=tmp_path / "none.xml"),
+                         ["--model", tmp_path / "none.xml"])]:
         expected_message = cli_error("simulate", cli_path, *flags)
         with pytest.raises(ValueError) as raised:
             call()
@@ -202,8 +210,7 @@ def test_bad_gaits_and_replay_arguments_raise_value_error(walk, cli_walk, tmp_pa
 def test_a_failed_solve_is_a_gait_without_a_cost(tmp_path):
     # 40 evaluations cannot converge at N = 8 (300 + 40 N is the default): NLopt's maxeval.
     failed = gaitopt.optimize(0.5, 0.5, knots=(8,), starts=1, max_evaluations=40)
-    done = cli("optimize", "--speed", 0.5, "--step", 0.5, "--knots", 8, "--starts", 1, "--max-evaluations", 40,
-               check=False)
+    done = cli("optimize", *WALK_FLAGS, "--knots", 8, "--starts", 1, "--max-evaluations", 40, check=False)
     assert done.returncode == 4 and "cost C            none" in done.stdout
     assert failed.status == "failed" and not failed.converged
     assert failed.cost is None and failed.cost_extrapolated is None and failed.answer is None
@@ -224,7 +231,10 @@ def test_optimize_runs_without_the_gil():
     # While optimize runs on another Python thread, this one keeps running Python: with the GIL
     # held for the whole solve it could not count at all until the solve ended.
     result = {}
-    worker = threading.Thread(target=lambda: result.update(gait=gaitopt.optimize(0.7, 1.0, knots=(8, 16), jobs=1)))
+    def solve():
+        result["gait"] = gaitopt.optimize(0.7, 1.0, knots=(8, 16), jobs=1)
+
+    worker = threading.Thread(target=solve)
     counted = 0
     worker.start()
     while worker.is_alive():
@@ -238,3 +248,15 @@ def test_versions_name_the_libraries(walk):
     versions = gaitopt.versions()
     assert versions == walk.data["provenance"]["versions"]
     assert {"gaitopt", "mujoco", "nlopt", "eigen"} <= set(versions)
+
+
+@pytest.mark.skipif("ipopt" not in gaitopt.versions(), reason="this build has no IPOPT")
+def test_ipopt_and_its_options_give_the_clis_gait_file(tmp_path):
+    path = tmp_path / "ipopt.json"
+    cli("optimize", *WALK_FLAGS, "--knots", 6, "--starts", 1, "--solver", "ipopt", "--ipopt-option",
+        "max_iter=500", "-o", path)
+    expected = json.loads(path.read_text())
+    for options in [{"max_iter": 500}, ["max_iter=500"]]:
+        gait = gaitopt.optimize(0.5, 0.5, knots=(6,), starts=1, solver="ipopt", ipopt_options=options)
+        assert without_run_details(gait.data) == without_run_details(expected)
+        assert gait.data["provenance"]["options"]["solver_settings"]["options"] == {"max_iter": "500"}
