@@ -474,10 +474,8 @@ std::string RenderGait(const RenderArgs& args, const GaitFile& gait) {
   video.slowmo = args.slowmo;
   video.steps = args.steps;
   video.follow = args.camera == "follow";
-  video.progress = [progress = FrameProgress(args.output), stop = args.stop](int done, int total) mutable {
-    if (StopRequested(stop)) throw Interrupted();  // RenderVideo removes its temporary file
-    progress(done, total);
-  };
+  video.progress = FrameProgress(args.output);
+  video.stop = args.stop;
   const double stance_time = gait.decision[DecisionLayout::stance_time(gait.problem.intervals)];
   const double slowmo =
       args.slowmo > 0 ? args.slowmo : render::DefaultSlowmo(gait.problem, stance_time, args.steps, args.fps);
@@ -560,11 +558,15 @@ nlohmann::json OptimizeGaitJson(const OptimizeResult& result, const std::string&
 }
 
 int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
-  const auto [problem, options] = OptimizeSetup(args);
+  // The problem's flags, then the files, then the solver's (OptimizeSetup repeats the first).
+  CheckSolveArgs(args.knots, args.starts);
+  CheckRefineArgs(args.refine, args.max_knots);
+  ProblemFrom(args);
   CheckWritable(args.output);
   if (!args.report.empty() && !args.simulate) throw UsageError("--report needs --simulate");
   CheckWritable(args.report);
   const auto model = args.simulate ? LoadModel("") : nullptr;
+  const auto [problem, options] = OptimizeSetup(args);
 
   const OptimizeResult result = Optimize(problem, options);
   const std::vector<std::string> warnings = OptimizeWarnings(result);

@@ -106,8 +106,8 @@ struct RenderArgs {
   double slowmo = 0;  // video seconds per time unit; 0: per gait (render::DefaultSlowmo)
   std::string camera = "follow";
   std::string model;
-  // Set from another thread to abandon the video: RenderGait then throws Interrupted at the next
-  // frame and leaves no file. Null: never stopped.
+  // Set from another thread to abandon the video: RenderGait then throws Interrupted before the
+  // next frame and leaves no file (render::VideoOptions::stop). Null: never stopped.
   const std::atomic<bool>* stop = nullptr;
 };
 int RunRender(const RenderArgs& args);

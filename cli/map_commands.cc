@@ -208,14 +208,19 @@ CollisionalGaits MapAnalyticFromJson(const nlohmann::json& j) {
 
 // Independent items of the map's analytic side, as texts in order: spread over every rank under
 // MPI (the solving ranks would idle otherwise), else on `jobs` threads. Results are the same
-// either way.
-std::vector<std::string> ShareWork(size_t count, int jobs, const std::function<std::string(size_t)>& task) {
+// either way. Where `stop` is set (MapArgs::stop; threads only), Interrupted before the next item:
+// the boundaries alone take seconds.
+std::vector<std::string> ShareWork(size_t count, int jobs, const std::atomic<bool>* stop,
+                                   const std::function<std::string(size_t)>& task) {
 #ifdef GAITOPT_HAVE_MPI
   if (mpi::Size() > 1)
     return mpi::ShareOnRanks(static_cast<int>(count), jobs, [&](int k) { return task(k); });
 #endif
   std::vector<std::string> out(count);
-  ParallelFor(count, jobs, [&](size_t i) { out[i] = task(i); });
+  ParallelFor(count, jobs, [&](size_t i) {
+    if (StopRequested(stop)) throw Interrupted();
+    out[i] = task(i);
+  });
   return out;
 }
 
@@ -287,6 +292,8 @@ std::pair<std::vector<double>, std::vector<GaitBoundaries>> BoundariesTable(cons
 }
 
 int RunBoundaries(const BoundariesArgs& args) {
+  // The step lengths before the output path, as BoundariesTable checks them again.
+  CheckSteps(ParseValues("--step-lengths", args.steps), "--steps");
   CheckWritable(args.output);
   const auto [steps, boundaries] = BoundariesTable(args);
   const std::string csv = BoundariesCsv(steps, boundaries);
@@ -404,18 +411,18 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   // The analytic side, on every rank: each cell of the grid (in the sweep's order, chain by chain),
   // the boundaries on a fine list of D, and Fig. 4's curves on a fine list of V.
   const size_t grid = speeds.size() * steps.size();
-  const std::vector<std::string> analytic_text = ShareWork(grid, jobs, [&](size_t i) {
+  const std::vector<std::string> analytic_text = ShareWork(grid, jobs, args.stop, [&](size_t i) {
     return MapAnalyticJson(MapAnalytic(speeds[i % speeds.size()], steps[i / speeds.size()], args.slope))
         .dump();
   });
   std::vector<double> fine_steps;
   for (int i = 0; i < 186; ++i) fine_steps.push_back(0.05 + (1.9 - 0.05) * i / 185);
-  const std::vector<std::string> boundary_rows = ShareWork(fine_steps.size(), jobs, [&](size_t i) {
+  const std::vector<std::string> boundary_rows = ShareWork(fine_steps.size(), jobs, args.stop, [&](size_t i) {
     return BoundariesRow(fine_steps[i], AnalyticBoundaries(fine_steps[i], args.slope));
   });
   constexpr int kCurveSpeeds = 381;
   const std::vector<std::string> curve_rows =
-      ShareWork(curve_steps.size() * kCurveSpeeds, jobs, [&](size_t k) {
+      ShareWork(curve_steps.size() * kCurveSpeeds, jobs, args.stop, [&](size_t k) {
         const double d = curve_steps[k / kCurveSpeeds];
         const double v_min = std::max(0.1, d / 25);
         const double v = v_min + (2.0 - v_min) * static_cast<double>(k % kCurveSpeeds) / (kCurveSpeeds - 1);

@@ -95,9 +95,11 @@ void CheckGaitFile(const std::string& path) {
 }
 
 // save: `text` re-serialised as the CLI writes a gait file (one-space indent, a final newline),
-// through a temporary file and a rename.
+// through a temporary file and a rename, once it checks as a gait file that is read back would.
 void WriteGait(const std::string& text, const std::string& path) {
+  if (path.empty()) throw cli::UsageError("gait file: the path is empty");
   cli::CheckWritable(path);
+  GaitFromText(text);
   WriteFileAtomically(path, nlohmann::json::parse(text).dump(1) + "\n");
 }
 

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -28,21 +29,42 @@ std::vector<std::string> Words(const std::string& s) {
 // The temporary file being written, removed if the process is interrupted (SIGINT, SIGTERM), so
 // that a Ctrl-C leaves nothing behind. Fixed storage: the handler may only call unlink().
 char pending_path[4096] = "";
+// The handlers ours replaced, restored when no encoder is left. Where one was a program's own (the
+// Python interpreter's, which turns SIGINT into KeyboardInterrupt), the signal is passed on to it
+// instead: that program stops the work, and the encoder's destructor removes the file.
+struct sigaction previous_int, previous_term;
+std::atomic<int> encoders_pending{0};
 
-void RemovePendingAndReraise(int signal) {
+void RemovePendingAndReraise(int signal, siginfo_t* info, void* context) {
+  const struct sigaction& previous = signal == SIGINT ? previous_int : previous_term;
+  if (previous.sa_flags & SA_SIGINFO) return previous.sa_sigaction(signal, info, context);
+  if (previous.sa_handler == SIG_IGN) return;
+  if (previous.sa_handler != SIG_DFL) return previous.sa_handler(signal);
   if (pending_path[0]) ::unlink(pending_path);
-  std::signal(signal, SIG_DFL);
+  ::sigaction(signal, &previous, nullptr);
   std::raise(signal);
 }
 
-void SetPending(const std::string& path) {
+// `pending` is the encoder's own flag, so that each encoder counts once.
+void SetPending(const std::string& path, bool& pending) {
   std::snprintf(pending_path, sizeof pending_path, "%s", path.c_str());
-  std::signal(SIGINT, RemovePendingAndReraise);
-  std::signal(SIGTERM, RemovePendingAndReraise);
+  pending = true;
+  if (encoders_pending++ > 0) return;  // installed already, by an encoder still running
+  struct sigaction ours = {};
+  ours.sa_sigaction = RemovePendingAndReraise;
+  ours.sa_flags = SA_SIGINFO;
+  sigemptyset(&ours.sa_mask);
+  ::sigaction(SIGINT, &ours, &previous_int);
+  ::sigaction(SIGTERM, &ours, &previous_term);
 }
 
-void ClearPending() {
+void ClearPending(bool& pending) {
+  if (!pending) return;
+  pending = false;
   pending_path[0] = '\0';
+  if (--encoders_pending > 0) return;
+  ::sigaction(SIGINT, &previous_int, nullptr);
+  ::sigaction(SIGTERM, &previous_term, nullptr);
 }
 
 }  // namespace
@@ -98,13 +120,13 @@ Encoder::Encoder(const std::string& path, int width, int height, int fps, bool p
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
-  SetPending(tmp_);
+  SetPending(tmp_, pending_);
   const int error = ::posix_spawn(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   ::close(fds[0]);
   if (error != 0) {
     ::close(fds[1]);
-    ClearPending();
+    ClearPending(pending_);
     throw std::runtime_error("cannot start ffmpeg: " + std::string(std::strerror(error)));
   }
   pipe_ = ::fdopen(fds[1], "w");
@@ -112,7 +134,7 @@ Encoder::Encoder(const std::string& path, int width, int height, int fps, bool p
     ::close(fds[1]);
     Wait();
     std::remove(tmp_.c_str());  // ffmpeg may have made it before it read the end of its input
-    ClearPending();
+    ClearPending(pending_);
     throw std::runtime_error("cannot open the pipe to ffmpeg");
   }
 }
@@ -133,7 +155,7 @@ Encoder::~Encoder() {
     Wait();
     std::remove(tmp_.c_str());
   }
-  ClearPending();
+  ClearPending(pending_);
 }
 
 void Encoder::Write(const std::vector<unsigned char>& rgb) {
@@ -146,7 +168,7 @@ void Encoder::Finish() {
   const bool flushed = std::fclose(pipe_) == 0;
   pipe_ = nullptr;
   const int status = Wait();
-  ClearPending();
+  ClearPending(pending_);
   if (!flushed || status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::remove(tmp_.c_str());
     throw std::runtime_error(path_ + ": ffmpeg failed (is the directory writable?)");

@@ -32,6 +32,7 @@ class Encoder {
 
   FILE* pipe_ = nullptr;  // ffmpeg's stdin
   pid_t pid_ = -1;
+  bool pending_ = false;  // tmp_ is registered for removal on SIGINT and SIGTERM
 };
 
 }  // namespace gaitopt::render

@@ -4,6 +4,7 @@
 #ifndef GAITOPT_RENDER_RENDER_H_
 #define GAITOPT_RENDER_RENDER_H_
 
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -46,6 +47,9 @@ struct VideoOptions {
   int threads = 1;
   // Called after each frame is handed to ffmpeg, with frames done and total, in order.
   std::function<void(int done, int total)> progress;
+  // Set from another thread to abandon the video: RenderVideo throws Interrupted before its next
+  // frame and leaves no file. Null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // Throws std::runtime_error, naming the size and the limit, unless width x height [pixels] is even,

@@ -477,6 +477,7 @@ int RenderVideo(const sim::Model& model, const GaitProblem& problem,
       Renderer renderer(model, o.width, o.height, Supersampling(model.model(), o.width, o.height), false,
                         problem.slope);
       for (int f = first; f < frames; f += threads) {
+        if (StopRequested(o.stop)) throw Interrupted();  // the encoder removes its temporary file
         const Frame& frame = plan[f];
         const sim::TrajectorySample& s = frame.sample;
         renderer.Pose(s, o.follow ? s.x : 0.5 * span, distance);

@@ -21,6 +21,8 @@ not stopped midway: the KeyboardInterrupt follows when its replay ends.
 """
 
 import json
+import numbers
+import operator
 import os
 import sys
 import tempfile
@@ -50,28 +52,70 @@ def _command(name, arguments):
     return f"gaitopt.{name}({shown}) [Python {sys.version.split()[0]}]"
 
 
-def _values(values):
-    """A list of numbers as the CLI's a,b,c (exact: repr round-trips), or a start:stop:count text."""
+def _number(name, value):
+    """A real number argument as a float; ValueError naming the argument otherwise."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name} = {value!r}: expected a number")
+    return float(value)
+
+
+def _integer(name, value):
+    """An integer argument (int or NumPy integer, not a float); ValueError otherwise."""
+    if isinstance(value, bool):
+        raise ValueError(f"{name} = {value!r}: expected an integer")
+    try:
+        return operator.index(value)
+    except TypeError:
+        raise ValueError(f"{name} = {value!r}: expected an integer") from None
+
+
+def _seed(seed):
+    seed = _integer("seed", seed)
+    if not 0 <= seed < 2**64:
+        raise ValueError(f"seed = {seed}: must be an integer in [0, 2^64)")
+    return seed
+
+
+def _sequence(name, values, convert):
+    """A list argument (a scalar counts as a list of one), each item converted."""
+    if isinstance(values, str):
+        raise ValueError(f"{name} = {values!r}: expected a list of numbers")
+    items = list(values) if hasattr(values, "__iter__") else [values]
+    return [convert(name, v) for v in items]
+
+
+def _values(name, values):
+    """Numbers as the CLI's a,b,c (exact: repr round-trips), or a start:stop:count text as it is."""
     if isinstance(values, str):
         return values
-    try:
-        items = [float(v) for v in values]
-    except TypeError:
-        items = [float(values)]
+    items = _sequence(name, values, _number)
+    if not items:
+        raise ValueError(f"{name}: at least one value is needed")
     return ",".join(repr(v) for v in items)
 
 
 def _jobs(jobs):
-    return 0 if jobs is None else int(jobs)
+    """Threads; None (or 0, as the CLI's --jobs 0): all cores."""
+    return 0 if jobs is None else _integer("jobs", jobs)
 
 
 def _ipopt_options(options):
-    """IPOPT's options as the CLI's NAME=VALUE texts, from a dict or from such texts."""
+    """IPOPT's options as the CLI's NAME=VALUE texts, from a dict, one such text or a list of them."""
     if options is None:
         return []
+    if isinstance(options, str):
+        return [options]
     if isinstance(options, dict):
         return [f"{name}={value}" for name, value in options.items()]
     return [str(option) for option in options]
+
+
+def _path(name, path, optional=False):
+    if path is None and optional:
+        return ""
+    if not isinstance(path, (str, os.PathLike)) or str(path) == "":
+        raise ValueError(f"{name} = {path!r}: expected a file path")
+    return os.fspath(path)
 
 
 def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts, seed=_OPTIMIZE.seed,
@@ -98,18 +142,25 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
     Returns a Gait; a solve that did not converge is a Gait whose status says so and whose costs
     are None. Warnings (OptimizeWarnings) are issued as RuntimeWarning.
     """
-    called = dict(speed=speed, step=step, knots=tuple(knots), starts=starts, seed=seed, force_max=force_max,
-                  force_min=force_min, min_stance=min_stance, end_refinement=end_refinement,
-                  smoothing=smoothing, smoothing_speed=smoothing_speed, slope=slope,
-                  work_weights=tuple(work_weights), refine=refine, max_knots=max_knots,
-                  max_evaluations=max_evaluations, solver=solver, ipopt_options=ipopt_options, jobs=jobs)
     a = _gaitopt.OptimizeArgs()
-    a.speed, a.step, a.knots, a.starts, a.seed = speed, step, list(knots), starts, seed
-    a.force_max, a.force_min, a.min_stance = force_max, force_min, min_stance
-    a.end_refinement, a.smoothing, a.smoothing_speed = end_refinement, smoothing, smoothing_speed
-    a.slope, a.work_weights = slope, list(work_weights)
-    a.refine, a.max_knots, a.max_evaluations = refine, max_knots, max_evaluations
-    a.solver, a.ipopt_options, a.jobs = solver, _ipopt_options(ipopt_options), _jobs(jobs)
+    a.speed, a.step = _number("speed", speed), _number("step", step)
+    a.knots, a.starts = _sequence("knots", knots, _integer), _integer("starts", starts)
+    a.seed = _seed(seed)
+    a.force_max, a.force_min = _number("force_max", force_max), _number("force_min", force_min)
+    a.min_stance = _number("min_stance", min_stance)
+    a.end_refinement = _integer("end_refinement", end_refinement)
+    a.smoothing = _number("smoothing", smoothing)
+    a.smoothing_speed = _number("smoothing_speed", smoothing_speed)
+    a.slope, a.work_weights = _number("slope", slope), _sequence("work_weights", work_weights, _number)
+    a.refine, a.max_knots = _number("refine", refine), _integer("max_knots", max_knots)
+    a.max_evaluations = _integer("max_evaluations", max_evaluations)
+    a.solver, a.ipopt_options, a.jobs = str(solver), _ipopt_options(ipopt_options), _jobs(jobs)
+    called = dict(speed=a.speed, step=a.step, knots=tuple(a.knots), starts=a.starts, seed=a.seed,
+                  force_max=a.force_max, force_min=a.force_min, min_stance=a.min_stance,
+                  end_refinement=a.end_refinement, smoothing=a.smoothing, smoothing_speed=a.smoothing_speed,
+                  slope=a.slope, work_weights=tuple(a.work_weights), refine=a.refine, max_knots=a.max_knots,
+                  max_evaluations=a.max_evaluations, solver=a.solver, ipopt_options=a.ipopt_options,
+                  jobs=jobs)
     gait = Gait(json.loads(_gaitopt.optimize(a, _command("optimize", called))))
     for w in gait.warnings:
         _warnings.warn(w, RuntimeWarning, stacklevel=2)
@@ -132,10 +183,13 @@ def simulate(gait, steps=_SIMULATE.steps, timestep=_SIMULATE.timestep, model=Non
     gait: a Gait or a gait file's path. steps: gait steps replayed; timestep: the largest RK4 step
     (each grid interval gets a whole number). model: an MJCF file (None: the shipped
     models/point_mass_leg.xml). Returns a Replay.
+
+    The replay is not stopped midway: a Ctrl-C raises KeyboardInterrupt once it has ended.
     """
     a = _gaitopt.SimulateArgs()
-    a.steps, a.timestep, a.model = steps, timestep, "" if model is None else str(model)
-    called = dict(steps=steps, timestep=timestep, model=model)
+    a.steps, a.timestep = _integer("steps", steps), _number("timestep", timestep)
+    a.model = _path("model", model, optional=True)
+    called = dict(steps=a.steps, timestep=a.timestep, model=model)
     text, knot_state, trajectory = _gaitopt.simulate(a, _gait_text(gait), _command("simulate", called))
     return Replay(json.loads(text), knot_state, trajectory)
 
@@ -149,9 +203,10 @@ def render(gait, path, steps=_RENDER.steps, width=_RENDER.width, height=_RENDER.
     Returns the line `gaitopt render` prints.
     """
     a = _gaitopt.RenderArgs()
-    a.output, a.still = str(path), "" if still is None else str(still)
-    a.steps, a.width, a.height, a.fps, a.slowmo, a.camera = steps, width, height, fps, slowmo, camera
-    a.model = "" if model is None else str(model)
+    a.output, a.still = _path("path", path), _path("still", still, optional=True)
+    a.steps, a.fps = _integer("steps", steps), _integer("fps", fps)
+    a.width, a.height = _integer("width", width), _integer("height", height)
+    a.slowmo, a.camera, a.model = _number("slowmo", slowmo), str(camera), _path("model", model, optional=True)
     return _gaitopt.render(a, _gait_text(gait))
 
 
@@ -162,7 +217,7 @@ def collisional(speed, step, slope=0.0):
     flat_walking, passive_walking, optimal (the cheapest gait's label) and more on a slope.
     """
     a = _gaitopt.CollisionalArgs()
-    a.speed, a.step, a.slope = speed, step, slope
+    a.speed, a.step, a.slope = _number("speed", speed), _number("step", step), _number("slope", slope)
     return json.loads(_gaitopt.collisional(a))
 
 
@@ -174,7 +229,7 @@ def boundaries(steps, slope=0.0, jobs=None):
     boundary does not exist at that D).
     """
     a = _gaitopt.BoundariesArgs()
-    a.steps, a.slope, a.jobs = _values(steps), slope, _jobs(jobs)
+    a.steps, a.slope, a.jobs = _values("steps", steps), _number("slope", slope), _jobs(jobs)
     return _gaitopt.boundaries(a)
 
 
@@ -198,21 +253,26 @@ def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.
     (NaN where empty, as the costs of a cell that did not converge), bools for the flags, strings
     for the labels, statuses and knots.
     """
-    called = dict(speeds=speeds, steps=steps, knots=tuple(knots), starts=starts, refine=refine,
-                  max_knots=max_knots, smoothing=smoothing, smoothing_speed=smoothing_speed,
-                  end_refinement=end_refinement, slope=slope, seed=seed, curve_steps=curve_steps,
-                  piece_length=piece_length, solver=solver, ipopt_options=ipopt_options, figures=figures,
-                  out=out, jobs=jobs)
     a = _gaitopt.MapArgs()
-    a.speeds, a.steps = _values(speeds), _values(steps)
-    a.curve_steps = _values(curve_steps) if len(curve_steps) else ""
-    a.knots, a.starts, a.refine, a.max_knots = list(knots), starts, refine, max_knots
-    a.smoothing, a.smoothing_speed, a.end_refinement = smoothing, smoothing_speed, end_refinement
-    a.slope, a.seed, a.piece_length = slope, seed, piece_length
-    a.solver, a.ipopt_options = solver, _ipopt_options(ipopt_options)
-    a.figures, a.jobs = figures, _jobs(jobs)
+    a.speeds, a.steps = _values("speeds", speeds), _values("steps", steps)
+    no_curves = curve_steps is None or (not isinstance(curve_steps, str)
+                                        and not _sequence("curve_steps", curve_steps, _number))
+    a.curve_steps = "" if no_curves else _values("curve_steps", curve_steps)
+    a.knots, a.starts = _sequence("knots", knots, _integer), _integer("starts", starts)
+    a.refine, a.max_knots = _number("refine", refine), _integer("max_knots", max_knots)
+    a.smoothing = _number("smoothing", smoothing)
+    a.smoothing_speed = _number("smoothing_speed", smoothing_speed)
+    a.end_refinement, a.slope = _integer("end_refinement", end_refinement), _number("slope", slope)
+    a.seed, a.piece_length = _seed(seed), _integer("piece_length", piece_length)
+    a.solver, a.ipopt_options = str(solver), _ipopt_options(ipopt_options)
+    a.figures, a.jobs = bool(figures), _jobs(jobs)
+    called = dict(speeds=a.speeds, steps=a.steps, knots=tuple(a.knots), starts=a.starts, refine=a.refine,
+                  max_knots=a.max_knots, smoothing=a.smoothing, smoothing_speed=a.smoothing_speed,
+                  end_refinement=a.end_refinement, slope=a.slope, seed=a.seed, curve_steps=a.curve_steps,
+                  piece_length=a.piece_length, solver=a.solver, ipopt_options=a.ipopt_options,
+                  figures=a.figures, out=out, jobs=jobs)
     if out is not None:
-        a.out_dir = str(out)
+        a.out_dir = _path("out", out)
         _gaitopt.map(a, _command("map", called))
         return read_map_csv(os.path.join(a.out_dir, "map.csv"))
     if figures:

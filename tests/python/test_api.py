@@ -7,6 +7,7 @@ import csv
 import json
 import subprocess
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -56,6 +57,16 @@ def test_save_writes_the_clis_bytes_and_load_reads_them_back(walk, cli_walk, tmp
     again.save(tmp_path / "again.json")
     assert (tmp_path / "again.json").read_text() == text
     assert text.endswith("}\n") and text.startswith('{\n "')
+    # The CLI's own file, loaded and saved, is the same bytes.
+    gaitopt.load(cli_path).save(tmp_path / "copy.json")
+    assert (tmp_path / "copy.json").read_bytes() == cli_path.read_bytes()
+    # An edited gait is refused as the CLI refuses its file, before anything is written.
+    edited = gaitopt.Gait(dict(walk.data, cost=walk.data["cost"] * 1.01))
+    with pytest.raises(ValueError, match="cost"):
+        edited.save(tmp_path / "edited.json")
+    assert not (tmp_path / "edited.json").exists()
+    with pytest.raises(ValueError, match="path is empty"):
+        walk.save("")
     # And the CLI reads what the package wrote.
     assert "periodicity residual" in cli("simulate", path).stdout
     cli_loaded = gaitopt.load(cli_path)
@@ -228,20 +239,26 @@ def test_a_failed_solve_is_a_gait_without_a_cost(tmp_path):
 
 
 def test_optimize_runs_without_the_gil():
-    # While optimize runs on another Python thread, this one keeps running Python: with the GIL
-    # held for the whole solve it could not count at all until the solve ended.
+    # While optimize runs on another Python thread, this one keeps running Python: its longest
+    # pause is Python's switch interval (5 ms), not the solve (~0.5 s). A call that held the GIL
+    # would stop this loop for its whole length.
     result = {}
+
     def solve():
+        t0 = time.monotonic()
         result["gait"] = gaitopt.optimize(0.7, 1.0, knots=(8, 16), jobs=1)
+        result["seconds"] = time.monotonic() - t0
 
     worker = threading.Thread(target=solve)
-    counted = 0
+    longest_pause, last = 0.0, time.monotonic()
     worker.start()
     while worker.is_alive():
-        counted += 1
+        now = time.monotonic()
+        longest_pause, last = max(longest_pause, now - last), now
     worker.join()
     assert result["gait"].converged
-    assert counted > 10000, counted
+    assert result["seconds"] > 0.2  # long enough to tell the two apart
+    assert longest_pause < result["seconds"] / 4, (longest_pause, result["seconds"])
 
 
 def test_versions_name_the_libraries(walk):
@@ -260,3 +277,32 @@ def test_ipopt_and_its_options_give_the_clis_gait_file(tmp_path):
         gait = gaitopt.optimize(0.5, 0.5, knots=(6,), starts=1, solver="ipopt", ipopt_options=options)
         assert without_run_details(gait.data) == without_run_details(expected)
         assert gait.data["provenance"]["options"]["solver_settings"]["options"] == {"max_iter": "500"}
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: gaitopt.optimize("0.5", 0.5), "speed = '0.5': expected a number"),
+    (lambda: gaitopt.optimize(0.5, 0.5, starts=1.0), "starts = 1.0: expected an integer"),
+    (lambda: gaitopt.optimize(0.5, 0.5, seed=-1), "seed = -1: must be an integer in"),
+    (lambda: gaitopt.optimize(0.5, 0.5, knots="8,16"), "knots = '8,16': expected a list"),
+    (lambda: gaitopt.optimize(0.5, 0.5, jobs=2.7), "jobs = 2.7: expected an integer"),
+    (lambda: gaitopt.optimize(0.5, 0.5, ipopt_options="bogus"), "--ipopt-option bogus"),
+    (lambda: gaitopt.boundaries([]), "steps: at least one value is needed"),
+    (lambda: gaitopt.map([], [0.5]), "speeds: at least one value is needed"),
+    (lambda: gaitopt.map([0.5], [0.5], curve_steps="x"), "curve-steps"),
+    (lambda: gaitopt.simulate(gaitopt.Gait({"status": "converged"})), "gait: "),
+    (lambda: gaitopt.render(gaitopt.Gait({"status": "converged"}), ""), "path = '': expected a file path"),
+])
+def test_wrong_types_and_empty_lists_raise_value_error_naming_the_argument(call, message):
+    with pytest.raises(ValueError) as raised:
+        call()
+    assert message in str(raised.value)
+
+
+def test_numpy_numbers_generators_and_paths_are_accepted(tmp_path):
+    gait = gaitopt.optimize(np.float64(0.5), np.float32(0.5), knots=(n for n in [6]), starts=np.int64(1),
+                            work_weights=np.array([1.0, 0.0]))
+    assert gait.converged and gait.data["problem"]["knots"] == 6
+    gait.save(tmp_path / "walk.json")
+    assert gaitopt.load(str(tmp_path / "walk.json")).data == gait.data
+    table = gaitopt.map(np.array([0.4, 0.6]), 0.5, knots=[6], starts=1, curve_steps=None, out=tmp_path / "map")
+    assert table["speed"].tolist() == [0.4, 0.6] and table["step"].tolist() == [0.5, 0.5]

@@ -13,8 +13,7 @@ import pytest
 
 import gaitopt
 
-# A map of 2 x 10 cells on three grids: tens of seconds on 2 cores, so that 1.5 s lands in the
-# sweep (its analytic side, which is not interrupted, takes ~0.1 s).
+# A map of 2 x 10 cells on three grids: about 10 s on 2 cores.
 MAP = dict(speeds="0.3:1.5:10", steps="0.5,1.0", knots=(8, 16, 32), jobs=2)
 
 # How long after the interrupt the call must have returned. The poll is 50 ms and a solve stops at
@@ -22,12 +21,15 @@ MAP = dict(speeds="0.3:1.5:10", steps="0.5,1.0", knots=(8, 16, 32), jobs=2)
 LATENCY_BOUND = 1.0
 
 
-def interrupt_after(seconds, how):
-    """Interrupts the main thread after `seconds`, by `how` ('thread': _thread.interrupt_main from
-    another thread; 'signal': SIGINT to this process); returns a dict that gets the time it did."""
+def interrupt_after(seconds, how, cells_file=None, cells=0):
+    """Interrupts the main thread after `seconds`, and once `cells_file` holds `cells` cells, by
+    `how` ('thread': _thread.interrupt_main from another thread; 'signal': SIGINT to this
+    process); returns a dict that gets the time it did."""
     sent = {}
 
     def fire():
+        while cells_file is not None and (not cells_file.exists() or len(cells_on_file(cells_file)) < cells):
+            time.sleep(0.01)
         sent["at"] = time.monotonic()
         if how == "thread":
             _thread.interrupt_main()
@@ -40,7 +42,7 @@ def interrupt_after(seconds, how):
 
 def cells_on_file(path):
     with open(path) as f:
-        lines = [json.loads(line) for line in f if line.strip()]
+        lines = [json.loads(line) for line in f if line.endswith("\n")]  # not a line being written
     return [line for line in lines if "speed" in line]
 
 
@@ -57,17 +59,19 @@ def whole_map(tmp_path_factory):
     return map_rows(out / "map.csv")
 
 
-@pytest.mark.parametrize("how", ["thread", "signal"])
-def test_an_interrupted_map_raises_keyboard_interrupt_and_resumes(tmp_path, how, whole_map):
+@pytest.mark.parametrize("how, cells", [("thread", 2), ("signal", 2), ("thread", 20)])
+def test_an_interrupted_map_raises_keyboard_interrupt_and_resumes(tmp_path, how, cells, whole_map):
     out = tmp_path / "map"
-    sent = interrupt_after(1.5, how)
+    # Once `cells` cells are on file: mid-sweep, or (20) in the analytic side that follows it,
+    # whatever the machine's load.
+    sent = interrupt_after(0.0, how, out / "cells.jsonl", cells=cells)
     with pytest.raises(KeyboardInterrupt):
         gaitopt.map(out=out, **MAP)
     latency = time.monotonic() - sent["at"]
     assert latency < LATENCY_BOUND, f"KeyboardInterrupt {latency:.2f} s after the interrupt"
     # The directory holds the finished cells and no map yet.
     finished = cells_on_file(out / "cells.jsonl")
-    assert 0 < len(finished) < 20
+    assert cells <= len(finished) <= 20 and (cells == 20 or len(finished) < 20)
     assert not (out / "map.csv").exists()
     # Resumed, it is the map of an uninterrupted run: the finished cells are not solved again.
     resumed = gaitopt.map(out=out, **MAP)
@@ -86,11 +90,18 @@ def test_an_interrupted_optimize_raises_keyboard_interrupt():
     assert gaitopt.optimize(0.5, 0.5, knots=(6,), starts=1).converged
 
 
-def test_an_interrupted_render_raises_keyboard_interrupt_and_leaves_no_file(tmp_path):
+@pytest.mark.parametrize("how", ["thread", "signal"])
+def test_an_interrupted_render_raises_keyboard_interrupt_and_leaves_no_file(tmp_path, how):
     gait = gaitopt.optimize(0.5, 0.5, knots=(8,), starts=1)
-    sent = interrupt_after(1.0, "thread")
+    sent = interrupt_after(1.0, how)
     with pytest.raises(KeyboardInterrupt):
-        # 200 steps at 30 fps: about 100 s of video, far longer than a second to render.
-        gaitopt.render(gait, tmp_path / "long.mp4", steps=200, width=160, height=120)
+        # Two steps at 100 video seconds per time unit: 6000 frames, minutes to render.
+        gaitopt.render(gait, tmp_path / "long.mp4", steps=2, slowmo=100, width=160, height=120)
     assert time.monotonic() - sent["at"] < LATENCY_BOUND
     assert list(tmp_path.iterdir()) == []  # neither the video nor its temporary file
+    # The encoder gave SIGINT back to Python: after a finished render, Ctrl-C is KeyboardInterrupt
+    # again, not the end of the process.
+    gaitopt.render(gait, tmp_path / "short.mp4", steps=1, width=160, height=120)
+    with pytest.raises(KeyboardInterrupt):
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(1)

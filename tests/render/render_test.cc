@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -196,6 +197,37 @@ TEST_F(RenderTest, FailuresLeaveNoFileBehind) {
   EXPECT_THROW(RenderVideo(*model_, problem_, *z_, {}, VideoOptions(), "/nonexistent-dir/v.mp4"),
                std::runtime_error);
   EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+// VideoOptions::stop (the Python package's Ctrl-C): set after the third frame on one thread and on
+// three, the video ends with Interrupted before the next frames and leaves neither it nor its
+// temporary file.
+TEST_F(RenderTest, TheStopFlagEndsTheVideoWithInterruptedAndNoFile) {
+  for (const int threads : {1, 3}) {
+    std::atomic<bool> stop{false};
+    int written = 0;
+    VideoOptions o;
+    o.width = 160;
+    o.height = 120;
+    o.fps = 6;
+    o.slowmo = 10;  // 61 frames
+    o.steps = 1;
+    o.threads = threads;
+    o.stop = &stop;
+    o.progress = [&](int done, int) {
+      written = done;
+      if (done == 3) stop = true;
+    };
+    const std::string dir = ::testing::TempDir() + "render_stop_" + std::to_string(threads);
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    EXPECT_THROW(RenderVideo(*model_, problem_, *z_, {"walking", 0.5, 0.5, 0.02, "C"}, o, dir + "/v.mp4"),
+                 Interrupted);
+    // Frames already rendered by the other threads may still be written in order; no more.
+    EXPECT_GE(written, 3);
+    EXPECT_LE(written, 3 + threads);
+    EXPECT_TRUE(std::filesystem::is_empty(dir)) << threads << " threads";
+  }
 }
 
 // The impulsive run at (1.5, 0.5): stance 1e-3, far shorter than a frame (1/120 time units at the
