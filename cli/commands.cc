@@ -512,6 +512,7 @@ nlohmann::json SimulateGait(const SimulateArgs& args, const GaitFile& gait, cons
   sim::ReplayOptions options;
   options.steps = args.steps;
   options.timestep = args.timestep;
+  options.stop = args.stop;
   sim::ReplayReport replay = sim::Replay(*model, gait.problem, gait.decision, options);
   nlohmann::json j = ReplayJson(
       replay, options, gait.gait, gait.problem,

@@ -86,6 +86,8 @@ struct SimulateArgs {
   double timestep = 1e-3;
   std::string model;   // empty: the shipped models/point_mass_leg.xml
   std::string output;  // empty: no report file
+  // Set from another thread to abandon the replay (sim::ReplayOptions::stop). Null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
 };
 int RunSimulate(const SimulateArgs& args, const std::string& command_line);
 

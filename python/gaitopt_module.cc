@@ -105,14 +105,15 @@ void WriteGait(const std::string& text, const std::string& path) {
 
 // simulate: the replay report's JSON text, MuJoCo's knot states of the first step (N+1 x 4) and
 // the trajectory the video shows (sim::SampleGait) at the same RK4 step.
-py::tuple Simulate(const cli::SimulateArgs& args, const std::string& gait_text, const std::string& command) {
+py::tuple Simulate(cli::SimulateArgs args, const std::string& gait_text, const std::string& command) {
   const GaitFile gait = GaitFromText(gait_text);
   sim::ReplayReport report;
   std::vector<sim::TrajectorySample> samples;
-  const std::string json = RunReleased([&](const std::atomic<bool>*) {
+  const std::string json = RunReleased([&](const std::atomic<bool>* stop) {
+    args.stop = stop;
     const std::string text = cli::SimulateGait(args, gait, command, &report).dump();
     const auto model = cli::LoadModel(args.model);
-    samples = sim::SampleGait(*model, gait.problem, gait.decision, args.steps, args.timestep);
+    samples = sim::SampleGait(*model, gait.problem, gait.decision, args.steps, args.timestep, stop);
     return text;
   });
   py::array_t<double> knots({static_cast<py::ssize_t>(report.stance_knots.size()), py::ssize_t{4}});

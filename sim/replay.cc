@@ -309,7 +309,7 @@ std::string MujocoVersion() {
 
 std::vector<TrajectorySample> SampleGait(const Model& model, const GaitProblem& problem,
                                          const Eigen::Ref<const Eigen::VectorXd>& z, int steps,
-                                         double timestep) {
+                                         double timestep, const std::atomic<bool>* stop) {
   ValidateProblem(problem);
   if (z.size() != L::size(problem.intervals))
     throw std::invalid_argument("decision vector size does not match N");
@@ -323,6 +323,7 @@ std::vector<TrajectorySample> SampleGait(const Model& model, const GaitProblem& 
   const std::vector<int> sub_steps = StanceSubSteps(problem, z, timestep, 0, 0);
   std::vector<TrajectorySample> samples;
   for (int k = 0; k < steps; ++k) {
+    if (StopRequested(stop)) throw Interrupted();
     SimulateStep(m, d, l, problem, z, touchdown, k * problem.step_length, sub_steps, timestep, nullptr,
                  &samples, k * problem.step_time());
   }
@@ -367,6 +368,7 @@ ReplayReport Replay(const Model& model, const GaitProblem& problem,
   int long_leg_step = -1, below_ground_step = -1, divergence_step = -1;
   double deviation = 0, divergence = 0;
   for (int step = 0; step < options.steps; ++step) {
+    if (StopRequested(options.stop)) throw Interrupted();
     StepOutcome o = SimulateStep(m, d, l, problem, z, touchdown, foot, sub_steps, options.timestep,
                                  step == 0 ? &report.stance_knots : nullptr);
     if (step == 0) report.timestep_count = o.timesteps;

@@ -4,6 +4,7 @@
 #ifndef GAITOPT_SIM_SIM_H_
 #define GAITOPT_SIM_SIM_H_
 
+#include <atomic>
 #include <complex>
 #include <memory>
 #include <string>
@@ -51,7 +52,10 @@ struct ReplayOptions {
   // Upper bound on the RK4 step; each grid interval gets a whole number of steps, more where its
   // force changes fast (docs/mujoco.md, "Sub-steps").
   double timestep = 1e-3;
-  int steps = 1;                       // number of gait steps replayed open loop
+  int steps = 1;  // number of gait steps replayed open loop
+  // Set from another thread to abandon the replay: Replay throws Interrupted (optimizer.h) before
+  // its next gait step. Null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
   bool floquet = true;                 // also compute the Floquet multipliers of the step-to-step map
   double floquet_perturbation = 1e-6;  // central-difference step on the touchdown state
   // Bound on the error of the work's split at one zero of the leg power, relative to the positive
@@ -129,9 +133,10 @@ struct TrajectorySample {
 
 // MuJoCo's states at every RK4 step of `steps` gait steps, each started from the periodic touchdown
 // state with its foot at k D (so that unstable gaits do not drift in a picture), for rendering.
+// Where `stop` is set, Interrupted before the next gait step.
 std::vector<TrajectorySample> SampleGait(const Model& model, const GaitProblem& problem,
                                          const Eigen::Ref<const Eigen::VectorXd>& z, int steps,
-                                         double timestep);
+                                         double timestep, const std::atomic<bool>* stop = nullptr);
 
 // MuJoCo's version string, e.g. "2.2.2".
 std::string MujocoVersion();

@@ -15,9 +15,8 @@ The same C++ code as the `gaitopt` command line, with the same numbers:
     map(speeds, steps, ...) -> dict         the gait map, map.csv's columns  (gaitopt map)
 
 Bad arguments raise ValueError with the CLI's message; a solver or MuJoCo failure raises
-RuntimeError. Long calls release the GIL, and Ctrl-C stops optimize, map and render within a
-second (KeyboardInterrupt; a map's directory then resumes; a video leaves no file). simulate is
-not stopped midway: the KeyboardInterrupt follows when its replay ends.
+RuntimeError. Long calls release the GIL, and Ctrl-C stops optimize, map, simulate and render
+within a second (KeyboardInterrupt; a map's directory then resumes; a video leaves no file).
 """
 
 import json
@@ -183,8 +182,6 @@ def simulate(gait, steps=_SIMULATE.steps, timestep=_SIMULATE.timestep, model=Non
     gait: a Gait or a gait file's path. steps: gait steps replayed; timestep: the largest RK4 step
     (each grid interval gets a whole number). model: an MJCF file (None: the shipped
     models/point_mass_leg.xml). Returns a Replay.
-
-    The replay is not stopped midway: a Ctrl-C raises KeyboardInterrupt once it has ended.
     """
     a = _gaitopt.SimulateArgs()
     a.steps, a.timestep = _integer("steps", steps), _number("timestep", timestep)

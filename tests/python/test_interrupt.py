@@ -105,3 +105,11 @@ def test_an_interrupted_render_raises_keyboard_interrupt_and_leaves_no_file(tmp_
     with pytest.raises(KeyboardInterrupt):
         os.kill(os.getpid(), signal.SIGINT)
         time.sleep(1)
+
+
+def test_an_interrupted_simulate_raises_keyboard_interrupt():
+    gait = gaitopt.optimize(0.5, 0.5, knots=(8,), starts=1)
+    sent = interrupt_after(1.0, "signal")
+    with pytest.raises(KeyboardInterrupt):
+        gaitopt.simulate(gait, steps=20000)  # about a minute of replay
+    assert time.monotonic() - sent["at"] < LATENCY_BOUND

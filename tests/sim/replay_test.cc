@@ -3,8 +3,11 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -85,6 +88,36 @@ TEST_F(ReplayTest, ZeroForceIsTheBallisticParabola) {
   const double t = p.step_time();
   EXPECT_NEAR(r.steps[0].next_touchdown.x + p.step_length, -0.3 + 0.8 * t, kAgreement);
   EXPECT_NEAR(r.steps[0].next_touchdown.y, 0.9 + 0.4 * t - 0.5 * t * t, kAgreement);
+}
+
+// ReplayOptions::stop and SampleGait's stop (the Python package's Ctrl-C): a replay of 20000 gait
+// steps (about a minute) set to stop from another thread after 0.1 s ends with Interrupted before
+// its next step; a flag already set stops both before the first; a flag left clear changes nothing.
+TEST_F(ReplayTest, TheStopFlagEndsAReplayWithInterrupted) {
+  GaitProblem p;
+  p.speed = 0.8;
+  p.step_length = 0.9;
+  p.intervals = 8;
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(L::size(8));
+  z << -0.3, 0.8, 0.9, 0.4, Eigen::VectorXd::Zero(9), 0.9;
+  std::atomic<bool> stop{false};
+  ReplayOptions o = Options();
+  o.stop = &stop;
+  const ReplayReport unstopped = Replay(*model_, p, z, o);
+  EXPECT_EQ(unstopped.stance_knots.size(), 9u);
+  EXPECT_EQ(SampleGait(*model_, p, z, 2, 1e-3, &stop).size(), SampleGait(*model_, p, z, 2, 1e-3).size());
+  o.steps = 20000;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::thread setter([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    stop = true;
+  });
+  EXPECT_THROW(Replay(*model_, p, z, o), Interrupted);
+  setter.join();
+  // Well before the 20000 steps (a loose bound: this is not a timing test).
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
+  EXPECT_THROW(Replay(*model_, p, z, o), Interrupted);
+  EXPECT_THROW(SampleGait(*model_, p, z, 2, 1e-3, &stop), Interrupted);
 }
 
 TEST_F(ReplayTest, RandomPiecewiseLinearForcesAgreeWithTheOptimizerIntegrator) {
