@@ -66,17 +66,24 @@ class ReplayTest : public ::testing::Test {
     EXPECT_EQ(r.mujoco_warnings, 0);
   }
 
+  // A stance with no leg force at (V, D) = (0.8, 0.9), N = 8: the mass flies on one parabola from
+  // (x, y, xdot, ydot) = (-0.3, 0.9, 0.8, 0.4), stance time 0.9.
+  static std::pair<GaitProblem, Eigen::VectorXd> Ballistic() {
+    GaitProblem p;
+    p.speed = 0.8;
+    p.step_length = 0.9;
+    p.intervals = 8;
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(L::size(8));
+    z << -0.3, 0.8, 0.9, 0.4, Eigen::VectorXd::Zero(9), 0.9;
+    return {p, z};
+  }
+
   static Model* model_;
 };
 Model* ReplayTest::model_ = nullptr;
 
 TEST_F(ReplayTest, ZeroForceIsTheBallisticParabola) {
-  GaitProblem p;
-  p.speed = 0.8;
-  p.step_length = 0.9;
-  p.intervals = 8;
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(L::size(8));
-  z << -0.3, 0.8, 0.9, 0.4, Eigen::VectorXd::Zero(9), 0.9;
+  const auto [p, z] = Ballistic();
   const ReplayReport r = Replay(*model_, p, z, Options());
   for (size_t i = 0; i < r.stance_knots.size(); ++i) {
     const double t = 0.9 * i / 8;
@@ -94,12 +101,7 @@ TEST_F(ReplayTest, ZeroForceIsTheBallisticParabola) {
 // steps (about a minute) set to stop from another thread after 0.1 s ends with Interrupted before
 // its next step; a flag already set stops both before the first; a flag left clear changes nothing.
 TEST_F(ReplayTest, TheStopFlagEndsAReplayWithInterrupted) {
-  GaitProblem p;
-  p.speed = 0.8;
-  p.step_length = 0.9;
-  p.intervals = 8;
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(L::size(8));
-  z << -0.3, 0.8, 0.9, 0.4, Eigen::VectorXd::Zero(9), 0.9;
+  const auto [p, z] = Ballistic();
   std::atomic<bool> stop{false};
   ReplayOptions o = Options();
   o.stop = &stop;
