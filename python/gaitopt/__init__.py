@@ -20,7 +20,6 @@ within a second (KeyboardInterrupt; a map's directory then resumes; a video leav
 """
 
 import json
-import numbers
 import operator
 import os
 import sys
@@ -53,9 +52,12 @@ def _command(name, arguments):
 
 def _number(name, value):
     """A real number argument as a float; ValueError naming the argument otherwise."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+    if isinstance(value, (bool, str, bytes, complex)):
         raise ValueError(f"{name} = {value!r}: expected a number")
-    return float(value)
+    try:
+        return float(value)  # also a NumPy scalar or 0-d array
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} = {value!r}: expected a number") from None
 
 
 def _integer(name, value):
@@ -79,7 +81,10 @@ def _sequence(name, values, convert):
     """A list argument (a scalar counts as a list of one), each item converted."""
     if isinstance(values, str):
         raise ValueError(f"{name} = {values!r}: expected a list of numbers")
-    items = list(values) if hasattr(values, "__iter__") else [values]
+    try:
+        items = list(values)
+    except TypeError:  # a scalar, a NumPy scalar or a 0-d array
+        items = [values]
     return [convert(name, v) for v in items]
 
 

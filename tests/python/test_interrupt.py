@@ -28,7 +28,11 @@ def interrupt_after(seconds, how, cells_file=None, cells=0):
     sent = {}
 
     def fire():
+        # Gives up after two minutes (the call under test failed early), so that no thread is left.
+        give_up = time.monotonic() + 120
         while cells_file is not None and (not cells_file.exists() or len(cells_on_file(cells_file)) < cells):
+            if time.monotonic() > give_up:
+                return
             time.sleep(0.01)
         sent["at"] = time.monotonic()
         if how == "thread":
@@ -36,7 +40,9 @@ def interrupt_after(seconds, how, cells_file=None, cells=0):
         else:
             os.kill(os.getpid(), signal.SIGINT)
 
-    threading.Timer(seconds, fire).start()
+    timer = threading.Timer(seconds, fire)
+    timer.daemon = True
+    timer.start()
     return sent
 
 
