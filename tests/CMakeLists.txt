@@ -342,3 +342,15 @@ foreach(name api interrupt examples)
     set_tests_properties(python.${name} PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endforeach()
+
+# The fixed runs (tests/fixed_runs/): every output of a fixed set of runs, less provenance and
+# timings, identical to the record expected.sha256, byte for byte. A change that moves code must
+# leave them as they are; one that changes a result updates the record and says why in its commit.
+if(GAITOPT_HAVE_IPOPT)
+  set(_fixed_solvers "slsqp ipopt")
+else()
+  set(_fixed_solvers "slsqp")
+endif()
+add_test(NAME fixed_runs
+         COMMAND sh -c "GAITOPT_PYTHON=${GAITOPT_PYTHON} bash ${CMAKE_CURRENT_SOURCE_DIR}/fixed_runs/fixed_runs.sh $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/fixed_runs/out '${_fixed_solvers}' >/dev/null 2>&1; ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fixed_runs/normalize.py ${CMAKE_CURRENT_BINARY_DIR}/fixed_runs/out --expected ${CMAKE_CURRENT_SOURCE_DIR}/fixed_runs/expected.sha256")
+set_tests_properties(fixed_runs PROPERTIES PROCESSORS 2)
