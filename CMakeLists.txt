@@ -35,9 +35,9 @@ add_custom_target(gaitopt_build_info
   VERBATIM
   COMMENT "Recording the git revision")
 
-# IPOPT (Debian coinor-libipopt-dev 3.11.9 with MUMPS) for the sparse multiple-shooting solver of
-# ipopt/ (issue 12). Optional: without it everything else builds and the IPOPT tests are not built.
-option(GAITOPT_IPOPT "Build the IPOPT solver of the sparse multiple-shooting transcription (ipopt/)" ON)
+# IPOPT (Debian coinor-libipopt-dev 3.11.9 with MUMPS) for solvers/ipopt/, IPOPT on the sparse
+# multiple-shooting form. Optional: without it everything else builds and the IPOPT tests are not built.
+option(GAITOPT_IPOPT "Build the IPOPT solver of the sparse multiple-shooting transcription (solvers/ipopt/)" ON)
 set(GAITOPT_HAVE_IPOPT OFF)
 if(GAITOPT_IPOPT)
   find_package(PkgConfig)
@@ -51,10 +51,9 @@ if(GAITOPT_IPOPT)
   endif()
 endif()
 
-# Open MPI (Debian libopenmpi-dev, openmpi-bin) for `gaitopt map` under mpirun or srun (mpi/,
-# issue 14). Optional: without it `gaitopt map` runs on one machine's threads, as it does anyway
+# Open MPI (Debian libopenmpi-dev, openmpi-bin) for `gaitopt map` under mpirun or srun (map/mpi/). Optional: without it `gaitopt map` runs on one machine's threads, as it does anyway
 # when not started by mpirun.
-option(GAITOPT_MPI "Build gaitopt map's MPI sweep (mpi/)" ON)
+option(GAITOPT_MPI "Build gaitopt map's MPI sweep (map/mpi/)" ON)
 set(GAITOPT_HAVE_MPI OFF)
 if(GAITOPT_MPI)
   find_package(MPI COMPONENTS CXX)
@@ -65,7 +64,7 @@ if(GAITOPT_MPI)
   endif()
 endif()
 
-# The Python package (python/, issue 15): pybind11 (Debian pybind11-dev) on Debian's python3
+# The Python package (python/): pybind11 (Debian pybind11-dev) on Debian's python3
 # (python3-dev; python3-numpy at run time). Optional: without it the rest builds and the Python
 # tests report that they are skipped.
 # The figures and the Python package use Debian's interpreter, to which Debian's matplotlib, NumPy
@@ -89,15 +88,18 @@ if(GAITOPT_PYTHON_BINDINGS)
   endif()
 endif()
 
-add_subdirectory(optimizer)
-if(GAITOPT_HAVE_IPOPT)
-  add_subdirectory(ipopt)
-endif()
-if(GAITOPT_HAVE_MPI)
-  add_subdirectory(mpi)
-endif()
+# One library per concept, each above the ones it uses (README, "Layout").
+add_subdirectory(util)
+add_subdirectory(model)
+add_subdirectory(transcription)
+add_subdirectory(solvers)
+add_subdirectory(analytic)
+add_subdirectory(optimize)
+add_subdirectory(io)
+add_subdirectory(map)
 add_subdirectory(sim)
 add_subdirectory(render)
+add_subdirectory(app)
 add_subdirectory(cli)
 if(GAITOPT_HAVE_PYTHON)
   add_subdirectory(python)

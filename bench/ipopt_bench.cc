@@ -6,8 +6,9 @@
 // Run: ./build/bench/ipopt_bench
 #include <benchmark/benchmark.h>
 
-#include "ipopt/ipopt_solver.h"
-#include "ipopt/multiple_shooting.h"
+#include "solvers/ipopt/ipopt_solver.h"
+#include "transcription/multiple_shooting.h"
+#include "optimize/optimize.h"
 
 namespace gaitopt {
 namespace {

@@ -9,9 +9,12 @@
 #include <memory>
 #include <string>
 
-#include "optimizer/optimizer.h"
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
 #ifdef GAITOPT_HAVE_IPOPT
-#include "ipopt/ipopt_solver.h"
+#include "solvers/ipopt/ipopt_solver.h"
+#include "transcription/single_shooting.h"
+#include "model/trajectory.h"
 #endif
 
 namespace gaitopt {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "render/render.h"
+#include "optimize/optimize.h"
 
 namespace gaitopt::render {
 namespace {

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "sim/sim.h"
+#include "optimize/optimize.h"
 
 namespace gaitopt::sim {
 namespace {

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "optimizer/sweep.h"
+#include "map/sweep.h"
 
 namespace gaitopt {
 namespace {

@@ -5,9 +5,9 @@
 #include <optional>
 
 #include "build_info.h"
-#include "cli/commands.h"
+#include "app/commands.h"
 #ifdef GAITOPT_HAVE_MPI
-#include "mpi/mpi_sweep.h"
+#include "map/mpi/mpi_sweep.h"
 #endif
 
 namespace {

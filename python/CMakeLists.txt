@@ -4,7 +4,7 @@
 # with PYTHONPATH=build/python, and `cmake --install` copies it into the prefix's site-packages.
 # NO_EXTRAS: no link-time optimisation (its serial-compilation warning) and no stripping.
 pybind11_add_module(_gaitopt MODULE NO_EXTRAS gaitopt_module.cc)
-target_link_libraries(_gaitopt PRIVATE gaitopt_commands optimizer sim render gaitopt_warnings)
+target_link_libraries(_gaitopt PRIVATE gaitopt_app gaitopt_warnings)
 set_target_properties(_gaitopt PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/gaitopt)
 
 # The Python sources, copied next to the module at every build so that edits reach the build tree.

@@ -17,10 +17,11 @@
 #include <utility>
 #include <vector>
 
-#include "cli/commands.h"
-#include "cli/provenance.h"
-#include "optimizer/gait_file.h"
-#include "optimizer/optimizer.h"
+#include "app/commands.h"
+#include "app/provenance.h"
+#include "io/gait_file.h"
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
 #include "sim/sim.h"
 
 namespace py = pybind11;

@@ -8,7 +8,8 @@
 #include <functional>
 #include <string>
 
-#include "optimizer/optimizer.h"
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
 #include "sim/sim.h"
 
 namespace gaitopt::render {

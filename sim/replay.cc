@@ -10,6 +10,7 @@
 #include <string>
 
 #include "sim/sim.h"
+#include "model/trajectory.h"
 
 namespace gaitopt::sim {
 namespace {

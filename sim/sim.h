@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "optimizer/optimizer.h"
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
+#include "model/trajectory.h"
 
 struct mjModel_;
 struct mjData_;

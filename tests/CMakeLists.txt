@@ -4,7 +4,7 @@ include(GoogleTest)
 foreach(name stance_test gradient_test collisional_test solve_test gait_file_test classify_test map_summary_test sweep_test
              claims_test)
   add_executable(optimizer_${name} optimizer/${name}.cc)
-  target_link_libraries(optimizer_${name} PRIVATE optimizer Boost::headers GTest::gtest_main gaitopt_warnings)
+  target_link_libraries(optimizer_${name} PRIVATE gaitopt_map gaitopt_io Boost::headers GTest::gtest_main gaitopt_warnings)
   gtest_discover_tests(optimizer_${name} DISCOVERY_TIMEOUT 30)
 endforeach()
 
@@ -302,7 +302,7 @@ if(GAITOPT_HAVE_IPOPT)
   foreach(name multiple_shooting_test ipopt_solver_test optimize_ipopt_test interval_hessian_test smooth_map_test
                slow_walk_test newton_decrease_test)
     add_executable(ipopt_${name} ipopt/${name}.cc)
-    target_link_libraries(ipopt_${name} PRIVATE gaitopt_ipopt optimizer GTest::gtest_main gaitopt_warnings)
+    target_link_libraries(ipopt_${name} PRIVATE gaitopt_ipopt gaitopt_io GTest::gtest_main gaitopt_warnings)
     gtest_discover_tests(ipopt_${name} DISCOVERY_TIMEOUT 30)
   endforeach()
 endif()

@@ -1,7 +1,7 @@
 // The exact interval Hessian (the adjoint pass) against central differences of the exact interval
 // gradients of optimizer/stance.cc, an independent code path for the first derivatives, and against
 // the forward second-order sensitivities, an independent exact method.
-#include "ipopt/interval_hessian.h"
+#include "transcription/interval_hessian.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,9 @@
 #include <random>
 #include <string>
 
-#include "ipopt/multiple_shooting.h"
+#include "transcription/multiple_shooting.h"
 #include "tests/finite_differences.h"
+#include "optimize/optimize.h"
 
 namespace gaitopt {
 namespace {

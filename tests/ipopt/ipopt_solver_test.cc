@@ -1,6 +1,6 @@
 // IPOPT on the sparse multiple-shooting form against the paper's SLSQP path (issue 12), at the
 // canonical walk (V, D) = (0.5, 0.5), on the even and the end-refined (m = 2) grid.
-#include "ipopt/ipopt_solver.h"
+#include "solvers/ipopt/ipopt_solver.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,10 @@
 #include <map>
 #include <tuple>
 
-#include "ipopt/multiple_shooting.h"
+#include "transcription/multiple_shooting.h"
+#include "optimize/optimize.h"
+#include "transcription/single_shooting.h"
+#include "model/trajectory.h"
 
 namespace gaitopt {
 namespace {

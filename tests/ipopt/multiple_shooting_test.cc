@@ -1,6 +1,6 @@
 // The sparse multiple-shooting transcription: exact sparse derivatives against central
 // differences, and the paper's transcription's cost at a common point.
-#include "ipopt/multiple_shooting.h"
+#include "transcription/multiple_shooting.h"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +9,9 @@
 #include <tuple>
 
 #include "tests/finite_differences.h"
+#include "optimize/optimize.h"
+#include "transcription/single_shooting.h"
+#include "model/trajectory.h"
 
 namespace gaitopt {
 namespace {

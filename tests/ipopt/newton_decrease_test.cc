@@ -1,5 +1,5 @@
 // The stall judge's Newton decrease against the exact decrease of quadratic programs.
-#include "ipopt/newton_decrease.h"
+#include "solvers/ipopt/newton_decrease.h"
 
 #include <gtest/gtest.h>
 

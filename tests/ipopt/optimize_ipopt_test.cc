@@ -9,8 +9,11 @@
 #include <thread>
 #include <tuple>
 
-#include "ipopt/ipopt_solver.h"
-#include "optimizer/gait_file.h"
+#include "solvers/ipopt/ipopt_solver.h"
+#include "io/gait_file.h"
+#include "optimize/optimize.h"
+#include "transcription/single_shooting.h"
+#include "model/trajectory.h"
 
 namespace gaitopt {
 namespace {

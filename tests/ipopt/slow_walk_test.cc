@@ -5,7 +5,9 @@
 #include <cmath>
 #include <vector>
 
-#include "ipopt/ipopt_solver.h"
+#include "solvers/ipopt/ipopt_solver.h"
+#include "optimize/optimize.h"
+#include "analytic/collisional.h"
 
 namespace gaitopt {
 namespace {

@@ -6,8 +6,9 @@
 #include <cmath>
 #include <random>
 
-#include "ipopt/multiple_shooting.h"
-#include "optimizer/stance.h"
+#include "transcription/multiple_shooting.h"
+#include "model/stance.h"
+#include "optimize/optimize.h"
 
 namespace gaitopt {
 namespace {

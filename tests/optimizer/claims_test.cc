@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "optimizer/optimizer.h"
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
 
 namespace gaitopt {
 namespace {

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <vector>
 
-#include "optimizer/optimizer.h"
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
+#include "model/trajectory.h"
 
 namespace gaitopt {
 namespace {

@@ -10,7 +10,8 @@
 #include <tuple>
 #include <utility>
 
-#include "optimizer/optimizer.h"
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
 
 namespace gaitopt {
 namespace {

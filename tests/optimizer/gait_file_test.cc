@@ -1,5 +1,7 @@
 // The gait file: a lossless round trip, and clear refusals of damaged files.
-#include "optimizer/gait_file.h"
+#include "io/gait_file.h"
+#include "optimize/optimize.h"
+#include "model/trajectory.h"
 
 #include <gtest/gtest.h>
 

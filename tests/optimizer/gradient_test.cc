@@ -3,8 +3,11 @@
 
 #include <string>
 
-#include "optimizer/optimizer.h"
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
 #include "tests/finite_differences.h"
+#include "transcription/single_shooting.h"
+#include "model/trajectory.h"
 
 namespace gaitopt {
 namespace {

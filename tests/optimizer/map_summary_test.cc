@@ -1,5 +1,6 @@
 // The map's summary statistics on hand-made cells whose answers are known independently.
-#include "optimizer/map_summary.h"
+#include "map/map_summary.h"
+#include "analytic/collisional.h"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,10 @@
 #include <thread>
 #include <tuple>
 
-#include "optimizer/optimizer.h"
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
+#include "transcription/single_shooting.h"
+#include "model/trajectory.h"
 
 namespace gaitopt {
 namespace {

@@ -3,7 +3,10 @@
 
 #include <cmath>
 
-#include "optimizer/optimizer.h"
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
+#include "transcription/single_shooting.h"
+#include "model/trajectory.h"
 
 namespace gaitopt {
 namespace {

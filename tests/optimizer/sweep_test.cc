@@ -1,6 +1,6 @@
 // The sweep (optimizer/sweep.h): pieces of chains, a cell that throws, and cells that do not
 // depend on the number of threads, on the order of the pieces or on a resume.
-#include "optimizer/sweep.h"
+#include "map/sweep.h"
 
 #include <gtest/gtest.h>
 

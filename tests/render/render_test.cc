@@ -1,6 +1,7 @@
 // Off-screen videos: what ffprobe reads back, frames that are not blank, a mass that moves forward,
 // every stance on screen, the frame size honoured and the overlay's share of the frame.
 #include "render/render.h"
+#include "optimize/optimize.h"
 
 #include <gtest/gtest.h>
 

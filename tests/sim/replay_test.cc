@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "sim/sim.h"
+#include "optimize/optimize.h"
+#include "model/trajectory.h"
 
 namespace gaitopt::sim {
 namespace {

@@ -1,0 +1,218 @@
+// The subcommands of gaitopt. Each returns the process exit status (see kExit*).
+#ifndef GAITOPT_APP_COMMANDS_H_
+#define GAITOPT_APP_COMMANDS_H_
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io/gait_file.h"
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
+#include "sim/sim.h"
+
+namespace gaitopt::cli {
+
+// Exit statuses, stable for scripts.
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;    // an unexpected error inside gaitopt
+constexpr int kExitUsage = 2;       // bad input: flags, values, files
+constexpr int kExitInfeasible = 3;  // the solver ended at a point violating the constraints
+constexpr int kExitFailed = 4;      // the solver failed or did not terminate
+
+// Bad input: reported as one line, exit status kExitUsage.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Refuses an output path whose directory is missing or not writable, before any work is done.
+void CheckWritable(const std::string& path);
+// Refuses grid sizes below 2 (or absurdly large) and fewer than one start.
+void CheckSolveArgs(const std::vector<int>& knots, int starts);
+// Refuses a refinement tolerance outside [0, 1) and a finest grid outside [2, 4096].
+void CheckRefineArgs(double refine, int max_knots);
+// Refuses a thread count outside [0, kMaxJobs] (0: all cores); returns the count to use.
+constexpr int kMaxJobs = 1024;
+int Jobs(int requested);
+// Parses and checks a map's speed and step-length ranges (named as the flags that gave them):
+// speeds positive and finite, steps in (0, 2), every V at least D/25.
+std::pair<std::vector<double>, std::vector<double>> MapRanges(const std::string& speeds_text,
+                                                              const std::string& steps_text,
+                                                              const char* speeds_name,
+                                                              const char* steps_name);
+
+struct OptimizeArgs {
+  double speed = 0;
+  double step = 0;
+  std::vector<int> knots = {8, 16, 32};
+  int starts = 4;
+  std::uint64_t seed = 1;
+  double force_max = 1000.0;
+  double force_min = 0.0;
+  double min_stance = 1e-3;
+  double smoothing = GaitProblem{}.smoothing;              // c of (T4), docs/transcription.md
+  double smoothing_speed = GaitProblem{}.smoothing_speed;  // V_s of (T4); 0: no speed factor
+  int end_refinement = 2;                                  // m of (T11); 0: the paper's even grid
+  double slope = 0;                                        // G [rad], positive uphill
+  std::vector<double> work_weights = {1, 0};               // B1, B2 of C_w (S2c)
+  int max_evaluations = 0;                                 // per solve; 0: 300 + 40 N
+  double refine = 2.5e-4;                                  // SolveOptions::refine_tol, as the map's
+  int max_knots = 64;                                      // SolveOptions::max_intervals
+  int jobs = 0;                                            // SolveOptions::jobs; 0: all cores
+  std::string solver = "slsqp";                            // SetSolver (cli/solver.h)
+  std::vector<std::string> ipopt_options;                  // NAME=VALUE, with --solver ipopt
+  std::string output;                                      // empty: no file
+  bool quiet = false;
+  bool simulate = false;  // replay the result in MuJoCo straight away
+  std::string report;     // with simulate: write the replay report here
+};
+int RunOptimize(const OptimizeArgs& args, const std::string& command_line);
+
+// The problem and the solver's options `optimize` solves, after every check of RunOptimize
+// (UsageError naming the flag).
+std::pair<GaitProblem, SolveOptions> OptimizeSetup(const OptimizeArgs& args);
+// The gait file `optimize -o` writes of `result` (docs/gait-file.md), its provenance naming
+// `command_line`. Of a solve that did not converge too, though the CLI writes none of it.
+nlohmann::json OptimizeGaitJson(const OptimizeResult& result, const std::string& command_line);
+
+struct SimulateArgs {
+  std::string gait_file;
+  int steps = 1;
+  double timestep = 1e-3;
+  std::string model;   // empty: the shipped models/point_mass_leg.xml
+  std::string output;  // empty: no report file
+  // Set from another thread to abandon the replay (sim::ReplayOptions::stop). Null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
+};
+int RunSimulate(const SimulateArgs& args, const std::string& command_line);
+
+// Replays `gait` in MuJoCo as `simulate` does, after its checks of `args` (UsageError): the replay
+// report `simulate -o` writes (without its `gait_file`), and the report itself in `report`.
+nlohmann::json SimulateGait(const SimulateArgs& args, const GaitFile& gait, const std::string& command_line,
+                            sim::ReplayReport* report = nullptr);
+// The shipped MJCF model where `path` is empty, else `path`; UsageError if MuJoCo refuses it.
+std::unique_ptr<sim::Model> LoadModel(const std::string& path);
+
+struct RenderArgs {
+  std::string gait_file;
+  std::string output;  // MP4
+  std::string still;   // PNG, optional
+  int steps = 3;
+  int width = 640, height = 480;
+  int fps = 30;
+  double slowmo = 0;  // video seconds per time unit; 0: per gait (render::DefaultSlowmo)
+  std::string camera = "follow";
+  std::string model;
+  // Set from another thread to abandon the video: RenderGait then throws Interrupted before the
+  // next frame and leaves no file (render::VideoOptions::stop). Null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
+};
+int RunRender(const RenderArgs& args);
+// Renders `gait` as `render` does, after its checks of `args` (UsageError); returns the line
+// `render` prints about what it wrote.
+std::string RenderGait(const RenderArgs& args, const GaitFile& gait);
+
+struct CollisionalArgs {
+  double speed = 0;
+  double step = 0;
+  double slope = 0;  // G [rad], positive uphill
+};
+int RunCollisional(const CollisionalArgs& args);
+// What `collisional` prints: every collisional gait's cost at (V, D, G) (docs/collisional.md),
+// after its checks (UsageError).
+nlohmann::json CollisionalReport(const CollisionalArgs& args);
+
+struct BoundariesArgs {
+  std::string steps = "0.05:1.9:186";
+  std::string output;  // empty: standard output
+  int jobs = 0;        // 0: all cores
+  double slope = 0;    // G [rad], positive uphill
+};
+int RunBoundaries(const BoundariesArgs& args);
+// The step lengths of `args` and the analytic boundaries at each, as `boundaries` prints them, after
+// its checks (UsageError; the output path is not checked).
+std::pair<std::vector<double>, std::vector<GaitBoundaries>> BoundariesTable(const BoundariesArgs& args);
+
+struct MapArgs {
+  std::string speeds = "0.1:2.0:24";
+  std::string steps = "0.1:1.9:24";
+  std::string curve_steps = "0.5,1.0";  // Fig. 4: cost against V at these D
+  std::vector<int> knots = {8, 16, 32};
+  int starts = 3;          // walking-, running- and pendular-like
+  double refine = 2.5e-4;  // SolveOptions::refine_tol; 0: the grids of --knots only
+  int max_knots = 64;      // SolveOptions::max_intervals
+  double smoothing = GaitProblem{}.smoothing;
+  double smoothing_speed = GaitProblem{}.smoothing_speed;
+  int end_refinement = 2;  // m of (T11); 0: the paper's even grid
+  double slope = 0;        // G [rad], positive uphill
+  std::uint64_t seed = 1;
+  int piece_length = 0;          // SweepSpec::piece_length; 0: whole chains
+  int jobs = 0;                  // 0: all cores
+  std::string solver = "slsqp";  // SetSolver (cli/solver.h)
+  std::vector<std::string> ipopt_options;
+  std::string out_dir = "gaitopt-map";
+  bool figures = true;
+  // Set from another thread to abandon the sweep: RunMap then throws Interrupted, and the cells
+  // finished so far stay in out_dir for a resume. Null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
+};
+int RunMap(const MapArgs& args, const std::string& command_line);
+
+struct RunArgs {
+  std::string out_dir = "gaitopt-out";
+  std::vector<int> knots = {8, 16, 32};
+  int starts = 4;
+  std::uint64_t seed = 1;
+  int end_refinement = 2;        // m of (T11)
+  double refine = 2.5e-4;        // SolveOptions::refine_tol of the canonical gaits, as optimize's
+  int max_knots = 64;            // SolveOptions::max_intervals
+  std::string solver = "slsqp";  // of the canonical gaits and the map (cli/solver.h)
+  std::vector<std::string> ipopt_options;
+  std::string map_speeds = "0.2:1.8:9";  // the coarse map of the main job
+  std::string map_steps = "0.2:1.8:9";
+  bool map = true;
+  double slope = 0;          // G [rad] of the canonical gaits and the map
+  double slope_gaits = 0.1;  // the walk at (0.5, 0.5) also uphill at +G and downhill at -G; 0: not
+  std::vector<double> work_weights = {1, 0};  // B1, B2 of C_w (S2c), of every gait
+  int width = 640, height = 480, fps = 30;
+  int video_steps = 3;
+};
+int RunMainJob(const RunArgs& args, const std::string& command_line);
+
+struct SlopesArgs {
+  std::optional<double> speed, step;   // both or neither; neither: a walking and a running point
+  std::string slopes = "-0.3:0.3:25";  // G [rad], start:stop:count or a,b,c
+  std::vector<double> work_weights = {4.0, 1.0 / 1.2};  // Margaria's efficiencies (S21)
+  std::vector<int> knots = {8, 16, 32};
+  int starts = 4;
+  std::uint64_t seed = 1;
+  double refine = 2.5e-4;
+  int max_knots = 64;
+  int end_refinement = 2;
+  int jobs = 0;  // slopes solved side by side; 0: all cores
+  std::string solver = "slsqp";
+  std::vector<std::string> ipopt_options;
+  std::string out_dir = "gaitopt-slopes";
+  bool figures = true;
+};
+// The optimum and its costs against slope at fixed (V, D) (docs/collisional.md, S21-S22):
+// DIR/slopes.csv, slopes_analytic.csv, slopes.json, gaits/, fig5_slope.png.
+int RunSlopes(const SlopesArgs& args, const std::string& command_line);
+
+struct PlotArgs {
+  std::string gait_file;
+  std::string output;              // PNG, SVG or PDF
+  int width = 1000, height = 900;  // pixels
+};
+// Draws one gait's leg force, leg length and leg power over one step, every grid of its file.
+int RunPlot(const PlotArgs& args);
+
+}  // namespace gaitopt::cli
+
+#endif  // GAITOPT_APP_COMMANDS_H_

@@ -1,0 +1,56 @@
+#include "app/ranges.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "app/commands.h"
+
+namespace gaitopt::cli {
+namespace {
+
+std::vector<std::string> Split(const std::string& text, char separator) {
+  std::vector<std::string> parts(1);
+  for (char c : text) {
+    if (c == separator) {
+      parts.emplace_back();
+    } else {
+      parts.back() += c;
+    }
+  }
+  return parts;
+}
+
+double Number(const std::string& name, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
+    throw UsageError(name + ": '" + text + "' is not a finite number");
+  }
+  return v;
+}
+
+}  // namespace
+
+std::vector<double> ParseValues(const std::string& name, const std::string& text) {
+  if (text.find(':') != std::string::npos) {
+    const std::vector<std::string> parts = Split(text, ':');
+    if (parts.size() != 3) throw UsageError(name + ": '" + text + "' is not start:stop:count");
+    const double start = Number(name, parts[0]), stop = Number(name, parts[1]),
+                 count = Number(name, parts[2]);
+    if (count != std::floor(count) || count < 1) {
+      throw UsageError(name + ": count '" + parts[2] + "' must be a whole number >= 1 (zero cells)");
+    }
+    if (count > 100000) throw UsageError(name + ": count " + parts[2] + " is above 100000");
+    if (stop < start) throw UsageError(name + ": stop " + parts[1] + " is below start " + parts[0]);
+    if (count == 1 && stop != start) throw UsageError(name + ": a count of 1 needs start = stop");
+    std::vector<double> values;
+    const int n = static_cast<int>(count);
+    for (int i = 0; i < n; ++i) values.push_back(n == 1 ? start : start + (stop - start) * i / (n - 1));
+    return values;
+  }
+  std::vector<double> values;
+  for (const std::string& part : Split(text, ',')) values.push_back(Number(name, part));
+  return values;
+}
+
+}  // namespace gaitopt::cli

@@ -1,0 +1,369 @@
+// gaitopt slopes: the least-work gait and its costs against the ground's slope at fixed (V, D),
+// beside the slope's analytic gaits, the lower bound of S2b/S2d and the walk's passive slope
+// (docs/collisional.md, S2, S17, S21-S22).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+
+#include "build_info.h"
+#include "app/commands.h"
+#include "app/gait_output.h"
+#include "app/parallel.h"
+#include "app/progress.h"
+#include "app/provenance.h"
+#include "app/ranges.h"
+#include "app/resources.h"
+#include "app/solver.h"
+#include "app/subprocess.h"
+#include "io/gait_file.h"
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
+
+namespace gaitopt::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Human-like points in the model's units (l_max ~ 0.9 m, sqrt(g l_max) ~ 3 m/s): a walk at
+// 1.35 m/s with 0.6 m steps, where the optimum is the inverted-pendulum walk, and a run at
+// 3.3 m/s with 1.1 m steps, where it is the impulsive run.
+constexpr double kWalkingPoint[2] = {0.45, 0.65};
+constexpr double kRunningPoint[2] = {1.1, 1.2};
+// Samples of the analytic curves over the slope range.
+constexpr int kAnalyticSamples = 241;
+
+// 15 significant digits: the identities of S2 can be checked on the file to ~1e-14.
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return buf;
+}
+std::string Num(const std::optional<double>& v) {
+  return v ? Num(*v) : "";
+}
+nlohmann::json Json(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+// S2b and S2d: the least C and C_w any periodic gait on slope G can have.
+double LowerBound(double slope) {
+  return std::max(0.0, std::sin(slope));
+}
+double WeightedLowerBound(double slope, double b1, double b2) {
+  return b1 * std::max(0.0, std::sin(slope)) + b2 * std::max(0.0, -std::sin(slope));
+}
+// S2c: C_w of any periodic gait of cost C on slope G.
+double Weighted(double cost, double slope, double b1, double b2) {
+  return (b1 + b2) * cost - b2 * std::sin(slope);
+}
+
+// One row of slopes.csv: the optimum at (V, D, G) and the analytic gaits there.
+struct SlopeRow {
+  int point = 0;
+  double speed = 0, step = 0, slope = 0;
+  OptimizeResult result;
+  SlopeCollisionalGaits analytic;
+  std::string gait_file;  // relative to the output directory; empty if none was written
+};
+
+std::string GaitFileName(const SlopeRow& row) {
+  char name[96];
+  std::snprintf(name, sizeof name, "gaits/V%.4g_D%.4g_G%+.4f.json", row.speed, row.step, row.slope);
+  return name;
+}
+
+std::string AnalyticCsv(const std::vector<std::pair<double, double>>& points, double lo, double hi, double b1,
+                        double b2) {
+  std::ostringstream csv;
+  csv << "speed,step,slope,grade,walking_cost,walking_feasible,impulsive_running_cost,pendular_running_cost,"
+         "analytic_cost,analytic_label,lower_bound,walking_cost_weighted,impulsive_running_cost_weighted,"
+         "pendular_running_cost_weighted,analytic_cost_weighted,lower_bound_weighted\n";
+  for (const auto& [v, d] : points) {
+    for (int i = 0; i < kAnalyticSamples; ++i) {
+      const double g = lo == hi ? lo : lo + (hi - lo) * i / (kAnalyticSamples - 1);
+      const SlopeCollisionalGaits a = CollisionalOnSlope(v, d, g);
+      // Empty fields where the walk (no arc that slow) or the pendular run (no feasible member)
+      // does not exist.
+      std::string walk, walk_weighted, pendular, pendular_weighted;
+      if (a.walking) {
+        walk = Num(a.walking->cost);
+        walk_weighted = Num(Weighted(a.walking->cost, g, b1, b2));
+      }
+      if (a.pendular_running) {
+        pendular = Num(a.pendular_running->cost);
+        pendular_weighted = Num(Weighted(a.pendular_running->cost, g, b1, b2));
+      }
+      csv << Num(v) << "," << Num(d) << "," << Num(g) << "," << Num(std::tan(g)) << "," << walk << ","
+          << (a.walking && a.walking->feasible ? "true" : "false") << "," << Num(a.impulsive_running.cost)
+          << "," << pendular << "," << Num(a.optimal_cost) << "," << GaitLabelName(a.optimal) << ","
+          << Num(LowerBound(g)) << "," << walk_weighted << ","
+          << Num(Weighted(a.impulsive_running.cost, g, b1, b2)) << "," << pendular_weighted << ","
+          << Num(Weighted(a.optimal_cost, g, b1, b2)) << "," << Num(WeightedLowerBound(g, b1, b2)) << "\n";
+      if (lo == hi) break;
+    }
+  }
+  return csv.str();
+}
+
+// The problem at (V, D, G), checked on every grid of --knots.
+GaitProblem MakeProblem(const SlopesArgs& args, double speed, double step, double slope) {
+  GaitProblem p;
+  p.speed = speed;
+  p.step_length = step;
+  p.slope = slope;
+  p.end_refinement = args.end_refinement;
+  p.positive_work_weight = args.work_weights[0];
+  p.negative_work_weight = args.work_weights[1];
+  try {
+    for (int n : args.knots) {
+      p.intervals = n;
+      ValidateProblem(p);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--") + e.what());
+  }
+  return p;
+}
+
+}  // namespace
+
+int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
+  // Everything is checked before the first solve.
+  if (args.speed.has_value() != args.step.has_value())
+    throw UsageError("--speed and --step go together (neither: a walking and a running point)");
+  std::vector<std::pair<double, double>> points;
+  if (args.speed) {
+    points.emplace_back(*args.speed, *args.step);
+  } else {
+    points.emplace_back(kWalkingPoint[0], kWalkingPoint[1]);
+    points.emplace_back(kRunningPoint[0], kRunningPoint[1]);
+  }
+  const std::vector<double> slopes = ParseValues("--slopes", args.slopes);
+  for (double g : slopes) {
+    if (!(std::abs(g) < 0.5)) throw UsageError("--slopes: G = " + Num(g) + " must satisfy |G| < 0.5 rad");
+  }
+  CheckSolveArgs(args.knots, args.starts);
+  CheckRefineArgs(args.refine, args.max_knots);
+  if (args.work_weights.size() != 2)
+    throw UsageError("--work-weights: expected two numbers B1,B2, got " +
+                     std::to_string(args.work_weights.size()));
+  for (const auto& [v, d] : points) {
+    for (double g : slopes) MakeProblem(args, v, d, g);  // throws UsageError on a bad V, D or weights
+  }
+  const double b1 = args.work_weights[0], b2 = args.work_weights[1];
+  const int jobs = Jobs(args.jobs);
+  SolveOptions options;
+  options.intervals = args.knots;
+  options.starts = args.starts;
+  options.seed = args.seed;
+  options.refine_tol = args.refine;
+  options.max_intervals = args.max_knots;
+  options.jobs = 1;  // the slopes run side by side instead
+  SetSolver(args.solver, args.ipopt_options, options);
+  std::error_code ec;
+  fs::create_directories(fs::path(args.out_dir) / "gaits", ec);
+  if (ec || !fs::is_directory(fs::path(args.out_dir) / "gaits"))
+    throw UsageError(args.out_dir + ": cannot create output directory");
+  const auto path = [&](const std::string& name) { return (fs::path(args.out_dir) / name).string(); };
+  CheckWritable(path("slopes.csv"));
+
+  // Each (point, slope) is solved on its own (multi-start, no warm start from a neighbour), so the
+  // rows do not depend on --jobs or on the slope list around them.
+  std::vector<SlopeRow> rows;
+  for (size_t p = 0; p < points.size(); ++p) {
+    for (double g : slopes) {
+      SlopeRow row;
+      row.point = static_cast<int>(p);
+      row.speed = points[p].first;
+      row.step = points[p].second;
+      row.slope = g;
+      rows.push_back(row);
+    }
+  }
+  {
+    ProgressPrinter progress("slopes", "gaits");
+    SweepProgress state;
+    state.total = static_cast<int>(rows.size());
+    std::mutex mutex;
+    const auto t0 = std::chrono::steady_clock::now();
+    ParallelFor(rows.size(), jobs, [&](size_t i) {
+      SlopeRow& row = rows[i];
+      row.result = Optimize(MakeProblem(args, row.speed, row.step, row.slope), options);
+      row.analytic = CollisionalOnSlope(row.speed, row.step, row.slope);
+      const std::lock_guard<std::mutex> lock(mutex);
+      ++state.done;
+      if (row.result.status != SolveStatus::kConverged) ++state.failed;
+      state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      progress(state);
+    });
+  }
+
+  // The gait files, then the table.
+  std::ostringstream csv;
+  csv << "speed,step,slope,grade,gait,status,cost,cost_extrapolated,cost_extrapolated_quadratic,cost_"
+         "negative,"
+         "cost_weighted,cost_weighted_extrapolated,cost_weighted_extrapolated_quadratic,answer,answer_"
+         "weighted,"
+         "net_work_per_distance,lower_bound,lower_bound_weighted,analytic_walking_cost,analytic_walking_"
+         "feasible,"
+         "analytic_impulsive_running_cost,analytic_pendular_running_cost,analytic_cost,analytic_label,"
+         "analytic_cost_weighted,relative_error,max_violation,knots,seconds,gait_file\n";
+  int converged = 0;
+  for (SlopeRow& row : rows) {
+    const OptimizeResult& r = row.result;
+    const SlopeCollisionalGaits& a = row.analytic;
+    const bool ok = r.status == SolveStatus::kConverged;
+    converged += ok;
+    std::optional<double> answer, answer_weighted, relative_error;
+    if (ok) {
+      row.gait_file = GaitFileName(row);
+      const nlohmann::json provenance = MakeProvenance(command_line, OptionsJson(r.problem, r.options));
+      WriteFileAtomically(path(row.gait_file), GaitJson(r, provenance, OptimizeWarnings(r)).dump(1) + "\n");
+      answer = AnswerCost(r).value;
+      answer_weighted = AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
+                                   r.cost_weighted_extrapolated_quadratic)
+                            .value;
+      relative_error = (*answer - a.optimal_cost) / CostErrorScale(a.optimal_cost, row.slope);
+    }
+    const auto when_ok = [&](double v) { return ok ? Num(v) : std::string(); };
+    csv << Num(row.speed) << "," << Num(row.step) << "," << Num(row.slope) << "," << Num(std::tan(row.slope))
+        << "," << (ok ? GaitLabelName(r.features.label) : "") << "," << SolveStatusName(r.status) << ","
+        << when_ok(r.trajectory.cost) << "," << Num(ok ? r.cost_extrapolated : std::nullopt) << ","
+        << Num(ok ? r.cost_extrapolated_quadratic : std::nullopt) << ","
+        << when_ok(r.trajectory.cost_negative) << "," << when_ok(r.trajectory.cost_weighted) << ","
+        << Num(ok ? r.cost_weighted_extrapolated : std::nullopt) << ","
+        << Num(ok ? r.cost_weighted_extrapolated_quadratic : std::nullopt) << "," << Num(answer) << ","
+        << Num(answer_weighted) << ","
+        << when_ok((r.trajectory.positive_work + r.trajectory.negative_work) / row.step) << ","
+        << Num(LowerBound(row.slope)) << "," << Num(WeightedLowerBound(row.slope, b1, b2)) << ","
+        << Num(a.walking ? std::optional(a.walking->cost) : std::nullopt) << ","
+        << (a.walking && a.walking->feasible ? "true" : "false") << "," << Num(a.impulsive_running.cost)
+        << "," << Num(a.pendular_running ? std::optional(a.pendular_running->cost) : std::nullopt) << ","
+        << Num(a.optimal_cost) << "," << GaitLabelName(a.optimal) << ","
+        << Num(Weighted(a.optimal_cost, row.slope, b1, b2)) << "," << Num(relative_error) << ","
+        << Num(r.max_violation) << ",";
+    for (size_t g = 0; g < r.options.intervals.size(); ++g) csv << (g ? " " : "") << r.options.intervals[g];
+    csv << "," << Num(r.seconds) << "," << row.gait_file << "\n";
+  }
+  const double lo = *std::min_element(slopes.begin(), slopes.end());
+  const double hi = *std::max_element(slopes.begin(), slopes.end());
+
+  // Per point: the walk's passive slope (S17), the analytic least weighted cost (S21) and the
+  // optimiser's least weighted cost among the slopes solved.
+  nlohmann::json point_summaries = nlohmann::json::array();
+  for (size_t p = 0; p < points.size(); ++p) {
+    const auto [v, d] = points[p];
+    const std::optional<double> passive = PassiveSlope(v, d);
+    const WeightedSlopeMinimum least = LeastWeightedCostOverSlopes(v, d, b1, b2, lo, hi);
+    nlohmann::json optimised = nullptr;
+    double worst = 0, worst_net_work = 0;
+    int point_converged = 0, point_rows = 0;
+    for (const SlopeRow& row : rows) {
+      if (row.point != static_cast<int>(p)) continue;
+      ++point_rows;
+      if (row.result.status != SolveStatus::kConverged) continue;
+      ++point_converged;
+      const OptimizeResult& r = row.result;
+      const double cw = AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
+                                   r.cost_weighted_extrapolated_quadratic)
+                            .value;
+      if (optimised.is_null() || cw < optimised["cost_weighted"].get<double>()) {
+        optimised = {{"slope", row.slope},
+                     {"grade", std::tan(row.slope)},
+                     {"cost_weighted", cw},
+                     {"gait", GaitLabelName(r.features.label)}};
+      }
+      worst = std::max(worst, std::abs((AnswerCost(r).value - row.analytic.optimal_cost) /
+                                       CostErrorScale(row.analytic.optimal_cost, row.slope)));
+      // S2a at the finest grid: W+ + W- = D sin G.
+      worst_net_work = std::max(
+          worst_net_work,
+          std::abs(r.trajectory.positive_work + r.trajectory.negative_work - d * std::sin(row.slope)));
+    }
+    point_summaries.push_back(
+        {{"speed", v},
+         {"step", d},
+         {"converged", point_converged},
+         {"slopes", point_rows},
+         {"passive_slope", Json(passive)},
+         {"passive_slope_grade", passive ? nlohmann::json(std::tan(*passive)) : nlohmann::json(nullptr)},
+         {"passive_walking_exists", passive ? PassiveWalking(d, *passive).exists : false},
+         {"level_optimal_gait", GaitLabelName(Collisional(v, d).optimal)},
+         {"analytic_least_weighted",
+          {{"slope", least.slope},
+           {"at_range_end", least.slope <= lo || least.slope >= hi},
+           {"grade", std::tan(least.slope)},
+           {"cost_weighted", least.cost_weighted},
+           {"cost", least.cost},
+           {"gait", GaitLabelName(least.gait)}}},
+         {"optimised_least_weighted", optimised},
+         {"worst_relative_error", point_converged ? nlohmann::json(worst) : nlohmann::json(nullptr)},
+         {"worst_net_work_error",
+          point_converged ? nlohmann::json(worst_net_work) : nlohmann::json(nullptr)}});
+  }
+  nlohmann::json summary = {
+      {"schema", "gaitopt.slopes/1"},
+      {"work_weights", {b1, b2}},
+      {"slopes", slopes},
+      {"gaits", rows.size()},
+      {"converged", converged},
+      {"points", point_summaries},
+      {"provenance", MakeProvenance(command_line, {{"points", points},
+                                                   {"slopes", slopes},
+                                                   {"work_weights", args.work_weights},
+                                                   {"knots", args.knots},
+                                                   {"refine", args.refine},
+                                                   {"max_knots", args.max_knots},
+                                                   {"starts", args.starts},
+                                                   {"seed", args.seed},
+                                                   {"end_refinement", args.end_refinement},
+                                                   {"solver", SolverName(options)}})}};
+  WriteFileAtomically(path("slopes.csv"), csv.str());
+  WriteFileAtomically(path("slopes_analytic.csv"), AnalyticCsv(points, lo, hi, b1, b2));
+  WriteFileAtomically(path("slopes.json"), summary.dump(1) + "\n");
+
+  std::printf("slopes: %d of %zu gaits converged; weights B1 = %g, B2 = %g\n", converged, rows.size(), b1,
+              b2);
+  for (const nlohmann::json& s : point_summaries) {
+    const nlohmann::json& least = s["analytic_least_weighted"];
+    std::printf("  V = %g, D = %g: least analytic C_w %.4f at G = %+.4f (%+.1f %% grade, %s%s)",
+                s["speed"].get<double>(), s["step"].get<double>(), least["cost_weighted"].get<double>(),
+                least["slope"].get<double>(), 100 * least["grade"].get<double>(),
+                least["gait"].get<std::string>().c_str(),
+                least["at_range_end"].get<bool>() ? "; at the end of --slopes" : "");
+    if (!s["optimised_least_weighted"].is_null()) {
+      std::printf("; optimised %.4f at G = %+.4f",
+                  s["optimised_least_weighted"]["cost_weighted"].get<double>(),
+                  s["optimised_least_weighted"]["slope"].get<double>());
+    }
+    std::printf("\n");
+    if (!s["passive_slope"].is_null()) {
+      std::printf("    the walk's passive slope G_p = %+.4f (%+.1f %% grade)\n",
+                  s["passive_slope"].get<double>(), 100 * s["passive_slope_grade"].get<double>());
+    }
+    if (!s["worst_relative_error"].is_null()) {
+      std::printf(
+          "    C_inf against the analytic optimum: worst %.1e (of max(C, |sin G|)); net work against D sin "
+          "G: "
+          "worst %.1e\n",
+          s["worst_relative_error"].get<double>(), s["worst_net_work_error"].get<double>());
+    }
+  }
+  std::printf("  wrote %s/{slopes.csv, slopes_analytic.csv, slopes.json, gaits/}\n", args.out_dir.c_str());
+  if (args.figures) {
+    const std::string script = DataPath("scripts/fig5_slope.py");
+    if (RunProgram({GAITOPT_PYTHON, script, "--", args.out_dir}) != 0) {
+      std::cerr << "gaitopt: error: the figure script " << script << " failed; it needs python3-matplotlib\n";
+      return kExitInternal;
+    }
+    std::printf("  wrote %s/fig5_slope.png\n", args.out_dir.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace gaitopt::cli

@@ -1,0 +1,149 @@
+#include "map/map_summary.h"
+#include "optimize/optimize.h"
+#include "analytic/collisional.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+namespace gaitopt {
+
+MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<CollisionalGaits>& analytic,
+                        double cost_tolerance, double slope) {
+  if (cells.size() != analytic.size())
+    throw std::invalid_argument("SummarizeMap: " + std::to_string(cells.size()) + " cells but " +
+                                std::to_string(analytic.size()) + " analytic gaits");
+  std::map<std::pair<int, int>, GaitLabel> label_at;  // (chain, speed index) -> analytic label
+  for (size_t k = 0; k < cells.size(); ++k)
+    label_at[{cells[k].chain, cells[k].speed_index}] = analytic[k].optimal;
+
+  MapSummary s;
+  s.cells = static_cast<int>(cells.size());
+  s.cost_tolerance = cost_tolerance;
+  std::vector<double> quadratic_errors;
+  for (size_t k = 0; k < cells.size(); ++k) {
+    const SweepCell& c = cells[k];
+    const CollisionalGaits& a = analytic[k];
+    const bool ok = c.status == SolveStatus::kConverged;
+    s.converged += ok;
+    if (a.optimum_at_lower_bound || a.optimum_is_upper_bound) {
+      // The label is not determined here; at the bound the cost still is, whatever the gait.
+      ++s.labels_undetermined;
+      if (a.optimum_at_lower_bound) {
+        ++s.at_lower_bound;
+        s.at_lower_bound_converged += ok;
+        // The answer as `optimize` gives it: the quadratic C_inf, else the linear, else C (at the
+        // bound the grids' costs can coincide, and the quadratic fit is then not made).
+        s.at_lower_bound_within +=
+            ok && std::abs(AnswerCost(c.cost, c.cost_extrapolated, c.cost_extrapolated_quadratic).value -
+                           a.optimal_cost) <= cost_tolerance * CostErrorScale(a.optimal_cost, slope);
+      } else {
+        ++s.upper_bound_only;
+      }
+      continue;
+    }
+    if (ok && c.gait == a.optimal) {
+      ++s.agree;
+      if ((a.optimal == GaitLabel::kWalking || a.optimal == GaitLabel::kPendularRunning) &&
+          c.cost_extrapolated && c.cost_extrapolated_quadratic) {
+        const double truth = a.optimal_cost;
+        const auto relative = [&](double cost) {
+          return slope == 0 ? std::abs(cost / truth - 1)
+                            : std::abs(cost - truth) / CostErrorScale(truth, slope);
+        };
+        const double linear = relative(*c.cost_extrapolated);
+        const double quadratic = relative(*c.cost_extrapolated_quadratic);
+        ++s.cost_cells_compared;
+        s.worst_linear = std::max(s.worst_linear, linear);
+        if (quadratic >= s.worst_quadratic) {
+          s.worst_quadratic = quadratic;
+          s.worst_quadratic_speed = c.speed;
+          s.worst_quadratic_step = c.step;
+        }
+        s.within += quadratic <= cost_tolerance;
+        s.within_1e4 += quadratic <= 1e-4;
+        auto row = std::find_if(s.by_speed.begin(), s.by_speed.end(),
+                                [&](const MapSummary::SpeedRow& r) { return r.speed == c.speed; });
+        if (row == s.by_speed.end()) row = s.by_speed.insert(s.by_speed.end(), {c.speed});
+        ++row->cells;
+        row->within += quadratic <= cost_tolerance;
+        row->within_1e4 += quadratic <= 1e-4;
+        row->worst_quadratic = std::max(row->worst_quadratic, quadratic);
+        quadratic_errors.push_back(quadratic);
+      }
+      continue;
+    }
+    MapDisagreement d;
+    d.speed = c.speed;
+    d.step = c.step;
+    d.direct = ok ? GaitLabelName(c.gait) : SolveStatusName(c.status);
+    d.analytic = a.optimal;
+    for (int dc = -1; dc <= 1; ++dc) {
+      for (int di = -1; di <= 1; ++di) {
+        const auto neighbour = label_at.find({c.chain + dc, c.speed_index + di});
+        if (neighbour != label_at.end() && neighbour->second != a.optimal) d.next_to_boundary = true;
+      }
+    }
+    s.disagreements_not_next_to_boundary += !d.next_to_boundary;
+    s.disagreements.push_back(d);
+  }
+  const int determined = s.cells - s.labels_undetermined;
+  s.label_agreement = determined ? static_cast<double>(s.agree) / determined : 0.0;
+  std::sort(s.by_speed.begin(), s.by_speed.end(),
+            [](const MapSummary::SpeedRow& a, const MapSummary::SpeedRow& b) { return a.speed < b.speed; });
+  if (!quadratic_errors.empty()) {
+    std::sort(quadratic_errors.begin(), quadratic_errors.end());
+    const size_t middle = quadratic_errors.size() / 2;
+    s.median_quadratic = quadratic_errors.size() % 2
+                             ? quadratic_errors[middle]
+                             : 0.5 * (quadratic_errors[middle - 1] + quadratic_errors[middle]);
+  }
+  return s;
+}
+
+nlohmann::json MapSummaryJson(const MapSummary& s) {
+  nlohmann::json disagreements = nlohmann::json::array();
+  for (const MapDisagreement& d : s.disagreements) {
+    disagreements.push_back({{"speed", d.speed},
+                             {"step", d.step},
+                             {"direct", d.direct},
+                             {"analytic", GaitLabelName(d.analytic)},
+                             {"next_to_boundary", d.next_to_boundary}});
+  }
+  const auto optional = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  nlohmann::json by_speed = nlohmann::json::array();
+  for (const MapSummary::SpeedRow& r : s.by_speed) {
+    by_speed.push_back({{"speed", r.speed},
+                        {"cells", r.cells},
+                        {"within_1e-3", r.within},
+                        {"within_1e-4", r.within_1e4},
+                        {"worst_relative_cost_error_quadratic", r.worst_quadratic}});
+  }
+  return {{"cells", s.cells},
+          {"converged", s.converged},
+          {"label_agreement", s.label_agreement},
+          {"labels_undetermined", s.labels_undetermined},
+          {"cells_at_lower_bound", s.at_lower_bound},
+          {"cells_at_lower_bound_converged", s.at_lower_bound_converged},
+          {"cells_at_lower_bound_within_tolerance", s.at_lower_bound_within},
+          {"cells_analytic_upper_bound_only", s.upper_bound_only},
+          {"disagreements_not_next_to_boundary", s.disagreements_not_next_to_boundary},
+          {"disagreements", disagreements},
+          {"cost_cells_compared", s.cost_cells_compared},
+          {"worst_relative_cost_error_linear", s.worst_linear},
+          {"worst_relative_cost_error_quadratic", s.worst_quadratic},
+          {"worst_cell_quadratic",
+           s.worst_quadratic_speed
+               ? nlohmann::json{{"speed", *s.worst_quadratic_speed}, {"step", *s.worst_quadratic_step}}
+               : nlohmann::json(nullptr)},
+          {"median_relative_cost_error_quadratic", optional(s.median_quadratic)},
+          {"cost_cells_within_1e-3_quadratic", s.within},
+          {"cost_cells_within_1e-4_quadratic", s.within_1e4},
+          {"cost_by_speed", by_speed}};
+}
+
+}  // namespace gaitopt

@@ -1,0 +1,24 @@
+// The names of the gait labels, as the gait file and the CLI write them.
+#include "model/gait_label.h"
+
+namespace gaitopt {
+
+const char* GaitLabelName(GaitLabel label) {
+  switch (label) {
+    case GaitLabel::kWalking: return "walking";
+    case GaitLabel::kImpulsiveRunning: return "impulsive_running";
+    case GaitLabel::kPendularRunning: return "pendular_running";
+    case GaitLabel::kOther: return "other";
+  }
+  return "other";
+}
+
+std::optional<GaitLabel> ParseGaitLabel(const std::string& name) {
+  for (GaitLabel l :
+       {GaitLabel::kWalking, GaitLabel::kImpulsiveRunning, GaitLabel::kPendularRunning, GaitLabel::kOther}) {
+    if (name == GaitLabelName(l)) return l;
+  }
+  return std::nullopt;
+}
+
+}  // namespace gaitopt

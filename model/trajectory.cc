@@ -1,0 +1,66 @@
+// The exact evaluation of a gait: the stance integrated with its work split at every zero of the
+// leg power, and the ballistic flight (eq. 2).
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "model/stance.h"
+#include "model/trajectory.h"
+
+namespace gaitopt {
+
+
+using L = DecisionLayout;
+
+GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
+                            const std::vector<MassState>& segment_starts) {
+  ValidateProblem(problem);
+  const int intervals = problem.intervals;
+  if (z.size() != L::size(intervals)) throw std::invalid_argument("decision vector size does not match N");
+  const int segments = static_cast<int>(segment_starts.size()) + 1;
+  if (intervals % segments != 0) {
+    throw std::invalid_argument(std::to_string(segment_starts.size()) + " segment starts do not divide N = " +
+                                std::to_string(intervals) + " into equal segments");
+  }
+  const int per_segment = intervals / segments;
+  GaitTrajectory g;
+  g.stance_time = z[L::stance_time(intervals)];
+  g.flight_time = problem.step_time() - g.stance_time;
+  std::array<double, 4> u = {z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
+  const auto record = [&](int knot) {
+    const double leg = std::hypot(u[0], u[1]);
+    g.time.push_back(g.stance_time * problem.knot_fraction(knot));
+    g.knots.push_back({u[0], u[1], u[2], u[3]});
+    g.leg_force.push_back(z[L::kForce0 + knot]);
+    g.leg_length.push_back(leg);
+    g.leg_speed.push_back((u[0] * u[2] + u[1] * u[3]) / leg);
+  };
+  record(0);
+  const stance::Gravity gravity{problem.gravity_x(), problem.gravity_y()};
+  for (int k = 0; k < intervals; ++k) {
+    const double h = g.stance_time * (problem.knot_fraction(k + 1) - problem.knot_fraction(k));
+    const stance::ExactWork w =
+        stance::IntegrateExact(z[L::kForce0 + k], z[L::kForce0 + k + 1], h, gravity, u);
+    g.positive_work += w.positive;
+    g.negative_work += w.negative;
+    if ((k + 1) % per_segment == 0 && k + 1 < intervals) {
+      const MassState& s = segment_starts[(k + 1) / per_segment - 1];
+      u = {s.x, s.y, s.xdot, s.ydot};
+    }
+    record(k + 1);
+  }
+  g.takeoff = g.knots.back();
+  const double tf = g.flight_time;
+  g.touchdown_next = {u[0] + u[2] * tf + 0.5 * gravity.x * tf * tf,
+                      u[1] + u[3] * tf + 0.5 * gravity.y * tf * tf, u[2] + gravity.x * tf,
+                      u[3] + gravity.y * tf};
+  g.cost = g.positive_work / problem.step_length;
+  g.cost_negative = -g.negative_work / problem.step_length;
+  g.cost_weighted = problem.unweighted() ? g.cost
+                                         : problem.positive_work_weight * g.cost +
+                                               problem.negative_work_weight * g.cost_negative;
+  return g;
+}
+
+}  // namespace gaitopt

@@ -1,0 +1,59 @@
+// Gait classification from measured features of a solution (docs/transcription.md, "Classification").
+#include <algorithm>
+#include <cmath>
+
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
+
+namespace gaitopt {
+namespace {
+
+// Flight shorter than this fraction of the period counts as none (walking).
+constexpr double kNoFlight = 1e-3;
+// A stance at most this many times epsilon, or this fraction of the period, is an impulse.
+constexpr double kImpulsiveStanceFactor = 2.0;
+constexpr double kImpulsiveStanceFraction = 0.02;
+// A knot is on a pendulum arc when the leg hardly changes length. The arc's length is not 1 at
+// finite N: the heel-strike interval compresses the leg a little first (L = 0.978 at N = 8).
+constexpr double kPendularLegSpeed = 0.02;
+// Pendular running needs at least this fraction of its stance on the arc.
+constexpr double kPendularFraction = 0.25;
+// A force pulse is a run of knots above this fraction of the peak force.
+constexpr double kPulseLevel = 0.05;
+
+}  // namespace
+
+GaitFeatures ClassifyGait(const GaitProblem& problem, const GaitTrajectory& g) {
+  GaitFeatures f;
+  const double period = problem.step_time();
+  f.flight_fraction = g.flight_time / period;
+  f.stance_fraction = g.stance_time / period;
+  const int intervals = static_cast<int>(g.leg_force.size()) - 1;
+  const auto on_arc = [&](int i) { return std::abs(g.leg_speed[i]) < kPendularLegSpeed; };
+  double arc_time = 0;
+  for (int k = 0; k < intervals; ++k) {
+    if (on_arc(k) && on_arc(k + 1)) arc_time += g.time[k + 1] - g.time[k];
+  }
+  f.pendular_fraction = g.stance_time > 0 ? arc_time / g.stance_time : 0.0;
+  f.peak_force = *std::max_element(g.leg_force.begin(), g.leg_force.end());
+  bool in_pulse = false;
+  for (double force : g.leg_force) {
+    const bool high = force > kPulseLevel * f.peak_force;
+    f.force_pulses += high && !in_pulse;
+    in_pulse = high;
+  }
+
+  if (f.flight_fraction < kNoFlight) {
+    f.label = GaitLabel::kWalking;
+  } else if (g.stance_time <= kImpulsiveStanceFactor * problem.min_stance ||
+             f.stance_fraction <= kImpulsiveStanceFraction) {
+    f.label = GaitLabel::kImpulsiveRunning;
+  } else if (f.pendular_fraction >= kPendularFraction) {
+    f.label = GaitLabel::kPendularRunning;
+  } else {
+    f.label = GaitLabel::kOther;
+  }
+  return f;
+}
+
+}  // namespace gaitopt

@@ -1,0 +1,351 @@
+// Sparse multiple shooting (issue 12): each interval is the optimizer's stance integration with
+// forward sensitivities (optimizer/stance.h), started from its own knot state.
+#include "transcription/multiple_shooting.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+#include "transcription/interval_hessian.h"
+#include "model/trajectory.h"
+#include "transcription/single_shooting.h"
+
+namespace gaitopt {
+namespace {
+
+using S = ShootingLayout;
+using P = DecisionLayout;
+
+// Order of x, y, xdot, ydot in DecisionLayout.
+constexpr int kPaperState[4] = {P::kX0, P::kY0, P::kXdot0, P::kYdot0};
+
+}  // namespace
+
+MultipleShooting::MultipleShooting(const GaitProblem& problem) : problem_(problem) {
+  ValidateProblem(problem);
+  const int n = problem.intervals;
+  for (int k = 0; k < n; ++k) weights_.push_back(problem.knot_fraction(k + 1) - problem.knot_fraction(k));
+  intervals_.resize(n);
+  // Room for the step sequences once, so that adapting one anew allocates nothing (tens of steps
+  // are usual at the tolerance of 1e-12).
+  steps_.resize(n);
+  for (auto& steps : steps_) steps.reserve(256);
+  cached_z_.resize(num_variables());
+  const int it = S::stance_time(n);
+
+  // Jacobian: continuity row 4k + i depends on u_k, F_k, F_k+1, tau_s and u_k+1 (i only).
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < 4; ++i) {
+      const int row = 4 * k + i;
+      for (int j = 0; j < 4; ++j) {
+        jacobian_rows_.push_back(row);
+        jacobian_cols_.push_back(S::state(k) + j);
+      }
+      for (const int col : {S::force(k), S::force(k + 1), it, S::state(k + 1) + i}) {
+        jacobian_rows_.push_back(row);
+        jacobian_cols_.push_back(col);
+      }
+    }
+  }
+  // Periodicity row 4N + i: on u_N, tau_s and u_0 (all of them, some structurally zero).
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      jacobian_rows_.push_back(4 * n + i);
+      jacobian_cols_.push_back(S::state(n) + j);
+    }
+    jacobian_rows_.push_back(4 * n + i);
+    jacobian_cols_.push_back(it);
+    for (int j = 0; j < 4; ++j) {
+      jacobian_rows_.push_back(4 * n + i);
+      jacobian_cols_.push_back(S::state(0) + j);
+    }
+  }
+  // Leg length row 4N + 4 + k: on x_k, y_k.
+  for (int k = 0; k <= n; ++k) {
+    for (int j = 0; j < 2; ++j) {
+      jacobian_rows_.push_back(4 * n + 4 + k);
+      jacobian_cols_.push_back(S::state(k) + j);
+    }
+  }
+
+  // Hessian lower triangle: one 7 x 7 block per interval, overlapping its neighbours at F_k+1 and
+  // tau_s; the flight couples xdot_N and ydot_N with tau_s; the leg lengths x_k, y_k.
+  std::map<std::pair<int, int>, int> entries;
+  const auto entry = [&](int row, int col) {
+    const auto key = std::make_pair(std::max(row, col), std::min(row, col));
+    const auto found = entries.find(key);
+    if (found != entries.end()) return found->second;
+    const int index = static_cast<int>(hessian_rows_.size());
+    entries.emplace(key, index);
+    hessian_rows_.push_back(key.first);
+    hessian_cols_.push_back(key.second);
+    return index;
+  };
+  for (int k = 0; k < n; ++k) {
+    const int index[7] = {
+        S::state(k), S::state(k) + 1, S::state(k) + 2, S::state(k) + 3, S::force(k), S::force(k + 1), it};
+    std::array<int, 49> block{};
+    for (int a = 0; a < 7; ++a) {
+      for (int b = 0; b <= a; ++b) block[7 * a + b] = entry(index[a], index[b]);
+    }
+    interval_entries_.push_back(block);
+  }
+  flight_xdot_entry_ = entry(it, S::state(n) + 2);
+  flight_ydot_entry_ = entry(it, S::state(n) + 3);
+  flight_tau_entry_ = entry(it, it);
+  for (int k = 0; k <= n; ++k) {
+    leg_entries_.push_back({entry(S::state(k), S::state(k)), entry(S::state(k) + 1, S::state(k)),
+                            entry(S::state(k) + 1, S::state(k) + 1)});
+  }
+  // Only where weighted, so that the paper's cost keeps its sparsity pattern (and MUMPS its ordering).
+  if (!problem_.unweighted()) {
+    for (int i = 0; i < 2; ++i) {
+      energy_entries_[i] = entry(S::state(0) + 2 + i, S::state(0) + 2 + i);
+      energy_entries_[2 + i] = entry(S::state(n) + 2 + i, S::state(n) + 2 + i);
+    }
+  }
+}
+
+void MultipleShooting::Bounds(Eigen::VectorXd& z_lower, Eigen::VectorXd& z_upper, Eigen::VectorXd& g_lower,
+                              Eigen::VectorXd& g_upper) const {
+  // The paper's bounds, its box on u_0 applied to every knot state (as to the segment starts of
+  // optimizer/transcription.cc's multiple shooting).
+  const Transcription paper(problem_);
+  const Eigen::VectorXd lower = paper.lower_bounds(), upper = paper.upper_bounds();
+  const int n = problem_.intervals;
+  z_lower.resize(num_variables());
+  z_upper.resize(num_variables());
+  for (int k = 0; k <= n; ++k) {
+    for (int i = 0; i < 4; ++i) {
+      z_lower[S::state(k) + i] = lower[kPaperState[i]];
+      z_upper[S::state(k) + i] = upper[kPaperState[i]];
+    }
+    z_lower[S::force(k)] = lower[P::kForce0 + k];
+    z_upper[S::force(k)] = upper[P::kForce0 + k];
+  }
+  z_lower[S::stance_time(n)] = lower[P::stance_time(n)];
+  z_upper[S::stance_time(n)] = upper[P::stance_time(n)];
+  g_lower.setZero(num_constraints());
+  g_upper.setZero(num_constraints());
+  g_lower.tail(n + 1).setConstant(-std::numeric_limits<double>::infinity());
+}
+
+stance::IntervalParams MultipleShooting::Params(int k, const double* q) const {
+  stance::IntervalParams params;
+  params.delta_per_h = problem_.smoothing_per_h();
+  params.gravity = {problem_.gravity_x(), problem_.gravity_y()};
+  params.h = weights_[k] * q[6];
+  params.delta = params.delta_per_h * params.h;
+  params.force_a = q[4];
+  params.force_b = q[5];
+  return params;
+}
+
+void MultipleShooting::Update(const Eigen::Ref<const Eigen::VectorXd>& z) {
+  if (z.size() != num_variables()) {
+    throw std::invalid_argument("multiple-shooting vector has " + std::to_string(z.size()) +
+                                " entries, expected " + std::to_string(num_variables()));
+  }
+  if (cached_ && std::memcmp(z.data(), cached_z_.data(), sizeof(double) * z.size()) == 0) return;
+  const int n = problem_.intervals;
+  for (int k = 0; k < n; ++k) {
+    const double q[7] = {z[S::state(k)], z[S::state(k) + 1], z[S::state(k) + 2],  z[S::state(k) + 3],
+                         z[S::force(k)], z[S::force(k + 1)], z[S::stance_time(n)]};
+    for (int i = 0; i < 4; ++i) intervals_[k][i] = q[i];
+    if (stance::IntegrateSmooth(Params(k, q), intervals_[k], steps_[k])) ++adaptations_;
+  }
+  cached_z_ = z;
+  cached_ = true;
+}
+
+double MultipleShooting::Cost(const Eigen::Ref<const Eigen::VectorXd>& z) {
+  Update(z);
+  double work = 0;
+  for (const auto& ode : intervals_) work += ode[4];
+  if (problem_.unweighted()) return work / problem_.step_length;
+  // C_w (S2c) as in optimizer/transcription.cc, with the net work of the stance the energy change
+  // between the knot states u_0 and u_N (equal to the integrated one where continuity holds).
+  const int n = problem_.intervals;
+  const double* u0 = z.data() + S::state(0);
+  const double* un = z.data() + S::state(n);
+  const double net =
+      problem_.energy(un[0], un[1], un[2], un[3]) - problem_.energy(u0[0], u0[1], u0[2], u0[3]);
+  const double b1 = problem_.positive_work_weight, b2 = problem_.negative_work_weight;
+  return ((b1 + b2) * work - b2 * net) / problem_.step_length;
+}
+
+void MultipleShooting::CostGradient(const Eigen::Ref<const Eigen::VectorXd>& z,
+                                    Eigen::Ref<Eigen::VectorXd> gradient) {
+  Update(z);
+  const int n = problem_.intervals;
+  gradient.setZero();
+  const double b1 = problem_.positive_work_weight, b2 = problem_.negative_work_weight;
+  const double scale = (b1 + b2) / problem_.step_length;
+  for (int k = 0; k < n; ++k) {
+    const double* s_w = &intervals_[k][5 + 4 * stance::kColumns];
+    for (int j = 0; j < 4; ++j) gradient[S::state(k) + j] += scale * s_w[j];
+    gradient[S::force(k)] += scale * s_w[4];
+    gradient[S::force(k + 1)] += scale * s_w[5];
+    gradient[S::stance_time(n)] += scale * s_w[6] * weights_[k];
+  }
+  if (b2 == 0) return;
+  // -B2/D dE(u_N) + B2/D dE(u_0), dE/du = (-g_x, -g_y, xdot, ydot).
+  const double c = b2 / problem_.step_length;
+  const double gx = problem_.gravity_x(), gy = problem_.gravity_y();
+  for (const auto& [knot, sign] : {std::pair{n, -1.0}, std::pair{0, 1.0}}) {
+    const int i = S::state(knot);
+    gradient[i] += sign * c * -gx;
+    gradient[i + 1] += sign * c * -gy;
+    gradient[i + 2] += sign * c * z[i + 2];
+    gradient[i + 3] += sign * c * z[i + 3];
+  }
+}
+
+void MultipleShooting::Constraints(const Eigen::Ref<const Eigen::VectorXd>& z,
+                                   Eigen::Ref<Eigen::VectorXd> g) {
+  Update(z);
+  const int n = problem_.intervals;
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < 4; ++i) g[4 * k + i] = intervals_[k][i] - z[S::state(k + 1) + i];
+  }
+  // Ballistic flight (eq. 2, gravity (g_x, g_y) = (-sin G, -cos G)) for t_f = D/V - tau_s, then
+  // periodicity.
+  const double* u = z.data() + S::state(n);
+  const double tf = problem_.step_time() - z[S::stance_time(n)];
+  const double gx = problem_.gravity_x(), gy = problem_.gravity_y();
+  g[4 * n + 0] = u[0] + u[2] * tf + 0.5 * gx * tf * tf - z[S::state(0)] - problem_.step_length;
+  g[4 * n + 1] = u[1] + u[3] * tf + 0.5 * gy * tf * tf - z[S::state(0) + 1];
+  g[4 * n + 2] = u[2] + gx * tf - z[S::state(0) + 2];
+  g[4 * n + 3] = u[3] + gy * tf - z[S::state(0) + 3];
+  for (int k = 0; k <= n; ++k) g[4 * n + 4 + k] = std::hypot(z[S::state(k)], z[S::state(k) + 1]) - 1.0;
+}
+
+void MultipleShooting::JacobianValues(const Eigen::Ref<const Eigen::VectorXd>& z, double* values) {
+  Update(z);
+  const int n = problem_.intervals;
+  int v = 0;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Map<const Eigen::Matrix<double, 4, stance::kColumns>> s(&intervals_[k][5]);
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) values[v++] = s(i, j);
+      values[v++] = s(i, 4);
+      values[v++] = s(i, 5);
+      values[v++] = s(i, 6) * weights_[k];  // dh_k/dtau_s = w_k
+      values[v++] = -1.0;
+    }
+  }
+  // d(periodicity)/d(u_N, tau_s, u_0); dt_f/dtau_s = -1.
+  const double* u = z.data() + S::state(n);
+  const double tf = problem_.step_time() - z[S::stance_time(n)];
+  const double gx = problem_.gravity_x(), gy = problem_.gravity_y();
+  const double rows[4][9] = {{1, 0, tf, 0, -(u[2] + gx * tf), -1, 0, 0, 0},
+                             {0, 1, 0, tf, -(u[3] + gy * tf), 0, -1, 0, 0},
+                             {0, 0, 1, 0, -gx, 0, 0, -1, 0},
+                             {0, 0, 0, 1, -gy, 0, 0, 0, -1}};
+  for (const auto& row : rows) {
+    for (const double entry : row) values[v++] = entry;
+  }
+  for (int k = 0; k <= n; ++k) {
+    const double x = z[S::state(k)], y = z[S::state(k) + 1];
+    const double leg = std::hypot(x, y);
+    values[v++] = x / leg;
+    values[v++] = y / leg;
+  }
+}
+
+void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z, double sigma,
+                                     const Eigen::Ref<const Eigen::VectorXd>& lambda, double* values) {
+  // The adjoint pass starts from each interval's first-order integration, which IPOPT has
+  // evaluated at this z already (the Jacobian's).
+  Update(z);
+  const int n = problem_.intervals;
+  const double tau_s = z[S::stance_time(n)];
+  std::fill(values, values + hessian_rows_.size(), 0.0);
+  const double b1 = problem_.positive_work_weight, b2 = problem_.negative_work_weight;
+  for (int k = 0; k < n; ++k) {
+    const double q[7] = {z[S::state(k)],
+                         z[S::state(k) + 1],
+                         z[S::state(k) + 2],
+                         z[S::state(k) + 3],
+                         z[S::force(k)],
+                         z[S::force(k + 1)],
+                         tau_s};
+    Eigen::Matrix<double, 7, 7> block = interval_hessian::LagrangianHessian(
+        Params(k, q), intervals_[k], sigma * (b1 + b2) / problem_.step_length, lambda.data() + 4 * k);
+    // The local variable is tau_s, not h_k = w_k tau_s (T11).
+    block.row(6) *= weights_[k];
+    block.col(6) *= weights_[k];
+    const auto& entries = interval_entries_[k];
+    for (int a = 0; a < 7; ++a) {
+      for (int b = 0; b <= a; ++b) values[entries[7 * a + b]] += block(a, b);
+    }
+  }
+  // The weighted cost's energy term: -B2/D E(u_N) + B2/D E(u_0), E's Hessian the unit matrix on the
+  // velocities.
+  if (!problem_.unweighted()) {
+    const double c = sigma * b2 / problem_.step_length;
+    values[energy_entries_[0]] += c;
+    values[energy_entries_[1]] += c;
+    values[energy_entries_[2]] -= c;
+    values[energy_entries_[3]] -= c;
+  }
+  // Flight (eq. 2) with dt_f/dtau_s = -1: d2 x_f/dxdot_N dtau_s = -1, d2 y_f/dydot_N dtau_s = -1,
+  // and from g t_f^2 / 2, d2 x_f/dtau_s^2 = g_x, d2 y_f/dtau_s^2 = g_y (-1 on level ground).
+  const double* lambda_flight = lambda.data() + 4 * n;
+  values[flight_xdot_entry_] -= lambda_flight[0];
+  values[flight_ydot_entry_] -= lambda_flight[1];
+  values[flight_tau_entry_] +=
+      lambda_flight[0] * problem_.gravity_x() + lambda_flight[1] * problem_.gravity_y();
+  // Leg length L = |(x, y)|: d2L = (I - e e^T) / L.
+  for (int k = 0; k <= n; ++k) {
+    const double mu = lambda[4 * n + 4 + k];
+    const double x = z[S::state(k)], y = z[S::state(k) + 1];
+    const double leg = std::hypot(x, y);
+    const double ex = x / leg, ey = y / leg;
+    values[leg_entries_[k][0]] += mu * (1 - ex * ex) / leg;
+    values[leg_entries_[k][1]] += mu * (-ex * ey) / leg;
+    values[leg_entries_[k][2]] += mu * (1 - ey * ey) / leg;
+  }
+}
+
+Eigen::VectorXd ToMultipleShooting(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
+                                   const std::vector<MassState>& knot_states) {
+  const int n = problem.intervals;
+  if (z.size() != P::size(n)) throw std::invalid_argument("decision vector size does not match N");
+  std::vector<MassState> states = knot_states;
+  if (states.empty()) states = EvaluateGait(problem, z).knots;
+  if (static_cast<int>(states.size()) != n + 1) throw std::invalid_argument("knot states do not match N + 1");
+  Eigen::VectorXd w(S::size(n));
+  for (int k = 0; k <= n; ++k) {
+    w.segment<4>(S::state(k)) << states[k].x, states[k].y, states[k].xdot, states[k].ydot;
+    w[S::force(k)] = z[P::kForce0 + k];
+  }
+  // u_0 is z's own initial state, whatever the knot states say.
+  for (int i = 0; i < 4; ++i) w[S::state(0) + i] = z[kPaperState[i]];
+  w[S::stance_time(n)] = z[P::stance_time(n)];
+  return w;
+}
+
+Eigen::VectorXd ToPaperDecision(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& w) {
+  const int n = problem.intervals;
+  if (w.size() != S::size(n)) throw std::invalid_argument("multiple-shooting vector size does not match N");
+  Eigen::VectorXd z(P::size(n));
+  for (int i = 0; i < 4; ++i) z[kPaperState[i]] = w[S::state(0) + i];
+  for (int k = 0; k <= n; ++k) z[P::kForce0 + k] = w[S::force(k)];
+  z[P::stance_time(n)] = w[S::stance_time(n)];
+  return z;
+}
+
+std::vector<MassState> KnotStates(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& w) {
+  std::vector<MassState> states;
+  for (int k = 0; k <= problem.intervals; ++k) {
+    states.push_back({w[S::state(k)], w[S::state(k) + 1], w[S::state(k) + 2], w[S::state(k) + 3]});
+  }
+  return states;
+}
+
+}  // namespace gaitopt
