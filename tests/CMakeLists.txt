@@ -288,7 +288,8 @@ add_test(NAME cli.optimize_answer_warnings_failure_jobs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/optimize_cli_test.sh $<TARGET_FILE:gaitopt> ${GAITOPT_PYTHON}
                  ${CMAKE_CURRENT_BINARY_DIR}/optimize_cli)
 
-# The README's synopsis and every subcommand's --help: the same flags, the same defaults.
+# The full synopsis (docs/commands.md), the README's tour ("Use") and every subcommand's --help: the
+# same flags, the same defaults (the script finds docs/commands.md next to README.md).
 add_test(NAME readme.synopsis COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/readme_synopsis_test.py
                                       $<TARGET_FILE:gaitopt> ${PROJECT_SOURCE_DIR}/README.md)
 # The figure scripts run without a shell: an output directory with a quote that starts with '-' works.

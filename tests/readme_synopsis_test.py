@@ -1,13 +1,20 @@
 #!/usr/bin/env python3
-"""The README's synopsis and `gaitopt SUBCOMMAND --help` are one source of truth.
+"""The documented synopsis and `gaitopt SUBCOMMAND --help` are one source of truth.
 
-For every subcommand: the long flags the README's "Use" block names are exactly those --help lists
-(the first long name of each option), and every `[--flag VALUE]` the README writes shows the default
---help prints. Usage: readme_synopsis_test.py GAITOPT README.md
+The full synopsis is the fenced block under "## Synopsis" in docs/commands.md: for every
+subcommand, the long flags it names are exactly those --help lists (the first long name of each
+option), and every `[--flag VALUE]` it writes shows the default --help prints. The README's short
+tour, the fenced block under "## Use", must name every subcommand, and every flag it names must
+exist and every default it shows must be --help's (it need not name them all).
+Usage: readme_synopsis_test.py GAITOPT README.md [SYNOPSIS.md]   (default: docs/commands.md next to
+README.md)
 """
+import os
 import re
 import subprocess
 import sys
+
+SUBCOMMANDS = ["optimize", "simulate", "render", "plot", "collisional", "boundaries", "map", "run", "slopes"]
 
 
 def help_options(gaitopt, sub):
@@ -26,11 +33,16 @@ def help_options(gaitopt, sub):
     return options, short
 
 
-def readme_synopsis(readme):
-    """{sub: (set of flags, {flag: shown default})} from the README's fenced "Use" block."""
-    text = open(readme, encoding="utf-8").read()
-    use = text.split("\n## Use\n", 1)[1]
-    block = use.split("```sh\n", 1)[1].split("```", 1)[0]
+def synopsis_block(path, heading):
+    """{sub: (set of flags, {flag: shown default})} from the first ```sh block under `## heading`."""
+    text = open(path, encoding="utf-8").read()
+    marker = f"\n## {heading}\n"
+    if marker not in text:
+        sys.exit(f"FAIL: {path} has no section '## {heading}'")
+    section = text.split(marker, 1)[1].split("\n## ", 1)[0]
+    if "```sh\n" not in section:
+        sys.exit(f"FAIL: {path}, '## {heading}' has no ```sh block")
+    block = section.split("```sh\n", 1)[1].split("```", 1)[0]
     synopsis, sub = {}, None
     for line in block.splitlines():
         code = line.split("#", 1)[0]
@@ -54,30 +66,40 @@ def same_value(a, b):
         return False
 
 
-def main():
-    gaitopt, readme = sys.argv[1], sys.argv[2]
-    failures = []
-    synopsis = readme_synopsis(readme)
-    for sub in ["optimize", "simulate", "render", "plot", "collisional", "boundaries", "map", "run"]:
+def check(gaitopt, where, synopsis, complete, failures):
+    """Every flag `synopsis` names exists and shows --help's default; if `complete`, it names all."""
+    for sub in SUBCOMMANDS:
         probe = subprocess.run([gaitopt, sub, "--help"], capture_output=True, text=True)
         if probe.returncode != 0:
             failures.append(f"gaitopt {sub} --help failed")
             continue
+        if sub not in synopsis:
+            failures.append(f"{where} does not show 'gaitopt {sub}'")
+            continue
         options, short = help_options(gaitopt, sub)
-        flags, defaults = synopsis.get(sub, (set(), {}))
+        flags, defaults = synopsis[sub]
         flags = {short.get(f, f) for f in flags}
-        for flag in sorted(set(options) - flags - {"--version"}):
-            failures.append(f"README's synopsis of '{sub}' lacks {flag}")
+        if complete:
+            for flag in sorted(set(options) - flags - {"--version"}):
+                failures.append(f"{where}: the synopsis of '{sub}' lacks {flag}")
         for flag in sorted(flags - set(options)):
-            failures.append(f"README's synopsis of '{sub}' names {flag}, which --help does not list")
+            failures.append(f"{where}: the synopsis of '{sub}' names {flag}, which --help does not list")
         for flag, shown in sorted(defaults.items()):
             if flag in options and options[flag] is not None and not same_value(options[flag], shown):
-                failures.append(f"README shows '{sub} {flag} {shown}', --help's default is {options[flag]}")
+                failures.append(f"{where} shows '{sub} {flag} {shown}', --help's default is {options[flag]}")
+
+
+def main():
+    gaitopt, readme = sys.argv[1], sys.argv[2]
+    full = sys.argv[3] if len(sys.argv) > 3 else os.path.join(os.path.dirname(os.path.abspath(readme)), "docs", "commands.md")
+    failures = []
+    check(gaitopt, f"{os.path.basename(full)} (Synopsis)", synopsis_block(full, "Synopsis"), True, failures)
+    check(gaitopt, "README.md (Use)", synopsis_block(readme, "Use"), False, failures)
     for f in failures:
         print("FAIL:", f)
     if failures:
         sys.exit(1)
-    print(f"README synopsis agrees with --help for {len(synopsis)} subcommands")
+    print(f"the synopsis of {os.path.basename(full)} and README's tour agree with --help for {len(SUBCOMMANDS)} subcommands")
 
 
 if __name__ == "__main__":
