@@ -9,7 +9,8 @@
   check_values.py report WORK                 the tables of a `gaitopt run` report.md
   check_values.py slopes GAITOPT WORK         `gaitopt slopes` at (0.5, 0.5) on three slopes against
                                               collisional_slope_ref.py and the identities S2a-S2c
-  check_values.py default_map DIR             the README's statistics of the default map, on a DIR
+  check_values.py default_map DIR             the statistics of the default map in docs/maps-and-mpi.md
+                                              ("The default map"), on a DIR
                                               made by `gaitopt map --out DIR` (110-120 s on 2 cores; not
                                               in ctest)
 
@@ -59,14 +60,14 @@ def collisional(gaitopt):
     j = json.loads(p.stdout)
     walk = ref.walking(speed, step)
     near(j["walking"]["cost"], walk["cost"], 1e-8, "walking.cost", True)
-    near(j["walking"]["cost"], 0.120578, 5e-7, "walking.cost (README)")
+    near(j["walking"]["cost"], 0.120578, 5e-7, "walking.cost (docs/optimizing.md)")
     near(j["walking"]["pushoff_speed"], walk["pushoff_speed"], 1e-8, "walking.pushoff_speed", True)
     near(j["walking"]["angle"], math.pi / 6, 1e-15, "walking.angle = asin(D/2)")
     check(j["walking"]["feasible"] == walk["feasible"] is True, "walking.feasible")
     near(j["impulsive_running"]["cost"], 1.0 / (8 * 0.49), 1e-15, "impulsive_running.cost = D/(8V^2)", True)
     run_ = ref.optimal_pendular_run(speed, step)
     near(j["pendular_running"]["cost"], run_["cost"], 1e-8, "pendular_running.cost", True)
-    near(j["pendular_running"]["cost"], 0.104372, 5e-7, "pendular_running.cost (README)")
+    near(j["pendular_running"]["cost"], 0.104372, 5e-7, "pendular_running.cost (docs/optimizing.md)")
     for key in ("angle", "arc_speed", "pushoff_impulse", "flight_fraction"):
         near(j["pendular_running"][key], run_[key], 1e-5, "pendular_running." + key, True)
     check(j["pendular_running"]["feasible"] is True, "pendular_running.feasible")
@@ -77,8 +78,8 @@ def collisional(gaitopt):
 
 
 # The map: three speeds by two step lengths, the default end-refined grids 8, 16, 32, one start,
-# no refinement; its cells hold the walk (0.5, 0.5) and the pendular run (0.7, 1.0) of README
-# "Convergence".
+# no refinement; its cells hold the walk (0.5, 0.5) and the pendular run (0.7, 1.0) of
+# docs/optimizing.md, "Convergence".
 MAP_ARGS = ["map", "--speeds", "0.5,0.7,1.5", "--steps", "0.5,1.0", "--curve-steps", "0.5", "--starts", "1",
             "--refine", "0", "--out", "m"]
 MAP_LABELS = {(0.5, 0.5): "walking", (0.7, 0.5): "walking", (1.5, 0.5): "impulsive_running",
@@ -133,16 +134,16 @@ def gait_map(gaitopt, work):
         linear_errors.append(abs(linear / optimum - 1))
         if worst is None or error >= worst[0]:
             worst = (error, v, d)
-        # README "Convergence", default end-refined grids 8, 16, 32: the printed digits, and the
+        # docs/optimizing.md, "Convergence", default end-refined grids 8, 16, 32: the printed digits, and the
         # relative error to the analytic optimum.
         if (v, d) == (0.5, 0.5):
-            near(quadratic, 0.0199131, 1e-7, "walk (0.5, 0.5) quadratic C_inf (README 0.0199131)")
-            near(linear, 0.0199107, 1e-7, "walk (0.5, 0.5) linear C_inf (README 0.0199107)")
-            near(quadratic / optimum - 1, -1.1e-6, 1e-6, "walk (0.5, 0.5) quadratic relative error (README -1.1e-6)")
+            near(quadratic, 0.0199131, 1e-7, "walk (0.5, 0.5) quadratic C_inf (docs/optimizing.md 0.0199131)")
+            near(linear, 0.0199107, 1e-7, "walk (0.5, 0.5) linear C_inf (docs/optimizing.md 0.0199107)")
+            near(quadratic / optimum - 1, -1.1e-6, 1e-6, "walk (0.5, 0.5) quadratic relative error (docs/optimizing.md -1.1e-6)")
         if (v, d) == (0.7, 1.0):
-            near(quadratic, 0.1043735, 2e-7, "pendular run (0.7, 1.0) quadratic C_inf (README 0.1043735)")
-            near(linear, 0.1043709, 2e-7, "pendular run (0.7, 1.0) linear C_inf (README 0.1043709)")
-            near(quadratic / optimum - 1, 1.1e-5, 2e-6, "pendular run (0.7, 1.0) quadratic relative error (README +1.1e-5)")
+            near(quadratic, 0.1043735, 2e-7, "pendular run (0.7, 1.0) quadratic C_inf (docs/optimizing.md 0.1043735)")
+            near(linear, 0.1043709, 2e-7, "pendular run (0.7, 1.0) linear C_inf (docs/optimizing.md 0.1043709)")
+            near(quadratic / optimum - 1, 1.1e-5, 2e-6, "pendular run (0.7, 1.0) quadratic relative error (docs/optimizing.md +1.1e-5)")
 
     # summary.json recomputed from the cells and the reference optimum.
     errors.sort()
@@ -289,10 +290,11 @@ def report(work):
 
 
 def default_map(out):
-    """The README's numbers of the default map ("576 cells ... 99.5 % ... 3 disagreements, all next
-    to a boundary ... within 1e-3 on all 279 (median 2.2e-5, worst 9.3e-4 at V = 0.1; 228 within
-    1e-4), the paper's linear one on 263"): summary.json, and the same statistics recomputed from
-    map.csv, whose analytic_cost is checked against the reference on every 48th cell."""
+    """The numbers of the default map in docs/maps-and-mpi.md, "The default map" ("576 cells ...
+    99.5 % ... 3 disagreements, all next to a boundary ... within 1e-3 of the analytic optimum on
+    all 279 walking and pendular cells (median 2.2e-5, worst 9.3e-4 at V = 0.1; 228 within 1e-4),
+    the paper's linear one on 263"): summary.json, and the same statistics recomputed from map.csv,
+    whose analytic_cost is checked against the reference on every 48th cell."""
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
     with open(os.path.join(out, "map.csv")) as f:

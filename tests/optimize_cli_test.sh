@@ -37,7 +37,7 @@ assert abs(o["relative_error"] - (a["cost"] / o["cost"] - 1)) < 1e-12, o
 assert len(g["warnings"]) == 1 and "gaitopt: warning: " + g["warnings"][0] + "\n" == err, (g["warnings"], err)
 PY
 
-# 2. Three grids: the quadratic C_inf, within 5e-4 of the walk (README, "Convergence"), with its
+# 2. Three grids: the quadratic C_inf, within 5e-4 of the walk (docs/optimizing.md, "Convergence"), with its
 #    error estimate |quadratic - linear|, and nothing to warn about.
 "$gaitopt" optimize --speed 0.5 --step 0.5 --knots 8,16,32 --starts 1 --refine 0 -o quadratic.json > quadratic.out 2> quadratic.err ||
   fail "the quadratic solve exited $?"
