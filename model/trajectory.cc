@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/flight.h"
 #include "model/stance.h"
 #include "model/trajectory.h"
 
@@ -52,9 +53,8 @@ GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const E
   }
   g.takeoff = g.knots.back();
   const double tf = g.flight_time;
-  g.touchdown_next = {u[0] + u[2] * tf + 0.5 * gravity.x * tf * tf,
-                      u[1] + u[3] * tf + 0.5 * gravity.y * tf * tf, u[2] + gravity.x * tf,
-                      u[3] + gravity.y * tf};
+  const auto [x, y, xdot, ydot] = BallisticFlight(u.data(), tf, gravity.x, gravity.y);
+  g.touchdown_next = {x, y, xdot, ydot};
   g.cost = g.positive_work / problem.step_length;
   g.cost_negative = -g.negative_work / problem.step_length;
   g.cost_weighted = problem.unweighted() ? g.cost

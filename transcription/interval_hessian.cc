@@ -4,6 +4,8 @@
 // second-order sensitivities forward, every derivative of g taken along the sensitivities' directions.
 #include "transcription/interval_hessian.h"
 
+#include "model/dynamics.h"
+
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
@@ -64,21 +66,16 @@ struct SecondOrderRhs {
     Variations v;
     const double h = p.h, c = p.delta_per_h, delta = p.delta;
     const double x = y[0], yy = y[1], vx = y[2], vy = y[3];
-    const double force = p.force_a * (1.0 - sigma) + p.force_b * sigma;
-    const double l = std::sqrt(x * x + yy * yy);
-    const double il = 1.0 / l;
-    const double ex = x * il, ey = yy * il;  // e, the unit vector from foot to mass
-    const double ldot = ex * vx + ey * vy;   // l' = e . v
+    const double force = IntervalForce(p.force_a, p.force_b, sigma);
+    const LegGeometry leg = Leg(x, yy, vx, vy);
+    const double il = leg.inverse_length;
+    const double ex = leg.ex, ey = leg.ey;  // e, the unit vector from foot to mass
+    const double ldot = leg.speed;          // l' = e . v
     const double f[4] = {vx, vy, p.gravity.x + force * ex, p.gravity.y + force * ey};
 
     // s(p, delta) of (T4) and its derivatives in p and delta (H5).
-    const double power = force * ldot;
-    const double r = std::sqrt(power * power + delta * delta);
-    const double ir = r > 0 ? 1.0 / r : 0.0;
-    const double ir3 = ir * ir * ir;
-    const double s = 0.5 * (power + r - delta);
-    const double s_p = 0.5 * (1.0 + power * ir);
-    const double s_d = 0.5 * (r > 0 ? delta * ir - 1.0 : 0.0);
+    const SmoothedPower smoothed = SmoothPositivePart(force * ldot, delta);
+    const double s = smoothed.value, s_p = smoothed.d_power, s_d = smoothed.d_delta;
     v.h = h;
     v.c = c;
     v.force = force;
@@ -88,9 +85,9 @@ struct SecondOrderRhs {
     v.vx = vx;
     v.vy = vy;
     v.s_p = s_p;
-    v.s_pp = 0.5 * delta * delta * ir3;
-    v.s_pd = -0.5 * power * delta * ir3;
-    v.s_dd = 0.5 * power * power * ir3;
+    v.s_pp = smoothed.d_power_power;
+    v.s_pd = smoothed.d_power_delta;
+    v.s_dd = smoothed.d_delta_delta;
 
     for (int i = 0; i < 4; ++i) dy[i] = h * f[i];
     dy[4] = h * s;
@@ -175,22 +172,18 @@ struct BackwardRhs {
   void operator()(const BackwardState& y, BackwardState& dy, double sigma) const {
     const double h = p.h, c = p.delta_per_h, delta = p.delta;
     const double x = y[0], yy = y[1], vx = y[2], vy = y[3];
-    const double force = p.force_a * (1.0 - sigma) + p.force_b * sigma;
-    const double l = std::sqrt(x * x + yy * yy);
-    const double il = 1.0 / l;
-    const double e[2] = {x * il, yy * il};
+    const double force = IntervalForce(p.force_a, p.force_b, sigma);
+    const LegGeometry leg = Leg(x, yy, vx, vy);
+    const double il = leg.inverse_length;
+    const double e[2] = {leg.ex, leg.ey};
     const double v[2] = {vx, vy};
-    const double ldot = e[0] * vx + e[1] * vy;
+    const double ldot = leg.speed;
     const double f[4] = {vx, vy, p.gravity.x + force * e[0], p.gravity.y + force * e[1]};
     const double power = force * ldot;
-    const double r = std::sqrt(power * power + delta * delta);
-    const double ir = r > 0 ? 1.0 / r : 0.0;
-    const double ir3 = ir * ir * ir;
-    const double s = 0.5 * (power + r - delta);
-    const double s_p = 0.5 * (1.0 + power * ir);
-    const double s_d = 0.5 * (r > 0 ? delta * ir - 1.0 : 0.0);
-    const double s_pp = 0.5 * delta * delta * ir3, s_pd = -0.5 * power * delta * ir3;
-    const double s_dd = 0.5 * power * power * ir3;
+    const SmoothedPower smoothed = SmoothPositivePart(power, delta);
+    const double s = smoothed.value, s_p = smoothed.d_power, s_d = smoothed.d_delta;
+    const double s_pp = smoothed.d_power_power, s_pd = smoothed.d_power_delta;
+    const double s_dd = smoothed.d_delta_delta;
     // E = (I - e e^T) / l, l'_r = (v - l' e) / l, l'_rr = -(l'_r e^T + e l'_r^T + l' E) / l.
     double E[2][2], ldot_r[2], ldot_rr[2][2];
     for (int i = 0; i < 2; ++i) {

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "transcription/interval_hessian.h"
+#include "model/flight.h"
 #include "model/trajectory.h"
 #include "transcription/single_shooting.h"
 
@@ -217,10 +218,9 @@ void MultipleShooting::Constraints(const Eigen::Ref<const Eigen::VectorXd>& z,
   const double* u = z.data() + S::state(n);
   const double tf = problem_.step_time() - z[S::stance_time(n)];
   const double gx = problem_.gravity_x(), gy = problem_.gravity_y();
-  g[4 * n + 0] = u[0] + u[2] * tf + 0.5 * gx * tf * tf - z[S::state(0)] - problem_.step_length;
-  g[4 * n + 1] = u[1] + u[3] * tf + 0.5 * gy * tf * tf - z[S::state(0) + 1];
-  g[4 * n + 2] = u[2] + gx * tf - z[S::state(0) + 2];
-  g[4 * n + 3] = u[3] + gy * tf - z[S::state(0) + 3];
+  const std::array<double, 4> landing = BallisticFlight(u, tf, gx, gy);
+  g[4 * n + 0] = landing[0] - z[S::state(0)] - problem_.step_length;
+  for (int i = 1; i < 4; ++i) g[4 * n + i] = landing[i] - z[S::state(0) + i];
   for (int k = 0; k <= n; ++k) g[4 * n + 4 + k] = std::hypot(z[S::state(k)], z[S::state(k) + 1]) - 1.0;
 }
 

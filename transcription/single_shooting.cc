@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "model/flight.h"
 #include "model/stance.h"
 #include "transcription/single_shooting.h"
 
@@ -134,10 +135,7 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
   // periodicity; dt_f/dtau_s = -1.
   const double tf = problem.step_time() - stance_time;
   const double gx = problem.gravity_x(), gy = problem.gravity_y();
-  const double x_f = u[0] + u[2] * tf + 0.5 * gx * tf * tf;
-  const double y_f = u[1] + u[3] * tf + 0.5 * gy * tf * tf;
-  const double xdot_f = u[2] + gx * tf;
-  const double ydot_f = u[3] + gy * tf;
+  const auto [x_f, y_f, xdot_f, ydot_f] = BallisticFlight(u, tf, gx, gy);
   values.equality.head<4>() << x_f - z[L::kX0] - problem.step_length, y_f - z[L::kY0], xdot_f - z[L::kXdot0],
       ydot_f - z[L::kYdot0];
   auto& jac = values.equality_jacobian;
