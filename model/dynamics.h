@@ -4,6 +4,7 @@
 #ifndef GAITOPT_MODEL_DYNAMICS_H_
 #define GAITOPT_MODEL_DYNAMICS_H_
 
+#include <array>
 #include <cmath>
 
 namespace gaitopt {
@@ -26,8 +27,15 @@ inline LegGeometry Leg(double x, double y, double xdot, double ydot) {
   g.inverse_length = 1.0 / g.length;
   g.ex = x * g.inverse_length;
   g.ey = y * g.inverse_length;
-  g.speed = g.ex * xdot + g.ey * ydot;
+  g.speed = (x * xdot + y * ydot) * g.inverse_length;
   return g;
+}
+
+// The right-hand side f(u, F) of eq. (1) in the ground's frame: u' = (xdot, ydot, g_x + F e_x,
+// g_y + F e_y), gravity (g_x, g_y) = (-sin G, -cos G) [g], the leg force F along e [body weights].
+inline std::array<double, 4> StanceRhs(const LegGeometry& leg, double xdot, double ydot, double force,
+                                       double gravity_x, double gravity_y) {
+  return {xdot, ydot, gravity_x + force * leg.ex, gravity_y + force * leg.ey};
 }
 
 // The smoothed positive part of the leg power p = F l' (docs/transcription.md, T4),
@@ -45,8 +53,8 @@ inline SmoothedPower SmoothPositivePart(double power, double delta) {
   const double ir3 = ir * ir * ir;
   SmoothedPower s;
   s.value = 0.5 * (power + r - delta);
-  s.d_power = 0.5 * (1.0 + power * ir);
-  s.d_delta = 0.5 * (r > 0 ? delta * ir - 1.0 : 0.0);
+  s.d_power = 0.5 * (1.0 + (r > 0 ? power / r : 0.0));
+  s.d_delta = 0.5 * ((r > 0 ? delta / r : 1.0) - 1.0);
   s.d_power_power = 0.5 * delta * delta * ir3;
   s.d_power_delta = -0.5 * power * delta * ir3;
   s.d_delta_delta = 0.5 * power * power * ir3;

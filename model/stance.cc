@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "model/dynamics.h"
+
 namespace gaitopt::stance {
 namespace {
 
@@ -22,26 +24,22 @@ struct SensitivityRhs {
   void operator()(const SensitivityState& y, SensitivityState& dy, double sigma) const {
     const double h = p.h;
     const double x = y[0], yy = y[1], vx = y[2], vy = y[3];
-    const double force = p.force_a * (1.0 - sigma) + p.force_b * sigma;
-    const double l2 = x * x + yy * yy;
-    const double l = std::sqrt(l2);
-    const double il = 1.0 / l;
-    const double il3 = il / l2;
-    const double ex = x * il, ey = yy * il;  // unit vector from foot to mass
+    const double force = IntervalForce(p.force_a, p.force_b, sigma);
+    const LegGeometry leg = Leg(x, yy, vx, vy);
+    const double il = leg.inverse_length;
+    const double il3 = il / leg.length_squared;
+    const double ex = leg.ex, ey = leg.ey;  // unit vector from foot to mass
 
     // f(u, F): eq. (1).
-    const double f[4] = {vx, vy, p.gravity.x + force * ex, p.gravity.y + force * ey};
+    const std::array<double, 4> f = StanceRhs(leg, vx, vy, force, p.gravity.x, p.gravity.y);
     // A = df/du: only the acceleration rows depend on the position.
     const double axx = force * yy * yy * il3, axy = -force * x * yy * il3;
     const double ayx = axy, ayy = force * x * x * il3;
 
     // Leg power p = F l' and its smoothed positive part s = (p + sqrt(p^2 + delta^2) - delta) / 2.
-    const double ldot = (x * vx + yy * vy) * il;
-    const double power = force * ldot;
-    const double r = std::sqrt(power * power + p.delta * p.delta);
-    const double s = 0.5 * (power + r - p.delta);
-    const double s_p = 0.5 * (1.0 + (r > 0 ? power / r : 0.0));
-    const double s_delta = 0.5 * ((r > 0 ? p.delta / r : 1.0) - 1.0);
+    const double ldot = leg.speed;
+    const SmoothedPower smoothed = SmoothPositivePart(force * ldot, p.delta);
+    const double s = smoothed.value, s_p = smoothed.d_power, s_delta = smoothed.d_delta;
     // dp/du = F dl'/du; dp/dF = l'.
     const double dp[4] = {force * (vx * il - ldot * x * il * il), force * (vy * il - ldot * yy * il * il),
                           force * ex, force * ey};

@@ -71,7 +71,7 @@ struct SecondOrderRhs {
     const double il = leg.inverse_length;
     const double ex = leg.ex, ey = leg.ey;  // e, the unit vector from foot to mass
     const double ldot = leg.speed;          // l' = e . v
-    const double f[4] = {vx, vy, p.gravity.x + force * ex, p.gravity.y + force * ey};
+    const std::array<double, 4> f = StanceRhs(leg, vx, vy, force, p.gravity.x, p.gravity.y);
 
     // s(p, delta) of (T4) and its derivatives in p and delta (H5).
     const SmoothedPower smoothed = SmoothPositivePart(force * ldot, delta);
@@ -178,7 +178,7 @@ struct BackwardRhs {
     const double e[2] = {leg.ex, leg.ey};
     const double v[2] = {vx, vy};
     const double ldot = leg.speed;
-    const double f[4] = {vx, vy, p.gravity.x + force * e[0], p.gravity.y + force * e[1]};
+    const std::array<double, 4> f = StanceRhs(leg, vx, vy, force, p.gravity.x, p.gravity.y);
     const double power = force * ldot;
     const SmoothedPower smoothed = SmoothPositivePart(power, delta);
     const double s = smoothed.value, s_p = smoothed.d_power, s_d = smoothed.d_delta;
