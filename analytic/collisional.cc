@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "analytic/collisional.h"
-#include "optimize/optimize.h"
+#include "model/problem.h"
 
 namespace gaitopt {
 namespace {

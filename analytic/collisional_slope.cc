@@ -15,7 +15,8 @@
 #include <vector>
 
 #include "analytic/collisional.h"
-#include "optimize/optimize.h"
+#include "model/cost.h"
+#include "model/problem.h"
 
 namespace gaitopt {
 namespace {
@@ -418,8 +419,8 @@ WeightedSlopeMinimum LeastWeightedCostOverSlopes(double speed, double step_lengt
     m.cost = g.optimal_cost;
     m.gait = g.optimal;
     // S2c: C_w = (B1 + B2) C - B2 sin G on every periodic gait.
-    m.cost_weighted = (positive_work_weight + negative_work_weight) * g.optimal_cost -
-                      negative_work_weight * std::sin(slope);
+    m.cost_weighted =
+        WeightedCostFromNetWork(positive_work_weight, negative_work_weight, g.optimal_cost, std::sin(slope), 1.0);
     return m;
   };
   // C_w* is piecewise smooth in G (a kink where the optimal family changes); the grid finds the

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/cost.h"
 #include "model/flight.h"
 #include "model/stance.h"
 #include "model/trajectory.h"
@@ -57,9 +58,7 @@ GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const E
   g.touchdown_next = {x, y, xdot, ydot};
   g.cost = g.positive_work / problem.step_length;
   g.cost_negative = -g.negative_work / problem.step_length;
-  g.cost_weighted = problem.unweighted() ? g.cost
-                                         : problem.positive_work_weight * g.cost +
-                                               problem.negative_work_weight * g.cost_negative;
+  g.cost_weighted = problem.unweighted() ? g.cost : WeightedCost(problem, g.cost, g.cost_negative);
   return g;
 }
 

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "transcription/interval_hessian.h"
+#include "model/cost.h"
 #include "model/flight.h"
 #include "model/trajectory.h"
 #include "transcription/single_shooting.h"
@@ -176,7 +177,7 @@ double MultipleShooting::Cost(const Eigen::Ref<const Eigen::VectorXd>& z) {
   const double net =
       problem_.energy(un[0], un[1], un[2], un[3]) - problem_.energy(u0[0], u0[1], u0[2], u0[3]);
   const double b1 = problem_.positive_work_weight, b2 = problem_.negative_work_weight;
-  return ((b1 + b2) * work - b2 * net) / problem_.step_length;
+  return WeightedCostFromNetWork(b1, b2, work, net, problem_.step_length);
 }
 
 void MultipleShooting::CostGradient(const Eigen::Ref<const Eigen::VectorXd>& z,

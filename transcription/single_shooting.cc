@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "model/cost.h"
 #include "model/flight.h"
 #include "model/stance.h"
 #include "transcription/single_shooting.h"
@@ -119,7 +120,7 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
     const double gx = problem.gravity_x(), gy = problem.gravity_y();
     const double net = problem.energy(u[0], u[1], u[2], u[3]) -
                        problem.energy(z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]);
-    values.cost = ((b1 + b2) * work - b2 * net) / problem.step_length;
+    values.cost = WeightedCostFromNetWork(b1, b2, work, net, problem.step_length);
     // dE/du = (-g_x, -g_y, xdot, ydot), at u_N through its sensitivities, at u_0 directly.
     const Eigen::RowVector4d energy_gradient(-gx, -gy, u[2], u[3]);
     const double d = problem.step_length;
