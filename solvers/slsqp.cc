@@ -107,6 +107,11 @@ std::optional<SolveStatus> ParseSolveStatus(const std::string& name) {
   return std::nullopt;
 }
 
+SolveStatus JudgeSolve(bool terminated, double cost, double max_violation, double feasibility_tol) {
+  if (!terminated || !std::isfinite(cost) || !std::isfinite(max_violation)) return SolveStatus::kFailed;
+  return max_violation > feasibility_tol ? SolveStatus::kInfeasible : SolveStatus::kConverged;
+}
+
 const char* StartKindName(StartKind kind) {
   switch (kind) {
     case StartKind::kWalking: return "walking";
@@ -199,14 +204,7 @@ void Judge(const GaitProblem& problem, const NlpOutcome& nlp, const SolveOptions
   record.max_violation = transcription.MaxViolation(record.z);
   record.cost = EvaluateGait(problem, record.z).cost;
   // NLopt 2.7.1 can report success at an infeasible point: judge feasibility ourselves.
-  const bool finite = std::isfinite(record.cost) && std::isfinite(record.max_violation);
-  if (!finite || !Terminated(nlp.result)) {
-    record.status = SolveStatus::kFailed;
-  } else if (record.max_violation > options.feasibility_tol) {
-    record.status = SolveStatus::kInfeasible;
-  } else {
-    record.status = SolveStatus::kConverged;
-  }
+  record.status = JudgeSolve(Terminated(nlp.result), record.cost, record.max_violation, options.feasibility_tol);
 }
 
 // The record, with the wall time since t0.
@@ -283,7 +281,7 @@ SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const StartPoi
     kept.smoothed_cost = shooting.Evaluate(coarse.x).cost;
     kept.max_violation = shooting_violation;
     kept.cost = EvaluateGait(problem, kept.z, kept.segment_starts).cost;
-    kept.status = std::isfinite(kept.cost) ? SolveStatus::kConverged : SolveStatus::kFailed;
+    kept.status = JudgeSolve(true, kept.cost, kept.max_violation, options.feasibility_tol);
     kept.solver_result = "multiple shooting " + coarse.result_name + ", judged on its continuity (" + miss +
                          "; polish " + polished.result_name + ")";
   } else {

@@ -129,6 +129,13 @@ struct SolveRecord {
 };
 
 
+// The one judge of a solve's outcome, whatever the solver (docs/transcription.md, "Statuses"):
+// failed where the solver did not terminate (it stopped on a budget, an error, or a stall it cannot
+// vouch for) or the point's exact cost or violation is not finite; else infeasible where the point
+// violates the constraints or bounds by more than feasibility_tol, by our own integration; else
+// converged. So a point both unterminated and infeasible is failed under every solver.
+SolveStatus JudgeSolve(bool terminated, double cost, double max_violation, double feasibility_tol);
+
 // One SLSQP solve from z0 on problem's grid.
 SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,
                       const SolveOptions& options);

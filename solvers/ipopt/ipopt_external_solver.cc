@@ -91,7 +91,7 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
   record.segment_starts.assign(ipopt.knot_states.begin() + 1, ipopt.knot_states.end() - 1);
   record.max_violation = violation;
   record.cost = EvaluateGait(problem, record.z, record.segment_starts).cost;
-  record.status = std::isfinite(record.cost) ? SolveStatus::kConverged : SolveStatus::kFailed;
+  record.status = JudgeSolve(true, record.cost, record.max_violation, options.feasibility_tol);
   return record;
 }
 

@@ -356,11 +356,7 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
   record.max_violation = paper.MaxViolation(record.z);
   record.cost = EvaluateGait(problem, record.z).cost;
   const bool solved = status == Ipopt::Solve_Succeeded || record.converged_within_noise;
-  if (record.max_violation > options.feasibility_tol) {
-    record.status = SolveStatus::kInfeasible;
-  } else {
-    record.status = solved ? SolveStatus::kConverged : SolveStatus::kFailed;
-  }
+  record.status = JudgeSolve(solved, record.cost, record.max_violation, options.feasibility_tol);
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return record;
 }
