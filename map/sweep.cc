@@ -1,5 +1,4 @@
 #include "map/sweep.h"
-#include "optimize/optimize.h"
 
 #include <time.h>
 
@@ -12,6 +11,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <thread>
+
+#include "optimize/optimize.h"
+#include "util/parallel.h"
 
 namespace gaitopt {
 namespace {
@@ -313,34 +315,21 @@ std::vector<SweepCell> RunSweep(const SweepSpec& spec,
   SweepLedger ledger(spec);
   const std::vector<SweepPiece> pieces = ledger.PendingPieces();
   const int piece_count = static_cast<int>(pieces.size());
+  // The ledger (the cells file and the progress) is shared: every access under one lock.
   std::mutex mutex;
-  std::atomic<int> next_piece{0};
-  std::exception_ptr error;
-  const auto worker = [&] {
-    try {
-      for (int k = next_piece++; k < piece_count; k = next_piece++) {
-        std::map<int, SweepCell> finished;
-        {
-          const std::lock_guard<std::mutex> lock(mutex);
-          finished = ledger.Finished(pieces[k]);
-        }
-        SolvePiece(spec, pieces[k], finished, [&](const SweepCell& cell) {
-          const std::string line = CellJson(cell).dump();
-          const std::lock_guard<std::mutex> lock(mutex);
-          const SweepProgress& state = ledger.Add(cell, line);
-          if (progress) progress(state);
-        });
-      }
-    } catch (...) {
+  ParallelFor(piece_count, std::max(1, spec.jobs), [&](int k) {
+    std::map<int, SweepCell> finished;
+    {
       const std::lock_guard<std::mutex> lock(mutex);
-      if (!error) error = std::current_exception();
-      next_piece = piece_count;
+      finished = ledger.Finished(pieces[k]);
     }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < std::max(1, std::min(spec.jobs, piece_count)); ++j) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
+    SolvePiece(spec, pieces[k], finished, [&](const SweepCell& cell) {
+      const std::string line = CellJson(cell).dump();
+      const std::lock_guard<std::mutex> lock(mutex);
+      const SweepProgress& state = ledger.Add(cell, line);
+      if (progress) progress(state);
+    });
+  });
   return ledger.TakeCells();
 }
 

@@ -13,6 +13,8 @@
 #include <string>
 #include <thread>
 
+#include "util/parallel.h"
+
 namespace gaitopt::mpi {
 namespace {
 
@@ -216,22 +218,7 @@ std::vector<std::string> ShareOnRanks(int count, int jobs, const std::function<s
   // This rank's items, k = rank + j size, on its threads.
   const int mine = count > rank ? (count - rank + size - 1) / size : 0;
   std::vector<std::string> results(mine);
-  std::atomic<int> next{0};
-  std::exception_ptr error;
-  std::mutex mutex;
-  const auto worker = [&] {
-    try {
-      for (int j = next++; j < mine; j = next++) results[j] = task(rank + j * size);
-    } catch (...) {
-      const std::lock_guard<std::mutex> lock(mutex);
-      if (!error) error = std::current_exception();
-      next = mine;
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 0; t < std::max(1, std::min(jobs, mine)); ++t) threads.emplace_back(worker);
-  for (std::thread& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
+  ParallelFor(mine, std::max(1, jobs), [&](int j) { results[j] = task(rank + j * size); });
 
   // Gathered on rank 0 as one JSON array of texts per rank.
   const std::string text = json(results).dump();
