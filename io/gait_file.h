@@ -8,8 +8,8 @@
 #include <string>
 
 #include "analytic/collisional.h"
-#include "optimize/optimize.h"
 #include "model/trajectory.h"
+#include "optimize/optimize.h"
 
 namespace gaitopt {
 
