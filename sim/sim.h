@@ -1,49 +1,22 @@
 // gaitopt sim: replays an optimised gait in MuJoCo 2.2.2, an engine independent of the optimiser's
 // integrator, and measures periodicity, work and the stability of the step-to-step map.
 // Units m = g = l_max = 1; x forward, y up (MuJoCo's z); positions relative to the stance foot.
+// No process-wide mutable state: the Model is shared read-only, everything a replay writes is its
+// own (sim/workspace.h), and MuJoCo's process-wide hooks are set once and hold no state.
 #ifndef GAITOPT_SIM_SIM_H_
 #define GAITOPT_SIM_SIM_H_
 
 #include <atomic>
 #include <complex>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "analytic/collisional.h"
-#include "optimize/optimize.h"
 #include "model/trajectory.h"
-
-struct mjModel_;
-struct mjData_;
+#include "optimize/optimize.h"
+#include "sim/model.h"
 
 namespace gaitopt::sim {
-
-// The MJCF point mass with its tendon leg (models/point_mass_leg.xml), loaded and owned.
-class Model {
- public:
-  // Loads and checks the MJCF at `path`; throws std::runtime_error with MuJoCo's message.
-  explicit Model(const std::string& path);
-  ~Model();
-  Model(const Model&) = delete;
-  Model& operator=(const Model&) = delete;
-
-  // Path of the model shipped with gaitopt.
-  static std::string DefaultPath();
-
-  mjModel_* model() const { return model_.get(); }
-  mjData_* data() const { return data_.get(); }
-
- private:
-  struct ModelDeleter {
-    void operator()(mjModel_* m) const;
-  };
-  struct DataDeleter {
-    void operator()(mjData_* d) const;
-  };
-  std::unique_ptr<mjModel_, ModelDeleter> model_;
-  std::unique_ptr<mjData_, DataDeleter> data_;
-};
 
 // What a replay at the default options reaches on every converged gait (docs/mujoco.md): the
 // relative error of MuJoCo's cost against the optimizer's, and the periodicity residual.
@@ -120,7 +93,9 @@ struct ReplayReport {
 };
 
 // Replays gait z of `problem`: stance with the knot forces, flight with F = 0, the foot moved at
-// each touchdown to the gait's touchdown geometry.
+// each touchdown to the gait's touchdown geometry. Thread-safe: the replay makes its own mjData and
+// its own copy of the model (with the slope's gravity and its RK4 steps) and only reads `model`,
+// so replays of one Model on several threads give the reports each gives alone, bit for bit.
 ReplayReport Replay(const Model& model, const GaitProblem& problem,
                     const Eigen::Ref<const Eigen::VectorXd>& z, const ReplayOptions& options);
 
@@ -135,13 +110,10 @@ struct TrajectorySample {
 
 // MuJoCo's states at every RK4 step of `steps` gait steps, each started from the periodic touchdown
 // state with its foot at k D (so that unstable gaits do not drift in a picture), for rendering.
-// Where `stop` is set, Interrupted before the next gait step.
+// Where `stop` is set, Interrupted before the next gait step. Thread-safe as Replay is.
 std::vector<TrajectorySample> SampleGait(const Model& model, const GaitProblem& problem,
                                          const Eigen::Ref<const Eigen::VectorXd>& z, int steps,
                                          double timestep, const std::atomic<bool>* stop = nullptr);
-
-// MuJoCo's version string, e.g. "2.2.2".
-std::string MujocoVersion();
 
 }  // namespace gaitopt::sim
 

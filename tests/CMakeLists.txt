@@ -8,7 +8,7 @@ foreach(name stance_test gradient_test collisional_test solve_test gait_file_tes
   gtest_discover_tests(optimizer_${name} DISCOVERY_TIMEOUT 30)
 endforeach()
 
-add_executable(sim_replay_test sim/replay_test.cc)
+add_executable(sim_replay_test sim/replay_test.cc sim/model_test.cc sim/threads_test.cc)
 target_link_libraries(sim_replay_test PRIVATE sim GTest::gtest_main gaitopt_warnings)
 gtest_discover_tests(sim_replay_test DISCOVERY_TIMEOUT 30)
 

@@ -5,15 +5,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <fstream>
 #include <string>
 #include <thread>
 #include <utility>
 #include <vector>
 
-#include "sim/sim.h"
-#include "optimize/optimize.h"
 #include "model/trajectory.h"
+#include "optimize/optimize.h"
+#include "sim/sim.h"
 
 namespace gaitopt::sim {
 namespace {
@@ -137,8 +136,9 @@ TEST_F(ReplayTest, RandomPiecewiseLinearForcesAgreeWithTheOptimizerIntegrator) {
 
 TEST_F(ReplayTest, OnASlopeRandomForcesAgreeWithTheOptimizerIntegratorAndGravityIsRestored) {
   // MuJoCo in the ground's frame with gravity (-sin G, 0, -cos G), against the optimizer's
-  // integrator (itself checked against level ground turned by G), uphill and downhill; after each
-  // replay the model's gravity is level again: a level replay agrees with level ground.
+  // integrator (itself checked against level ground turned by G), uphill and downhill; the slope's
+  // gravity is the replay's own copy of the model's, so a level replay after it agrees with level
+  // ground.
   for (const double slope : {0.3, -0.35}) {
     GaitProblem p;
     p.speed = 0.7;
@@ -380,22 +380,6 @@ TEST_F(ReplayTest, ACoarseTimestepThatMissesTheAgreementWarns) {
   ASSERT_FALSE(coarse.warnings.empty());
   EXPECT_NE(coarse.warnings.front().find("timestep 0.1 is too coarse"), std::string::npos)
       << coarse.warnings.front();
-}
-
-TEST(ModelTest, RefusesMissingAndMalformedModels) {
-  EXPECT_THROW(Model("/nonexistent/model.xml"), std::runtime_error);
-  const std::string bad = ::testing::TempDir() + "malformed.xml";
-  std::ofstream(bad) << "<mujoco><worldbody><body></mujoco>";
-  EXPECT_THROW(Model{bad}, std::runtime_error);
-  const std::string wrong = ::testing::TempDir() + "no_leg.xml";
-  std::ofstream(wrong) << "<mujoco><worldbody><body><joint name='x' type='slide'/><geom size='0.1'/></body>"
-                          "</worldbody></mujoco>";
-  try {
-    Model m(wrong);
-    FAIL() << "a model without the leg was accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("no joint named 'y'"), std::string::npos) << e.what();
-  }
 }
 
 }  // namespace
