@@ -1,6 +1,8 @@
 // gaitopt render: off-screen pictures of a gait with MuJoCo's renderer in an OSMesa context (no
 // display, no GPU), encoded by ffmpeg: an MP4 of a few steps and a stroboscopic still.
 // Units m = g = l_max = 1; the side view shows the sagittal plane, x to the right, y up.
+// Thread-safe: RenderVideo and RenderStill only read the shared sim::Model; each renderer has its
+// own OSMesa context, mjData, mjvScene and mjrContext, made and used on one thread.
 #ifndef GAITOPT_RENDER_RENDER_H_
 #define GAITOPT_RENDER_RENDER_H_
 

@@ -87,7 +87,7 @@ struct ReplayReport {
   // Where the replay leaves the model's validity or the agreement it should reach, in words, each
   // naming the gait step (1-based); empty for a good replay.
   std::vector<std::string> warnings;
-  int mujoco_warnings = 0;       // MuJoCo warnings raised during the replay
+  int mujoco_warnings = 0;       // MuJoCo warnings counted in the replay's own mjData (d->warning)
   int timestep_count = 0;        // MuJoCo steps in the first gait step
   double smallest_timestep = 0;  // shortest RK4 step of the stance
 };
