@@ -1,5 +1,7 @@
 // The transcription of the Methods: decision vector, bounds, smoothed cost, periodicity and
 // leg-length constraints, with gradients chained interval by interval (docs/transcription.md).
+#include "transcription/single_shooting.h"
+
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -8,7 +10,6 @@
 #include "model/cost.h"
 #include "model/flight.h"
 #include "model/stance.h"
-#include "transcription/single_shooting.h"
 
 namespace gaitopt {
 namespace {
@@ -22,7 +23,6 @@ constexpr double kMaxStepTime = 1000.0;
 double VelocityBox(const GaitProblem& p) {
   return 10.0 * (1.0 + p.speed + p.step_time());
 }
-
 
 }  // namespace
 
@@ -41,14 +41,30 @@ struct Transcription::Impl {
   stance::SensitivityState ode{};
 
   void Compute(const Eigen::Ref<const Eigen::VectorXd>& z);
+  // The stance knot to knot from z, with the leg-length rows, the continuity rows of multiple
+  // shooting, and the chain rule into state_jacobian and work_gradient; u ends at liftoff.
+  // Returns the smoothed positive work.
+  double IntegrateStance(const Eigen::Ref<const Eigen::VectorXd>& z, double u[4]);
+  // C_w (S2c) and its gradient from the smoothed work, replacing C's.
+  void WeightCost(const Eigen::Ref<const Eigen::VectorXd>& z, const double u[4], double work);
+  // The ballistic flight from liftoff u, then the periodicity rows.
+  void Periodicity(const Eigen::Ref<const Eigen::VectorXd>& z, const double u[4]);
 };
 
 void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
+  double u[4] = {z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
+  const double work = IntegrateStance(z, u);
+  values.cost = work / problem.step_length;
+  values.cost_gradient = work_gradient / problem.step_length;
+  if (!problem.unweighted()) WeightCost(z, u, work);
+  Periodicity(z, u);
+}
+
+double Transcription::Impl::IntegrateStance(const Eigen::Ref<const Eigen::VectorXd>& z, double u[4]) {
   const int intervals = problem.intervals;
   const int it = L::stance_time(intervals);
   const double stance_time = z[it];
 
-  double u[4] = {z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
   state_jacobian.setZero();
   state_jacobian(0, L::kX0) = 1;
   state_jacobian(1, L::kY0) = 1;
@@ -109,29 +125,33 @@ void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
     for (int i = 0; i < 4; ++i) u[i] = ode[i];
     leg_length_row(k + 1);
   }
+  return work;
+}
 
-  values.cost = work / problem.step_length;
-  values.cost_gradient = work_gradient / problem.step_length;
-  if (!problem.unweighted()) {
-    // C_w (S2c) with the smoothed parts: s(p) - s(-p) = p, so B1 W+_s + B2 W-_s is
-    // (B1 + B2) W+_s - B2 W_net, and the net work of the integrated stance is its energy change
-    // E(u_N) - E(u_0) (to the integration's tolerance).
-    const double b1 = problem.positive_work_weight, b2 = problem.negative_work_weight;
-    const double gx = problem.gravity_x(), gy = problem.gravity_y();
-    const double net = problem.energy(u[0], u[1], u[2], u[3]) -
-                       problem.energy(z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]);
-    values.cost = WeightedCostFromNetWork(b1, b2, work, net, problem.step_length);
-    // dE/du = (-g_x, -g_y, xdot, ydot), at u_N through its sensitivities, at u_0 directly.
-    const Eigen::RowVector4d energy_gradient(-gx, -gy, u[2], u[3]);
-    const double d = problem.step_length;
-    values.cost_gradient.noalias() =
-        ((b1 + b2) / d) * work_gradient - (b2 / d) * (energy_gradient * state_jacobian);
-    values.cost_gradient[L::kX0] -= b2 / d * gx;
-    values.cost_gradient[L::kY0] -= b2 / d * gy;
-    values.cost_gradient[L::kXdot0] += b2 / d * z[L::kXdot0];
-    values.cost_gradient[L::kYdot0] += b2 / d * z[L::kYdot0];
-  }
+void Transcription::Impl::WeightCost(const Eigen::Ref<const Eigen::VectorXd>& z, const double u[4],
+                                     double work) {
+  // C_w (S2c) with the smoothed parts: s(p) - s(-p) = p, so B1 W+_s + B2 W-_s is
+  // (B1 + B2) W+_s - B2 W_net, and the net work of the integrated stance is its energy change
+  // E(u_N) - E(u_0) (to the integration's tolerance).
+  const double b1 = problem.positive_work_weight, b2 = problem.negative_work_weight;
+  const double gx = problem.gravity_x(), gy = problem.gravity_y();
+  const double net = problem.energy(u[0], u[1], u[2], u[3]) -
+                     problem.energy(z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]);
+  values.cost = WeightedCostFromNetWork(b1, b2, work, net, problem.step_length);
+  // dE/du = (-g_x, -g_y, xdot, ydot), at u_N through its sensitivities, at u_0 directly.
+  const Eigen::RowVector4d energy_gradient(-gx, -gy, u[2], u[3]);
+  const double d = problem.step_length;
+  values.cost_gradient.noalias() =
+      ((b1 + b2) / d) * work_gradient - (b2 / d) * (energy_gradient * state_jacobian);
+  values.cost_gradient[L::kX0] -= b2 / d * gx;
+  values.cost_gradient[L::kY0] -= b2 / d * gy;
+  values.cost_gradient[L::kXdot0] += b2 / d * z[L::kXdot0];
+  values.cost_gradient[L::kYdot0] += b2 / d * z[L::kYdot0];
+}
 
+void Transcription::Impl::Periodicity(const Eigen::Ref<const Eigen::VectorXd>& z, const double u[4]) {
+  const int it = L::stance_time(problem.intervals);
+  const double stance_time = z[it];
   // Ballistic flight (eq. 2, gravity (g_x, g_y) = (-sin G, -cos G)) for t_f = D/V - tau_s, then
   // periodicity; dt_f/dtau_s = -1.
   const double tf = problem.step_time() - stance_time;
