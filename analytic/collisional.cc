@@ -1,4 +1,6 @@
 // Analytic costs of the collisional gaits (docs/collisional.md).
+#include "analytic/collisional.h"
+
 #include <algorithm>
 #include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
@@ -8,7 +10,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "analytic/collisional.h"
 #include "model/problem.h"
 
 namespace gaitopt {
