@@ -56,6 +56,47 @@ json Header(const SweepSpec& s) {
   return header;
 }
 
+// The header's keys as `gaitopt map` names them (a key written by no flag keeps its own name).
+const char* OptionName(const std::string& key) {
+  static const std::map<std::string, const char*> kFlags = {{"speeds", "--speeds"},
+                                                            {"steps", "--step-lengths"},
+                                                            {"knots", "--knots"},
+                                                            {"starts", "--starts"},
+                                                            {"seed", "--seed"},
+                                                            {"refine_tol", "--refine"},
+                                                            {"max_intervals", "--max-knots"},
+                                                            {"smoothing", "--smoothing"},
+                                                            {"smoothing_speed", "--smoothing-speed"},
+                                                            {"end_refinement", "--end-refinement"},
+                                                            {"piece_length", "--piece-length"},
+                                                            {"slope", "--slope"},
+                                                            {"solver", "--solver"},
+                                                            {"solver_options", "--ipopt-option"}};
+  const auto it = kFlags.find(key);
+  return it == kFlags.end() ? nullptr : it->second;
+}
+
+// Why a cells file cannot be resumed: the first option whose value differs, the file's and this
+// run's, and what to do.
+std::string HeaderDifference(const json& found, const json& expected) {
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : expected.items()) keys.push_back(key);
+  for (const auto& [key, value] : found.items()) {
+    if (!expected.contains(key)) keys.push_back(key);
+  }
+  for (const std::string& key : keys) {
+    const json there = found.contains(key) ? found[key] : json();
+    const json here = expected.contains(key) ? expected[key] : json();
+    if (there == here) continue;
+    const char* flag = OptionName(key);
+    const std::string name = flag ? flag : key;
+    const auto shown = [](const json& v) { return v.is_null() ? std::string("its default") : v.dump(); };
+    return "holds a sweep of other options: " + name + " is " + shown(there) + " there and " + shown(here) +
+           " here; run again with the same " + name + " to resume it, or choose another --out";
+  }
+  return "holds a sweep of other options";
+}
+
 json StatesJson(const std::vector<MassState>& states) {
   json out = json::array();
   for (const MassState& s : states) out.push_back({s.x, s.y, s.xdot, s.ydot});
@@ -137,10 +178,7 @@ std::map<std::pair<int, int>, SweepCell> ReadCells(const SweepSpec& spec) {
   } catch (const json::exception&) {
     fail("first line is not a sweep header");
   }
-  if (header != Header(spec))
-    fail(
-        "holds a sweep of other options (speeds, steps, knots, starts, seed, bounds, slope, piece length or "
-        "solver)");
+  if (const json expected = Header(spec); header != expected) fail(HeaderDifference(header, expected));
   std::uintmax_t good_bytes = lines[0].size() + 1;
   for (size_t i = 1; i < lines.size(); ++i) {
     try {

@@ -132,6 +132,33 @@ TEST(SweepTest, AResumedSweepHasTheUninterruptedCells) {
   EXPECT_THROW(RunSweep(other, nullptr), std::runtime_error);
 }
 
+// A cells file of other options is refused with a message naming the first option that differs
+// (as `gaitopt map` names it), its value in the file and in this run, and what to do.
+TEST(SweepTest, ARefusedResumeNamesTheOptionThatDiffers) {
+  const SweepSpec spec = SmallSweep("refused", {0.5}, {0.5});
+  RunSweep(spec, nullptr);
+  const auto message = [&](const SweepSpec& other) {
+    try {
+      RunSweep(other, nullptr);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("not refused");
+  };
+  SweepSpec knots = spec;
+  knots.solve.intervals = {8, 16};
+  EXPECT_NE(message(knots).find("--knots is [8] there and [8,16] here; run again with the same --knots"),
+            std::string::npos)
+      << message(knots);
+  SweepSpec slope = spec;
+  slope.base.slope = 0.1;
+  EXPECT_NE(message(slope).find("--slope is its default there and 0.1 here"), std::string::npos)
+      << message(slope);
+  SweepSpec seed = spec;
+  seed.solve.seed = 7;
+  EXPECT_NE(message(seed).find("--seed is 1 there and 7 here"), std::string::npos) << message(seed);
+}
+
 // SolveOptions::stop set after the first cell (from the progress call, so exactly there): the sweep
 // throws Interrupted, the file holds that one cell and nothing of the abandoned one, and the sweep
 // resumed without the flag has the uninterrupted cells.
