@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -148,6 +149,10 @@ json GaitFileToJson(const GaitFile& g) {
 }
 
 GaitFile ReadGaitFile(const std::string& path) {
+  // A directory opens as a stream on Linux and fails only when read, with the C++ library's words.
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw std::runtime_error(path + ": is a directory, not a gait file");
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open gait file");
   json j;
@@ -155,6 +160,8 @@ GaitFile ReadGaitFile(const std::string& path) {
     in >> j;
   } catch (const json::exception& e) {
     throw std::runtime_error(path + ": not valid JSON (" + std::string(e.what()) + ")");
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": cannot read the gait file (" + std::string(e.what()) + ")");
   }
   try {
     return GaitFileFromJson(j);

@@ -300,5 +300,16 @@ TEST_F(GaitFileTest, ReadsWhatWasWrittenAtomically) {
   EXPECT_THROW(ReadGaitFile("/nonexistent-dir/x.json"), std::runtime_error);
 }
 
+// A directory given as a gait file is named as one, with its path, not in the C++ library's words.
+TEST(GaitFileReadTest, ADirectoryIsRefusedByName) {
+  const std::string dir = ::testing::TempDir();
+  try {
+    ReadGaitFile(dir);
+    ADD_FAILURE() << "a directory was read as a gait file";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": is a directory, not a gait file");
+  }
+}
+
 }  // namespace
 }  // namespace gaitopt
