@@ -1,4 +1,4 @@
-// IPOPT on the sparse multiple-shooting form beside the paper's SLSQP, in the same run (issue 12):
+// IPOPT on the sparse multiple-shooting form beside the paper's SLSQP, in the same run:
 // one cold single-start walking solve at (V, D) = (0.5, 0.5) per grid size, one core; IPOPT to
 // N = 512, SLSQP to 128 (8.4 s there), so that the speed-up at N = 32, 64, 128 is the ratio of two
 // rows of one run. The warm chains 8 -> 16 -> ... -> 128 and -> 512 on both grids, and to 256 in the

@@ -1,6 +1,7 @@
 // The gait file: a JSON document holding one optimised gait, what produced it, and how well it
 // converged. Every later stage (simulation, rendering, figures) reads this file, so its keys are a
 // public interface; docs/gait-file.md lists them.
+// Thread safety: pure functions of their arguments; a GaitFile is a plain value.
 #ifndef GAITOPT_IO_GAIT_FILE_H_
 #define GAITOPT_IO_GAIT_FILE_H_
 

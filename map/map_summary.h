@@ -1,5 +1,6 @@
 // The summary statistics of a gait map: how the optimised cells compare with the analytic
 // collisional gaits (docs/gait-map.md), as `gaitopt map` prints them and writes summary.json.
+// Thread safety: pure functions of the cells.
 #ifndef GAITOPT_MAP_MAP_SUMMARY_H_
 #define GAITOPT_MAP_MAP_SUMMARY_H_
 

@@ -1,4 +1,5 @@
 // The gait labels of the paper: inverted-pendulum walking, impulsive running, pendular running.
+// Thread safety: constants and pure functions.
 #ifndef GAITOPT_MODEL_GAIT_LABEL_H_
 #define GAITOPT_MODEL_GAIT_LABEL_H_
 

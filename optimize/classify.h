@@ -1,5 +1,5 @@
 // The label of a solved gait, from features measured on its finest-grid trajectory
-// (docs/transcription.md, "Classification").
+// (docs/transcription.md, "Classification"). Thread safety: a pure function.
 #ifndef GAITOPT_OPTIMIZE_CLASSIFY_H_
 #define GAITOPT_OPTIMIZE_CLASSIFY_H_
 

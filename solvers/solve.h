@@ -46,7 +46,7 @@ struct SolveOptions;
 struct SolveRecord;
 
 // An NLP solver other than the paper's SLSQP for the solves of Optimize, supplied by a library that
-// links one (ipopt/: IpoptSolver). optimizer/ knows only this interface.
+// links one (solvers/ipopt/: IpoptSolver). optimize/ knows only this interface.
 struct ExternalSolver {
   std::string name;  // recorded in every SolveRecord and gait file, e.g. "ipopt"
   // Its settings, recorded in the gait file's provenance.

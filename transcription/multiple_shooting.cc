@@ -1,5 +1,5 @@
-// Sparse multiple shooting (issue 12): each interval is the optimizer's stance integration with
-// forward sensitivities (optimizer/stance.h), started from its own knot state.
+// Sparse multiple shooting: each interval is the optimizer's stance integration with
+// forward sensitivities (model/stance.h), started from its own knot state.
 #include "transcription/multiple_shooting.h"
 
 #include <algorithm>
@@ -115,7 +115,7 @@ MultipleShooting::MultipleShooting(const GaitProblem& problem) : problem_(proble
 void MultipleShooting::Bounds(Eigen::VectorXd& z_lower, Eigen::VectorXd& z_upper, Eigen::VectorXd& g_lower,
                               Eigen::VectorXd& g_upper) const {
   // The paper's bounds, its box on u_0 applied to every knot state (as to the segment starts of
-  // optimizer/transcription.cc's multiple shooting).
+  // transcription/single_shooting.cc's multiple shooting).
   const Transcription paper(problem_);
   const Eigen::VectorXd lower = paper.lower_bounds(), upper = paper.upper_bounds();
   const int n = problem_.intervals;
@@ -169,7 +169,7 @@ double MultipleShooting::Cost(const Eigen::Ref<const Eigen::VectorXd>& z) {
   double work = 0;
   for (const auto& ode : intervals_) work += ode[4];
   if (problem_.unweighted()) return work / problem_.step_length;
-  // C_w (S2c) as in optimizer/transcription.cc, with the net work of the stance the energy change
+  // C_w (S2c) as in transcription/single_shooting.cc, with the net work of the stance the energy change
   // between the knot states u_0 and u_N (equal to the integrated one where continuity holds).
   const int n = problem_.intervals;
   const double* u0 = z.data() + S::state(0);

@@ -1,8 +1,8 @@
-// The sparse multiple-shooting transcription of the paper's discretised problem (issue 12): the
+// The sparse multiple-shooting transcription of the paper's discretised problem: the
 // mass state at every knot is a variable, each grid interval is integrated from its own knot, and
 // continuity ties the intervals together, so that the constraint Jacobian and the Hessian of the
 // Lagrangian are block-banded. Same grid, forces, smoothing, bounds, flight and constraints as
-// optimizer/transcription.cc: at a common point the two give the same cost.
+// transcription/single_shooting.cc: at a common point the two give the same cost.
 #ifndef GAITOPT_TRANSCRIPTION_MULTIPLE_SHOOTING_H_
 #define GAITOPT_TRANSCRIPTION_MULTIPLE_SHOOTING_H_
 
@@ -48,7 +48,7 @@ class MultipleShooting : public SparseNlp {
   void Constraints(const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> g) override;
   void JacobianValues(const Eigen::Ref<const Eigen::VectorXd>& z, double* values) override;
   // Interval by interval: the exact Hessian of interval k's share of the Lagrangian over its 7
-  // variables (u_k, F_k, F_k+1, tau_s) by second-order sensitivities (ipopt/interval_hessian.h);
+  // variables (u_k, F_k, F_k+1, tau_s) by second-order sensitivities (transcription/interval_hessian.h);
   // the flight's and the leg lengths' second derivatives in closed form.
   void HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z, double sigma,
                      const Eigen::Ref<const Eigen::VectorXd>& lambda, double* values) override;

@@ -1,5 +1,6 @@
 // A sparse nonlinear program as an interior-point solver needs it, with no physics and no solver:
 // the interface between the multiple-shooting transcription and the IPOPT adapter.
+// Thread safety: an implementation may cache its last point; one instance per solve.
 #ifndef GAITOPT_TRANSCRIPTION_SPARSE_NLP_H_
 #define GAITOPT_TRANSCRIPTION_SPARSE_NLP_H_
 

@@ -1,4 +1,5 @@
 // One parallel-for for the whole code: the independent items of a loop on a pool of threads.
+// Thread safety: ParallelFor may be called from any thread; the tasks must not share unguarded state.
 #ifndef GAITOPT_UTIL_PARALLEL_H_
 #define GAITOPT_UTIL_PARALLEL_H_
 

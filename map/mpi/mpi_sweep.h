@@ -1,5 +1,5 @@
-// gaitopt map across processes under MPI (Open MPI; issue 14): one rank schedules, every rank
-// solves, and the cells are exactly those of the threaded sweep (optimizer/sweep.h).
+// gaitopt map across processes under MPI (Open MPI): one rank schedules, every rank
+// solves, and the cells are exactly those of the threaded sweep (map/sweep.h).
 #ifndef GAITOPT_MAP_MPI_MPI_SWEEP_H_
 #define GAITOPT_MAP_MPI_MPI_SWEEP_H_
 

@@ -1,5 +1,5 @@
 // IPOPT (interior point, sparse MUMPS factorisation) on the sparse multiple-shooting transcription
-// of the paper's problem (issue 12), beside the paper's SLSQP path of optimizer/.
+// of the paper's problem, beside the paper's SLSQP path of solvers/slsqp.cc.
 #ifndef GAITOPT_SOLVERS_IPOPT_IPOPT_SOLVER_H_
 #define GAITOPT_SOLVERS_IPOPT_IPOPT_SOLVER_H_
 
