@@ -208,6 +208,31 @@ CollisionalGaits Collisional(double speed, double step_length) {
   return g;
 }
 
+CollisionalGaits AnalyticOptimum(double speed, double step_length, double slope) {
+  if (slope == 0) return Collisional(speed, step_length);
+  const SlopeCollisionalGaits s = CollisionalOnSlope(speed, step_length, slope);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CollisionalGaits g;
+  g.walking.cost = s.walking ? s.walking->cost : nan;
+  g.walking.feasible = s.walking && s.walking->feasible;
+  g.walking.pushoff_speed = s.walking ? s.walking->pushoff_speed : nan;
+  g.walking.half_angle = std::asin(0.5 * step_length);
+  g.impulsive_running = s.impulsive_running.cost;
+  g.pendular_running.cost = s.pendular_running ? s.pendular_running->cost : nan;
+  g.pendular_running.angle =
+      s.pendular_running ? 0.5 * (s.pendular_running->heelstrike_angle + s.pendular_running->pushoff_angle)
+                         : nan;
+  g.pendular_running.feasible = s.pendular_running.has_value();
+  g.flat_walking.cost = nan;
+  g.flat_walking.feasible = false;
+  g.optimal = s.optimal;
+  g.optimal_cost = s.optimal_cost;
+  g.optimum_at_lower_bound =
+      s.optimal_cost - std::max(0.0, std::sin(slope)) <= 1e-9 * CostErrorScale(s.optimal_cost, slope);
+  g.optimum_is_upper_bound = s.pendular_running && !s.pendular_running->complete;
+  return g;
+}
+
 GaitBoundaries AnalyticBoundaries(double step_length) {
   CheckSpeedAndStep(1.0, step_length, "gait boundaries");
   // Compression-only walking: V_I(V)^2 - cos(phi) increases with V.

@@ -167,6 +167,14 @@ WeightedSlopeMinimum LeastWeightedCostOverSlopes(double speed, double step_lengt
                                                  double positive_work_weight, double negative_work_weight,
                                                  double slope_lo, double slope_hi);
 
+// The one switch between level ground and a slope: the collisional gaits at (V, D, G) in the level
+// ground's shape. At G = 0 exactly Collisional(V, D); on a slope CollisionalOnSlope's gaits in the
+// same fields: the walk's cost, feasibility and push-off speed (NaN where no arc is that slow), the
+// bounce's cost, the pendular optimum's cost and mean angle (alpha + beta) / 2, no flat walking (NaN:
+// not derived on a slope), and the optimum, flagged where it reaches the lower bound max(0, sin G)
+// (its label then undetermined) or is only an upper bound.
+CollisionalGaits AnalyticOptimum(double speed, double step_length, double slope);
+
 // Boundaries of the analytic gait map at one step length, as speeds V; empty where none exists
 // in the speed range searched (docs/gait-map.md, "Analytic boundaries").
 struct GaitBoundaries {
