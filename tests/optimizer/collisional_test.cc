@@ -486,5 +486,29 @@ TEST(CollisionalSlopeTest, ASimulatedStepOfThePendularRunIsPeriodic) {
   }
 }
 
+// AnalyticOptimum is Collisional on level ground, bit for bit, and the slope's optimum on a slope,
+// flagged at the lower bound where the slope's optimum reaches max(0, sin G).
+TEST(AnalyticOptimumTest, IsTheLevelOrTheSlopesCollisionalOptimum) {
+  const CollisionalGaits level = AnalyticOptimum(0.7, 1.0, 0.0), direct = Collisional(0.7, 1.0);
+  EXPECT_EQ(level.optimal_cost, direct.optimal_cost);
+  EXPECT_EQ(level.optimal, direct.optimal);
+  EXPECT_EQ(level.pendular_running.angle, direct.pendular_running.angle);
+  EXPECT_FALSE(level.optimum_at_lower_bound);
+  for (const double slope : {-0.1, 0.1}) {
+    const CollisionalGaits g = AnalyticOptimum(0.5, 0.5, slope);
+    const SlopeCollisionalGaits s = CollisionalOnSlope(0.5, 0.5, slope);
+    EXPECT_EQ(g.optimal_cost, s.optimal_cost);
+    EXPECT_EQ(g.optimal, s.optimal);
+    ASSERT_TRUE(s.walking.has_value());
+    EXPECT_EQ(g.walking.cost, s.walking->cost);
+    EXPECT_EQ(g.walking.pushoff_speed, s.walking->pushoff_speed);
+    EXPECT_EQ(g.impulsive_running, s.impulsive_running.cost);
+    EXPECT_TRUE(std::isnan(g.flat_walking.cost));
+    // (0.5, 0.5): the downhill walk is passive (C = 0) and uphill C = sin G, both the lower bound.
+    EXPECT_TRUE(g.optimum_at_lower_bound) << slope;
+    EXPECT_NEAR(g.optimal_cost, std::max(0.0, std::sin(slope)), 1e-9);
+  }
+}
+
 }  // namespace
 }  // namespace gaitopt
