@@ -141,6 +141,19 @@ TEST(IpoptStopTest, TheIterationCallbackEndsTheSolve) {
   EXPECT_NE(r.status, SolveStatus::kConverged);
 }
 
+// One judge (JudgeSolve): stopped after one iteration from the walking-like start, IPOPT ends at a
+// point that violates the constraints and has not terminated, which is failed, as under SLSQP, not
+// infeasible.
+TEST(IpoptStopTest, AnUnterminatedInfeasiblePointIsFailed) {
+  const GaitProblem p = Walk(32, 0);
+  IpoptOptions o;
+  o.max_iter = 1;
+  const IpoptRecord r = SolveWithIpopt(p, WalkingStart(p), o);
+  ASSERT_GT(r.max_violation, 1e-7) << r.ipopt_status;
+  EXPECT_EQ(r.ipopt_status, "Maximum_Iterations_Exceeded");
+  EXPECT_EQ(r.status, SolveStatus::kFailed);
+}
+
 // Our recheck decides, not IPOPT: the same (deterministic) solve judged with a feasibility
 // tolerance below its own single-shot violation is infeasible although IPOPT succeeded.
 TEST(IpoptInfeasibleTest, TheRecheckOverridesIpoptsSuccess) {

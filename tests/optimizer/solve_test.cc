@@ -792,5 +792,17 @@ TEST(SolveTest, StartsFollowFromTheSeedAlone) {
   expect(RandomStart(p, (std::uint64_t{1} << 40) | 7, 0), seed_above_2_32);
 }
 
+// The one judge of every solver: unterminated or non-finite is failed before any violation is
+// looked at; then infeasible above the tolerance; else converged.
+TEST(JudgeSolveTest, FailedBeforeInfeasibleBeforeConverged) {
+  const double nan = std::nan("");
+  EXPECT_EQ(JudgeSolve(false, 0.1, 1.0, 1e-7), SolveStatus::kFailed);
+  EXPECT_EQ(JudgeSolve(false, 0.1, 0.0, 1e-7), SolveStatus::kFailed);
+  EXPECT_EQ(JudgeSolve(true, nan, 0.0, 1e-7), SolveStatus::kFailed);
+  EXPECT_EQ(JudgeSolve(true, 0.1, nan, 1e-7), SolveStatus::kFailed);
+  EXPECT_EQ(JudgeSolve(true, 0.1, 2e-7, 1e-7), SolveStatus::kInfeasible);
+  EXPECT_EQ(JudgeSolve(true, 0.1, 1e-7, 1e-7), SolveStatus::kConverged);
+}
+
 }  // namespace
 }  // namespace gaitopt
