@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "model/trajectory.h"
+#include "solvers/ipopt/newton_decrease.h"
 #include "transcription/multiple_shooting.h"
 #include "transcription/single_shooting.h"
-#include "solvers/ipopt/newton_decrease.h"
 
 namespace gaitopt {
 namespace {
@@ -264,6 +264,30 @@ const char* ReturnStatusName(Ipopt::ApplicationReturnStatus status) {
   }
 }
 
+// Our settings (docs/transcription.md, "The second solver"), then the user's over them.
+void SetOptions(Ipopt::IpoptApplication& app, const IpoptOptions& options) {
+  app.Options()->SetIntegerValue("print_level", options.print_level);
+  app.Options()->SetStringValue("sb", "yes");  // no banner
+  app.Options()->SetNumericValue("obj_scaling_factor", options.obj_scaling_factor);
+  app.Options()->SetStringValue("mu_strategy", "monotone");
+  app.Options()->SetNumericValue("mu_init", options.warm_start ? options.warm_mu_init : options.mu_init);
+  if (options.warm_start) {
+    for (const char* push : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"}) {
+      app.Options()->SetNumericValue(push, options.warm_bound_push);
+    }
+  } else {
+    app.Options()->SetNumericValue("bound_push", options.bound_push);
+    app.Options()->SetNumericValue("bound_frac", options.bound_push);
+  }
+  // Unrelaxed bounds: relaxed, the leg reaches 1 + 5e-9 and C drops by ~1e-7 relative.
+  app.Options()->SetNumericValue("bound_relax_factor", 0.0);
+  app.Options()->SetNumericValue("tol", options.tol);
+  app.Options()->SetNumericValue("constr_viol_tol", options.constr_viol_tol);
+  app.Options()->SetIntegerValue("max_iter", options.max_iter);
+  app.Options()->SetIntegerValue("mumps_mem_percent", options.mumps_mem_percent);
+  for (const auto& [name, value] : options.extra) SetOption(app, name, value, true);
+}
+
 // One IPOPT solve of `problem` as it is (no continuation in the smoothing).
 IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const IpoptOptions& options) {
   const auto begin = std::chrono::steady_clock::now();
@@ -277,26 +301,7 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
     const std::lock_guard<std::mutex> lock(IpoptMutex());
     Ipopt::SmartPtr<SparseNlpAdapter> adapter = new SparseNlpAdapter(nlp, w0, options.stop);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->Options()->SetIntegerValue("print_level", options.print_level);
-    app->Options()->SetStringValue("sb", "yes");  // no banner
-    app->Options()->SetNumericValue("obj_scaling_factor", options.obj_scaling_factor);
-    app->Options()->SetStringValue("mu_strategy", "monotone");
-    app->Options()->SetNumericValue("mu_init", options.warm_start ? options.warm_mu_init : options.mu_init);
-    if (options.warm_start) {
-      for (const char* push : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"}) {
-        app->Options()->SetNumericValue(push, options.warm_bound_push);
-      }
-    } else {
-      app->Options()->SetNumericValue("bound_push", options.bound_push);
-      app->Options()->SetNumericValue("bound_frac", options.bound_push);
-    }
-    // Unrelaxed bounds: relaxed, the leg reaches 1 + 5e-9 and C drops by ~1e-7 relative.
-    app->Options()->SetNumericValue("bound_relax_factor", 0.0);
-    app->Options()->SetNumericValue("tol", options.tol);
-    app->Options()->SetNumericValue("constr_viol_tol", options.constr_viol_tol);
-    app->Options()->SetIntegerValue("max_iter", options.max_iter);
-    app->Options()->SetIntegerValue("mumps_mem_percent", options.mumps_mem_percent);
-    for (const auto& [name, value] : options.extra) SetOption(*app, name, value, true);
+    SetOptions(*app, options);
     status = app->Initialize();
     if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(adapter);
     if (Ipopt::IsValid(app->Statistics())) record.iterations = app->Statistics()->IterationCount();
