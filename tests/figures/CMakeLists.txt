@@ -1,13 +1,14 @@
 # The figures: gaitopt plot (image size, bad input) and the layout rules of scripts/figure_layout.py
 # (no legend on data, every text inside the figure, the flight on the time axis) on small data.
-# Included from tests/CMakeLists.txt after the fixture gait (${fixture_gait}) is defined.
-set(figures_work ${CMAKE_CURRENT_BINARY_DIR}/figures)
+# After tests/cli/ (the fixture gait ${fixture_gait}, gaitopt_cli_test). Each test works under this
+# folder's build tree: the fixtures' files in work/, each plot test in work/NAME.
+set(figures_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${figures_work})
 # An impulsive run on two grids: its stance is 1e-3 of a step of 1/3 (the zoomed time axis).
-set(impulsive_gait ${figures_work}/impulsive.json)
+set(figures_impulsive_gait ${figures_work}/impulsive.json)
 add_test(NAME figures.make_impulsive_gait
-         COMMAND $<TARGET_FILE:gaitopt> optimize --speed 1.5 --step 0.5 --knots 8,16 --starts 1 -q -o ${impulsive_gait})
-set_tests_properties(figures.make_impulsive_gait PROPERTIES FIXTURES_SETUP impulsive_gait)
+         COMMAND $<TARGET_FILE:gaitopt> optimize --speed 1.5 --step 0.5 --knots 8,16 --starts 1 -q -o ${figures_impulsive_gait})
+set_tests_properties(figures.make_impulsive_gait PROPERTIES FIXTURES_SETUP figures_impulsive_gait)
 # A 2 x 2 map with both Fig. 4 panels, without refinement (the figures need its CSV files, not accuracy).
 add_test(NAME figures.make_tiny_map
          COMMAND $<TARGET_FILE:gaitopt> map --speeds 0.5,1.5 --steps 0.5,1.0 --curve-steps 0.5,1.0 --knots 6
@@ -22,9 +23,9 @@ set_tests_properties(figures.make_tiny_slopes PROPERTIES FIXTURES_SETUP tiny_slo
 
 add_test(NAME figures.layout
          COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/figures/check_figures.py --scripts
-                 ${PROJECT_SOURCE_DIR}/scripts --map ${figures_work}/map --gait ${fixture_gait} --gait ${impulsive_gait}
+                 ${PROJECT_SOURCE_DIR}/scripts --map ${figures_work}/map --gait ${fixture_gait} --gait ${figures_impulsive_gait}
                  --slopes ${figures_work}/slopes)
-set_tests_properties(figures.layout PROPERTIES FIXTURES_REQUIRED "tiny_map;impulsive_gait;gait_file;tiny_slopes")
+set_tests_properties(figures.layout PROPERTIES FIXTURES_REQUIRED "tiny_map;figures_impulsive_gait;gait_file;tiny_slopes")
 
 function(gaitopt_plot_test name width height)
   add_test(NAME cli.${name}
@@ -32,10 +33,10 @@ function(gaitopt_plot_test name width height)
                    -DOUTPUT=profile.png -DEXPECT_WIDTH=${width} -DEXPECT_HEIGHT=${height}
                    "-DEXPECT_REGEX=profile.png: impulsive_running at V = 1.5, D = 0.5; 2 grids \\(N = 8, 16\\); ${width}x${height} pixels"
                    "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/figures/plot_check.cmake)
-  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED impulsive_gait)
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED figures_impulsive_gait)
 endfunction()
-gaitopt_plot_test(plot_default_size 1000 900 ${impulsive_gait} -o profile.png)
-gaitopt_plot_test(plot_size 640 480 ${impulsive_gait} -o profile.png --width 640 --height 480)
+gaitopt_plot_test(plot_default_size 1000 900 ${figures_impulsive_gait} -o profile.png)
+gaitopt_plot_test(plot_size 640 480 ${figures_impulsive_gait} -o profile.png --width 640 --height 480)
 
 gaitopt_cli_test(plot_missing_gait 2 "/nonexistent/gait.json: cannot open gait file" plot /nonexistent/gait.json -o p.png)
 gaitopt_cli_test(plot_other_schema 2 "schema 'gaitopt.gait/0'" plot ${data}/other_schema.json -o p.png)

@@ -6,7 +6,7 @@ set -euo pipefail
 gaitopt=$1
 work=$2
 have_mpi=$3
-script=$(dirname "$0")/../docs/slurm/map96.sbatch
+script=$(dirname "$0")/../../docs/slurm/map96.sbatch
 if [ "$have_mpi" != "ON" ]; then echo "SKIP: this build has no MPI"; exit 77; fi
 command -v mpirun > /dev/null || { echo "SKIP: mpirun not found (Debian openmpi-bin)"; exit 77; }
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1

@@ -13,7 +13,8 @@ import os
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+# The reference lives with the analytic tests (tests/analytic/).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "analytic"))
 import collisional_slope_ref as ref  # noqa: E402
 
 POINTS = [(0.5, 0.5, 0.03), (0.5, 0.5, -0.1), (0.3, 0.6, -0.3), (0.4, 1.0, 0.3), (0.8, 1.3, -0.2),

@@ -25,7 +25,8 @@ import shutil
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+# The analytic references live with the analytic tests (tests/analytic/).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "analytic"))
 import collisional_ref as ref  # noqa: E402
 
 failures = []

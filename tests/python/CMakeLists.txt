@@ -1,0 +1,28 @@
+# The Python package (issue 15), by pytest on the build tree's package, against this build's CLI;
+# the examples as a user runs them. Without the package (GAITOPT_PYTHON_BINDINGS off, or pybind11
+# or python3-dev missing), or without the modules the tests import, each reports itself skipped.
+if(GAITOPT_HAVE_PYTHON)
+  execute_process(COMMAND ${GAITOPT_PYTHON} -c "import numpy, pytest, matplotlib" RESULT_VARIABLE _python_test_modules
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(NOT _python_test_modules EQUAL 0)
+    set(_python_skip "skipped: ${GAITOPT_PYTHON} lacks NumPy, pytest or matplotlib (python3-numpy, python3-pytest, python3-matplotlib)")
+  endif()
+else()
+  set(_python_skip "skipped: this build has no Python package (GAITOPT_PYTHON_BINDINGS=OFF, or pybind11-dev or python3-dev missing)")
+endif()
+foreach(name api interrupt examples)
+  if(NOT _python_skip)
+    if(name STREQUAL "examples")
+      add_test(NAME python.examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples_test.sh
+                                            ${GAITOPT_PYTHON} ${PROJECT_SOURCE_DIR}/examples)
+    else()
+      add_test(NAME python.${name} COMMAND ${GAITOPT_PYTHON} -m pytest -q -p no:cacheprovider
+                                           ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
+    endif()
+    set_tests_properties(python.${name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GAITOPT=$<TARGET_FILE:gaitopt>;PYTHONDONTWRITEBYTECODE=1")
+  else()
+    add_test(NAME python.${name} COMMAND sh -c "echo '${_python_skip}'; exit 77")
+    set_tests_properties(python.${name} PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+endforeach()
