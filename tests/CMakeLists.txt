@@ -2,6 +2,9 @@ include(GoogleTest)
 
 # tests/ mirrors the code: one folder per library, one GoogleTest program per test source, the CLI
 # as a user runs it in cli/ (with figures/ and scripts/ after it), the Python package in python/.
+#
+# Every test carries one of two LABELS: `quick` (ctest -L quick: at least one real test of every
+# library, about a minute on two cores) or `slow` (the rest).
 
 # The directory of test NAME in the current folder's build tree, made at configure time, in VAR.
 function(gaitopt_test_dir var name)
@@ -10,13 +13,30 @@ function(gaitopt_test_dir var name)
   set(${var} ${dir} PARENT_SCOPE)
 endfunction()
 
-# gaitopt_gtest(TARGET SOURCE LIBS lib...): the test program TARGET from SOURCE, linked to LIBS
-# and GoogleTest's main, one ctest test per GoogleTest test.
+# gaitopt_gtest(TARGET SOURCE LIBS lib... [LABEL quick|slow])
+# The test program TARGET from SOURCE, linked to LIBS and GoogleTest's main. With LABEL, every test
+# in it is registered with that label, one ctest test per GoogleTest test (gtest_discover_tests).
+# Without LABEL, register its tests with gaitopt_gtest_tests.
 function(gaitopt_gtest target source)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "LIBS")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "LABEL" "LIBS")
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE ${arg_LIBS} GTest::gtest_main gaitopt_warnings)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 30)
+  if(arg_LABEL)
+    gaitopt_gtest_tests(${target} ${arg_LABEL})
+  endif()
+endfunction()
+
+# gaitopt_gtest_tests(TARGET quick|slow [FILTER gtest-filter])
+# Registers the tests of TARGET that FILTER selects (GoogleTest's --gtest_filter syntax; all without
+# it), one ctest test each, with the label given.
+function(gaitopt_gtest_tests target label)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "FILTER" "")
+  set(properties LABELS ${label})
+  set(filter)
+  if(arg_FILTER)
+    set(filter TEST_FILTER ${arg_FILTER})
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 30 ${filter} PROPERTIES ${properties})
 endfunction()
 
 # The libraries, lowest first.
@@ -51,4 +71,4 @@ else()
 endif()
 add_test(NAME fixed_runs
          COMMAND sh -c "GAITOPT_PYTHON=${GAITOPT_PYTHON} bash ${CMAKE_CURRENT_SOURCE_DIR}/fixed_runs/fixed_runs.sh $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/fixed_runs/out '${_fixed_solvers}' >/dev/null 2>&1; ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fixed_runs/normalize.py ${CMAKE_CURRENT_BINARY_DIR}/fixed_runs/out --expected ${CMAKE_CURRENT_SOURCE_DIR}/fixed_runs/expected.sha256")
-set_tests_properties(fixed_runs PROPERTIES PROCESSORS 2)
+set_tests_properties(fixed_runs PROPERTIES PROCESSORS 2 LABELS slow)

@@ -5,7 +5,7 @@ set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 
 # The CLI as a user runs it (the command layer, app/, through cli/main.cc): exit status, the one-line
 # error, and no file left behind (cli_check.cmake), in its own empty directory work/NAME of the
-# calling folder's build tree.
+# calling folder's build tree. Labelled slow unless named in the quick list at the end.
 function(gaitopt_cli_test name expect_status expect_regex)
   gaitopt_test_dir(work ${name})
   add_test(NAME cli.${name}
@@ -13,6 +13,7 @@ function(gaitopt_cli_test name expect_status expect_regex)
                    -DEXPECT_FILE=${GAITOPT_EXPECT_FILE} -DENV_PATH=${GAITOPT_ENV_PATH}
                    "-DEXPECT_REGEX=${expect_regex}" -DWORK_DIR=${work}
                    "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/cli_check.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS slow)
 endfunction()
 
 set(ok --step 0.5 -o gait.json)
@@ -277,3 +278,22 @@ gaitopt_cli_test(optimize_too_many_jobs 2 "--jobs = 5000: must lie in 0..1024" o
 gaitopt_cli_test(run_odd_width 2 "frame size 641x480 must be even" run --out r --width 641)
 gaitopt_cli_test(run_bad_map_speeds 2 "--map-speeds: 'x' is not a finite number" run --out r --map-speeds x)
 gaitopt_cli_test(run_bad_fps 2 "--fps = 0: must be in .1, 240." run --out r --fps 0)
+
+# The tiers (tests/CMakeLists.txt). The scripts above are slow; of the single commands, quick are a
+# few bad inputs of each subcommand, --version and --help, one small solve by each solver, and a
+# replay of the fixture gait (which makes the fixture first).
+set_tests_properties(cli.make_fixture_unstable_gait cli.make_fixture_impulsive cli.collisional_slope_reference cli.install
+                     cli.map_mpi docs.slurm_script cli.map_resume cli.map_tiny_with_figures cli.slopes_small
+                     cli.render_files cli.run_tiny_report cli.optimize_answer_warnings_failure_jobs readme.synopsis
+                     PROPERTIES LABELS slow)
+set(_quick cli.version cli.help cli.optimize_defaults cli.no_subcommand cli.unknown_subcommand cli.speed_nan
+    cli.knots_mixed cli.unwritable_output cli.small_solve cli.solver_unknown cli.make_fixture_gait cli.simulate_ok
+    cli.simulate_missing_gait cli.simulate_other_schema cli.edited_gait_refused cli.collisional_keys
+    cli.collisional_bad_slope cli.map_zero_cells cli.map_bad_range_form cli.boundaries_bad cli.slopes_too_steep
+    cli.render_odd_size cli.render_no_ffmpeg cli.run_bad_fps cli.optimize_too_many_jobs)
+if(GAITOPT_HAVE_IPOPT)
+  list(APPEND _quick cli.ipopt_small_solve cli.ipopt_option_unknown)
+else()
+  list(APPEND _quick cli.ipopt_missing)
+endif()
+set_tests_properties(${_quick} PROPERTIES LABELS quick)

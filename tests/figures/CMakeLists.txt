@@ -33,7 +33,7 @@ function(gaitopt_plot_test name width height)
                    -DOUTPUT=profile.png -DEXPECT_WIDTH=${width} -DEXPECT_HEIGHT=${height}
                    "-DEXPECT_REGEX=profile.png: impulsive_running at V = 1.5, D = 0.5; 2 grids \\(N = 8, 16\\); ${width}x${height} pixels"
                    "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/figures/plot_check.cmake)
-  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED figures_impulsive_gait)
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED figures_impulsive_gait LABELS slow)
 endfunction()
 gaitopt_plot_test(plot_default_size 1000 900 ${figures_impulsive_gait} -o profile.png)
 gaitopt_plot_test(plot_size 640 480 ${figures_impulsive_gait} -o profile.png --width 640 --height 480)
@@ -55,5 +55,12 @@ set_tests_properties(cli.plot_unwritable cli.plot_output_directory cli.plot_bad_
 # The scripts' own interface: --help prints the usage and exits 0 (it once ended in a traceback).
 foreach(script figures fig2_profiles fig5_slope)
   add_test(NAME figures.${script}_help COMMAND ${GAITOPT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/${script}.py --help)
-  set_tests_properties(figures.${script}_help PROPERTIES PASS_REGULAR_EXPRESSION "^usage: ${script}.py \\[-h\\]")
+  set_tests_properties(figures.${script}_help PROPERTIES PASS_REGULAR_EXPRESSION "^usage: ${script}.py \\[-h\\]"
+                       LABELS slow)
 endforeach()
+
+# The tiers: figures.fig2_profiles_help (the figure scripts' interface) and a bad plot input are
+# quick, the rest slow.
+set_tests_properties(figures.make_impulsive_gait figures.make_tiny_map figures.make_tiny_slopes figures.layout
+                     PROPERTIES LABELS slow)
+set_tests_properties(figures.fig2_profiles_help cli.plot_missing_gait cli.plot_bad_extension PROPERTIES LABELS quick)

@@ -1,6 +1,6 @@
 # map/: the sweep (pieces, resume, threads) and the map's summary; map/mpi/ under mpirun.
-gaitopt_gtest(map_summary_test map_summary_test.cc LIBS gaitopt_map)
-gaitopt_gtest(map_sweep_test sweep_test.cc LIBS gaitopt_map)
+gaitopt_gtest(map_summary_test map_summary_test.cc LIBS gaitopt_map LABEL quick)
+gaitopt_gtest(map_sweep_test sweep_test.cc LIBS gaitopt_map LABEL quick)
 if(GAITOPT_HAVE_MPI AND MPIEXEC_EXECUTABLE)
   add_subdirectory(mpi)
 endif()

@@ -2,6 +2,21 @@
 # warnings (solve_test, which also covers the SLSQP solver of solvers/ through SolveFrom), the
 # classification and the paper's claims. random_start_ref.py is solve_test's reference for the
 # random starts (StartsFollowFromTheSeedAlone).
-foreach(name classify_test claims_test solve_test)
-  gaitopt_gtest(optimize_${name} ${name}.cc LIBS gaitopt_optimize)
-endforeach()
+gaitopt_gtest(optimize_classify_test classify_test.cc LIBS gaitopt_optimize LABEL quick)
+gaitopt_gtest(optimize_claims_test claims_test.cc LIBS gaitopt_optimize LABEL slow)
+
+gaitopt_gtest(optimize_solve_test solve_test.cc LIBS gaitopt_optimize)
+# Each well under a second on two cores.
+set(_quick
+    SolveTest.RefinementStopsAtTheFinestGridAllowed SolveTest.AStartFromAGaitJudgedOnItsSegmentStartsKeepsThatThroughResampling
+    SolveTest.TheStopFlagAbandonsOptimizeWithInterrupted SolveTest.AnExternalSolverStoppedMidSolveEndsOptimize
+    SolveTest.AnExternalSolverIsToldWhichStartsAreSolvedGaits SolveTest.AnImpossibleForceBoundIsReportedNotConverged
+    SolveTest.ExtrapolationIsExactOnPolynomialsInOneOverN SolveTest.ObservedOrderRecoversThePowerOfN
+    SolveTest.ResamplingKeepsThePiecewiseLinearForce SolveTest.ResampledKnotStatesFollowTheMotion
+    SolveTest.ArcKnotStatesLetMultipleShootingCrossALongSlowStance
+    SolveTest.AWarningSaysWhenTheAnswerLiesBelowTheAnalyticOptimumBeyondItsError
+    SolveTest.AWarningSaysWhenRefinementStoppedAboveItsTolerance SolveTest.StartsFollowFromTheSeedAlone
+    GridTest.EndRefinementHalvesTheIntervalsTowardEachEnd)
+list(JOIN _quick : _quick)
+gaitopt_gtest_tests(optimize_solve_test quick FILTER ${_quick})
+gaitopt_gtest_tests(optimize_solve_test slow FILTER -${_quick})

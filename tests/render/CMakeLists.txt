@@ -1,2 +1,5 @@
 # render/: the video and the still, by OSMesa and ffmpeg.
 gaitopt_gtest(render_test render_test.cc LIBS render)
+set(_quick FindOnPathTest.*:DefaultSlowmoTest.*:RenderTest.StillIsAPng:RenderTest.FailuresLeaveNoFileBehind)
+gaitopt_gtest_tests(render_test quick FILTER ${_quick})
+gaitopt_gtest_tests(render_test slow FILTER -${_quick})

@@ -2,5 +2,5 @@
 # Hessian, by finite differences (tests/finite_differences.h). No solver is needed: these are built
 # with or without IPOPT. The starts they are evaluated at come from optimize/.
 foreach(name gradient_test multiple_shooting_test interval_hessian_test)
-  gaitopt_gtest(transcription_${name} ${name}.cc LIBS gaitopt_transcription gaitopt_optimize)
+  gaitopt_gtest(transcription_${name} ${name}.cc LIBS gaitopt_transcription gaitopt_optimize LABEL quick)
 endforeach()

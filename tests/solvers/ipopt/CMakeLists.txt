@@ -1,8 +1,11 @@
 # solvers/ipopt/: IPOPT on the sparse multiple-shooting transcription (issue 12), only where IPOPT
 # was found. The transcription's own derivative tests are in tests/transcription/.
-gaitopt_gtest(ipopt_newton_decrease_test newton_decrease_test.cc LIBS gaitopt_ipopt)
-gaitopt_gtest(ipopt_smooth_map_test smooth_map_test.cc LIBS gaitopt_ipopt gaitopt_optimize)
-gaitopt_gtest(ipopt_solver_test ipopt_solver_test.cc LIBS gaitopt_ipopt gaitopt_optimize)
-gaitopt_gtest(ipopt_slow_walk_test slow_walk_test.cc LIBS gaitopt_ipopt gaitopt_optimize)
+gaitopt_gtest(ipopt_newton_decrease_test newton_decrease_test.cc LIBS gaitopt_ipopt LABEL quick)
+gaitopt_gtest(ipopt_smooth_map_test smooth_map_test.cc LIBS gaitopt_ipopt gaitopt_optimize LABEL quick)
+gaitopt_gtest(ipopt_solver_test ipopt_solver_test.cc LIBS gaitopt_ipopt gaitopt_optimize LABEL slow)
+gaitopt_gtest(ipopt_slow_walk_test slow_walk_test.cc LIBS gaitopt_ipopt gaitopt_optimize LABEL slow)
 
 gaitopt_gtest(ipopt_optimize_test optimize_ipopt_test.cc LIBS gaitopt_ipopt gaitopt_io)
+gaitopt_gtest_tests(ipopt_optimize_test quick FILTER OptimizeIpoptTest.TheStopFlagEndsIpoptsSolve:IpoptOptimizeTest.GaitFileRecordsTheSolver)
+gaitopt_gtest_tests(ipopt_optimize_test slow
+                    FILTER -OptimizeIpoptTest.TheStopFlagEndsIpoptsSolve:IpoptOptimizeTest.GaitFileRecordsTheSolver)
