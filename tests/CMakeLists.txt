@@ -4,7 +4,9 @@ include(GoogleTest)
 # as a user runs it in cli/ (with figures/ and scripts/ after it), the Python package in python/.
 #
 # Every test carries one of two LABELS: `quick` (ctest -L quick: at least one real test of every
-# library, about a minute on two cores) or `slow` (the rest).
+# library, about a minute on two cores) or `slow` (the rest). A test that runs on more than one core
+# (threads, --jobs 0 or > 1, MPI ranks) says so with PROCESSORS, so that ctest -j2 does not
+# oversubscribe the machine.
 
 # The directory of test NAME in the current folder's build tree, made at configure time, in VAR.
 function(gaitopt_test_dir var name)
@@ -13,25 +15,32 @@ function(gaitopt_test_dir var name)
   set(${var} ${dir} PARENT_SCOPE)
 endfunction()
 
-# gaitopt_gtest(TARGET SOURCE LIBS lib... [LABEL quick|slow])
+# gaitopt_gtest(TARGET SOURCE LIBS lib... [LABEL quick|slow [PROCESSORS n]])
 # The test program TARGET from SOURCE, linked to LIBS and GoogleTest's main. With LABEL, every test
 # in it is registered with that label, one ctest test per GoogleTest test (gtest_discover_tests).
 # Without LABEL, register its tests with gaitopt_gtest_tests.
 function(gaitopt_gtest target source)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "LABEL" "LIBS")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "LABEL;PROCESSORS" "LIBS")
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE ${arg_LIBS} GTest::gtest_main gaitopt_warnings)
   if(arg_LABEL)
-    gaitopt_gtest_tests(${target} ${arg_LABEL})
+    set(processors)
+    if(arg_PROCESSORS)
+      set(processors PROCESSORS ${arg_PROCESSORS})
+    endif()
+    gaitopt_gtest_tests(${target} ${arg_LABEL} ${processors})
   endif()
 endfunction()
 
-# gaitopt_gtest_tests(TARGET quick|slow [FILTER gtest-filter])
+# gaitopt_gtest_tests(TARGET quick|slow [PROCESSORS n] [FILTER gtest-filter])
 # Registers the tests of TARGET that FILTER selects (GoogleTest's --gtest_filter syntax; all without
-# it), one ctest test each, with the label given.
+# it), one ctest test each, with the label and processor count given.
 function(gaitopt_gtest_tests target label)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "FILTER" "")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "PROCESSORS;FILTER" "")
   set(properties LABELS ${label})
+  if(arg_PROCESSORS)
+    list(APPEND properties PROCESSORS ${arg_PROCESSORS})
+  endif()
   set(filter)
   if(arg_FILTER)
     set(filter TEST_FILTER ${arg_FILTER})

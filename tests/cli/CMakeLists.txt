@@ -5,7 +5,9 @@ set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
 
 # The CLI as a user runs it (the command layer, app/, through cli/main.cc): exit status, the one-line
 # error, and no file left behind (cli_check.cmake), in its own empty directory work/NAME of the
-# calling folder's build tree. Labelled slow unless named in the quick list at the end.
+# calling folder's build tree. Labelled slow unless named in the quick list at the end. A test that
+# does work (not exit 2, not --help) with optimize, map, slopes, boundaries or run uses every core
+# (--jobs 0 is their default; run has no --jobs) unless it says --jobs 1: PROCESSORS 2.
 function(gaitopt_cli_test name expect_status expect_regex)
   gaitopt_test_dir(work ${name})
   add_test(NAME cli.${name}
@@ -13,7 +15,17 @@ function(gaitopt_cli_test name expect_status expect_regex)
                    -DEXPECT_FILE=${GAITOPT_EXPECT_FILE} -DENV_PATH=${GAITOPT_ENV_PATH}
                    "-DEXPECT_REGEX=${expect_regex}" -DWORK_DIR=${work}
                    "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/cli_check.cmake)
-  set_tests_properties(cli.${name} PROPERTIES LABELS slow)
+  set(processors 1)
+  set(subcommand "")
+  if(ARGN)
+    list(GET ARGN 0 subcommand)
+  endif()
+  string(REPLACE ";" " " args " ${ARGN} ")
+  if(NOT expect_status STREQUAL "2" AND subcommand MATCHES "^(optimize|map|slopes|boundaries|run)$"
+     AND NOT args MATCHES " --help " AND NOT args MATCHES " --jobs 1 ")
+    set(processors 2)
+  endif()
+  set_tests_properties(cli.${name} PROPERTIES LABELS slow PROCESSORS ${processors})
 endfunction()
 
 set(ok --step 0.5 -o gait.json)
@@ -297,3 +309,9 @@ else()
   list(APPEND _quick cli.ipopt_missing)
 endif()
 set_tests_properties(${_quick} PROPERTIES LABELS quick)
+# Several cores: the fixtures' and scripts' solves on every core (--jobs 0, the default), --jobs 2,
+# `gaitopt run`, and mpirun with 2 and 3 ranks (this machine has 2 cores; ctest caps PROCESSORS at -j).
+set_tests_properties(cli.make_fixture_gait cli.make_fixture_unstable_gait cli.make_fixture_impulsive cli.install
+                     docs.slurm_script cli.map_resume cli.map_tiny_with_figures cli.slopes_small cli.render_files
+                     cli.run_tiny_report cli.optimize_answer_warnings_failure_jobs PROPERTIES PROCESSORS 2)
+set_tests_properties(cli.map_mpi PROPERTIES PROCESSORS 3)

@@ -60,7 +60,8 @@ foreach(script figures fig2_profiles fig5_slope)
 endforeach()
 
 # The tiers: figures.fig2_profiles_help (the figure scripts' interface) and a bad plot input are
-# quick, the rest slow.
+# quick, the rest slow. The map, slopes and the impulsive run's solves run on every core.
 set_tests_properties(figures.make_impulsive_gait figures.make_tiny_map figures.make_tiny_slopes figures.layout
                      PROPERTIES LABELS slow)
+set_tests_properties(figures.make_impulsive_gait figures.make_tiny_map figures.make_tiny_slopes PROPERTIES PROCESSORS 2)
 set_tests_properties(figures.fig2_profiles_help cli.plot_missing_gait cli.plot_bad_extension PROPERTIES LABELS quick)

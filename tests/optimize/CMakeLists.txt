@@ -17,6 +17,8 @@ set(_quick
     SolveTest.AWarningSaysWhenTheAnswerLiesBelowTheAnalyticOptimumBeyondItsError
     SolveTest.AWarningSaysWhenRefinementStoppedAboveItsTolerance SolveTest.StartsFollowFromTheSeedAlone
     GridTest.EndRefinementHalvesTheIntervalsTowardEachEnd)
+set(_threaded SolveTest.TheResultDoesNotDependOnTheThreadCount)  # Optimize on 1, then 2 threads
 list(JOIN _quick : _quick)
 gaitopt_gtest_tests(optimize_solve_test quick FILTER ${_quick})
-gaitopt_gtest_tests(optimize_solve_test slow FILTER -${_quick})
+gaitopt_gtest_tests(optimize_solve_test slow PROCESSORS 2 FILTER ${_threaded})
+gaitopt_gtest_tests(optimize_solve_test slow FILTER -${_quick}:${_threaded})

@@ -38,4 +38,5 @@ foreach(name api_quick api interrupt examples)
   endif()
 endforeach()
 set_tests_properties(python.api_quick PROPERTIES LABELS quick)
-set_tests_properties(python.api python.interrupt python.examples PROPERTIES LABELS slow)
+# The package's solves and maps run on 2 threads (jobs=2) or every core (the default jobs=None).
+set_tests_properties(python.api python.interrupt python.examples PROPERTIES LABELS slow PROCESSORS 2)

@@ -7,6 +7,6 @@ add_test(NAME mpi.sweep_on_two_ranks COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUM
 # As root Open MPI needs these; 2 ranks on 1 core need oversubscription.
 set_tests_properties(
   mpi.sweep_on_two_ranks
-  PROPERTIES LABELS quick
+  PROPERTIES LABELS quick PROCESSORS 2
              ENVIRONMENT
              "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")

@@ -6,6 +6,9 @@ gaitopt_gtest(ipopt_solver_test ipopt_solver_test.cc LIBS gaitopt_ipopt gaitopt_
 gaitopt_gtest(ipopt_slow_walk_test slow_walk_test.cc LIBS gaitopt_ipopt gaitopt_optimize LABEL slow)
 
 gaitopt_gtest(ipopt_optimize_test optimize_ipopt_test.cc LIBS gaitopt_ipopt gaitopt_io)
+# SolverAgreementTest's Optimize runs on every core (jobs 0); SameResultOnOneAndTwoThreads on two.
+set(_threaded Map/SolverAgreementTest.*:IpoptOptimizeTest.SameResultOnOneAndTwoThreads)
+gaitopt_gtest_tests(ipopt_optimize_test slow PROCESSORS 2 FILTER ${_threaded})
 gaitopt_gtest_tests(ipopt_optimize_test quick FILTER OptimizeIpoptTest.TheStopFlagEndsIpoptsSolve:IpoptOptimizeTest.GaitFileRecordsTheSolver)
 gaitopt_gtest_tests(ipopt_optimize_test slow
-                    FILTER -OptimizeIpoptTest.TheStopFlagEndsIpoptsSolve:IpoptOptimizeTest.GaitFileRecordsTheSolver)
+                    FILTER -${_threaded}:OptimizeIpoptTest.TheStopFlagEndsIpoptsSolve:IpoptOptimizeTest.GaitFileRecordsTheSolver)
