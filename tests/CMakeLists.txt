@@ -6,7 +6,8 @@ include(GoogleTest)
 # Every test carries one of two LABELS: `quick` (ctest -L quick: at least one real test of every
 # library, about a minute on two cores) or `slow` (the rest). A test that runs on more than one core
 # (threads, --jobs 0 or > 1, MPI ranks) says so with PROCESSORS, so that ctest -j2 does not
-# oversubscribe the machine.
+# oversubscribe the machine. Every test writes only under its own directory of the build tree:
+# gaitopt_test_dir() for the scripts, TEST_TMPDIR (GoogleTest's ::testing::TempDir()) per program.
 
 # The directory of test NAME in the current folder's build tree, made at configure time, in VAR.
 function(gaitopt_test_dir var name)
@@ -23,6 +24,10 @@ function(gaitopt_gtest target source)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "LABEL;PROCESSORS" "LIBS")
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE ${arg_LIBS} GTest::gtest_main gaitopt_warnings)
+  # Distinct per program; the tests of one program write distinct names (checked when added).
+  set(tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/${target})
+  file(MAKE_DIRECTORY ${tmp})
+  set_property(TARGET ${target} PROPERTY GAITOPT_TEST_TMPDIR ${tmp})
   if(arg_LABEL)
     set(processors)
     if(arg_PROCESSORS)
@@ -37,7 +42,8 @@ endfunction()
 # it), one ctest test each, with the label and processor count given.
 function(gaitopt_gtest_tests target label)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "PROCESSORS;FILTER" "")
-  set(properties LABELS ${label})
+  get_property(tmp TARGET ${target} PROPERTY GAITOPT_TEST_TMPDIR)
+  set(properties LABELS ${label} ENVIRONMENT TEST_TMPDIR=${tmp}/)
   if(arg_PROCESSORS)
     list(APPEND properties PROCESSORS ${arg_PROCESSORS})
   endif()

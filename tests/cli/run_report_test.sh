@@ -3,10 +3,13 @@
 # exist and be non-empty, and its tables hold the right numbers (check_values.py report).
 set -euo pipefail
 gaitopt=$1
-work=$2
-rm -rf "$work"
+dir=$2  # this test's own directory: the run's output in $dir/out, its log in $dir/run.log
+rm -rf "$dir"
+mkdir -p "$dir"
+work=$dir/out
+log=$dir/run.log
 "$gaitopt" run --out "$work" --knots 6 --starts 1 --map-speeds 0.5,1.5 --map-steps 0.5,1.0 \
-  --width 320 --height 240 --fps 10 --video-steps 1 > "$work.log" 2>&1 || { cat "$work.log"; exit 1; }
+  --width 320 --height 240 --fps 10 --video-steps 1 > "$log" 2>&1 || { cat "$log"; exit 1; }
 links=$(grep -o '](\([^)]*\))' "$work/report.md" | sed 's/^](//; s/)$//' | sort -u)
 count=0
 for link in $links; do
@@ -15,7 +18,7 @@ for link in $links; do
 done
 [ "$count" -ge 22 ] || { echo "FAIL: only $count links in the report"; exit 1; }
 for stage in 1 2 3 4 5 6; do
-  grep -q "\[stage $stage/6" "$work.log" || { echo "FAIL: no progress line for stage $stage"; exit 1; }
+  grep -q "\[stage $stage/6" "$log" || { echo "FAIL: no progress line for stage $stage"; exit 1; }
 done
 # The walk's row: C at N = 6 (0.024231, as the multiple-shooting transcription finds it too, see
 # cli.small_solve), which is also the answer with one grid, against the collisional walk 0.019913.

@@ -1,6 +1,8 @@
 # The Python package (issue 15), by pytest on the build tree's package, against this build's CLI;
 # the examples as a user runs them. Without the package (GAITOPT_PYTHON_BINDINGS off, or pybind11
 # or python3-dev missing), or without the modules the tests import, each reports itself skipped.
+# Each test works in its own directory work/NAME of this folder's build tree: pytest's tmp_path
+# under --basetemp there (not the shared /tmp/pytest-of-USER), the examples run there.
 if(GAITOPT_HAVE_PYTHON)
   execute_process(COMMAND ${GAITOPT_PYTHON} -c "import numpy, pytest, matplotlib" RESULT_VARIABLE _python_test_modules
                   OUTPUT_QUIET ERROR_QUIET)
@@ -15,9 +17,10 @@ endif()
 set(_api_quick "collisional_gives or boundaries_give or bad_arguments or wrong_types")
 foreach(name api_quick api interrupt examples)
   if(NOT _python_skip)
+    gaitopt_test_dir(_work python.${name})
     if(name STREQUAL "examples")
       add_test(NAME python.examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples_test.sh
-                                            ${GAITOPT_PYTHON} ${PROJECT_SOURCE_DIR}/examples)
+                                            ${GAITOPT_PYTHON} ${PROJECT_SOURCE_DIR}/examples ${_work})
     else()
       set(_file ${name})
       set(_select)
@@ -27,7 +30,7 @@ foreach(name api_quick api interrupt examples)
       elseif(name STREQUAL "api")
         set(_select -k "not (${_api_quick})")
       endif()
-      add_test(NAME python.${name} COMMAND ${GAITOPT_PYTHON} -m pytest -q -p no:cacheprovider
+      add_test(NAME python.${name} COMMAND ${GAITOPT_PYTHON} -m pytest -q -p no:cacheprovider --basetemp=${_work}/pytest
                                            ${_select} ${CMAKE_CURRENT_SOURCE_DIR}/test_${_file}.py)
     endif()
     set_tests_properties(python.${name} PROPERTIES ENVIRONMENT

@@ -4,8 +4,9 @@
 set -euo pipefail
 python=$1
 examples=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+work=$3  # this test's own directory, emptied first
+rm -rf "$work"
+mkdir -p "$work"
 cd "$work"
 "$python" "$examples/walk.py" walk.png
 "$python" "$examples/fig4a.py" fig4a.png
