@@ -1,4 +1,4 @@
-"""The collisional gaits of docs/collisional.md, evaluated independently of optimizer/collisional.cc.
+"""The collisional gaits of docs/collisional.md, evaluated independently of analytic/collisional.cc.
 
 Pure Python (no numpy): the arc time by Simpson's rule after a substitution that removes the peak at
 the top of the arc (instead of the C++ elliptic integrals), roots by bisection (instead of TOMS 748),

@@ -1,9 +1,9 @@
 """The collisional gaits on a slope (docs/collisional.md, "On a slope", S1-S22), evaluated independently.
 
-Pure Python (no numpy), in the style of tests/collisional_ref.py, from which the level-ground numbers
+Pure Python (no numpy), in the style of tests/analytic/collisional_ref.py, from which the level-ground numbers
 are imported for comparison. Ground at angle G (radians, positive uphill); x along the slope in the
 direction of travel, y along the ground normal; gravity g = (-sin G, -cos G). Units m = g = l_max = 1.
-Run it: `python3 tests/collisional_slope_ref.py` prints the self-checks and the tables and exits 1 on
+Run it: `python3 tests/analytic/collisional_slope_ref.py` prints the self-checks and the tables and exits 1 on
 any failure (about three minutes; `--quick` does the S21 table at one point only).
 """
 import math
@@ -18,7 +18,7 @@ def segment_time(c, alpha, beta, panels=200):
     """int_alpha^beta dpsi / sqrt(c + 4 sin^2(psi/2)) for 0 <= alpha < beta (S6).
 
     c > 0: sin(psi/2) = (sqrt(c)/2) sinh s; c < 0: sin(psi/2) = (sqrt(-c)/2) cosh s. Either way the
-    integrand becomes 1/cos(psi/2), smooth; Simpson's rule in s, as tests/collisional_ref.py does.
+    integrand becomes 1/cos(psi/2), smooth; Simpson's rule in s, as tests/analytic/collisional_ref.py does.
     """
     if beta <= alpha:
         return 0.0
@@ -435,7 +435,7 @@ def main():
             failures.append(f"walk G=0 feasibility ({v},{d})")
         check(f"run G=0 ({v},{d})", running(v, d, 0.0)["cost"], ref.impulsive_running(v, d), 1e-12)
         check(f"run G=0 W- ({v},{d})", -running(v, d, 0.0)["w_neg"] / d, ref.impulsive_running(v, d), 1e-12)
-    print("(a) G = 0 against tests/collisional_ref.py: done")
+    print("(a) G = 0 against tests/analytic/collisional_ref.py: done")
 
     # (b) W+ + W- = D sin G (S1) and (c) against brute-force simulation.
     points = [(v, d, g) for v in (0.3, 0.5, 1.0) for d in (0.5, 1.0) for g in (-0.2, -0.05, 0.05, 0.2)]

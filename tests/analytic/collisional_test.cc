@@ -304,7 +304,7 @@ TEST(CollisionalSlopeTest, AtZeroSlopeTheyAreLevelGroundsAndUphillIsDownhillPlus
 
 TEST(CollisionalSlopeTest, ThePassiveWalkHasNoPushOffAtItsSpeedAndLiesInItsBand) {
   // At V_passive(D, G) the walk's push-off vanishes and so does C (S17); the speeds and the band of
-  // D are docs/collisional.md's (S18, from tests/collisional_slope_ref.py, 4 digits).
+  // D are docs/collisional.md's (S18, from tests/analytic/collisional_slope_ref.py, 4 digits).
   const double table[][3] = {{0.5, -0.1, 0.5697}, {0.5, -0.2, 0.8297}, {1.0, -0.2, 0.2799}};
   for (const auto& [step, slope, speed] : table) {
     const PassiveWalk p = PassiveWalking(step, slope);
@@ -386,7 +386,7 @@ TEST(CollisionalSlopeTest, ThePassiveSlopeIsWhereThePassiveWalkHasThatSpeed) {
   EXPECT_FALSE(PassiveSlope(2.0, 0.5));
 }
 
-// S21's table, computed by the independent Python reference (tests/collisional_slope_ref.py),
+// S21's table, computed by the independent Python reference (tests/analytic/collisional_slope_ref.py),
 // to the digits docs/collisional.md prints: Margaria's weights (4, 1/1.2), G in [-0.3, 0.3].
 TEST(CollisionalSlopeTest, TheLeastWeightedCostOverSlopesIsTheReferencesTable) {
   struct Row {

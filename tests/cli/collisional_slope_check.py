@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""`gaitopt collisional --slope` against the independent reference tests/collisional_slope_ref.py.
+"""`gaitopt collisional --slope` against the independent reference tests/analytic/collisional_slope_ref.py.
 
 The reference evaluates docs/collisional.md's slope derivations (S3-S18) its own way (Simpson's
 rule on substituted integrals, bisection) where the C++ uses elliptic integrals, Gauss-Kronrod and

@@ -1,4 +1,4 @@
-// The sweep (optimizer/sweep.h): pieces of chains, a cell that throws, and cells that do not
+// The sweep (map/sweep.h): pieces of chains, a cell that throws, and cells that do not
 // depend on the number of threads, on the order of the pieces or on a resume.
 #include "map/sweep.h"
 

@@ -1,4 +1,4 @@
-// ClassifyGait: each label, each threshold of optimizer/classify.cc from both sides, on
+// ClassifyGait: each label, each threshold of optimize/classify.cc from both sides, on
 // trajectories built by hand, and one optimised gait of each kind against its analytic features.
 #include <gtest/gtest.h>
 

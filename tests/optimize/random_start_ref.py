@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""RandomStart (optimizer/solve.cc) from the C++ standard's own definitions, independently of any
+"""RandomStart (optimize/starts.cc) from the C++ standard's own definitions, independently of any
 standard library: std::seed_seq::generate ([rand.util.seedseq]) seeding std::mt19937_64
 ([rand.eng.mers], [rand.predef]), 53-bit uniforms. Prints the golden values of
-tests/optimizer/solve_test.cc, StartsFollowFromTheSeedAlone: python3 tests/random_start_ref.py
+tests/optimize/solve_test.cc, StartsFollowFromTheSeedAlone: python3 tests/optimize/random_start_ref.py
 """
 import math
 

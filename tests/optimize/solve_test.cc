@@ -769,7 +769,7 @@ TEST(SolveTest, StartsFollowFromTheSeedAlone) {
   // The random starts are std::seed_seq and std::mt19937_64, both defined bit for bit by the C++
   // standard, and 53-bit uniforms: the same on every standard library and platform. The expected
   // decision vectors come from an independent implementation of those definitions
-  // (tests/random_start_ref.py, itself checked on the standard's 10000th mt19937_64 output), at
+  // (tests/optimize/random_start_ref.py, itself checked on the standard's 10000th mt19937_64 output), at
   // the default problem (V = D = 0.5, N = 16), seed 42 start 3 and a seed above 2^32, start 0.
   const GaitProblem p;
   const std::vector<double> seed42_start3 = {

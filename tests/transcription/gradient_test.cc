@@ -5,7 +5,7 @@
 
 #include "analytic/collisional.h"
 #include "optimize/optimize.h"
-#include "tests/finite_differences.h"
+#include "tests/transcription/finite_differences.h"
 #include "transcription/single_shooting.h"
 #include "model/trajectory.h"
 

@@ -1,5 +1,5 @@
 // The exact interval Hessian (the adjoint pass) against central differences of the exact interval
-// gradients of optimizer/stance.cc, an independent code path for the first derivatives, and against
+// gradients of model/stance.cc, an independent code path for the first derivatives, and against
 // the forward second-order sensitivities, an independent exact method.
 #include "transcription/interval_hessian.h"
 
@@ -10,7 +10,7 @@
 #include <string>
 
 #include "transcription/multiple_shooting.h"
-#include "tests/finite_differences.h"
+#include "tests/transcription/finite_differences.h"
 #include "optimize/optimize.h"
 
 namespace gaitopt {

@@ -8,7 +8,7 @@
 #include <string>
 #include <tuple>
 
-#include "tests/finite_differences.h"
+#include "tests/transcription/finite_differences.h"
 #include "optimize/optimize.h"
 #include "transcription/single_shooting.h"
 #include "model/trajectory.h"
@@ -16,7 +16,7 @@
 namespace gaitopt {
 namespace {
 
-// As tests/optimizer/gradient_test.cc: central differences with step 1e-6 of functions integrated
+// As tests/transcription/gradient_test.cc: central differences with step 1e-6 of functions integrated
 // to 1e-12 agree with exact derivatives to ~1e-7 relative; 2e-7 on the end-refined grid, whose
 // short end intervals make the smoothed work's third derivative large.
 constexpr double kRelativeTolerance = 1e-6;

@@ -1,4 +1,4 @@
-// RunSweepsOnRanks (mpi/mpi_sweep.h), run by ctest under `mpirun -np 2`: the cells of two sweeps
+// RunSweepsOnRanks (map/mpi/mpi_sweep.h), run by ctest under `mpirun -np 2`: the cells of two sweeps
 // scheduled together are each threaded sweep's, pieces included, and a cell whose solver throws on any rank
 // comes back as a failed cell with its error while the job goes on.
 #include "map/mpi/mpi_sweep.h"

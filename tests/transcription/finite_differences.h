@@ -1,7 +1,7 @@
 // Central differences and their comparison with exact derivatives: the one check every
-// transcription's derivative tests share (optimizer/, ipopt/).
-#ifndef GAITOPT_TESTS_FINITE_DIFFERENCES_H_
-#define GAITOPT_TESTS_FINITE_DIFFERENCES_H_
+// transcription's derivative tests share (tests/transcription/).
+#ifndef GAITOPT_TESTS_TRANSCRIPTION_FINITE_DIFFERENCES_H_
+#define GAITOPT_TESTS_TRANSCRIPTION_FINITE_DIFFERENCES_H_
 
 #include <gtest/gtest.h>
 
@@ -46,4 +46,4 @@ inline void ExpectRowsAgree(const Eigen::MatrixXd& exact, const Eigen::MatrixXd&
 
 }  // namespace gaitopt::testing
 
-#endif  // GAITOPT_TESTS_FINITE_DIFFERENCES_H_
+#endif  // GAITOPT_TESTS_TRANSCRIPTION_FINITE_DIFFERENCES_H_
