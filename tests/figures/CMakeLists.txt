@@ -22,7 +22,7 @@ add_test(NAME figures.make_tiny_slopes
 set_tests_properties(figures.make_tiny_slopes PROPERTIES FIXTURES_SETUP tiny_slopes)
 
 add_test(NAME figures.layout
-         COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/figures/check_figures.py --scripts
+         COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.py --scripts
                  ${PROJECT_SOURCE_DIR}/scripts --map ${figures_work}/map --gait ${fixture_gait} --gait ${figures_impulsive_gait}
                  --slopes ${figures_work}/slopes)
 set_tests_properties(figures.layout PROPERTIES FIXTURES_REQUIRED "tiny_map;figures_impulsive_gait;gait_file;tiny_slopes")
@@ -32,7 +32,7 @@ function(gaitopt_plot_test name width height)
            COMMAND ${CMAKE_COMMAND} -DGAITOPT=$<TARGET_FILE:gaitopt> -DWORK_DIR=${figures_work}/${name}
                    -DOUTPUT=profile.png -DEXPECT_WIDTH=${width} -DEXPECT_HEIGHT=${height}
                    "-DEXPECT_REGEX=profile.png: impulsive_running at V = 1.5, D = 0.5; 2 grids \\(N = 8, 16\\); ${width}x${height} pixels"
-                   "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/figures/plot_check.cmake)
+                   "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/plot_check.cmake)
   set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED figures_impulsive_gait LABELS slow)
 endfunction()
 gaitopt_plot_test(plot_default_size 1000 900 ${figures_impulsive_gait} -o profile.png)
