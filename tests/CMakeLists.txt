@@ -16,12 +16,14 @@ function(gaitopt_test_dir var name)
   set(${var} ${dir} PARENT_SCOPE)
 endfunction()
 
-# gaitopt_gtest(TARGET SOURCE LIBS lib... [LABEL quick|slow [PROCESSORS n]])
+# gaitopt_gtest(TARGET SOURCE LIBS lib... [LABEL quick|slow [PROCESSORS n] [ONE_TEST]])
 # The test program TARGET from SOURCE, linked to LIBS and GoogleTest's main. With LABEL, every test
-# in it is registered with that label, one ctest test per GoogleTest test (gtest_discover_tests).
-# Without LABEL, register its tests with gaitopt_gtest_tests.
+# in it is registered with that label: one ctest test per GoogleTest test (gtest_discover_tests),
+# or with ONE_TEST the whole program as one ctest test named TARGET (for programs whose tests share
+# an expensive fixture that each process would otherwise compute again). Without LABEL, register
+# its tests with gaitopt_gtest_tests.
 function(gaitopt_gtest target source)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "LABEL;PROCESSORS" "LIBS")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "ONE_TEST" "LABEL;PROCESSORS" "LIBS")
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE ${arg_LIBS} GTest::gtest_main gaitopt_warnings)
   # Distinct per program; the tests of one program write distinct names (checked when added).
@@ -33,7 +35,12 @@ function(gaitopt_gtest target source)
     if(arg_PROCESSORS)
       set(processors PROCESSORS ${arg_PROCESSORS})
     endif()
-    gaitopt_gtest_tests(${target} ${arg_LABEL} ${processors})
+    if(arg_ONE_TEST)
+      add_test(NAME ${target} COMMAND ${target})
+      set_tests_properties(${target} PROPERTIES LABELS ${arg_LABEL} ENVIRONMENT TEST_TMPDIR=${tmp}/ ${processors})
+    else()
+      gaitopt_gtest_tests(${target} ${arg_LABEL} ${processors})
+    endif()
   endif()
 endfunction()
 

@@ -2,8 +2,11 @@
 # was found. The transcription's own derivative tests are in tests/transcription/.
 gaitopt_gtest(ipopt_newton_decrease_test newton_decrease_test.cc LIBS gaitopt_ipopt LABEL quick)
 gaitopt_gtest(ipopt_smooth_map_test smooth_map_test.cc LIBS gaitopt_ipopt gaitopt_optimize LABEL quick)
-gaitopt_gtest(ipopt_solver_test ipopt_solver_test.cc LIBS gaitopt_ipopt gaitopt_optimize LABEL slow)
-gaitopt_gtest(ipopt_slow_walk_test slow_walk_test.cc LIBS gaitopt_ipopt gaitopt_optimize LABEL slow)
+# IpoptAgreementTest's 12 tests share SLSQP's solves of the walk on three grids (Slsqp()), and
+# slow_walk_test's 4 share the warm chain to N = 256 (SlowWalkChain()): each program runs as one
+# ctest test, so that these are computed once, not once per test.
+gaitopt_gtest(ipopt_solver_test ipopt_solver_test.cc LIBS gaitopt_ipopt gaitopt_optimize LABEL slow ONE_TEST)
+gaitopt_gtest(ipopt_slow_walk_test slow_walk_test.cc LIBS gaitopt_ipopt gaitopt_optimize LABEL slow ONE_TEST)
 
 gaitopt_gtest(ipopt_optimize_test optimize_ipopt_test.cc LIBS gaitopt_ipopt gaitopt_io)
 # SolverAgreementTest's Optimize runs on every core (jobs 0); SameResultOnOneAndTwoThreads on two.
