@@ -1,13 +1,14 @@
 # The figures: gaitopt plot (image size, bad input) and the layout rules of scripts/figure_layout.py
 # (no legend on data, every text inside the figure, the flight on the time axis) on small data.
-# Included from tests/CMakeLists.txt after the fixture gait (${fixture_gait}) is defined.
-set(figures_work ${CMAKE_CURRENT_BINARY_DIR}/figures)
+# After tests/cli/ (the fixture gait ${fixture_gait}, gaitopt_cli_test). Each test works under this
+# folder's build tree: the fixtures' files in work/, each plot test in work/NAME.
+set(figures_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${figures_work})
 # An impulsive run on two grids: its stance is 1e-3 of a step of 1/3 (the zoomed time axis).
-set(impulsive_gait ${figures_work}/impulsive.json)
+set(figures_impulsive_gait ${figures_work}/impulsive.json)
 add_test(NAME figures.make_impulsive_gait
-         COMMAND $<TARGET_FILE:gaitopt> optimize --speed 1.5 --step 0.5 --knots 8,16 --starts 1 -q -o ${impulsive_gait})
-set_tests_properties(figures.make_impulsive_gait PROPERTIES FIXTURES_SETUP impulsive_gait)
+         COMMAND $<TARGET_FILE:gaitopt> optimize --speed 1.5 --step 0.5 --knots 8,16 --starts 1 -q -o ${figures_impulsive_gait})
+set_tests_properties(figures.make_impulsive_gait PROPERTIES FIXTURES_SETUP figures_impulsive_gait)
 # A 2 x 2 map with both Fig. 4 panels, without refinement (the figures need its CSV files, not accuracy).
 add_test(NAME figures.make_tiny_map
          COMMAND $<TARGET_FILE:gaitopt> map --speeds 0.5,1.5 --steps 0.5,1.0 --curve-steps 0.5,1.0 --knots 6
@@ -21,21 +22,21 @@ add_test(NAME figures.make_tiny_slopes
 set_tests_properties(figures.make_tiny_slopes PROPERTIES FIXTURES_SETUP tiny_slopes)
 
 add_test(NAME figures.layout
-         COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/figures/check_figures.py --scripts
-                 ${PROJECT_SOURCE_DIR}/scripts --map ${figures_work}/map --gait ${fixture_gait} --gait ${impulsive_gait}
+         COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.py --scripts
+                 ${PROJECT_SOURCE_DIR}/scripts --map ${figures_work}/map --gait ${fixture_gait} --gait ${figures_impulsive_gait}
                  --slopes ${figures_work}/slopes)
-set_tests_properties(figures.layout PROPERTIES FIXTURES_REQUIRED "tiny_map;impulsive_gait;gait_file;tiny_slopes")
+set_tests_properties(figures.layout PROPERTIES FIXTURES_REQUIRED "tiny_map;figures_impulsive_gait;gait_file;tiny_slopes")
 
 function(gaitopt_plot_test name width height)
   add_test(NAME cli.${name}
            COMMAND ${CMAKE_COMMAND} -DGAITOPT=$<TARGET_FILE:gaitopt> -DWORK_DIR=${figures_work}/${name}
                    -DOUTPUT=profile.png -DEXPECT_WIDTH=${width} -DEXPECT_HEIGHT=${height}
                    "-DEXPECT_REGEX=profile.png: impulsive_running at V = 1.5, D = 0.5; 2 grids \\(N = 8, 16\\); ${width}x${height} pixels"
-                   "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/figures/plot_check.cmake)
-  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED impulsive_gait)
+                   "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/plot_check.cmake)
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED figures_impulsive_gait LABELS slow)
 endfunction()
-gaitopt_plot_test(plot_default_size 1000 900 ${impulsive_gait} -o profile.png)
-gaitopt_plot_test(plot_size 640 480 ${impulsive_gait} -o profile.png --width 640 --height 480)
+gaitopt_plot_test(plot_default_size 1000 900 ${figures_impulsive_gait} -o profile.png)
+gaitopt_plot_test(plot_size 640 480 ${figures_impulsive_gait} -o profile.png --width 640 --height 480)
 
 gaitopt_cli_test(plot_missing_gait 2 "/nonexistent/gait.json: cannot open gait file" plot /nonexistent/gait.json -o p.png)
 gaitopt_cli_test(plot_other_schema 2 "schema 'gaitopt.gait/0'" plot ${data}/other_schema.json -o p.png)
@@ -54,5 +55,13 @@ set_tests_properties(cli.plot_unwritable cli.plot_output_directory cli.plot_bad_
 # The scripts' own interface: --help prints the usage and exits 0 (it once ended in a traceback).
 foreach(script figures fig2_profiles fig5_slope)
   add_test(NAME figures.${script}_help COMMAND ${GAITOPT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/${script}.py --help)
-  set_tests_properties(figures.${script}_help PROPERTIES PASS_REGULAR_EXPRESSION "^usage: ${script}.py \\[-h\\]")
+  set_tests_properties(figures.${script}_help PROPERTIES PASS_REGULAR_EXPRESSION "^usage: ${script}.py \\[-h\\]"
+                       LABELS slow)
 endforeach()
+
+# The tiers: figures.fig2_profiles_help (the figure scripts' interface) and a bad plot input are
+# quick, the rest slow. The map, slopes and the impulsive run's solves run on every core.
+set_tests_properties(figures.make_impulsive_gait figures.make_tiny_map figures.make_tiny_slopes figures.layout
+                     PROPERTIES LABELS slow)
+set_tests_properties(figures.make_impulsive_gait figures.make_tiny_map figures.make_tiny_slopes PROPERTIES PROCESSORS 2)
+set_tests_properties(figures.fig2_profiles_help cli.plot_missing_gait cli.plot_bad_extension PROPERTIES LABELS quick)

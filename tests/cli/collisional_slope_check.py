@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""`gaitopt collisional --slope` against the independent reference tests/collisional_slope_ref.py.
+"""`gaitopt collisional --slope` against the independent reference tests/analytic/collisional_slope_ref.py.
 
 The reference evaluates docs/collisional.md's slope derivations (S3-S18) its own way (Simpson's
 rule on substituted integrals, bisection) where the C++ uses elliptic integrals, Gauss-Kronrod and
@@ -13,7 +13,8 @@ import os
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+# The reference lives with the analytic tests (tests/analytic/).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "analytic"))
 import collisional_slope_ref as ref  # noqa: E402
 
 POINTS = [(0.5, 0.5, 0.03), (0.5, 0.5, -0.1), (0.3, 0.6, -0.3), (0.4, 1.0, 0.3), (0.8, 1.3, -0.2),
