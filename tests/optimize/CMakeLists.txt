@@ -16,7 +16,7 @@ set(_quick
     SolveTest.ArcKnotStatesLetMultipleShootingCrossALongSlowStance
     SolveTest.AWarningSaysWhenTheAnswerLiesBelowTheAnalyticOptimumBeyondItsError
     SolveTest.AWarningSaysWhenRefinementStoppedAboveItsTolerance SolveTest.StartsFollowFromTheSeedAlone
-    GridTest.EndRefinementHalvesTheIntervalsTowardEachEnd)
+    GridTest.EndRefinementHalvesTheIntervalsTowardEachEnd JudgeSolveTest.FailedBeforeInfeasibleBeforeConverged)
 set(_threaded SolveTest.TheResultDoesNotDependOnTheThreadCount)  # Optimize on 1, then 2 threads
 list(JOIN _quick : _quick)
 gaitopt_gtest_tests(optimize_solve_test quick FILTER ${_quick})
