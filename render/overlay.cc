@@ -9,10 +9,12 @@ namespace {
 
 using L = DecisionLayout;
 
-// The figure's fixed parts: title, axes, the force line clipped at kForceScale.
-void FillFigure(mjvFigure& f, const ForceProfile& profile, const mjrRect& viewport) {
+}  // namespace
+
+// The figure's fixed parts: title, axes from zero, the force line clipped at kForceScale.
+void FillForceFigure(mjvFigure& f, const ForceProfile& profile, const mjrRect& viewport) {
   mjv_defaultFigure(&f);
-  std::snprintf(f.title, sizeof f.title, "leg force [mg], peak %.*f", profile.peak < 10 ? 2 : 0,
+  std::snprintf(f.title, sizeof f.title, "F in body weights, peak %.*f", profile.peak < 10 ? 2 : 0,
                 profile.peak);
   std::snprintf(f.xlabel, sizeof f.xlabel, "time in step");
   std::snprintf(f.xformat, sizeof f.xformat, "%%.2g");
@@ -31,14 +33,12 @@ void FillFigure(mjvFigure& f, const ForceProfile& profile, const mjrRect& viewpo
     f.linedata[0][2 * i] = static_cast<float>(profile.time[i]);
     f.linedata[0][2 * i + 1] = static_cast<float>(std::min(profile.force[i], kForceScale));
   }
-  // From a little before touchdown, so that an impulse at t = 0 stands clear of the axis.
-  f.range[0][0] = static_cast<float>(profile.time.front());
+  // Both axes from zero: the time from touchdown (the ticks read 0 there), the force from none.
+  f.range[0][0] = 0;
   f.range[0][1] = static_cast<float>(profile.time.back());
   f.range[1][0] = 0;
   f.range[1][1] = static_cast<float>(kForceScale);
 }
-
-}  // namespace
 
 std::string Fixed(double v, int digits) {
   char buf[32];
@@ -65,8 +65,6 @@ ForceProfile ForceOverOneStep(const GaitProblem& problem, const Eigen::Ref<const
   const int n = problem.intervals;
   const double stance_time = z[L::stance_time(n)];
   ForceProfile p;
-  p.time.push_back(-0.05 * problem.step_time());
-  p.force.push_back(0);
   p.time.push_back(0);
   p.force.push_back(0);
   for (int k = 0; k <= n; ++k) {
@@ -87,11 +85,12 @@ ForceInset::~ForceInset() = default;
 void ForceInset::Draw(Renderer& renderer, const ForceProfile& profile, double time_in_step) {
   const mjrRect& viewport = renderer.viewport();
   if (!filled_) {
-    FillFigure(*figure_, profile, viewport);
+    FillForceFigure(*figure_, profile, viewport);
     filled_ = true;
   }
   figure_->selection = static_cast<float>(time_in_step);
-  const int w = viewport.width * 3 / 10, h = viewport.height * 3 / 10;
+  // 35 % of the width: the title with a peak of 1000 body weights fits at every font scale.
+  const int w = viewport.width * 35 / 100, h = viewport.height * 3 / 10;
   mjr_figure({viewport.width - w, viewport.height - h, w, h}, figure_.get(), renderer.context());
 }
 

@@ -22,12 +22,16 @@ std::string CostLabel(const Caption& c);
 void DrawText(Renderer& renderer, const std::string& labels, const std::string& values);
 
 // The leg force over one step, piecewise linear between the knots (the transcription's F), zero
-// in flight: the points of the inset.
+// in flight, from touchdown (t = 0) to the step's end: the points of the inset.
 struct ForceProfile {
   std::vector<double> time, force;
   double peak = 0;
 };
 ForceProfile ForceOverOneStep(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z);
+
+// The inset's figure: its title in body weights with the peak force, the time from touchdown
+// (0) to the step's end and the force from 0 to kForceScale, the line clipped there.
+void FillForceFigure(mjvFigure& f, const ForceProfile& profile, const mjrRect& viewport);
 
 // The inset in the top-right corner: F over one step and the current instant (a vertical line).
 // Owned by one renderer's thread, like the renderer.

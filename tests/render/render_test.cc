@@ -1,6 +1,7 @@
 // Off-screen videos: what ffprobe reads back, frames that are not blank, a mass that moves forward,
 // every stance on screen, the frame size honoured and the overlay's share of the frame.
 #include "render/render.h"
+#include "render/overlay.h"
 #include "optimize/optimize.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -367,6 +369,29 @@ TEST_F(RenderTest, ThreadsGiveTheSameFramesInTheSameOrder) {
   const std::string a = DecodeRgb(one), b = DecodeRgb(three);
   ASSERT_EQ(a.size(), 7u * 160 * 120 * 3);
   EXPECT_TRUE(a == b) << "share of differing pixels " << ShareDiffering(a, b);
+}
+
+// The video's force inset reads in body weights (not "[mg]") and both its axes start at zero:
+// MuJoCo puts the first tick at the range's start (flg_extend off), so the ticks read 0 first.
+TEST_F(RenderTest, ForceInsetAxesStartAtZeroInBodyWeights) {
+  const ForceProfile p = ForceOverOneStep(problem_, *z_);
+  ASSERT_FALSE(p.time.empty());
+  EXPECT_EQ(p.time.front(), 0.0);
+  EXPECT_DOUBLE_EQ(p.time.back(), problem_.step_time());
+  auto f = std::make_unique<mjvFigure>();
+  FillForceFigure(*f, p, {0, 0, 640, 480});
+  EXPECT_EQ(f->flg_extend, 0);
+  EXPECT_EQ(f->range[0][0], 0.0f);
+  EXPECT_FLOAT_EQ(f->range[0][1], static_cast<float>(problem_.step_time()));
+  EXPECT_EQ(f->range[1][0], 0.0f);
+  EXPECT_EQ(f->range[1][1], static_cast<float>(kForceScale));
+  const std::string title = f->title;
+  EXPECT_NE(title.find("body weights"), std::string::npos) << title;
+  EXPECT_EQ(title.find("mg"), std::string::npos) << title;
+  for (int i = 0; i < f->linepnt[0]; ++i) {
+    EXPECT_GE(f->linedata[0][2 * i], 0.0f) << "point " << i << " before touchdown";
+    EXPECT_LE(f->linedata[0][2 * i + 1], static_cast<float>(kForceScale)) << "point " << i;
+  }
 }
 
 // The leg's width shows the force: in a walk's mid-stance (F ~ 0.75 mg) it is thinner than at the
