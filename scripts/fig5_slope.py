@@ -85,7 +85,7 @@ def _panel(ax, rows, analytic, point, weighted, weights):
     ax.plot(g, [float(r["analytic_cost" + suffix]) for r in analytic], "-", color="black", lw=0.8,
             label="least analytic cost")
     ax.plot(g, [float(r["lower_bound" + suffix]) for r in analytic], "-", color="#999999", lw=3, alpha=0.4,
-            label="lower bound (S2b, S2d)")
+            label="lower bound from W⁺ + W⁻ = D sin G")
     seen = set()
     for r in rows:
         value = number(r["answer_weighted" if weighted else "answer"])
@@ -104,7 +104,7 @@ def _panel(ax, rows, analytic, point, weighted, weights):
     if weighted:
         least = point["analytic_least_weighted"]
         ax.plot(least["slope"], least["cost_weighted"], "*", ms=11, mfc="gold", mec="black", mew=0.6,
-                label="least analytic C_w (S21)")
+                label="least analytic C_w over the slopes")
         walking = point["level_optimal_gait"] == "walking"
         grade = MINETTI_WALKING_GRADE if walking else MINETTI_RUNNING_GRADE
         ax.axvline(math.atan(grade), color="#2a9d4b", lw=0.8, ls="--",

@@ -18,8 +18,15 @@ The rules (figures.py, fig2_profiles.py and `gaitopt plot` follow them; check_la
    on the whole step (the impulsive run: 1e-3 of a step of ~0.3), the axis is broken in two: the
    stance on its own scale, then the whole step.
 6. One colour per gait in every figure (COLOURS).
+7. No label sits on a line. A text placed on the data (a region label, an annotation) keeps its
+   box (its characters and its background box, not an annotation's arrow) off every drawn line of
+   its axes (boundary curves, profiles, reference lines); place_clear picks such a place among
+   candidates. check_layout asserts it.
+8. No text cites a section of the documentation ("docs/...", "S2b", "T11", "§"): legends and labels
+   say what they show in plain words. check_layout asserts it.
 """
 import math
+import re
 
 import numpy as np
 from matplotlib.collections import Collection, QuadMesh
@@ -146,6 +153,58 @@ def _data_hits(ax, legend_box, dpi):
     return hits
 
 
+def text_box(text, renderer):
+    """The display box of a text's characters and of its background box, without an annotation's arrow."""
+    from matplotlib.text import Annotation
+
+    if isinstance(text, Annotation):
+        text.update_positions(renderer)
+    box = Text.get_window_extent(text, renderer)
+    patch = text.get_bbox_patch()
+    if patch is not None:
+        text.update_bbox_position_size(renderer)
+        box = Bbox.union([box, patch.get_window_extent(renderer)])
+    return box
+
+
+def lines_under(ax, box, dpi):
+    """Labels of the visible lines (Line2D) of `ax` whose drawn segments or markers meet `box`."""
+    hits = []
+    for line in ax.get_lines():
+        if not line.get_visible():
+            continue
+        region = _region(box, line)
+        if region is None or region.width <= _SLACK or region.height <= _SLACK:
+            continue
+        if _line_hits(line, region, dpi):
+            hits.append(line.get_label())
+    return hits
+
+
+def place_clear(ax, text, candidates, **kwargs):
+    """ax.annotate(text, ...) with its text at the first of `candidates` (each a dict of annotate's
+    keywords, e.g. xytext and ha, added to `kwargs`) whose box meets no line of `ax` (rule 7), or at
+    the last candidate if every one does. Lays the figure out first (a draw): call it once the
+    axes hold all their lines and limits. Returns the Annotation."""
+    fig = ax.figure
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    note = None
+    for candidate in candidates:
+        if note is not None:
+            note.remove()
+        note = ax.annotate(text, **{**kwargs, **candidate})
+        note.set_in_layout(False)  # inside its axes (rule 3): the layout needs no room for it
+        if not lines_under(ax, text_box(note, renderer), fig.dpi):
+            break
+    return note
+
+
+# Text citing a section of the documentation: a docs/ path, a section or table number like S2b,
+# S21 or T11, or a section sign.
+DOC_CITATION = re.compile(r"docs/|\b[ST]\d+[a-z]?\b|§")
+
+
 def _axis_texts(fig):
     """The Text artists owned by an Axis (tick labels, axis label, offset): checked through the
     axis's own tight box, which counts only the tick labels actually drawn."""
@@ -159,9 +218,10 @@ def _axis_texts(fig):
 def check_layout(fig):
     """Draws `fig` and returns the broken layout rules as a list of one-line problems (empty: all kept).
 
-    Checks rule 2 (no legend's box meets visible data of any axes) and rule 3 (every drawn text and
-    every axis with its tick labels lies inside the figure, every annotation inside its axes), in
-    display coordinates."""
+    Checks rule 2 (no legend's box meets visible data of any axes), rule 3 (every drawn text and
+    every axis with its tick labels lies inside the figure, every annotation inside its axes) and
+    rule 7 (no text on the data meets a line of its axes), in display coordinates, and rule 8 (no
+    text cites a section of the documentation)."""
     fig.canvas.draw()
     renderer = fig.canvas.get_renderer()
     problems = []
@@ -183,6 +243,14 @@ def check_layout(fig):
             if text.get_visible() and (box.x0 < ax.bbox.x0 - _SLACK or box.y0 < ax.bbox.y0 - _SLACK or
                                        box.x1 > ax.bbox.x1 + _SLACK or box.y1 > ax.bbox.y1 + _SLACK):
                 problems.append(f"text '{text.get_text()[:40]}' at {_fmt(box)} leaves its axes {_fmt(ax.bbox)}")
+            if text.get_visible() and text.get_text().strip():
+                box = text_box(text, renderer)
+                for hit in lines_under(ax, box, fig.dpi):
+                    problems.append(f"text '{text.get_text()[:40]}' at {_fmt(box)} lies on the line '{hit}' of "
+                                    f"axes '{ax.get_title() or ax.get_label()}'")
+    for text in fig.findobj(Text):
+        if text.get_visible() and DOC_CITATION.search(text.get_text()):
+            problems.append(f"text '{text.get_text()[:60]}' cites the documentation")
     owned = _axis_texts(fig)
     for text in fig.findobj(Text):
         if id(text) in owned or not text.get_visible() or not text.get_text().strip():

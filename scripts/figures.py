@@ -21,7 +21,7 @@ from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Ellipse, Patch  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from figure_layout import COLOURS, NAMES, save  # noqa: E402
+from figure_layout import COLOURS, NAMES, place_clear, save  # noqa: E402
 
 GAITS = ["walking", "pendular_running", "impulsive_running", "other", ""]
 DPI = 150
@@ -85,20 +85,6 @@ def build_fig3(cells, bounds, slope=0.0):
     ax.set_xlim(edges(speeds)[0], edges(speeds)[-1])
     ax.set_ylim(edges(steps)[0], edges(steps)[-1])
 
-    # The human transition, where the map shows it: the label sits on the side of the axes away
-    # from the mark, anchored in axes fractions and aligned inward, so it stays inside the axes.
-    v, d = HUMAN_TRANSITION
-    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
-    if slope == 0 and x0 < v < x1 and y0 < d < y1:  # measured on level ground
-        ax.add_patch(Ellipse((v, d), 0.12, 0.16, fill=False, ec="black", lw=1.4, label="_human transition"))
-        fx, fy = (v - x0) / (x1 - x0), (d - y0) / (y1 - y0)
-        right = fx < 0.55
-        ax.annotate("human walk-run\ntransition", (v, d), xycoords="data",
-                    xytext=(fx + 0.28 if right else fx - 0.28, fy - 0.22 if fy > 0.4 else fy + 0.22),
-                    textcoords="axes fraction", ha="left" if right else "right", va="center", fontsize=9,
-                    bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.75),
-                    arrowprops=dict(arrowstyle="->", lw=0.8))
-
     present = sorted({g for row in grid for g in row})
     handles = [Patch(color=COLOURS[GAITS[g]], label=NAMES[GAITS[g]] + " (optimised)") for g in present]
     ax.legend(handles=handles + handles_bound + ax.get_legend_handles_labels()[0], fontsize=8, loc="upper left",
@@ -107,6 +93,24 @@ def build_fig3(cells, bounds, slope=0.0):
     ax.set_ylabel(r"dimensionless step length $D = d/l_{max}$")
     ax.set_title("Fig. 3: optimal gaits (colours: direct optimisation; lines: collisional analysis)"
                  + slope_text(slope), fontsize=9)
+    # The human transition, where the map shows it: its label anchored in axes fractions on the
+    # side away from the mark, aligned toward the inside of the axes, at the first place where it
+    # lies on no boundary curve (rule 7), the arrow pointing at the mark.
+    v, d = HUMAN_TRANSITION
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    if slope == 0 and x0 < v < x1 and y0 < d < y1:  # measured on level ground
+        ax.add_patch(Ellipse((v, d), 0.12, 0.16, fill=False, ec="black", lw=1.4, label="_human transition"))
+        fx, fy = (v - x0) / (x1 - x0), (d - y0) / (y1 - y0)
+        candidates = []
+        for dy in ([-0.22, 0.22, -0.34, 0.34, -0.12, 0.12] if fy > 0.4 else [0.22, -0.22, 0.34, -0.34, 0.12, -0.12]):
+            for dx in ([0.28, -0.28, 0.16, -0.16, 0.4, -0.4] if fx < 0.55 else [-0.28, 0.28, -0.16, 0.16, -0.4, 0.4]):
+                x, y = fx + dx, fy + dy
+                if 0.05 <= x <= 0.95 and 0.1 <= y <= 0.9:
+                    candidates.append(dict(xytext=(x, y), ha="left" if x < 0.5 else "right"))
+        place_clear(ax, "human walk-run\ntransition", candidates, xy=(v, d), xycoords="data",
+                    textcoords="axes fraction", va="center", fontsize=9,
+                    bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.75),
+                    arrowprops=dict(arrowstyle="->", lw=0.8))
     return fig
 
 
