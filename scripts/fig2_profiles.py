@@ -115,7 +115,7 @@ def build_profiles(gaits, grids="ends", power=False, size=None, letters=None):
     ratios = [r for z in zoomed for r in ([0.7, 0.7] if z else [1.0])]
     columns = len(ratios)
     if size is None:
-        size = (4.3 * len(gaits) + 1.0 * sum(zoomed), 2.4 * rows + 1.6)
+        size = (4.3 * len(gaits) + 1.0 * sum(zoomed), 2.4 * rows + 1.8)
     fig = plt.figure(figsize=size, layout="constrained")
     spec = fig.add_gridspec(rows, columns, width_ratios=ratios)
     column = 0
@@ -178,10 +178,10 @@ def build_profiles(gaits, grids="ends", power=False, size=None, letters=None):
         described = GAIT_NAMES.get(name, name)
         headers = [described + (": the stance" if zoom else "")] + (["the whole step"] if zoom else [])
         if letters:
-            if name in PAPER_PANELS:
-                headers[0] += f" (as the paper's Fig. {PAPER_PANELS[name]})"
             headers = [f"{PANEL_LETTERS[first_column + p]}   {h}" for p, h in enumerate(headers)]
         headers[0] += f"\nV = {gait['speed']:g}, D = {gait['step']:g}"
+        if letters and name in PAPER_PANELS:
+            headers[0] += f"\n(as the paper's Fig. {PAPER_PANELS[name]})"
         for p, header in enumerate(headers):
             handles = dict(handles=[]) if p else {}
             legend = axes[0][p].legend(**handles, title=header, loc="lower left", bbox_to_anchor=(0.0, 1.02),

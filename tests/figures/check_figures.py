@@ -7,17 +7,25 @@ analytic boundaries (the default map's grid), Fig. 2 and the `gaitopt plot` figu
 files, and checks: no legend covers data and every text lies inside the figure (check_layout); a
 stance shorter than 5 % of the step is shown on an axis of its own and the flight to the step's end
 D/V on another; the plotted leg power is F L' with L' = (x xdot + y ydot)/L from the file's knot
-states (an independent code path, tolerance 1e-9 of the peak power). It first shows that
-check_layout finds a legend on data and a label outside the figure. Exit status 1 on any failure.
+states (an independent code path, tolerance 1e-9 of the peak power); Fig. 2's columns are lettered
+a, b, c ... from the left and the plot's are not; where a force spike exceeds 4 times the mid-stance
+force the force axis shows the mid-stance force (it fills at least a fifth of the axis) and a note
+on the axis states the spike's peak; no text on the data lies on a line and no text cites the
+documentation (check_layout). It first shows that check_layout finds a legend on data, a label
+outside the figure, a label on a line and a citation of the docs, and that place_clear avoids a
+line. Exit status 1 on any failure.
 """
 import argparse
 import copy
 import json
 import math
 import os
+import re
 import sys
+import tempfile
 
 import matplotlib
+import matplotlib.text
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -71,6 +79,32 @@ def self_test():
     expect(any("not inside the figure" in p for p in problems), "self-test: a label outside the figure is missed")
     expect(not any("covers" in p for p in problems), f"self-test: a legend beside the axes is flagged: {problems}")
     plt.close(fig)
+    # Rule 7: a label on a line is found, one beside it is not; place_clear takes the clear place.
+    fig, ax = plt.subplots(figsize=(4, 3), layout="constrained")
+    ax.plot([0, 1], [0.5, 0.5], label="a boundary")
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1)
+    ax.text(0.5, 0.5, "region label", transform=ax.transAxes, ha="center", va="center")
+    expect(any("lies on the line 'a boundary'" in p for p in LAYOUT.check_layout(fig)),
+           "self-test: a label on a line is missed")
+    ax.texts[0].remove()
+    ax.text(0.5, 0.8, "region label", transform=ax.transAxes, ha="center", va="center")
+    problems = LAYOUT.check_layout(fig)
+    expect(not any("lies on" in p for p in problems), f"self-test: a label beside a line is flagged: {problems}")
+    ax.texts[0].remove()
+    note = LAYOUT.place_clear(ax, "a note", [dict(xytext=(0.5, 0.5)), dict(xytext=(0.5, 0.2))], xy=(0.5, 0.5),
+                              textcoords="axes fraction", ha="center", va="center")
+    expect(tuple(note.xyann) == (0.5, 0.2), f"self-test: place_clear put its note on the line, at {note.xyann}")
+    expect(len(ax.texts) == 1, f"self-test: place_clear left {len(ax.texts)} texts")
+    plt.close(fig)
+    # Rule 8: a legend citing a section of the documentation.
+    for cited in ("lower bound (S2b, S2d)", "least C_w (S21)", "see docs/collisional.md", "table T11"):
+        fig, ax = plt.subplots(figsize=(4, 3), layout="constrained")
+        ax.plot([0, 1], [0, 1], label=cited)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))
+        expect(any("cites the documentation" in p for p in LAYOUT.check_layout(fig)),
+               f"self-test: a legend '{cited}' citing the docs is missed")
+        plt.close(fig)
 
 
 def synthetic_map(tables, n=24):
@@ -109,6 +143,59 @@ def check_time_axes(name, fig, gait, index=0):
     zoom = max(stance / (ax.get_xlim()[1] - ax.get_xlim()[0]) for ax in time_axes)
     expect(zoom >= 0.5, f"{name}: the stance {stance:g} fills at most {zoom:.3g} of a time axis' width")
     print(f"checked: {name}: time axes reach {reach:g} (D/V = {period:g}); the stance fills {zoom:.2f} of one")
+
+
+HEADER_LETTER = re.compile(r"^([a-z])   ")
+
+
+def column_headers(fig):
+    """The headers (legend titles) over the top row's axes of a profiles figure, left to right."""
+    top = [ax for ax in fig.axes if re.fullmatch(r"gait \d+, row 0, part \d+", ax.get_label())]
+    top.sort(key=lambda ax: ax.get_position().x0)
+    return [ax.get_legend().get_title().get_text() if ax.get_legend() else "" for ax in top]
+
+
+def check_letters(name, fig, lettered):
+    """With `lettered`, every column's header starts with its letter, a, b, c ... from the left;
+    without, no header has a letter and no text names the paper's Fig. 2."""
+    headers = column_headers(fig)
+    letters = [m.group(1) if m else None for m in map(HEADER_LETTER.match, headers)]
+    if lettered:
+        expected = [chr(ord("a") + i) for i in range(len(headers))]
+        expect(letters == expected, f"{name}: the columns are lettered {letters}, not {expected}: {headers}")
+    else:
+        expect(not any(letters), f"{name}: lettered columns {letters}: {headers}")
+        texts = [t.get_text() for t in fig.findobj(matplotlib.text.Text) if "Fig. 2" in t.get_text()]
+        expect(not texts, f"{name}: names the paper's Fig. 2: {texts}")
+    print(f"checked: {name}: column headers lettered {letters}")
+
+
+def check_force_axes(name, fig, gait, grids, index=0):
+    """The force axes of gait `index`, against the shown `grids`' forces read from the file: where a
+    spike exceeds 4 times the mid-stance force (the largest force in the middle half of a stance),
+    the axis ends between 1.2 and 5 times the mid-stance force and a note on the axis states the
+    peak force (within 0.5 %); else the axis reaches the peak."""
+    mid = max([f for g in grids for t, f in zip(g["t"], g["F"])
+               if 0.25 * g["stance_time"] <= t <= 0.75 * g["stance_time"]] or [0.0])
+    peak = max(f for g in grids for f in g["F"])
+    force_axes = [ax for ax in fig.axes if ax.get_label().startswith(f"gait {index}, row 0,")]
+    expect(force_axes, f"{name}: no force axes")
+    for ax in force_axes:
+        bottom, top = ax.get_ylim()
+        expect(bottom <= 0.0, f"{name}: the force axis starts at {bottom:g}, above zero")
+        if mid > 0 and peak > 4 * mid:
+            expect(1.2 * mid <= top <= 5 * mid,
+                   f"{name}: force axis ends at {top:g}; the mid-stance force {mid:g} does not fill a fifth of it")
+    if mid > 0 and peak > 4 * mid:
+        numbers = [float(x) for ax in force_axes for t in ax.texts
+                   for x in re.findall(r"(?<![\w.])\d+(?:\.\d+)?(?![\w.])", t.get_text())]
+        expect(any(abs(x - peak) <= 5e-3 * peak for x in numbers),
+               f"{name}: no note on the force axes states the peak force {peak:.4g} (numbers {numbers})")
+        print(f"checked: {name}: force axis cut at {force_axes[0].get_ylim()[1]:.3g} "
+              f"(mid-stance {mid:.3g}); the peak {peak:.4g} is stated")
+    else:
+        expect(all(ax.get_ylim()[1] >= peak for ax in force_axes), f"{name}: the force axis cuts the peak {peak:g}")
+        print(f"checked: {name}: force axis reaches the peak {peak:.4g} (mid-stance {mid:.3g})")
 
 
 def check_power(name, fig, gait):
@@ -176,12 +263,30 @@ def main():
     fig = fig2_profiles.build_profiles(gaits)
     for index, (path, gait) in enumerate(zip(args.gait, gaits)):
         check_time_axes(f"Fig. 2, {os.path.basename(path)}", fig, gait, index)
+        check_force_axes(f"Fig. 2, {os.path.basename(path)}", fig, gait, fig2_profiles.shown_grids(gait, "ends"),
+                         index)
+    check_letters("Fig. 2", fig, lettered=True)
     expect_layout("Fig. 2", fig)
+    # The command line's Fig. 2 letters its columns too, unless told not to; gaitopt plot's options
+    # (--grids all --power) draw no letters.
+    for option, lettered in (([], True), (["--letters", "no"], False), (["--grids", "all", "--power"], False)):
+        with tempfile.TemporaryDirectory() as work:
+            shown = []
+            real = fig2_profiles.save
+            fig2_profiles.save = lambda f, path, dpi: shown.append(f)
+            try:
+                fig2_profiles.main(option + [os.path.join(work, "fig2.png")] + args.gait)
+            finally:
+                fig2_profiles.save = real
+            check_letters(f"fig2_profiles.py {' '.join(option) or '(default)'}", shown[0], lettered)
+            plt.close(shown[0])
     for path, gait in zip(args.gait, gaits):
         name = f"plot {os.path.basename(path)}"
         fig = fig2_profiles.build_profiles([gait], grids="all", power=True, size=(10, 9))
         check_time_axes(name, fig, gait)
         check_power(name, fig, gait)
+        check_letters(name, fig, lettered=False)
+        check_force_axes(name, fig, gait, gait["grid_solutions"])
         expect_layout(name, fig)
         # A file from before leg_speed was stored per grid: the finest grid's power still shows.
         old = copy.deepcopy(gait)
