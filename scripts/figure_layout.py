@@ -183,8 +183,8 @@ def lines_under(ax, box, dpi):
 
 def place_clear(ax, text, candidates, **kwargs):
     """ax.annotate(text, ...) with its text at the first of `candidates` (each a dict of annotate's
-    keywords, e.g. xytext and ha, added to `kwargs`) whose box meets no line of `ax` (rule 7), or at
-    the last candidate if every one does. Lays the figure out first (a draw): call it once the
+    keywords, e.g. xytext and ha, added to `kwargs`) whose box lies inside `ax` (rule 3) and meets
+    no line of it (rule 7), or at the last candidate if none does. Lays the figure out first (a draw): call it once the
     axes hold all their lines and limits. Returns the Annotation."""
     fig = ax.figure
     fig.canvas.draw()
@@ -195,7 +195,10 @@ def place_clear(ax, text, candidates, **kwargs):
             note.remove()
         note = ax.annotate(text, **{**kwargs, **candidate})
         note.set_in_layout(False)  # inside its axes (rule 3): the layout needs no room for it
-        if not lines_under(ax, text_box(note, renderer), fig.dpi):
+        box = text_box(note, renderer)
+        inside = (box.x0 >= ax.bbox.x0 - _SLACK and box.y0 >= ax.bbox.y0 - _SLACK and box.x1 <= ax.bbox.x1 + _SLACK
+                  and box.y1 <= ax.bbox.y1 + _SLACK)
+        if inside and not lines_under(ax, box, fig.dpi):
             break
     return note
 

@@ -94,8 +94,8 @@ def build_fig3(cells, bounds, slope=0.0):
     ax.set_title("Fig. 3: optimal gaits (colours: direct optimisation; lines: collisional analysis)"
                  + slope_text(slope), fontsize=9)
     # The human transition, where the map shows it: its label anchored in axes fractions on the
-    # side away from the mark, aligned toward the inside of the axes, at the first place where it
-    # lies on no boundary curve (rule 7), the arrow pointing at the mark.
+    # side away from the mark and running away from it, at the first place where it lies inside
+    # the axes and on no boundary curve (rules 3 and 7), the arrow pointing at the mark.
     v, d = HUMAN_TRANSITION
     (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
     if slope == 0 and x0 < v < x1 and y0 < d < y1:  # measured on level ground
@@ -106,7 +106,7 @@ def build_fig3(cells, bounds, slope=0.0):
             for dx in ([0.28, -0.28, 0.16, -0.16, 0.4, -0.4] if fx < 0.55 else [-0.28, 0.28, -0.16, 0.16, -0.4, 0.4]):
                 x, y = fx + dx, fy + dy
                 if 0.05 <= x <= 0.95 and 0.1 <= y <= 0.9:
-                    candidates.append(dict(xytext=(x, y), ha="left" if x < 0.5 else "right"))
+                    candidates.append(dict(xytext=(x, y), ha="left" if dx > 0 else "right"))
         place_clear(ax, "human walk-run\ntransition", candidates, xy=(v, d), xycoords="data",
                     textcoords="axes fraction", va="center", fontsize=9,
                     bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.75),
