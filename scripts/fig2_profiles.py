@@ -1,11 +1,15 @@
 #!/usr/bin/python3
-"""The paper's Fig. 2 b-d, and `gaitopt plot`: leg force, leg length (and leg power) over one step.
+"""The paper's Fig. 2 (its panels b-d), and `gaitopt plot`: leg force, leg length (and leg power) over one step.
 
 One column per gait file of gaitopt; each file's `grid_solutions` holds the best solve of every grid
-N (docs/gait-file.md). Fig. 2 shows the coarsest and the finest grid (--grids ends); `gaitopt plot`
-shows every grid and the leg power F L' (--grids all --power). Units: m = g = l_max = 1. The layout
-rules (no legend on the data, every label inside the figure, stance and flight on a time axis) are
-in figure_layout.py; build_profiles returns the Figure so that a test can check them.
+N (docs/gait-file.md). Fig. 2 shows the coarsest and the finest grid (--grids ends), its columns
+lettered a, b, c ... from the left, each naming the panel of the paper's Fig. 2 that shows the same
+gait; `gaitopt plot` shows every grid and the leg power F L' (--grids all --power), unlettered.
+Where the impulses at touchdown and push-off exceed CLIP_ABOVE times the mid-stance force, the force
+axis is cut at CLIP_TOP times it and a note states the spikes' peaks. Units: m = g = l_max = 1. The
+layout rules (no legend on the data, every label inside the figure and off the lines, stance and
+flight on a time axis) are in figure_layout.py; build_profiles returns the Figure so that a test
+can check them.
 """
 import argparse
 import json
@@ -204,7 +208,7 @@ PANEL_LETTERS = "abcdefghijklmnopqrstuvwxyz"
 def main(argv=None):
     parser = argparse.ArgumentParser(
         description="Plot the leg force, leg length (and with --power the leg power F L') over one step of "
-        "gait files written by 'gaitopt optimize -o', one column per file: the paper's Fig. 2 b-d from "
+        "gait files written by 'gaitopt optimize -o', one column per file: the paper's Fig. 2 (its b-d) from "
         "the walk, the impulsive run and the pendular run (columns lettered a, b, c ...). Units: m = g = l_max = 1.")
     parser.add_argument("output", metavar="OUT.png", help="image to write (PNG, SVG or PDF by its extension)")
     parser.add_argument("gaits", metavar="GAIT.json", nargs="+", help="gait files, one column each")
