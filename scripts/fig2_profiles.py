@@ -83,9 +83,9 @@ def force_spikes(grids):
 
 
 def force_limits(grids):
-    """(bottom, top, note) of a force axis: top cut at CLIP_TOP times the mid-stance force where a
-    spike exceeds CLIP_ABOVE times it, and the note stating the spikes above the top; else the
-    whole range and no note."""
+    """(bottom, top, notes) of a force axis: top cut at CLIP_TOP times the mid-stance force where a
+    spike exceeds CLIP_ABOVE times it, and the note stating the spikes above the top in two
+    wordings (lines, then one line for a low axis); else the whole range and no note."""
     mid = midstance_force(grids)
     bottom = min(0.0, min(f for g in grids for f in g["F"]))
     peak = max(f for g in grids for f in g["F"])
@@ -97,7 +97,10 @@ def force_limits(grids):
     lines = ["spikes off scale,", f"peak F (N = {', '.join(map(str, grid_numbers))}):"]
     lines += [f"{format_force(f)} at {where}" + (f" (N = {n})" if len(grid_numbers) > 1 else "")
               for f, n, where in spikes]
-    return bottom, top, "\n".join(lines)
+    # The same in one line, for a low axis.
+    short = "off scale: peak F " + ", ".join(format_force(f) for f, _, _ in spikes) + \
+        f" (N = {', '.join(map(str, grid_numbers))})"
+    return bottom, top, ["\n".join(lines), short]
 
 
 def format_force(f):
@@ -192,10 +195,11 @@ def build_profiles(gaits, grids="ends", power=False, size=None, letters=None):
                                        borderaxespad=0.0, fontsize=8, title_fontsize=9,
                                        ncol=2 if len(shown) > 2 else 1, frameon=False)
             legend._legend_box.align = "left"  # the header and the key flush left over the axes
+    # In two lines, so that it fits the smallest plot (640 x 480 pixels).
     fig.suptitle("optimal force, leg length" + (" and leg power" if power else "") +
-                 " over one step; the forces sharpen towards impulses as N grows", fontsize=10)
+                 " over one step\n(the forces sharpen towards impulses as N grows)", fontsize=10)
     for ax, note, middle in notes:
-        candidates = [dict(xytext=(x, y)) for x in (middle, 0.5) for y in (0.86, 0.78, 0.7, 0.3, 0.2)]
+        candidates = [dict(xytext=(x, y)) for x in (middle, 0.5) for y in (0.86, 0.78, 0.7, 0.3, 0.2, 0.9)]
         place_clear(ax, note, candidates, xy=(0.5, 0.5),
                     xycoords="axes fraction", textcoords="axes fraction", ha="center", va="center", fontsize=7.5,
                     color="0.25")

@@ -182,7 +182,8 @@ def lines_under(ax, box, dpi):
 
 
 def place_clear(ax, text, candidates, **kwargs):
-    """ax.annotate(text, ...) with its text at the first of `candidates` (each a dict of annotate's
+    """ax.annotate(text, ...) with its text (or the first of a list of wordings, longest first, that
+    fits somewhere) at the first of `candidates` (each a dict of annotate's
     keywords, e.g. xytext and ha, added to `kwargs`) whose box lies inside `ax` (rule 3) and meets
     no line of it (rule 7), or at the last candidate if none does. Lays the figure out first (a draw): call it once the
     axes hold all their lines and limits. Returns the Annotation."""
@@ -190,16 +191,17 @@ def place_clear(ax, text, candidates, **kwargs):
     fig.canvas.draw()
     renderer = fig.canvas.get_renderer()
     note = None
-    for candidate in candidates:
-        if note is not None:
-            note.remove()
-        note = ax.annotate(text, **{**kwargs, **candidate})
-        note.set_in_layout(False)  # inside its axes (rule 3): the layout needs no room for it
-        box = text_box(note, renderer)
-        inside = (box.x0 >= ax.bbox.x0 - _SLACK and box.y0 >= ax.bbox.y0 - _SLACK and box.x1 <= ax.bbox.x1 + _SLACK
-                  and box.y1 <= ax.bbox.y1 + _SLACK)
-        if inside and not lines_under(ax, box, fig.dpi):
-            break
+    for wording in [text] if isinstance(text, str) else text:
+        for candidate in candidates:
+            if note is not None:
+                note.remove()
+            note = ax.annotate(wording, **{**kwargs, **candidate})
+            note.set_in_layout(False)  # inside its axes (rule 3): the layout needs no room for it
+            box = text_box(note, renderer)
+            inside = (box.x0 >= ax.bbox.x0 - _SLACK and box.y0 >= ax.bbox.y0 - _SLACK and
+                      box.x1 <= ax.bbox.x1 + _SLACK and box.y1 <= ax.bbox.y1 + _SLACK)
+            if inside and not lines_under(ax, box, fig.dpi):
+                return note
     return note
 
 

@@ -288,6 +288,9 @@ def main():
         check_letters(name, fig, lettered=False)
         check_force_axes(name, fig, gait, gait["grid_solutions"])
         expect_layout(name, fig)
+        # gaitopt plot --width 640 --height 480 (the title once ran off both sides).
+        expect_layout(name + " at 640 x 480", fig2_profiles.build_profiles([gait], grids="all", power=True,
+                                                                            size=(6.4, 4.8)))
         # A file from before leg_speed was stored per grid: the finest grid's power still shows.
         old = copy.deepcopy(gait)
         for g in old["grid_solutions"]:
