@@ -45,7 +45,7 @@ def expect_layout(name, fig):
     for p in problems:
         expect(False, f"{name}: {p}")
     if not problems:
-        print(f"ok: {name}: no legend on data, every text inside the figure")
+        print(f"ok: {name}: no legend on data, every text inside the figure, no label on a line, no docs cited")
     plt.close(fig)
 
 
