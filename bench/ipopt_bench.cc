@@ -6,9 +6,9 @@
 // Run: ./build/bench/ipopt_bench
 #include <benchmark/benchmark.h>
 
+#include "optimize/optimize.h"
 #include "solvers/ipopt/ipopt_solver.h"
 #include "transcription/multiple_shooting.h"
-#include "optimize/optimize.h"
 
 namespace gaitopt {
 namespace {

@@ -12,9 +12,9 @@
 #include "analytic/collisional.h"
 #include "optimize/optimize.h"
 #ifdef GAITOPT_HAVE_IPOPT
+#include "model/trajectory.h"
 #include "solvers/ipopt/ipopt_solver.h"
 #include "transcription/single_shooting.h"
-#include "model/trajectory.h"
 #endif
 
 namespace gaitopt {

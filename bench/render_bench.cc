@@ -10,8 +10,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "render/render.h"
 #include "optimize/optimize.h"
+#include "render/render.h"
 
 namespace gaitopt::render {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <map>
 
-#include "sim/sim.h"
 #include "optimize/optimize.h"
+#include "sim/sim.h"
 
 namespace gaitopt::sim {
 namespace {

@@ -1,12 +1,13 @@
 #include "map/map_summary.h"
-#include "optimize/optimize.h"
-#include "analytic/collisional.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 #include <utility>
+
+#include "analytic/collisional.h"
+#include "optimize/optimize.h"
 
 namespace gaitopt {
 

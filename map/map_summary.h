@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "analytic/collisional.h"
-#include "optimize/optimize.h"
 #include "map/sweep.h"
+#include "optimize/optimize.h"
 
 namespace gaitopt {
 

@@ -1,9 +1,9 @@
 // The problem's validation and its derived quantities: smoothing width, gravity, grid.
+#include "model/problem.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-
-#include "model/problem.h"
 
 namespace gaitopt {
 namespace {

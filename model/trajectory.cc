@@ -1,5 +1,7 @@
 // The exact evaluation of a gait: the stance integrated with its work split at every zero of the
 // leg power, and the ballistic flight (eq. 2).
+#include "model/trajectory.h"
+
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -8,10 +10,8 @@
 #include "model/cost.h"
 #include "model/flight.h"
 #include "model/stance.h"
-#include "model/trajectory.h"
 
 namespace gaitopt {
-
 
 using L = DecisionLayout;
 

@@ -58,7 +58,6 @@ StartPoint ResampleStart(const StartPoint& start, const GaitProblem& problem);
 StartPoint SolvedStart(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
                        const std::vector<MassState>& segment_starts = {});
 
-
 // Multi-start on each grid of options.intervals, each grid also warm-started from the previous
 // grid's best, then Richardson extrapolation in 1/N. `base` gives V, D and the bounds.
 OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options);
@@ -97,7 +96,6 @@ std::vector<std::string> OptimizeWarnings(const OptimizeResult& result);
 // (n1^-p - n2^-p) / (n2^-p - n3^-p) = (C1 - C2) / (C2 - C3) in [1/16, 16]. Empty where C(n) is not
 // monotone on them, changes by less than 1e-9 (relative) across them, or no such p exists.
 std::optional<double> ObservedOrder(const std::vector<double>& grid_sizes, const std::vector<double>& costs);
-
 
 }  // namespace gaitopt
 

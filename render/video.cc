@@ -101,8 +101,8 @@ void DrawFrame(const Video& v, int f, Renderer& renderer, ForceInset& inset) {
   if (v.o.overlay) {
     const std::string phase = frame.impulse ? "impulse" : s.stance ? "stance" : "flight";
     const std::string values = GaitText(v.caption, v.problem.slope) + "\n" + Fixed(v.caption.cost, 6) + "\n" +
-                               Fixed(s.time, 3) + " (" + phase + ")\n" + Fixed(s.leg_force, 3) + " body weights\n" +
-                               v.slowmo_text;
+                               Fixed(s.time, 3) + " (" + phase + ")\n" + Fixed(s.leg_force, 3) +
+                               " body weights\n" + v.slowmo_text;
     inset.Draw(renderer, v.force, std::fmod(s.time, v.problem.step_time()));
     DrawText(renderer, v.labels, values);
   }

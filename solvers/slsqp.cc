@@ -204,7 +204,8 @@ void Judge(const GaitProblem& problem, const NlpOutcome& nlp, const SolveOptions
   record.max_violation = transcription.MaxViolation(record.z);
   record.cost = EvaluateGait(problem, record.z).cost;
   // NLopt 2.7.1 can report success at an infeasible point: judge feasibility ourselves.
-  record.status = JudgeSolve(Terminated(nlp.result), record.cost, record.max_violation, options.feasibility_tol);
+  record.status =
+      JudgeSolve(Terminated(nlp.result), record.cost, record.max_violation, options.feasibility_tol);
 }
 
 // The record, with the wall time since t0.

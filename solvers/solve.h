@@ -61,7 +61,6 @@ struct ExternalSolver {
       solve;
 };
 
-
 // Options of the multi-start, multi-grid solve.
 struct SolveOptions {
   std::vector<int> intervals = {8, 16, 32};  // grid sizes N, solved in increasing order
@@ -127,7 +126,6 @@ struct SolveRecord {
   // single shot of z cannot reach the tolerance): then z with these restarts is the gait.
   std::vector<MassState> segment_starts;
 };
-
 
 // The one judge of a solve's outcome, whatever the solver (docs/transcription.md, "Statuses"):
 // failed where the solver did not terminate (it stopped on a budget, an error, or a stall it cannot

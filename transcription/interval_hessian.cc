@@ -4,11 +4,11 @@
 // second-order sensitivities forward, every derivative of g taken along the sensitivities' directions.
 #include "transcription/interval_hessian.h"
 
-#include "model/dynamics.h"
-
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+
+#include "model/dynamics.h"
 
 namespace gaitopt::interval_hessian {
 namespace {

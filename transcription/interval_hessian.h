@@ -1,6 +1,6 @@
-// Private to transcription/ (used by the sparse form): the exact Hessian of one stance interval's share of the Lagrangian, by the
-// adjoint of the interval's integration and second-order quadratures, and, as its check, by
-// second-order forward sensitivities (docs/transcription.md, "Exact Hessian of the sparse form",
+// Private to transcription/ (used by the sparse form): the exact Hessian of one stance interval's share of
+// the Lagrangian, by the adjoint of the interval's integration and second-order quadratures, and, as its
+// check, by second-order forward sensitivities (docs/transcription.md, "Exact Hessian of the sparse form",
 // eqs. H1-H6).
 #ifndef GAITOPT_TRANSCRIPTION_INTERVAL_HESSIAN_H_
 #define GAITOPT_TRANSCRIPTION_INTERVAL_HESSIAN_H_

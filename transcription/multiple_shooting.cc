@@ -10,10 +10,10 @@
 #include <stdexcept>
 #include <utility>
 
-#include "transcription/interval_hessian.h"
 #include "model/cost.h"
 #include "model/flight.h"
 #include "model/trajectory.h"
+#include "transcription/interval_hessian.h"
 #include "transcription/single_shooting.h"
 
 namespace gaitopt {

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "solvers/ipopt/ipopt_solver.h"
 #include "model/trajectory.h"
+#include "solvers/ipopt/ipopt_solver.h"
 #include "transcription/multiple_shooting.h"
 
 namespace gaitopt {

@@ -1,4 +1,6 @@
 // The analytic collisional costs against independent computations.
+#include "analytic/collisional.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -10,7 +12,6 @@
 #include <tuple>
 #include <utility>
 
-#include "analytic/collisional.h"
 #include "optimize/optimize.h"
 
 namespace gaitopt {

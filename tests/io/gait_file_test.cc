@@ -1,7 +1,5 @@
 // The gait file: a lossless round trip, and clear refusals of damaged files.
 #include "io/gait_file.h"
-#include "optimize/optimize.h"
-#include "model/trajectory.h"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +7,9 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+
+#include "model/trajectory.h"
+#include "optimize/optimize.h"
 
 namespace gaitopt {
 namespace {

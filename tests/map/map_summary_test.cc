@@ -1,10 +1,11 @@
 // The map's summary statistics on hand-made cells whose answers are known independently.
 #include "map/map_summary.h"
-#include "analytic/collisional.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "analytic/collisional.h"
 
 namespace gaitopt {
 namespace {

@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "analytic/collisional.h"
+#include "model/trajectory.h"
 #include "optimize/optimize.h"
 #include "transcription/single_shooting.h"
-#include "model/trajectory.h"
 
 namespace gaitopt {
 namespace {

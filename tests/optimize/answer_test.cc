@@ -10,15 +10,13 @@
 #include <tuple>
 
 #include "analytic/collisional.h"
-#include "optimize/optimize.h"
-#include "transcription/single_shooting.h"
 #include "model/trajectory.h"
-
+#include "optimize/optimize.h"
 #include "tests/optimize/problems.h"
+#include "transcription/single_shooting.h"
 
 namespace gaitopt {
 namespace {
-
 
 TEST(SolveTest, ExtrapolationIsExactOnPolynomialsInOneOverN) {
   const std::vector<double> n = {8, 16, 32};
@@ -49,7 +47,6 @@ TEST(SolveTest, ObservedOrderRecoversThePowerOfN) {
   EXPECT_THROW(ObservedOrder({8, 16}, {0.1, 0.05}), std::invalid_argument);
   EXPECT_THROW(ObservedOrder({16, 8, 32}, {0.1, 0.2, 0.05}), std::invalid_argument);
 }
-
 
 // A converged result at (V, D) whose answer is `answer` (the quadratic C_inf, with the linear one
 // `linear` where given, else the linear C_inf alone), as OptimizeWarnings sees it.
@@ -110,7 +107,6 @@ TEST(SolveTest, AWarningSaysWhenRefinementStoppedAboveItsTolerance) {
   EXPECT_NE(w[0].find("above the refinement tolerance 5e-05"), std::string::npos) << w[0];
 }
 
-
 // The one judge of every solver: unterminated or non-finite is failed before any violation is
 // looked at; then infeasible above the tolerance; else converged.
 TEST(JudgeSolveTest, FailedBeforeInfeasibleBeforeConverged) {
@@ -122,7 +118,6 @@ TEST(JudgeSolveTest, FailedBeforeInfeasibleBeforeConverged) {
   EXPECT_EQ(JudgeSolve(true, 0.1, 2e-7, 1e-7), SolveStatus::kInfeasible);
   EXPECT_EQ(JudgeSolve(true, 0.1, 1e-7, 1e-7), SolveStatus::kConverged);
 }
-
 
 }  // namespace
 }  // namespace gaitopt

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "analytic/collisional.h"
-#include "optimize/optimize.h"
 #include "model/trajectory.h"
+#include "optimize/optimize.h"
 
 namespace gaitopt {
 namespace {

@@ -12,15 +12,13 @@
 #include <tuple>
 
 #include "analytic/collisional.h"
-#include "optimize/optimize.h"
-#include "transcription/single_shooting.h"
 #include "model/trajectory.h"
-
+#include "optimize/optimize.h"
 #include "tests/optimize/problems.h"
+#include "transcription/single_shooting.h"
 
 namespace gaitopt {
 namespace {
-
 
 TEST(SolveTest, OnASlopeTheNetLegWorkPerStepIsDSinG) {
   // A periodic gait returns to its state one step D further along the ground, raised by D sin G:

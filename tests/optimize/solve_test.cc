@@ -12,11 +12,10 @@
 #include <tuple>
 
 #include "analytic/collisional.h"
-#include "optimize/optimize.h"
-#include "transcription/single_shooting.h"
 #include "model/trajectory.h"
-
+#include "optimize/optimize.h"
 #include "tests/optimize/problems.h"
+#include "transcription/single_shooting.h"
 
 namespace gaitopt {
 namespace {
@@ -342,7 +341,6 @@ TEST(SolveTest, AnExternalSolverIsToldWhichStartsAreSolvedGaits) {
   EXPECT_GT(guesses, 0);
 }
 
-
 TEST(SolveTest, AnImpossibleForceBoundIsReportedNotConverged) {
   // The leg must carry the weight on average: F_max below 1 admits no periodic gait.
   GaitProblem p = At(0.5, 0.5);
@@ -355,7 +353,6 @@ TEST(SolveTest, AnImpossibleForceBoundIsReportedNotConverged) {
   EXPECT_GT(r.max_violation, o.feasibility_tol);
   EXPECT_FALSE(r.cost_extrapolated.has_value());
 }
-
 
 TEST(SolveTest, TheLongestSlowStanceIsJudgedOnItsContinuityAndSaysSo) {
   // At V = 0.1, D = 1.9 (step period 19, largest Floquet multiplier ~6e6) the single shot of z

@@ -11,15 +11,13 @@
 #include <tuple>
 
 #include "analytic/collisional.h"
-#include "optimize/optimize.h"
-#include "transcription/single_shooting.h"
 #include "model/trajectory.h"
-
+#include "optimize/optimize.h"
 #include "tests/optimize/problems.h"
+#include "transcription/single_shooting.h"
 
 namespace gaitopt {
 namespace {
-
 
 TEST(GridTest, EndRefinementHalvesTheIntervalsTowardEachEnd) {
   GaitProblem p;
@@ -108,7 +106,6 @@ TEST(SolveTest, ArcKnotStatesLetMultipleShootingCrossALongSlowStance) {
   EXPECT_GT(r.cost, analytic);
   EXPECT_LT(r.cost, 1.5 * analytic);
 }
-
 
 TEST(SolveTest, StartsFollowFromTheSeedAlone) {
   // The random starts are std::seed_seq and std::mt19937_64, both defined bit for bit by the C++

@@ -1,8 +1,6 @@
 // Off-screen videos: what ffprobe reads back, frames that are not blank, a mass that moves forward,
 // every stance on screen, the frame size honoured and the overlay's share of the frame.
 #include "render/render.h"
-#include "render/overlay.h"
-#include "optimize/optimize.h"
 
 #include <gtest/gtest.h>
 
@@ -16,6 +14,9 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "optimize/optimize.h"
+#include "render/overlay.h"
 
 namespace gaitopt::render {
 namespace {

@@ -4,10 +4,10 @@
 #include <string>
 
 #include "analytic/collisional.h"
+#include "model/trajectory.h"
 #include "optimize/optimize.h"
 #include "tests/transcription/finite_differences.h"
 #include "transcription/single_shooting.h"
-#include "model/trajectory.h"
 
 namespace gaitopt {
 namespace {

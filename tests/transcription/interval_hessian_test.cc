@@ -9,9 +9,9 @@
 #include <random>
 #include <string>
 
-#include "transcription/multiple_shooting.h"
-#include "tests/transcription/finite_differences.h"
 #include "optimize/optimize.h"
+#include "tests/transcription/finite_differences.h"
+#include "transcription/multiple_shooting.h"
 
 namespace gaitopt {
 namespace {

@@ -8,10 +8,10 @@
 #include <string>
 #include <tuple>
 
-#include "tests/transcription/finite_differences.h"
-#include "optimize/optimize.h"
-#include "transcription/single_shooting.h"
 #include "model/trajectory.h"
+#include "optimize/optimize.h"
+#include "tests/transcription/finite_differences.h"
+#include "transcription/single_shooting.h"
 
 namespace gaitopt {
 namespace {

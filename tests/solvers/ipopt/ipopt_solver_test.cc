@@ -8,10 +8,10 @@
 #include <map>
 #include <tuple>
 
-#include "transcription/multiple_shooting.h"
-#include "optimize/optimize.h"
-#include "transcription/single_shooting.h"
 #include "model/trajectory.h"
+#include "optimize/optimize.h"
+#include "transcription/multiple_shooting.h"
+#include "transcription/single_shooting.h"
 
 namespace gaitopt {
 namespace {

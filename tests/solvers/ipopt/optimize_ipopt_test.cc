@@ -9,11 +9,11 @@
 #include <thread>
 #include <tuple>
 
-#include "solvers/ipopt/ipopt_solver.h"
 #include "io/gait_file.h"
-#include "optimize/optimize.h"
-#include "transcription/single_shooting.h"
 #include "model/trajectory.h"
+#include "optimize/optimize.h"
+#include "solvers/ipopt/ipopt_solver.h"
+#include "transcription/single_shooting.h"
 
 namespace gaitopt {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <vector>
 
-#include "solvers/ipopt/ipopt_solver.h"
-#include "optimize/optimize.h"
 #include "analytic/collisional.h"
+#include "optimize/optimize.h"
+#include "solvers/ipopt/ipopt_solver.h"
 
 namespace gaitopt {
 namespace {

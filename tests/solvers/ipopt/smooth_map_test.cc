@@ -6,9 +6,9 @@
 #include <cmath>
 #include <random>
 
-#include "transcription/multiple_shooting.h"
 #include "model/stance.h"
 #include "optimize/optimize.h"
+#include "transcription/multiple_shooting.h"
 
 namespace gaitopt {
 namespace {
