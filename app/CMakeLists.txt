@@ -1,8 +1,14 @@
 # The command layer: one function per subcommand, from checked arguments to files and printed
 # results, shared by the gaitopt executable (cli/) and the Python package (python/). No physics here.
 # Position-independent so that it links into the extension module.
-add_library(gaitopt_app STATIC commands.cc map_commands.cc parallel.cc plot_command.cc progress.cc
-            provenance.cc ranges.cc resources.cc slopes_command.cc solver.cc subprocess.cc)
+add_library(gaitopt_app STATIC
+  # One file per subcommand.
+  optimize_command.cc simulate_command.cc render_command.cc collisional_command.cc boundaries_command.cc
+  map_command.cc run_command.cc slopes_command.cc plot_command.cc
+  # What several share: argument checks, the problem from the flags, what is written and printed.
+  checks.cc problem_args.cc gait_output.cc replay_output.cc video.cc map_analytic.cc map_output.cc
+  run_report.cc
+  parallel.cc progress.cc provenance.cc ranges.cc resources.cc solver.cc subprocess.cc)
 set_target_properties(gaitopt_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_dependencies(gaitopt_app gaitopt_build_info)
 target_include_directories(gaitopt_app PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)

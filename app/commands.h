@@ -1,4 +1,22 @@
-// The subcommands of gaitopt. Each returns the process exit status (see kExit*).
+// The command layer of gaitopt: every subcommand, from its argument struct to the files it writes
+// and the lines it prints, shared by the gaitopt executable (cli/main.cc) and the Python extension
+// module (python/gaitopt_module.cc). No physics here: that is in the libraries below.
+//
+// What it offers: per subcommand an argument struct (*Args, the CLI's defaults) and Run*(args),
+// which checks them, does the work and returns the process exit status (kExit*); and, for the
+// Python module, the pieces of some Run* that return values instead of printing (OptimizeSetup,
+// OptimizeGaitJson, SimulateGait, RenderGait, CollisionalReport, BoundariesTable). Bad input
+// throws UsageError (one line naming the flag) before any file is written.
+//
+// Who owns what: the caller owns the argument structs; a Run* owns what it writes (the files it
+// names, and stdout/stderr for its report and progress). The `stop` pointers are borrowed and
+// must outlive the call. Each subcommand's code is in app/<name>_command.cc; what several share
+// (checks, the problem from the flags, the gait and replay output) is declared in app/internal.h,
+// private to this folder.
+//
+// Thread safety: the functions keep no state between calls, but Run* print to stdout and stderr
+// and write files, so run one at a time per output directory; the value-returning pieces may run
+// side by side. The `stop` flags may be set from any thread.
 #ifndef GAITOPT_APP_COMMANDS_H_
 #define GAITOPT_APP_COMMANDS_H_
 
@@ -12,8 +30,8 @@
 #include <utility>
 #include <vector>
 
-#include "io/gait_file.h"
 #include "analytic/collisional.h"
+#include "io/gait_file.h"
 #include "optimize/optimize.h"
 #include "sim/sim.h"
 
@@ -65,7 +83,7 @@ struct OptimizeArgs {
   double refine = 2.5e-4;                                  // SolveOptions::refine_tol, as the map's
   int max_knots = 64;                                      // SolveOptions::max_intervals
   int jobs = 0;                                            // SolveOptions::jobs; 0: all cores
-  std::string solver = "slsqp";                            // SetSolver (cli/solver.h)
+  std::string solver = "slsqp";                            // SetSolver (app/solver.h)
   std::vector<std::string> ipopt_options;                  // NAME=VALUE, with --solver ipopt
   std::string output;                                      // empty: no file
   bool quiet = false;
@@ -154,7 +172,7 @@ struct MapArgs {
   std::uint64_t seed = 1;
   int piece_length = 0;          // SweepSpec::piece_length; 0: whole chains
   int jobs = 0;                  // 0: all cores
-  std::string solver = "slsqp";  // SetSolver (cli/solver.h)
+  std::string solver = "slsqp";  // SetSolver (app/solver.h)
   std::vector<std::string> ipopt_options;
   std::string out_dir = "gaitopt-map";
   bool figures = true;
@@ -172,7 +190,7 @@ struct RunArgs {
   int end_refinement = 2;        // m of (T11)
   double refine = 2.5e-4;        // SolveOptions::refine_tol of the canonical gaits, as optimize's
   int max_knots = 64;            // SolveOptions::max_intervals
-  std::string solver = "slsqp";  // of the canonical gaits and the map (cli/solver.h)
+  std::string solver = "slsqp";  // of the canonical gaits and the map (app/solver.h)
   std::vector<std::string> ipopt_options;
   std::string map_speeds = "0.2:1.8:9";  // the coarse map of the main job
   std::string map_steps = "0.2:1.8:9";

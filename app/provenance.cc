@@ -5,8 +5,8 @@
 #include <boost/version.hpp>
 #include <nlopt.hpp>
 
-#include "build_info.h"
 #include "app/solver.h"
+#include "build_info.h"
 #include "sim/sim.h"
 
 namespace gaitopt::cli {

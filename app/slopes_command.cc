@@ -10,9 +10,9 @@
 #include <mutex>
 #include <sstream>
 
-#include "build_info.h"
+#include "analytic/collisional.h"
 #include "app/commands.h"
-#include "app/gait_output.h"
+#include "app/internal.h"
 #include "app/parallel.h"
 #include "app/progress.h"
 #include "app/provenance.h"
@@ -20,8 +20,8 @@
 #include "app/resources.h"
 #include "app/solver.h"
 #include "app/subprocess.h"
+#include "build_info.h"
 #include "io/gait_file.h"
-#include "analytic/collisional.h"
 #include "optimize/optimize.h"
 
 namespace gaitopt::cli {
@@ -38,13 +38,13 @@ constexpr double kRunningPoint[2] = {1.1, 1.2};
 constexpr int kAnalyticSamples = 241;
 
 // 15 significant digits: the identities of S2 can be checked on the file to ~1e-14.
-std::string Num(double v) {
+std::string Precise(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.15g", v);
   return buf;
 }
-std::string Num(const std::optional<double>& v) {
-  return v ? Num(*v) : "";
+std::string Precise(const std::optional<double>& v) {
+  return v ? Precise(*v) : "";
 }
 nlohmann::json Json(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
@@ -91,19 +91,20 @@ std::string AnalyticCsv(const std::vector<std::pair<double, double>>& points, do
       // does not exist.
       std::string walk, walk_weighted, pendular, pendular_weighted;
       if (a.walking) {
-        walk = Num(a.walking->cost);
-        walk_weighted = Num(Weighted(a.walking->cost, g, b1, b2));
+        walk = Precise(a.walking->cost);
+        walk_weighted = Precise(Weighted(a.walking->cost, g, b1, b2));
       }
       if (a.pendular_running) {
-        pendular = Num(a.pendular_running->cost);
-        pendular_weighted = Num(Weighted(a.pendular_running->cost, g, b1, b2));
+        pendular = Precise(a.pendular_running->cost);
+        pendular_weighted = Precise(Weighted(a.pendular_running->cost, g, b1, b2));
       }
-      csv << Num(v) << "," << Num(d) << "," << Num(g) << "," << Num(std::tan(g)) << "," << walk << ","
-          << (a.walking && a.walking->feasible ? "true" : "false") << "," << Num(a.impulsive_running.cost)
-          << "," << pendular << "," << Num(a.optimal_cost) << "," << GaitLabelName(a.optimal) << ","
-          << Num(LowerBound(g)) << "," << walk_weighted << ","
-          << Num(Weighted(a.impulsive_running.cost, g, b1, b2)) << "," << pendular_weighted << ","
-          << Num(Weighted(a.optimal_cost, g, b1, b2)) << "," << Num(WeightedLowerBound(g, b1, b2)) << "\n";
+      csv << Precise(v) << "," << Precise(d) << "," << Precise(g) << "," << Precise(std::tan(g)) << ","
+          << walk << "," << (a.walking && a.walking->feasible ? "true" : "false") << ","
+          << Precise(a.impulsive_running.cost) << "," << pendular << "," << Precise(a.optimal_cost) << ","
+          << GaitLabelName(a.optimal) << "," << Precise(LowerBound(g)) << "," << walk_weighted << ","
+          << Precise(Weighted(a.impulsive_running.cost, g, b1, b2)) << "," << pendular_weighted << ","
+          << Precise(Weighted(a.optimal_cost, g, b1, b2)) << "," << Precise(WeightedLowerBound(g, b1, b2))
+          << "\n";
       if (lo == hi) break;
     }
   }
@@ -130,22 +131,30 @@ GaitProblem MakeProblem(const SlopesArgs& args, double speed, double step, doubl
   return p;
 }
 
-}  // namespace
+// What `slopes` does, once its arguments are checked.
+struct SlopesPlan {
+  std::vector<std::pair<double, double>> points;  // (V, D)
+  std::vector<double> slopes;
+  int jobs = 1;
+  SolveOptions options;
+};
 
-int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
-  // Everything is checked before the first solve.
+// Every check of `slopes`, before the first solve; the output directory made.
+SlopesPlan PlanSlopes(const SlopesArgs& args) {
+  SlopesPlan plan;
+  std::vector<std::pair<double, double>>& points = plan.points;
   if (args.speed.has_value() != args.step.has_value())
     throw UsageError("--speed and --step go together (neither: a walking and a running point)");
-  std::vector<std::pair<double, double>> points;
   if (args.speed) {
     points.emplace_back(*args.speed, *args.step);
   } else {
     points.emplace_back(kWalkingPoint[0], kWalkingPoint[1]);
     points.emplace_back(kRunningPoint[0], kRunningPoint[1]);
   }
-  const std::vector<double> slopes = ParseValues("--slopes", args.slopes);
+  plan.slopes = ParseValues("--slopes", args.slopes);
+  const std::vector<double>& slopes = plan.slopes;
   for (double g : slopes) {
-    if (!(std::abs(g) < 0.5)) throw UsageError("--slopes: G = " + Num(g) + " must satisfy |G| < 0.5 rad");
+    if (!(std::abs(g) < 0.5)) throw UsageError("--slopes: G = " + Precise(g) + " must satisfy |G| < 0.5 rad");
   }
   CheckSolveArgs(args.knots, args.starts);
   CheckRefineArgs(args.refine, args.max_knots);
@@ -155,9 +164,7 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
   for (const auto& [v, d] : points) {
     for (double g : slopes) MakeProblem(args, v, d, g);  // throws UsageError on a bad V, D or weights
   }
-  const double b1 = args.work_weights[0], b2 = args.work_weights[1];
-  const int jobs = Jobs(args.jobs);
-  SolveOptions options;
+  SolveOptions& options = plan.options;
   options.intervals = args.knots;
   options.starts = args.starts;
   options.seed = args.seed;
@@ -169,11 +176,16 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
   fs::create_directories(fs::path(args.out_dir) / "gaits", ec);
   if (ec || !fs::is_directory(fs::path(args.out_dir) / "gaits"))
     throw UsageError(args.out_dir + ": cannot create output directory");
-  const auto path = [&](const std::string& name) { return (fs::path(args.out_dir) / name).string(); };
-  CheckWritable(path("slopes.csv"));
+  CheckWritable((fs::path(args.out_dir) / "slopes.csv").string());
+  return plan;
+}
 
-  // Each (point, slope) is solved on its own (multi-start, no warm start from a neighbour), so the
-  // rows do not depend on --jobs or on the slope list around them.
+// Each (point, slope) solved on its own (multi-start, no warm start from a neighbour), so that the
+// rows do not depend on --jobs or on the slope list around them.
+std::vector<SlopeRow> SolveRows(const SlopesArgs& args, const SlopesPlan& plan) {
+  const std::vector<std::pair<double, double>>& points = plan.points;
+  const std::vector<double>& slopes = plan.slopes;
+  const SolveOptions& options = plan.options;
   std::vector<SlopeRow> rows;
   for (size_t p = 0; p < points.size(); ++p) {
     for (double g : slopes) {
@@ -185,25 +197,29 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
       rows.push_back(row);
     }
   }
-  {
-    ProgressPrinter progress("slopes", "gaits");
-    SweepProgress state;
-    state.total = static_cast<int>(rows.size());
-    std::mutex mutex;
-    const auto t0 = std::chrono::steady_clock::now();
-    ParallelFor(rows.size(), jobs, [&](size_t i) {
-      SlopeRow& row = rows[i];
-      row.result = Optimize(MakeProblem(args, row.speed, row.step, row.slope), options);
-      row.analytic = CollisionalOnSlope(row.speed, row.step, row.slope);
-      const std::lock_guard<std::mutex> lock(mutex);
-      ++state.done;
-      if (row.result.status != SolveStatus::kConverged) ++state.failed;
-      state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      progress(state);
-    });
-  }
+  ProgressPrinter progress("slopes", "gaits");
+  SweepProgress state;
+  state.total = static_cast<int>(rows.size());
+  std::mutex mutex;
+  const auto t0 = std::chrono::steady_clock::now();
+  ParallelFor(rows.size(), plan.jobs, [&](size_t i) {
+    SlopeRow& row = rows[i];
+    row.result = Optimize(MakeProblem(args, row.speed, row.step, row.slope), options);
+    row.analytic = CollisionalOnSlope(row.speed, row.step, row.slope);
+    const std::lock_guard<std::mutex> lock(mutex);
+    ++state.done;
+    if (row.result.status != SolveStatus::kConverged) ++state.failed;
+    state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    progress(state);
+  });
+  return rows;
+}
 
-  // The gait files, then the table.
+// The gait file of each converged row (its name set in the row), and slopes.csv.
+std::string WriteGaitsAndTable(std::vector<SlopeRow>& rows, const SlopesArgs& args,
+                               const std::string& command_line, int& converged) {
+  const double b1 = args.work_weights[0], b2 = args.work_weights[1];
+  const auto path = [&](const std::string& name) { return (fs::path(args.out_dir) / name).string(); };
   std::ostringstream csv;
   csv << "speed,step,slope,grade,gait,status,cost,cost_extrapolated,cost_extrapolated_quadratic,cost_"
          "negative,"
@@ -213,7 +229,7 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
          "feasible,"
          "analytic_impulsive_running_cost,analytic_pendular_running_cost,analytic_cost,analytic_label,"
          "analytic_cost_weighted,relative_error,max_violation,knots,seconds,gait_file\n";
-  int converged = 0;
+  converged = 0;
   for (SlopeRow& row : rows) {
     const OptimizeResult& r = row.result;
     const SlopeCollisionalGaits& a = row.analytic;
@@ -230,105 +246,83 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
                             .value;
       relative_error = (*answer - a.optimal_cost) / CostErrorScale(a.optimal_cost, row.slope);
     }
-    const auto when_ok = [&](double v) { return ok ? Num(v) : std::string(); };
-    csv << Num(row.speed) << "," << Num(row.step) << "," << Num(row.slope) << "," << Num(std::tan(row.slope))
-        << "," << (ok ? GaitLabelName(r.features.label) : "") << "," << SolveStatusName(r.status) << ","
-        << when_ok(r.trajectory.cost) << "," << Num(ok ? r.cost_extrapolated : std::nullopt) << ","
-        << Num(ok ? r.cost_extrapolated_quadratic : std::nullopt) << ","
+    const auto when_ok = [&](double v) { return ok ? Precise(v) : std::string(); };
+    csv << Precise(row.speed) << "," << Precise(row.step) << "," << Precise(row.slope) << ","
+        << Precise(std::tan(row.slope)) << "," << (ok ? GaitLabelName(r.features.label) : "") << ","
+        << SolveStatusName(r.status) << "," << when_ok(r.trajectory.cost) << ","
+        << Precise(ok ? r.cost_extrapolated : std::nullopt) << ","
+        << Precise(ok ? r.cost_extrapolated_quadratic : std::nullopt) << ","
         << when_ok(r.trajectory.cost_negative) << "," << when_ok(r.trajectory.cost_weighted) << ","
-        << Num(ok ? r.cost_weighted_extrapolated : std::nullopt) << ","
-        << Num(ok ? r.cost_weighted_extrapolated_quadratic : std::nullopt) << "," << Num(answer) << ","
-        << Num(answer_weighted) << ","
+        << Precise(ok ? r.cost_weighted_extrapolated : std::nullopt) << ","
+        << Precise(ok ? r.cost_weighted_extrapolated_quadratic : std::nullopt) << "," << Precise(answer)
+        << "," << Precise(answer_weighted) << ","
         << when_ok((r.trajectory.positive_work + r.trajectory.negative_work) / row.step) << ","
-        << Num(LowerBound(row.slope)) << "," << Num(WeightedLowerBound(row.slope, b1, b2)) << ","
-        << Num(a.walking ? std::optional(a.walking->cost) : std::nullopt) << ","
-        << (a.walking && a.walking->feasible ? "true" : "false") << "," << Num(a.impulsive_running.cost)
-        << "," << Num(a.pendular_running ? std::optional(a.pendular_running->cost) : std::nullopt) << ","
-        << Num(a.optimal_cost) << "," << GaitLabelName(a.optimal) << ","
-        << Num(Weighted(a.optimal_cost, row.slope, b1, b2)) << "," << Num(relative_error) << ","
-        << Num(r.max_violation) << ",";
+        << Precise(LowerBound(row.slope)) << "," << Precise(WeightedLowerBound(row.slope, b1, b2)) << ","
+        << Precise(a.walking ? std::optional(a.walking->cost) : std::nullopt) << ","
+        << (a.walking && a.walking->feasible ? "true" : "false") << "," << Precise(a.impulsive_running.cost)
+        << "," << Precise(a.pendular_running ? std::optional(a.pendular_running->cost) : std::nullopt) << ","
+        << Precise(a.optimal_cost) << "," << GaitLabelName(a.optimal) << ","
+        << Precise(Weighted(a.optimal_cost, row.slope, b1, b2)) << "," << Precise(relative_error) << ","
+        << Precise(r.max_violation) << ",";
     for (size_t g = 0; g < r.options.intervals.size(); ++g) csv << (g ? " " : "") << r.options.intervals[g];
-    csv << "," << Num(r.seconds) << "," << row.gait_file << "\n";
+    csv << "," << Precise(r.seconds) << "," << row.gait_file << "\n";
   }
-  const double lo = *std::min_element(slopes.begin(), slopes.end());
-  const double hi = *std::max_element(slopes.begin(), slopes.end());
+  return csv.str();
+}
 
-  // Per point: the walk's passive slope (S17), the analytic least weighted cost (S21) and the
-  // optimiser's least weighted cost among the slopes solved.
-  nlohmann::json point_summaries = nlohmann::json::array();
-  for (size_t p = 0; p < points.size(); ++p) {
-    const auto [v, d] = points[p];
-    const std::optional<double> passive = PassiveSlope(v, d);
-    const WeightedSlopeMinimum least = LeastWeightedCostOverSlopes(v, d, b1, b2, lo, hi);
-    nlohmann::json optimised = nullptr;
-    double worst = 0, worst_net_work = 0;
-    int point_converged = 0, point_rows = 0;
-    for (const SlopeRow& row : rows) {
-      if (row.point != static_cast<int>(p)) continue;
-      ++point_rows;
-      if (row.result.status != SolveStatus::kConverged) continue;
-      ++point_converged;
-      const OptimizeResult& r = row.result;
-      const double cw = AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
-                                   r.cost_weighted_extrapolated_quadratic)
-                            .value;
-      if (optimised.is_null() || cw < optimised["cost_weighted"].get<double>()) {
-        optimised = {{"slope", row.slope},
-                     {"grade", std::tan(row.slope)},
-                     {"cost_weighted", cw},
-                     {"gait", GaitLabelName(r.features.label)}};
-      }
-      worst = std::max(worst, std::abs((AnswerCost(r).value - row.analytic.optimal_cost) /
-                                       CostErrorScale(row.analytic.optimal_cost, row.slope)));
-      // S2a at the finest grid: W+ + W- = D sin G.
-      worst_net_work = std::max(
-          worst_net_work,
-          std::abs(r.trajectory.positive_work + r.trajectory.negative_work - d * std::sin(row.slope)));
+// Point `p`'s summary: the walk's passive slope (S17), the analytic least weighted cost (S21)
+// over [lo, hi] and the optimiser's least weighted cost among the slopes solved.
+nlohmann::json PointSummary(const std::vector<SlopeRow>& rows, size_t p, double v, double d, double b1,
+                            double b2, double lo, double hi) {
+  const std::optional<double> passive = PassiveSlope(v, d);
+  const WeightedSlopeMinimum least = LeastWeightedCostOverSlopes(v, d, b1, b2, lo, hi);
+  nlohmann::json optimised = nullptr;
+  double worst = 0, worst_net_work = 0;
+  int point_converged = 0, point_rows = 0;
+  for (const SlopeRow& row : rows) {
+    if (row.point != static_cast<int>(p)) continue;
+    ++point_rows;
+    if (row.result.status != SolveStatus::kConverged) continue;
+    ++point_converged;
+    const OptimizeResult& r = row.result;
+    const double cw = AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
+                                 r.cost_weighted_extrapolated_quadratic)
+                          .value;
+    if (optimised.is_null() || cw < optimised["cost_weighted"].get<double>()) {
+      optimised = {{"slope", row.slope},
+                   {"grade", std::tan(row.slope)},
+                   {"cost_weighted", cw},
+                   {"gait", GaitLabelName(r.features.label)}};
     }
-    point_summaries.push_back(
-        {{"speed", v},
-         {"step", d},
-         {"converged", point_converged},
-         {"slopes", point_rows},
-         {"passive_slope", Json(passive)},
-         {"passive_slope_grade", passive ? nlohmann::json(std::tan(*passive)) : nlohmann::json(nullptr)},
-         {"passive_walking_exists", passive ? PassiveWalking(d, *passive).exists : false},
-         {"level_optimal_gait", GaitLabelName(Collisional(v, d).optimal)},
-         {"analytic_least_weighted",
-          {{"slope", least.slope},
-           {"at_range_end", least.slope <= lo || least.slope >= hi},
-           {"grade", std::tan(least.slope)},
-           {"cost_weighted", least.cost_weighted},
-           {"cost", least.cost},
-           {"gait", GaitLabelName(least.gait)}}},
-         {"optimised_least_weighted", optimised},
-         {"worst_relative_error", point_converged ? nlohmann::json(worst) : nlohmann::json(nullptr)},
-         {"worst_net_work_error",
-          point_converged ? nlohmann::json(worst_net_work) : nlohmann::json(nullptr)}});
+    worst = std::max(worst, std::abs((AnswerCost(r).value - row.analytic.optimal_cost) /
+                                     CostErrorScale(row.analytic.optimal_cost, row.slope)));
+    // S2a at the finest grid: W+ + W- = D sin G.
+    worst_net_work = std::max(worst_net_work, std::abs(r.trajectory.positive_work +
+                                                       r.trajectory.negative_work - d * std::sin(row.slope)));
   }
-  nlohmann::json summary = {
-      {"schema", "gaitopt.slopes/1"},
-      {"work_weights", {b1, b2}},
-      {"slopes", slopes},
-      {"gaits", rows.size()},
-      {"converged", converged},
-      {"points", point_summaries},
-      {"provenance", MakeProvenance(command_line, {{"points", points},
-                                                   {"slopes", slopes},
-                                                   {"work_weights", args.work_weights},
-                                                   {"knots", args.knots},
-                                                   {"refine", args.refine},
-                                                   {"max_knots", args.max_knots},
-                                                   {"starts", args.starts},
-                                                   {"seed", args.seed},
-                                                   {"end_refinement", args.end_refinement},
-                                                   {"solver", SolverName(options)}})}};
-  WriteFileAtomically(path("slopes.csv"), csv.str());
-  WriteFileAtomically(path("slopes_analytic.csv"), AnalyticCsv(points, lo, hi, b1, b2));
-  WriteFileAtomically(path("slopes.json"), summary.dump(1) + "\n");
+  return nlohmann::json(
+      {{"speed", v},
+       {"step", d},
+       {"converged", point_converged},
+       {"slopes", point_rows},
+       {"passive_slope", Json(passive)},
+       {"passive_slope_grade", passive ? nlohmann::json(std::tan(*passive)) : nlohmann::json(nullptr)},
+       {"passive_walking_exists", passive ? PassiveWalking(d, *passive).exists : false},
+       {"level_optimal_gait", GaitLabelName(Collisional(v, d).optimal)},
+       {"analytic_least_weighted",
+        {{"slope", least.slope},
+         {"at_range_end", least.slope <= lo || least.slope >= hi},
+         {"grade", std::tan(least.slope)},
+         {"cost_weighted", least.cost_weighted},
+         {"cost", least.cost},
+         {"gait", GaitLabelName(least.gait)}}},
+       {"optimised_least_weighted", optimised},
+       {"worst_relative_error", point_converged ? nlohmann::json(worst) : nlohmann::json(nullptr)},
+       {"worst_net_work_error", point_converged ? nlohmann::json(worst_net_work) : nlohmann::json(nullptr)}});
+}
 
-  std::printf("slopes: %d of %zu gaits converged; weights B1 = %g, B2 = %g\n", converged, rows.size(), b1,
-              b2);
+// What `slopes` prints of each point's summary.
+void PrintSlopes(const nlohmann::json& point_summaries) {
   for (const nlohmann::json& s : point_summaries) {
     const nlohmann::json& least = s["analytic_least_weighted"];
     std::printf("  V = %g, D = %g: least analytic C_w %.4f at G = %+.4f (%+.1f %% grade, %s%s)",
@@ -354,6 +348,50 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
           s["worst_relative_error"].get<double>(), s["worst_net_work_error"].get<double>());
     }
   }
+}
+
+}  // namespace
+
+int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
+  // Everything is checked before the first solve.
+  const SlopesPlan plan = PlanSlopes(args);
+  const std::vector<std::pair<double, double>>& points = plan.points;
+  const std::vector<double>& slopes = plan.slopes;
+  const double b1 = args.work_weights[0], b2 = args.work_weights[1];
+  const auto path = [&](const std::string& name) { return (fs::path(args.out_dir) / name).string(); };
+  std::vector<SlopeRow> rows = SolveRows(args, plan);
+  // The gait files, then the table.
+  int converged = 0;
+  const std::string csv = WriteGaitsAndTable(rows, args, command_line, converged);
+  const double lo = *std::min_element(slopes.begin(), slopes.end());
+  const double hi = *std::max_element(slopes.begin(), slopes.end());
+  nlohmann::json point_summaries = nlohmann::json::array();
+  for (size_t p = 0; p < points.size(); ++p)
+    point_summaries.push_back(PointSummary(rows, p, points[p].first, points[p].second, b1, b2, lo, hi));
+  nlohmann::json summary = {
+      {"schema", "gaitopt.slopes/1"},
+      {"work_weights", {b1, b2}},
+      {"slopes", slopes},
+      {"gaits", rows.size()},
+      {"converged", converged},
+      {"points", point_summaries},
+      {"provenance", MakeProvenance(command_line, {{"points", points},
+                                                   {"slopes", slopes},
+                                                   {"work_weights", args.work_weights},
+                                                   {"knots", args.knots},
+                                                   {"refine", args.refine},
+                                                   {"max_knots", args.max_knots},
+                                                   {"starts", args.starts},
+                                                   {"seed", args.seed},
+                                                   {"end_refinement", args.end_refinement},
+                                                   {"solver", SolverName(plan.options)}})}};
+  WriteFileAtomically(path("slopes.csv"), csv);
+  WriteFileAtomically(path("slopes_analytic.csv"), AnalyticCsv(points, lo, hi, b1, b2));
+  WriteFileAtomically(path("slopes.json"), summary.dump(1) + "\n");
+
+  std::printf("slopes: %d of %zu gaits converged; weights B1 = %g, B2 = %g\n", converged, rows.size(), b1,
+              b2);
+  PrintSlopes(point_summaries);
   std::printf("  wrote %s/{slopes.csv, slopes_analytic.csv, slopes.json, gaits/}\n", args.out_dir.c_str());
   if (args.figures) {
     const std::string script = DataPath("scripts/fig5_slope.py");

@@ -1,0 +1,124 @@
+// The command layer's private pieces, shared by its subcommands' files (not by cli/ or python/,
+// which use app/commands.h). Grouped by the file that defines them.
+#ifndef GAITOPT_APP_INTERNAL_H_
+#define GAITOPT_APP_INTERNAL_H_
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "analytic/collisional.h"
+#include "app/commands.h"
+#include "io/gait_file.h"
+#include "map/map_summary.h"
+#include "map/sweep.h"
+#include "optimize/optimize.h"
+#include "render/render.h"
+#include "sim/sim.h"
+
+namespace gaitopt::cli {
+
+// checks.cc: the argument checks more than one subcommand makes (UsageError naming the flag).
+// A number as the checks' messages and the map's files print it (%.10g).
+std::string Num(double v);
+std::string Num(const std::optional<double>& v);
+// Speeds positive; steps in (0, 2).
+void CheckSpeeds(const std::vector<double>& v, const char* name);
+void CheckSteps(const std::vector<double>& v, const char* name);
+// Creates the output directory `dir` if missing (UsageError if it cannot be) and checks that
+// `probe` (a file to be written in it) can be written.
+void CheckOutputDir(const std::string& dir, const std::string& probe);
+
+// problem_args.cc: the problem and the solver's options from the shared flags.
+GaitProblem ProblemFrom(const OptimizeArgs& a);
+SolveOptions SolveOptionsFrom(const std::vector<int>& knots, int starts, std::uint64_t seed);
+
+// gait_output.cc: what the subcommands that optimise write and print about a result.
+// The problem's and the solver's options, as every output file's provenance records them.
+nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o);
+// The gait file of `r` (docs/gait-file.md) with "the answer" (AnswerCost) next to the analytic
+// optimum (on level ground or the slope's), and `warnings` (OptimizeWarnings).
+nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
+                        const std::vector<std::string>& warnings);
+// The exit status of a solve's outcome (kExit*).
+int ExitStatus(SolveStatus s);
+// What `optimize` prints of a result: the solve, the costs and the analytic gaits beside them.
+void PrintSummary(const OptimizeResult& r, std::ostream& os);
+// Writes each warning to stderr as one line, after `what`.
+void PrintWarnings(const std::vector<std::string>& warnings, const char* what);
+
+// replay_output.cc: what the subcommands that replay write and print.
+// The replay report (`simulate -o`) of `r`.
+nlohmann::json ReplayJson(const sim::ReplayReport& r, const sim::ReplayOptions& o, GaitLabel gait,
+                          const GaitProblem& problem, nlohmann::json provenance);
+void PrintReplay(const sim::ReplayReport& r, std::ostream& os);
+// Reads a gait file; a file that cannot be used is bad input (UsageError).
+GaitFile ReadGait(const std::string& path);
+
+// video.cc: what `render` and `run` share of a video.
+// The video overlay's caption: the gait and "the answer" (AnswerCost) with its source.
+render::Caption CaptionOf(const std::string& gait, const GaitProblem& problem, double cost,
+                          std::optional<double> cost_extrapolated,
+                          std::optional<double> cost_extrapolated_quadratic);
+// Progress of a video on stderr: a line redrawn in place on a terminal, a plain line every 10 %
+// otherwise.
+std::function<void(int, int)> FrameProgress(const std::string& name);
+
+// map_analytic.cc: the analytic side of the map and of `boundaries`.
+// Boundaries on every step length, on `jobs` threads, in order.
+std::vector<GaitBoundaries> Boundaries(const std::vector<double>& steps, int jobs, double slope);
+extern const char* const kBoundariesHeader;
+std::string BoundariesRow(double step, const GaitBoundaries& b);
+// The slope's collisional gaits in the level map's columns (Collisional on level ground).
+CollisionalGaits MapAnalytic(double speed, double step, double slope);
+// The analytic columns of one map cell as JSON and back, so that any rank can compute them.
+nlohmann::json MapAnalyticJson(const CollisionalGaits& g);
+CollisionalGaits MapAnalyticFromJson(const nlohmann::json& j);
+// Independent items of the map's analytic side, as texts in order: spread over every rank under
+// MPI, else on `jobs` threads; Interrupted before the next item where `stop` is set (threads only).
+std::vector<std::string> ShareWork(size_t count, int jobs, const std::atomic<bool>* stop,
+                                   const std::function<std::string(size_t)>& task);
+
+// map_command.cc, map_output.cc: `gaitopt map`.
+// The map's sweeps once its arguments are checked: the map's own and Fig. 4's on the curves'
+// step lengths (when there are any), named "map" and "fig4".
+struct MapSweeps {
+  std::vector<double> speeds, steps, curve_steps;
+  int jobs = 1;
+  std::vector<SweepSpec> specs;
+  std::vector<const char*> names;
+};
+// map.csv of the sweep's cells and their analytic columns, in the same order.
+std::string MapCsv(const std::vector<SweepCell>& cells, const std::vector<CollisionalGaits>& analytic);
+// Fig. 4's analytic curves (rows made by the analytic side) and the optimiser's points.
+std::string Fig4CurvesCsv(const std::vector<std::string>& curve_rows);
+std::string Fig4PointsCsv(const std::vector<SweepCell>& curve_cells);
+// summary.json: the statistics, the cells whose solver threw, the ranks' loads and the provenance.
+nlohmann::json MapSummaryFile(const MapSummary& stats, const MapSweeps& sweeps,
+                              const std::vector<SweepCell>& cells, const std::vector<SweepCell>& curve_cells,
+                              const nlohmann::json& rank_loads, const MapArgs& args,
+                              const std::string& command_line);
+// The lines `map` prints about the statistics and the files written in `out_dir`.
+void PrintMapSummary(const MapSummary& stats, const nlohmann::json& cell_errors, const std::string& out_dir);
+
+// run_report.cc: DIR/report.md of `run`.
+// One of run's canonical gaits, and what became of it.
+struct RunGait {
+  std::string name;
+  double speed, step, slope;
+};
+std::string RunReport(const RunArgs& args, const std::string& command_line, const SolveOptions& options,
+                      const std::vector<RunGait>& gaits, const std::vector<OptimizeResult>& results,
+                      const std::vector<std::optional<sim::ReplayReport>>& replays,
+                      const nlohmann::json& map_summary);
+
+}  // namespace gaitopt::cli
+
+#endif  // GAITOPT_APP_INTERNAL_H_

@@ -1,0 +1,101 @@
+// The analytic side of the map and of `boundaries`: each cell's collisional gaits, the
+// boundaries, and the work shared over threads or MPI ranks.
+#include <cmath>
+#include <limits>
+
+#include "app/internal.h"
+#include "app/parallel.h"
+#ifdef GAITOPT_HAVE_MPI
+#include "map/mpi/mpi_sweep.h"
+#endif
+
+namespace gaitopt::cli {
+
+// The slope's collisional gaits in the level map's columns: the walk's cost and feasibility, the
+// bounce's, the pendular optimum's cost and mean angle (alpha + beta)/2; flat walking is not
+// derived on a slope (NaN). The optimum is CollisionalOnSlope's, flagged where it is the lower
+// bound (its label then undetermined) or only an upper bound.
+CollisionalGaits MapAnalytic(double speed, double step, double slope) {
+  if (slope == 0) return Collisional(speed, step);
+  const SlopeCollisionalGaits s = CollisionalOnSlope(speed, step, slope);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CollisionalGaits g;
+  g.walking.cost = s.walking ? s.walking->cost : nan;
+  g.walking.feasible = s.walking && s.walking->feasible;
+  g.walking.half_angle = std::asin(0.5 * step);
+  g.impulsive_running = s.impulsive_running.cost;
+  g.pendular_running.cost = s.pendular_running ? s.pendular_running->cost : nan;
+  g.pendular_running.angle =
+      s.pendular_running ? 0.5 * (s.pendular_running->heelstrike_angle + s.pendular_running->pushoff_angle)
+                         : nan;
+  g.pendular_running.feasible = s.pendular_running.has_value();
+  g.flat_walking.cost = nan;
+  g.flat_walking.feasible = false;
+  g.optimal = s.optimal;
+  g.optimal_cost = s.optimal_cost;
+  g.optimum_at_lower_bound =
+      s.optimal_cost - std::max(0.0, std::sin(slope)) <= 1e-9 * CostErrorScale(s.optimal_cost, slope);
+  g.optimum_is_upper_bound = s.pendular_running && !s.pendular_running->complete;
+  return g;
+}
+
+// Boundaries on every step length, in parallel, in order.
+std::vector<GaitBoundaries> Boundaries(const std::vector<double>& steps, int jobs, double slope) {
+  std::vector<GaitBoundaries> out(steps.size());
+  ParallelFor(steps.size(), jobs, [&](size_t i) { out[i] = AnalyticBoundaries(steps[i], slope); });
+  return out;
+}
+
+const char* const kBoundariesHeader = "step,walk_to_pendular,pendular_to_impulsive,walk_feasibility\n";
+std::string BoundariesRow(double step, const GaitBoundaries& b) {
+  return Num(step) + "," + Num(b.walk_to_pendular) + "," + Num(b.pendular_to_impulsive) + "," +
+         Num(b.walk_feasibility) + "\n";
+}
+
+// The analytic columns of one map cell (all that map.csv and SummarizeMap read) as JSON and back,
+// so that any rank can compute them; NaN (a gait a slope does not have) travels as null.
+nlohmann::json MapAnalyticJson(const CollisionalGaits& g) {
+  const auto number = [](double x) { return std::isnan(x) ? nlohmann::json(nullptr) : nlohmann::json(x); };
+  return {number(g.walking.cost),           g.walking.feasible,
+          number(g.impulsive_running),      number(g.pendular_running.cost),
+          number(g.pendular_running.angle), number(g.flat_walking.cost),
+          GaitLabelName(g.optimal),         number(g.optimal_cost),
+          g.optimum_at_lower_bound,         g.optimum_is_upper_bound};
+}
+CollisionalGaits MapAnalyticFromJson(const nlohmann::json& j) {
+  const auto number = [&](int k) {
+    return j[k].is_null() ? std::numeric_limits<double>::quiet_NaN() : j[k].get<double>();
+  };
+  CollisionalGaits g;
+  g.walking.cost = number(0);
+  g.walking.feasible = j[1].get<bool>();
+  g.impulsive_running = number(2);
+  g.pendular_running.cost = number(3);
+  g.pendular_running.angle = number(4);
+  g.flat_walking.cost = number(5);
+  g.optimal = ParseGaitLabel(j[6].get<std::string>()).value_or(GaitLabel::kOther);
+  g.optimal_cost = number(7);
+  g.optimum_at_lower_bound = j[8].get<bool>();
+  g.optimum_is_upper_bound = j[9].get<bool>();
+  return g;
+}
+
+// Independent items of the map's analytic side, as texts in order: spread over every rank under
+// MPI (the solving ranks would idle otherwise), else on `jobs` threads. Results are the same
+// either way. Where `stop` is set (MapArgs::stop; threads only), Interrupted before the next item:
+// the boundaries alone take seconds.
+std::vector<std::string> ShareWork(size_t count, int jobs, const std::atomic<bool>* stop,
+                                   const std::function<std::string(size_t)>& task) {
+#ifdef GAITOPT_HAVE_MPI
+  if (mpi::Size() > 1)
+    return mpi::ShareOnRanks(static_cast<int>(count), jobs, [&](int k) { return task(k); });
+#endif
+  std::vector<std::string> out(count);
+  ParallelFor(count, jobs, [&](size_t i) {
+    if (StopRequested(stop)) throw Interrupted();
+    out[i] = task(i);
+  });
+  return out;
+}
+
+}  // namespace gaitopt::cli

@@ -1,0 +1,227 @@
+// gaitopt map: the optimiser's sweep over (V, D), resumable, beside the analytic map, its
+// boundaries and Fig. 4's curves; the figures by scripts/figures.py.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <tuple>
+
+#include "app/commands.h"
+#include "app/internal.h"
+#include "app/progress.h"
+#include "app/ranges.h"
+#include "app/resources.h"
+#include "app/solver.h"
+#include "app/subprocess.h"
+#include "io/gait_file.h"
+#include "map/map_summary.h"
+#include "map/sweep.h"
+#ifdef GAITOPT_HAVE_MPI
+#include "map/mpi/mpi_sweep.h"
+#endif
+
+namespace gaitopt::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Under mpirun every rank solves and rank 0 alone schedules and writes (mpi/mpi_sweep.h).
+#ifdef GAITOPT_HAVE_MPI
+bool Distributed() {
+  return mpi::Size() > 1;
+}
+bool Root() {
+  return mpi::Rank() == 0;
+}
+#else
+bool Distributed() {
+  return false;
+}
+bool Root() {
+  return true;
+}
+#endif
+
+// The figures script gaitopt ships.
+std::string FiguresScript() {
+  return DataPath("scripts/figures.py");
+}
+
+std::string PathIn(const MapArgs& args, const char* name) {
+  return (fs::path(args.out_dir) / name).string();
+}
+
+// Every check of `map`, then its sweeps; the output directory made (on rank 0).
+MapSweeps PlanMap(const MapArgs& args) {
+  MapSweeps plan;
+  std::tie(plan.speeds, plan.steps) = MapRanges(args.speeds, args.steps, "--speeds", "--step-lengths");
+  plan.curve_steps =
+      args.curve_steps.empty() ? std::vector<double>{} : ParseValues("--curve-steps", args.curve_steps);
+  CheckSteps(plan.curve_steps, "--curve-steps");
+  CheckSolveArgs(args.knots, args.starts);
+  CheckRefineArgs(args.refine, args.max_knots);
+  if (args.piece_length < 0)
+    throw UsageError("--piece-length = " + std::to_string(args.piece_length) +
+                     ": must be >= 0 (0: whole chains)");
+  GaitProblem base;
+  base.smoothing = args.smoothing;
+  base.smoothing_speed = args.smoothing_speed;
+  base.end_refinement = args.end_refinement;
+  base.slope = args.slope;
+  try {
+    for (const int n : args.knots) {
+      base.intervals = n;
+      ValidateProblem(base);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--") + e.what());
+  }
+  plan.jobs = Jobs(args.jobs);
+  SolveOptions solver;
+  SetSolver(args.solver, args.ipopt_options, solver);
+  if (Root()) CheckOutputDir(args.out_dir, PathIn(args, "map.csv"));
+
+  SweepSpec spec;
+  spec.speeds = plan.speeds;
+  spec.steps = plan.steps;
+  spec.base = base;
+  spec.solve.intervals = args.knots;
+  spec.solve.starts = args.starts;
+  spec.solve.seed = args.seed;
+  spec.solve.starts_on_every_grid = false;
+  spec.solve.refine_tol = args.refine;
+  spec.solve.max_intervals = args.max_knots;
+  spec.solve.solver = solver.solver;
+  spec.solve.stop = args.stop;
+  spec.piece_length = args.piece_length;
+  spec.jobs = plan.jobs;
+  spec.cells_path = PathIn(args, "cells.jsonl");
+  // The map's sweep, and Fig. 4's on the curves' step lengths (in a file of its own).
+  plan.specs = {spec};
+  plan.names = {"map"};
+  if (!plan.curve_steps.empty()) {
+    SweepSpec curves = spec;
+    curves.steps = plan.curve_steps;
+    curves.cells_path = PathIn(args, "fig4_cells.jsonl");
+    plan.specs.push_back(curves);
+    plan.names.push_back("fig4");
+  }
+  return plan;
+}
+
+// The sweeps' cells (rank 0's; the other ranks get none), and under MPI each rank's load.
+std::vector<std::vector<SweepCell>> RunSweeps(const MapSweeps& plan, nlohmann::json& rank_loads) {
+  std::vector<std::vector<SweepCell>> results;
+  [[maybe_unused]] const bool root = Root();
+  const std::vector<SweepSpec>& sweeps = plan.specs;
+  const std::vector<const char*>& names = plan.names;
+  try {
+#ifdef GAITOPT_HAVE_MPI
+    if (Distributed()) {
+      // One schedule for both sweeps: Fig. 4's pieces fill the map's tail on many ranks.
+      std::vector<std::function<void(const SweepProgress&)>> printers;
+      if (root)
+        for (const char* name : names) printers.emplace_back(ProgressPrinter(name));
+      std::vector<std::vector<mpi::RankLoad>> loads;
+      results = mpi::RunSweepsOnRanks(sweeps, printers, &loads);
+      if (root) {
+        rank_loads = nlohmann::json::array();
+        for (size_t s = 0; s < loads.size(); ++s)
+          for (const mpi::RankLoad& l : loads[s])
+            rank_loads.push_back({{"sweep", names[s]},
+                                  {"rank", l.rank},
+                                  {"cells", l.cells},
+                                  {"core_seconds", l.core_seconds}});
+      }
+    }
+#endif
+    if (!Distributed())
+      for (size_t s = 0; s < sweeps.size(); ++s)
+        results.push_back(RunSweep(sweeps[s], ProgressPrinter(names[s])));
+  } catch (const Interrupted&) {
+    throw;  // not bad input: the finished cells are on file for a resume
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  return results;
+}
+
+// The analytic side, on every rank: each cell of the grid (in the sweep's order, chain by chain),
+// the boundaries on a fine list of D, and Fig. 4's curves on a fine list of V.
+struct AnalyticSide {
+  std::vector<std::string> cells, boundary_rows, curve_rows;
+};
+AnalyticSide ComputeAnalyticSide(const MapArgs& args, const MapSweeps& plan) {
+  const std::vector<double>& speeds = plan.speeds;
+  const std::vector<double>& steps = plan.steps;
+  const std::vector<double>& curve_steps = plan.curve_steps;
+  const int jobs = plan.jobs;
+  AnalyticSide side;
+  const size_t grid = speeds.size() * steps.size();
+  side.cells = ShareWork(grid, jobs, args.stop, [&](size_t i) {
+    return MapAnalyticJson(MapAnalytic(speeds[i % speeds.size()], steps[i / speeds.size()], args.slope))
+        .dump();
+  });
+  std::vector<double> fine_steps;
+  for (int i = 0; i < 186; ++i) fine_steps.push_back(0.05 + (1.9 - 0.05) * i / 185);
+  side.boundary_rows = ShareWork(fine_steps.size(), jobs, args.stop, [&](size_t i) {
+    return BoundariesRow(fine_steps[i], AnalyticBoundaries(fine_steps[i], args.slope));
+  });
+  constexpr int kCurveSpeeds = 381;
+  side.curve_rows = ShareWork(curve_steps.size() * kCurveSpeeds, jobs, args.stop, [&](size_t k) {
+    const double d = curve_steps[k / kCurveSpeeds];
+    const double v_min = std::max(0.1, d / 25);
+    const double v = v_min + (2.0 - v_min) * static_cast<double>(k % kCurveSpeeds) / (kCurveSpeeds - 1);
+    const CollisionalGaits g = MapAnalytic(v, d, args.slope);
+    return Num(d) + "," + Num(v) + "," + Num(g.walking.cost) + "," + (g.walking.feasible ? "true" : "false") +
+           "," + Num(g.impulsive_running) + "," + Num(g.pendular_running.cost) + "," +
+           Num(g.flat_walking.cost) + "\n";
+  });
+  return side;
+}
+
+}  // namespace
+
+int RunMap(const MapArgs& args, const std::string& command_line) {
+  const MapSweeps plan = PlanMap(args);
+  nlohmann::json rank_loads = nullptr;
+  std::vector<std::vector<SweepCell>> results = RunSweeps(plan, rank_loads);
+  std::vector<SweepCell> cells, curve_cells;  // rank 0's; the other ranks have none
+  if (Root()) {
+    cells = std::move(results[0]);
+    if (results.size() > 1) curve_cells = std::move(results[1]);
+  }
+  const AnalyticSide side = ComputeAnalyticSide(args, plan);
+  if (!Root()) return kExitOk;  // rank 0 writes everything
+  if (cells.size() != plan.speeds.size() * plan.steps.size())
+    throw std::logic_error("map: the sweep returned an incomplete grid");
+  std::vector<CollisionalGaits> analytic;
+  for (const std::string& text : side.cells)
+    analytic.push_back(MapAnalyticFromJson(nlohmann::json::parse(text)));
+  const MapSummary stats = SummarizeMap(cells, analytic, 1e-3, args.slope);
+  WriteFileAtomically(PathIn(args, "map.csv"), MapCsv(cells, analytic));
+
+  std::string boundaries = kBoundariesHeader;
+  for (const std::string& row : side.boundary_rows) boundaries += row;
+  WriteFileAtomically(PathIn(args, "boundaries.csv"), boundaries);
+  // Fig. 4: analytic cost curves on a fine speed list, and the optimiser's points.
+  WriteFileAtomically(PathIn(args, "fig4_curves.csv"), Fig4CurvesCsv(side.curve_rows));
+  WriteFileAtomically(PathIn(args, "fig4_points.csv"), Fig4PointsCsv(curve_cells));
+
+  const nlohmann::json summary =
+      MapSummaryFile(stats, plan, cells, curve_cells, rank_loads, args, command_line);
+  WriteFileAtomically(PathIn(args, "summary.json"), summary.dump(1) + "\n");
+  PrintMapSummary(stats, summary["cell_errors"], args.out_dir);
+
+  if (args.figures) {
+    if (RunProgram({GAITOPT_PYTHON, FiguresScript(), "--", args.out_dir}) != 0) {
+      std::cerr << "gaitopt: error: the figures script " << FiguresScript()
+                << " failed; it needs python3-matplotlib\n";
+      return kExitInternal;
+    }
+    std::printf("     wrote %s/{fig3_map.png, fig4_costs.png}\n", args.out_dir.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace gaitopt::cli

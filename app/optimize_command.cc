@@ -1,0 +1,60 @@
+// gaitopt optimize: the least-work periodic gait at (V, D), its gait file and summary.
+#include <iostream>
+
+#include "app/commands.h"
+#include "app/internal.h"
+#include "app/provenance.h"
+#include "app/solver.h"
+
+namespace gaitopt::cli {
+
+std::pair<GaitProblem, SolveOptions> OptimizeSetup(const OptimizeArgs& args) {
+  CheckSolveArgs(args.knots, args.starts);
+  CheckRefineArgs(args.refine, args.max_knots);
+  GaitProblem problem = ProblemFrom(args);
+  if (args.max_evaluations < 0) throw UsageError("--max-evaluations must be >= 0");
+  Jobs(args.jobs);
+  SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
+  options.max_evaluations = args.max_evaluations;
+  options.refine_tol = args.refine;
+  options.max_intervals = args.max_knots;
+  options.jobs = args.jobs;
+  SetSolver(args.solver, args.ipopt_options, options);
+  return {std::move(problem), std::move(options)};
+}
+
+int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
+  // The problem's flags, then the files, then the solver's (OptimizeSetup repeats the first).
+  CheckSolveArgs(args.knots, args.starts);
+  CheckRefineArgs(args.refine, args.max_knots);
+  ProblemFrom(args);
+  CheckWritable(args.output);
+  if (!args.report.empty() && !args.simulate) throw UsageError("--report needs --simulate");
+  CheckWritable(args.report);
+  const auto model = args.simulate ? LoadModel("") : nullptr;
+  const auto [problem, options] = OptimizeSetup(args);
+
+  const OptimizeResult result = Optimize(problem, options);
+  const std::vector<std::string> warnings = OptimizeWarnings(result);
+  // A solve that did not converge leaves no gait file: it holds no gait.
+  if (!args.output.empty() && result.status == SolveStatus::kConverged)
+    WriteFileAtomically(args.output, OptimizeGaitJson(result, command_line).dump(1) + "\n");
+  if (!args.quiet || result.status != SolveStatus::kConverged) PrintSummary(result, std::cout);
+  PrintWarnings(warnings, "");
+  if (!args.output.empty() && result.status != SolveStatus::kConverged)
+    std::cerr << "gaitopt: " << args.output << " not written: the solve "
+              << (result.status == SolveStatus::kInfeasible ? "ended infeasible" : "failed") << "\n";
+  if (args.simulate && result.status == SolveStatus::kConverged) {
+    const sim::ReplayOptions replay_options;
+    const sim::ReplayReport report = sim::Replay(*model, result.problem, result.z, replay_options);
+    if (!args.report.empty()) {
+      const nlohmann::json j = ReplayJson(report, replay_options, result.features.label, problem,
+                                          MakeProvenance(command_line, OptionsJson(problem, result.options)));
+      WriteFileAtomically(args.report, j.dump(1) + "\n");
+    }
+    PrintReplay(report, std::cout);
+  }
+  return ExitStatus(result.status);
+}
+
+}  // namespace gaitopt::cli

@@ -1,0 +1,146 @@
+// DIR/report.md of `gaitopt run`: the canonical gaits' table, the figures and the map's line.
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <sstream>
+
+#include "app/internal.h"
+#include "app/provenance.h"
+#include "app/solver.h"
+#include "build_info.h"
+
+namespace gaitopt::cli {
+namespace {
+
+std::string Fmt(const char* f, double v) {
+  char out[64];
+  std::snprintf(out, sizeof out, f, v);
+  return std::string(out);
+}
+
+// The title, the command and the versions, and the paragraph above the table.
+void WriteIntroduction(std::ostream& md, const RunArgs& args, const std::string& command_line,
+                       const SolveOptions& options) {
+  md << "# gaitopt run\n\n"
+     << "Srinivasan & Ruina (Nature 2006): least-work gaits of a point mass on a massless leg. Units m = g = "
+        "l_max = 1.\n\n"
+     << "Command: `" << command_line << "`; git revision `" << GAITOPT_GIT_REVISION
+     << "`; versions: " << LibraryVersions().dump() << "\n\n"
+     << "Solver: " << SolverName(options)
+     << (options.solver ? " (IPOPT on the sparse multiple-shooting form; SLSQP where it fell back)"
+                        : " (NLopt SLSQP on the paper's single shooting)")
+     << "\n\n"
+     << "## The gaits\n\n"
+     << "The walk, the pendular run and the impulsive run at one point well inside each region of the "
+        "paper's "
+        "Fig. 3";
+  if (args.slope != 0) md << ", on the slope G = " << args.slope << " rad";
+  if (args.slope_gaits != 0) {
+    md << "; and the walk at the same (V, D) uphill and downhill, G = ±" << std::abs(args.slope_gaits)
+       << " rad (docs/collisional.md, \"On a slope\"): on a slope the leg's net work per step is D sin G "
+          "(S2a), "
+          "and downhill the walk may need no positive work at all (S17)";
+  }
+}
+
+// The table's header, with the C_w column where the weights are not the paper's.
+void WriteTableHeader(std::ostream& md, bool weighted) {
+  md << ".\n\n"
+     << "| gait (V, D) | found | status | C at the finest N | the answer (± its estimated error) | analytic "
+        "optimum | answer vs optimum | net leg work per step (D sin G) |"
+     << (weighted ? " C_w (the answer's fit) |" : "")
+     << " MuJoCo C | periodicity residual | Floquet multipliers (first: free position) | video | still | "
+        "files |\n"
+     << "|---|---|---|---|---|---|---|---|" << (weighted ? "---|" : "") << "---|---|---|---|---|---|\n";
+}
+
+// The analytic optimum, on level ground (S1-F3) or on the slope (S3-S18).
+std::pair<double, GaitLabel> AnalyticOptimum(const GaitProblem& p) {
+  if (p.slope == 0) {
+    const CollisionalGaits a = Collisional(p.speed, p.step_length);
+    return {a.optimal_cost, a.optimal};
+  }
+  const SlopeCollisionalGaits a = CollisionalOnSlope(p.speed, p.step_length, p.slope);
+  return {a.optimal_cost, a.optimal};
+}
+
+// One gait's row of the table.
+void WriteGaitRow(std::ostream& md, const std::string& name, const OptimizeResult& r,
+                  const std::optional<sim::ReplayReport>& replay, bool weighted) {
+  const GaitProblem& p = r.problem;
+  const auto [optimal_cost, optimal] = AnalyticOptimum(p);
+  const bool ok = r.status == SolveStatus::kConverged;
+  std::string mu = "–";
+  if (replay) {
+    mu.clear();
+    for (const auto& m : replay->floquet_multipliers)
+      mu += (mu.empty() ? "" : ", ") + Fmt("%.3g", std::abs(m));
+  }
+  // The answer as `optimize` prints it (AnswerCost): the quadratic C∞ where three grids converged.
+  const CostAnswer answer = AnswerCost(r);
+  std::string answer_cell = "–", versus = "–", net_work = "–", weighted_cell = "–";
+  if (ok) {
+    answer_cell = Fmt("%.6f", answer.value);
+    if (answer.estimated_error) answer_cell += Fmt(" ± %.1e", *answer.estimated_error);
+    answer_cell += std::string(" (") + answer.source + ")";
+    versus = Fmt("%+.1e", (answer.value - optimal_cost) / CostErrorScale(optimal_cost, p.slope));
+    // Rounding leaves |W+ + W-| ~ 1e-17 on level ground: shown as 0, not as -0.000000.
+    const double net = r.trajectory.positive_work + r.trajectory.negative_work;
+    net_work =
+        Fmt("%.6f", std::abs(net) < 5e-7 ? 0.0 : net) + Fmt(" (%.6f)", p.step_length * std::sin(p.slope));
+    weighted_cell = Fmt("%.6f", AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
+                                           r.cost_weighted_extrapolated_quadratic)
+                                    .value);
+  }
+  std::string where = Fmt("%g", p.speed) + ", " + Fmt("%g", p.step_length);
+  if (p.slope != 0) where += ", G = " + Fmt("%+g", p.slope);
+  md << "| " << name << " (" << where << ") | " << (ok ? GaitLabelName(r.features.label) : "–") << " | "
+     << SolveStatusName(r.status) << " | "
+     << (ok ? Fmt("%.6f", r.trajectory.cost) + " (N = " + std::to_string(p.intervals) + ")" : "–") << " | "
+     << answer_cell << " | " << Fmt("%.6f", optimal_cost) << " (" << GaitLabelName(optimal) << ") | "
+     << versus << " | " << net_work << " | " << (weighted ? weighted_cell + " | " : "")
+     << (replay ? Fmt("%.6f", replay->cost_mujoco) : "–") << " | "
+     << (replay ? Fmt("%.1e", replay->periodicity_residual) : "–") << " | " << mu << " | "
+     << (ok ? "[mp4](" + name + ".mp4)" : "–") << " | " << (ok ? "![](" + name + ".png)" : "–")
+     << " | [gait](" << name << ".json), [replay](" << name << ".replay.json) |\n";
+}
+
+// The map's paragraph and its figures.
+void WriteMap(std::ostream& md, const RunArgs& args, const nlohmann::json& map_summary) {
+  const int compared = map_summary.value("cost_cells_compared", 0);
+  char costs[160] = "extrapolated costs not compared (that needs three grids)";
+  if (compared > 0) {
+    std::snprintf(costs, sizeof costs,
+                  "quadratic C∞ within 1e-3 of the analytic optimum on %d of %d walking and pendular cells, "
+                  "worst %.2g",
+                  map_summary.value("cost_cells_within_1e-3_quadratic", 0), compared,
+                  map_summary.value("worst_relative_cost_error_quadratic", 0.0));
+  }
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "Map (%s × %s): %d cells, optimised labels agree with the analytic labels on %.1f%%; %s. "
+                "Data: [map.csv](map/map.csv), [boundaries.csv](map/boundaries.csv), "
+                "[summary.json](map/summary.json).\n\n",
+                args.map_speeds.c_str(), args.map_steps.c_str(), map_summary.value("cells", 0),
+                100 * map_summary.value("label_agreement", 0.0), costs);
+  md << buf << "![Fig. 3: gait map](map/fig3_map.png)\n\n![Fig. 4: cost against speed](map/fig4_costs.png)\n";
+}
+
+}  // namespace
+
+std::string RunReport(const RunArgs& args, const std::string& command_line, const SolveOptions& options,
+                      const std::vector<RunGait>& gaits, const std::vector<OptimizeResult>& results,
+                      const std::vector<std::optional<sim::ReplayReport>>& replays,
+                      const nlohmann::json& map_summary) {
+  std::ostringstream md;
+  WriteIntroduction(md, args, command_line, options);
+  const bool weighted = args.work_weights != std::vector<double>{1, 0};
+  WriteTableHeader(md, weighted);
+  for (size_t i = 0; i < results.size(); ++i)
+    WriteGaitRow(md, gaits[i].name, results[i], replays[i], weighted);
+  md << "\n## Figures\n\n![Fig. 2: force and leg length](fig2_profiles.png)\n\n";
+  if (args.map) WriteMap(md, args, map_summary);
+  return md.str();
+}
+
+}  // namespace gaitopt::cli

@@ -1,0 +1,40 @@
+// What `render` and `run` share of a video: its caption and its progress line.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "app/internal.h"
+
+namespace gaitopt::cli {
+
+// The video overlay's caption: the gait and "the answer" (AnswerCost) with its source.
+render::Caption CaptionOf(const std::string& gait, const GaitProblem& problem, double cost,
+                          std::optional<double> cost_extrapolated,
+                          std::optional<double> cost_extrapolated_quadratic) {
+  const CostAnswer answer = AnswerCost(cost, cost_extrapolated, cost_extrapolated_quadratic);
+  return {gait, problem.speed, problem.step_length, answer.value, answer.source};
+}
+
+// Progress of a video on stderr: a line redrawn in place on a terminal, a plain line every 10 %
+// otherwise (from 10 %: the first frames also make the GL contexts, and their rate misleads).
+std::function<void(int, int)> FrameProgress(const std::string& name) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool tty = ::isatty(STDERR_FILENO);
+  return [name, t0, tty, last_decile = 0](int done, int total) mutable {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double fps = s > 0 ? done / s : 0.0;
+    char line[200];
+    std::snprintf(line, sizeof line, "%s: %d/%d frames, %.1f frames/s, ETA %.0f s", name.c_str(), done, total,
+                  fps, fps > 0 ? (total - done) / fps : 0.0);
+    if (tty) {
+      std::cerr << "\r" << line << (done == total ? "\n" : " ") << std::flush;
+    } else if (done == total || done * 10 / total != last_decile) {
+      last_decile = done * 10 / total;
+      std::cerr << line << "\n";
+    }
+  };
+}
+
+}  // namespace gaitopt::cli
