@@ -36,9 +36,48 @@ void CheckSteps(const std::vector<double>& v, const char* name);
 // `probe` (a file to be written in it) can be written.
 void CheckOutputDir(const std::string& dir, const std::string& probe);
 
-// problem_args.cc: the problem and the solver's options from the shared flags.
-GaitProblem ProblemFrom(const OptimizeArgs& a);
-SolveOptions SolveOptionsFrom(const std::vector<int>& knots, int starts, std::uint64_t seed);
+// problem_args.cc: the problem and the solver's options from the flags optimize, map, slopes
+// and run share, built once with every check.
+// Where a problem is posed: V, D along the ground and G [rad].
+struct ProblemPoint {
+  double speed = 0, step = 0, slope = 0;
+};
+// The shared flags (the defaults of OptimizeArgs, but no point).
+struct ProblemArgs {
+  std::vector<ProblemPoint> points;  // a problem at each, checked on every grid of `knots`
+  std::vector<int> knots = {8, 16, 32};
+  int starts = 4;
+  std::uint64_t seed = 1;
+  double refine = 2.5e-4;
+  int max_knots = 64;
+  double force_max = 1000.0, force_min = 0.0, min_stance = 1e-3;
+  double smoothing = GaitProblem{}.smoothing;
+  double smoothing_speed = GaitProblem{}.smoothing_speed;
+  int end_refinement = 2;
+  std::vector<double> work_weights = {1, 0};  // B1, B2
+  int max_evaluations = 0;
+  int jobs = 0;  // checked (Jobs) and passed on as SolveOptions::jobs
+  std::string solver = "slsqp";
+  std::vector<std::string> ipopt_options;
+};
+// The problems (one per point, N at the finest grid) and the solver's options: the grids, starts,
+// seed, evaluations, refinement, jobs and solver of ProblemArgs, every other field its default.
+struct ProblemSetup {
+  std::vector<GaitProblem> problems;
+  SolveOptions options;
+};
+// A subcommand's own checks, made where that subcommand has always made them among the shared
+// ones, so that of two bad flags the same one is reported.
+struct OwnChecks {
+  std::function<void()> after_grids;    // after --knots, --starts, --refine, --max-knots
+  std::function<void()> before_solver;  // after the problems, before --max-evaluations, --jobs, --solver
+};
+// Checks, in this order: --knots and --starts, --refine and --max-knots, own.after_grids,
+// --work-weights' count, each problem (ValidateProblem: "--" and its message), own.before_solver,
+// --max-evaluations, --jobs, --solver and --ipopt-option. UsageError naming the flag.
+ProblemSetup BuildProblems(const ProblemArgs& args, const OwnChecks& own = {});
+// The shared flags of `optimize`, its one point (V, D, G).
+ProblemArgs ProblemArgsOf(const OptimizeArgs& args);
 
 // gait_output.cc: what the subcommands that optimise write and print about a result.
 // The problem's and the solver's options, as every output file's provenance records them.

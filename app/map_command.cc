@@ -58,40 +58,37 @@ MapSweeps PlanMap(const MapArgs& args) {
   plan.curve_steps =
       args.curve_steps.empty() ? std::vector<double>{} : ParseValues("--curve-steps", args.curve_steps);
   CheckSteps(plan.curve_steps, "--curve-steps");
-  CheckSolveArgs(args.knots, args.starts);
-  CheckRefineArgs(args.refine, args.max_knots);
-  if (args.piece_length < 0)
-    throw UsageError("--piece-length = " + std::to_string(args.piece_length) +
-                     ": must be >= 0 (0: whole chains)");
-  GaitProblem base;
-  base.smoothing = args.smoothing;
-  base.smoothing_speed = args.smoothing_speed;
-  base.end_refinement = args.end_refinement;
-  base.slope = args.slope;
-  try {
-    for (const int n : args.knots) {
-      base.intervals = n;
-      ValidateProblem(base);
-    }
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--") + e.what());
-  }
+  ProblemArgs shared;
+  // V and D are each cell's; the base problem keeps GaitProblem's, which ValidateProblem accepts.
+  shared.points = {{GaitProblem{}.speed, GaitProblem{}.step_length, args.slope}};
+  shared.knots = args.knots;
+  shared.starts = args.starts;
+  shared.seed = args.seed;
+  shared.refine = args.refine;
+  shared.max_knots = args.max_knots;
+  shared.smoothing = args.smoothing;
+  shared.smoothing_speed = args.smoothing_speed;
+  shared.end_refinement = args.end_refinement;
+  shared.jobs = args.jobs;
+  shared.solver = args.solver;
+  shared.ipopt_options = args.ipopt_options;
+  OwnChecks own;
+  own.after_grids = [&] {
+    if (args.piece_length < 0)
+      throw UsageError("--piece-length = " + std::to_string(args.piece_length) +
+                       ": must be >= 0 (0: whole chains)");
+  };
+  ProblemSetup setup = BuildProblems(shared, own);
   plan.jobs = Jobs(args.jobs);
-  SolveOptions solver;
-  SetSolver(args.solver, args.ipopt_options, solver);
   if (Root()) CheckOutputDir(args.out_dir, PathIn(args, "map.csv"));
 
   SweepSpec spec;
   spec.speeds = plan.speeds;
   spec.steps = plan.steps;
-  spec.base = base;
-  spec.solve.intervals = args.knots;
-  spec.solve.starts = args.starts;
-  spec.solve.seed = args.seed;
+  spec.base = setup.problems.front();
+  spec.solve = setup.options;
+  spec.solve.jobs = 1;  // each cell on one thread: the sweep's threads are spec.jobs
   spec.solve.starts_on_every_grid = false;
-  spec.solve.refine_tol = args.refine;
-  spec.solve.max_intervals = args.max_knots;
-  spec.solve.solver = solver.solver;
   spec.solve.stop = args.stop;
   spec.piece_length = args.piece_length;
   spec.jobs = plan.jobs;

@@ -9,30 +9,23 @@
 namespace gaitopt::cli {
 
 std::pair<GaitProblem, SolveOptions> OptimizeSetup(const OptimizeArgs& args) {
-  CheckSolveArgs(args.knots, args.starts);
-  CheckRefineArgs(args.refine, args.max_knots);
-  GaitProblem problem = ProblemFrom(args);
-  if (args.max_evaluations < 0) throw UsageError("--max-evaluations must be >= 0");
-  Jobs(args.jobs);
-  SolveOptions options = SolveOptionsFrom(args.knots, args.starts, args.seed);
-  options.max_evaluations = args.max_evaluations;
-  options.refine_tol = args.refine;
-  options.max_intervals = args.max_knots;
-  options.jobs = args.jobs;
-  SetSolver(args.solver, args.ipopt_options, options);
-  return {std::move(problem), std::move(options)};
+  ProblemSetup setup = BuildProblems(ProblemArgsOf(args));
+  return {std::move(setup.problems.front()), std::move(setup.options)};
 }
 
 int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
-  // The problem's flags, then the files, then the solver's (OptimizeSetup repeats the first).
-  CheckSolveArgs(args.knots, args.starts);
-  CheckRefineArgs(args.refine, args.max_knots);
-  ProblemFrom(args);
-  CheckWritable(args.output);
-  if (!args.report.empty() && !args.simulate) throw UsageError("--report needs --simulate");
-  CheckWritable(args.report);
-  const auto model = args.simulate ? LoadModel("") : nullptr;
-  const auto [problem, options] = OptimizeSetup(args);
+  // The problem's flags, then the files, then the solver's.
+  std::unique_ptr<sim::Model> model;
+  OwnChecks files;
+  files.before_solver = [&] {
+    CheckWritable(args.output);
+    if (!args.report.empty() && !args.simulate) throw UsageError("--report needs --simulate");
+    CheckWritable(args.report);
+    if (args.simulate) model = LoadModel("");
+  };
+  const ProblemSetup setup = BuildProblems(ProblemArgsOf(args), files);
+  const GaitProblem& problem = setup.problems.front();
+  const SolveOptions& options = setup.options;
 
   const OptimizeResult result = Optimize(problem, options);
   const std::vector<std::string> warnings = OptimizeWarnings(result);

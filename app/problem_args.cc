@@ -1,46 +1,81 @@
-// The problem and the solver's options from the flags the optimising subcommands share.
+// The problem and the solver's options from the flags the optimising subcommands share (optimize,
+// map, slopes, run): built here once, with every check and its message.
 #include <stdexcept>
 
 #include "app/commands.h"
 #include "app/internal.h"
+#include "app/solver.h"
 
 namespace gaitopt::cli {
 
-GaitProblem ProblemFrom(const OptimizeArgs& a) {
-  GaitProblem p;
-  p.speed = a.speed;
-  p.step_length = a.step;
-  p.intervals = a.knots.empty() ? 2 : a.knots.front();
+ProblemSetup BuildProblems(const ProblemArgs& args, const OwnChecks& own) {
+  CheckSolveArgs(args.knots, args.starts);
+  CheckRefineArgs(args.refine, args.max_knots);
+  if (own.after_grids) own.after_grids();
+  if (args.work_weights.size() != 2) {
+    throw UsageError("--work-weights: expected two numbers B1,B2, got " +
+                     std::to_string(args.work_weights.size()));
+  }
+  ProblemSetup setup;
+  for (const ProblemPoint& point : args.points) {
+    GaitProblem p;
+    p.speed = point.speed;
+    p.step_length = point.step;
+    p.slope = point.slope;
+    p.force_max = args.force_max;
+    p.force_min = args.force_min;
+    p.min_stance = args.min_stance;
+    p.smoothing = args.smoothing;
+    p.smoothing_speed = args.smoothing_speed;
+    p.end_refinement = args.end_refinement;
+    p.positive_work_weight = args.work_weights[0];
+    p.negative_work_weight = args.work_weights[1];
+    // Checked on every grid (the end refinement needs N >= 2 m); N is left at the finest.
+    try {
+      for (int n : args.knots) {
+        p.intervals = n;
+        ValidateProblem(p);
+      }
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--") + e.what());
+    }
+    setup.problems.push_back(p);
+  }
+  if (own.before_solver) own.before_solver();
+  if (args.max_evaluations < 0) throw UsageError("--max-evaluations must be >= 0");
+  Jobs(args.jobs);
+  SolveOptions& o = setup.options;
+  o.intervals = args.knots;
+  o.starts = args.starts;
+  o.seed = args.seed;
+  o.max_evaluations = args.max_evaluations;
+  o.refine_tol = args.refine;
+  o.max_intervals = args.max_knots;
+  o.jobs = args.jobs;
+  SetSolver(args.solver, args.ipopt_options, o);
+  return setup;
+}
+
+ProblemArgs ProblemArgsOf(const OptimizeArgs& a) {
+  ProblemArgs p;
+  p.points = {{a.speed, a.step, a.slope}};
+  p.knots = a.knots;
+  p.starts = a.starts;
+  p.seed = a.seed;
+  p.refine = a.refine;
+  p.max_knots = a.max_knots;
   p.force_max = a.force_max;
   p.force_min = a.force_min;
   p.min_stance = a.min_stance;
   p.smoothing = a.smoothing;
   p.smoothing_speed = a.smoothing_speed;
   p.end_refinement = a.end_refinement;
-  p.slope = a.slope;
-  if (a.work_weights.size() != 2) {
-    throw UsageError("--work-weights: expected two numbers B1,B2, got " +
-                     std::to_string(a.work_weights.size()));
-  }
-  p.positive_work_weight = a.work_weights[0];
-  p.negative_work_weight = a.work_weights[1];
-  try {
-    for (int n : a.knots) {
-      p.intervals = n;
-      ValidateProblem(p);
-    }
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--") + e.what());
-  }
+  p.work_weights = a.work_weights;
+  p.max_evaluations = a.max_evaluations;
+  p.jobs = a.jobs;
+  p.solver = a.solver;
+  p.ipopt_options = a.ipopt_options;
   return p;
-}
-
-SolveOptions SolveOptionsFrom(const std::vector<int>& knots, int starts, std::uint64_t seed) {
-  SolveOptions o;
-  o.intervals = knots;
-  o.starts = starts;
-  o.seed = seed;
-  return o;
 }
 
 }  // namespace gaitopt::cli

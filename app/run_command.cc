@@ -30,33 +30,43 @@ struct RunPlan {
 
 // Every check of `run`, in the order the stages need them; UsageError naming the flag.
 RunPlan PlanRun(const RunArgs& args) {
-  CheckSolveArgs(args.knots, args.starts);
-  CheckRefineArgs(args.refine, args.max_knots);
   // The canonical gaits, one point well inside each region of the paper's Fig. 3, on --slope; and
   // the walk uphill and downhill (--slope-gaits), where the slope's own physics shows (S2, S17).
   RunPlan plan;
   plan.gaits = {{"walking", 0.5, 0.5, args.slope},
                 {"pendular_running", 0.7, 1.0, args.slope},
                 {"impulsive_running", 1.5, 0.5, args.slope}};
-  if (!std::isfinite(args.slope_gaits) || !(std::abs(args.slope_gaits) < 0.5))
-    throw UsageError("--slope-gaits = " + std::to_string(args.slope_gaits) + ": must satisfy |G| < 0.5 rad");
   if (args.slope_gaits != 0) {
     plan.gaits.push_back({"walking_uphill", 0.5, 0.5, std::abs(args.slope_gaits)});
     plan.gaits.push_back({"walking_downhill", 0.5, 0.5, -std::abs(args.slope_gaits)});
   }
-  for (const RunGait& c : plan.gaits) {
-    OptimizeArgs o;
-    o.speed = c.speed;
-    o.step = c.step;
-    o.slope = c.slope;
-    o.knots = args.knots;
-    o.end_refinement = args.end_refinement;
-    o.work_weights = args.work_weights;
-    plan.problems.push_back(ProblemFrom(o));  // UsageError on a bad slope, weights or grid
-  }
-  if (args.video_steps < 1) throw UsageError("--video-steps must be at least 1");
-  plan.options = SolveOptionsFrom(args.knots, args.starts, args.seed);
-  SetSolver(args.solver, args.ipopt_options, plan.options);
+  ProblemArgs shared;
+  for (const RunGait& c : plan.gaits) shared.points.push_back({c.speed, c.step, c.slope});
+  shared.knots = args.knots;
+  shared.starts = args.starts;
+  shared.seed = args.seed;
+  shared.refine = args.refine;
+  shared.max_knots = args.max_knots;
+  shared.end_refinement = args.end_refinement;
+  shared.work_weights = args.work_weights;
+  shared.solver = args.solver;
+  shared.ipopt_options = args.ipopt_options;
+  OwnChecks own;
+  // Before the gaits at +-G are checked, so that a bad --slope-gaits is named as such.
+  own.after_grids = [&] {
+    if (!std::isfinite(args.slope_gaits) || !(std::abs(args.slope_gaits) < 0.5))
+      throw UsageError("--slope-gaits = " + std::to_string(args.slope_gaits) +
+                       ": must satisfy |G| < 0.5 rad");
+  };
+  own.before_solver = [&] {
+    if (args.video_steps < 1) throw UsageError("--video-steps must be at least 1");
+  };
+  ProblemSetup setup = BuildProblems(shared, own);  // UsageError on a bad slope, weights or grid
+  plan.problems = std::move(setup.problems);
+  // The same refinement as `optimize` and the map; each gait's independent solves on every core
+  // (the gaits run side by side, and the pendular run lasts longest).
+  plan.options = std::move(setup.options);
+  plan.options.jobs = 0;
   // Everything a later stage reads is checked before the first: no minutes of work end in exit 2.
   if (args.map) MapRanges(args.map_speeds, args.map_steps, "--map-speeds", "--map-steps");
   if (args.fps < 1 || args.fps > 240)
@@ -69,11 +79,6 @@ RunPlan PlanRun(const RunArgs& args) {
   if (render::FindOnPath("ffmpeg").empty())
     throw UsageError("ffmpeg not found on PATH (Debian package ffmpeg)");
   CheckOutputDir(args.out_dir, (fs::path(args.out_dir) / "report.md").string());
-  // The same refinement as `optimize` and the map; each gait's independent solves on every core
-  // (the gaits run side by side, and the pendular run lasts longest).
-  plan.options.refine_tol = args.refine;
-  plan.options.max_intervals = args.max_knots;
-  plan.options.jobs = 0;
   return plan;
 }
 

@@ -111,30 +111,11 @@ std::string AnalyticCsv(const std::vector<std::pair<double, double>>& points, do
   return csv.str();
 }
 
-// The problem at (V, D, G), checked on every grid of --knots.
-GaitProblem MakeProblem(const SlopesArgs& args, double speed, double step, double slope) {
-  GaitProblem p;
-  p.speed = speed;
-  p.step_length = step;
-  p.slope = slope;
-  p.end_refinement = args.end_refinement;
-  p.positive_work_weight = args.work_weights[0];
-  p.negative_work_weight = args.work_weights[1];
-  try {
-    for (int n : args.knots) {
-      p.intervals = n;
-      ValidateProblem(p);
-    }
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--") + e.what());
-  }
-  return p;
-}
-
 // What `slopes` does, once its arguments are checked.
 struct SlopesPlan {
   std::vector<std::pair<double, double>> points;  // (V, D)
   std::vector<double> slopes;
+  std::vector<GaitProblem> problems;  // at each point, each slope: the rows' order
   int jobs = 1;
   SolveOptions options;
 };
@@ -156,22 +137,25 @@ SlopesPlan PlanSlopes(const SlopesArgs& args) {
   for (double g : slopes) {
     if (!(std::abs(g) < 0.5)) throw UsageError("--slopes: G = " + Precise(g) + " must satisfy |G| < 0.5 rad");
   }
-  CheckSolveArgs(args.knots, args.starts);
-  CheckRefineArgs(args.refine, args.max_knots);
-  if (args.work_weights.size() != 2)
-    throw UsageError("--work-weights: expected two numbers B1,B2, got " +
-                     std::to_string(args.work_weights.size()));
+  ProblemArgs shared;
   for (const auto& [v, d] : points) {
-    for (double g : slopes) MakeProblem(args, v, d, g);  // throws UsageError on a bad V, D or weights
+    for (double g : slopes) shared.points.push_back({v, d, g});
   }
-  SolveOptions& options = plan.options;
-  options.intervals = args.knots;
-  options.starts = args.starts;
-  options.seed = args.seed;
-  options.refine_tol = args.refine;
-  options.max_intervals = args.max_knots;
-  options.jobs = 1;  // the slopes run side by side instead
-  SetSolver(args.solver, args.ipopt_options, options);
+  shared.knots = args.knots;
+  shared.starts = args.starts;
+  shared.seed = args.seed;
+  shared.refine = args.refine;
+  shared.max_knots = args.max_knots;
+  shared.end_refinement = args.end_refinement;
+  shared.work_weights = args.work_weights;
+  shared.jobs = args.jobs;
+  shared.solver = args.solver;
+  shared.ipopt_options = args.ipopt_options;
+  ProblemSetup setup = BuildProblems(shared);  // UsageError on a bad V, D, slope or weights
+  plan.problems = std::move(setup.problems);
+  plan.jobs = Jobs(args.jobs);
+  plan.options = std::move(setup.options);
+  plan.options.jobs = 1;  // the slopes run side by side instead
   std::error_code ec;
   fs::create_directories(fs::path(args.out_dir) / "gaits", ec);
   if (ec || !fs::is_directory(fs::path(args.out_dir) / "gaits"))
@@ -182,7 +166,7 @@ SlopesPlan PlanSlopes(const SlopesArgs& args) {
 
 // Each (point, slope) solved on its own (multi-start, no warm start from a neighbour), so that the
 // rows do not depend on --jobs or on the slope list around them.
-std::vector<SlopeRow> SolveRows(const SlopesArgs& args, const SlopesPlan& plan) {
+std::vector<SlopeRow> SolveRows(const SlopesPlan& plan) {
   const std::vector<std::pair<double, double>>& points = plan.points;
   const std::vector<double>& slopes = plan.slopes;
   const SolveOptions& options = plan.options;
@@ -204,7 +188,7 @@ std::vector<SlopeRow> SolveRows(const SlopesArgs& args, const SlopesPlan& plan) 
   const auto t0 = std::chrono::steady_clock::now();
   ParallelFor(rows.size(), plan.jobs, [&](size_t i) {
     SlopeRow& row = rows[i];
-    row.result = Optimize(MakeProblem(args, row.speed, row.step, row.slope), options);
+    row.result = Optimize(plan.problems[i], options);
     row.analytic = CollisionalOnSlope(row.speed, row.step, row.slope);
     const std::lock_guard<std::mutex> lock(mutex);
     ++state.done;
@@ -359,7 +343,7 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
   const std::vector<double>& slopes = plan.slopes;
   const double b1 = args.work_weights[0], b2 = args.work_weights[1];
   const auto path = [&](const std::string& name) { return (fs::path(args.out_dir) / name).string(); };
-  std::vector<SlopeRow> rows = SolveRows(args, plan);
+  std::vector<SlopeRow> rows = SolveRows(plan);
   // The gait files, then the table.
   int converged = 0;
   const std::string csv = WriteGaitsAndTable(rows, args, command_line, converged);
