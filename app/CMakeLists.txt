@@ -8,7 +8,7 @@ add_library(gaitopt_app STATIC
   # What several share: argument checks, the problem from the flags, what is written and printed.
   checks.cc problem_args.cc gait_output.cc replay_output.cc video.cc map_analytic.cc map_output.cc
   run_report.cc
-  parallel.cc progress.cc provenance.cc ranges.cc resources.cc solver.cc subprocess.cc)
+  progress.cc provenance.cc ranges.cc resources.cc solver.cc subprocess.cc)
 set_target_properties(gaitopt_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_dependencies(gaitopt_app gaitopt_build_info)
 target_include_directories(gaitopt_app PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR}/generated)

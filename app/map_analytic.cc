@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "app/internal.h"
-#include "app/parallel.h"
+#include "util/parallel.h"
 #ifdef GAITOPT_HAVE_MPI
 #include "map/mpi/mpi_sweep.h"
 #endif
@@ -42,7 +42,9 @@ CollisionalGaits MapAnalytic(double speed, double step, double slope) {
 // Boundaries on every step length, in parallel, in order.
 std::vector<GaitBoundaries> Boundaries(const std::vector<double>& steps, int jobs, double slope) {
   std::vector<GaitBoundaries> out(steps.size());
-  ParallelFor(steps.size(), jobs, [&](size_t i) { out[i] = AnalyticBoundaries(steps[i], slope); });
+  // jobs >= 1 (Jobs): util/parallel.h reads 0 as all cores.
+  ParallelFor(static_cast<int>(steps.size()), jobs,
+              [&](int i) { out[i] = AnalyticBoundaries(steps[i], slope); });
   return out;
 }
 
@@ -91,7 +93,7 @@ std::vector<std::string> ShareWork(size_t count, int jobs, const std::atomic<boo
     return mpi::ShareOnRanks(static_cast<int>(count), jobs, [&](int k) { return task(k); });
 #endif
   std::vector<std::string> out(count);
-  ParallelFor(count, jobs, [&](size_t i) {
+  ParallelFor(static_cast<int>(count), jobs, [&](int i) {
     if (StopRequested(stop)) throw Interrupted();
     out[i] = task(i);
   });

@@ -13,7 +13,6 @@
 #include "analytic/collisional.h"
 #include "app/commands.h"
 #include "app/internal.h"
-#include "app/parallel.h"
 #include "app/progress.h"
 #include "app/provenance.h"
 #include "app/ranges.h"
@@ -23,6 +22,7 @@
 #include "build_info.h"
 #include "io/gait_file.h"
 #include "optimize/optimize.h"
+#include "util/parallel.h"
 
 namespace gaitopt::cli {
 namespace {
@@ -186,7 +186,7 @@ std::vector<SlopeRow> SolveRows(const SlopesPlan& plan) {
   state.total = static_cast<int>(rows.size());
   std::mutex mutex;
   const auto t0 = std::chrono::steady_clock::now();
-  ParallelFor(rows.size(), plan.jobs, [&](size_t i) {
+  ParallelFor(static_cast<int>(rows.size()), plan.jobs, [&](int i) {
     SlopeRow& row = rows[i];
     row.result = Optimize(plan.problems[i], options);
     row.analytic = CollisionalOnSlope(row.speed, row.step, row.slope);
