@@ -36,7 +36,7 @@ int RunBoundaries(const BoundariesArgs& args) {
   if (args.output.empty()) {
     std::cout << csv;
   } else {
-    WriteFileAtomically(args.output, csv);
+    WriteOutput(args.output, csv);
   }
   return kExitOk;
 }

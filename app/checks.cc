@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "app/internal.h"
 #include "app/ranges.h"
+#include "io/gait_file.h"
 
 namespace gaitopt::cli {
 
@@ -44,6 +45,14 @@ void CheckWritable(const std::string& path) {
   if (!fs::is_directory(dir)) throw UsageError(path + ": directory " + dir.string() + " does not exist");
   if (::access(dir.c_str(), W_OK) != 0)
     throw UsageError(path + ": directory " + dir.string() + " is not writable");
+}
+
+void WriteOutput(const std::string& path, const std::string& text) {
+  try {
+    WriteFileAtomically(path, text);
+  } catch (const std::runtime_error& e) {
+    throw EnvironmentError(e.what());  // the folder was checked before the work: it changed since
+  }
 }
 
 void CheckOutputDir(const std::string& dir, const std::string& probe) {

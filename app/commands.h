@@ -39,18 +39,32 @@ namespace gaitopt::cli {
 
 // Exit statuses, stable for scripts.
 constexpr int kExitOk = 0;
-constexpr int kExitInternal = 1;    // an unexpected error inside gaitopt
-constexpr int kExitUsage = 2;       // bad input: flags, values, files
-constexpr int kExitInfeasible = 3;  // the solver ended at a point violating the constraints
-constexpr int kExitFailed = 4;      // the solver failed or did not terminate
+constexpr int kExitInternal = 1;       // an unexpected error inside gaitopt
+constexpr int kExitEnvironment = 1;    // the environment failed: see EnvironmentError
+constexpr int kExitUsage = 2;          // bad input: flags, values, files; nothing was written
+constexpr int kExitInfeasible = 3;     // the solver ended at a point violating the constraints
+constexpr int kExitFailed = 4;         // the solver failed or did not terminate
+constexpr int kExitInterrupted = 130;  // stopped (Interrupted, util/interrupt.h): 128 + SIGINT
 
-// Bad input: reported as one line, exit status kExitUsage.
+// Bad input (a flag, a value, a file the user named): one line naming it, exit status kExitUsage.
+// Thrown before anything is written.
 struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A failure of the environment, not of the input: a program gaitopt runs is missing or fails
+// (ffmpeg, the figure scripts' Python), a file cannot be written though its folder was checked
+// (a full disk, a folder removed or made read-only meanwhile), or gaitopt's own data is missing.
+// One line naming what failed, exit status kExitEnvironment.
+struct EnvironmentError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
 // Refuses an output path whose directory is missing or not writable, before any work is done.
 void CheckWritable(const std::string& path);
+// Writes `text` to `path` through a temporary file and a rename (WriteFileAtomically): after
+// CheckWritable, a failure is the environment's (EnvironmentError naming the path).
+void WriteOutput(const std::string& path, const std::string& text);
 // Refuses grid sizes below 2 (or absurdly large) and fewer than one start.
 void CheckSolveArgs(const std::vector<int>& knots, int starts);
 // Refuses a refinement tolerance outside [0, 1) and a finest grid outside [2, 4096].
@@ -114,7 +128,8 @@ int RunSimulate(const SimulateArgs& args, const std::string& command_line);
 // report `simulate -o` writes (without its `gait_file`), and the report itself in `report`.
 nlohmann::json SimulateGait(const SimulateArgs& args, const GaitFile& gait, const std::string& command_line,
                             sim::ReplayReport* report = nullptr);
-// The shipped MJCF model where `path` is empty, else `path`; UsageError if MuJoCo refuses it.
+// The shipped MJCF model where `path` is empty, else `path`; UsageError if MuJoCo refuses the
+// model at `path`, EnvironmentError if it refuses the shipped one (an installation without it).
 std::unique_ptr<sim::Model> LoadModel(const std::string& path);
 
 struct RenderArgs {
@@ -132,8 +147,9 @@ struct RenderArgs {
   const std::atomic<bool>* stop = nullptr;
 };
 int RunRender(const RenderArgs& args);
-// Renders `gait` as `render` does, after its checks of `args` (UsageError); returns the line
-// `render` prints about what it wrote.
+// Renders `gait` as `render` does, after its checks of `args` (UsageError; ffmpeg missing:
+// EnvironmentError); returns the line `render` prints about what it wrote. Once the checks
+// pass, a failure (ffmpeg failing, the disk) is an EnvironmentError and leaves no file.
 std::string RenderGait(const RenderArgs& args, const GaitFile& gait);
 
 struct CollisionalArgs {
@@ -180,6 +196,8 @@ struct MapArgs {
   // finished so far stay in out_dir for a resume. Null: never stopped.
   const std::atomic<bool>* stop = nullptr;
 };
+// UsageError for a bad flag, or an out_dir whose cells file holds another sweep or is damaged;
+// EnvironmentError where a file cannot be written or the figures script fails.
 int RunMap(const MapArgs& args, const std::string& command_line);
 
 struct RunArgs {

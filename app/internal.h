@@ -32,6 +32,7 @@ std::string Num(const std::optional<double>& v);
 // Speeds positive; steps in (0, 2).
 void CheckSpeeds(const std::vector<double>& v, const char* name);
 void CheckSteps(const std::vector<double>& v, const char* name);
+// WriteOutput (commands.h) is defined there too.
 // Creates the output directory `dir` if missing (UsageError if it cannot be) and checks that
 // `probe` (a file to be written in it) can be written.
 void CheckOutputDir(const std::string& dir, const std::string& probe);
@@ -109,6 +110,22 @@ render::Caption CaptionOf(const std::string& gait, const GaitProblem& problem, d
 // Progress of a video on stderr: a line redrawn in place on a terminal, a plain line every 10 %
 // otherwise.
 std::function<void(int, int)> FrameProgress(const std::string& name);
+// While one is alive, SIGPIPE is ignored: an ffmpeg that dies then makes the writes to its pipe
+// fail, an error naming ffmpeg, instead of ending gaitopt without a word. (Python ignores SIGPIPE
+// already, so the module's concurrent renders leave it as it was.)
+class SigpipeIgnored {
+ public:
+  SigpipeIgnored();
+  ~SigpipeIgnored();
+  SigpipeIgnored(const SigpipeIgnored&) = delete;
+  SigpipeIgnored& operator=(const SigpipeIgnored&) = delete;
+
+ private:
+  void (*previous_)(int);
+};
+
+// render_command.cc: EnvironmentError unless ffmpeg is on PATH.
+void CheckFfmpeg();
 
 // map_analytic.cc: the analytic side of the map and of `boundaries`.
 // Boundaries on every step length, on `jobs` threads, in order.

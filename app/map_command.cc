@@ -51,6 +51,18 @@ std::string PathIn(const MapArgs& args, const char* name) {
   return (fs::path(args.out_dir) / name).string();
 }
 
+// Refuses (UsageError) a cells file in the map's folder that holds a sweep of other options or is
+// damaged, so that what RunSweep throws afterwards is the environment's.
+void CheckMapFolder(const MapSweeps& plan) {
+  for (const SweepSpec& spec : plan.specs) {
+    try {
+      ReadSweepCells(spec);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
+    }
+  }
+}
+
 // Every check of `map`, then its sweeps; the output directory made (on rank 0).
 MapSweeps PlanMap(const MapArgs& args) {
   MapSweeps plan;
@@ -103,6 +115,7 @@ MapSweeps PlanMap(const MapArgs& args) {
     plan.specs.push_back(curves);
     plan.names.push_back("fig4");
   }
+  if (Root()) CheckMapFolder(plan);
   return plan;
 }
 
@@ -135,10 +148,10 @@ std::vector<std::vector<SweepCell>> RunSweeps(const MapSweeps& plan, nlohmann::j
     if (!Distributed())
       for (size_t s = 0; s < sweeps.size(); ++s)
         results.push_back(RunSweep(sweeps[s], ProgressPrinter(names[s])));
-  } catch (const Interrupted&) {
-    throw;  // not bad input: the finished cells are on file for a resume
   } catch (const std::runtime_error& e) {
-    throw UsageError(e.what());
+    // The cells files were checked before (CheckMapFolder): a cells file that cannot be written,
+    // or MPI failing. (Interrupted passes: the finished cells are on file for a resume.)
+    throw EnvironmentError(e.what());
   }
   return results;
 }
@@ -196,26 +209,24 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   for (const std::string& text : side.cells)
     analytic.push_back(MapAnalyticFromJson(nlohmann::json::parse(text)));
   const MapSummary stats = SummarizeMap(cells, analytic, 1e-3, args.slope);
-  WriteFileAtomically(PathIn(args, "map.csv"), MapCsv(cells, analytic));
+  WriteOutput(PathIn(args, "map.csv"), MapCsv(cells, analytic));
 
   std::string boundaries = kBoundariesHeader;
   for (const std::string& row : side.boundary_rows) boundaries += row;
-  WriteFileAtomically(PathIn(args, "boundaries.csv"), boundaries);
+  WriteOutput(PathIn(args, "boundaries.csv"), boundaries);
   // Fig. 4: analytic cost curves on a fine speed list, and the optimiser's points.
-  WriteFileAtomically(PathIn(args, "fig4_curves.csv"), Fig4CurvesCsv(side.curve_rows));
-  WriteFileAtomically(PathIn(args, "fig4_points.csv"), Fig4PointsCsv(curve_cells));
+  WriteOutput(PathIn(args, "fig4_curves.csv"), Fig4CurvesCsv(side.curve_rows));
+  WriteOutput(PathIn(args, "fig4_points.csv"), Fig4PointsCsv(curve_cells));
 
   const nlohmann::json summary =
       MapSummaryFile(stats, plan, cells, curve_cells, rank_loads, args, command_line);
-  WriteFileAtomically(PathIn(args, "summary.json"), summary.dump(1) + "\n");
+  WriteOutput(PathIn(args, "summary.json"), summary.dump(1) + "\n");
   PrintMapSummary(stats, summary["cell_errors"], args.out_dir);
 
   if (args.figures) {
-    if (RunProgram({GAITOPT_PYTHON, FiguresScript(), "--", args.out_dir}) != 0) {
-      std::cerr << "gaitopt: error: the figures script " << FiguresScript()
-                << " failed; it needs python3-matplotlib\n";
-      return kExitInternal;
-    }
+    if (RunProgram({GAITOPT_PYTHON, FiguresScript(), "--", args.out_dir}) != 0)
+      throw EnvironmentError("the figures script " + FiguresScript() +
+                             " failed; it needs python3-matplotlib");
     std::printf("     wrote %s/{fig3_map.png, fig4_costs.png}\n", args.out_dir.c_str());
   }
   return kExitOk;

@@ -31,7 +31,7 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
   const std::vector<std::string> warnings = OptimizeWarnings(result);
   // A solve that did not converge leaves no gait file: it holds no gait.
   if (!args.output.empty() && result.status == SolveStatus::kConverged)
-    WriteFileAtomically(args.output, OptimizeGaitJson(result, command_line).dump(1) + "\n");
+    WriteOutput(args.output, OptimizeGaitJson(result, command_line).dump(1) + "\n");
   if (!args.quiet || result.status != SolveStatus::kConverged) PrintSummary(result, std::cout);
   PrintWarnings(warnings, "");
   if (!args.output.empty() && result.status != SolveStatus::kConverged)
@@ -43,7 +43,7 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
     if (!args.report.empty()) {
       const nlohmann::json j = ReplayJson(report, replay_options, result.features.label, problem,
                                           MakeProvenance(command_line, OptionsJson(problem, result.options)));
-      WriteFileAtomically(args.report, j.dump(1) + "\n");
+      WriteOutput(args.report, j.dump(1) + "\n");
     }
     PrintReplay(report, std::cout);
   }

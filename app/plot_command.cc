@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/internal.h"
 #include "app/resources.h"
 #include "app/subprocess.h"
 #include "io/gait_file.h"
@@ -66,15 +67,10 @@ int RunPlot(const PlotArgs& args) {
                        std::to_string(kMinPixels) + ".." + std::to_string(kMaxPixels) + " pixels");
   }
   CheckWritable(args.output);
-  GaitFile gait;
-  try {
-    gait = ReadGaitFile(args.gait_file);
-  } catch (const std::runtime_error& e) {
-    throw UsageError(e.what());
-  }
+  const GaitFile gait = ReadGait(args.gait_file);
   CheckGridSolutions(args.gait_file, gait.grid_solutions);
   const std::string script = DataPath("scripts/fig2_profiles.py");
-  if (!fs::is_regular_file(script)) throw std::runtime_error(script + ": the plot script is missing");
+  if (!fs::is_regular_file(script)) throw EnvironmentError(script + ": the plot script is missing");
 
   // The script writes a temporary name in the output's directory (same extension: matplotlib
   // picks the format by it); a rename puts it in place, so a failure leaves no partial image.
@@ -87,13 +83,13 @@ int RunPlot(const PlotArgs& args) {
   std::error_code ec;
   if (status != 0 || !fs::is_regular_file(tmp)) {
     fs::remove(tmp, ec);
-    std::cerr << "gaitopt: error: the plot script " << script << " failed (exit status " << status << ")\n";
-    return kExitInternal;
+    throw EnvironmentError("the plot script " + script + " failed (exit status " + std::to_string(status) +
+                           ")");
   }
   fs::rename(tmp, output, ec);
   if (ec) {
     fs::remove(tmp, ec);
-    throw UsageError(args.output + ": cannot write (" + ec.message() + ")");
+    throw EnvironmentError(args.output + ": cannot write (" + ec.message() + ")");
   }
   std::string knots;
   for (const nlohmann::json& g : gait.grid_solutions)

@@ -25,11 +25,47 @@ void CheckRenderArgs(const RenderArgs& args) {
     throw UsageError("--camera " + args.camera + ": must be follow or fixed");
   CheckWritable(args.output);
   CheckWritable(args.still);
-  if (render::FindOnPath("ffmpeg").empty())
-    throw UsageError("ffmpeg not found on PATH (Debian package ffmpeg)");
+  CheckFfmpeg();
+}
+
+// The checks render::RenderVideo and RenderStill make of their input (render/renderer.cc), made
+// here first with the same messages: what they throw afterwards is then the environment's (ffmpeg,
+// OSMesa, the disk), not bad input.
+void CheckVideo(const sim::Model& model, const RenderArgs& args, const GaitProblem& problem,
+                double stance_time) {
+  try {
+    render::CheckFrameSize(model, args.width, args.height);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  if (args.fps < 1 || args.fps > 240)
+    throw UsageError("fps " + std::to_string(args.fps) + " must be in [1, 240]");
+  // The longest simulated time rendered, and the most frames (render/renderer.cc).
+  constexpr double kMaxRenderedTime = 1000.0;
+  constexpr double kMaxFrames = 20000;
+  const int still_steps = render::StillOptions{}.steps;
+  for (const int steps : {args.steps, args.still.empty() ? 0 : still_steps}) {
+    const double duration = steps * problem.step_time();
+    if (duration > kMaxRenderedTime) {
+      throw UsageError(std::to_string(steps) + " steps last " + std::to_string(duration) +
+                       " time units; at most 1000 are rendered");
+    }
+  }
+  const double slowmo =
+      args.slowmo > 0 ? args.slowmo : render::DefaultSlowmo(problem, stance_time, args.steps, args.fps);
+  const double frame_count = std::ceil(args.steps * problem.step_time() * args.fps * slowmo - 1e-9) + 1;
+  if (frame_count > kMaxFrames) {
+    throw UsageError("the video would have " + std::to_string(static_cast<long>(frame_count)) +
+                     " frames; lower --steps, --fps or --slowmo");
+  }
 }
 
 }  // namespace
+
+void CheckFfmpeg() {
+  if (render::FindOnPath("ffmpeg").empty())
+    throw EnvironmentError("ffmpeg not found on PATH (Debian package ffmpeg)");
+}
 
 std::string RenderGait(const RenderArgs& args, const GaitFile& gait) {
   CheckRenderArgs(args);
@@ -48,7 +84,9 @@ std::string RenderGait(const RenderArgs& args, const GaitFile& gait) {
   const double stance_time = gait.decision[DecisionLayout::stance_time(gait.problem.intervals)];
   const double slowmo =
       args.slowmo > 0 ? args.slowmo : render::DefaultSlowmo(gait.problem, stance_time, args.steps, args.fps);
+  CheckVideo(*model, args, gait.problem, stance_time);
   int frames = 0;
+  const SigpipeIgnored sigpipe_ignored;
   try {
     frames = render::RenderVideo(*model, gait.problem, gait.decision, caption, video, args.output);
     if (!args.still.empty()) {
@@ -58,7 +96,7 @@ std::string RenderGait(const RenderArgs& args, const GaitFile& gait) {
       render::RenderStill(*model, gait.problem, gait.decision, caption, still, args.still);
     }
   } catch (const std::runtime_error& e) {
-    throw UsageError(e.what());
+    throw EnvironmentError(e.what());  // the input was checked above: ffmpeg, OSMesa or the disk failed
   }
   char line[240];
   std::snprintf(line, sizeof line,

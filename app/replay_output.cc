@@ -114,6 +114,8 @@ std::unique_ptr<sim::Model> LoadModel(const std::string& path) {
   try {
     return std::make_unique<sim::Model>(path.empty() ? DataPath("models/point_mass_leg.xml") : path);
   } catch (const std::runtime_error& e) {
+    // --model names the user's file; the shipped one missing or refused is the installation's fault.
+    if (path.empty()) throw EnvironmentError(e.what());
     throw UsageError(e.what());
   }
 }

@@ -76,8 +76,7 @@ RunPlan PlanRun(const RunArgs& args) {
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
-  if (render::FindOnPath("ffmpeg").empty())
-    throw UsageError("ffmpeg not found on PATH (Debian package ffmpeg)");
+  CheckFfmpeg();
   CheckOutputDir(args.out_dir, (fs::path(args.out_dir) / "report.md").string());
   return plan;
 }
@@ -102,7 +101,7 @@ std::vector<OptimizeResult> OptimizeGaits(const RunArgs& args, const RunPlan& pl
     const std::string base = PathIn(args, name);
     const nlohmann::json provenance = MakeProvenance(command_line, OptionsJson(r.problem, r.options));
     const std::vector<std::string> warnings = OptimizeWarnings(r);
-    WriteFileAtomically(base + ".json", GaitJson(r, provenance, warnings).dump(1) + "\n");
+    WriteOutput(base + ".json", GaitJson(r, provenance, warnings).dump(1) + "\n");
     std::cout << name << " -> " << base << ".json\n";
     PrintSummary(r, std::cout);
     PrintWarnings(warnings, (name + ": ").c_str());
@@ -124,7 +123,7 @@ std::vector<std::optional<sim::ReplayReport>> ReplayGaits(const RunArgs& args, c
     replays[i] = sim::Replay(model, r.problem, r.z, replay_options);
     const nlohmann::json j = ReplayJson(*replays[i], replay_options, r.features.label, r.problem,
                                         MakeProvenance(command_line, OptionsJson(r.problem, r.options)));
-    WriteFileAtomically(PathIn(args, plan.gaits[i].name) + ".replay.json", j.dump(1) + "\n");
+    WriteOutput(PathIn(args, plan.gaits[i].name) + ".replay.json", j.dump(1) + "\n");
     std::cout << plan.gaits[i].name << ":\n";
     PrintReplay(*replays[i], std::cout);
   }
@@ -139,6 +138,7 @@ void RenderGaits(const RunArgs& args, const RunPlan& plan, const std::vector<Opt
   video.height = args.height;
   video.fps = args.fps;
   video.steps = args.video_steps;
+  const SigpipeIgnored sigpipe_ignored;
   for (size_t i = 0; i < results.size(); ++i) {
     const OptimizeResult& r = results[i];
     if (r.status != SolveStatus::kConverged) continue;
@@ -154,7 +154,7 @@ void RenderGaits(const RunArgs& args, const RunPlan& plan, const std::vector<Opt
       render::RenderStill(model, r.problem, r.z, caption, still, base + ".png");
       std::cout << base << ".mp4: " << frames << " frames; " << base << ".png\n";
     } catch (const std::runtime_error& e) {
-      throw UsageError(e.what());
+      throw EnvironmentError(e.what());  // the sizes were checked before stage 1: ffmpeg, OSMesa or the disk
     }
   }
 }
@@ -214,7 +214,7 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
   const std::string fig2 = DataPath("scripts/fig2_profiles.py");
   if (RunProgram({GAITOPT_PYTHON, fig2, "--", PathIn(args, "fig2_profiles.png"), PathIn(args, "walking.json"),
                   PathIn(args, "impulsive_running.json"), PathIn(args, "pendular_running.json")}) != 0)
-    throw std::runtime_error("the Fig. 2 script " + fig2 + " failed");
+    throw EnvironmentError("the Fig. 2 script " + fig2 + " failed; it needs python3-matplotlib");
 
   stage(5, args.map ? "the coarse gait map, Fig. 3 and Fig. 4" : "the map is skipped (--no-map)");
   int map_status = kExitOk;
@@ -222,8 +222,8 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
   if (map_status != kExitOk) return map_status;
 
   stage(6, "writing the report");
-  WriteFileAtomically(PathIn(args, "report.md"),
-                      RunReport(args, command_line, plan.options, plan.gaits, results, replays, map_summary));
+  WriteOutput(PathIn(args, "report.md"),
+              RunReport(args, command_line, plan.options, plan.gaits, results, replays, map_summary));
   std::cout << "report: " << PathIn(args, "report.md") << "\n";
   return status;
 }

@@ -21,11 +21,9 @@ void CheckSimulateArgs(const SimulateArgs& args) {
   CheckWritable(args.output);
 }
 
-}  // namespace
-
-nlohmann::json SimulateGait(const SimulateArgs& args, const GaitFile& gait, const std::string& command_line,
-                            sim::ReplayReport* report) {
-  CheckSimulateArgs(args);
+// SimulateGait after its checks.
+nlohmann::json ReplayChecked(const SimulateArgs& args, const GaitFile& gait, const std::string& command_line,
+                             sim::ReplayReport* report) {
   const auto model = LoadModel(args.model);
   sim::ReplayOptions options;
   options.steps = args.steps;
@@ -43,14 +41,23 @@ nlohmann::json SimulateGait(const SimulateArgs& args, const GaitFile& gait, cons
   return j;
 }
 
+}  // namespace
+
+nlohmann::json SimulateGait(const SimulateArgs& args, const GaitFile& gait, const std::string& command_line,
+                            sim::ReplayReport* report) {
+  CheckSimulateArgs(args);
+  return ReplayChecked(args, gait, command_line, report);
+}
+
 int RunSimulate(const SimulateArgs& args, const std::string& command_line) {
   CheckSimulateArgs(args);
   const GaitFile gait = ReadGait(args.gait_file);
   sim::ReplayReport report;
-  nlohmann::json j = SimulateGait(args, gait, command_line, &report);
+  // Checked once, before the gait is read: what fails after it is the environment's.
+  nlohmann::json j = ReplayChecked(args, gait, command_line, &report);
   if (!args.output.empty()) {
     j["gait_file"] = args.gait_file;
-    WriteFileAtomically(args.output, j.dump(1) + "\n");
+    WriteOutput(args.output, j.dump(1) + "\n");
   }
   PrintReplay(report, std::cout);
   return kExitOk;

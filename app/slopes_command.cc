@@ -223,7 +223,7 @@ std::string WriteGaitsAndTable(std::vector<SlopeRow>& rows, const SlopesArgs& ar
     if (ok) {
       row.gait_file = GaitFileName(row);
       const nlohmann::json provenance = MakeProvenance(command_line, OptionsJson(r.problem, r.options));
-      WriteFileAtomically(path(row.gait_file), GaitJson(r, provenance, OptimizeWarnings(r)).dump(1) + "\n");
+      WriteOutput(path(row.gait_file), GaitJson(r, provenance, OptimizeWarnings(r)).dump(1) + "\n");
       answer = AnswerCost(r).value;
       answer_weighted = AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
                                    r.cost_weighted_extrapolated_quadratic)
@@ -369,9 +369,9 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
                                                    {"seed", args.seed},
                                                    {"end_refinement", args.end_refinement},
                                                    {"solver", SolverName(plan.options)}})}};
-  WriteFileAtomically(path("slopes.csv"), csv);
-  WriteFileAtomically(path("slopes_analytic.csv"), AnalyticCsv(points, lo, hi, b1, b2));
-  WriteFileAtomically(path("slopes.json"), summary.dump(1) + "\n");
+  WriteOutput(path("slopes.csv"), csv);
+  WriteOutput(path("slopes_analytic.csv"), AnalyticCsv(points, lo, hi, b1, b2));
+  WriteOutput(path("slopes.json"), summary.dump(1) + "\n");
 
   std::printf("slopes: %d of %zu gaits converged; weights B1 = %g, B2 = %g\n", converged, rows.size(), b1,
               b2);
@@ -379,10 +379,8 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
   std::printf("  wrote %s/{slopes.csv, slopes_analytic.csv, slopes.json, gaits/}\n", args.out_dir.c_str());
   if (args.figures) {
     const std::string script = DataPath("scripts/fig5_slope.py");
-    if (RunProgram({GAITOPT_PYTHON, script, "--", args.out_dir}) != 0) {
-      std::cerr << "gaitopt: error: the figure script " << script << " failed; it needs python3-matplotlib\n";
-      return kExitInternal;
-    }
+    if (RunProgram({GAITOPT_PYTHON, script, "--", args.out_dir}) != 0)
+      throw EnvironmentError("the figure script " + script + " failed; it needs python3-matplotlib");
     std::printf("  wrote %s/fig5_slope.png\n", args.out_dir.c_str());
   }
   return kExitOk;

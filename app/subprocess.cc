@@ -19,10 +19,10 @@ int RunProgram(const std::vector<std::string>& argv) {
   args.push_back(nullptr);
   pid_t pid = 0;
   const int error = ::posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ);
-  if (error != 0) throw UsageError(argv[0] + ": cannot start (" + std::strerror(error) + ")");
+  if (error != 0) throw EnvironmentError(argv[0] + ": cannot start (" + std::strerror(error) + ")");
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    if (errno != EINTR) throw EnvironmentError(std::string("waitpid: ") + std::strerror(errno));
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }

@@ -9,7 +9,7 @@ namespace gaitopt::cli {
 
 // Runs argv[0] (a path) with the arguments `argv` and waits for it; returns its exit status, or
 // 128 + the signal that ended it. No shell is involved, so no name is read as shell syntax (pass
-// "--" before names that may start with '-'). Throws UsageError if the program cannot be started.
+// "--" before names that may start with '-'). Throws EnvironmentError if the program cannot be started.
 int RunProgram(const std::vector<std::string>& argv);
 
 }  // namespace gaitopt::cli

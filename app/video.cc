@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -35,6 +36,11 @@ std::function<void(int, int)> FrameProgress(const std::string& name) {
       std::cerr << line << "\n";
     }
   };
+}
+
+SigpipeIgnored::SigpipeIgnored() : previous_(std::signal(SIGPIPE, SIG_IGN)) {}
+SigpipeIgnored::~SigpipeIgnored() {
+  if (previous_ != SIG_ERR) std::signal(SIGPIPE, previous_);
 }
 
 }  // namespace gaitopt::cli

@@ -4,8 +4,9 @@
 #include <iostream>
 #include <optional>
 
-#include "build_info.h"
 #include "app/commands.h"
+#include "build_info.h"
+#include "util/interrupt.h"
 #ifdef GAITOPT_HAVE_MPI
 #include "map/mpi/mpi_sweep.h"
 #endif
@@ -384,6 +385,13 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     if (speaks) std::cerr << "gaitopt: error: " << e.what() << "\n";
     return finish(kExitUsage);
+  } catch (const EnvironmentError& e) {
+    if (speaks) std::cerr << "gaitopt: error: " << e.what() << "\n";
+    return finish(kExitEnvironment);
+  } catch (const gaitopt::Interrupted&) {
+    // Not a failure: the work was stopped (a map's finished cells stay on file for a resume).
+    if (speaks) std::cerr << "gaitopt: interrupted\n";
+    return finish(kExitInterrupted);
   } catch (const std::exception& e) {
     std::cerr << "gaitopt: internal error: " << e.what() << "\n";
     return finish(kExitInternal);

@@ -1,5 +1,5 @@
 // _gaitopt, the extension module under the Python package gaitopt (python/gaitopt/): the CLI's own
-// code (cli/commands.h) and the libraries, called with the GIL released. Its functions take the
+// code (app/commands.h) and the libraries, called with the GIL released. Its functions take the
 // subcommands' argument structs and return what the CLI writes (gait files and reports as JSON
 // text, tables as NumPy arrays), so that Python gets the CLI's numbers to the last digit; the
 // Python layer gives them names, defaults and docstrings. Units: m = g = l_max = 1.
@@ -17,10 +17,10 @@
 #include <utility>
 #include <vector>
 
+#include "analytic/collisional.h"
 #include "app/commands.h"
 #include "app/provenance.h"
 #include "io/gait_file.h"
-#include "analytic/collisional.h"
 #include "optimize/optimize.h"
 #include "sim/sim.h"
 
@@ -101,7 +101,7 @@ void WriteGait(const std::string& text, const std::string& path) {
   if (path.empty()) throw cli::UsageError("gait file: the path is empty");
   cli::CheckWritable(path);
   GaitFromText(text);
-  WriteFileAtomically(path, nlohmann::json::parse(text).dump(1) + "\n");
+  cli::WriteOutput(path, nlohmann::json::parse(text).dump(1) + "\n");
 }
 
 // simulate: the replay report's JSON text, MuJoCo's knot states of the first step (N+1 x 4) and
@@ -175,11 +175,11 @@ py::dict Boundaries(const cli::BoundariesArgs& args) {
 
 // map: `gaitopt map` into args.out_dir; the Python layer reads map.csv.
 void Map(cli::MapArgs args, const std::string& command) {
-  const int status = RunReleased([&](const std::atomic<bool>* stop) {
+  // A figures script that fails is an EnvironmentError (OSError), as any failure of the environment.
+  RunReleased([&](const std::atomic<bool>* stop) {
     args.stop = stop;
     return cli::RunMap(args, command);
   });
-  if (status != cli::kExitOk) throw std::runtime_error("map: the figures script failed");
 }
 
 }  // namespace
@@ -189,13 +189,18 @@ PYBIND11_MODULE(_gaitopt, m) {
   using namespace gaitopt;
   m.doc() = "gaitopt's C++ core; use the package gaitopt, not this module.";
 
-  // Bad input is the CLI's one-line message as ValueError; a stopped call is KeyboardInterrupt
-  // (where the stop came from elsewhere than a signal); anything else is RuntimeError.
+  // The CLI's error types, each as its exit status says: bad input (exit 2) is ValueError with the
+  // CLI's one-line message; a failure of the environment (exit 1: ffmpeg missing or failing, a
+  // file that cannot be written, a figure script failing) is OSError; a stopped call is
+  // KeyboardInterrupt (where the stop came from elsewhere than a signal); anything else
+  // RuntimeError (pybind11's own translation).
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const cli::UsageError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const cli::EnvironmentError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
     } catch (const Interrupted& e) {
       PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
     }

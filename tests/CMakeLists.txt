@@ -258,8 +258,10 @@ gaitopt_cli_test(render_bad_output 2 "does not exist" render ${fixture_gait} -o 
 gaitopt_cli_test(render_bad_gait 2 "cannot open gait file" render /nonexistent/gait.json -o walk.mp4)
 gaitopt_cli_test(render_other_schema 2 "schema" render ${data}/other_schema.json -o walk.mp4)
 gaitopt_cli_test(render_odd_size 2 "must be even" render ${fixture_gait} -o walk.mp4 --width 321)
+# ffmpeg missing is the environment's failure, not bad input: exit 1, nothing on stdout (the
+# message, one line naming ffmpeg, and that no file is left: tests/app/exit_codes_test.sh).
 set(GAITOPT_ENV_PATH /nonexistent)
-gaitopt_cli_test(render_no_ffmpeg 2 "ffmpeg not found on PATH" render ${fixture_gait} -o walk.mp4)
+gaitopt_cli_test(render_no_ffmpeg 1 "^$" render ${fixture_gait} -o walk.mp4)
 set(GAITOPT_ENV_PATH "")
 set_tests_properties(cli.render_ok cli.render_bad_output cli.render_odd_size cli.render_no_ffmpeg
                      cli.render_slowmo cli.render_dash_output cli.render_huge_size cli.render_slowmo_negative
@@ -275,6 +277,11 @@ add_test(NAME cli.render_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_f
 set_tests_properties(cli.render_files PROPERTIES FIXTURES_REQUIRED "gait_file;impulsive_gait")
 add_test(NAME cli.run_tiny_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_report_test.sh $<TARGET_FILE:gaitopt>
                                           ${CMAKE_CURRENT_BINARY_DIR}/run_tiny_report ${GAITOPT_PYTHON})
+# Exit statuses that mean what they say: a failing environment (ffmpeg missing or failing, a folder
+# gone at write time) is exit 1 with one line naming what failed and no file left.
+add_test(NAME cli.exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/exit_codes_test.sh $<TARGET_FILE:gaitopt>
+                                     ${fixture_gait} ${CMAKE_CURRENT_BINARY_DIR}/exit_codes)
+set_tests_properties(cli.exit_codes PROPERTIES FIXTURES_REQUIRED gait_file)
 # Below V ~ D/30 the closed-form walk is undefined: the solve still runs and says so.
 gaitopt_cli_test(very_slow_speed 0 "analytic walking +none" optimize --speed 0.01 --step 0.5 --knots 8)
 gaitopt_cli_test(speed_absurdly_small 2 "step period D/V above 1000" optimize --speed 1e-9 ${ok})

@@ -4,14 +4,15 @@
 #define GAITOPT_UTIL_INTERRUPT_H_
 
 #include <atomic>
-#include <stdexcept>
+#include <exception>
 
 namespace gaitopt {
 
 // Thrown where SolveOptions::stop was set: the work was abandoned, not failed, so nothing of it is
-// reported as a result (a sweep records no cell for it).
-struct Interrupted : std::runtime_error {
-  Interrupted() : std::runtime_error("interrupted") {}
+// reported as a result (a sweep records no cell for it). Not a std::runtime_error, so that no
+// handler of runtime errors (a failed solve, a file that cannot be read) takes it for one.
+struct Interrupted : std::exception {
+  const char* what() const noexcept override { return "interrupted"; }
 };
 inline bool StopRequested(const std::atomic<bool>* stop) {
   return stop && stop->load(std::memory_order_relaxed);

@@ -14,8 +14,9 @@ The same C++ code as the `gaitopt` command line, with the same numbers:
     boundaries(steps) -> dict of arrays     the analytic map's boundaries    (gaitopt boundaries)
     map(speeds, steps, ...) -> dict         the gait map, map.csv's columns  (gaitopt map)
 
-Bad arguments raise ValueError with the CLI's message; a solver or MuJoCo failure raises
-RuntimeError. Long calls release the GIL, and Ctrl-C stops optimize, map, simulate and render
+Bad arguments raise ValueError with the CLI's message (its exit status 2); a failure of the
+environment (ffmpeg missing or failing, a file that cannot be written, a figure script failing:
+the CLI's exit status 1) raises OSError; a solver or MuJoCo failure raises RuntimeError. Long calls release the GIL, and Ctrl-C stops optimize, map, simulate and render
 within a second (KeyboardInterrupt; a map's directory then resumes; a video leaves no file).
 """
 
