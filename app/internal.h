@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -151,6 +152,18 @@ struct MapSweeps {
   std::vector<SweepSpec> specs;
   std::vector<const char*> names;
 };
+// Every check of `map` (UsageError naming the flag), then its sweeps; with make_folder, the
+// output directory is made (on MPI rank 0), else nothing is written.
+MapSweeps PlanMap(const MapArgs& args, bool make_folder = true);
+// The flag that sets each option a sweep's cells file records, by its key there ("fig4.steps":
+// Fig. 4's sweep's "steps"); options not in it are named by their keys.
+using MapFlagNames = std::map<std::string, std::string>;
+extern const MapFlagNames kMapFlags;  // map's own flags
+// Refuses (UsageError) a cells file in the map's folder that holds a sweep of other options,
+// naming each option that differs by `flags` with its value there and here, or that is damaged
+// (other than in a last line cut short by a kill, which it cuts as a resume would). Writes nothing
+// else.
+void CheckMapFolder(const MapSweeps& plan, const MapFlagNames& flags);
 // map.csv of the sweep's cells and their analytic columns, in the same order.
 std::string MapCsv(const std::vector<SweepCell>& cells, const std::vector<CollisionalGaits>& analytic);
 // Fig. 4's analytic curves (rows made by the analytic side) and the optimiser's points.

@@ -1,9 +1,14 @@
 // gaitopt map: the optimiser's sweep over (V, D), resumable, beside the analytic map, its
 // boundaries and Fig. 4's curves; the figures by scripts/figures.py.
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <set>
 #include <tuple>
 
 #include "app/commands.h"
@@ -51,72 +56,54 @@ std::string PathIn(const MapArgs& args, const char* name) {
   return (fs::path(args.out_dir) / name).string();
 }
 
-// Refuses (UsageError) a cells file in the map's folder that holds a sweep of other options or is
-// damaged, so that what RunSweep throws afterwards is the environment's.
-void CheckMapFolder(const MapSweeps& plan) {
-  for (const SweepSpec& spec : plan.specs) {
-    try {
-      ReadSweepCells(spec);
-    } catch (const std::runtime_error& e) {
-      throw UsageError(e.what());
-    }
+// The first line a sweep of `spec` writes to its cells file, every option its cells depend on:
+// SweepLedger's own, written to a scratch file, so that it is the sweep's, key for key.
+nlohmann::json SweepHeader(const SweepSpec& spec) {
+  static std::atomic<int> scratch_count{0};
+  SweepSpec scratch = spec;
+  scratch.cells_path = (fs::temp_directory_path() / ("gaitopt-sweep-header-" + std::to_string(::getpid()) +
+                                                     "-" + std::to_string(scratch_count++) + ".jsonl"))
+                           .string();
+  std::string line;
+  try {
+    { const SweepLedger ledger(scratch); }
+    std::ifstream in(scratch.cells_path);
+    std::getline(in, line);
+  } catch (const std::runtime_error& e) {
+    std::error_code ec;
+    fs::remove(scratch.cells_path, ec);
+    throw EnvironmentError(e.what());
   }
+  std::error_code ec;
+  fs::remove(scratch.cells_path, ec);
+  return nlohmann::json::parse(line);
 }
 
-// Every check of `map`, then its sweeps; the output directory made (on rank 0).
-MapSweeps PlanMap(const MapArgs& args) {
-  MapSweeps plan;
-  std::tie(plan.speeds, plan.steps) = MapRanges(args.speeds, args.steps, "--speeds", "--step-lengths");
-  plan.curve_steps =
-      args.curve_steps.empty() ? std::vector<double>{} : ParseValues("--curve-steps", args.curve_steps);
-  CheckSteps(plan.curve_steps, "--curve-steps");
-  ProblemArgs shared;
-  // V and D are each cell's; the base problem keeps GaitProblem's, which ValidateProblem accepts.
-  shared.points = {{GaitProblem{}.speed, GaitProblem{}.step_length, args.slope}};
-  shared.knots = args.knots;
-  shared.starts = args.starts;
-  shared.seed = args.seed;
-  shared.refine = args.refine;
-  shared.max_knots = args.max_knots;
-  shared.smoothing = args.smoothing;
-  shared.smoothing_speed = args.smoothing_speed;
-  shared.end_refinement = args.end_refinement;
-  shared.jobs = args.jobs;
-  shared.solver = args.solver;
-  shared.ipopt_options = args.ipopt_options;
-  OwnChecks own;
-  own.after_grids = [&] {
-    if (args.piece_length < 0)
-      throw UsageError("--piece-length = " + std::to_string(args.piece_length) +
-                       ": must be >= 0 (0: whole chains)");
-  };
-  ProblemSetup setup = BuildProblems(shared, own);
-  plan.jobs = Jobs(args.jobs);
-  if (Root()) CheckOutputDir(args.out_dir, PathIn(args, "map.csv"));
-
-  SweepSpec spec;
-  spec.speeds = plan.speeds;
-  spec.steps = plan.steps;
-  spec.base = setup.problems.front();
-  spec.solve = setup.options;
-  spec.solve.jobs = 1;  // each cell on one thread: the sweep's threads are spec.jobs
-  spec.solve.starts_on_every_grid = false;
-  spec.solve.stop = args.stop;
-  spec.piece_length = args.piece_length;
-  spec.jobs = plan.jobs;
-  spec.cells_path = PathIn(args, "cells.jsonl");
-  // The map's sweep, and Fig. 4's on the curves' step lengths (in a file of its own).
-  plan.specs = {spec};
-  plan.names = {"map"};
-  if (!plan.curve_steps.empty()) {
-    SweepSpec curves = spec;
-    curves.steps = plan.curve_steps;
-    curves.cells_path = PathIn(args, "fig4_cells.jsonl");
-    plan.specs.push_back(curves);
-    plan.names.push_back("fig4");
+// "--knots: [6] there, [8,16,32] here; ..." for every option in which the two headers differ,
+// each named by `flags` (by its key in the header; "<sweep>.<key>" first).
+std::string HeaderDifferences(const nlohmann::json& there, const nlohmann::json& here,
+                              const std::string& sweep, const MapFlagNames& flags) {
+  std::set<std::string> keys;
+  for (const auto& item : there.items()) keys.insert(item.key());
+  for (const auto& item : here.items()) keys.insert(item.key());
+  const auto show = [](const nlohmann::json& v) { return v.is_null() ? std::string("unset") : v.dump(); };
+  std::string out;
+  for (const std::string& key : keys) {
+    const nlohmann::json a = there.value(key, nlohmann::json()), b = here.value(key, nlohmann::json());
+    if (a == b) continue;
+    const auto named = flags.count(sweep + "." + key) ? flags.find(sweep + "." + key) : flags.find(key);
+    const std::string name = named != flags.end() ? named->second : key;
+    out += (out.empty() ? "" : "; ") + name + ": " + show(a) + " there, " + show(b) + " here";
   }
-  if (Root()) CheckMapFolder(plan);
-  return plan;
+  return out;
+}
+
+// The first line of `path`, or empty if it cannot be read.
+std::string FirstLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
 }
 
 // The sweeps' cells (rank 0's; the other ranks get none), and under MPI each rank's load.
@@ -192,8 +179,104 @@ AnalyticSide ComputeAnalyticSide(const MapArgs& args, const MapSweeps& plan) {
 
 }  // namespace
 
+// Every check of `map`, then its sweeps; with make_folder, the output directory made (on rank 0).
+MapSweeps PlanMap(const MapArgs& args, bool make_folder) {
+  MapSweeps plan;
+  std::tie(plan.speeds, plan.steps) = MapRanges(args.speeds, args.steps, "--speeds", "--step-lengths");
+  plan.curve_steps =
+      args.curve_steps.empty() ? std::vector<double>{} : ParseValues("--curve-steps", args.curve_steps);
+  CheckSteps(plan.curve_steps, "--curve-steps");
+  ProblemArgs shared;
+  // V and D are each cell's; the base problem keeps GaitProblem's, which ValidateProblem accepts.
+  shared.points = {{GaitProblem{}.speed, GaitProblem{}.step_length, args.slope}};
+  shared.knots = args.knots;
+  shared.starts = args.starts;
+  shared.seed = args.seed;
+  shared.refine = args.refine;
+  shared.max_knots = args.max_knots;
+  shared.smoothing = args.smoothing;
+  shared.smoothing_speed = args.smoothing_speed;
+  shared.end_refinement = args.end_refinement;
+  shared.jobs = args.jobs;
+  shared.solver = args.solver;
+  shared.ipopt_options = args.ipopt_options;
+  OwnChecks own;
+  own.after_grids = [&] {
+    if (args.piece_length < 0)
+      throw UsageError("--piece-length = " + std::to_string(args.piece_length) +
+                       ": must be >= 0 (0: whole chains)");
+  };
+  ProblemSetup setup = BuildProblems(shared, own);
+  plan.jobs = Jobs(args.jobs);
+  if (make_folder && Root()) CheckOutputDir(args.out_dir, PathIn(args, "map.csv"));
+
+  SweepSpec spec;
+  spec.speeds = plan.speeds;
+  spec.steps = plan.steps;
+  spec.base = setup.problems.front();
+  spec.solve = setup.options;
+  spec.solve.jobs = 1;  // each cell on one thread: the sweep's threads are spec.jobs
+  spec.solve.starts_on_every_grid = false;
+  spec.solve.stop = args.stop;
+  spec.piece_length = args.piece_length;
+  spec.jobs = plan.jobs;
+  spec.cells_path = PathIn(args, "cells.jsonl");
+  // The map's sweep, and Fig. 4's on the curves' step lengths (in a file of its own).
+  plan.specs = {spec};
+  plan.names = {"map"};
+  if (!plan.curve_steps.empty()) {
+    SweepSpec curves = spec;
+    curves.steps = plan.curve_steps;
+    curves.cells_path = PathIn(args, "fig4_cells.jsonl");
+    plan.specs.push_back(curves);
+    plan.names.push_back("fig4");
+  }
+  return plan;
+}
+
+void CheckMapFolder(const MapSweeps& plan, const MapFlagNames& flags) {
+  for (size_t s = 0; s < plan.specs.size(); ++s) {
+    const SweepSpec& spec = plan.specs[s];
+    std::error_code ec;
+    if (!fs::exists(spec.cells_path, ec) || fs::file_size(spec.cells_path, ec) == 0) continue;
+    const nlohmann::json there = nlohmann::json::parse(FirstLine(spec.cells_path), nullptr, false);
+    if (there.is_object()) {
+      const nlohmann::json here = SweepHeader(spec);
+      if (there != here) {
+        throw UsageError(spec.cells_path + " holds a sweep of other options (" +
+                         HeaderDifferences(there, here, plan.names[s], flags) +
+                         "): give those to resume it, or choose another folder");
+      }
+    }
+    try {
+      ReadSweepCells(spec);  // damaged other than in a last line cut short by a kill
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
+    }
+  }
+}
+
+const MapFlagNames kMapFlags = {{"speeds", "--speeds"},
+                                {"steps", "--step-lengths"},
+                                {"fig4.steps", "--curve-steps"},
+                                {"knots", "--knots"},
+                                {"starts", "--starts"},
+                                {"seed", "--seed"},
+                                {"refine_tol", "--refine"},
+                                {"max_intervals", "--max-knots"},
+                                {"smoothing", "--smoothing"},
+                                {"smoothing_speed", "--smoothing-speed"},
+                                {"end_refinement", "--end-refinement"},
+                                {"piece_length", "--piece-length"},
+                                {"slope", "--slope"},
+                                {"solver", "--solver"},
+                                {"solver_options", "--ipopt-option"}};
+
 int RunMap(const MapArgs& args, const std::string& command_line) {
   const MapSweeps plan = PlanMap(args);
+  // Before any work: a folder of another sweep is bad input, and what RunSweep throws afterwards
+  // is then the environment's.
+  if (Root()) CheckMapFolder(plan, kMapFlags);
   nlohmann::json rank_loads = nullptr;
   std::vector<std::vector<SweepCell>> results = RunSweeps(plan, rank_loads);
   std::vector<SweepCell> cells, curve_cells;  // rank 0's; the other ranks have none

@@ -28,6 +28,39 @@ struct RunPlan {
   SolveOptions options;
 };
 
+std::string PathIn(const RunArgs& args, const std::string& name) {
+  return (fs::path(args.out_dir) / name).string();
+}
+
+// The coarse map `run` makes in DIR/map: map's defaults but for run's flags.
+MapArgs CoarseMap(const RunArgs& args) {
+  MapArgs map;
+  map.speeds = args.map_speeds;
+  map.steps = args.map_steps;
+  map.knots = args.knots;
+  map.end_refinement = args.end_refinement;
+  map.seed = args.seed;
+  map.max_knots = args.max_knots;
+  map.solver = args.solver;
+  map.ipopt_options = args.ipopt_options;
+  map.slope = args.slope;
+  map.out_dir = PathIn(args, "map");
+  return map;
+}
+
+// The options of the coarse map's cells files by the flags of `run` that set them; the others
+// are map's defaults, which run does not change.
+const MapFlagNames kRunMapFlags = {{"speeds", "--map-speeds"},
+                                   {"steps", "--map-steps"},
+                                   {"fig4.steps", "the Fig. 4 step lengths"},
+                                   {"knots", "--knots"},
+                                   {"seed", "--seed"},
+                                   {"max_intervals", "--max-knots"},
+                                   {"end_refinement", "--end-refinement"},
+                                   {"slope", "--slope"},
+                                   {"solver", "--solver"},
+                                   {"solver_options", "--ipopt-option"}};
+
 // Every check of `run`, in the order the stages need them; UsageError naming the flag.
 RunPlan PlanRun(const RunArgs& args) {
   // The canonical gaits, one point well inside each region of the paper's Fig. 3, on --slope; and
@@ -78,11 +111,10 @@ RunPlan PlanRun(const RunArgs& args) {
   }
   CheckFfmpeg();
   CheckOutputDir(args.out_dir, (fs::path(args.out_dir) / "report.md").string());
+  // Last: a DIR/map that holds another sweep's cells (a run with other flags) would be refused
+  // at stage 5, after minutes of work, leaving DIR half old, half new.
+  if (args.map) CheckMapFolder(PlanMap(CoarseMap(args), false), kRunMapFlags);
   return plan;
-}
-
-std::string PathIn(const RunArgs& args, const std::string& name) {
-  return (fs::path(args.out_dir) / name).string();
 }
 
 // Stage 1: the gaits side by side, their files and summaries; raises `status` to the worst.
@@ -163,17 +195,7 @@ void RenderGaits(const RunArgs& args, const RunPlan& plan, const std::vector<Opt
 // to the map's where it failed.
 nlohmann::json RunCoarseMap(const RunArgs& args, const std::string& command_line, int& status) {
   if (!args.map) return nullptr;
-  MapArgs map;
-  map.speeds = args.map_speeds;
-  map.steps = args.map_steps;
-  map.knots = args.knots;
-  map.end_refinement = args.end_refinement;
-  map.seed = args.seed;
-  map.max_knots = args.max_knots;
-  map.solver = args.solver;
-  map.ipopt_options = args.ipopt_options;
-  map.slope = args.slope;
-  map.out_dir = PathIn(args, "map");
+  const MapArgs map = CoarseMap(args);
   const int map_status = RunMap(map, command_line);
   if (map_status != kExitOk) {
     status = map_status;

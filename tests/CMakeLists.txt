@@ -278,7 +278,8 @@ set_tests_properties(cli.render_files PROPERTIES FIXTURES_REQUIRED "gait_file;im
 add_test(NAME cli.run_tiny_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_report_test.sh $<TARGET_FILE:gaitopt>
                                           ${CMAKE_CURRENT_BINARY_DIR}/run_tiny_report ${GAITOPT_PYTHON})
 # Exit statuses that mean what they say: a failing environment (ffmpeg missing or failing, a folder
-# gone at write time) is exit 1 with one line naming what failed and no file left.
+# gone at write time) is exit 1 with one line naming what failed and no file left; run refuses a
+# DIR/map of another sweep before its first stage (exit 2), naming the flag, the folder unchanged.
 add_test(NAME cli.exit_codes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/exit_codes_test.sh $<TARGET_FILE:gaitopt>
                                      ${fixture_gait} ${CMAKE_CURRENT_BINARY_DIR}/exit_codes)
 set_tests_properties(cli.exit_codes PROPERTIES FIXTURES_REQUIRED gait_file)

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Exit statuses that mean what they say (the CLI as a user runs it):
 #   a failing environment is exit 1 with one line naming what failed, and leaves no output file:
-#     ffmpeg missing, ffmpeg failing, a folder gone at write time.
+#     ffmpeg missing, ffmpeg failing, a folder gone at write time;
+#   run refuses a map folder of another sweep before its first stage (exit 2), naming the option
+#   that differs, and leaves the folder as it was.
 # Usage: exit_codes_test.sh GAITOPT GAIT_FILE WORK_DIR
 set -uo pipefail
 gaitopt=$1
@@ -53,4 +55,16 @@ expect 1 "^gaitopt: error: out/report.json: " $status err.txt
 [ ! -e out ] || fail "the folder came back"
 cd ..
 
-echo "exit codes: ffmpeg missing and failing, a folder gone at write time: 1"
+# run refuses DIR/map holding another sweep's cells (--knots 6, not run's 8,16,32) at once.
+mkdir refused && cd refused
+"$gaitopt" map --speeds 0.5 --step-lengths 0.5 --curve-steps "" --knots 6 --no-figures --out r/map \
+  > /dev/null 2>&1 || fail "the small map failed"
+before=$(find r -type f -exec sha256sum {} + | sort)
+"$gaitopt" run --out r --map-speeds 0.5 --map-steps 0.5 > out.txt 2> err.txt; status=$?
+expect 2 "^gaitopt: error: r/map/cells.jsonl holds a sweep of other options .*--knots" $status err.txt
+[ ! -s out.txt ] || fail "run started: $(cat out.txt)"
+after=$(find r -type f -exec sha256sum {} + | sort)
+[ "$before" = "$after" ] || fail "the refused run changed the folder"
+cd ..
+
+echo "exit codes: ffmpeg missing and failing, a folder gone at write time: 1; run refuses another sweep's map: 2"
