@@ -12,6 +12,12 @@ add_executable(sim_replay_test sim/replay_test.cc)
 target_link_libraries(sim_replay_test PRIVATE sim GTest::gtest_main gaitopt_warnings)
 gtest_discover_tests(sim_replay_test DISCOVERY_TIMEOUT 30)
 
+# The command layer without the binary (tests/app/): arguments -> options -> problem, the map's
+# ranges and folder check, Jobs and the error types; named App.* for ctest -R App.
+add_executable(app_commands_test app/commands_test.cc)
+target_link_libraries(app_commands_test PRIVATE gaitopt_app GTest::gtest_main gaitopt_warnings)
+gtest_discover_tests(app_commands_test TEST_PREFIX "App." DISCOVERY_TIMEOUT 30)
+
 add_executable(render_test render/render_test.cc)
 target_link_libraries(render_test PRIVATE render GTest::gtest_main gaitopt_warnings)
 gtest_discover_tests(render_test DISCOVERY_TIMEOUT 30)
