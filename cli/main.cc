@@ -19,18 +19,8 @@ std::string CommandLine(int argc, char** argv) {
   return s;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+CLI::App* AddOptimize(CLI::App& app, gaitopt::cli::OptimizeArgs& opt) {
   using namespace gaitopt::cli;
-  CLI::App app{
-      "gaitopt: least-work periodic gaits of a point mass on a massless telescoping leg\n"
-      "(Srinivasan & Ruina, Nature 2006). Units: m = g = l_max = 1."};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("gaitopt ") + GAITOPT_VERSION + " (git " +
-                                        GAITOPT_GIT_REVISION + ", " + GAITOPT_COMPILER + ")");
-
-  OptimizeArgs opt;
   CLI::App* optimize =
       app.add_subcommand("optimize", "Find the least-work periodic gait at speed V and step length D");
   optimize->add_option("--speed", opt.speed, "Dimensionless speed V = v / sqrt(g l_max)")->required();
@@ -94,8 +84,11 @@ int main(int argc, char** argv) {
   optimize->add_flag("-q,--quiet", opt.quiet, "Print nothing on success");
   optimize->add_flag("--simulate", opt.simulate, "Replay the optimised gait in MuJoCo and print the check");
   optimize->add_option("--report", opt.report, "With --simulate: write the replay report (JSON) here");
+  return optimize;
+}
 
-  SimulateArgs sim;
+CLI::App* AddSimulate(CLI::App& app, gaitopt::cli::SimulateArgs& sim) {
+  using namespace gaitopt::cli;
   CLI::App* simulate =
       app.add_subcommand("simulate", "Replay a gait file in MuJoCo: periodicity, work, Floquet multipliers");
   simulate->add_option("gait", sim.gait_file, "Gait file written by 'gaitopt optimize -o'")->required();
@@ -107,8 +100,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   simulate->add_option("--model", sim.model, "MJCF model (default: the shipped models/point_mass_leg.xml)");
   simulate->add_option("-o,--output", sim.output, "Write the replay report (JSON) here");
+  return simulate;
+}
 
-  RenderArgs ren;
+CLI::App* AddRender(CLI::App& app, gaitopt::cli::RenderArgs& ren) {
+  using namespace gaitopt::cli;
   CLI::App* render =
       app.add_subcommand("render", "Render a gait file off-screen to an MP4 (and a stroboscopic PNG)");
   render->add_option("gait", ren.gait_file, "Gait file written by 'gaitopt optimize -o'")->required();
@@ -129,8 +125,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"follow", "fixed"}))
       ->capture_default_str();
   render->add_option("--model", ren.model, "MJCF model (default: the shipped models/point_mass_leg.xml)");
+  return render;
+}
 
-  CollisionalArgs col;
+CLI::App* AddCollisional(CLI::App& app, gaitopt::cli::CollisionalArgs& col) {
+  using namespace gaitopt::cli;
   CLI::App* collisional =
       app.add_subcommand("collisional", "Analytic costs of the collisional gaits at (V, D), as JSON");
   collisional->add_option("--speed", col.speed, "Dimensionless speed V")->required();
@@ -139,8 +138,11 @@ int main(int argc, char** argv) {
       ->add_option("--slope", col.slope,
                    "Ground angle G [rad], positive uphill, |G| < 0.5 (V and D along the ground)")
       ->capture_default_str();
+  return collisional;
+}
 
-  BoundariesArgs bounds;
+CLI::App* AddBoundaries(CLI::App& app, gaitopt::cli::BoundariesArgs& bounds) {
+  using namespace gaitopt::cli;
   CLI::App* boundaries =
       app.add_subcommand("boundaries", "Analytic gait-map boundaries (V at each D), as CSV");
   boundaries->add_option("--step-lengths,--steps", bounds.steps, "Step lengths D: start:stop:count or a,b,c")
@@ -149,8 +151,11 @@ int main(int argc, char** argv) {
   boundaries->add_option("--jobs", bounds.jobs, "Worker threads (0: all cores)")->capture_default_str();
   boundaries->add_option("--slope", bounds.slope, "Ground angle G [rad], positive uphill, |G| < 0.5")
       ->capture_default_str();
+  return boundaries;
+}
 
-  MapArgs map;
+CLI::App* AddMap(CLI::App& app, gaitopt::cli::MapArgs& map) {
+  using namespace gaitopt::cli;
   CLI::App* map_cmd = app.add_subcommand(
       "map", "Sweep the optimiser over (V, D), compare with the analytic map, draw Fig. 3 and 4");
   map_cmd->add_option("--speeds", map.speeds, "Speeds: start:stop:count (ends included) or a,b,c")
@@ -204,8 +209,11 @@ int main(int argc, char** argv) {
   map_cmd->add_option("--out", map.out_dir, "Output directory; an unfinished map there is resumed")
       ->capture_default_str();
   map_cmd->add_flag("!--no-figures", map.figures, "Skip the PNG figures");
+  return map_cmd;
+}
 
-  RunArgs run;
+CLI::App* AddRun(CLI::App& app, gaitopt::cli::RunArgs& run) {
+  using namespace gaitopt::cli;
   CLI::App* run_cmd = app.add_subcommand("run",
                                          "The main job: optimise, simulate and render the three canonical "
                                          "gaits, the map and the figures, with DIR/report.md");
@@ -256,8 +264,11 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--height", run.height, "Video height [pixels, even]")->capture_default_str();
   run_cmd->add_option("--fps", run.fps, "Video frames per second")->capture_default_str();
   run_cmd->add_option("--video-steps", run.video_steps, "Gait steps per video")->capture_default_str();
+  return run_cmd;
+}
 
-  SlopesArgs slopes;
+CLI::App* AddSlopes(CLI::App& app, gaitopt::cli::SlopesArgs& slopes) {
+  using namespace gaitopt::cli;
   CLI::App* slopes_cmd = app.add_subcommand("slopes",
                                             "The least-work gait against the ground's slope at fixed (V, D), "
                                             "with Fig. 5 (slopes.csv, fig5_slope.png)");
@@ -308,15 +319,64 @@ int main(int argc, char** argv) {
   slopes_cmd->add_option("--out", slopes.out_dir, "Output directory (created if missing)")
       ->capture_default_str();
   slopes_cmd->add_flag("!--no-figures", slopes.figures, "Skip fig5_slope.png");
+  return slopes_cmd;
+}
 
-  PlotArgs plot;
+CLI::App* AddPlot(CLI::App& app, gaitopt::cli::PlotArgs& plot) {
+  using namespace gaitopt::cli;
   CLI::App* plot_cmd = app.add_subcommand(
       "plot", "Plot a gait file's leg force, leg length and leg power over one step, on every grid solved");
   plot_cmd->add_option("gait", plot.gait_file, "Gait file written by 'gaitopt optimize -o'")->required();
   plot_cmd->add_option("-o,--output", plot.output, "Image to write (.png, .svg or .pdf)")->required();
   plot_cmd->add_option("--width", plot.width, "Image width [pixels]")->capture_default_str();
   plot_cmd->add_option("--height", plot.height, "Image height [pixels]")->capture_default_str();
+  return plot_cmd;
+}
 
+// CLI11 reads an unknown first word as a stray positional and only says a subcommand is missing:
+// says which it is and which there are (if `speaks`), and returns true, for such a word.
+bool UnknownSubcommand(CLI::App& app, int argc, char** argv, bool speaks) {
+  if (argc < 2 || argv[1][0] == '-') return false;
+  std::string known;
+  bool found = false;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    known += (known.empty() ? "" : ", ") + sub->get_name();
+    found = found || sub->get_name() == argv[1];
+  }
+  if (!found && speaks)
+    std::cerr << "gaitopt: error: unknown subcommand '" << argv[1] << "' (one of: " << known << ")\n";
+  return !found;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace gaitopt::cli;
+  CLI::App app{
+      "gaitopt: least-work periodic gaits of a point mass on a massless telescoping leg\n"
+      "(Srinivasan & Ruina, Nature 2006). Units: m = g = l_max = 1."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("gaitopt ") + GAITOPT_VERSION + " (git " +
+                                        GAITOPT_GIT_REVISION + ", " + GAITOPT_COMPILER + ")");
+
+  OptimizeArgs opt;
+  CLI::App* optimize = AddOptimize(app, opt);
+  SimulateArgs sim;
+  CLI::App* simulate = AddSimulate(app, sim);
+  RenderArgs ren;
+  CLI::App* render = AddRender(app, ren);
+  CollisionalArgs col;
+  CLI::App* collisional = AddCollisional(app, col);
+  BoundariesArgs bounds;
+  CLI::App* boundaries = AddBoundaries(app, bounds);
+  MapArgs map;
+  CLI::App* map_cmd = AddMap(app, map);
+  RunArgs run;
+  CLI::App* run_cmd = AddRun(app, run);
+  SlopesArgs slopes;
+  CLI::App* slopes_cmd = AddSlopes(app, slopes);
+  PlotArgs plot;
+  CLI::App* plot_cmd = AddPlot(app, plot);
 #ifdef GAITOPT_HAVE_MPI
   // Started by mpirun or srun: MPI for the whole run, from before the command line is read, so
   // that only rank 0 reports a mistake in it. Only `map` shares its work across ranks; an error
@@ -335,20 +395,7 @@ int main(int argc, char** argv) {
   const bool speaks = true;
 #endif
 
-  // CLI11 reads an unknown first word as a stray positional and only says a subcommand is missing.
-  if (argc > 1 && argv[1][0] != '-') {
-    std::string known;
-    bool found = false;
-    for (const CLI::App* sub : app.get_subcommands({})) {
-      known += (known.empty() ? "" : ", ") + sub->get_name();
-      found = found || sub->get_name() == argv[1];
-    }
-    if (!found) {
-      if (speaks)
-        std::cerr << "gaitopt: error: unknown subcommand '" << argv[1] << "' (one of: " << known << ")\n";
-      return kExitUsage;
-    }
-  }
+  if (UnknownSubcommand(app, argc, argv, speaks)) return kExitUsage;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
