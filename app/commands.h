@@ -1,4 +1,22 @@
-// The subcommands of gaitopt. Each returns the process exit status (see kExit*).
+// The command layer of gaitopt: every subcommand, from its argument struct to the files it writes
+// and the lines it prints, shared by the gaitopt executable (cli/main.cc) and the Python extension
+// module (python/gaitopt_module.cc). No physics here: that is in the libraries below.
+//
+// What it offers: per subcommand an argument struct (*Args, the CLI's defaults) and Run*(args),
+// which checks them, does the work and returns the process exit status (kExit*); and, for the
+// Python module, the pieces of some Run* that return values instead of printing (OptimizeSetup,
+// OptimizeGaitJson, SimulateGait, RenderGait, CollisionalReport, BoundariesTable). Bad input
+// throws UsageError (one line naming the flag) before any file is written.
+//
+// Who owns what: the caller owns the argument structs; a Run* owns what it writes (the files it
+// names, and stdout/stderr for its report and progress). The `stop` pointers are borrowed and
+// must outlive the call. Each subcommand's code is in app/<name>_command.cc; what several share
+// (checks, the problem from the flags, the gait and replay output) is declared in app/internal.h,
+// private to this folder.
+//
+// Thread safety: the functions keep no state between calls, but Run* print to stdout and stderr
+// and write files, so run one at a time per output directory; the value-returning pieces may run
+// side by side. The `stop` flags may be set from any thread.
 #ifndef GAITOPT_APP_COMMANDS_H_
 #define GAITOPT_APP_COMMANDS_H_
 
@@ -12,8 +30,8 @@
 #include <utility>
 #include <vector>
 
-#include "io/gait_file.h"
 #include "analytic/collisional.h"
+#include "io/gait_file.h"
 #include "optimize/optimize.h"
 #include "sim/sim.h"
 
@@ -21,18 +39,32 @@ namespace gaitopt::cli {
 
 // Exit statuses, stable for scripts.
 constexpr int kExitOk = 0;
-constexpr int kExitInternal = 1;    // an unexpected error inside gaitopt
-constexpr int kExitUsage = 2;       // bad input: flags, values, files
-constexpr int kExitInfeasible = 3;  // the solver ended at a point violating the constraints
-constexpr int kExitFailed = 4;      // the solver failed or did not terminate
+constexpr int kExitInternal = 1;       // an unexpected error inside gaitopt
+constexpr int kExitEnvironment = 1;    // the environment failed: see EnvironmentError
+constexpr int kExitUsage = 2;          // bad input: flags, values, files; nothing was written
+constexpr int kExitInfeasible = 3;     // the solver ended at a point violating the constraints
+constexpr int kExitFailed = 4;         // the solver failed or did not terminate
+constexpr int kExitInterrupted = 130;  // stopped (Interrupted, util/interrupt.h): 128 + SIGINT
 
-// Bad input: reported as one line, exit status kExitUsage.
+// Bad input (a flag, a value, a file the user named): one line naming it, exit status kExitUsage.
+// Thrown before anything is written.
 struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A failure of the environment, not of the input: a program gaitopt runs is missing or fails
+// (ffmpeg, the figure scripts' Python), a file cannot be written though its folder was checked
+// (a full disk, a folder removed or made read-only meanwhile), or gaitopt's own data is missing.
+// One line naming what failed, exit status kExitEnvironment.
+struct EnvironmentError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
 // Refuses an output path whose directory is missing or not writable, before any work is done.
 void CheckWritable(const std::string& path);
+// Writes `text` to `path` through a temporary file and a rename (WriteFileAtomically): after
+// CheckWritable, a failure is the environment's (EnvironmentError naming the path).
+void WriteOutput(const std::string& path, const std::string& text);
 // Refuses grid sizes below 2 (or absurdly large) and fewer than one start.
 void CheckSolveArgs(const std::vector<int>& knots, int starts);
 // Refuses a refinement tolerance outside [0, 1) and a finest grid outside [2, 4096].
@@ -65,7 +97,7 @@ struct OptimizeArgs {
   double refine = 2.5e-4;                                  // SolveOptions::refine_tol, as the map's
   int max_knots = 64;                                      // SolveOptions::max_intervals
   int jobs = 0;                                            // SolveOptions::jobs; 0: all cores
-  std::string solver = "slsqp";                            // SetSolver (cli/solver.h)
+  std::string solver = "slsqp";                            // SetSolver (app/solver.h)
   std::vector<std::string> ipopt_options;                  // NAME=VALUE, with --solver ipopt
   std::string output;                                      // empty: no file
   bool quiet = false;
@@ -96,7 +128,8 @@ int RunSimulate(const SimulateArgs& args, const std::string& command_line);
 // report `simulate -o` writes (without its `gait_file`), and the report itself in `report`.
 nlohmann::json SimulateGait(const SimulateArgs& args, const GaitFile& gait, const std::string& command_line,
                             sim::ReplayReport* report = nullptr);
-// The shipped MJCF model where `path` is empty, else `path`; UsageError if MuJoCo refuses it.
+// The shipped MJCF model where `path` is empty, else `path`; UsageError if MuJoCo refuses the
+// model at `path`, EnvironmentError if it refuses the shipped one (an installation without it).
 std::unique_ptr<sim::Model> LoadModel(const std::string& path);
 
 struct RenderArgs {
@@ -114,8 +147,9 @@ struct RenderArgs {
   const std::atomic<bool>* stop = nullptr;
 };
 int RunRender(const RenderArgs& args);
-// Renders `gait` as `render` does, after its checks of `args` (UsageError); returns the line
-// `render` prints about what it wrote.
+// Renders `gait` as `render` does, after its checks of `args` (UsageError; ffmpeg missing:
+// EnvironmentError); returns the line `render` prints about what it wrote. Once the checks
+// pass, a failure (ffmpeg failing, the disk) is an EnvironmentError and leaves no file.
 std::string RenderGait(const RenderArgs& args, const GaitFile& gait);
 
 struct CollisionalArgs {
@@ -154,7 +188,7 @@ struct MapArgs {
   std::uint64_t seed = 1;
   int piece_length = 0;          // SweepSpec::piece_length; 0: whole chains
   int jobs = 0;                  // 0: all cores
-  std::string solver = "slsqp";  // SetSolver (cli/solver.h)
+  std::string solver = "slsqp";  // SetSolver (app/solver.h)
   std::vector<std::string> ipopt_options;
   std::string out_dir = "gaitopt-map";
   bool figures = true;
@@ -162,6 +196,8 @@ struct MapArgs {
   // finished so far stay in out_dir for a resume. Null: never stopped.
   const std::atomic<bool>* stop = nullptr;
 };
+// UsageError for a bad flag, or an out_dir whose cells file holds another sweep or is damaged;
+// EnvironmentError where a file cannot be written or the figures script fails.
 int RunMap(const MapArgs& args, const std::string& command_line);
 
 struct RunArgs {
@@ -172,7 +208,7 @@ struct RunArgs {
   int end_refinement = 2;        // m of (T11)
   double refine = 2.5e-4;        // SolveOptions::refine_tol of the canonical gaits, as optimize's
   int max_knots = 64;            // SolveOptions::max_intervals
-  std::string solver = "slsqp";  // of the canonical gaits and the map (cli/solver.h)
+  std::string solver = "slsqp";  // of the canonical gaits and the map (app/solver.h)
   std::vector<std::string> ipopt_options;
   std::string map_speeds = "0.2:1.8:9";  // the coarse map of the main job
   std::string map_steps = "0.2:1.8:9";

@@ -9,6 +9,7 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -27,8 +28,9 @@ std::optional<double> OptionalFrom(const json& j) {
   return j.is_null() ? std::nullopt : std::optional<double>(j.get<double>());
 }
 
-// Everything a cell's result depends on: a file written under other options cannot be resumed.
-json Header(const SweepSpec& s) {
+}  // namespace
+
+json SweepHeader(const SweepSpec& s) {
   json header = {{"sweep", "gaitopt.sweep/1"},
                  {"speeds", s.speeds},
                  {"steps", s.steps},
@@ -56,46 +58,23 @@ json Header(const SweepSpec& s) {
   return header;
 }
 
-// The header's keys as `gaitopt map` names them (a key written by no flag keeps its own name).
-const char* OptionName(const std::string& key) {
-  static const std::map<std::string, const char*> kFlags = {{"speeds", "--speeds"},
-                                                            {"steps", "--step-lengths"},
-                                                            {"knots", "--knots"},
-                                                            {"starts", "--starts"},
-                                                            {"seed", "--seed"},
-                                                            {"refine_tol", "--refine"},
-                                                            {"max_intervals", "--max-knots"},
-                                                            {"smoothing", "--smoothing"},
-                                                            {"smoothing_speed", "--smoothing-speed"},
-                                                            {"end_refinement", "--end-refinement"},
-                                                            {"piece_length", "--piece-length"},
-                                                            {"slope", "--slope"},
-                                                            {"solver", "--solver"},
-                                                            {"solver_options", "--ipopt-option"}};
-  const auto it = kFlags.find(key);
-  return it == kFlags.end() ? nullptr : it->second;
+std::string SweepHeaderDifferences(const json& found, const json& expected,
+                                   const std::function<std::string(const std::string&)>& name) {
+  std::set<std::string> keys;
+  for (const auto& item : found.items()) keys.insert(item.key());
+  for (const auto& item : expected.items()) keys.insert(item.key());
+  const auto shown = [](const json& v) { return v.is_null() ? std::string("unset") : v.dump(); };
+  std::string out;
+  for (const std::string& key : keys) {
+    const json there = found.value(key, json()), here = expected.value(key, json());
+    if (there == here) continue;
+    out += (out.empty() ? "" : "; ") + (name ? name(key) : key) + ": " + shown(there) + " there, " +
+           shown(here) + " here";
+  }
+  return out;
 }
 
-// Why a cells file cannot be resumed: the first option whose value differs, the file's and this
-// run's, and what to do.
-std::string HeaderDifference(const json& found, const json& expected) {
-  std::vector<std::string> keys;
-  for (const auto& [key, value] : expected.items()) keys.push_back(key);
-  for (const auto& [key, value] : found.items()) {
-    if (!expected.contains(key)) keys.push_back(key);
-  }
-  for (const std::string& key : keys) {
-    const json there = found.contains(key) ? found[key] : json();
-    const json here = expected.contains(key) ? expected[key] : json();
-    if (there == here) continue;
-    const char* flag = OptionName(key);
-    const std::string name = flag ? flag : key;
-    const auto shown = [](const json& v) { return v.is_null() ? std::string("its default") : v.dump(); };
-    return "holds a sweep of other options: " + name + " is " + shown(there) + " there and " + shown(here) +
-           " here; run again with the same " + name + " to resume it, or choose another --out";
-  }
-  return "holds a sweep of other options";
-}
+namespace {
 
 json StatesJson(const std::vector<MassState>& states) {
   json out = json::array();
@@ -178,7 +157,8 @@ std::map<std::pair<int, int>, SweepCell> ReadCells(const SweepSpec& spec) {
   } catch (const json::exception&) {
     fail("first line is not a sweep header");
   }
-  if (const json expected = Header(spec); header != expected) fail(HeaderDifference(header, expected));
+  if (const json expected = SweepHeader(spec); header != expected)
+    fail("holds a sweep of other options (" + SweepHeaderDifferences(header, expected, nullptr) + ")");
   std::uintmax_t good_bytes = lines[0].size() + 1;
   for (size_t i = 1; i < lines.size(); ++i) {
     try {
@@ -310,7 +290,8 @@ SweepLedger::SweepLedger(const SweepSpec& spec) : spec_(spec), start_(std::chron
   done_ = ReadCells(spec);
   out_.open(spec.cells_path, std::ios::app);
   if (!out_) throw std::runtime_error(spec.cells_path + ": cannot write");
-  if (std::filesystem::file_size(spec.cells_path) == 0) out_ << Header(spec).dump() << "\n" << std::flush;
+  if (std::filesystem::file_size(spec.cells_path) == 0)
+    out_ << SweepHeader(spec).dump() << "\n" << std::flush;
   progress_.total = static_cast<int>(spec.steps.size() * spec.speeds.size());
   progress_.done = progress_.resumed = static_cast<int>(done_.size());
   for (const auto& [key, c] : done_) progress_.failed += c.status != SolveStatus::kConverged;

@@ -95,6 +95,16 @@ nlohmann::json SweepCellJson(const SweepCell& cell);
 SweepCell SweepCellFromJson(const nlohmann::json& json);
 std::map<std::pair<int, int>, SweepCell> ReadSweepCells(const SweepSpec& spec);
 
+// The first line of a cells file: everything a cell's result depends on (the grid, the solver's
+// options, the bounds, the slope, the piece length), so that a file written under other options is
+// never resumed.
+nlohmann::json SweepHeader(const SweepSpec& spec);
+
+// The keys in which two headers differ, each "NAME: X there, Y here" joined by "; ", NAME the
+// key as `name` gives it (the caller's flag; the key itself where `name` is null).
+std::string SweepHeaderDifferences(const nlohmann::json& found, const nlohmann::json& expected,
+                                   const std::function<std::string(const std::string&)>& name);
+
 // A sweep's record, on disk and in memory: its cells file read back (a resume) and open for
 // appending, the finished cells and the progress. The threaded and the MPI sweeps keep one each.
 // Not thread-safe: its owner serialises the calls. Keeps a reference to its spec.

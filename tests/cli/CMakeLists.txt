@@ -246,7 +246,9 @@ gaitopt_cli_test(render_bad_gait 2 "cannot open gait file" render /nonexistent/g
 gaitopt_cli_test(render_other_schema 2 "schema" render ${data}/other_schema.json -o walk.mp4)
 gaitopt_cli_test(render_odd_size 2 "must be even" render ${fixture_gait} -o walk.mp4 --width 321)
 set(GAITOPT_ENV_PATH /nonexistent)
-gaitopt_cli_test(render_no_ffmpeg 2 "ffmpeg not found on PATH" render ${fixture_gait} -o walk.mp4)
+# ffmpeg missing is the environment's failure, not bad input: exit 1, nothing on stdout (the
+# message, one line naming ffmpeg, and that no file is left: tests/app/exit_codes_test.sh).
+gaitopt_cli_test(render_no_ffmpeg 1 "^$" render ${fixture_gait} -o walk.mp4)
 set(GAITOPT_ENV_PATH "")
 set_tests_properties(cli.render_ok cli.render_bad_output cli.render_odd_size cli.render_no_ffmpeg
                      cli.render_slowmo cli.render_dash_output cli.render_huge_size cli.render_slowmo_negative

@@ -132,8 +132,8 @@ TEST(SweepTest, AResumedSweepHasTheUninterruptedCells) {
   EXPECT_THROW(RunSweep(other, nullptr), std::runtime_error);
 }
 
-// A cells file of other options is refused with a message naming the first option that differs
-// (as `gaitopt map` names it), its value in the file and in this run, and what to do.
+// A cells file of other options is refused with a message naming each option that differs, its
+// value in the file and in this run (the command layer names them by their flags).
 TEST(SweepTest, ARefusedResumeNamesTheOptionThatDiffers) {
   const SweepSpec spec = SmallSweep("refused", {0.5}, {0.5});
   RunSweep(spec, nullptr);
@@ -147,16 +147,15 @@ TEST(SweepTest, ARefusedResumeNamesTheOptionThatDiffers) {
   };
   SweepSpec knots = spec;
   knots.solve.intervals = {8, 16};
-  EXPECT_NE(message(knots).find("--knots is [8] there and [8,16] here; run again with the same --knots"),
+  EXPECT_NE(message(knots).find("holds a sweep of other options (knots: [8] there, [8,16] here)"),
             std::string::npos)
       << message(knots);
   SweepSpec slope = spec;
   slope.base.slope = 0.1;
-  EXPECT_NE(message(slope).find("--slope is its default there and 0.1 here"), std::string::npos)
-      << message(slope);
+  EXPECT_NE(message(slope).find("(slope: unset there, 0.1 here)"), std::string::npos) << message(slope);
   SweepSpec seed = spec;
   seed.solve.seed = 7;
-  EXPECT_NE(message(seed).find("--seed is 1 there and 7 here"), std::string::npos) << message(seed);
+  EXPECT_NE(message(seed).find("(seed: 1 there, 7 here)"), std::string::npos) << message(seed);
 }
 
 // SolveOptions::stop set after the first cell (from the progress call, so exactly there): the sweep
