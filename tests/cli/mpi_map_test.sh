@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# gaitopt map under MPI (issue 14): the same map.csv (every column but seconds) and Fig. 4 points
+# gaitopt map under MPI: the same map.csv (every column but seconds) and Fig. 4 points
 # from `mpirun -np 2` and `-np 3` as from the threaded map, with whole chains and with pieces; a job
 # whose scheduling rank, then a solving rank, is killed part way ends at once, and resumed with
 # another number of ranks (and at last without MPI) loses and repeats no cell and gives the same

@@ -1,4 +1,4 @@
-# solvers/ipopt/: IPOPT on the sparse multiple-shooting transcription (issue 12), only where IPOPT
+# solvers/ipopt/: IPOPT on the sparse multiple-shooting transcription, only where IPOPT
 # was found. The transcription's own derivative tests are in tests/transcription/.
 gaitopt_gtest(ipopt_newton_decrease_test newton_decrease_test.cc LIBS gaitopt_ipopt LABEL quick)
 gaitopt_gtest(ipopt_smooth_map_test smooth_map_test.cc LIBS gaitopt_ipopt gaitopt_optimize LABEL quick)

@@ -1,4 +1,4 @@
-// IPOPT on the sparse multiple-shooting form against the paper's SLSQP path (issue 12), at the
+// IPOPT on the sparse multiple-shooting form against the paper's SLSQP path, at the
 // canonical walk (V, D) = (0.5, 0.5), on the even and the end-refined (m = 2) grid.
 #include "solvers/ipopt/ipopt_solver.h"
 

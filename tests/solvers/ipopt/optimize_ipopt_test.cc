@@ -35,7 +35,7 @@ const Case kCases[] = {
     {1.5, 0.5, 2, GaitLabel::kImpulsiveRunning},
     {0.7, 1.0, 0, GaitLabel::kPendularRunning},
     {1.0, 1.5, 2, GaitLabel::kPendularRunning},
-    // Uphill with the muscle-work weights, and downhill (issue 13).
+    // Uphill with the muscle-work weights, and downhill.
     {0.5, 0.5, 2, GaitLabel::kWalking, 0.03, true},
     {0.7, 1.0, 2, GaitLabel::kPendularRunning, -0.05, false},
 };

@@ -1,4 +1,4 @@
-// IPOPT where the paper's SLSQP path is slowest (issue 12): the slow walk (V, D) = (0.1, 0.5) on
+// IPOPT where the paper's SLSQP path is slowest: the slow walk (V, D) = (0.1, 0.5) on
 // the end-refined grid (m = 2) up to N = 256, by a chain of warm solves from N = 8.
 #include <gtest/gtest.h>
 
