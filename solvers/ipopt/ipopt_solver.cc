@@ -361,7 +361,10 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
   record.max_violation = paper.MaxViolation(record.z);
   record.cost = EvaluateGait(problem, record.z).cost;
   const bool solved = status == Ipopt::Solve_Succeeded || record.converged_within_noise;
-  record.status = JudgeSolve(solved, record.cost, record.max_violation, options.feasibility_tol);
+  // IPOPT's verdict that the problem is infeasible ends the solve as SLSQP's converged endings do:
+  // terminated, at the point it holds, which our recheck then finds infeasible.
+  const bool terminated = solved || status == Ipopt::Infeasible_Problem_Detected;
+  record.status = JudgeSolve(terminated, record.cost, record.max_violation, options.feasibility_tol);
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return record;
 }
