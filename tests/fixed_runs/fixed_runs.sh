@@ -30,6 +30,12 @@ for solver in $solvers; do
   done
 done
 
+# An impossible force bound: each solver's infeasible outcome and exit status 3.
+for solver in $solvers; do
+  "$gaitopt" optimize --speed 0.5 --step 0.5 --knots 8 --starts 2 --force-max 0.5 --solver "$solver" --jobs 2 \
+    >"infeasible_$solver.txt" || echo "exit $?" >>"infeasible_$solver.txt"
+done
+
 "$gaitopt" simulate optimize_slsqp_m2_V0.7_D1.0_G0.json --steps 2 -o simulate.json >simulate.txt
 "$gaitopt" simulate optimize_slsqp_m2_V0.5_D0.5_G0.1.json -o simulate_slope.json >simulate_slope.txt
 "$gaitopt" collisional --speed 0.8 --step 1.3 >collisional.txt
