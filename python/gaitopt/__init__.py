@@ -14,15 +14,21 @@ The same C++ code as the `gaitopt` command line, with the same numbers:
     boundaries(steps) -> dict of arrays     the analytic map's boundaries    (gaitopt boundaries)
     map(speeds, steps, ...) -> dict         the gait map, map.csv's columns  (gaitopt map)
 
-Bad arguments raise ValueError with the CLI's message (its exit status 2); a failure of the
-environment (ffmpeg missing or failing, a file that cannot be written, a figure script failing:
-the CLI's exit status 1) raises OSError; a solver or MuJoCo failure raises RuntimeError. Long calls release the GIL, and Ctrl-C stops optimize, map, simulate and render
-within a second (KeyboardInterrupt; a map's directory then resumes; a video leaves no file).
+Bad arguments raise ValueError with the CLI's message, the flags in it named as this package's
+keywords ("speed = nan: ...", not "--speed = nan: ..."; "--step-lengths" is map's `steps`,
+"--ipopt-option" `ipopt_options`); a gait file that does not exist raises FileNotFoundError, a
+directory in its place IsADirectoryError; a failure of the environment (ffmpeg missing or
+failing, a file that cannot be written, a figure script failing: the CLI's exit status 1) raises
+OSError; a solver or MuJoCo failure raises RuntimeError. Long calls release the GIL, and Ctrl-C
+stops optimize, map, simulate and render within a second (KeyboardInterrupt; a map's directory
+then resumes; a video leaves no file).
 """
 
+import contextlib
 import json
 import operator
 import os
+import re
 import sys
 import tempfile
 import warnings as _warnings
@@ -49,6 +55,53 @@ def _command(name, arguments):
     """The call as provenance records it, in place of the CLI's command line."""
     shown = ", ".join(f"{k}={v!r}" for k, v in arguments.items())
     return f"gaitopt.{name}({shown}) [Python {sys.version.split()[0]}]"
+
+
+# The CLI's flags that are not their Python keyword with dashes as underscores, by function.
+_RENAMED = {
+    "optimize": {"--ipopt-option": "ipopt_options"},
+    "map": {"--ipopt-option": "ipopt_options", "--step-lengths": "steps", "--no-figures": "figures"},
+    "boundaries": {"--step-lengths": "steps"},
+    "render": {"--output": "path", "-o": "path"},
+}
+_FLAG = re.compile(r"(?<![\w-])(--[a-z][a-z0-9-]*|-o\b)")
+
+
+def _python_names(message, function):
+    """The CLI's message with each flag it names as the Python keyword of `function`:
+    "--speed = nan: ..." -> "speed = nan: ...", map's "--step-lengths" -> "steps"."""
+    renamed = _RENAMED.get(function, {})
+    return _FLAG.sub(lambda m: renamed.get(m.group(1), m.group(1).lstrip("-").replace("-", "_")), message)
+
+
+def _call(function, *args):
+    """_gaitopt.FUNCTION(*args), its ValueError (bad input, the CLI's message) naming the Python keywords."""
+    try:
+        return getattr(_gaitopt, function)(*args)
+    except ValueError as e:
+        raise ValueError(_python_names(str(e), function)) from None
+
+
+@contextlib.contextmanager
+def _silenced(quiet):
+    """With quiet: the C++ code's printing to standard output and error (file descriptors 1 and 2)
+    goes to os.devnull, as the CLI's -q prints nothing; Python's own warnings are not affected."""
+    if not quiet:
+        yield
+        return
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = [os.dup(1), os.dup(2)]
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 1)
+            os.dup2(null.fileno(), 2)
+            yield
+    finally:
+        os.dup2(saved[0], 1)
+        os.dup2(saved[1], 2)
+        os.close(saved[0])
+        os.close(saved[1])
 
 
 def _number(name, value):
@@ -129,7 +182,7 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
              smoothing_speed=_OPTIMIZE.smoothing_speed, slope=_OPTIMIZE.slope,
              work_weights=tuple(_OPTIMIZE.work_weights), refine=_OPTIMIZE.refine,
              max_knots=_OPTIMIZE.max_knots, max_evaluations=_OPTIMIZE.max_evaluations,
-             solver=_OPTIMIZE.solver, ipopt_options=None, jobs=None):
+             solver=_OPTIMIZE.solver, ipopt_options=None, jobs=None, quiet=False):
     """The least-positive-work periodic gait at speed V and step length D (`gaitopt optimize`).
 
     speed, step: V and D along the ground (D in (0, 2)). knots: the grids N solved, coarse to fine,
@@ -142,7 +195,10 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
     linear and quadratic C_inf differ by more than this (0: off). max_evaluations: per solve (0:
     300 + 40 N). solver: "slsqp" (NLopt, the paper's single shooting) or "ipopt" (sparse multiple
     shooting), with ipopt_options by IPOPT's names ({name: value}, or ["name=value", ...]).
-    jobs: threads (None: all cores); the result does not depend on it.
+    jobs: threads (None: all cores); the result does not depend on it. quiet: print nothing (the
+    CLI's -q), the C++ code's output on standard output and error going to os.devnull.
+
+    The CLI's -o is Gait.save, its --simulate and --report simulate(gait) and its Replay.
 
     Returns a Gait; a solve that did not converge is a Gait whose status says so and whose costs
     are None. Warnings (OptimizeWarnings) are issued as RuntimeWarning.
@@ -165,8 +221,9 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
                   end_refinement=a.end_refinement, smoothing=a.smoothing, smoothing_speed=a.smoothing_speed,
                   slope=a.slope, work_weights=tuple(a.work_weights), refine=a.refine, max_knots=a.max_knots,
                   max_evaluations=a.max_evaluations, solver=a.solver, ipopt_options=a.ipopt_options,
-                  jobs=jobs)
-    gait = Gait(json.loads(_gaitopt.optimize(a, _command("optimize", called))))
+                  jobs=jobs, quiet=bool(quiet))
+    with _silenced(quiet):
+        gait = Gait(json.loads(_call("optimize", a, _command("optimize", called))))
     for w in gait.warnings:
         _warnings.warn(w, RuntimeWarning, stacklevel=2)
     return gait
@@ -193,7 +250,7 @@ def simulate(gait, steps=_SIMULATE.steps, timestep=_SIMULATE.timestep, model=Non
     a.steps, a.timestep = _integer("steps", steps), _number("timestep", timestep)
     a.model = _path("model", model, optional=True)
     called = dict(steps=a.steps, timestep=a.timestep, model=model)
-    text, knot_state, trajectory = _gaitopt.simulate(a, _gait_text(gait), _command("simulate", called))
+    text, knot_state, trajectory = _call("simulate", a, _gait_text(gait), _command("simulate", called))
     return Replay(json.loads(text), knot_state, trajectory)
 
 
@@ -210,7 +267,7 @@ def render(gait, path, steps=_RENDER.steps, width=_RENDER.width, height=_RENDER.
     a.steps, a.fps = _integer("steps", steps), _integer("fps", fps)
     a.width, a.height = _integer("width", width), _integer("height", height)
     a.slowmo, a.camera, a.model = _number("slowmo", slowmo), str(camera), _path("model", model, optional=True)
-    return _gaitopt.render(a, _gait_text(gait))
+    return _call("render", a, _gait_text(gait))
 
 
 def collisional(speed, step, slope=0.0):
@@ -221,7 +278,7 @@ def collisional(speed, step, slope=0.0):
     """
     a = _gaitopt.CollisionalArgs()
     a.speed, a.step, a.slope = _number("speed", speed), _number("step", step), _number("slope", slope)
-    return json.loads(_gaitopt.collisional(a))
+    return json.loads(_call("collisional", a))
 
 
 def boundaries(steps, slope=0.0, jobs=None):
@@ -233,20 +290,22 @@ def boundaries(steps, slope=0.0, jobs=None):
     """
     a = _gaitopt.BoundariesArgs()
     a.steps, a.slope, a.jobs = _values("steps", steps), _number("slope", slope), _jobs(jobs)
-    return _gaitopt.boundaries(a)
+    return _call("boundaries", a)
 
 
 def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.refine,
         max_knots=_MAP.max_knots, smoothing=_MAP.smoothing, smoothing_speed=_MAP.smoothing_speed,
         end_refinement=_MAP.end_refinement, slope=_MAP.slope, seed=_MAP.seed, curve_steps=(),
         piece_length=_MAP.piece_length, solver=_MAP.solver, ipopt_options=None, figures=False, out=None,
-        jobs=None):
+        jobs=None, quiet=False):
     """The optimiser's gait map over (V, D) next to the analytic one (`gaitopt map`).
 
     speeds, steps: lists, or "start:stop:count" as the CLI takes them. Each D's speeds are solved
     as a chain, each cell warm-started from its neighbour (piece_length > 0 cuts the chains).
     curve_steps: the D of Fig. 4's curves, solved too (the CLI's default is 0.5, 1.0; here none).
     The other arguments are optimize's. figures: draw fig3_map.png and fig4_costs.png into out.
+    quiet: print nothing (no progress, no summary), the C++ code's output on standard output and
+    error going to os.devnull.
 
     out: the map's directory (cells.jsonl, map.csv, summary.json, ...; docs/gait-map.md). A map
     left unfinished there, by Ctrl-C or otherwise, is resumed with the same arguments. None: a
@@ -273,14 +332,16 @@ def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.
                   max_knots=a.max_knots, smoothing=a.smoothing, smoothing_speed=a.smoothing_speed,
                   end_refinement=a.end_refinement, slope=a.slope, seed=a.seed, curve_steps=a.curve_steps,
                   piece_length=a.piece_length, solver=a.solver, ipopt_options=a.ipopt_options,
-                  figures=a.figures, out=out, jobs=jobs)
+                  figures=a.figures, out=out, jobs=jobs, quiet=bool(quiet))
     if out is not None:
         a.out_dir = _path("out", out)
-        _gaitopt.map(a, _command("map", called))
+        with _silenced(quiet):
+            _call("map", a, _command("map", called))
         return read_map_csv(os.path.join(a.out_dir, "map.csv"))
     if figures:
         raise ValueError("figures: needs out, the directory to draw them in")
     with tempfile.TemporaryDirectory(prefix="gaitopt-map-") as directory:
         a.out_dir = directory
-        _gaitopt.map(a, _command("map", called))
+        with _silenced(quiet):
+            _call("map", a, _command("map", called))
         return read_map_csv(os.path.join(directory, "map.csv"))
