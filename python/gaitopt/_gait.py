@@ -1,6 +1,8 @@
 """Gait and Replay: a gait file and a replay report, as Python objects with NumPy arrays."""
 
+import errno
 import json
+import os
 
 import numpy as np
 
@@ -105,9 +107,15 @@ def load(path):
     """Reads a gait file written by `gaitopt optimize -o`, `gaitopt run` or Gait.save.
 
     Checked as the CLI checks it (every number recomputed from the decision vector); ValueError
-    with the CLI's message where it does not check.
+    with the CLI's message where it does not check. FileNotFoundError where nothing is at `path`,
+    IsADirectoryError where a directory is.
     """
-    _gaitopt.check_gait_file(str(path))
+    path = os.fspath(path)
+    if os.path.isdir(path):
+        raise IsADirectoryError(errno.EISDIR, "gait file: is a directory, not a gait file", path)
+    if not os.path.exists(path):
+        raise FileNotFoundError(errno.ENOENT, "gait file: no such file", path)
+    _gaitopt.check_gait_file(path)
     with open(path, encoding="utf-8") as f:
         return Gait(json.load(f))
 
