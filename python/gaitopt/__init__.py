@@ -201,7 +201,8 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
     The CLI's -o is Gait.save, its --simulate and --report simulate(gait) and its Replay.
 
     Returns a Gait; a solve that did not converge is a Gait whose status says so and whose costs
-    are None. Warnings (OptimizeWarnings) are issued as RuntimeWarning.
+    are None. Warnings (OptimizeWarnings) are issued as RuntimeWarning, the flags they name as
+    keywords (Gait.warnings keeps the file's text).
     """
     a = _gaitopt.OptimizeArgs()
     a.speed, a.step = _number("speed", speed), _number("step", step)
@@ -225,7 +226,7 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
     with _silenced(quiet):
         gait = Gait(json.loads(_call("optimize", a, _command("optimize", called))))
     for w in gait.warnings:
-        _warnings.warn(w, RuntimeWarning, stacklevel=2)
+        _warnings.warn(_python_names(w, "optimize"), RuntimeWarning, stacklevel=2)
     return gait
 
 

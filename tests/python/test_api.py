@@ -4,7 +4,9 @@ Run by ctest (python.api) with PYTHONPATH on the build tree's package and GAITOP
 """
 
 import csv
+import inspect
 import json
+import re
 import subprocess
 import threading
 import time
@@ -166,6 +168,16 @@ def test_render_writes_the_clis_video(cli_walk, tmp_path):
 
 WALK_FLAGS = ["--speed", 0.5, "--step", 0.5]
 
+# The flags whose Python keyword is not the flag with its dashes as underscores.
+RENAMED_FLAGS = {"--ipopt-option": "ipopt_options", "--step-lengths": "steps", "--no-figures": "figures"}
+
+
+def python_named(message, subcommand):
+    """The CLI's message as the package words it: each --flag as the Python keyword."""
+    renamed = dict(RENAMED_FLAGS, **({"--output": "path", "-o": "path"} if subcommand == "render" else {}))
+    return re.sub(r"(?<![\w-])(--[a-z][a-z0-9-]*|-o\b)",
+                  lambda m: renamed.get(m.group(1), m.group(1)[2:].replace("-", "_")), message)
+
 
 @pytest.mark.parametrize("call, flags", [
     (lambda: gaitopt.optimize(-1, 0.5), ["optimize", "--speed", -1, "--step", 0.5]),
@@ -182,17 +194,19 @@ WALK_FLAGS = ["--speed", 0.5, "--step", 0.5]
                                                           "--piece-length", -1]),
 ])
 def test_bad_arguments_raise_value_error_with_the_clis_message(call, flags, tmp_path, monkeypatch):
+    # The CLI's message, each flag in it named as the Python keyword (python_named).
     monkeypatch.chdir(tmp_path)
-    expected = cli_error(*flags)
+    expected = python_named(cli_error(*flags), flags[0])
     with pytest.raises(ValueError) as raised:
         call()
     assert str(raised.value) == expected
+    assert "--" not in str(raised.value)
     assert list(tmp_path.iterdir()) == []  # nothing written
 
 
 def test_bad_gaits_and_replay_arguments_raise_value_error(walk, cli_walk, tmp_path):
     cli_path, expected = cli_walk
-    with pytest.raises(ValueError, match="cannot open gait file"):
+    with pytest.raises(FileNotFoundError, match="missing.json"):
         gaitopt.load(tmp_path / "missing.json")
     edited = dict(expected, cost=expected["cost"] * 1.01)
     (tmp_path / "edited.json").write_text(json.dumps(edited))
@@ -205,7 +219,7 @@ def test_bad_gaits_and_replay_arguments_raise_value_error(walk, cli_walk, tmp_pa
                         (lambda: gaitopt.simulate(walk, steps=0), ["--steps", 0]),
                         (lambda: gaitopt.simulate(walk, model=tmp_path / "none.xml"),
                          ["--model", tmp_path / "none.xml"])]:
-        expected_message = cli_error("simulate", cli_path, *flags)
+        expected_message = python_named(cli_error("simulate", cli_path, *flags), "simulate")
         with pytest.raises(ValueError) as raised:
             call()
         assert str(raised.value) == expected_message
@@ -285,10 +299,10 @@ def test_ipopt_and_its_options_give_the_clis_gait_file(tmp_path):
     (lambda: gaitopt.optimize(0.5, 0.5, seed=-1), "seed = -1: must be an integer in"),
     (lambda: gaitopt.optimize(0.5, 0.5, knots="8,16"), "knots = '8,16': expected a list"),
     (lambda: gaitopt.optimize(0.5, 0.5, jobs=2.7), "jobs = 2.7: expected an integer"),
-    (lambda: gaitopt.optimize(0.5, 0.5, ipopt_options="bogus"), "--ipopt-option bogus"),
+    (lambda: gaitopt.optimize(0.5, 0.5, ipopt_options="bogus"), "ipopt_options bogus"),
     (lambda: gaitopt.boundaries([]), "steps: at least one value is needed"),
     (lambda: gaitopt.map([], [0.5]), "speeds: at least one value is needed"),
-    (lambda: gaitopt.map([0.5], [0.5], curve_steps="x"), "curve-steps"),
+    (lambda: gaitopt.map([0.5], [0.5], curve_steps="x"), "curve_steps"),
     (lambda: gaitopt.simulate(gaitopt.Gait({"status": "converged"})), "gait: "),
     (lambda: gaitopt.render(gaitopt.Gait({"status": "converged"}), ""), "path = '': expected a file path"),
 ])
@@ -306,3 +320,101 @@ def test_numpy_numbers_generators_and_paths_are_accepted(tmp_path):
     assert gaitopt.load(str(tmp_path / "walk.json")).data == gait.data
     table = gaitopt.map(np.array([0.4, 0.6]), 0.5, knots=[6], starts=1, curve_steps=None, out=tmp_path / "map")
     assert table["speed"].tolist() == [0.4, 0.6] and table["step"].tolist() == [0.5, 0.5]
+
+
+# Every bound subcommand's Python function (plot, slopes and run have none).
+FUNCTIONS = {"optimize": gaitopt.optimize, "simulate": gaitopt.simulate, "render": gaitopt.render,
+             "collisional": gaitopt.collisional, "boundaries": gaitopt.boundaries, "map": gaitopt.map}
+# The flags that make no sense as a keyword, and why: each function returns its result as an
+# object where the CLI writes a file or runs a second subcommand.
+NOT_KEYWORDS = {
+    ("optimize", "--output"): "optimize returns a Gait; Gait.save(path) writes the gait file",
+    ("optimize", "--simulate"): "gaitopt.simulate(gait) replays the returned Gait",
+    ("optimize", "--report"): "gaitopt.simulate(gait) returns the Replay, its .data the report",
+    ("simulate", "--output"): "simulate returns a Replay, its .data the report -o writes",
+    ("boundaries", "--output"): "boundaries returns the table as a dict of arrays",
+    ("render", "--output"): "render's `path`, its required second argument: the MP4 to write",
+    ("map", "--no-figures"): "figures=False, Python's default (the CLI's is to draw them)",
+}
+
+
+def cli_flags(subcommand):
+    """`gaitopt SUBCOMMAND --help`'s options and positionals: a list of (names, ...) alias groups."""
+    groups = []
+    section = None
+    for line in cli(subcommand, "--help").stdout.splitlines():
+        if line and not line.startswith(" "):
+            section = line.rstrip(":")
+            continue
+        words = line.split()
+        if not words or section not in ("Options", "Positionals") or not line.startswith("  ") \
+                or line.startswith("   "):
+            continue
+        names = [re.sub(r"\{.*\}$", "", name) for name in words[0].split(",")]
+        if section == "Options" and not all(name.startswith("-") for name in names):
+            continue
+        groups.append(names)
+    return groups
+
+
+@pytest.mark.parametrize("subcommand", sorted(FUNCTIONS))
+def test_every_cli_flag_is_a_keyword_of_the_python_function(subcommand):
+    keywords = set(inspect.signature(FUNCTIONS[subcommand]).parameters)
+    groups = cli_flags(subcommand)
+    assert any("--speed" in g or "--steps" in g or "gait" in g for g in groups), groups  # the parse worked
+    missing = []
+    for names in groups:
+        if "--help" in names:
+            continue
+        long_names = [n for n in names if n.startswith("--") or not n.startswith("-")]
+        if any((subcommand, n) in NOT_KEYWORDS for n in long_names):
+            continue
+        as_keywords = {RENAMED_FLAGS.get(n, n.lstrip("-").replace("-", "_")) for n in long_names}
+        if not as_keywords & keywords:
+            missing.append(",".join(names))
+    assert missing == [], f"gaitopt {subcommand}'s flags without a keyword in Python: {missing}"
+
+
+@pytest.mark.parametrize("call, starts", [
+    (lambda: gaitopt.optimize(float("nan"), 0.5), "speed = nan"),
+    (lambda: gaitopt.optimize(0.5, 2.5), "step = 2.5"),
+    (lambda: gaitopt.optimize(0.5, 0.5, knots=(8, 1)), "knots"),
+    (lambda: gaitopt.optimize(0.5, 0.5, work_weights=(1, 2, 3)), "work_weights: "),
+    (lambda: gaitopt.optimize(0.5, 0.5, ipopt_options="bogus"), "ipopt_options bogus"),
+    (lambda: gaitopt.map([0.5], "x"), "steps"),
+    (lambda: gaitopt.map([0.5], [2.5]), "steps"),
+    (lambda: gaitopt.boundaries("1:0:x"), "steps"),
+])
+def test_errors_name_the_python_argument_not_the_cli_flag(call, starts):
+    with pytest.raises(ValueError) as raised:
+        call()
+    message = str(raised.value)
+    assert message.startswith(starts), message
+    assert "--" not in message and "step-lengths" not in message and "ipopt-option" not in message, message
+
+
+def test_a_missing_gait_file_raises_file_not_found_and_a_directory_is_a_directory_error(tmp_path):
+    missing = tmp_path / "missing.json"
+    for call in [lambda: gaitopt.load(missing), lambda: gaitopt.load(str(missing)),
+                 lambda: gaitopt.simulate(missing), lambda: gaitopt.render(missing, tmp_path / "walk.mp4")]:
+        with pytest.raises(FileNotFoundError) as raised:
+            call()
+        assert str(missing) in str(raised.value) and raised.value.filename == str(missing)
+    for call in [lambda: gaitopt.load(tmp_path), lambda: gaitopt.simulate(tmp_path),
+                 lambda: gaitopt.render(str(tmp_path), tmp_path / "walk.mp4")]:
+        with pytest.raises(IsADirectoryError) as raised:
+            call()
+        assert str(tmp_path) in str(raised.value) and "directory" in str(raised.value)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_quiet_prints_nothing(capfd, tmp_path):
+    gaitopt.map([0.4], [0.5], knots=(6,), starts=1, jobs=1, out=tmp_path / "loud")
+    assert capfd.readouterr().out != ""  # the map prints its summary...
+    gaitopt.map([0.4], [0.5], knots=(6,), starts=1, jobs=1, out=tmp_path / "quiet", quiet=True)
+    gait = gaitopt.optimize(0.5, 0.5, knots=(6,), starts=1, jobs=1, quiet=True)
+    printed = capfd.readouterr()
+    assert (printed.out, printed.err) == ("", "")  # ...and nothing with quiet=True
+    assert gait.converged
+    print("after")  # the descriptors are back
+    assert capfd.readouterr().out == "after\n"
