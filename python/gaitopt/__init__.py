@@ -243,7 +243,8 @@ def _gait_text(gait):
 def simulate(gait, steps=_SIMULATE.steps, timestep=_SIMULATE.timestep, model=None):
     """Replays a gait in MuJoCo (`gaitopt simulate`): periodicity, work and stability.
 
-    gait: a Gait or a gait file's path. steps: gait steps replayed; timestep: the largest RK4 step
+    gait: a Gait or a gait file's path (FileNotFoundError where nothing is there, IsADirectoryError
+    for a directory). steps: gait steps replayed; timestep: the largest RK4 step
     (each grid interval gets a whole number). model: an MJCF file (None: the shipped
     models/point_mass_leg.xml). Returns a Replay.
     """
@@ -261,7 +262,7 @@ def render(gait, path, steps=_RENDER.steps, width=_RENDER.width, height=_RENDER.
 
     steps: gait steps shown; width, height: pixels (even); fps: frames per second; slowmo: video
     seconds per time unit sqrt(l_max/g) (0: per gait); camera: "follow" or "fixed". Needs ffmpeg.
-    Returns the line `gaitopt render` prints.
+    gait: a Gait or a gait file's path, as simulate's. Returns the line `gaitopt render` prints.
     """
     a = _gaitopt.RenderArgs()
     a.output, a.still = _path("path", path), _path("still", still, optional=True)
