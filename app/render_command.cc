@@ -1,6 +1,8 @@
 // gaitopt render: a gait file off-screen to an MP4, and a stroboscopic PNG.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 
@@ -11,8 +13,20 @@
 namespace gaitopt::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
 // The checks of `render` that need no gait, made before its file is read.
 void CheckRenderArgs(const RenderArgs& args) {
+  // render writes an MP4 under the name -o gives: a name that says otherwise (.png, .avi) or none
+  // at all would leave an MP4 misnamed, or fail after every frame is rendered.
+  if (args.output.empty())
+    throw UsageError("-o/--output is empty: render writes an MP4, give its name (*.mp4)");
+  std::string extension = fs::path(args.output).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".mp4") {
+    throw UsageError("-o/--output " + args.output +
+                     ": render writes an MP4, the name must end in .mp4 (--still writes a PNG)");
+  }
   if (args.steps < 1 || args.steps > 1000) {
     throw UsageError("--steps = " + std::to_string(args.steps) + ": must be in [1, 1000]");
   }

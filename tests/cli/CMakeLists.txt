@@ -242,6 +242,14 @@ gaitopt_cli_test(render_slowmo_negative 2 "slowmo = -1: must be finite and posit
                  -o x.mp4 --slowmo -1)
 set(GAITOPT_EXPECT_FILE "")
 gaitopt_cli_test(render_bad_output 2 "does not exist" render ${fixture_gait} -o missing/dir/walk.mp4)
+# render writes an MP4: another extension, or no name (-o "", <empty>: cli_check.cmake), is
+# refused before any frame.
+gaitopt_cli_test(render_png_output 2 "-o/--output x.png: render writes an MP4, the name must end in .mp4 .--still"
+                 render ${fixture_gait} -o x.png)
+gaitopt_cli_test(render_avi_output 2 "-o/--output x.avi: render writes an MP4, the name must end in .mp4"
+                 render ${fixture_gait} -o x.avi)
+gaitopt_cli_test(render_empty_output 2 "-o/--output is empty: render writes an MP4" render ${fixture_gait}
+                 -o <empty>)
 gaitopt_cli_test(render_bad_gait 2 "cannot open gait file" render /nonexistent/gait.json -o walk.mp4)
 gaitopt_cli_test(render_other_schema 2 "schema" render ${data}/other_schema.json -o walk.mp4)
 gaitopt_cli_test(render_odd_size 2 "must be even" render ${fixture_gait} -o walk.mp4 --width 321)

@@ -1,15 +1,31 @@
 # Runs GAITOPT with ARGS in an empty WORK_DIR and checks, as a user would see it:
 #   the exit status is EXPECT_STATUS; stderr (status 2) or stdout matches EXPECT_REGEX;
 #   bad input (status 2) prints exactly one line and leaves no file behind;
-#   EXPECT_FILE, if set, exists afterwards; ENV_PATH, if set, replaces PATH.
+#   EXPECT_FILE, if set, exists afterwards; ENV_PATH, if set, replaces PATH; an argument <empty>
+#   is passed as "".
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 set(launcher "")
 if(ENV_PATH)
   set(launcher ${CMAKE_COMMAND} -E env PATH=${ENV_PATH})
 endif()
-execute_process(COMMAND ${launcher} ${GAITOPT} ${ARGS} WORKING_DIRECTORY ${WORK_DIR}
-                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+# An argument "<empty>" in ARGS is passed as the empty string (an empty list element would be
+# dropped when ARGS is expanded); one at most.
+list(FIND ARGS "<empty>" empty_at)
+if(empty_at GREATER_EQUAL 0)
+  list(SUBLIST ARGS 0 ${empty_at} before)
+  math(EXPR after_at "${empty_at} + 1")
+  list(LENGTH ARGS count)
+  set(after "")
+  if(after_at LESS count)
+    list(SUBLIST ARGS ${after_at} -1 after)
+  endif()
+  execute_process(COMMAND ${launcher} ${GAITOPT} ${before} "" ${after} WORKING_DIRECTORY ${WORK_DIR}
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+else()
+  execute_process(COMMAND ${launcher} ${GAITOPT} ${ARGS} WORKING_DIRECTORY ${WORK_DIR}
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+endif()
 if(NOT status STREQUAL "${EXPECT_STATUS}")
   message(FATAL_ERROR "exit status ${status}, expected ${EXPECT_STATUS}\nstdout: ${out}\nstderr: ${err}")
 endif()
