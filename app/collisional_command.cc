@@ -1,7 +1,11 @@
 // gaitopt collisional: the analytic costs of every collisional gait at (V, D, G), as JSON.
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <iostream>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "app/commands.h"
 #include "app/internal.h"
@@ -9,86 +13,135 @@
 namespace gaitopt::cli {
 namespace {
 
-nlohmann::json CollisionalJson(const CollisionalGaits& g) {
-  const PendularRun& p = g.pendular_running;
-  return {{"walking",
-           {{"cost", g.walking.cost},
-            {"feasible", g.walking.feasible},
-            {"pushoff_speed", g.walking.pushoff_speed},
-            {"angle", g.walking.half_angle}}},
-          {"impulsive_running", {{"cost", g.impulsive_running}, {"feasible", true}}},
-          {"pendular_running",
-           {{"cost", p.cost},
-            {"feasible", p.feasible},
-            {"angle", p.angle},
-            {"flight_fraction", p.flight_fraction},
-            {"arc_speed", p.arc_speed},
-            {"pushoff_impulse", p.pushoff_impulse}}},
-          {"flat_walking",
-           {{"cost", g.flat_walking.cost},
-            {"feasible", g.flat_walking.feasible},
-            {"height", g.flat_walking.height}}},
-          {"optimal", GaitLabelName(g.optimal)}};
+// One shape for `collisional` on level ground and on a slope (docs/commands.md, "collisional"):
+// the same top-level keys and the same keys inside each gait, a value the gait does not have on
+// this ground null (a gait that does not exist at (V, D, G) is null as a whole). Each Fill starts
+// from its gait's keys, all null, and sets only keys among them.
+using Json = nlohmann::json;
+
+Json Keys(std::initializer_list<const char*> keys) {
+  Json j = Json::object();
+  for (const char* key : keys) j[key] = nullptr;
+  return j;
 }
 
-// The collisional gaits on a slope (docs/collisional.md, S3-S18) as JSON: walking, pendular and
-// impulsive running with both works, passive walking, the optimum and the lower bound of S2b.
-nlohmann::json SlopeCollisionalJson(double speed, double step, double slope) {
-  const SlopeCollisionalGaits gaits = CollisionalOnSlope(speed, step, slope);
-  nlohmann::json walking = nullptr, pendular = nullptr;
-  if (gaits.walking) {
-    const SlopeWalk& w = *gaits.walking;
-    walking = {{"cost", w.cost},
-               {"cost_negative", -w.negative_work / step},
-               {"positive_work", w.positive_work},
-               {"negative_work", w.negative_work},
-               {"pushoff_impulse", w.pushoff_impulse},
-               {"heelstrike_impulse", w.heelstrike_impulse},
-               {"heelstrike_speed", w.heelstrike_speed},
-               {"pushoff_speed", w.pushoff_speed},
-               {"least_leg_force", w.least_leg_force},
-               {"arc_passes_top", w.arc_passes_top},
-               {"angle", w.half_angle},
-               {"feasible", w.feasible}};
+Json Fill(Json shape, std::initializer_list<std::pair<const char*, Json>> values) {
+  for (const auto& [key, value] : values) {
+    if (!shape.contains(key)) throw std::logic_error(std::string("collisional JSON: no key ") + key);
+    shape[key] = value;
   }
-  if (gaits.pendular_running) {
-    const SlopePendularRun& m = *gaits.pendular_running;
-    pendular = {{"cost", m.cost},
-                {"cost_negative", -m.negative_work / step},
-                {"positive_work", m.positive_work},
-                {"negative_work", m.negative_work},
-                {"heelstrike_angle", m.heelstrike_angle},
-                {"pushoff_angle", m.pushoff_angle},
-                {"flight_fraction", m.flight_fraction},
-                {"pushoff_impulse", m.pushoff_impulse},
-                {"heelstrike_impulse", m.heelstrike_impulse},
-                {"arc_entry_speed", m.arc_entry_speed},
-                {"arc_exit_speed", m.arc_exit_speed},
-                {"feasible", m.feasible},
-                {"complete", m.complete}};  // false: the cost is only an upper bound (S16)
-  }
-  const SlopeRun& r = gaits.impulsive_running;
-  const PassiveWalk& p = gaits.passive_walking;
+  return shape;
+}
+
+Json WalkingShape() {
+  return Keys({"cost", "cost_negative", "positive_work", "negative_work", "pushoff_impulse",
+               "heelstrike_impulse", "heelstrike_speed", "pushoff_speed", "least_leg_force", "arc_passes_top",
+               "angle", "feasible"});
+}
+Json ImpulsiveShape() {
+  return Keys({"cost", "cost_negative", "positive_work", "negative_work", "feasible"});
+}
+Json PendularShape() {
+  return Keys({"cost", "cost_negative", "positive_work", "negative_work", "angle", "heelstrike_angle",
+               "pushoff_angle", "flight_fraction", "arc_speed", "arc_entry_speed", "arc_exit_speed",
+               "pushoff_impulse", "heelstrike_impulse", "feasible", "complete"});
+}
+Json FlatShape() {
+  return Keys({"cost", "feasible", "height"});
+}
+Json PassiveShape() {
+  return Keys({"exists", "speed", "heelstrike_speed", "pushoff_speed"});
+}
+
+Json Report(double speed, double step, double slope, Json walking, Json impulsive, Json pendular, Json flat,
+            Json passive, GaitLabel optimal, double optimal_cost) {
   return {{"speed", speed},
           {"step", step},
           {"slope", slope},
-          {"walking", walking},
-          {"impulsive_running",
-           {{"cost", r.cost},
-            {"cost_negative", -r.negative_work / step},
-            {"positive_work", r.positive_work},
-            {"negative_work", r.negative_work},
-            {"feasible", true}}},
-          {"passive_walking",
-           {{"exists", p.exists},
-            {"speed", p.speed ? nlohmann::json(*p.speed) : nlohmann::json()},
-            {"heelstrike_speed", p.heelstrike_speed},
-            {"pushoff_speed", p.pushoff_speed}}},
+          {"walking", std::move(walking)},
+          {"impulsive_running", std::move(impulsive)},
+          {"pendular_running", std::move(pendular)},
+          {"flat_walking", std::move(flat)},
+          {"passive_walking", std::move(passive)},
           {"lower_bound", std::max(0.0, std::sin(slope))},
-          {"pendular_running", pendular},
-          {"flat_walking", nullptr},
-          {"optimal", GaitLabelName(gaits.optimal)},
-          {"optimal_cost", gaits.optimal_cost}};
+          {"optimal", GaitLabelName(optimal)},
+          {"optimal_cost", optimal_cost}};
+}
+
+// The collisional gaits on level ground (docs/collisional.md): the works and impulses the slope's
+// gaits give separately are null here, passive walking does not exist (exists false).
+Json LevelCollisionalJson(double speed, double step) {
+  const CollisionalGaits g = Collisional(speed, step);
+  const PendularRun& p = g.pendular_running;
+  return Report(speed, step, 0.0,
+                Fill(WalkingShape(), {{"cost", g.walking.cost},
+                                      {"feasible", g.walking.feasible},
+                                      {"pushoff_speed", g.walking.pushoff_speed},
+                                      {"angle", g.walking.half_angle}}),
+                Fill(ImpulsiveShape(), {{"cost", g.impulsive_running}, {"feasible", true}}),
+                Fill(PendularShape(), {{"cost", p.cost},
+                                       {"feasible", p.feasible},
+                                       {"angle", p.angle},
+                                       {"flight_fraction", p.flight_fraction},
+                                       {"arc_speed", p.arc_speed},
+                                       {"pushoff_impulse", p.pushoff_impulse}}),
+                Fill(FlatShape(), {{"cost", g.flat_walking.cost},
+                                   {"feasible", g.flat_walking.feasible},
+                                   {"height", g.flat_walking.height}}),
+                Fill(PassiveShape(), {{"exists", false}}), g.optimal, g.optimal_cost);
+}
+
+// The collisional gaits on a slope (docs/collisional.md, S3-S18): walking, pendular and impulsive
+// running with both works, passive walking, the optimum and the lower bound of S2b; flat walking
+// is not derived on a slope (null).
+Json SlopeCollisionalJson(double speed, double step, double slope) {
+  const SlopeCollisionalGaits gaits = CollisionalOnSlope(speed, step, slope);
+  Json walking = nullptr, pendular = nullptr;
+  if (gaits.walking) {
+    const SlopeWalk& w = *gaits.walking;
+    walking = Fill(WalkingShape(), {{"cost", w.cost},
+                                    {"cost_negative", -w.negative_work / step},
+                                    {"positive_work", w.positive_work},
+                                    {"negative_work", w.negative_work},
+                                    {"pushoff_impulse", w.pushoff_impulse},
+                                    {"heelstrike_impulse", w.heelstrike_impulse},
+                                    {"heelstrike_speed", w.heelstrike_speed},
+                                    {"pushoff_speed", w.pushoff_speed},
+                                    {"least_leg_force", w.least_leg_force},
+                                    {"arc_passes_top", w.arc_passes_top},
+                                    {"angle", w.half_angle},
+                                    {"feasible", w.feasible}});
+  }
+  if (gaits.pendular_running) {
+    const SlopePendularRun& m = *gaits.pendular_running;
+    pendular = Fill(PendularShape(), {{"cost", m.cost},
+                                      {"cost_negative", -m.negative_work / step},
+                                      {"positive_work", m.positive_work},
+                                      {"negative_work", m.negative_work},
+                                      {"heelstrike_angle", m.heelstrike_angle},
+                                      {"pushoff_angle", m.pushoff_angle},
+                                      {"flight_fraction", m.flight_fraction},
+                                      {"pushoff_impulse", m.pushoff_impulse},
+                                      {"heelstrike_impulse", m.heelstrike_impulse},
+                                      {"arc_entry_speed", m.arc_entry_speed},
+                                      {"arc_exit_speed", m.arc_exit_speed},
+                                      {"feasible", m.feasible},
+                                      {"complete", m.complete}});  // false: the cost is an upper bound (S16)
+  }
+  const SlopeRun& r = gaits.impulsive_running;
+  const PassiveWalk& p = gaits.passive_walking;
+  return Report(speed, step, slope, std::move(walking),
+                Fill(ImpulsiveShape(), {{"cost", r.cost},
+                                        {"cost_negative", -r.negative_work / step},
+                                        {"positive_work", r.positive_work},
+                                        {"negative_work", r.negative_work},
+                                        {"feasible", true}}),
+                std::move(pendular), nullptr,
+                Fill(PassiveShape(), {{"exists", p.exists},
+                                      {"speed", p.speed ? Json(*p.speed) : Json()},
+                                      {"heelstrike_speed", p.heelstrike_speed},
+                                      {"pushoff_speed", p.pushoff_speed}}),
+                gaits.optimal, gaits.optimal_cost);
 }
 
 }  // namespace
@@ -105,12 +158,7 @@ nlohmann::json CollisionalReport(const CollisionalArgs& args) {
   if (!(std::isfinite(args.slope) && std::abs(args.slope) < 0.5))
     throw UsageError("--slope = " + Num(args.slope) + ": must lie in (-0.5, 0.5) radians");
   if (args.slope != 0) return SlopeCollisionalJson(args.speed, args.step, args.slope);
-  nlohmann::json j = CollisionalJson(Collisional(args.speed, args.step));
-  j["speed"] = args.speed;
-  j["step"] = args.step;
-  j["slope"] = 0.0;
-  j["passive_walking"] = {{"exists", false}, {"speed", nullptr}};
-  return j;
+  return LevelCollisionalJson(args.speed, args.step);
 }
 
 int RunCollisional(const CollisionalArgs& args) {

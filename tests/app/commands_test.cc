@@ -215,6 +215,39 @@ TEST(MapRangesTest, ParsesBothFormsAndChecksEachValue) {
   EXPECT_EQ(message("1", "0.5:1:0"), "--map-steps: count '0' must be a whole number >= 1 (zero cells)");
 }
 
+// The keys of `collisional`'s JSON, recursively (a null gait stands for its object's keys).
+void ExpectSameKeys(const nlohmann::json& level, const nlohmann::json& slope, const std::string& path) {
+  ASSERT_TRUE(level.is_object() && slope.is_object()) << path;
+  for (auto it = level.begin(); it != level.end(); ++it)
+    EXPECT_TRUE(slope.contains(it.key())) << path + it.key();
+  for (auto it = slope.begin(); it != slope.end(); ++it)
+    EXPECT_TRUE(level.contains(it.key())) << path + it.key();
+  for (auto it = level.begin(); it != level.end(); ++it) {
+    if (it->is_object() && slope.contains(it.key()) && slope[it.key()].is_object())
+      ExpectSameKeys(*it, slope[it.key()], path + it.key() + ".");
+  }
+}
+
+TEST(CollisionalReportTest, OneShapeOnLevelGroundAndOnASlope) {
+  CollisionalArgs args;
+  args.speed = 0.5;
+  args.step = 0.5;
+  const nlohmann::json level = CollisionalReport(args);
+  args.slope = -0.1;
+  const nlohmann::json slope = CollisionalReport(args);
+  ExpectSameKeys(level, slope, "");
+  for (const char* gait : {"walking", "impulsive_running", "pendular_running", "passive_walking"}) {
+    EXPECT_TRUE(level[gait].is_object()) << gait;
+    EXPECT_TRUE(slope[gait].is_object()) << gait;
+  }
+  EXPECT_TRUE(level["flat_walking"].is_object());
+  EXPECT_TRUE(slope["flat_walking"].is_null());  // not derived on a slope
+  EXPECT_EQ(level["passive_walking"]["exists"], false);
+  EXPECT_TRUE(level["walking"]["positive_work"].is_null());
+  EXPECT_EQ(level["lower_bound"], 0.0);
+  EXPECT_GT(level["optimal_cost"].get<double>(), 0.0);
+}
+
 TEST(JobsTest, ZeroIsAllCoresAndTheRangeIsChecked) {
   EXPECT_EQ(Jobs(3), 3);
   EXPECT_EQ(Jobs(kMaxJobs), kMaxJobs);

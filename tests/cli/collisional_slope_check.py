@@ -25,9 +25,33 @@ def close(a, b, tol=1e-8):
     return abs(a - b) <= tol * max(1.0, abs(b))
 
 
+# The gaits that may be null as a whole: one that does not exist at (V, D, G) (flat walking on a
+# slope; walking or pendular running where it has no solution). Every other value keeps its keys.
+GAITS = ("walking", "impulsive_running", "pendular_running", "flat_walking", "passive_walking")
+
+
+def shape_differences(level, slope, path=""):
+    """Where the level and the slope outputs differ in keys, recursively (docs/commands.md: one shape)."""
+    if set(level) != set(slope):
+        return [f"{path or 'top level'}: keys only on level ground {sorted(set(level) - set(slope))}, "
+                f"only on the slope {sorted(set(slope) - set(level))}"]
+    out = []
+    for key in sorted(level):
+        a, b = level[key], slope[key]
+        if isinstance(a, dict) and isinstance(b, dict):
+            out += shape_differences(a, b, f"{path}{key}.")
+        elif (isinstance(a, dict) or isinstance(b, dict)) and not (path == "" and key in GAITS and None in (a, b)):
+            out.append(f"{path}{key}: an object on one ground only")
+    return out
+
+
 def main():
     gaitopt = sys.argv[1]
     failures = []
+    level = json.loads(subprocess.run([gaitopt, "collisional", "--speed", "0.5", "--step", "0.5"], check=True,
+                                      capture_output=True, text=True).stdout)
+    if level["flat_walking"] is None or level["passive_walking"]["exists"] is not False:
+        failures.append("level ground: flat_walking null or passive_walking.exists not false")
     for speed, step, slope in POINTS:
         out = subprocess.run([gaitopt, "collisional", "--speed", str(speed), "--step", str(step), "--slope",
                               str(slope)], check=True, capture_output=True, text=True).stdout
@@ -35,6 +59,9 @@ def main():
         walk, run, passive = ref.walking(speed, step, slope), ref.running(speed, step, slope), \
             ref.passive_walking(step, slope)
         where = f"(V, D, G) = ({speed}, {step}, {slope})"
+        failures += [f"{where}: {d}" for d in shape_differences(level, got)]
+        if got["flat_walking"] is not None:
+            failures.append(f"{where}: flat_walking {got['flat_walking']!r}, expected null on a slope")
         pairs = [("walking.cost", got["walking"]["cost"], walk["cost"]),
                  ("walking.negative_work", got["walking"]["negative_work"], walk["w_neg"]),
                  ("walking.pushoff_impulse", got["walking"]["pushoff_impulse"], walk["pushoff"]),
