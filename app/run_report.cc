@@ -1,8 +1,11 @@
 // DIR/report.md of `gaitopt run`: the canonical gaits' table, the figures and the map's line.
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/internal.h"
 #include "app/provenance.h"
@@ -54,21 +57,31 @@ void WriteTableHeader(std::ostream& md, bool weighted) {
      << "|---|---|---|---|---|---|---|---|" << (weighted ? "---|" : "") << "---|---|---|---|---|---|\n";
 }
 
-// The analytic optimum, on level ground (S1-F3) or on the slope (S3-S18).
-std::pair<double, GaitLabel> AnalyticOptimum(const GaitProblem& p) {
-  if (p.slope == 0) {
-    const CollisionalGaits a = Collisional(p.speed, p.step_length);
-    return {a.optimal_cost, a.optimal};
-  }
-  const SlopeCollisionalGaits a = CollisionalOnSlope(p.speed, p.step_length, p.slope);
-  return {a.optimal_cost, a.optimal};
+// The analytic optimum's label: where the optimum reaches the lower bound max(0, sin G) of S2b
+// (docs/collisional.md, S19) the label is not determined, and the gaits whose cost is the bound
+// tie there: named as such, not as the one CollisionalOnSlope happened to pick.
+std::string OptimumLabel(const CollisionalGaits& a, double slope) {
+  if (!a.optimum_at_lower_bound) return GaitLabelName(a.optimal);
+  const double bound = std::max(0.0, std::sin(slope));
+  const auto at_bound = [&](double cost) {
+    return std::isfinite(cost) && cost - bound <= 1e-9 * CostErrorScale(a.optimal_cost, slope);
+  };
+  std::vector<std::string> tied;
+  if (at_bound(a.walking.cost)) tied.push_back("walking");
+  if (a.pendular_running.feasible && at_bound(a.pendular_running.cost)) tied.push_back("pendular running");
+  if (at_bound(a.impulsive_running)) tied.push_back("impulsive running");
+  std::string who = "the collisional gaits";
+  if (tied.size() == 2) who = tied[0] + " and " + tied[1];
+  if (tied.size() == 3) who = tied[0] + ", " + tied[1] + " and " + tied[2];
+  return who + " tie at the lower bound " + (slope > 0 ? "sin G" : "max(0, sin G) = 0");
 }
 
 // One gait's row of the table.
 void WriteGaitRow(std::ostream& md, const std::string& name, const OptimizeResult& r,
                   const std::optional<sim::ReplayReport>& replay, bool weighted) {
   const GaitProblem& p = r.problem;
-  const auto [optimal_cost, optimal] = AnalyticOptimum(p);
+  const CollisionalGaits analytic = AnalyticOptimum(p.speed, p.step_length, p.slope);
+  const double optimal_cost = analytic.optimal_cost;
   const bool ok = r.status == SolveStatus::kConverged;
   std::string mu = "–";
   if (replay) {
@@ -97,7 +110,7 @@ void WriteGaitRow(std::ostream& md, const std::string& name, const OptimizeResul
   md << "| " << name << " (" << where << ") | " << (ok ? GaitLabelName(r.features.label) : "–") << " | "
      << SolveStatusName(r.status) << " | "
      << (ok ? Fmt("%.6f", r.trajectory.cost) + " (N = " + std::to_string(p.intervals) + ")" : "–") << " | "
-     << answer_cell << " | " << Fmt("%.6f", optimal_cost) << " (" << GaitLabelName(optimal) << ") | "
+     << answer_cell << " | " << Fmt("%.6f", optimal_cost) << " (" << OptimumLabel(analytic, p.slope) << ") | "
      << versus << " | " << net_work << " | " << (weighted ? weighted_cell + " | " : "")
      << (replay ? Fmt("%.6f", replay->cost_mujoco) : "–") << " | "
      << (replay ? Fmt("%.1e", replay->periodicity_residual) : "–") << " | " << mu << " | "

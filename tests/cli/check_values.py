@@ -255,11 +255,17 @@ def report(work):
             optimum, label, _ = slope_ref.optimal_pendular(v, d, g, 16, 24)
         else:
             label, optimum = ref.optimal(v, d)
-        m = re.match(r"([0-9.]+) \((\w+)\)", r[column("analytic optimum")])
+        m = re.match(r"([0-9.]+) \((.+)\)$", r[column("analytic optimum")])
         check(m is not None, f"{name}: analytic optimum column '{r[column('analytic optimum')]}'")
         if m:
             near(float(m.group(1)), optimum, 5e-7, f"{name}: analytic optimum against the reference")
-            check(m.group(2) == label, f"{name}: analytic label {m.group(2)}, reference {label}")
+            # At the slope's lower bound max(0, sin G) (S19) the gaits tie: the report says so, no label.
+            if g and abs(optimum - max(0.0, math.sin(g))) <= 5e-7:
+                bound = "sin G" if g > 0 else "max(0, sin G) = 0"
+                check(m.group(2).endswith(" tie at the lower bound " + bound),
+                      f"{name}: analytic label '{m.group(2)}' at the lower bound, expected a tie at {bound}")
+            else:
+                check(m.group(2) == label, f"{name}: analytic label {m.group(2)}, reference {label}")
         # N = 6 lies above the optimum: the walk and the pendular run by < 30 %, the impulsive run
         # (stance at epsilon) by < 0.5 %; on a slope relative to max(C, |sin G|), where the optimum
         # is the bound of S2b (C = sin G uphill, 0 downhill), by < 1e-4.

@@ -24,6 +24,12 @@ done
 # cli.small_solve), which is also the answer with one grid, against the collisional walk 0.019913.
 row="| walking (0.5, 0.5) | walking | converged | 0.024231 (N = 6) | 0.024231 (C (finest grid)) | 0.019913 (walking) | +2.2e-01 |"
 grep -Fq "$row" "$work/report.md" || { echo "FAIL: no walking row '$row' in report.md"; grep walking "$work/report.md"; exit 1; }
+# The walk uphill and downhill reaches the slope's lower bound max(0, sin G), where the collisional
+# gaits tie (S19): the report says so instead of one gait's label.
+for row in "| 0.099833 (the collisional gaits tie at the lower bound sin G) |" \
+           "| 0.000000 (the collisional gaits tie at the lower bound max(0, sin G) = 0) |"; do
+  grep -Fq "$row" "$work/report.md" || { echo "FAIL: no '$row' in report.md"; grep walking_ "$work/report.md"; exit 1; }
+done
 echo "run: $count linked files present"
 # The numbers of the report's tables against the gait and replay files, MuJoCo and the analytic optimum.
 "${3:-python3}" "$(dirname "$0")/check_values.py" report "$work"
