@@ -92,8 +92,8 @@ std::pair<std::vector<double>, std::vector<double>> MapRanges(const std::string&
                                                               const std::string& steps_text,
                                                               const char* speeds_name,
                                                               const char* steps_name) {
-  std::vector<double> speeds = ParseValues(speeds_name, speeds_text);
-  std::vector<double> steps = ParseValues(steps_name, steps_text);
+  std::vector<double> speeds = ParseIncreasing(speeds_name, speeds_text);
+  std::vector<double> steps = ParseIncreasing(steps_name, steps_text);
   CheckSpeeds(speeds, speeds_name);
   CheckSteps(steps, steps_name);
   // The closed-form walk's arc time needs V above about D/30 (docs/collisional.md); D/25 keeps a

@@ -142,7 +142,7 @@ MapSweeps PlanMap(const MapArgs& args, bool make_folder) {
   MapSweeps plan;
   std::tie(plan.speeds, plan.steps) = MapRanges(args.speeds, args.steps, "--speeds", "--step-lengths");
   plan.curve_steps =
-      args.curve_steps.empty() ? std::vector<double>{} : ParseValues("--curve-steps", args.curve_steps);
+      args.curve_steps.empty() ? std::vector<double>{} : ParseIncreasing("--curve-steps", args.curve_steps);
   CheckSteps(plan.curve_steps, "--curve-steps");
   ProblemArgs shared;
   // V and D are each cell's; the base problem keeps GaitProblem's, which ValidateProblem accepts.

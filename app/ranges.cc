@@ -53,4 +53,21 @@ std::vector<double> ParseValues(const std::string& name, const std::string& text
   return values;
 }
 
+std::vector<double> ParseIncreasing(const std::string& name, const std::string& text) {
+  std::vector<double> values = ParseValues(name, text);
+  // A list's values as written; a range's (start = stop with a count above 1) as the start.
+  const bool list = text.find(':') == std::string::npos;
+  const std::vector<std::string> parts = list ? Split(text, ',') : std::vector<std::string>{};
+  for (size_t i = 1; i < values.size(); ++i) {
+    const std::string value = list ? parts[i] : Split(text, ':')[0];
+    if (values[i] == values[i - 1])
+      throw UsageError(name + ": " + value + " is repeated; the values must be increasing, each once");
+    if (values[i] < values[i - 1]) {
+      throw UsageError(name + ": " + value + " follows " + (list ? parts[i - 1] : value) +
+                       "; the values must be increasing, each once");
+    }
+  }
+  return values;
+}
+
 }  // namespace gaitopt::cli

@@ -213,6 +213,13 @@ TEST(MapRangesTest, ParsesBothFormsAndChecksEachValue) {
   EXPECT_EQ(message("x", "0.5"), "--map-speeds: 'x' is not a finite number");
   EXPECT_EQ(message("1:0:5", "0.5"), "--map-speeds: stop 0 is below start 1");
   EXPECT_EQ(message("1", "0.5:1:0"), "--map-steps: count '0' must be a whole number >= 1 (zero cells)");
+  // A value twice would be solved twice; out of order too is refused, naming the value.
+  EXPECT_EQ(message("0.5,0.5,0.6", "0.5"),
+            "--map-speeds: 0.5 is repeated; the values must be increasing, each once");
+  EXPECT_EQ(message("0.5", "1.0,0.5"),
+            "--map-steps: 0.5 follows 1.0; the values must be increasing, each once");
+  EXPECT_EQ(message("0.5:0.5:3", "0.5"),
+            "--map-speeds: 0.5 is repeated; the values must be increasing, each once");
 }
 
 // The keys of `collisional`'s JSON, recursively (a null gait stands for its object's keys).

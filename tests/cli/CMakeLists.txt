@@ -164,6 +164,14 @@ gaitopt_cli_test(optimize_work_weights_negative 2 "--work-weights B2 = -1: must 
 gaitopt_cli_test(boundaries_list 0 "step,walk_to_pendular,pendular_to_impulsive,walk_feasibility\n0.5,0.86[0-9]+,1.00[0-9]+,0.95[0-9]+\n1,0.43[0-9]+,"
                  boundaries --steps 0.5,1.0)
 gaitopt_cli_test(map_stop_below_start 2 "--speeds: stop 0 is below start 1" map --speeds 1:0:5 --out m)
+# A sweep's axis repeating a value (solved twice) or out of order is refused.
+gaitopt_cli_test(map_repeated_speed 2 "--speeds: 0.5 is repeated; the values must be increasing" map
+                 --speeds 0.5,0.5,0.6 --out m)
+gaitopt_cli_test(map_decreasing_steps 2 "--step-lengths: 0.5 follows 1.0; the values must be increasing" map
+                 --step-lengths 1.0,0.5 --out m)
+gaitopt_cli_test(map_repeated_curve_step 2 "--curve-steps: 1.0 is repeated" map --curve-steps 0.5,1.0,1.0 --out m)
+gaitopt_cli_test(map_repeated_range 2 "--speeds: 0.5 is repeated" map --speeds 0.5:0.5:3 --out m)
+gaitopt_cli_test(run_repeated_map_step 2 "--map-steps: 0.5 is repeated" run --out r --map-steps 0.5,0.5)
 gaitopt_cli_test(map_zero_cells 2 "zero cells" map --steps 0.5:1:0 --out m)
 gaitopt_cli_test(map_not_a_number 2 "'fast' is not a finite number" map --speeds fast,1 --out m)
 gaitopt_cli_test(map_piece_length_negative 2 "--piece-length = -1: must be >= 0" map --piece-length -1 --out m)
