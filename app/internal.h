@@ -133,8 +133,8 @@ void CheckFfmpeg();
 std::vector<GaitBoundaries> Boundaries(const std::vector<double>& steps, int jobs, double slope);
 extern const char* const kBoundariesHeader;
 std::string BoundariesRow(double step, const GaitBoundaries& b);
-// The slope's collisional gaits in the level map's columns (Collisional on level ground).
-CollisionalGaits MapAnalytic(double speed, double step, double slope);
+// A cell's collisional gaits are analytic/'s AnalyticOptimum(speed, step, slope): the level
+// map's columns, on a slope too.
 // The analytic columns of one map cell as JSON and back, so that any rank can compute them.
 nlohmann::json MapAnalyticJson(const CollisionalGaits& g);
 CollisionalGaits MapAnalyticFromJson(const nlohmann::json& j);

@@ -11,34 +11,6 @@
 
 namespace gaitopt::cli {
 
-// The slope's collisional gaits in the level map's columns: the walk's cost and feasibility, the
-// bounce's, the pendular optimum's cost and mean angle (alpha + beta)/2; flat walking is not
-// derived on a slope (NaN). The optimum is CollisionalOnSlope's, flagged where it is the lower
-// bound (its label then undetermined) or only an upper bound.
-CollisionalGaits MapAnalytic(double speed, double step, double slope) {
-  if (slope == 0) return Collisional(speed, step);
-  const SlopeCollisionalGaits s = CollisionalOnSlope(speed, step, slope);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  CollisionalGaits g;
-  g.walking.cost = s.walking ? s.walking->cost : nan;
-  g.walking.feasible = s.walking && s.walking->feasible;
-  g.walking.half_angle = std::asin(0.5 * step);
-  g.impulsive_running = s.impulsive_running.cost;
-  g.pendular_running.cost = s.pendular_running ? s.pendular_running->cost : nan;
-  g.pendular_running.angle =
-      s.pendular_running ? 0.5 * (s.pendular_running->heelstrike_angle + s.pendular_running->pushoff_angle)
-                         : nan;
-  g.pendular_running.feasible = s.pendular_running.has_value();
-  g.flat_walking.cost = nan;
-  g.flat_walking.feasible = false;
-  g.optimal = s.optimal;
-  g.optimal_cost = s.optimal_cost;
-  g.optimum_at_lower_bound =
-      s.optimal_cost - std::max(0.0, std::sin(slope)) <= 1e-9 * CostErrorScale(s.optimal_cost, slope);
-  g.optimum_is_upper_bound = s.pendular_running && !s.pendular_running->complete;
-  return g;
-}
-
 // Boundaries on every step length, in parallel, in order.
 std::vector<GaitBoundaries> Boundaries(const std::vector<double>& steps, int jobs, double slope) {
   std::vector<GaitBoundaries> out(steps.size());

@@ -114,7 +114,7 @@ AnalyticSide ComputeAnalyticSide(const MapArgs& args, const MapSweeps& plan) {
   AnalyticSide side;
   const size_t grid = speeds.size() * steps.size();
   side.cells = ShareWork(grid, jobs, args.stop, [&](size_t i) {
-    return MapAnalyticJson(MapAnalytic(speeds[i % speeds.size()], steps[i / speeds.size()], args.slope))
+    return MapAnalyticJson(AnalyticOptimum(speeds[i % speeds.size()], steps[i / speeds.size()], args.slope))
         .dump();
   });
   std::vector<double> fine_steps;
@@ -127,7 +127,7 @@ AnalyticSide ComputeAnalyticSide(const MapArgs& args, const MapSweeps& plan) {
     const double d = curve_steps[k / kCurveSpeeds];
     const double v_min = std::max(0.1, d / 25);
     const double v = v_min + (2.0 - v_min) * static_cast<double>(k % kCurveSpeeds) / (kCurveSpeeds - 1);
-    const CollisionalGaits g = MapAnalytic(v, d, args.slope);
+    const CollisionalGaits g = AnalyticOptimum(v, d, args.slope);
     return Num(d) + "," + Num(v) + "," + Num(g.walking.cost) + "," + (g.walking.feasible ? "true" : "false") +
            "," + Num(g.impulsive_running) + "," + Num(g.pendular_running.cost) + "," +
            Num(g.flat_walking.cost) + "\n";
