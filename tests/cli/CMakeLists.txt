@@ -164,6 +164,14 @@ gaitopt_cli_test(optimize_work_weights_negative 2 "--work-weights B2 = -1: must 
 gaitopt_cli_test(boundaries_list 0 "step,walk_to_pendular,pendular_to_impulsive,walk_feasibility\n0.5,0.86[0-9]+,1.00[0-9]+,0.95[0-9]+\n1,0.43[0-9]+,"
                  boundaries --steps 0.5,1.0)
 gaitopt_cli_test(map_stop_below_start 2 "--speeds: stop 0 is below start 1" map --speeds 1:0:5 --out m)
+# A sweep's axis repeating a value (solved twice) or out of order is refused.
+gaitopt_cli_test(map_repeated_speed 2 "--speeds: 0.5 is repeated; the values must be increasing" map
+                 --speeds 0.5,0.5,0.6 --out m)
+gaitopt_cli_test(map_decreasing_steps 2 "--step-lengths: 0.5 follows 1.0; the values must be increasing" map
+                 --step-lengths 1.0,0.5 --out m)
+gaitopt_cli_test(map_repeated_curve_step 2 "--curve-steps: 1.0 is repeated" map --curve-steps 0.5,1.0,1.0 --out m)
+gaitopt_cli_test(map_repeated_range 2 "--speeds: 0.5 is repeated" map --speeds 0.5:0.5:3 --out m)
+gaitopt_cli_test(run_repeated_map_step 2 "--map-steps: 0.5 is repeated" run --out r --map-steps 0.5,0.5)
 gaitopt_cli_test(map_zero_cells 2 "zero cells" map --steps 0.5:1:0 --out m)
 gaitopt_cli_test(map_not_a_number 2 "'fast' is not a finite number" map --speeds fast,1 --out m)
 gaitopt_cli_test(map_piece_length_negative 2 "--piece-length = -1: must be >= 0" map --piece-length -1 --out m)
@@ -242,6 +250,14 @@ gaitopt_cli_test(render_slowmo_negative 2 "slowmo = -1: must be finite and posit
                  -o x.mp4 --slowmo -1)
 set(GAITOPT_EXPECT_FILE "")
 gaitopt_cli_test(render_bad_output 2 "does not exist" render ${fixture_gait} -o missing/dir/walk.mp4)
+# render writes an MP4: another extension, or no name (-o "", <empty>: cli_check.cmake), is
+# refused before any frame.
+gaitopt_cli_test(render_png_output 2 "-o/--output x.png: render writes an MP4, the name must end in .mp4 .--still"
+                 render ${fixture_gait} -o x.png)
+gaitopt_cli_test(render_avi_output 2 "-o/--output x.avi: render writes an MP4, the name must end in .mp4"
+                 render ${fixture_gait} -o x.avi)
+gaitopt_cli_test(render_empty_output 2 "-o/--output is empty: render writes an MP4" render ${fixture_gait}
+                 -o <empty>)
 gaitopt_cli_test(render_bad_gait 2 "cannot open gait file" render /nonexistent/gait.json -o walk.mp4)
 gaitopt_cli_test(render_other_schema 2 "schema" render ${data}/other_schema.json -o walk.mp4)
 gaitopt_cli_test(render_odd_size 2 "must be even" render ${fixture_gait} -o walk.mp4 --width 321)
