@@ -254,13 +254,13 @@ def test_a_failed_solve_is_a_gait_without_a_cost(tmp_path):
 
 def test_optimize_runs_without_the_gil():
     # While optimize runs on another Python thread, this one keeps running Python: its longest
-    # pause is Python's switch interval (5 ms), not the solve (~0.5 s). A call that held the GIL
+    # pause is Python's switch interval (5 ms), not the solve (~1 s). A call that held the GIL
     # would stop this loop for its whole length.
     result = {}
 
     def solve():
         t0 = time.monotonic()
-        result["gait"] = gaitopt.optimize(0.7, 1.0, knots=(8, 16), jobs=1)
+        result["gait"] = gaitopt.optimize(0.7, 1.0, knots=(16, 32), jobs=1)
         result["seconds"] = time.monotonic() - t0
 
     worker = threading.Thread(target=solve)
