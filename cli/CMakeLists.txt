@@ -1,5 +1,6 @@
-# The gaitopt executable: CLI11 over the command layer (app/). No physics here.
-add_executable(gaitopt main.cc)
+# The gaitopt executable: CLI11 over the command layer (app/), each group of subcommands' flags in a
+# flags_*.cc of its own. No physics here.
+add_executable(gaitopt main.cc flags_analytic.cc flags_gait.cc flags_sweeps.cc)
 add_dependencies(gaitopt gaitopt_build_info)
 target_include_directories(gaitopt PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(gaitopt PRIVATE GAITOPT_VERSION="${PROJECT_VERSION}")
