@@ -182,18 +182,12 @@ void Map(cli::MapArgs args, const std::string& command) {
   });
 }
 
-}  // namespace
-}  // namespace gaitopt::python
-
-PYBIND11_MODULE(_gaitopt, m) {
-  using namespace gaitopt;
-  m.doc() = "gaitopt's C++ core; use the package gaitopt, not this module.";
-
-  // The CLI's error types, each as its exit status says: bad input (exit 2) is ValueError with the
-  // CLI's one-line message; a failure of the environment (exit 1: ffmpeg missing or failing, a
-  // file that cannot be written, a figure script failing) is OSError; a stopped call is
-  // KeyboardInterrupt (where the stop came from elsewhere than a signal); anything else
-  // RuntimeError (pybind11's own translation).
+// The CLI's error types, each as its exit status says: bad input (exit 2) is ValueError with the
+// CLI's one-line message; a failure of the environment (exit 1: ffmpeg missing or failing, a
+// file that cannot be written, a figure script failing) is OSError; a stopped call is
+// KeyboardInterrupt (where the stop came from elsewhere than a signal); anything else
+// RuntimeError (pybind11's own translation).
+void TranslateErrors() {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -205,7 +199,10 @@ PYBIND11_MODULE(_gaitopt, m) {
       PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
     }
   });
+}
 
+// The subcommands' argument structs, their fields by the CLI's names (app/commands.h).
+void BindOptimizeArgs(py::module_& m) {
   py::class_<cli::OptimizeArgs>(m, "OptimizeArgs")
       .def(py::init<>())
       .def_readwrite("speed", &cli::OptimizeArgs::speed)
@@ -227,7 +224,9 @@ PYBIND11_MODULE(_gaitopt, m) {
       .def_readwrite("jobs", &cli::OptimizeArgs::jobs)
       .def_readwrite("solver", &cli::OptimizeArgs::solver)
       .def_readwrite("ipopt_options", &cli::OptimizeArgs::ipopt_options);
+}
 
+void BindReplayArgs(py::module_& m) {
   py::class_<cli::SimulateArgs>(m, "SimulateArgs")
       .def(py::init<>())
       .def_readwrite("steps", &cli::SimulateArgs::steps)
@@ -245,7 +244,9 @@ PYBIND11_MODULE(_gaitopt, m) {
       .def_readwrite("slowmo", &cli::RenderArgs::slowmo)
       .def_readwrite("camera", &cli::RenderArgs::camera)
       .def_readwrite("model", &cli::RenderArgs::model);
+}
 
+void BindAnalyticArgs(py::module_& m) {
   py::class_<cli::CollisionalArgs>(m, "CollisionalArgs")
       .def(py::init<>())
       .def_readwrite("speed", &cli::CollisionalArgs::speed)
@@ -257,7 +258,9 @@ PYBIND11_MODULE(_gaitopt, m) {
       .def_readwrite("steps", &cli::BoundariesArgs::steps)
       .def_readwrite("jobs", &cli::BoundariesArgs::jobs)
       .def_readwrite("slope", &cli::BoundariesArgs::slope);
+}
 
+void BindMapArgs(py::module_& m) {
   py::class_<cli::MapArgs>(m, "MapArgs")
       .def(py::init<>())
       .def_readwrite("speeds", &cli::MapArgs::speeds)
@@ -278,14 +281,30 @@ PYBIND11_MODULE(_gaitopt, m) {
       .def_readwrite("ipopt_options", &cli::MapArgs::ipopt_options)
       .def_readwrite("out_dir", &cli::MapArgs::out_dir)
       .def_readwrite("figures", &cli::MapArgs::figures);
+}
 
-  m.def("optimize", &python::Optimize, py::arg("args"), py::arg("command"));
-  m.def("check_gait_file", &python::CheckGaitFile, py::arg("path"));
-  m.def("write_gait", &python::WriteGait, py::arg("text"), py::arg("path"));
-  m.def("simulate", &python::Simulate, py::arg("args"), py::arg("gait"), py::arg("command"));
-  m.def("render", &python::Render, py::arg("args"), py::arg("gait"));
-  m.def("collisional", &python::Collisional, py::arg("args"));
-  m.def("boundaries", &python::Boundaries, py::arg("args"));
-  m.def("map", &python::Map, py::arg("args"), py::arg("command"));
+void BindFunctions(py::module_& m) {
+  m.def("optimize", &Optimize, py::arg("args"), py::arg("command"));
+  m.def("check_gait_file", &CheckGaitFile, py::arg("path"));
+  m.def("write_gait", &WriteGait, py::arg("text"), py::arg("path"));
+  m.def("simulate", &Simulate, py::arg("args"), py::arg("gait"), py::arg("command"));
+  m.def("render", &Render, py::arg("args"), py::arg("gait"));
+  m.def("collisional", &Collisional, py::arg("args"));
+  m.def("boundaries", &Boundaries, py::arg("args"));
+  m.def("map", &Map, py::arg("args"), py::arg("command"));
   m.def("versions", [] { return cli::LibraryVersions().dump(); });
+}
+
+}  // namespace
+}  // namespace gaitopt::python
+
+PYBIND11_MODULE(_gaitopt, m) {
+  using namespace gaitopt::python;
+  m.doc() = "gaitopt's C++ core; use the package gaitopt, not this module.";
+  TranslateErrors();
+  BindOptimizeArgs(m);
+  BindReplayArgs(m);
+  BindAnalyticArgs(m);
+  BindMapArgs(m);
+  BindFunctions(m);
 }

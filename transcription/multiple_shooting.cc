@@ -37,8 +37,13 @@ MultipleShooting::MultipleShooting(const GaitProblem& problem) : problem_(proble
   steps_.resize(n);
   for (auto& steps : steps_) steps.reserve(256);
   cached_z_.resize(num_variables());
-  const int it = S::stance_time(n);
+  BuildJacobianPattern();
+  BuildHessianPattern();
+}
 
+void MultipleShooting::BuildJacobianPattern() {
+  const int n = problem_.intervals;
+  const int it = S::stance_time(n);
   // Jacobian: continuity row 4k + i depends on u_k, F_k, F_k+1, tau_s and u_k+1 (i only).
   for (int k = 0; k < n; ++k) {
     for (int i = 0; i < 4; ++i) {
@@ -73,7 +78,11 @@ MultipleShooting::MultipleShooting(const GaitProblem& problem) : problem_(proble
       jacobian_cols_.push_back(S::state(k) + j);
     }
   }
+}
 
+void MultipleShooting::BuildHessianPattern() {
+  const int n = problem_.intervals;
+  const int it = S::stance_time(n);
   // Hessian lower triangle: one 7 x 7 block per interval, overlapping its neighbours at F_k+1 and
   // tau_s; the flight couples xdot_N and ydot_N with tau_s; the leg lengths x_k, y_k.
   std::map<std::pair<int, int>, int> entries;

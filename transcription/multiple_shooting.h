@@ -60,6 +60,10 @@ class MultipleShooting : public SparseNlp {
   void Update(const Eigen::Ref<const Eigen::VectorXd>& z);
   // The stance parameters of interval k at local variables q = (u_k, F_k, F_k+1, tau_s).
   stance::IntervalParams Params(int k, const double* q) const;
+  // The constant sparsity patterns, once, in the constructor: the Jacobian's triplets, and the
+  // Hessian's lower triangle with the entries' indices of each block.
+  void BuildJacobianPattern();
+  void BuildHessianPattern();
 
   GaitProblem problem_;
   std::vector<double> weights_;  // h_k / tau_s

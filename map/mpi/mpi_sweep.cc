@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cstdlib>
 #include <deque>
+#include <exception>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -71,6 +73,111 @@ void Solver(const std::vector<SweepSpec>& sweeps, int thread) {
   }
 }
 
+// Rank 0's schedule of all sweeps together: a ledger per sweep (what a previous run of any K
+// finished, the file open for appending, the progress), the pieces still to solve, and each rank's
+// load. Shared, under its lock, by rank 0's own solvers (in process: MPI messages to oneself can
+// stall a threaded Open MPI) and the other ranks' (through the thread that serves them).
+class Schedule {
+ public:
+  using Progress = std::vector<std::function<void(const SweepProgress&)>>;
+
+  Schedule(const std::vector<SweepSpec>& sweeps, int size, const Progress& progress)
+      : progress_(progress), loads_(sweeps.size(), std::vector<RankLoad>(size)) {
+    std::vector<Work> todo;
+    for (size_t s = 0; s < sweeps.size(); ++s) {
+      ledgers_.emplace_back(sweeps[s]);
+      for (const SweepPiece& piece : ledgers_[s].PendingPieces()) todo.push_back({s, piece});
+      for (int r = 0; r < size; ++r) loads_[s][r].rank = r;
+    }
+    // Slowest speeds first across the sweeps too (SweepPieces orders each one so); stable, so
+    // within a speed the sweeps keep their order.
+    std::stable_sort(todo.begin(), todo.end(),
+                     [](const Work& a, const Work& b) { return a.piece.first < b.piece.first; });
+    pending_.assign(todo.begin(), todo.end());
+  }
+
+  // The next piece as its message to a solver, or {"done": true}.
+  json NextWork() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (pending_.empty()) return {{"done", true}};
+    const Work work = pending_.front();
+    pending_.pop_front();
+    const SweepPiece& piece = work.piece;
+    json finished = json::array();
+    for (const auto& [index, cell] : ledgers_[work.sweep].Finished(piece))
+      finished.push_back(SweepCellJson(cell));
+    return {{"sweep", work.sweep}, {"piece", {piece.chain, piece.first, piece.end}}, {"finished", finished}};
+  }
+
+  // A cell of sweep s, solved on rank `source`, as its cells-file line.
+  void AddCell(size_t s, const json& line, int source) {
+    const SweepCell cell = SweepCellFromJson(line);
+    const std::string text = line.dump();
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const SweepProgress& state = ledgers_.at(s).Add(cell, text);
+    ++loads_[s][source].cells;
+    loads_[s][source].core_seconds += cell.core_seconds;
+    if (s < progress_.size() && progress_[s]) progress_[s](state);
+  }
+
+  // Keeps the first of the solvers' errors.
+  void Fail(std::exception_ptr error) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (!error_) error_ = error;
+  }
+  std::exception_ptr error() const { return error_; }
+
+  const std::vector<std::vector<RankLoad>>& loads() const { return loads_; }
+  std::vector<std::vector<SweepCell>> TakeCells() {
+    std::vector<std::vector<SweepCell>> cells;
+    for (SweepLedger& ledger : ledgers_) cells.push_back(ledger.TakeCells());
+    return cells;
+  }
+
+ private:
+  struct Work {
+    size_t sweep;
+    SweepPiece piece;
+  };
+  std::mutex mutex_;
+  const Progress& progress_;
+  std::deque<SweepLedger> ledgers_;
+  std::vector<std::vector<RankLoad>> loads_;
+  std::deque<Work> pending_;
+  std::exception_ptr error_;
+};
+
+// One solving thread on rank 0: pieces from the schedule, in process, until it is empty.
+void RootSolver(const std::vector<SweepSpec>& sweeps, Schedule& schedule) {
+  try {
+    for (json work = schedule.NextWork(); !work.contains("done"); work = schedule.NextWork()) {
+      const size_t s = work["sweep"].get<size_t>();
+      SolveWork(sweeps, work,
+                [&](const SweepCell& cell) { schedule.AddCell(s, SweepCellJson(cell), kRoot); });
+    }
+  } catch (...) {
+    schedule.Fail(std::current_exception());
+  }
+}
+
+// Rank 0's thread for the other ranks: answers each request with the next piece and records each
+// cell, until every solving thread of theirs has been told done.
+void ServeRanks(Schedule& schedule, int solving_threads) {
+  int finished_threads = 0;
+  while (finished_threads < solving_threads) {
+    MPI_Status status;
+    const json message = json::parse(Receive(MPI_ANY_SOURCE, kToRoot, &status));
+    const int source = status.MPI_SOURCE;
+    if (message.contains("request")) {
+      const json work = schedule.NextWork();
+      finished_threads += work.contains("done");
+      Send(work.dump(), source, kWork + message["request"].get<int>());
+    } else {
+      schedule.AddCell(message["sweep"].get<size_t>(), message["cell"], source);
+    }
+  }
+}
+
 }  // namespace
 
 bool LaunchedByMpi() {
@@ -131,84 +238,14 @@ std::vector<std::vector<SweepCell>> RunSweepsOnRanks(
     for (std::thread& t : solvers) t.join();
     return {};
   }
-
-  // The scheduling rank: a ledger per sweep (what a previous run of any K finished, the file open
-  // for appending, the progress), and the pieces still to solve, of all sweeps together.
-  const size_t n = sweeps.size();
-  std::deque<SweepLedger> ledgers;
-  std::vector<std::vector<RankLoad>> loads(n, std::vector<RankLoad>(size));
-  struct Work {
-    size_t sweep;
-    SweepPiece piece;
-  };
-  std::vector<Work> todo;
-  for (size_t s = 0; s < n; ++s) {
-    ledgers.emplace_back(sweeps[s]);
-    for (const SweepPiece& piece : ledgers[s].PendingPieces()) todo.push_back({s, piece});
-    for (int r = 0; r < size; ++r) loads[s][r].rank = r;
-  }
-  // Slowest speeds first across the sweeps too (SweepPieces orders each one so); stable, so
-  // within a speed the sweeps keep their order.
-  std::stable_sort(todo.begin(), todo.end(),
-                   [](const Work& a, const Work& b) { return a.piece.first < b.piece.first; });
-  std::deque<Work> pending(todo.begin(), todo.end());
-
-  // The schedule, shared by this rank's own solvers (in process: MPI messages to oneself can
-  // stall a threaded Open MPI) and the other ranks' (through this thread).
-  std::mutex mutex;
-  const auto next_work = [&]() -> json {
-    const std::lock_guard<std::mutex> lock(mutex);
-    if (pending.empty()) return {{"done", true}};
-    const Work work = pending.front();
-    pending.pop_front();
-    const SweepPiece& piece = work.piece;
-    json finished = json::array();
-    for (const auto& [index, cell] : ledgers[work.sweep].Finished(piece))
-      finished.push_back(SweepCellJson(cell));
-    return {{"sweep", work.sweep}, {"piece", {piece.chain, piece.first, piece.end}}, {"finished", finished}};
-  };
-  const auto add_cell = [&](size_t s, const json& line, int source) {
-    const SweepCell cell = SweepCellFromJson(line);
-    const std::string text = line.dump();
-    const std::lock_guard<std::mutex> lock(mutex);
-    const SweepProgress& state = ledgers.at(s).Add(cell, text);
-    ++loads[s][source].cells;
-    loads[s][source].core_seconds += cell.core_seconds;
-    if (s < progress.size() && progress[s]) progress[s](state);
-  };
-  std::exception_ptr error;
-  for (int t = 0; t < threads_per_rank; ++t) {
-    solvers.emplace_back([&] {
-      try {
-        for (json work = next_work(); !work.contains("done"); work = next_work()) {
-          const size_t s = work["sweep"].get<size_t>();
-          SolveWork(sweeps, work, [&](const SweepCell& cell) { add_cell(s, SweepCellJson(cell), kRoot); });
-        }
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-      }
-    });
-  }
-  int finished_threads = 0;
-  while (finished_threads < (size - 1) * threads_per_rank) {
-    MPI_Status status;
-    const json message = json::parse(Receive(MPI_ANY_SOURCE, kToRoot, &status));
-    const int source = status.MPI_SOURCE;
-    if (message.contains("request")) {
-      const json work = next_work();
-      finished_threads += work.contains("done");
-      Send(work.dump(), source, kWork + message["request"].get<int>());
-    } else {
-      add_cell(message["sweep"].get<size_t>(), message["cell"], source);
-    }
-  }
+  Schedule schedule(sweeps, size, progress);
+  for (int t = 0; t < threads_per_rank; ++t)
+    solvers.emplace_back(RootSolver, std::cref(sweeps), std::ref(schedule));
+  ServeRanks(schedule, (size - 1) * threads_per_rank);
   for (std::thread& t : solvers) t.join();
-  if (error) std::rethrow_exception(error);
-  if (load) *load = loads;
-  std::vector<std::vector<SweepCell>> cells;
-  for (SweepLedger& ledger : ledgers) cells.push_back(ledger.TakeCells());
-  return cells;
+  if (schedule.error()) std::rethrow_exception(schedule.error());
+  if (load) *load = schedule.loads();
+  return schedule.TakeCells();
 }
 
 std::vector<std::string> ShareOnRanks(int count, int jobs, const std::function<std::string(int)>& task) {
