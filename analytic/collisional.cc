@@ -233,6 +233,27 @@ CollisionalGaits AnalyticOptimum(double speed, double step_length, double slope)
   return g;
 }
 
+WalkAndRun AnalyticWalkAndRun(double speed, double step_length, double slope) {
+  WalkAndRun g;
+  try {
+    if (slope == 0) {
+      g.walking = InvertedPendulumWalk(speed, step_length);
+    } else {
+      const SlopeWalk walk = InvertedPendulumWalkOnSlope(speed, step_length, slope);
+      CollisionalWalk w;
+      w.cost = walk.cost;
+      w.pushoff_speed = walk.pushoff_speed;
+      w.half_angle = walk.half_angle;
+      w.feasible = walk.feasible;
+      g.walking = w;
+    }
+  } catch (const std::invalid_argument&) {
+  }
+  g.impulsive_running =
+      slope == 0 ? ImpulsiveRunCost(speed, step_length) : ImpulsiveRunOnSlope(speed, step_length, slope).cost;
+  return g;
+}
+
 GaitBoundaries AnalyticBoundaries(double step_length) {
   CheckSpeedAndStep(1.0, step_length, "gait boundaries");
   // Compression-only walking: V_I(V)^2 - cos(phi) increases with V.

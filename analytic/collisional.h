@@ -175,6 +175,17 @@ WeightedSlopeMinimum LeastWeightedCostOverSlopes(double speed, double step_lengt
 // (its label then undetermined) or is only an upper bound.
 CollisionalGaits AnalyticOptimum(double speed, double step_length, double slope);
 
+// The other half of that switch, for what needs the walk and the bounce but no optimum (a gait
+// file's `analytic` block): the walk's cost, feasibility and push-off speed, none where no arc is
+// that slow (level ground: V below about D/30, W3; a slope: S7), and the bounce's cost, from
+// InvertedPendulumWalk and ImpulsiveRunCost at G = 0 exactly, else from the slope's S3-S15. It skips
+// AnalyticOptimum's pendular family: 0.03 ms on a slope against AnalyticOptimum's 1.8 ms.
+struct WalkAndRun {
+  std::optional<CollisionalWalk> walking;
+  double impulsive_running = 0;
+};
+WalkAndRun AnalyticWalkAndRun(double speed, double step_length, double slope);
+
 // Boundaries of the analytic gait map at one step length, as speeds V; empty where none exists
 // in the speed range searched (docs/gait-map.md, "Analytic boundaries").
 struct GaitBoundaries {

@@ -89,19 +89,13 @@ json GaitFileToJson(const GaitFile& g) {
   knots["flight_time"] = t.flight_time;
   // The closed-form walk exists for V above about D/30 (docs/collisional.md, W3); null below. On a
   // slope, the slope's walk and run (S3-S15).
+  const WalkAndRun gaits = AnalyticWalkAndRun(p.speed, p.step_length, p.slope);
   json walking = nullptr;
-  try {
-    if (p.slope == 0) {
-      const CollisionalWalk walk = InvertedPendulumWalk(p.speed, p.step_length);
-      walking = {{"cost", walk.cost}, {"feasible", walk.feasible}, {"pushoff_speed", walk.pushoff_speed}};
-    } else {
-      const SlopeWalk walk = InvertedPendulumWalkOnSlope(p.speed, p.step_length, p.slope);
-      walking = {{"cost", walk.cost}, {"feasible", walk.feasible}, {"pushoff_speed", walk.pushoff_speed}};
-    }
-  } catch (const std::invalid_argument&) {
+  if (gaits.walking) {
+    const CollisionalWalk& walk = *gaits.walking;
+    walking = {{"cost", walk.cost}, {"feasible", walk.feasible}, {"pushoff_speed", walk.pushoff_speed}};
   }
-  const double running = p.slope == 0 ? ImpulsiveRunCost(p.speed, p.step_length)
-                                      : ImpulsiveRunOnSlope(p.speed, p.step_length, p.slope).cost;
+  const double running = gaits.impulsive_running;
   const json analytic = {{"walking", walking}, {"impulsive_running", {{"cost", running}}}};
   return {
       {"schema", kGaitSchema},
