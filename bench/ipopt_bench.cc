@@ -8,23 +8,17 @@
 
 #include "optimize/optimize.h"
 #include "solvers/ipopt/ipopt_solver.h"
+#include "tests/solvers/ipopt/walk_problem.h"
 #include "transcription/multiple_shooting.h"
 
 namespace gaitopt {
 namespace {
 
-GaitProblem Walking(int intervals, int end_refinement) {
-  GaitProblem p;
-  p.speed = 0.5;
-  p.step_length = 0.5;
-  p.intervals = intervals;
-  p.end_refinement = end_refinement;
-  return p;
-}
+using testing::Walk;
 
 // Arguments: N, end refinement m.
 void BM_IpoptWalking(benchmark::State& state) {
-  const GaitProblem p = Walking(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const GaitProblem p = Walk(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const StartPoint start = WalkingStart(p);
   IpoptRecord r;
   for (auto _ : state) {
@@ -36,7 +30,7 @@ void BM_IpoptWalking(benchmark::State& state) {
 }
 
 void BM_SlsqpWalking(benchmark::State& state) {
-  const GaitProblem p = Walking(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const GaitProblem p = Walk(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const Eigen::VectorXd z0 = WalkingStart(p).z;
   SolveRecord r;
   for (auto _ : state) {
@@ -87,7 +81,7 @@ void BM_IpoptWarmChain(benchmark::State& state) {
   int iterations = 0;
   for (auto _ : state) {
     iterations =
-        WarmChain(state, Walking(8, static_cast<int>(state.range(1))), static_cast<int>(state.range(0)), {});
+        WarmChain(state, Walk(8, static_cast<int>(state.range(1))), static_cast<int>(state.range(0)), {});
   }
   state.counters["iterations"] = iterations;
 }
@@ -101,7 +95,7 @@ BENCHMARK(BM_IpoptWarmChain)
 // The slow corner: the chain to N = 256 at V = 0.1, D = range(0) / 10, end-refined, with the
 // continuation in the smoothing width (range(1) = 1, the default) or without it (0).
 void BM_IpoptSlowWarmChain(benchmark::State& state) {
-  GaitProblem p = Walking(8, 2);
+  GaitProblem p = Walk(8, 2);
   p.speed = 0.1;
   p.step_length = 0.1 * static_cast<double>(state.range(0));
   IpoptOptions o;
@@ -121,7 +115,7 @@ BENCHMARK(BM_SlsqpWalking)->Apply(Grids<128>)->Iterations(1);
 // depend on their values), at the walking start (point 0) or at IPOPT's optimum from it (point 1),
 // whose sharper leg power takes more integration steps; arguments N, point; even grid.
 void BM_HessianValues(benchmark::State& state) {
-  const GaitProblem p = Walking(static_cast<int>(state.range(0)), 0);
+  const GaitProblem p = Walk(static_cast<int>(state.range(0)), 0);
   MultipleShooting t(p);
   const StartPoint start = WalkingStart(p);
   Eigen::VectorXd w = ToMultipleShooting(p, start.z);

@@ -10,20 +10,14 @@
 
 #include "model/trajectory.h"
 #include "optimize/optimize.h"
+#include "tests/solvers/ipopt/walk_problem.h"
 #include "transcription/multiple_shooting.h"
 #include "transcription/single_shooting.h"
 
 namespace gaitopt {
 namespace {
 
-GaitProblem Walk(int intervals, int end_refinement) {
-  GaitProblem p;
-  p.speed = 0.5;
-  p.step_length = 0.5;
-  p.intervals = intervals;
-  p.end_refinement = end_refinement;
-  return p;
-}
+using testing::Walk;
 
 // SLSQP's best solve per grid, N = 8, 16, 32 (Optimize's defaults: 4 starts per grid).
 const OptimizeResult& Slsqp(int end_refinement) {

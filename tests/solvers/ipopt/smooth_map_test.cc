@@ -8,10 +8,13 @@
 
 #include "model/stance.h"
 #include "optimize/optimize.h"
+#include "tests/solvers/ipopt/walk_problem.h"
 #include "transcription/multiple_shooting.h"
 
 namespace gaitopt {
 namespace {
+
+using testing::Walk;
 
 // One interval of a walking stance, h = 0.1, with a leg power that changes sign inside.
 stance::IntervalParams Interval(double force_a, double force_b) {
@@ -88,15 +91,6 @@ TEST(SmoothMapTest, ASequenceFarFromItsPointIsAdaptedAnew) {
   EXPECT_NE(steps, first);
   stance::IntegrateWithSensitivities(far, adaptive);
   for (int i = 0; i < 5; ++i) EXPECT_NEAR(smooth[i], adaptive[i], 1e-11) << "component " << i;
-}
-
-GaitProblem Walk(int intervals, int end_refinement) {
-  GaitProblem p;
-  p.speed = 0.5;
-  p.step_length = 0.5;
-  p.intervals = intervals;
-  p.end_refinement = end_refinement;
-  return p;
 }
 
 // The cost of the sparse form along a random direction d through a point off the optimum.
