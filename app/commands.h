@@ -192,6 +192,8 @@ struct MapArgs {
   std::vector<std::string> ipopt_options;
   std::string out_dir = "gaitopt-map";
   bool figures = true;
+  // No progress and no summary: the Python layer's quiet (the CLI has no such flag).
+  bool quiet = false;
   // Set from another thread to abandon the sweep: RunMap then throws Interrupted, and the cells
   // finished so far stay in out_dir for a resume. Null: never stopped.
   const std::atomic<bool>* stop = nullptr;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <set>
 #include <tuple>
@@ -64,8 +65,14 @@ std::string FirstLine(const std::string& path) {
   return line;
 }
 
+// A sweep's progress line on stderr (ProgressPrinter), or none where quiet.
+std::function<void(const SweepProgress&)> Progress(const char* name, bool quiet) {
+  if (quiet) return {};
+  return ProgressPrinter(name);
+}
+
 // The sweeps' cells (rank 0's; the other ranks get none), and under MPI each rank's load.
-std::vector<std::vector<SweepCell>> RunSweeps(const MapSweeps& plan, nlohmann::json& rank_loads) {
+std::vector<std::vector<SweepCell>> RunSweeps(const MapSweeps& plan, bool quiet, nlohmann::json& rank_loads) {
   std::vector<std::vector<SweepCell>> results;
   [[maybe_unused]] const bool root = Root();
   const std::vector<SweepSpec>& sweeps = plan.specs;
@@ -76,7 +83,7 @@ std::vector<std::vector<SweepCell>> RunSweeps(const MapSweeps& plan, nlohmann::j
       // One schedule for both sweeps: Fig. 4's pieces fill the map's tail on many ranks.
       std::vector<std::function<void(const SweepProgress&)>> printers;
       if (root)
-        for (const char* name : names) printers.emplace_back(ProgressPrinter(name));
+        for (const char* name : names) printers.push_back(Progress(name, quiet));
       std::vector<std::vector<mpi::RankLoad>> loads;
       results = mpi::RunSweepsOnRanks(sweeps, printers, &loads);
       if (root) {
@@ -92,7 +99,7 @@ std::vector<std::vector<SweepCell>> RunSweeps(const MapSweeps& plan, nlohmann::j
 #endif
     if (!Distributed())
       for (size_t s = 0; s < sweeps.size(); ++s)
-        results.push_back(RunSweep(sweeps[s], ProgressPrinter(names[s])));
+        results.push_back(RunSweep(sweeps[s], Progress(names[s], quiet)));
   } catch (const std::runtime_error& e) {
     // The cells files were checked before (CheckMapFolder): a cells file that cannot be written,
     // or MPI failing. (Interrupted passes: the finished cells are on file for a resume.)
@@ -241,7 +248,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   // is then the environment's.
   if (Root()) CheckMapFolder(plan, kMapFlags);
   nlohmann::json rank_loads = nullptr;
-  std::vector<std::vector<SweepCell>> results = RunSweeps(plan, rank_loads);
+  std::vector<std::vector<SweepCell>> results = RunSweeps(plan, args.quiet, rank_loads);
   std::vector<SweepCell> cells, curve_cells;  // rank 0's; the other ranks have none
   if (Root()) {
     cells = std::move(results[0]);
@@ -267,13 +274,13 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   const nlohmann::json summary =
       MapSummaryFile(stats, plan, cells, curve_cells, rank_loads, args, command_line);
   WriteOutput(PathIn(args, "summary.json"), summary.dump(1) + "\n");
-  PrintMapSummary(stats, summary["cell_errors"], args.out_dir);
+  if (!args.quiet) PrintMapSummary(stats, summary["cell_errors"], args.out_dir);
 
   if (args.figures) {
     if (RunProgram({GAITOPT_PYTHON, FiguresScript(), "--", args.out_dir}) != 0)
       throw EnvironmentError("the figures script " + FiguresScript() +
                              " failed; it needs python3-matplotlib");
-    std::printf("     wrote %s/{fig3_map.png, fig4_costs.png}\n", args.out_dir.c_str());
+    if (!args.quiet) std::printf("     wrote %s/{fig3_map.png, fig4_costs.png}\n", args.out_dir.c_str());
   }
   return kExitOk;
 }

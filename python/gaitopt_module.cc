@@ -280,7 +280,8 @@ void BindMapArgs(py::module_& m) {
       .def_readwrite("solver", &cli::MapArgs::solver)
       .def_readwrite("ipopt_options", &cli::MapArgs::ipopt_options)
       .def_readwrite("out_dir", &cli::MapArgs::out_dir)
-      .def_readwrite("figures", &cli::MapArgs::figures);
+      .def_readwrite("figures", &cli::MapArgs::figures)
+      .def_readwrite("quiet", &cli::MapArgs::quiet);
 }
 
 void BindFunctions(py::module_& m) {

@@ -24,7 +24,6 @@ stops optimize, map, simulate and render within a second (KeyboardInterrupt; a m
 then resumes; a video leaves no file).
 """
 
-import contextlib
 import json
 import operator
 import os
@@ -80,28 +79,6 @@ def _call(function, *args):
         return getattr(_gaitopt, function)(*args)
     except ValueError as e:
         raise ValueError(_python_names(str(e), function)) from None
-
-
-@contextlib.contextmanager
-def _silenced(quiet):
-    """With quiet: the C++ code's printing to standard output and error (file descriptors 1 and 2)
-    goes to os.devnull, as the CLI's -q prints nothing; Python's own warnings are not affected."""
-    if not quiet:
-        yield
-        return
-    sys.stdout.flush()
-    sys.stderr.flush()
-    saved = [os.dup(1), os.dup(2)]
-    try:
-        with open(os.devnull, "w") as null:
-            os.dup2(null.fileno(), 1)
-            os.dup2(null.fileno(), 2)
-            yield
-    finally:
-        os.dup2(saved[0], 1)
-        os.dup2(saved[1], 2)
-        os.close(saved[0])
-        os.close(saved[1])
 
 
 def _number(name, value):
@@ -195,8 +172,8 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
     linear and quadratic C_inf differ by more than this (0: off). max_evaluations: per solve (0:
     300 + 40 N). solver: "slsqp" (NLopt, the paper's single shooting) or "ipopt" (sparse multiple
     shooting), with ipopt_options by IPOPT's names ({name: value}, or ["name=value", ...]).
-    jobs: threads (None: all cores); the result does not depend on it. quiet: print nothing (the
-    CLI's -q), the C++ code's output on standard output and error going to os.devnull.
+    jobs: threads (None: all cores); the result does not depend on it. quiet: the CLI's -q;
+    optimize prints nothing either way (no summary; the warnings are RuntimeWarnings).
 
     The CLI's -o is Gait.save, its --simulate and --report simulate(gait) and its Replay.
 
@@ -223,8 +200,7 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
                   slope=a.slope, work_weights=tuple(a.work_weights), refine=a.refine, max_knots=a.max_knots,
                   max_evaluations=a.max_evaluations, solver=a.solver, ipopt_options=a.ipopt_options,
                   jobs=jobs, quiet=bool(quiet))
-    with _silenced(quiet):
-        gait = Gait(json.loads(_call("optimize", a, _command("optimize", called))))
+    gait = Gait(json.loads(_call("optimize", a, _command("optimize", called))))
     for w in gait.warnings:
         _warnings.warn(_python_names(w, "optimize"), RuntimeWarning, stacklevel=2)
     return gait
@@ -306,8 +282,7 @@ def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.
     as a chain, each cell warm-started from its neighbour (piece_length > 0 cuts the chains).
     curve_steps: the D of Fig. 4's curves, solved too (the CLI's default is 0.5, 1.0; here none).
     The other arguments are optimize's. figures: draw fig3_map.png and fig4_costs.png into out.
-    quiet: print nothing (no progress, no summary), the C++ code's output on standard output and
-    error going to os.devnull.
+    quiet: print nothing (no progress, no summary: MapArgs.quiet, which the C++ map honours).
 
     out: the map's directory (cells.jsonl, map.csv, summary.json, ...; docs/gait-map.md). A map
     left unfinished there, by Ctrl-C or otherwise, is resumed with the same arguments. None: a
@@ -329,7 +304,7 @@ def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.
     a.end_refinement, a.slope = _integer("end_refinement", end_refinement), _number("slope", slope)
     a.seed, a.piece_length = _seed(seed), _integer("piece_length", piece_length)
     a.solver, a.ipopt_options = str(solver), _ipopt_options(ipopt_options)
-    a.figures, a.jobs = bool(figures), _jobs(jobs)
+    a.figures, a.jobs, a.quiet = bool(figures), _jobs(jobs), bool(quiet)
     called = dict(speeds=a.speeds, steps=a.steps, knots=tuple(a.knots), starts=a.starts, refine=a.refine,
                   max_knots=a.max_knots, smoothing=a.smoothing, smoothing_speed=a.smoothing_speed,
                   end_refinement=a.end_refinement, slope=a.slope, seed=a.seed, curve_steps=a.curve_steps,
@@ -337,13 +312,11 @@ def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.
                   figures=a.figures, out=out, jobs=jobs, quiet=bool(quiet))
     if out is not None:
         a.out_dir = _path("out", out)
-        with _silenced(quiet):
-            _call("map", a, _command("map", called))
+        _call("map", a, _command("map", called))
         return read_map_csv(os.path.join(a.out_dir, "map.csv"))
     if figures:
         raise ValueError("figures: needs out, the directory to draw them in")
     with tempfile.TemporaryDirectory(prefix="gaitopt-map-") as directory:
         a.out_dir = directory
-        with _silenced(quiet):
-            _call("map", a, _command("map", called))
+        _call("map", a, _command("map", called))
         return read_map_csv(os.path.join(directory, "map.csv"))
