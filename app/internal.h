@@ -78,8 +78,11 @@ struct OwnChecks {
 // --work-weights' count, each problem (ValidateProblem: "--" and its message), own.before_solver,
 // --max-evaluations, --jobs, --solver and --ipopt-option. UsageError naming the flag.
 ProblemSetup BuildProblems(const ProblemArgs& args, const OwnChecks& own = {});
-// The shared flags of `optimize`, its one point (V, D, G).
-ProblemArgs ProblemArgsOf(const OptimizeArgs& args);
+// The shared flags of a subcommand's arguments (OptimizeArgs, MapArgs, RunArgs, SlopesArgs) at
+// `points`: every field of ProblemArgs that the struct has, by name, copied; the others keep
+// ProblemArgs' defaults (the map has no work weights, run no smoothing and no jobs, ...).
+template <class Args>
+ProblemArgs ProblemArgsOf(const Args& args, std::vector<ProblemPoint> points);
 
 // gait_output.cc: what the subcommands that optimise write and print about a result.
 // The problem's and the solver's options, as every output file's provenance records them.

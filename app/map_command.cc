@@ -151,20 +151,9 @@ MapSweeps PlanMap(const MapArgs& args, bool make_folder) {
   plan.curve_steps =
       args.curve_steps.empty() ? std::vector<double>{} : ParseIncreasing("--curve-steps", args.curve_steps);
   CheckSteps(plan.curve_steps, "--curve-steps");
-  ProblemArgs shared;
   // V and D are each cell's; the base problem keeps GaitProblem's, which ValidateProblem accepts.
-  shared.points = {{GaitProblem{}.speed, GaitProblem{}.step_length, args.slope}};
-  shared.knots = args.knots;
-  shared.starts = args.starts;
-  shared.seed = args.seed;
-  shared.refine = args.refine;
-  shared.max_knots = args.max_knots;
-  shared.smoothing = args.smoothing;
-  shared.smoothing_speed = args.smoothing_speed;
-  shared.end_refinement = args.end_refinement;
-  shared.jobs = args.jobs;
-  shared.solver = args.solver;
-  shared.ipopt_options = args.ipopt_options;
+  const ProblemArgs shared =
+      ProblemArgsOf(args, {{GaitProblem{}.speed, GaitProblem{}.step_length, args.slope}});
   OwnChecks own;
   own.after_grids = [&] {
     if (args.piece_length < 0)

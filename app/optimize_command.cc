@@ -9,7 +9,7 @@
 namespace gaitopt::cli {
 
 std::pair<GaitProblem, SolveOptions> OptimizeSetup(const OptimizeArgs& args) {
-  ProblemSetup setup = BuildProblems(ProblemArgsOf(args));
+  ProblemSetup setup = BuildProblems(ProblemArgsOf(args, {{args.speed, args.step, args.slope}}));
   return {std::move(setup.problems.front()), std::move(setup.options)};
 }
 
@@ -23,7 +23,7 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
     CheckWritable(args.report);
     if (args.simulate) model = LoadModel("");
   };
-  const ProblemSetup setup = BuildProblems(ProblemArgsOf(args), files);
+  const ProblemSetup setup = BuildProblems(ProblemArgsOf(args, {{args.speed, args.step, args.slope}}), files);
   const GaitProblem& problem = setup.problems.front();
   const SolveOptions& options = setup.options;
 

@@ -1,12 +1,43 @@
 // The problem and the solver's options from the flags the optimising subcommands share (optimize,
 // map, slopes, run): built here once, with every check and its message.
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "app/commands.h"
 #include "app/internal.h"
 #include "app/solver.h"
 
 namespace gaitopt::cli {
+namespace {
+
+// Which of the flags only some subcommands have a subcommand's arguments have, by name: the force
+// bounds (optimize), the smoothing (optimize, map), the work weights (optimize, run, slopes), the
+// evaluations per solve (optimize), the threads (optimize, map, slopes).
+template <class A, class = void>
+struct HasForceBounds : std::false_type {};
+template <class A>
+struct HasForceBounds<A, std::void_t<decltype(std::declval<const A&>().force_max)>> : std::true_type {};
+template <class A, class = void>
+struct HasSmoothing : std::false_type {};
+template <class A>
+struct HasSmoothing<A, std::void_t<decltype(std::declval<const A&>().smoothing)>> : std::true_type {};
+template <class A, class = void>
+struct HasWorkWeights : std::false_type {};
+template <class A>
+struct HasWorkWeights<A, std::void_t<decltype(std::declval<const A&>().work_weights)>> : std::true_type {};
+template <class A, class = void>
+struct HasMaxEvaluations : std::false_type {};
+template <class A>
+struct HasMaxEvaluations<A, std::void_t<decltype(std::declval<const A&>().max_evaluations)>>
+    : std::true_type {};
+template <class A, class = void>
+struct HasJobs : std::false_type {};
+template <class A>
+struct HasJobs<A, std::void_t<decltype(std::declval<const A&>().jobs)>> : std::true_type {};
+
+}  // namespace
 
 ProblemSetup BuildProblems(const ProblemArgs& args, const OwnChecks& own) {
   CheckSolveArgs(args.knots, args.starts);
@@ -56,26 +87,36 @@ ProblemSetup BuildProblems(const ProblemArgs& args, const OwnChecks& own) {
   return setup;
 }
 
-ProblemArgs ProblemArgsOf(const OptimizeArgs& a) {
+template <class Args>
+ProblemArgs ProblemArgsOf(const Args& a, std::vector<ProblemPoint> points) {
   ProblemArgs p;
-  p.points = {{a.speed, a.step, a.slope}};
+  p.points = std::move(points);
   p.knots = a.knots;
   p.starts = a.starts;
   p.seed = a.seed;
   p.refine = a.refine;
   p.max_knots = a.max_knots;
-  p.force_max = a.force_max;
-  p.force_min = a.force_min;
-  p.min_stance = a.min_stance;
-  p.smoothing = a.smoothing;
-  p.smoothing_speed = a.smoothing_speed;
   p.end_refinement = a.end_refinement;
-  p.work_weights = a.work_weights;
-  p.max_evaluations = a.max_evaluations;
-  p.jobs = a.jobs;
   p.solver = a.solver;
   p.ipopt_options = a.ipopt_options;
+  if constexpr (HasForceBounds<Args>::value) {
+    p.force_max = a.force_max;
+    p.force_min = a.force_min;
+    p.min_stance = a.min_stance;
+  }
+  if constexpr (HasSmoothing<Args>::value) {
+    p.smoothing = a.smoothing;
+    p.smoothing_speed = a.smoothing_speed;
+  }
+  if constexpr (HasWorkWeights<Args>::value) p.work_weights = a.work_weights;
+  if constexpr (HasMaxEvaluations<Args>::value) p.max_evaluations = a.max_evaluations;
+  if constexpr (HasJobs<Args>::value) p.jobs = a.jobs;
   return p;
 }
+
+template ProblemArgs ProblemArgsOf(const OptimizeArgs&, std::vector<ProblemPoint>);
+template ProblemArgs ProblemArgsOf(const MapArgs&, std::vector<ProblemPoint>);
+template ProblemArgs ProblemArgsOf(const RunArgs&, std::vector<ProblemPoint>);
+template ProblemArgs ProblemArgsOf(const SlopesArgs&, std::vector<ProblemPoint>);
 
 }  // namespace gaitopt::cli

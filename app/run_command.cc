@@ -73,17 +73,9 @@ RunPlan PlanRun(const RunArgs& args) {
     plan.gaits.push_back({"walking_uphill", 0.5, 0.5, std::abs(args.slope_gaits)});
     plan.gaits.push_back({"walking_downhill", 0.5, 0.5, -std::abs(args.slope_gaits)});
   }
-  ProblemArgs shared;
-  for (const RunGait& c : plan.gaits) shared.points.push_back({c.speed, c.step, c.slope});
-  shared.knots = args.knots;
-  shared.starts = args.starts;
-  shared.seed = args.seed;
-  shared.refine = args.refine;
-  shared.max_knots = args.max_knots;
-  shared.end_refinement = args.end_refinement;
-  shared.work_weights = args.work_weights;
-  shared.solver = args.solver;
-  shared.ipopt_options = args.ipopt_options;
+  std::vector<ProblemPoint> points;
+  for (const RunGait& c : plan.gaits) points.push_back({c.speed, c.step, c.slope});
+  const ProblemArgs shared = ProblemArgsOf(args, std::move(points));
   OwnChecks own;
   // Before the gaits at +-G are checked, so that a bad --slope-gaits is named as such.
   own.after_grids = [&] {

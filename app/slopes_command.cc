@@ -137,20 +137,11 @@ SlopesPlan PlanSlopes(const SlopesArgs& args) {
   for (double g : slopes) {
     if (!(std::abs(g) < 0.5)) throw UsageError("--slopes: G = " + Precise(g) + " must satisfy |G| < 0.5 rad");
   }
-  ProblemArgs shared;
+  std::vector<ProblemPoint> problem_points;
   for (const auto& [v, d] : points) {
-    for (double g : slopes) shared.points.push_back({v, d, g});
+    for (double g : slopes) problem_points.push_back({v, d, g});
   }
-  shared.knots = args.knots;
-  shared.starts = args.starts;
-  shared.seed = args.seed;
-  shared.refine = args.refine;
-  shared.max_knots = args.max_knots;
-  shared.end_refinement = args.end_refinement;
-  shared.work_weights = args.work_weights;
-  shared.jobs = args.jobs;
-  shared.solver = args.solver;
-  shared.ipopt_options = args.ipopt_options;
+  const ProblemArgs shared = ProblemArgsOf(args, std::move(problem_points));
   ProblemSetup setup = BuildProblems(shared);  // UsageError on a bad V, D, slope or weights
   plan.problems = std::move(setup.problems);
   plan.jobs = Jobs(args.jobs);
