@@ -416,5 +416,6 @@ def test_quiet_prints_nothing(capfd, tmp_path):
     printed = capfd.readouterr()
     assert (printed.out, printed.err) == ("", "")  # ...and nothing with quiet=True
     assert gait.converged
-    print("after")  # the descriptors are back
-    assert capfd.readouterr().out == "after\n"
+    gaitopt.optimize(0.5, 0.5, knots=(6,), starts=1, jobs=1)
+    printed = capfd.readouterr()
+    assert (printed.out, printed.err) == ("", "")  # optimize prints nothing either way
