@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages gaitopt builds against, skipping those already present.
+# libblas-dev and liblapack-dev are named so that the reference BLAS, not OpenBLAS (the first
+# choice of a dependency of python3-matplotlib), is the one under IPOPT's MUMPS: the fixed runs'
+# record (tests/fixed_runs/) is of it, and their IPOPT results differ under OpenBLAS in the last digits.
 set -euo pipefail
 packages=(
   cmake make g++ git pkg-config
   libeigen3-dev libnlopt-cxx-dev libboost-dev libmujoco-dev libosmesa6-dev ffmpeg
   libcli11-dev nlohmann-json3-dev python3 python3-matplotlib
   libgtest-dev libgmock-dev libbenchmark-dev
-  coinor-libipopt-dev
+  coinor-libipopt-dev libblas-dev liblapack-dev
   libopenmpi-dev openmpi-bin
   pybind11-dev python3-dev python3-numpy python3-pytest
 )

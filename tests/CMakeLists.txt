@@ -93,5 +93,5 @@ else()
   set(_fixed_solvers "slsqp")
 endif()
 add_test(NAME fixed_runs
-         COMMAND sh -c "GAITOPT_PYTHON=${GAITOPT_PYTHON} bash ${CMAKE_CURRENT_SOURCE_DIR}/fixed_runs/fixed_runs.sh $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/fixed_runs/out '${_fixed_solvers}' >/dev/null 2>&1; ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fixed_runs/normalize.py ${CMAKE_CURRENT_BINARY_DIR}/fixed_runs/out --expected ${CMAKE_CURRENT_SOURCE_DIR}/fixed_runs/expected.sha256")
+         COMMAND sh -c "GAITOPT_PYTHON=${GAITOPT_PYTHON} bash ${CMAKE_CURRENT_SOURCE_DIR}/fixed_runs/fixed_runs.sh $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/fixed_runs/out '${_fixed_solvers}' >/dev/null 2>&1; cat ${CMAKE_CURRENT_BINARY_DIR}/fixed_runs/out/blas.err 2>/dev/null; ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fixed_runs/normalize.py ${CMAKE_CURRENT_BINARY_DIR}/fixed_runs/out --expected ${CMAKE_CURRENT_SOURCE_DIR}/fixed_runs/expected.sha256")
 set_tests_properties(fixed_runs PROPERTIES PROCESSORS 2 LABELS slow)

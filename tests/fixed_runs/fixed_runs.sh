@@ -12,6 +12,16 @@ here=$(cd "$(dirname "$0")" && pwd)
 python=${GAITOPT_PYTHON:-/usr/bin/python3}
 rm -rf "$out"
 mkdir -p "$out"
+# IPOPT's results depend, at the rounding level, on the BLAS under MUMPS; the record is of Debian's
+# reference BLAS (libblas3, which scripts/install-deps.sh installs). Under another BLAS (OpenBLAS,
+# say) the IPOPT runs are left out, and blas.err says so.
+if [[ " $solvers " == *" ipopt "* ]]; then
+  blas=$(ldd "$gaitopt" | awk '/libblas\.so/ {print $3}')
+  if [ -n "$blas" ] && [[ "$(readlink -f "$blas")" != */blas/libblas.so.* ]]; then
+    echo "fixed_runs: the IPOPT runs are left out: the BLAS in use is $(readlink -f "$blas"), the record's is the reference BLAS" >"$out/blas.err"
+    solvers=slsqp
+  fi
+fi
 cd "$out"
 
 # optimize: walking, pendular running, impulsive running, the slow corner, a walk uphill with
