@@ -85,7 +85,9 @@ struct OptimizeArgs {
   std::vector<int> knots = {8, 16, 32};
   int starts = 4;
   std::uint64_t seed = 1;
-  double force_max = 1000.0;
+  // F_max high enough to be an unused constraint, as the paper keeps it (Methods): a bounce's
+  // impulse over the stance epsilon needs ~10/epsilon; the answer reports it where it is active.
+  double force_max = 1e5;
   double force_min = 0.0;
   double min_stance = 1e-3;
   double smoothing = GaitProblem{}.smoothing;              // c of (T4), docs/transcription.md
@@ -94,10 +96,10 @@ struct OptimizeArgs {
   double slope = 0;                                        // G [rad], positive uphill
   std::vector<double> work_weights = {1, 0};               // B1, B2 of C_w (S2c)
   int max_evaluations = 0;                                 // per solve; 0: 300 + 40 N
-  double refine = 2.5e-4;                                  // SolveOptions::refine_tol, as the map's
-  int max_knots = 64;                                      // SolveOptions::max_intervals
+  double refine = 2e-5;                                    // SolveOptions::refine_tol
+  int max_knots = 256;                                     // SolveOptions::max_intervals
   int jobs = 0;                                            // SolveOptions::jobs; 0: all cores
-  std::string solver = "slsqp";                            // SetSolver (app/solver.h)
+  std::string solver = "auto";                             // SetSolver (app/solver.h)
   std::vector<std::string> ipopt_options;                  // NAME=VALUE, with --solver ipopt
   std::string output;                                      // empty: no file
   bool quiet = false;

@@ -202,6 +202,7 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
                     (answer.value - *slope_optimum) / CostErrorScale(*slope_optimum, p.slope));
     }
     out("  answer            %s %.6f%s%s", answer.source, answer.value, error, versus);
+    PrintBasins(r, os);
   }
   out("  iterations        %d  (%s, all solves)", iterations,
       r.options.solver ? "IPOPT iterations, and SLSQP's objective evaluations where it fell back"
@@ -237,6 +238,8 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
       {"source", answer.source},
       {"estimated_error", answer.estimated_error ? nlohmann::json(*answer.estimated_error) : nullptr},
       {"optimal_collisional", optimum}};
+  j["basins"] = BasinsJson(r);
+  j["basin_gap"] = BasinGapJson(r);
   j["warnings"] = warnings;
   return j;
 }

@@ -91,6 +91,12 @@ nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o);
 // optimum (on level ground or the slope's), and `warnings` (OptimizeWarnings).
 nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
                         const std::vector<std::string>& warnings);
+// basins_output.cc: the basins of `r` (docs/gait-file.md, `basins`), the gap from the reported
+// basin's answer to the next cheapest (`basin_gap`, null where there is one basin), and their lines
+// in the summary.
+nlohmann::json BasinsJson(const OptimizeResult& r);
+nlohmann::json BasinGapJson(const OptimizeResult& r);
+void PrintBasins(const OptimizeResult& r, std::ostream& os);
 // The exit status of a solve's outcome (kExit*).
 int ExitStatus(SolveStatus s);
 // What `optimize` prints of a result: the solve, the costs and the analytic gaits beside them.

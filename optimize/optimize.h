@@ -17,12 +17,38 @@
 
 namespace gaitopt {
 
+// One basin of the multi-start (docs/optimizing.md, "Basins"): a chain of solves, one per grid,
+// each warm-started from the one before, with the seeded starts that converged into it. Two
+// converged solves of one grid are one basin where their labels agree and their costs agree to
+// 1e-6 (relative).
+struct Basin {
+  std::vector<int> per_grid;  // index into OptimizeResult::solves per grid of options.intervals; -1: none
+  std::vector<int> landed;    // indices into solves of the seeded solves that converged into it
+  bool live = true;           // still continued onto finer grids
+  GaitLabel gait = GaitLabel::kOther;  // of its finest solve
+  int finest = -1;                     // index into solves of its finest solve
+  double cost = 0;                     // C of its finest solve
+  // The extrapolation of its series by AnswerCost's rule, by which basins are ranked.
+  double answer = 0;
+};
+
+// An active bound of the finite problem and its estimated effect on C: one more solve of the
+// finest grid with the bound relaxed, warm-started from the reported gait.
+struct BoundEffect {
+  double bound = 0;        // F_max [body weights] or epsilon [sqrt(l_max / g)]
+  double relaxed = 0;      // the bound of the second solve
+  double cost_change = 0;  // C at the bound minus C at the relaxed bound, finest grid
+  bool resolved = false;   // the second solve converged (else cost_change is 0 and unknown)
+};
+
 // Result of the whole multi-grid solve.
 struct OptimizeResult {
   GaitProblem problem;  // at the finest grid
   SolveOptions options;
   std::vector<SolveRecord> solves;  // every start on every grid
-  std::vector<int> best_per_grid;   // index into solves of the best feasible solve per grid, -1 if none
+  std::vector<Basin> basins;        // every basin found, in order of discovery
+  int basin = -1;                   // the reported one: the least answer among those on the finest grid
+  std::vector<int> best_per_grid;   // the reported basin's solve per grid (Basin::per_grid)
   int solve_index = -1;             // index into solves of the reported solve (finest grid)
   SolveStatus status = SolveStatus::kFailed;  // of the reported solve
   Eigen::VectorXd z;                          // the reported solve's point
@@ -38,6 +64,9 @@ struct OptimizeResult {
   // p of C = C_inf + a N^-p through the three finest grids: about 1 where the extrapolation in 1/N
   // can be trusted (docs/transcription.md, "Starts, grids and extrapolation", T8).
   std::optional<double> observed_order;
+  // Set where the reported gait touches F_max (peak force within 1e-6 of it) or has tau_s at epsilon.
+  std::optional<BoundEffect> force_bound;
+  std::optional<BoundEffect> stance_bound;
   double seconds = 0;
 };
 

@@ -8,7 +8,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "analytic/collisional.h"
 #include "model/trajectory.h"
 #include "optimize/optimize.h"
 
@@ -67,31 +66,20 @@ StartPoint ArcStart(const GaitProblem& p, double phi, double u, double arc_time)
 }  // namespace
 
 StartPoint WalkingStart(const GaitProblem& p) {
-  // The arc of the collisional walk, filling the period. Below V ~ D/30 its arc time has no
-  // closed form here (docs/collisional.md, W3): then an arc entered fast enough to pass the top
-  // at about V, v^2 = V^2 + 2 (1 - cos phi).
+  // A rigid leg's arc over the whole period, from -phi to +phi with 2 sin(phi) = D, entered fast
+  // enough to pass the top at about V: v^2 = V^2 + 2 (1 - cos phi) by the pendulum's energy. It
+  // knows nothing of the collisional walk's speeds, which judge the answer and never steer it.
   const double phi = std::asin(0.5 * p.step_length);
-  double speed = std::sqrt(p.speed * p.speed + 2.0 * (1.0 - std::cos(phi)));
-  try {
-    speed = InvertedPendulumWalk(p.speed, p.step_length).pushoff_speed;
-  } catch (const std::invalid_argument&) {
-  }
+  const double speed = std::sqrt(p.speed * p.speed + 2.0 * (1.0 - std::cos(phi)));
   return ArcStart(p, phi, speed, p.step_time());
 }
 
 StartPoint PendularStart(const GaitProblem& p) {
-  // The arc of the best collisional pendular run, then its flight; where that optimum is an
-  // impulsive run (no arc), a short arc of a tenth of the feasible angles instead. Below the
-  // speeds of the closed-form arc time, the running-like start.
-  PendularRun best;
-  try {
-    best = OptimalPendularRun(p.speed, p.step_length);
-  } catch (const std::invalid_argument&) {
-    return {RunningStart(p), {}};
-  }
-  const double phi_max = std::asin(0.5 * p.step_length);
-  const PendularRun run = best.angle > 0 ? best : PendularRunAt(p.speed, p.step_length, 0.1 * phi_max);
-  return ArcStart(p, run.angle, run.arc_speed, run.arc_time);
+  // Half a walk's arc, -phi/2 to +phi/2, entered at V and lasting about phi / V, then a flight
+  // over the rest of the period: a guess between the walk and the bounce that knows nothing of the
+  // collisional pendular run's angle.
+  const double phi = 0.5 * std::asin(0.5 * p.step_length);
+  return ArcStart(p, phi, p.speed, std::min(2.0 * phi / p.speed, 0.5 * p.step_time()));
 }
 
 Eigen::VectorXd RunningStart(const GaitProblem& p) {

@@ -121,6 +121,7 @@ const char* StartKindName(StartKind kind) {
     case StartKind::kWarm: return "warm";
     case StartKind::kNeighbour: return "neighbour";
     case StartKind::kFinest: return "finest";
+    case StartKind::kRelaxedBound: return "relaxed_bound";
   }
   return "random";
 }

@@ -26,7 +26,8 @@ const char* SolveStatusName(SolveStatus status);
 std::optional<SolveStatus> ParseSolveStatus(const std::string& name);
 
 // kFinest: a coarser grid solved again from the finest grid's solution (Optimize).
-enum class StartKind { kWalking, kRunning, kPendular, kRandom, kWarm, kNeighbour, kFinest };
+// kRelaxedBound: the finest grid solved again with an active bound relaxed, from its solution.
+enum class StartKind { kWalking, kRunning, kPendular, kRandom, kWarm, kNeighbour, kFinest, kRelaxedBound };
 const char* StartKindName(StartKind kind);
 
 // A start point z on some grid of N intervals and, where it comes from a known motion (a pendulum
@@ -70,9 +71,17 @@ struct SolveOptions {
   int max_evaluations = 0;        // per solve; 0 means 300 + 40 N, on a slope 4 (300 + 40 N)
   double ftol_rel = 1e-10;
   double xtol_rel = 1e-10;
-  // Seeded and extra starts on every grid (true), or on the coarsest only, the finer grids then
-  // starting from the previous grid's best (a continuation in N, as the map uses).
-  bool starts_on_every_grid = true;
+  // Seeded and extra starts on the coarsest grid only (false), the finer grids then continuing
+  // each basin from its own solution on the grid before (a continuation in N, as the map's chains);
+  // or on every grid of `intervals` (true), where the paper's variety of guesses is solved again.
+  bool starts_on_every_grid = false;
+  // Basins (Optimize): at most max_basins chains of warm starts continued at once; on each grid of
+  // `intervals` those within basin_margin (relative) of the grid's cheapest C are kept.
+  int max_basins = 3;
+  double basin_margin = 0.25;
+  // An active force or stance bound of the reported gait has its effect on C estimated by one more
+  // solve of the finest grid with the bound relaxed (F_max x 10, epsilon / 2).
+  bool estimate_bound_effects = true;
   // The force variables scaled to move the continuity residual as much as the states do (T10).
   // Optimize sets it for the solves that continue from a solved gait, where it halves the time of
   // a fine-grid solve; from a guess, the unscaled problem picks its basin better.

@@ -1,5 +1,6 @@
 // IPOPT as Optimize's solver (SolveOptions::solver): each IPOPT result becomes a SolveRecord judged
 // as the paper path judges SLSQP's, by our own integration of the gait it holds.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -34,6 +35,7 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
                          const SolveOptions& options, const IpoptOptions& settings) {
   IpoptOptions o = settings;
   o.warm_start = from_solved_gait;
+  if (!from_solved_gait) o.max_iter = std::min(o.max_iter, o.cold_max_iter);
   o.feasibility_tol = options.feasibility_tol;
   o.stop = options.stop;
   SolveRecord record;
@@ -105,6 +107,7 @@ std::shared_ptr<const ExternalSolver> IpoptSolver(const IpoptOptions& options) {
                       {"tol", options.tol},
                       {"constr_viol_tol", options.constr_viol_tol},
                       {"max_iter", options.max_iter},
+                      {"cold_max_iter", options.cold_max_iter},
                       {"smoothing_continuation_ratio", options.smoothing_continuation_ratio},
                       {"stall_stationarity_tol", options.stall_stationarity_tol},
                       {"stall_complementarity_tol", options.stall_complementarity_tol},

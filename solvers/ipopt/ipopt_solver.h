@@ -31,6 +31,11 @@ struct IpoptOptions {
   double tol = 1e-8;
   double constr_viol_tol = 1e-11;  // unscaled constraint violation
   int max_iter = 500;
+  // From a guess (a cold start), each stage stops at this many iterations instead: a guess that
+  // IPOPT has not brought home by then is better left to the other starts, the SLSQP fallback and
+  // the other solver (in the slow corner such starts took 350-1000 iterations, 9-16 s at N = 8,
+  // and found no basin the walking start had not found in 43).
+  int cold_max_iter = 150;
   // MUMPS's workspace margin over its own estimate, in percent (IPOPT's default 1000): MUMPS
   // allocates and clears the workspace at every factorisation, 3-35 % of a cold solve at N = 8-32
   // (docs/transcription.md, "Where a solve's time goes"). IPOPT enlarges it and factorises again

@@ -1,0 +1,82 @@
+// What the gait file and the summary say of the basins of a multi-start (docs/optimizing.md,
+// "Basins"): how unique the reported optimum looks.
+#include <cstdio>
+#include <ostream>
+
+#include "app/internal.h"
+
+namespace gaitopt::cli {
+
+namespace {
+
+// The cheapest answer among the basins other than the reported one; none where there is no other.
+int SecondBasin(const OptimizeResult& r) {
+  int second = -1;
+  for (size_t b = 0; b < r.basins.size(); ++b) {
+    if (static_cast<int>(b) == r.basin || r.basins[b].finest < 0) continue;
+    if (second < 0 || r.basins[b].answer < r.basins[second].answer) second = static_cast<int>(b);
+  }
+  return second;
+}
+
+}  // namespace
+
+nlohmann::json BasinsJson(const OptimizeResult& r) {
+  nlohmann::json basins = nlohmann::json::array();
+  for (size_t b = 0; b < r.basins.size(); ++b) {
+    const Basin& basin = r.basins[b];
+    if (basin.finest < 0) continue;
+    nlohmann::json knots = nlohmann::json::array(), starts = nlohmann::json::array();
+    for (const int s : basin.per_grid) {
+      if (s >= 0) knots.push_back(r.solves[s].intervals);
+    }
+    for (const int s : basin.landed) {
+      const SolveRecord& solve = r.solves[s];
+      starts.push_back({{"knots", solve.intervals},
+                        {"start", StartKindName(solve.start)},
+                        {"solver", solve.solver},
+                        {"cost", solve.cost}});
+    }
+    basins.push_back({{"gait", GaitLabelName(basin.gait)},
+                      {"reported", static_cast<int>(b) == r.basin},
+                      {"knots", knots},
+                      {"cost", basin.cost},
+                      {"answer", basin.answer},
+                      {"starts", starts}});
+  }
+  return basins;
+}
+
+nlohmann::json BasinGapJson(const OptimizeResult& r) {
+  const int second = SecondBasin(r);
+  if (r.basin < 0 || second < 0) return nullptr;
+  const double best = r.basins[r.basin].answer, next = r.basins[second].answer;
+  return {{"gait", GaitLabelName(r.basins[second].gait)},
+          {"absolute", next - best},
+          {"relative", (next - best) / CostErrorScale(best, r.problem.slope)}};
+}
+
+void PrintBasins(const OptimizeResult& r, std::ostream& os) {
+  if (r.basin < 0) return;
+  int found = 0;
+  size_t seeded = 0;
+  for (const Basin& b : r.basins) {
+    found += b.finest >= 0;
+    seeded += b.landed.size();
+  }
+  const Basin& best = r.basins[r.basin];
+  char line[256];
+  std::snprintf(line, sizeof line, "  basins            %d; the reported one (%s) holds %zu of the %zu converged starts",
+                found, GaitLabelName(best.gait), best.landed.size(), seeded);
+  os << line << "\n";
+  const int second = SecondBasin(r);
+  if (second < 0) return;
+  const Basin& next = r.basins[second];
+  std::snprintf(line, sizeof line, "  second basin      %s, answer %.6f (%+.1e relative; finest N = %d)",
+                GaitLabelName(next.gait), next.answer,
+                (next.answer - best.answer) / CostErrorScale(best.answer, r.problem.slope),
+                r.solves[next.finest].intervals);
+  os << line << "\n";
+}
+
+}  // namespace gaitopt::cli

@@ -1,0 +1,64 @@
+// Private to optimize/: the state of one multi-grid solve (Optimize) and its stages, shared by
+// multistart.cc (the driver, the report), basins.cc (the starts of a grid and their basins) and
+// refine.cc (refinement, the coarser grids again, the bounds' effects).
+#ifndef GAITOPT_OPTIMIZE_MULTIGRID_H_
+#define GAITOPT_OPTIMIZE_MULTIGRID_H_
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "optimize/optimize.h"
+
+namespace gaitopt {
+
+// Solves p from `start` by options' solver, by the paper's single shooting where that does not
+// converge (or none is set), then through multiple shooting. Appends every solve to `solves`, the
+// first as `index`, the multiple shooting as `retry_index`. True if the last converged.
+bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kind, int index, int retry_index,
+                    const SolveOptions& options, std::vector<SolveRecord>& solves);
+
+// A solved gait of `problem` as a start (SolvedStart), solved from by multiple shooting straight
+// away where it came through multiple shooting.
+StartPoint FromSolve(const GaitProblem& problem, const SolveRecord& solve);
+
+struct MultiGrid {
+  const GaitProblem& base;
+  const SolveOptions& options;
+  SolveOptions continuation;  // for the solves that continue from a solved gait of the same (V, D)
+  OptimizeResult out;
+  std::vector<int> grids;  // solved so far, increasing: those of options.intervals, then refinement's
+
+  MultiGrid(const GaitProblem& b, const SolveOptions& o) : base(b), options(o), continuation(o) {
+    continuation.equilibrate_forces = true;
+  }
+  GaitProblem OnGrid(int intervals) const {
+    GaitProblem p = base;
+    p.intervals = intervals;
+    return p;
+  }
+
+  // basins.cc: grid g's starts (seeded, and each live basin's warm start), solved in parallel and
+  // sorted into basins; then the basins that can no longer be the cheapest are dropped.
+  void SolveGrid(size_t g);
+  // The converged grids of basin b, their grid sizes tau_s / h and costs.
+  std::pair<std::vector<double>, std::vector<double>> Series(const Basin& b) const;
+  // Each basin's finest solve, label, cost and ranking answer; out.basin the cheapest answer's.
+  void RankBasins();
+  // The basins still worth a finer grid: live, converged on the finest grid, and with an answer
+  // below every live basin's finest C (each finite grid's C bounds its own limit from above).
+  std::vector<int> Contenders() const;
+
+  // refine.cc
+  void Refine();
+  void ResolveCoarserFromFinest();
+  void EstimateBoundEffects();
+
+  // multistart.cc
+  void ReportFinest();
+  void Extrapolate();
+};
+
+}  // namespace gaitopt
+
+#endif  // GAITOPT_OPTIMIZE_MULTIGRID_H_
