@@ -91,6 +91,8 @@ TEST_P(SparseDerivativeTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
   // sigma grad f + J^T lambda assembled from the global sparse Jacobian, differenced here, against
   // the interval-by-interval Hessian: checks its blocks, their overlaps and the flight and leg
   // terms. Both are differences of gradients integrated to 1e-9; 1e-4 of the row's largest entry.
+  // Steps of 3e-6: at 1e-5 the differences' own truncation error reached 1.3e-4 of a row at this
+  // walking start (it shrinks with the step: 4e-4 at 1e-4; the test passes at 3e-6 and 1e-6 alike).
   const GaitProblem p = Problem(8, std::get<0>(GetParam()), std::get<1>(GetParam()));
   MultipleShooting t(p);
   const Eigen::VectorXd w = PerturbedStart(p, 5);
@@ -105,7 +107,7 @@ TEST_P(SparseDerivativeTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
                            j.bottomRows(t.num_constraints()).transpose() * lambda);
   };
   const Eigen::MatrixXd fd = testing::CentralDifferences(
-      lagrangian_gradient, w, [&w](Eigen::Index j) { return 1e-5 * (1 + std::abs(w[j])); });
+      lagrangian_gradient, w, [&w](Eigen::Index j) { return 3e-6 * (1 + std::abs(w[j])); });
   std::vector<double> values(t.hessian_rows().size());
   t.HessianValues(w, sigma, lambda, values.data());
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(w.size(), w.size());
