@@ -65,10 +65,12 @@ void CheckWritable(const std::string& path);
 // Writes `text` to `path` through a temporary file and a rename (WriteFileAtomically): after
 // CheckWritable, a failure is the environment's (EnvironmentError naming the path).
 void WriteOutput(const std::string& path, const std::string& text);
-// Refuses grid sizes below 2 (or absurdly large) and fewer than one start.
+// Refuses grid sizes below 2 (or absurdly large), a list that repeats a grid or is not increasing,
+// and fewer than one start.
 void CheckSolveArgs(const std::vector<int>& knots, int starts);
-// Refuses a refinement tolerance outside [0, 1) and a finest grid outside [2, 4096].
-void CheckRefineArgs(double refine, int max_knots);
+// Refuses a refinement tolerance outside [0, 1), a finest grid outside [2, 4096], and, with
+// refinement asked for, a finest grid (--max-knots) below the finest of `knots`.
+void CheckRefineArgs(double refine, int max_knots, const std::vector<int>& knots);
 // Refuses a thread count outside [0, kMaxJobs] (0: all cores); returns the count to use.
 constexpr int kMaxJobs = 1024;
 int Jobs(int requested);

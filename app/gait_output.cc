@@ -73,7 +73,7 @@ class LinePrinter {
 
  private:
   std::ostream& os_;
-  char line_[256];
+  char line_[1024];
 };
 
 // The costs of a converged solve: C, C_w, the net work on a slope, the extrapolations.
@@ -180,6 +180,8 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   }
   out("  status            %s  (%s: %s, start %s)", SolveStatusName(r.status), reported.solver.c_str(),
       reported.solver_result.c_str(), StartKindName(reported.start));
+  if (const std::optional<std::string> fallback = SolverFallbackSentence(r))
+    out("  solver fallback   %s", fallback->c_str());
   out("  max violation     %.3g", r.max_violation);
   if (r.status == SolveStatus::kConverged) {
     PrintCosts(r, out);
@@ -192,7 +194,10 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   if (r.status == SolveStatus::kConverged) {
     const CostAnswer answer = AnswerCost(r);
     char error[48] = "";
-    if (answer.estimated_error) std::snprintf(error, sizeof error, " ± %.1e", *answer.estimated_error);
+    if (answer.estimated_error)
+      std::snprintf(error, sizeof error, " ± %.1e", *answer.estimated_error);
+    else
+      std::snprintf(error, sizeof error, " (no estimated error)");
     char versus[96] = "";
     if (analytic) {
       std::snprintf(versus, sizeof versus, "  (%+.1e relative to the analytic optimum)",
@@ -209,8 +214,8 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   out("  time              %.3f s", r.seconds);
 }
 
-// The gait file of `r` (docs/gait-file.md) with "the answer" (AnswerCost) next to the analytic
-// optimum, and the warnings of OptimizeWarnings.
+// The gait file of `r` (docs/gait-file.md) with "the answer" (AnswerCost; its fallbacks are among
+// the warnings) next to the analytic optimum, and the warnings of OptimizeWarnings.
 nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
                         const std::vector<std::string>& warnings) {
   nlohmann::json j = GaitFileToJson(MakeGaitFile(r, std::move(provenance)));

@@ -105,9 +105,11 @@ GaitFile ReadGait(const std::string& path);
 
 // video.cc: what `render` and `run` share of a video.
 // The video overlay's caption: the gait and "the answer" (AnswerCost) with its source.
-render::Caption CaptionOf(const std::string& gait, const GaitProblem& problem, double cost,
-                          std::optional<double> cost_extrapolated,
-                          std::optional<double> cost_extrapolated_quadratic);
+render::Caption CaptionOf(const std::string& gait, const GaitProblem& problem, const CostAnswer& answer);
+// The answer of a gait file, decided as Optimize's (AnswerFromSeries) from its grid_solutions (each
+// grid's best C) and the bounds its gait lies on; from its three numbers (AnswerCost) where the
+// file has no grid_solutions (older files).
+CostAnswer AnswerOfGaitFile(const GaitFile& gait);
 // Progress of a video on stderr: a line redrawn in place on a terminal, a plain line every 10 %
 // otherwise.
 std::function<void(int, int)> FrameProgress(const std::string& name);

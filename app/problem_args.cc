@@ -10,7 +10,7 @@ namespace gaitopt::cli {
 
 ProblemSetup BuildProblems(const ProblemArgs& args, const OwnChecks& own) {
   CheckSolveArgs(args.knots, args.starts);
-  CheckRefineArgs(args.refine, args.max_knots);
+  CheckRefineArgs(args.refine, args.max_knots, args.knots);
   if (own.after_grids) own.after_grids();
   if (args.work_weights.size() != 2) {
     throw UsageError("--work-weights: expected two numbers B1,B2, got " +

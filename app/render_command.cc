@@ -84,8 +84,7 @@ void CheckFfmpeg() {
 std::string RenderGait(const RenderArgs& args, const GaitFile& gait) {
   CheckRenderArgs(args);
   const auto model = LoadModel(args.model);
-  const render::Caption caption = CaptionOf(GaitLabelName(gait.gait), gait.problem, gait.cost,
-                                            gait.cost_extrapolated, gait.cost_extrapolated_quadratic);
+  const render::Caption caption = CaptionOf(GaitLabelName(gait.gait), gait.problem, AnswerOfGaitFile(gait));
   render::VideoOptions video;
   video.width = args.width;
   video.height = args.height;

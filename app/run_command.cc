@@ -175,8 +175,7 @@ void RenderGaits(const RunArgs& args, const RunPlan& plan, const std::vector<Opt
     const OptimizeResult& r = results[i];
     if (r.status != SolveStatus::kConverged) continue;
     const std::string base = PathIn(args, plan.gaits[i].name);
-    const render::Caption caption = CaptionOf(GaitLabelName(r.features.label), r.problem, r.trajectory.cost,
-                                              r.cost_extrapolated, r.cost_extrapolated_quadratic);
+    const render::Caption caption = CaptionOf(GaitLabelName(r.features.label), r.problem, AnswerCost(r));
     video.progress = FrameProgress(base + ".mp4");
     try {
       const int frames = render::RenderVideo(model, r.problem, r.z, caption, video, base + ".mp4");

@@ -89,7 +89,7 @@ void WriteGaitRow(std::ostream& md, const std::string& name, const OptimizeResul
     for (const auto& m : replay->floquet_multipliers)
       mu += (mu.empty() ? "" : ", ") + Fmt("%.3g", std::abs(m));
   }
-  // The answer as `optimize` prints it (AnswerCost): the quadratic C∞ where three grids converged.
+  // The answer as `optimize` prints it (AnswerCost, docs/optimizing.md, "The answer and its error").
   const CostAnswer answer = AnswerCost(r);
   std::string answer_cell = "–", versus = "–", net_work = "–", weighted_cell = "–";
   if (ok) {
@@ -101,9 +101,7 @@ void WriteGaitRow(std::ostream& md, const std::string& name, const OptimizeResul
     const double net = r.trajectory.positive_work + r.trajectory.negative_work;
     net_work =
         Fmt("%.6f", std::abs(net) < 5e-7 ? 0.0 : net) + Fmt(" (%.6f)", p.step_length * std::sin(p.slope));
-    weighted_cell = Fmt("%.6f", AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
-                                           r.cost_weighted_extrapolated_quadratic)
-                                    .value);
+    weighted_cell = Fmt("%.6f", AnswerCostWeighted(r).value);
   }
   std::string where = Fmt("%g", p.speed) + ", " + Fmt("%g", p.step_length);
   if (p.slope != 0) where += ", G = " + Fmt("%+g", p.slope);

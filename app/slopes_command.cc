@@ -225,9 +225,7 @@ std::string WriteGaitsAndTable(std::vector<SlopeRow>& rows, const SlopesArgs& ar
       const nlohmann::json provenance = MakeProvenance(command_line, OptionsJson(r.problem, r.options));
       WriteOutput(path(row.gait_file), GaitJson(r, provenance, OptimizeWarnings(r)).dump(1) + "\n");
       answer = AnswerCost(r).value;
-      answer_weighted = AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
-                                   r.cost_weighted_extrapolated_quadratic)
-                            .value;
+      answer_weighted = AnswerCostWeighted(r).value;
       relative_error = (*answer - a.optimal_cost) / CostErrorScale(a.optimal_cost, row.slope);
     }
     const auto when_ok = [&](double v) { return ok ? Precise(v) : std::string(); };
@@ -269,9 +267,7 @@ nlohmann::json PointSummary(const std::vector<SlopeRow>& rows, size_t p, double 
     if (row.result.status != SolveStatus::kConverged) continue;
     ++point_converged;
     const OptimizeResult& r = row.result;
-    const double cw = AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
-                                 r.cost_weighted_extrapolated_quadratic)
-                          .value;
+    const double cw = AnswerCostWeighted(r).value;
     if (optimised.is_null() || cw < optimised["cost_weighted"].get<double>()) {
       optimised = {{"slope", row.slope},
                    {"grade", std::tan(row.slope)},

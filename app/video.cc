@@ -1,7 +1,9 @@
 // What `render` and `run` share of a video: its caption and its progress line.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -11,11 +13,29 @@
 namespace gaitopt::cli {
 
 // The video overlay's caption: the gait and "the answer" (AnswerCost) with its source.
-render::Caption CaptionOf(const std::string& gait, const GaitProblem& problem, double cost,
-                          std::optional<double> cost_extrapolated,
-                          std::optional<double> cost_extrapolated_quadratic) {
-  const CostAnswer answer = AnswerCost(cost, cost_extrapolated, cost_extrapolated_quadratic);
+render::Caption CaptionOf(const std::string& gait, const GaitProblem& problem, const CostAnswer& answer) {
   return {gait, problem.speed, problem.step_length, answer.value, answer.source};
+}
+
+CostAnswer AnswerOfGaitFile(const GaitFile& gait) {
+  AnswerInputs in;
+  in.finest_cost = gait.cost;
+  for (const nlohmann::json& g : gait.grid_solutions) {
+    if (!g.contains("knots") || !g.contains("cost")) continue;
+    GaitProblem p = gait.problem;
+    p.intervals = g["knots"].get<int>();
+    in.sizes.push_back(p.grid_size());
+    in.costs.push_back(g["cost"].get<double>());
+  }
+  const bool series = !in.costs.empty() && gait.grid_solutions.back()["knots"].get<int>() == gait.problem.intervals;
+  const GaitProblem& p = gait.problem;
+  double peak = 0;
+  for (const double f : gait.trajectory.leg_force) peak = std::max(peak, f);
+  if (peak >= (1 - 1e-6) * p.force_max) in.force_bound = AnswerInputs::ActiveBound{"--force-max", p.force_max, peak, {}};
+  if (std::abs(gait.trajectory.stance_time - p.min_stance) <= 1e-9)
+    in.stance_bound = AnswerInputs::ActiveBound{"--min-stance", p.min_stance, gait.trajectory.stance_time, {}};
+  if (series) return AnswerFromSeries(in);
+  return AnswerCost(gait.cost, gait.cost_extrapolated, gait.cost_extrapolated_quadratic);
 }
 
 // Progress of a video on stderr: a line redrawn in place on a terminal, a plain line every 10 %

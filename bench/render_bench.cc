@@ -46,8 +46,7 @@ void BM_RenderVideo640x480(benchmark::State& state) {
   static const Fixture f;
   VideoOptions o;
   o.threads = static_cast<int>(state.range(0));
-  const CostAnswer answer =
-      AnswerCost(f.gait.trajectory.cost, f.gait.cost_extrapolated, f.gait.cost_extrapolated_quadratic);
+  const CostAnswer answer = AnswerCost(f.gait);
   const Caption caption{"walking", 0.5, 0.5, answer.value, answer.source};
   const std::string path = "/tmp/gaitopt_render_bench_" + std::to_string(::getpid()) + ".mp4";
   long frames = 0;

@@ -1,48 +1,300 @@
-// "The answer" of a multi-grid solve and what a user must read before trusting it.
+// "The answer" of a multi-grid solve, its error, and what a user must read before trusting it
+// (docs/optimizing.md, "The answer and its error").
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "analytic/collisional.h"
+#include "model/trajectory.h"
 #include "optimize/internal.h"
 #include "optimize/optimize.h"
 
 namespace gaitopt {
 
+namespace {
+
+constexpr const char* kQuadratic = "C_inf (quadratic)";
+constexpr const char* kLinear = "C_inf (linear)";
+constexpr const char* kFinest = "C (finest grid)";
+
+// The part of the extrapolation |C_finest - C_inf| the quadratic C_inf's error may reach beyond the
+// fits' disagreement: measured against the analytic optimum (docs/optimizing.md, "The answer and
+// its error").
+constexpr double kCorrectionFraction = 0.05;
+// Two costs this close (relative) are one: the series no longer changes (cf. LastThreeAreFlat).
+constexpr double kFlat = 1e-9;
+
+std::string Format(const char* format, double a) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, a);
+  return text;
+}
+
+std::string GridList(const std::vector<double>& sizes, size_t first) {
+  std::string s;
+  for (size_t i = first; i < sizes.size(); ++i) s += (s.empty() ? "" : ", ") + Format("%g", sizes[i]);
+  return s;
+}
+
+// The sentence of an active bound, and its effect added to `error` where estimated.
+std::string BoundSentence(const AnswerInputs::ActiveBound& b, const char* what, const char* reached_name,
+                          std::optional<double>& error) {
+  char text[512];
+  if (b.effect && b.effect->resolved) {
+    const double change = std::abs(b.effect->cost_change);
+    if (error) *error += change;
+    std::snprintf(text, sizeof text,
+                  "the gait lies on its %s (%s %g, %s %.6g): relaxing it to %g changes C by %.2g, added to the "
+                  "answer's estimated error; raise or lower %s if that bound is not meant",
+                  what, b.flag, b.bound, reached_name, b.reached, b.effect->relaxed, b.effect->cost_change, b.flag);
+  } else {
+    std::snprintf(text, sizeof text,
+                  "the gait lies on its %s (%s %g, %s %.6g): its effect on C is not estimated and not in the "
+                  "answer's estimated error; change %s to see whether C depends on it",
+                  what, b.flag, b.bound, reached_name, b.reached, b.flag);
+  }
+  return text;
+}
+
+}  // namespace
+
+CostAnswer AnswerFromSeries(const AnswerInputs& in) {
+  CostAnswer a;
+  const std::vector<double>& n = in.sizes;
+  const std::vector<double>& c = in.costs;
+  const size_t k = c.size();
+  const double finest = in.finest_cost;
+  const double flat = kFlat * std::abs(finest);
+  char text[512];
+  a.value = finest;
+  a.source = kFinest;
+  if (k < 2) {
+    std::snprintf(text, sizeof text,
+                  "grid too coarse to extrapolate: %s", k == 1 ? "only one grid converged (N = " : "no grid converged");
+    std::string s = text;
+    if (k == 1) s += GridList(n, 0) + ")";
+    s += ", so the answer is the finest grid's " + std::string(in.quantity) +
+         " with no estimated error (it is not C_inf, typically above it by C/N); add coarser and finer grids to "
+         "--knots, e.g. 8,16,32";
+    a.fallbacks.push_back(s);
+  } else if (k == 2) {
+    const double linear = ExtrapolateCost(n, c, 1);
+    const double step = c[0] - c[1];
+    if (std::abs(step) <= flat) {
+      a.estimated_error = std::abs(step);
+    } else if (step < 0) {
+      a.estimated_error = std::abs(step);
+      std::snprintf(text, sizeof text,
+                    "%s(N) is not monotone: it rises from %.6f (N = %g) to %.6f (N = %g), so a grid is on another "
+                    "branch and no extrapolation is made; the answer is the finest grid's %s with their "
+                    "difference as its error; add grids to --knots",
+                    in.quantity, c[0], n[0], c[1], n[1], in.quantity);
+      a.fallbacks.emplace_back(text);
+    } else {
+      a.value = linear;
+      a.source = kLinear;
+      a.estimated_error = std::abs(finest - linear);
+      std::snprintf(text, sizeof text,
+                    "only two grids converged (N = %s): the order of convergence is not observed, so the answer is "
+                    "the linear C_inf with the whole extrapolation %.2g as its error; add a third grid to --knots",
+                    GridList(n, 0).c_str(), std::abs(finest - linear));
+      a.fallbacks.emplace_back(text);
+    }
+  } else {
+    const double linear = ExtrapolateCost(n, c, 1);
+    const double quadratic = ExtrapolateCost(n, c, 2);
+    const double c1 = c[k - 3], c2 = c[k - 2], c3 = c[k - 1];
+    const std::string grids = GridList(n, k - 3);
+    if (LastThreeAreFlat(c)) {
+      // Exact at any N (impulsive running): nothing to extrapolate.
+      a.estimated_error = std::max({std::abs(c1 - finest), std::abs(c2 - finest), std::abs(c3 - finest)});
+    } else if (!(c1 - c2 > flat && c2 - c3 > flat)) {
+      // The series turns: one grid is stuck on a worse local optimum or another branch. The finest
+      // C and its distance to every other of the three bound where the limit can lie as well as the
+      // series can tell; the first step's size covers the discretisation still left.
+      a.estimated_error = std::max({std::abs(c1 - c3), std::abs(c2 - c3), std::abs(c1 - c2)});
+      std::snprintf(text, sizeof text,
+                    "%s(N) is not monotone on N = %s (%.6f, %.6f, %.6f): a grid is on another branch or a worse "
+                    "local optimum, so no extrapolation is made; the answer is the finest grid's %s with the "
+                    "series' spread as its error; add starts (--starts) or grids (--knots) until it decreases",
+                    in.quantity, grids.c_str(), c1, c2, c3, in.quantity);
+      a.fallbacks.emplace_back(text);
+    } else {
+      const std::optional<double> order = ObservedOrder(n, c);
+      const std::string order_text = order ? Format("%.3g", *order) : std::string("undefined");
+      if (quadratic > finest || linear > finest) {
+        a.estimated_error = std::max(std::abs(quadratic - finest), std::abs(linear - finest));
+        std::snprintf(text, sizeof text,
+                      "the extrapolation on N = %s (observed order %s) lies above the finest grid's %s (%.6f), "
+                      "which a decreasing series does not allow: the answer is the finest %s with that excess as "
+                      "its error; add finer grids (--knots, --max-knots)",
+                      grids.c_str(), order_text.c_str(), in.quantity, finest, in.quantity);
+        a.fallbacks.emplace_back(text);
+      } else if (!order || *order < 0.5 || *order > 2) {
+        a.value = linear;
+        a.source = kLinear;
+        a.estimated_error = std::max(std::abs(finest - linear), std::abs(quadratic - linear));
+        std::snprintf(text, sizeof text,
+                      "the observed order of convergence on N = %s is %s, outside [0.5, 2]: the grids are not "
+                      "asymptotic, so the answer is the linear C_inf with the whole extrapolation as its error; "
+                      "add finer grids (--knots, --max-knots)",
+                      grids.c_str(), order_text.c_str());
+        a.fallbacks.emplace_back(text);
+      } else {
+        a.value = quadratic;
+        a.source = kQuadratic;
+        double error = std::max(std::abs(quadratic - linear), kCorrectionFraction * std::abs(finest - quadratic));
+        if (k >= 4) {
+          const std::vector<double> n_prev(n.begin(), n.end() - 1), c_prev(c.begin(), c.end() - 1);
+          error = std::max(error, std::abs(quadratic - ExtrapolateCost(n_prev, c_prev, 2)));
+        }
+        a.estimated_error = error;
+      }
+    }
+  }
+  if (in.force_bound)
+    a.fallbacks.push_back(BoundSentence(*in.force_bound, "force bound", "peak force", a.estimated_error));
+  if (in.stance_bound)
+    a.fallbacks.push_back(BoundSentence(*in.stance_bound, "stance bound", "stance time", a.estimated_error));
+  return a;
+}
+
 CostAnswer AnswerCost(double finest_cost, std::optional<double> cost_extrapolated,
                       std::optional<double> cost_extrapolated_quadratic) {
   CostAnswer a;
-  if (cost_extrapolated_quadratic) {
+  a.value = finest_cost;
+  a.source = kFinest;
+  if (cost_extrapolated_quadratic && cost_extrapolated && *cost_extrapolated_quadratic <= finest_cost &&
+      *cost_extrapolated <= finest_cost) {
     a.value = *cost_extrapolated_quadratic;
-    a.source = "C_inf (quadratic)";
-    if (cost_extrapolated) a.estimated_error = std::abs(*cost_extrapolated_quadratic - *cost_extrapolated);
-  } else if (cost_extrapolated) {
+    a.source = kQuadratic;
+    a.estimated_error = std::abs(*cost_extrapolated_quadratic - *cost_extrapolated);
+  } else if (cost_extrapolated && *cost_extrapolated <= finest_cost) {
     a.value = *cost_extrapolated;
-    a.source = "C_inf (linear)";
-  } else {
-    a.value = finest_cost;
-    a.source = "C (finest grid)";
+    a.source = kLinear;
+    a.estimated_error = finest_cost - *cost_extrapolated;
   }
   return a;
 }
 
-CostAnswer AnswerCost(const OptimizeResult& result) {
-  return AnswerCost(result.trajectory.cost, result.cost_extrapolated, result.cost_extrapolated_quadratic);
+bool ForceBoundActive(const OptimizeResult& r) {
+  return r.status == SolveStatus::kConverged && r.features.peak_force >= (1 - 1e-6) * r.problem.force_max;
+}
+
+bool StanceBoundActive(const OptimizeResult& r) {
+  return r.status == SolveStatus::kConverged &&
+         std::abs(r.trajectory.stance_time - r.problem.min_stance) <= 1e-9;
+}
+
+namespace {
+
+// The inputs of the answer of C (weighted = false) or C_w of `r`.
+AnswerInputs InputsOf(const OptimizeResult& r, bool weighted) {
+  AnswerInputs in;
+  in.quantity = weighted ? "C_w" : "C";
+  in.finest_cost = weighted ? r.trajectory.cost_weighted : r.trajectory.cost;
+  const bool finest_converged = r.status == SolveStatus::kConverged && !r.best_per_grid.empty() &&
+                                r.best_per_grid.back() >= 0;
+  if (finest_converged && r.best_per_grid.size() == r.options.intervals.size()) {
+    for (size_t g = 0; g < r.best_per_grid.size(); ++g) {
+      if (r.best_per_grid[g] < 0) continue;
+      GaitProblem p = r.problem;
+      p.intervals = r.options.intervals[g];
+      const SolveRecord& best = r.solves[r.best_per_grid[g]];
+      in.sizes.push_back(p.grid_size());
+      in.costs.push_back(weighted ? EvaluateGait(p, best.z, best.segment_starts).cost_weighted : best.cost);
+    }
+    in.costs.back() = in.finest_cost;  // the reported gait's, evaluated alike
+  }
+  if (ForceBoundActive(r))
+    in.force_bound = AnswerInputs::ActiveBound{"--force-max", r.problem.force_max, r.features.peak_force,
+                                               r.force_bound};
+  if (StanceBoundActive(r))
+    in.stance_bound = AnswerInputs::ActiveBound{"--min-stance", r.problem.min_stance, r.trajectory.stance_time,
+                                                r.stance_bound};
+  return in;
+}
+
+CostAnswer Decide(const OptimizeResult& r, bool weighted) {
+  AnswerInputs in = InputsOf(r, weighted);
+  if (in.costs.empty() && r.status == SolveStatus::kConverged) {
+    // No series (a result assembled from its fits alone): the three-number answer, and the bounds.
+    CostAnswer a = weighted ? AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
+                                         r.cost_weighted_extrapolated_quadratic)
+                            : AnswerCost(r.trajectory.cost, r.cost_extrapolated, r.cost_extrapolated_quadratic);
+    AnswerInputs bounds_only;
+    bounds_only.force_bound = in.force_bound;
+    bounds_only.stance_bound = in.stance_bound;
+    bounds_only.sizes = {1, 2};
+    bounds_only.costs = {a.value, a.value};
+    bounds_only.finest_cost = a.value;
+    const CostAnswer b = AnswerFromSeries(bounds_only);
+    if (a.estimated_error && b.estimated_error) *a.estimated_error += *b.estimated_error;
+    a.fallbacks = b.fallbacks;
+    return a;
+  }
+  return AnswerFromSeries(in);
+}
+
+}  // namespace
+
+void DecideAnswer(OptimizeResult& r) {
+  r.answer.reset();
+  r.answer_weighted.reset();
+  r.answer = Decide(r, false);
+  r.answer_weighted = r.problem.unweighted() ? *r.answer : Decide(r, true);
+}
+
+CostAnswer AnswerCost(const OptimizeResult& r) { return r.answer ? *r.answer : Decide(r, false); }
+
+CostAnswer AnswerCostWeighted(const OptimizeResult& r) {
+  if (r.answer_weighted) return *r.answer_weighted;
+  return r.problem.unweighted() ? AnswerCost(r) : Decide(r, true);
+}
+
+std::optional<std::string> SolverFallbackSentence(const OptimizeResult& r) {
+  if (!r.options.solver) return std::nullopt;
+  const std::string& name = r.options.solver->name;
+  int failed = 0, taken_over = 0;
+  std::set<int> grids;
+  for (const SolveRecord& s : r.solves) {
+    if (s.solver == name) {
+      failed += s.status != SolveStatus::kConverged;
+    } else {
+      ++taken_over;
+      grids.insert(s.intervals);
+    }
+  }
+  if (taken_over == 0) return std::nullopt;
+  std::string list;
+  for (const int n : grids) list += (list.empty() ? "" : ", ") + std::to_string(n);
+  const bool reported = r.solve_index >= 0 && r.solves[r.solve_index].solver != name;
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "%s failed on %d of its solves and SLSQP took over %d (N = %s); %s; check the --ipopt-option "
+                "settings, or use --solver slsqp",
+                name.c_str(), failed, taken_over, list.c_str(),
+                reported ? "SLSQP's solve is reported" : ("the reported solve is " + name + "'s").c_str());
+  return std::string(text);
 }
 
 std::vector<std::string> OptimizeWarnings(const OptimizeResult& result) {
   std::vector<std::string> warnings;
   const GaitProblem& p = result.problem;
+  if (std::optional<std::string> fallback = SolverFallbackSentence(result)) warnings.push_back(*fallback);
   if (result.status != SolveStatus::kConverged) return warnings;
   const CostAnswer answer = AnswerCost(result);
+  for (const std::string& s : answer.fallbacks) warnings.push_back(s);
   const double error = answer.estimated_error.value_or(0.0);
   const std::optional<CollisionalGaits> analytic = LeastWorkLimit(p);
   const double optimum = analytic ? analytic->optimal_cost : 0.0;
   const double below = optimum - answer.value;
   if (analytic && below > error + 1e-9 * optimum) {
-    char estimate[64] = "none (fewer than three grids converged)";
+    char estimate[64] = "none (fewer than two grids converged)";
     if (answer.estimated_error) std::snprintf(estimate, sizeof estimate, "%.2g (relative)", error / optimum);
     char text[512];
     std::snprintf(text, sizeof text,
@@ -53,15 +305,22 @@ std::vector<std::string> OptimizeWarnings(const OptimizeResult& result) {
                   estimate);
     warnings.emplace_back(text);
   }
-  // Refinement asked for, but stopped before the two fits agreed.
+  // Refinement asked for, but stopped before the answer's error came under the tolerance.
   const double tol = result.options.refine_tol;
-  if (tol > 0 && answer.estimated_error && error > tol * CostErrorScale(answer.value, p.slope)) {
+  // The bounds' effects (added to the error, and named above) are not the refinement's to reduce.
+  double series_error = error;
+  if (ForceBoundActive(result) && result.force_bound && result.force_bound->resolved)
+    series_error -= std::abs(result.force_bound->cost_change);
+  if (StanceBoundActive(result) && result.stance_bound && result.stance_bound->resolved)
+    series_error -= std::abs(result.stance_bound->cost_change);
+  if (tol > 0 && answer.estimated_error && series_error > tol * CostErrorScale(answer.value, p.slope)) {
     char text[512];
     std::snprintf(
         text, sizeof text,
         "the estimated error of %s, %.2g (relative), is above the refinement tolerance %.2g: the "
-        "refinement stopped at N = %d (the finest allowed is %d; a finer grid may not have converged)",
-        answer.source, error / CostErrorScale(answer.value, p.slope), tol, p.intervals,
+        "refinement stopped at N = %d (the finest allowed is %d; a finer grid may not have converged); "
+        "raise --max-knots",
+        answer.source, series_error / CostErrorScale(answer.value, p.slope), tol, p.intervals,
         result.options.max_intervals);
     warnings.emplace_back(text);
   }

@@ -300,8 +300,11 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     throw std::invalid_argument("starts = " + std::to_string(options.starts) + ": must be >= 1");
   MultiGrid m(base, options);
   m.grids = options.intervals;
-  std::sort(m.grids.begin(), m.grids.end());
-  m.grids.erase(std::unique(m.grids.begin(), m.grids.end()), m.grids.end());
+  for (size_t g = 1; g < m.grids.size(); ++g) {
+    if (m.grids[g] <= m.grids[g - 1])
+      throw std::invalid_argument("knots: N = " + std::to_string(m.grids[g]) + " after N = " +
+                                  std::to_string(m.grids[g - 1]) + ": the grids must increase, each once");
+  }
   for (int n : m.grids) ValidateProblem(m.OnGrid(n));
   m.out.options = options;
   m.out.options.intervals = m.grids;

@@ -17,6 +17,30 @@
 
 namespace gaitopt {
 
+// "The answer" of a multi-grid solve, one number for every output (CLI, report, video, map, README),
+// decided once from the reported gait's series of converged grids by the rules of
+// docs/optimizing.md, "The answer and its error": the quadratic C_inf where the series is monotone,
+// of an order in [0.5, 2] and extrapolates below the finest C; else a fallback (the linear C_inf,
+// or C of the finest grid), each fallback named in `fallbacks`, one sentence each.
+struct CostAnswer {
+  double value = 0;
+  const char* source = "";  // "C_inf (quadratic)", "C_inf (linear)" or "C (finest grid)"
+  // A bound of |value - C(N -> infinity)|; empty only where one grid converged (nothing to
+  // estimate it from: `fallbacks` says so) or the solve did not converge.
+  std::optional<double> estimated_error;
+  // Why the answer is not the plain quadratic C_inf, or why its error is larger: one sentence each,
+  // naming what to change. Part of OptimizeWarnings.
+  std::vector<std::string> fallbacks;
+};
+
+// An active bound of the problem (F_max, or the least stance time epsilon) and its effect on C.
+struct BoundEffect {
+  double bound = 0;        // the bound in force (F_max or epsilon)
+  double relaxed = 0;      // the relaxed bound of the re-solve
+  double cost_change = 0;  // C at `bound` minus C at `relaxed`, on the finest grid
+  bool resolved = false;   // the re-solve converged; cost_change is meaningful only then
+};
+
 // Result of the whole multi-grid solve.
 struct OptimizeResult {
   GaitProblem problem;  // at the finest grid
@@ -38,6 +62,11 @@ struct OptimizeResult {
   // p of C = C_inf + a N^-p through the three finest grids: about 1 where the extrapolation in 1/N
   // can be trusted (docs/transcription.md, "Starts, grids and extrapolation", T8).
   std::optional<double> observed_order;
+  // The effect of an active force or stance bound on C (a re-solve at a relaxed bound, finest
+  // grid); empty where the bound is not active or its effect was not estimated.
+  std::optional<BoundEffect> force_bound, stance_bound;
+  // The answer and its error, decided once (DecideAnswer); empty until then.
+  std::optional<CostAnswer> answer, answer_weighted;
   double seconds = 0;
 };
 
@@ -67,19 +96,45 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options);
 // tau_s / h, which is N on the paper's even grid.
 double ExtrapolateCost(const std::vector<double>& grid_sizes, const std::vector<double>& costs, int order);
 
-// "The answer" of a multi-grid solve, one number for every output (CLI, report, video, README):
-// the quadratic C_inf where three grids converged, else the linear C_inf, else C of the finest
-// grid. Its estimated error is |quadratic - linear| C_inf where both exist (the refinement's own
-// test, T9), else empty.
-struct CostAnswer {
-  double value = 0;
-  const char* source = "";  // "C_inf (quadratic)", "C_inf (linear)" or "C (finest grid)"
-  std::optional<double> estimated_error;
+// The inputs of AnswerFromSeries: the converged grids of the reported gait, ascending.
+struct AnswerInputs {
+  std::vector<double> sizes;  // GaitProblem::grid_size() of each converged grid, increasing
+  std::vector<double> costs;  // each grid's best C (or C_w), same length
+  double finest_cost = 0;     // the reported gait's C: costs.back() where the finest converged
+  // The bounds found active on the reported gait, and their effect where it was estimated.
+  struct ActiveBound {
+    const char* flag = "";  // "--force-max" or "--min-stance"
+    double bound = 0;       // its value
+    double reached = 0;     // the reported gait's peak force or stance time
+    std::optional<BoundEffect> effect;
+  };
+  std::optional<ActiveBound> force_bound, stance_bound;
+  const char* quantity = "C";  // "C" or "C_w", in the sentences
 };
+// The rules of docs/optimizing.md, "The answer and its error". Pure.
+CostAnswer AnswerFromSeries(const AnswerInputs& in);
+// The answer of three numbers alone (C of the finest grid and its two fits), for a file that holds
+// only those (the map's cells): the quadratic C_inf with |quadratic - linear| as its error, the
+// linear with |C - linear|, or C with none, each only while it lies at or below C. Without the
+// series it cannot check monotony or the order; OptimizeResult's answer does.
 CostAnswer AnswerCost(double finest_cost, std::optional<double> cost_extrapolated,
                       std::optional<double> cost_extrapolated_quadratic);
-// The answer of a finished multi-grid solve (C of its finest grid, its C_inf fits).
+// The answer of a finished multi-grid solve: result.answer where DecideAnswer has stored it, else
+// decided now.
 CostAnswer AnswerCost(const OptimizeResult& result);
+// The same for C_w (S2c) through the same grids; AnswerCost where the problem is unweighted.
+CostAnswer AnswerCostWeighted(const OptimizeResult& result);
+// Decides result.answer and result.answer_weighted from its series and bounds (Optimize's last
+// stage; callable again after force_bound or stance_bound are filled).
+void DecideAnswer(OptimizeResult& result);
+// Whether the reported gait of `result` lies on its force bound (peak force >= (1 - 1e-6) F_max)
+// or its stance bound (tau_s within 1e-9 of epsilon).
+bool ForceBoundActive(const OptimizeResult& result);
+bool StanceBoundActive(const OptimizeResult& result);
+// The requested external solver's (IPOPT's) failures that SLSQP took over: one sentence naming the
+// grids and the count of solves that fell back, and whether the reported solve is SLSQP's; empty
+// where no solve fell back.
+std::optional<std::string> SolverFallbackSentence(const OptimizeResult& result);
 
 // What a user must read before trusting the answer of `result`, one sentence each; empty where
 // there is nothing to say or the solve did not converge. (1) The answer lies below the optimal

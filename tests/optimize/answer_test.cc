@@ -49,7 +49,8 @@ TEST(SolveTest, ObservedOrderRecoversThePowerOfN) {
 }
 
 // A converged result at (V, D) whose answer is `answer` (the quadratic C_inf, with the linear one
-// `linear` where given, else the linear C_inf alone), as OptimizeWarnings sees it.
+// `linear` where given, else the linear C_inf alone, equal to C), as OptimizeWarnings sees it: a
+// result without its solves, answered from its three numbers.
 OptimizeResult ResultWithAnswer(double speed, double step, double answer, std::optional<double> linear) {
   OptimizeResult r;
   r.problem = At(speed, step, 32);
@@ -59,6 +60,8 @@ OptimizeResult ResultWithAnswer(double speed, double step, double answer, std::o
     r.cost_extrapolated = linear;
     r.cost_extrapolated_quadratic = answer;
   } else {
+    // A linear C_inf alone carries the whole extrapolation C - C_inf as its error: none here.
+    r.trajectory.cost = answer;
     r.cost_extrapolated = answer;
   }
   return r;
@@ -77,7 +80,7 @@ TEST(SolveTest, AWarningSaysWhenTheAnswerLiesBelowTheAnalyticOptimumBeyondItsErr
   EXPECT_NE(below[0].find("C_inf (quadratic)"), std::string::npos) << below[0];
   EXPECT_NE(below[0].find("walking"), std::string::npos) << below[0];
   EXPECT_NE(below[0].find("0.001 (relative) below"), std::string::npos) << below[0];
-  // A linear C_inf alone has no error estimate: any undershoot beyond rounding warns.
+  // A linear C_inf equal to C has no error: any undershoot beyond rounding warns.
   EXPECT_EQ(warnings(ResultWithAnswer(0.5, 0.5, optimum * (1 - 1e-6), std::nullopt)), 1u);
   EXPECT_EQ(warnings(ResultWithAnswer(0.5, 0.5, optimum * (1 - 1e-10), std::nullopt)), 0u);
   EXPECT_EQ(warnings(ResultWithAnswer(0.5, 0.5, optimum * (1 + 1e-3), std::nullopt)), 0u);
@@ -105,6 +108,186 @@ TEST(SolveTest, AWarningSaysWhenRefinementStoppedAboveItsTolerance) {
   const std::vector<std::string> w = OptimizeWarnings(r);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NE(w[0].find("above the refinement tolerance 5e-05"), std::string::npos) << w[0];
+}
+
+// The rules of docs/optimizing.md, "The answer and its error", on synthetic series.
+AnswerInputs Series(const std::vector<double>& n, const std::vector<double>& c) {
+  AnswerInputs in;
+  in.sizes = n;
+  in.costs = c;
+  in.finest_cost = c.back();
+  return in;
+}
+
+bool Mentions(const CostAnswer& a, const std::string& words) {
+  for (const std::string& s : a.fallbacks) {
+    if (s.find(words) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(AnswerTest, OneGridIsTooCoarseToExtrapolate) {
+  const CostAnswer a = AnswerFromSeries(Series({8}, {0.0227}));
+  EXPECT_EQ(a.value, 0.0227);
+  EXPECT_STREQ(a.source, "C (finest grid)");
+  EXPECT_FALSE(a.estimated_error.has_value());
+  ASSERT_EQ(a.fallbacks.size(), 1u);
+  EXPECT_NE(a.fallbacks[0].find("grid too coarse to extrapolate"), std::string::npos) << a.fallbacks[0];
+  EXPECT_NE(a.fallbacks[0].find("--knots"), std::string::npos) << a.fallbacks[0];
+}
+
+TEST(AnswerTest, TwoGridsGiveTheLinearLimitWithTheWholeCorrectionAsItsError) {
+  // C = 0.02 + 0.3/N: the linear C_inf is exact; its error is the whole extrapolation C(16) - 0.02.
+  const CostAnswer a = AnswerFromSeries(Series({8, 16}, {0.02 + 0.3 / 8, 0.02 + 0.3 / 16}));
+  EXPECT_STREQ(a.source, "C_inf (linear)");
+  EXPECT_NEAR(a.value, 0.02, 1e-15);
+  ASSERT_TRUE(a.estimated_error.has_value());
+  EXPECT_NEAR(*a.estimated_error, 0.3 / 16, 1e-15);
+  EXPECT_TRUE(Mentions(a, "only two grids converged")) << a.fallbacks.size();
+  // Rising: no extrapolation; the finest C with the rise as its error.
+  const CostAnswer up = AnswerFromSeries(Series({8, 16}, {0.030, 0.031}));
+  EXPECT_STREQ(up.source, "C (finest grid)");
+  EXPECT_EQ(up.value, 0.031);
+  EXPECT_NEAR(*up.estimated_error, 0.001, 1e-15);
+  EXPECT_TRUE(Mentions(up, "not monotone"));
+}
+
+TEST(AnswerTest, AMonotoneFirstOrderSeriesGivesTheQuadraticLimit) {
+  std::vector<double> c;
+  for (double n : {8.0, 16.0, 32.0}) c.push_back(0.02 + 0.3 / n - 0.7 / (n * n));
+  const CostAnswer a = AnswerFromSeries(Series({8, 16, 32}, c));
+  EXPECT_STREQ(a.source, "C_inf (quadratic)");
+  EXPECT_NEAR(a.value, 0.02, 1e-14);
+  EXPECT_TRUE(a.fallbacks.empty());
+  const double linear = ExtrapolateCost({8, 16, 32}, c, 1);
+  // At least |Q - L| and the stated fraction of the whole extrapolation C(32) - Q.
+  EXPECT_GE(*a.estimated_error, std::abs(a.value - linear));
+  EXPECT_GE(*a.estimated_error, 0.05 * (c.back() - a.value) * (1 - 1e-12));
+  EXPECT_NEAR(*a.estimated_error, std::max(std::abs(a.value - linear), 0.05 * (c.back() - a.value)), 1e-15);
+}
+
+TEST(AnswerTest, AFourthGridAddsTheChangeOfTheQuadraticLimit) {
+  // A cubic term: the quadratic C_inf of 8, 16, 32 and of 16, 32, 64 differ; the error covers it.
+  const std::vector<double> n = {8, 16, 32, 64};
+  std::vector<double> c;
+  for (double k : n) c.push_back(0.02 + 0.3 / k + 0.5 / (k * k) + 40.0 / (k * k * k));
+  const CostAnswer a = AnswerFromSeries(Series(n, c));
+  ASSERT_STREQ(a.source, "C_inf (quadratic)");
+  const double previous = ExtrapolateCost({8, 16, 32}, {c[0], c[1], c[2]}, 2);
+  EXPECT_GE(*a.estimated_error, std::abs(a.value - previous));
+  EXPECT_GE(*a.estimated_error, std::abs(a.value - 0.02));  // and it bounds the true error here
+}
+
+TEST(AnswerTest, ATurnedSeriesFallsBackToTheFinestCost) {
+  // The issue's own series at (0.8, 1.2): C(32), C(64), C(128) turn.
+  const CostAnswer a = AnswerFromSeries(Series({32, 64, 128}, {0.139465, 0.139313, 0.139347}));
+  EXPECT_STREQ(a.source, "C (finest grid)");
+  EXPECT_EQ(a.value, 0.139347);
+  EXPECT_NEAR(*a.estimated_error, 0.139465 - 0.139313, 1e-15);
+  ASSERT_EQ(a.fallbacks.size(), 1u);
+  EXPECT_NE(a.fallbacks[0].find("not monotone on N = 32, 64, 128"), std::string::npos) << a.fallbacks[0];
+  // Never above the finest C, nor anywhere a turned series leaves its finest grid.
+  EXPECT_LE(a.value, 0.139347);
+}
+
+TEST(AnswerTest, AFlatSeriesIsItsFinestCostWithItsSpread) {
+  const CostAnswer a = AnswerFromSeries(Series({8, 16, 32}, {0.0278308, 0.0278308, 0.0278308 * (1 + 1e-10)}));
+  EXPECT_STREQ(a.source, "C (finest grid)");
+  EXPECT_TRUE(a.fallbacks.empty());
+  EXPECT_NEAR(*a.estimated_error, 0.0278308 * 1e-10, 1e-18);
+}
+
+TEST(AnswerTest, AnOrderOutOfRangeFallsBackToTheLinearLimit) {
+  // p = 0.3: slower than the 1/N the fits assume.
+  const std::vector<double> n = {8, 16, 32};
+  std::vector<double> slow;
+  for (double k : n) slow.push_back(0.02 + 0.3 * std::pow(k, -0.3));
+  const CostAnswer a = AnswerFromSeries(Series(n, slow));
+  EXPECT_STREQ(a.source, "C_inf (linear)");
+  EXPECT_NEAR(a.value, ExtrapolateCost(n, slow, 1), 1e-15);
+  EXPECT_GE(*a.estimated_error, slow.back() - a.value);
+  EXPECT_TRUE(Mentions(a, "outside [0.5, 2]"));
+  // p = 2.2: the quadratic fit stays below C(32); the linear one is used, the order named.
+  std::vector<double> fast;
+  for (double k : n) fast.push_back(0.02 + 0.3 * std::pow(k, -2.2));
+  const CostAnswer b = AnswerFromSeries(Series(n, fast));
+  EXPECT_STREQ(b.source, "C_inf (linear)");
+  EXPECT_TRUE(Mentions(b, "is 2.2, outside [0.5, 2]"));
+}
+
+TEST(AnswerTest, AnExtrapolationAboveTheFinestCostFallsBackToIt) {
+  // p = 3 on doubling grids: (C1 - C2) / (C2 - C3) = 8 > 5, so the quadratic fit rises above C(32).
+  const std::vector<double> n = {8, 16, 32};
+  std::vector<double> c;
+  for (double k : n) c.push_back(0.02 + 0.3 * std::pow(k, -3));
+  ASSERT_GT(ExtrapolateCost(n, c, 2), c.back());
+  const CostAnswer a = AnswerFromSeries(Series(n, c));
+  EXPECT_STREQ(a.source, "C (finest grid)");
+  EXPECT_EQ(a.value, c.back());
+  EXPECT_NEAR(*a.estimated_error, ExtrapolateCost(n, c, 2) - c.back(), 1e-15);
+  EXPECT_TRUE(Mentions(a, "lies above the finest grid's C"));
+}
+
+TEST(AnswerTest, AnActiveBoundIsNamedAndItsEffectAddedToTheError) {
+  std::vector<double> c;
+  for (double k : {8.0, 16.0, 32.0}) c.push_back(0.02 + 0.3 / k - 0.7 / (k * k));
+  AnswerInputs in = Series({8, 16, 32}, c);
+  const double plain = *AnswerFromSeries(in).estimated_error;
+  in.force_bound = AnswerInputs::ActiveBound{"--force-max", 3, 3, BoundEffect{3, 6, 0.004, true}};
+  const CostAnswer a = AnswerFromSeries(in);
+  EXPECT_NEAR(*a.estimated_error, plain + 0.004, 1e-15);
+  ASSERT_EQ(a.fallbacks.size(), 1u);
+  EXPECT_NE(a.fallbacks[0].find("force bound (--force-max 3, peak force 3)"), std::string::npos) << a.fallbacks[0];
+  EXPECT_NE(a.fallbacks[0].find("added to the answer's estimated error"), std::string::npos) << a.fallbacks[0];
+  // Without an estimate of its effect: said so, nothing added.
+  in.force_bound->effect.reset();
+  in.stance_bound = AnswerInputs::ActiveBound{"--min-stance", 0.001, 0.001, std::nullopt};
+  const CostAnswer b = AnswerFromSeries(in);
+  EXPECT_NEAR(*b.estimated_error, plain, 1e-15);
+  ASSERT_EQ(b.fallbacks.size(), 2u);
+  EXPECT_NE(b.fallbacks[0].find("not estimated"), std::string::npos) << b.fallbacks[0];
+  EXPECT_NE(b.fallbacks[1].find("stance bound (--min-stance 0.001"), std::string::npos) << b.fallbacks[1];
+}
+
+TEST(AnswerTest, TheBoundsAreReadOffTheReportedGait) {
+  OptimizeResult r;
+  r.problem = At(0.5, 0.5, 8);
+  r.status = SolveStatus::kConverged;
+  r.problem.force_max = 2;
+  r.features.peak_force = 2 * (1 - 1e-7);
+  r.trajectory.stance_time = r.problem.min_stance + 1e-10;
+  EXPECT_TRUE(ForceBoundActive(r));
+  EXPECT_TRUE(StanceBoundActive(r));
+  r.features.peak_force = 2 * (1 - 1e-5);
+  r.trajectory.stance_time = r.problem.min_stance + 1e-8;
+  EXPECT_FALSE(ForceBoundActive(r));
+  EXPECT_FALSE(StanceBoundActive(r));
+}
+
+TEST(AnswerTest, OptimizeStoresOneAnswerEveryOutputReads) {
+  // A real solve: the answer of its series, the same through AnswerCost and DecideAnswer.
+  SolveOptions o;
+  o.intervals = {8, 16, 32};
+  o.starts = 1;
+  o.refine_tol = 0;
+  OptimizeResult r = Optimize(At(0.5, 0.5), o);
+  ASSERT_EQ(r.status, SolveStatus::kConverged);
+  const CostAnswer before = AnswerCost(r);
+  DecideAnswer(r);
+  ASSERT_TRUE(r.answer.has_value());
+  EXPECT_EQ(r.answer->value, before.value);
+  EXPECT_STREQ(r.answer->source, before.source);
+  EXPECT_EQ(AnswerCost(r).value, before.value);
+  EXPECT_EQ(AnswerCostWeighted(r).value, before.value);  // unweighted: C_w = C
+  EXPECT_TRUE(before.estimated_error.has_value());
+  // Grids out of order or repeated are refused, not sorted.
+  const auto optimize_on = [&](std::vector<int> grids) {
+    SolveOptions bad = o;
+    bad.intervals = std::move(grids);
+    return Optimize(At(0.5, 0.5), bad);
+  };
+  EXPECT_THROW(optimize_on({16, 8}), std::invalid_argument);
+  EXPECT_THROW(optimize_on({8, 8}), std::invalid_argument);
 }
 
 // The one judge of every solver: unterminated or non-finite is failed before any violation is

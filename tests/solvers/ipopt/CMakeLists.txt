@@ -15,3 +15,6 @@ gaitopt_gtest_tests(ipopt_optimize_test slow PROCESSORS 2 FILTER ${_threaded})
 gaitopt_gtest_tests(ipopt_optimize_test quick FILTER OptimizeIpoptTest.TheStopFlagEndsIpoptsSolve:IpoptOptimizeTest.GaitFileRecordsTheSolver)
 gaitopt_gtest_tests(ipopt_optimize_test slow
                     FILTER -${_threaded}:OptimizeIpoptTest.TheStopFlagEndsIpoptsSolve:IpoptOptimizeTest.GaitFileRecordsTheSolver)
+# The answer's estimated error against the analytic optimum at a spread of points (IPOPT's warm
+# chains to N = 128, about 2 s a point on two cores).
+gaitopt_gtest(ipopt_answer_error_test answer_error_test.cc LIBS gaitopt_ipopt gaitopt_optimize LABEL slow PROCESSORS 2 ONE_TEST)
