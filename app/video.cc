@@ -20,18 +20,20 @@ render::Caption CaptionOf(const std::string& gait, const GaitProblem& problem, c
 CostAnswer AnswerOfGaitFile(const GaitFile& gait) {
   AnswerInputs in;
   in.finest_cost = gait.cost;
+  in.even_grid = gait.problem.end_refinement == 0;
   for (const nlohmann::json& g : gait.grid_solutions) {
     if (!g.contains("knots") || !g.contains("cost")) continue;
     GaitProblem p = gait.problem;
     p.intervals = g["knots"].get<int>();
     in.sizes.push_back(p.grid_size());
+    in.knots.push_back(p.intervals);
     in.costs.push_back(g["cost"].get<double>());
   }
   const bool series = !in.costs.empty() && gait.grid_solutions.back()["knots"].get<int>() == gait.problem.intervals;
   const GaitProblem& p = gait.problem;
   double peak = 0;
   for (const double f : gait.trajectory.leg_force) peak = std::max(peak, f);
-  if (peak >= (1 - 1e-6) * p.force_max) in.force_bound = AnswerInputs::ActiveBound{"--force-max", p.force_max, peak, {}};
+  if (peak >= (1 - 1e-5) * p.force_max) in.force_bound = AnswerInputs::ActiveBound{"--force-max", p.force_max, peak, {}};
   if (std::abs(gait.trajectory.stance_time - p.min_stance) <= 1e-9)
     in.stance_bound = AnswerInputs::ActiveBound{"--min-stance", p.min_stance, gait.trajectory.stance_time, {}};
   if (series) return AnswerFromSeries(in);

@@ -22,11 +22,16 @@ constexpr const char* kLinear = "C_inf (linear)";
 constexpr const char* kFinest = "C (finest grid)";
 
 // The part of the extrapolation |C_finest - C_inf| the quadratic C_inf's error may reach beyond the
-// fits' disagreement: measured against the analytic optimum (docs/optimizing.md, "The answer and
-// its error").
-constexpr double kCorrectionFraction = 0.05;
+// fits' disagreement, on the end-refined grid and on the paper's even grid: measured against the
+// analytic optimum (docs/optimizing.md, "The answer and its error"; at most 1.0e-3 and 3.5e-2 were
+// needed).
+constexpr double kCorrectionFraction = 2e-3;
+constexpr double kEvenGridCorrectionFraction = 5e-2;
 // Two costs this close (relative) are one: the series no longer changes (cf. LastThreeAreFlat).
 constexpr double kFlat = 1e-9;
+// A peak force this close to F_max (relative) lies on it: IPOPT's interior point stops short of an
+// active bound, by 1.4e-6 at (1.1, 1.6).
+constexpr double kForceBoundTolerance = 1e-5;
 
 std::string Format(const char* format, double a) {
   char text[64];
@@ -34,10 +39,17 @@ std::string Format(const char* format, double a) {
   return text;
 }
 
-std::string GridList(const std::vector<double>& sizes, size_t first) {
+// The grids from `first` on, by N where known, else by n.
+std::string GridList(const AnswerInputs& in, size_t first) {
   std::string s;
-  for (size_t i = first; i < sizes.size(); ++i) s += (s.empty() ? "" : ", ") + Format("%g", sizes[i]);
+  const bool by_knots = in.knots.size() == in.sizes.size();
+  for (size_t i = first; i < in.sizes.size(); ++i)
+    s += (s.empty() ? "" : ", ") + (by_knots ? std::to_string(in.knots[i]) : Format("%g", in.sizes[i]));
   return s;
+}
+
+double GridName(const AnswerInputs& in, size_t i) {
+  return in.knots.size() == in.sizes.size() ? in.knots[i] : in.sizes[i];
 }
 
 // The sentence of an active bound, and its effect added to `error` where estimated.
@@ -76,7 +88,7 @@ CostAnswer AnswerFromSeries(const AnswerInputs& in) {
     std::snprintf(text, sizeof text,
                   "grid too coarse to extrapolate: %s", k == 1 ? "only one grid converged (N = " : "no grid converged");
     std::string s = text;
-    if (k == 1) s += GridList(n, 0) + ")";
+    if (k == 1) s += GridList(in, 0) + ")";
     s += ", so the answer is the finest grid's " + std::string(in.quantity) +
          " with no estimated error (it is not C_inf, typically above it by C/N); add coarser and finer grids to "
          "--knots, e.g. 8,16,32";
@@ -92,7 +104,7 @@ CostAnswer AnswerFromSeries(const AnswerInputs& in) {
                     "%s(N) is not monotone: it rises from %.6f (N = %g) to %.6f (N = %g), so a grid is on another "
                     "branch and no extrapolation is made; the answer is the finest grid's %s with their "
                     "difference as its error; add grids to --knots",
-                    in.quantity, c[0], n[0], c[1], n[1], in.quantity);
+                    in.quantity, c[0], GridName(in, 0), c[1], GridName(in, 1), in.quantity);
       a.fallbacks.emplace_back(text);
     } else {
       a.value = linear;
@@ -101,26 +113,28 @@ CostAnswer AnswerFromSeries(const AnswerInputs& in) {
       std::snprintf(text, sizeof text,
                     "only two grids converged (N = %s): the order of convergence is not observed, so the answer is "
                     "the linear C_inf with the whole extrapolation %.2g as its error; add a third grid to --knots",
-                    GridList(n, 0).c_str(), std::abs(finest - linear));
+                    GridList(in, 0).c_str(), std::abs(finest - linear));
       a.fallbacks.emplace_back(text);
     }
   } else {
     const double linear = ExtrapolateCost(n, c, 1);
     const double quadratic = ExtrapolateCost(n, c, 2);
     const double c1 = c[k - 3], c2 = c[k - 2], c3 = c[k - 1];
-    const std::string grids = GridList(n, k - 3);
+    const std::string grids = GridList(in, k - 3);
     if (LastThreeAreFlat(c)) {
       // Exact at any N (impulsive running): nothing to extrapolate.
       a.estimated_error = std::max({std::abs(c1 - finest), std::abs(c2 - finest), std::abs(c3 - finest)});
     } else if (!(c1 - c2 > flat && c2 - c3 > flat)) {
-      // The series turns: one grid is stuck on a worse local optimum or another branch. The finest
-      // C and its distance to every other of the three bound where the limit can lie as well as the
-      // series can tell; the first step's size covers the discretisation still left.
-      a.estimated_error = std::max({std::abs(c1 - c3), std::abs(c2 - c3), std::abs(c1 - c2)});
+      // The series turns: one grid is stuck on a worse local optimum or another branch. The limit
+      // lies below the cheapest of the three (finer grids contain coarser ones' forces) by about
+      // one more step of a first-order series: the finest C's excess over the cheapest plus the
+      // largest step.
+      const double cheapest = std::min({c1, c2, c3});
+      a.estimated_error = (finest - cheapest) + std::max(std::abs(c1 - c2), std::abs(c2 - c3));
       std::snprintf(text, sizeof text,
                     "%s(N) is not monotone on N = %s (%.6f, %.6f, %.6f): a grid is on another branch or a worse "
-                    "local optimum, so no extrapolation is made; the answer is the finest grid's %s with the "
-                    "series' spread as its error; add starts (--starts) or grids (--knots) until it decreases",
+                    "local optimum, so no extrapolation is made; the answer is the finest grid's %s with its excess "
+                    "over the cheapest grid plus the largest step as its error; add starts (--starts) or grids (--knots) until it decreases",
                     in.quantity, grids.c_str(), c1, c2, c3, in.quantity);
       a.fallbacks.emplace_back(text);
     } else {
@@ -147,7 +161,8 @@ CostAnswer AnswerFromSeries(const AnswerInputs& in) {
       } else {
         a.value = quadratic;
         a.source = kQuadratic;
-        double error = std::max(std::abs(quadratic - linear), kCorrectionFraction * std::abs(finest - quadratic));
+        const double fraction = in.even_grid ? kEvenGridCorrectionFraction : kCorrectionFraction;
+        double error = std::max(std::abs(quadratic - linear), fraction * std::abs(finest - quadratic));
         if (k >= 4) {
           const std::vector<double> n_prev(n.begin(), n.end() - 1), c_prev(c.begin(), c.end() - 1);
           error = std::max(error, std::abs(quadratic - ExtrapolateCost(n_prev, c_prev, 2)));
@@ -182,7 +197,7 @@ CostAnswer AnswerCost(double finest_cost, std::optional<double> cost_extrapolate
 }
 
 bool ForceBoundActive(const OptimizeResult& r) {
-  return r.status == SolveStatus::kConverged && r.features.peak_force >= (1 - 1e-6) * r.problem.force_max;
+  return r.status == SolveStatus::kConverged && r.features.peak_force >= (1 - kForceBoundTolerance) * r.problem.force_max;
 }
 
 bool StanceBoundActive(const OptimizeResult& r) {
@@ -197,6 +212,7 @@ AnswerInputs InputsOf(const OptimizeResult& r, bool weighted) {
   AnswerInputs in;
   in.quantity = weighted ? "C_w" : "C";
   in.finest_cost = weighted ? r.trajectory.cost_weighted : r.trajectory.cost;
+  in.even_grid = r.problem.end_refinement == 0;
   const bool finest_converged = r.status == SolveStatus::kConverged && !r.best_per_grid.empty() &&
                                 r.best_per_grid.back() >= 0;
   if (finest_converged && r.best_per_grid.size() == r.options.intervals.size()) {
@@ -206,6 +222,7 @@ AnswerInputs InputsOf(const OptimizeResult& r, bool weighted) {
       p.intervals = r.options.intervals[g];
       const SolveRecord& best = r.solves[r.best_per_grid[g]];
       in.sizes.push_back(p.grid_size());
+      in.knots.push_back(p.intervals);
       in.costs.push_back(weighted ? EvaluateGait(p, best.z, best.segment_starts).cost_weighted : best.cost);
     }
     in.costs.back() = in.finest_cost;  // the reported gait's, evaluated alike
@@ -317,9 +334,9 @@ std::vector<std::string> OptimizeWarnings(const OptimizeResult& result) {
     char text[512];
     std::snprintf(
         text, sizeof text,
-        "the estimated error of %s, %.2g (relative), is above the refinement tolerance %.2g: the "
-        "refinement stopped at N = %d (the finest allowed is %d; a finer grid may not have converged); "
-        "raise --max-knots",
+        "the estimated error of %s, %.2g (relative), is above the refinement tolerance %.2g with the "
+        "finest grid at N = %d (the finest allowed is %d; a finer grid may not have converged): raise "
+        "--max-knots or add finer grids to --knots",
         answer.source, series_error / CostErrorScale(answer.value, p.slope), tol, p.intervals,
         result.options.max_intervals);
     warnings.emplace_back(text);

@@ -100,6 +100,10 @@ double ExtrapolateCost(const std::vector<double>& grid_sizes, const std::vector<
 struct AnswerInputs {
   std::vector<double> sizes;  // GaitProblem::grid_size() of each converged grid, increasing
   std::vector<double> costs;  // each grid's best C (or C_w), same length
+  std::vector<int> knots;     // each grid's N, for the sentences; empty: named by `sizes`
+  // The paper's even grid (end refinement 0), whose C(N) is not a polynomial in 1/N: the
+  // quadratic C_inf's error there reaches a larger part of the extrapolation.
+  bool even_grid = false;
   double finest_cost = 0;     // the reported gait's C: costs.back() where the finest converged
   // The bounds found active on the reported gait, and their effect where it was estimated.
   struct ActiveBound {
@@ -127,7 +131,7 @@ CostAnswer AnswerCostWeighted(const OptimizeResult& result);
 // Decides result.answer and result.answer_weighted from its series and bounds (Optimize's last
 // stage; callable again after force_bound or stance_bound are filled).
 void DecideAnswer(OptimizeResult& result);
-// Whether the reported gait of `result` lies on its force bound (peak force >= (1 - 1e-6) F_max)
+// Whether the reported gait of `result` lies on its force bound (peak force >= (1 - 1e-5) F_max)
 // or its stance bound (tau_s within 1e-9 of epsilon).
 bool ForceBoundActive(const OptimizeResult& result);
 bool StanceBoundActive(const OptimizeResult& result);

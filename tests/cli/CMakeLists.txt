@@ -39,6 +39,17 @@ gaitopt_cli_test(step_zero 2 "step = 0" optimize --speed 1 --step 0 -o gait.json
 gaitopt_cli_test(knots_one 2 "N = 1" optimize --speed 1 ${ok} --knots 1)
 gaitopt_cli_test(knots_mixed 2 "N = 0" optimize --speed 1 ${ok} --knots 8,0,16)
 gaitopt_cli_test(starts_zero 2 "starts = 0" optimize --speed 1 ${ok} --starts 0)
+# Grids that repeat or are out of order, and a --max-knots below the finest grid with refinement
+# asked for, are refused (docs/optimizing.md, "The answer and its error"), on every subcommand.
+gaitopt_cli_test(knots_repeated 2 "^gaitopt: error: --knots: N = 8 repeats" optimize --speed 1 ${ok} --knots 8,8)
+gaitopt_cli_test(knots_decreasing 2 "^gaitopt: error: --knots: N = 8 follows N = 16" optimize --speed 1 ${ok} --knots 16,8)
+gaitopt_cli_test(max_knots_below_finest 2 "^gaitopt: error: --max-knots = 4 is below the finest grid of --knots, N = 32"
+                 optimize --speed 1 ${ok} --max-knots 4)
+gaitopt_cli_test(map_knots_decreasing 2 "--knots: N = 8 follows N = 16" map --speeds 0.5 --step-lengths 0.5 --knots 16,8 --out map)
+gaitopt_cli_test(map_max_knots_below_finest 2 "--max-knots = 16 is below the finest grid of --knots, N = 32"
+                 map --speeds 0.5 --step-lengths 0.5 --max-knots 16 --out map)
+gaitopt_cli_test(run_knots_repeated 2 "--knots: N = 16 repeats" run --knots 8,16,16 --out out)
+gaitopt_cli_test(slopes_knots_decreasing 2 "--knots: N = 8 follows N = 32" slopes --knots 32,8 --out s)
 gaitopt_cli_test(force_max_negative 2 "force-max = -5" optimize --speed 1 ${ok} --force-max -5)
 gaitopt_cli_test(min_stance_negative 2 "min-stance = -0.1" optimize --speed 1 ${ok} --min-stance -0.1)
 gaitopt_cli_test(smoothing_speed_negative 2 "smoothing-speed = -1" optimize --speed 1 ${ok} --smoothing-speed -1)
@@ -56,7 +67,7 @@ set(GAITOPT_EXPECT_FILE gait.json)
 # same problem gives it from the walking-, running- and pendular-like starts with 2, 3 and 6
 # segments (an independent NLP, agreeing to 1e-9); the optimal collisional gait at (0.5, 0.5), the
 # walk, 0.019913 (docs/collisional.md).
-gaitopt_cli_test(small_solve 0 "status +converged.*max violation +[0-9.]+e-(1[0-9]|[2-9][0-9])\n.*gait +walking .*cost C +0\\.02423[01] .*analytic optimum +0\\.019913 +\\(walking.*answer +C \\(finest grid\\) 0\\.02423[01] +\\(\\+2\\.2e-01 relative"
+gaitopt_cli_test(small_solve 0 "status +converged.*max violation +[0-9.]+e-(1[0-9]|[2-9][0-9])\n.*gait +walking .*cost C +0\\.02423[01] .*analytic optimum +0\\.019913 +\\(walking.*answer +C \\(finest grid\\) 0\\.02423[01] \\(no estimated error\\) +\\(\\+2\\.2e-01 relative"
                  optimize --speed 0.5 --step 0.5 --knots 6 --starts 1 -o gait.json)
 set(GAITOPT_EXPECT_FILE "")
 gaitopt_cli_test(infeasible_bound 3 "status +infeasible.*cost C +none" optimize --speed 0.5 --step 0.5 --knots 8 --starts 2 --force-max 0.5)
@@ -91,6 +102,10 @@ if(GAITOPT_HAVE_IPOPT)
   # SLSQP's C at N = 6.
   gaitopt_cli_test(ipopt_option_max_iter 0 "status +converged +\\(slsqp: .*cost C +0\\.02423[01] "
                    optimize --speed 0.5 --step 0.5 --knots 6 --starts 1 --solver ipopt --ipopt-option max_iter=2)
+  # Every IPOPT solve fails at one iteration and SLSQP takes over: the summary says so in a sentence
+  # (the gait file's warnings too: tests/app/exit_codes_test.sh).
+  gaitopt_cli_test(ipopt_fallback_said 0 "status +converged +\\(slsqp: .*\n  solver fallback +ipopt failed on 2 of its solves and SLSQP took over 2 \\(N = 6, 12\\); SLSQP's solve is reported"
+                   optimize --speed 0.5 --step 0.5 --knots 6,12 --starts 1 --refine 0 --solver ipopt --ipopt-option max_iter=1)
 else()
   gaitopt_cli_test(ipopt_missing 2 "--solver ipopt: this build has no IPOPT" optimize --speed 0.5 ${ok} --solver ipopt)
 endif()
@@ -320,9 +335,10 @@ set(_quick cli.version cli.help cli.optimize_defaults cli.no_subcommand cli.unkn
     cli.knots_mixed cli.unwritable_output cli.small_solve cli.solver_unknown cli.make_fixture_gait cli.simulate_ok
     cli.simulate_missing_gait cli.simulate_other_schema cli.edited_gait_refused cli.collisional_keys
     cli.collisional_bad_slope cli.map_zero_cells cli.map_bad_range_form cli.boundaries_bad cli.slopes_too_steep
-    cli.render_odd_size cli.render_no_ffmpeg cli.run_bad_fps cli.optimize_too_many_jobs)
+    cli.render_odd_size cli.render_no_ffmpeg cli.run_bad_fps cli.optimize_too_many_jobs cli.knots_repeated
+    cli.knots_decreasing cli.max_knots_below_finest cli.map_knots_decreasing cli.run_knots_repeated)
 if(GAITOPT_HAVE_IPOPT)
-  list(APPEND _quick cli.ipopt_small_solve cli.ipopt_option_unknown)
+  list(APPEND _quick cli.ipopt_small_solve cli.ipopt_option_unknown cli.ipopt_fallback_said)
 else()
   list(APPEND _quick cli.ipopt_missing)
 endif()

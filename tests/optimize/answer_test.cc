@@ -162,8 +162,13 @@ TEST(AnswerTest, AMonotoneFirstOrderSeriesGivesTheQuadraticLimit) {
   const double linear = ExtrapolateCost({8, 16, 32}, c, 1);
   // At least |Q - L| and the stated fraction of the whole extrapolation C(32) - Q.
   EXPECT_GE(*a.estimated_error, std::abs(a.value - linear));
-  EXPECT_GE(*a.estimated_error, 0.05 * (c.back() - a.value) * (1 - 1e-12));
-  EXPECT_NEAR(*a.estimated_error, std::max(std::abs(a.value - linear), 0.05 * (c.back() - a.value)), 1e-15);
+  EXPECT_GE(*a.estimated_error, 2e-3 * (c.back() - a.value) * (1 - 1e-12));
+  EXPECT_NEAR(*a.estimated_error, std::max(std::abs(a.value - linear), 2e-3 * (c.back() - a.value)), 1e-15);
+  // On the paper's even grid, a larger part of the extrapolation.
+  AnswerInputs even = Series({8, 16, 32}, c);
+  even.even_grid = true;
+  EXPECT_NEAR(*AnswerFromSeries(even).estimated_error,
+              std::max(std::abs(a.value - linear), 5e-2 * (c.back() - a.value)), 1e-15);
 }
 
 TEST(AnswerTest, AFourthGridAddsTheChangeOfTheQuadraticLimit) {
@@ -183,7 +188,10 @@ TEST(AnswerTest, ATurnedSeriesFallsBackToTheFinestCost) {
   const CostAnswer a = AnswerFromSeries(Series({32, 64, 128}, {0.139465, 0.139313, 0.139347}));
   EXPECT_STREQ(a.source, "C (finest grid)");
   EXPECT_EQ(a.value, 0.139347);
-  EXPECT_NEAR(*a.estimated_error, 0.139465 - 0.139313, 1e-15);
+  // Its excess over the cheapest grid plus the largest step: 3.4e-5 + 1.52e-4, which covers the
+  // analytic optimum's 0.139174 (1.73e-4 below).
+  EXPECT_NEAR(*a.estimated_error, (0.139347 - 0.139313) + (0.139465 - 0.139313), 1e-15);
+  EXPECT_GE(*a.estimated_error, 0.139347 - 0.139174);
   ASSERT_EQ(a.fallbacks.size(), 1u);
   EXPECT_NE(a.fallbacks[0].find("not monotone on N = 32, 64, 128"), std::string::npos) << a.fallbacks[0];
   // Never above the finest C, nor anywhere a turned series leaves its finest grid.
@@ -254,11 +262,11 @@ TEST(AnswerTest, TheBoundsAreReadOffTheReportedGait) {
   r.problem = At(0.5, 0.5, 8);
   r.status = SolveStatus::kConverged;
   r.problem.force_max = 2;
-  r.features.peak_force = 2 * (1 - 1e-7);
+  r.features.peak_force = 2 * (1 - 2e-6);  // IPOPT's interior point, just inside
   r.trajectory.stance_time = r.problem.min_stance + 1e-10;
   EXPECT_TRUE(ForceBoundActive(r));
   EXPECT_TRUE(StanceBoundActive(r));
-  r.features.peak_force = 2 * (1 - 1e-5);
+  r.features.peak_force = 2 * (1 - 1e-4);
   r.trajectory.stance_time = r.problem.min_stance + 1e-8;
   EXPECT_FALSE(ForceBoundActive(r));
   EXPECT_FALSE(StanceBoundActive(r));

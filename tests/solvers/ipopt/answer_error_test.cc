@@ -1,7 +1,8 @@
 // The answer's estimated error bounds its real error where the analytic optimum is known
-// (docs/optimizing.md, "The answer and its error"): IPOPT's warm chains to N = 128 at a spread of
+// (docs/optimizing.md, "The answer and its error"): IPOPT on N = 8 .. 128 at a spread of
 // points across the map, each judged against analytic/'s AnalyticOptimum, which never steers the
-// answer. Prints, per point, what the rule's terms were, for the measurements in the docs.
+// answer. Prints, per point, what the rule's terms were and the fraction of |C_finest - C_inf| the
+// error needed beyond the fits' disagreement ("need"), for the measurements in the docs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -42,10 +43,10 @@ TEST_P(AnswerErrorTest, TheEstimatedErrorBoundsTheAnalyticError) {
   GaitProblem p;
   p.speed = pt.speed;
   p.step_length = pt.step;
+  p.end_refinement = 2;  // `optimize`'s default grid
   SolveOptions o;
   o.intervals = {8, 16, 32, 64, 128};
-  o.starts = 3;
-  o.starts_on_every_grid = false;  // the map's warm chain in N
+  o.starts = 4;  // on every grid, as `optimize` solves
   o.refine_tol = 0;
   o.jobs = 0;
   o.solver = IpoptSolver();
@@ -73,12 +74,13 @@ TEST_P(AnswerErrorTest, TheEstimatedErrorBoundsTheAnalyticError) {
   }
   const double err = std::abs(a.value - optimum);
   std::printf("MEASURE %-18s V %.2f D %.2f %-18s %-17s grids %zu  true %.2e  |Q-L| %.2e  |Q-Qp| %.2e  |Cf-Q| %.2e  "
-              "err/|Cf-Q| %.3f  pm %.2e  true/pm %.2f  bounds %zu\n",
+              "need %.2e  pm %.2e  true/pm %.2f  bounds %d\n",
               pt.where, pt.speed, pt.step, GaitLabelName(r.features.label), a.source, c.size(), err / optimum,
               std::abs(quad - lin) / optimum, std::abs(quad - quad_prev) / optimum,
-              std::abs(c.back() - quad) / optimum, err / std::abs(c.back() - quad),
+              std::abs(c.back() - quad) / optimum,
+              std::max(0.0, err - std::max(std::abs(quad - lin), std::abs(quad - quad_prev))) / std::abs(c.back() - quad),
               a.estimated_error.value_or(0) / optimum, err / a.estimated_error.value_or(1e-300),
-              static_cast<size_t>(ForceBoundActive(r) + StanceBoundActive(r)));
+              static_cast<int>(ForceBoundActive(r)) + static_cast<int>(StanceBoundActive(r)));
   // Judged only where the gait found is the analytic optimum's and no bound stands (an active
   // bound's effect is a re-solve's to estimate, not the series').
   if (ForceBoundActive(r) || StanceBoundActive(r)) GTEST_SKIP() << "a bound is active";
