@@ -286,14 +286,17 @@ std::optional<std::string> SolverFallbackSentence(const OptimizeResult& r) {
       grids.insert(s.intervals);
     }
   }
-  if (taken_over == 0) return std::nullopt;
+  // Said where it matters: a grid's best, or the reported solve, is SLSQP's.
+  bool matters = r.solve_index >= 0 && r.solves[r.solve_index].solver != name;
+  for (const int best : r.best_per_grid) matters |= best >= 0 && r.solves[best].solver != name;
+  if (taken_over == 0 || !matters) return std::nullopt;
   std::string list;
   for (const int n : grids) list += (list.empty() ? "" : ", ") + std::to_string(n);
   const bool reported = r.solve_index >= 0 && r.solves[r.solve_index].solver != name;
   char text[512];
   std::snprintf(text, sizeof text,
-                "%s failed on %d of its solves and SLSQP took over %d (N = %s); %s; check the --ipopt-option "
-                "settings, or use --solver slsqp",
+                "%s failed on %d of its solves and SLSQP took over %d (N = %s), a grid's best among them; %s; "
+                "check the --ipopt-option settings, or use --solver slsqp",
                 name.c_str(), failed, taken_over, list.c_str(),
                 reported ? "SLSQP's solve is reported" : ("the reported solve is " + name + "'s").c_str());
   return std::string(text);

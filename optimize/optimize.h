@@ -137,7 +137,7 @@ bool ForceBoundActive(const OptimizeResult& result);
 bool StanceBoundActive(const OptimizeResult& result);
 // The requested external solver's (IPOPT's) failures that SLSQP took over: one sentence naming the
 // grids and the count of solves that fell back, and whether the reported solve is SLSQP's; empty
-// where no solve fell back.
+// where no grid's best solve nor the reported one is SLSQP's.
 std::optional<std::string> SolverFallbackSentence(const OptimizeResult& result);
 
 // What a user must read before trusting the answer of `result`, one sentence each; empty where

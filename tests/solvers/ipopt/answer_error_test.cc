@@ -38,16 +38,17 @@ void PrintTo(const Point& p, std::ostream* os) { *os << "(V, D) = (" << p.speed 
 
 class AnswerErrorTest : public ::testing::TestWithParam<Point> {};
 
-TEST_P(AnswerErrorTest, TheEstimatedErrorBoundsTheAnalyticError) {
-  const Point& pt = GetParam();
+// `optimize`'s grids (8, 16, 32 refined up to 64) or five grids to N = 128, on its end-refined grid
+// or on the paper's even grid.
+void Check(const Point& pt, bool fine, int end_refinement) {
   GaitProblem p;
   p.speed = pt.speed;
   p.step_length = pt.step;
-  p.end_refinement = 2;  // `optimize`'s default grid
+  p.end_refinement = end_refinement;
   SolveOptions o;
-  o.intervals = {8, 16, 32, 64, 128};
+  o.intervals = fine ? std::vector<int>{8, 16, 32, 64, 128} : std::vector<int>{8, 16, 32};
   o.starts = 4;  // on every grid, as `optimize` solves
-  o.refine_tol = 0;
+  o.refine_tol = fine ? 0 : 2.5e-4;  // `optimize`'s refinement, to --max-knots 64
   o.jobs = 0;
   o.solver = IpoptSolver();
   const OptimizeResult r = Optimize(p, o);
@@ -73,9 +74,9 @@ TEST_P(AnswerErrorTest, TheEstimatedErrorBoundsTheAnalyticError) {
     quad_prev = ExtrapolateCost({n.begin(), n.end() - 1}, {c.begin(), c.end() - 1}, 2);
   }
   const double err = std::abs(a.value - optimum);
-  std::printf("MEASURE %-18s V %.2f D %.2f %-18s %-17s grids %zu  true %.2e  |Q-L| %.2e  |Q-Qp| %.2e  |Cf-Q| %.2e  "
+  std::printf("MEASURE %s m %d %-18s V %.2f D %.2f %-18s %-17s grids %zu  true %.2e  |Q-L| %.2e  |Q-Qp| %.2e  |Cf-Q| %.2e  "
               "need %.2e  pm %.2e  true/pm %.2f  bounds %d\n",
-              pt.where, pt.speed, pt.step, GaitLabelName(r.features.label), a.source, c.size(), err / optimum,
+              fine ? "N<=128" : "8,16,32", end_refinement, pt.where, pt.speed, pt.step, GaitLabelName(r.features.label), a.source, c.size(), err / optimum,
               std::abs(quad - lin) / optimum, std::abs(quad - quad_prev) / optimum,
               std::abs(c.back() - quad) / optimum,
               std::max(0.0, err - std::max(std::abs(quad - lin), std::abs(quad - quad_prev))) / std::abs(c.back() - quad),
@@ -83,13 +84,17 @@ TEST_P(AnswerErrorTest, TheEstimatedErrorBoundsTheAnalyticError) {
               static_cast<int>(ForceBoundActive(r)) + static_cast<int>(StanceBoundActive(r)));
   // Judged only where the gait found is the analytic optimum's and no bound stands (an active
   // bound's effect is a re-solve's to estimate, not the series').
-  if (ForceBoundActive(r) || StanceBoundActive(r)) GTEST_SKIP() << "a bound is active";
-  if (r.features.label != analytic.optimal) GTEST_SKIP() << "another gait than the analytic optimum's";
+  if (ForceBoundActive(r) || StanceBoundActive(r)) return;                       // a bound is active
+  if (r.features.label != analytic.optimal) return;  // another gait than the analytic optimum's
   ASSERT_TRUE(a.estimated_error.has_value());
   EXPECT_LE(err, *a.estimated_error + 1e-9 * optimum)
       << a.source << " " << a.value << " vs the analytic " << optimum << ", estimated error "
       << *a.estimated_error;
 }
+
+TEST_P(AnswerErrorTest, OnTheDefaultGrids) { Check(GetParam(), false, 2); }
+TEST_P(AnswerErrorTest, OnFiveGridsToN128) { Check(GetParam(), true, 2); }
+TEST_P(AnswerErrorTest, OnThePapersEvenGrid) { Check(GetParam(), true, 0); }
 
 INSTANTIATE_TEST_SUITE_P(Map, AnswerErrorTest, ::testing::ValuesIn(kPoints));
 

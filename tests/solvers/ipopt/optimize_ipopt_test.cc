@@ -194,7 +194,15 @@ TEST(IpoptOptimizeTest, SlsqpSolvesWhatIpoptDoesNot) {
     EXPECT_EQ(r.solves[i].intervals, 16);
   }
   EXPECT_NE(r.status, SolveStatus::kConverged);
-  // The fallback's optimum is SLSQP's own from the same start.
+  // Said in a sentence, among the warnings (the gait file's and stderr's) even of a failed solve.
+  const std::optional<std::string> said = SolverFallbackSentence(r);
+  ASSERT_TRUE(said.has_value());
+  EXPECT_EQ(*said,
+            "ipopt failed on 3 of its solves and SLSQP took over 1 (N = 8), a grid's best among them; the reported "
+            "solve is ipopt's; check the --ipopt-option settings, or use --solver slsqp");
+  const std::vector<std::string> warnings = OptimizeWarnings(r);
+  ASSERT_FALSE(warnings.empty());
+  EXPECT_EQ(warnings.front(), *said);
   GaitProblem p = base;
   p.intervals = 8;
   SolveOptions slsqp = o;
