@@ -181,6 +181,10 @@ TEST(AnswerTest, AFourthGridAddsTheChangeOfTheQuadraticLimit) {
   const double previous = ExtrapolateCost({8, 16, 32}, {c[0], c[1], c[2]}, 2);
   EXPECT_GE(*a.estimated_error, std::abs(a.value - previous));
   EXPECT_GE(*a.estimated_error, std::abs(a.value - 0.02));  // and it bounds the true error here
+  const double linear = ExtrapolateCost(n, c, 1);
+  EXPECT_NEAR(*a.estimated_error,
+              std::max({std::abs(a.value - linear), std::abs(a.value - previous), 2e-3 * (c.back() - a.value)}),
+              1e-15);
 }
 
 TEST(AnswerTest, ATurnedSeriesFallsBackToTheFinestCost) {
