@@ -23,9 +23,9 @@ constexpr const char* kFinest = "C (finest grid)";
 
 // The part of the extrapolation |C_finest - C_inf| the quadratic C_inf's error may reach beyond the
 // fits' disagreement, on the end-refined grid and on the paper's even grid: measured against the
-// analytic optimum (docs/optimizing.md, "The answer and its error"; at most 1.0e-3 and 3.5e-2 were
+// analytic optimum (docs/optimizing.md, "The answer and its error"; at most 2.8e-3 and 3.5e-2 were
 // needed).
-constexpr double kCorrectionFraction = 2e-3;
+constexpr double kCorrectionFraction = 5e-3;
 constexpr double kEvenGridCorrectionFraction = 5e-2;
 // Two costs this close (relative) are one: the series no longer changes (cf. LastThreeAreFlat).
 constexpr double kFlat = 1e-9;

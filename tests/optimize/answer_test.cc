@@ -162,8 +162,8 @@ TEST(AnswerTest, AMonotoneFirstOrderSeriesGivesTheQuadraticLimit) {
   const double linear = ExtrapolateCost({8, 16, 32}, c, 1);
   // At least |Q - L| and the stated fraction of the whole extrapolation C(32) - Q.
   EXPECT_GE(*a.estimated_error, std::abs(a.value - linear));
-  EXPECT_GE(*a.estimated_error, 2e-3 * (c.back() - a.value) * (1 - 1e-12));
-  EXPECT_NEAR(*a.estimated_error, std::max(std::abs(a.value - linear), 2e-3 * (c.back() - a.value)), 1e-15);
+  EXPECT_GE(*a.estimated_error, 5e-3 * (c.back() - a.value) * (1 - 1e-12));
+  EXPECT_NEAR(*a.estimated_error, std::max(std::abs(a.value - linear), 5e-3 * (c.back() - a.value)), 1e-15);
   // On the paper's even grid, a larger part of the extrapolation.
   AnswerInputs even = Series({8, 16, 32}, c);
   even.even_grid = true;
@@ -183,7 +183,7 @@ TEST(AnswerTest, AFourthGridAddsTheChangeOfTheQuadraticLimit) {
   EXPECT_GE(*a.estimated_error, std::abs(a.value - 0.02));  // and it bounds the true error here
   const double linear = ExtrapolateCost(n, c, 1);
   EXPECT_NEAR(*a.estimated_error,
-              std::max({std::abs(a.value - linear), std::abs(a.value - previous), 2e-3 * (c.back() - a.value)}),
+              std::max({std::abs(a.value - linear), std::abs(a.value - previous), 5e-3 * (c.back() - a.value)}),
               1e-15);
 }
 

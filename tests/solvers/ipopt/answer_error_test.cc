@@ -65,10 +65,11 @@ void Check(const Point& pt, bool fine, int end_refinement) {
     n.push_back(q.grid_size());
     c.push_back(r.solves[r.best_per_grid[g]].cost);
   }
-  double lin = 0, quad = 0, quad_prev = 0;
+  double lin = 0, quad = 0, quad_prev = 0;  // Q_prev = Q where there are only three grids
   if (c.size() >= 3) {
     lin = ExtrapolateCost(n, c, 1);
     quad = ExtrapolateCost(n, c, 2);
+    quad_prev = quad;
   }
   if (c.size() >= 4) {
     quad_prev = ExtrapolateCost({n.begin(), n.end() - 1}, {c.begin(), c.end() - 1}, 2);
