@@ -121,8 +121,9 @@ CostAnswer AnswerFromSeries(const AnswerInputs& in) {
     const double quadratic = ExtrapolateCost(n, c, 2);
     const double c1 = c[k - 3], c2 = c[k - 2], c3 = c[k - 1];
     const std::string grids = GridList(in, k - 3);
-    if (LastThreeAreFlat(c)) {
-      // Exact at any N (impulsive running): nothing to extrapolate.
+    if (LastThreeAreFlat(c) || (c1 - c2 > flat && std::abs(c2 - c3) <= flat)) {
+      // Exact at any N (impulsive running), or from the second finest grid on (a bound reached, as
+      // uphill at the slope's lower bound): nothing to extrapolate; the three's spread as the error.
       a.estimated_error = std::max({std::abs(c1 - finest), std::abs(c2 - finest), std::abs(c3 - finest)});
     } else if (!(c1 - c2 > flat && c2 - c3 > flat)) {
       // The series turns: one grid is stuck on a worse local optimum or another branch. The limit

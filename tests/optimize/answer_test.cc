@@ -207,6 +207,11 @@ TEST(AnswerTest, AFlatSeriesIsItsFinestCostWithItsSpread) {
   EXPECT_STREQ(a.source, "C (finest grid)");
   EXPECT_TRUE(a.fallbacks.empty());
   EXPECT_NEAR(*a.estimated_error, 0.0278308 * 1e-10, 1e-18);
+  // Flat from the second finest grid on (uphill at the slope's lower bound): the same, no warning.
+  const CostAnswer b = AnswerFromSeries(Series({8, 16, 32}, {0.099834, 0.099833, 0.099833}));
+  EXPECT_STREQ(b.source, "C (finest grid)");
+  EXPECT_TRUE(b.fallbacks.empty());
+  EXPECT_NEAR(*b.estimated_error, 1e-6, 1e-15);
 }
 
 TEST(AnswerTest, AnOrderOutOfRangeFallsBackToTheLinearLimit) {
