@@ -16,13 +16,14 @@ fail() {
 # The collisional walk at (0.5, 0.5), D V_I^2 / (8 - 2 D^2) (docs/collisional.md, W1-W3).
 walk=0.019913159
 
-# 1. Two grids: the linear C_inf, with no error estimate, lies below the collisional walk (by
-#    6.7e-4 relative): a warning on stderr, the same text in the gait file.
+# 1. Two grids: the linear C_inf, 6.7e-4 (relative) below the collisional walk, with the whole
+#    extrapolation C(16) - C_inf as its error (docs/optimizing.md, "The answer and its error"), which
+#    covers that: one warning, that the order is not observed, on stderr and in the gait file.
 "$gaitopt" optimize --speed 0.5 --step 0.5 --knots 8,16 --starts 1 --refine 0 -o linear.json > linear.out 2> linear.err ||
   fail "the linear solve exited $?"
-grep -Eq "^gaitopt: warning: C_inf \(linear\) 0\.0199[0-9]+ lies 0\.000[4-9][0-9]* \(relative\) below the optimal collisional gait \(walking, 0\.019913\)" linear.err ||
-  fail "no below-optimum warning on stderr: $(cat linear.err)"
-grep -Eq "answer +C_inf \(linear\) 0\.0199[0-9]+  \(-[4-9]\.[0-9]e-04 relative to the analytic optimum\)" linear.out ||
+grep -Eq "^gaitopt: warning: only two grids converged \(N = 8, 16\): the order of convergence is not observed, so the answer is the linear C_inf with the whole extrapolation 0\.001[0-9] as its error; add a third grid to --knots$" linear.err ||
+  fail "no two-grid warning on stderr: $(cat linear.err)"
+grep -Eq "answer +C_inf \(linear\) 0\.0199[0-9]+ ± 1\.[0-9]e-03  \(-[4-9]\.[0-9]e-04 relative to the analytic optimum\)" linear.out ||
   fail "no answer line: $(cat linear.out)"
 "$python" - "$walk" linear.json linear.err <<'PY' || fail "linear.json"
 import json, sys
@@ -30,7 +31,8 @@ walk, path, err = float(sys.argv[1]), sys.argv[2], open(sys.argv[3]).read()
 g = json.load(open(path))
 a = g["answer"]
 assert a["source"] == "C_inf (linear)" and a["cost"] == g["cost_extrapolated"], a
-assert a["estimated_error"] is None, a
+assert abs(a["estimated_error"] - (g["cost"] - g["cost_extrapolated"])) < 1e-15, a
+assert abs(a["cost"] - walk) <= a["estimated_error"], a
 o = a["optimal_collisional"]
 assert o["gait"] == "walking" and abs(o["cost"] - walk) < 1e-9, o
 assert abs(o["relative_error"] - (a["cost"] / o["cost"] - 1)) < 1e-12, o
@@ -38,7 +40,8 @@ assert len(g["warnings"]) == 1 and "gaitopt: warning: " + g["warnings"][0] + "\n
 PY
 
 # 2. Three grids: the quadratic C_inf, within 5e-4 of the walk (docs/optimizing.md, "Convergence"), with its
-#    error estimate |quadratic - linear|, and nothing to warn about.
+#    error estimate max(|quadratic - linear|, 5e-3 |C - quadratic|) (docs/optimizing.md, "The answer
+#    and its error"), and nothing to warn about.
 "$gaitopt" optimize --speed 0.5 --step 0.5 --knots 8,16,32 --starts 1 --refine 0 -o quadratic.json > quadratic.out 2> quadratic.err ||
   fail "the quadratic solve exited $?"
 test ! -s quadratic.err || fail "unexpected stderr: $(cat quadratic.err)"
@@ -48,7 +51,9 @@ import json, sys
 walk, g = float(sys.argv[1]), json.load(open(sys.argv[2]))
 a = g["answer"]
 assert a["source"] == "C_inf (quadratic)" and a["cost"] == g["cost_extrapolated_quadratic"], a
-assert abs(a["estimated_error"] - abs(g["cost_extrapolated_quadratic"] - g["cost_extrapolated"])) < 1e-15, a
+q, l = g["cost_extrapolated_quadratic"], g["cost_extrapolated"]
+assert abs(a["estimated_error"] - max(abs(q - l), 5e-3 * abs(g["cost"] - q))) < 1e-15, a
+assert abs(a["cost"] - walk) <= a["estimated_error"], a
 assert abs(a["cost"] / walk - 1) < 5e-4, a
 assert g["warnings"] == [], g["warnings"]
 PY
