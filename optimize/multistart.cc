@@ -137,14 +137,14 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   if (options.intervals.empty()) throw std::invalid_argument("knots: at least one grid size is needed");
   if (options.starts < 1)
     throw std::invalid_argument("starts = " + std::to_string(options.starts) + ": must be >= 1");
-  for (size_t g = 1; g < options.intervals.size(); ++g) {
-    if (options.intervals[g] <= options.intervals[g - 1])
-      throw std::invalid_argument("knots: grid sizes must increase, each once (" +
-                                  std::to_string(options.intervals[g - 1]) + " then " +
-                                  std::to_string(options.intervals[g]) + ")");
+  const std::vector<int>& n = options.intervals;
+  for (size_t g = 1; g < n.size(); ++g) {
+    if (n[g] <= n[g - 1])
+      throw std::invalid_argument("knots: N = " + std::to_string(n[g]) + " after N = " + std::to_string(n[g - 1]) +
+                                  ": the grids must increase, each once");
   }
   MultiGrid m(base, options);
-  for (const int n : options.intervals) ValidateProblem(m.OnGrid(n));
+  for (const int intervals : n) ValidateProblem(m.OnGrid(intervals));
   m.out.options = options;
   for (size_t g = 0; g < options.intervals.size(); ++g) {
     m.grids.push_back(options.intervals[g]);
@@ -157,6 +157,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   m.ReportFinest();
   m.Extrapolate();
   m.EstimateBoundEffects();
+  DecideAnswer(m.out);
   m.out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return std::move(m.out);
 }

@@ -116,8 +116,8 @@ void MultiGrid::ResolveCoarserFromFinest() {
 void MultiGrid::EstimateBoundEffects() {
   if (out.status != SolveStatus::kConverged) return;
   const GaitProblem& p = out.problem;
-  const bool force_active = out.features.peak_force >= (1 - 1e-6) * p.force_max;
-  const bool stance_active = out.trajectory.stance_time <= p.min_stance * (1 + 1e-9);
+  const bool force_active = ForceBoundActive(out);
+  const bool stance_active = StanceBoundActive(out);
   std::vector<std::pair<std::optional<BoundEffect>*, GaitProblem>> relaxed;
   if (force_active) {
     GaitProblem q = p;
