@@ -56,6 +56,16 @@ nlohmann::json BasinGapJson(const OptimizeResult& r) {
           {"relative", (next - best) / CostErrorScale(best, r.problem.slope)}};
 }
 
+nlohmann::json ActiveBoundsJson(const OptimizeResult& r) {
+  const auto effect = [](const std::optional<BoundEffect>& e) -> nlohmann::json {
+    if (!e) return nullptr;
+    return {{"bound", e->bound},
+            {"relaxed", e->relaxed},
+            {"cost_change", e->resolved ? nlohmann::json(e->cost_change) : nlohmann::json(nullptr)}};
+  };
+  return {{"force_max", effect(r.force_bound)}, {"min_stance", effect(r.stance_bound)}};
+}
+
 void PrintBasins(const OptimizeResult& r, std::ostream& os) {
   if (r.basin < 0) return;
   int found = 0;

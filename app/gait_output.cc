@@ -245,6 +245,7 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
       {"optimal_collisional", optimum}};
   j["basins"] = BasinsJson(r);
   j["basin_gap"] = BasinGapJson(r);
+  j["active_bounds"] = ActiveBoundsJson(r);
   j["warnings"] = warnings;
   return j;
 }

@@ -96,6 +96,9 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
 // in the summary.
 nlohmann::json BasinsJson(const OptimizeResult& r);
 nlohmann::json BasinGapJson(const OptimizeResult& r);
+// The bounds the reported gait lies on (`active_bounds`): each null, or its value, the relaxed
+// bound of the second solve and C's change (null where that solve did not converge).
+nlohmann::json ActiveBoundsJson(const OptimizeResult& r);
 void PrintBasins(const OptimizeResult& r, std::ostream& os);
 // The exit status of a solve's outcome (kExit*).
 int ExitStatus(SolveStatus s);

@@ -45,7 +45,7 @@ CLI::App* AddOptimize(CLI::App& app, OptimizeArgs& opt) {
   optimize
       ->add_option("--refine", opt.refine,
                    "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; "
-                   "0: the grids of --knots only); the map's default")
+                   "0: the grids of --knots only)")
       ->capture_default_str();
   optimize->add_option("--max-knots", opt.max_knots, "Finest grid --refine may add")->capture_default_str();
   optimize
@@ -58,11 +58,11 @@ CLI::App* AddOptimize(CLI::App& app, OptimizeArgs& opt) {
       ->capture_default_str();
   optimize
       ->add_option("--solver", opt.solver,
-                   "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse "
-                   "multiple shooting)")
+                   "NLP solver: auto (IPOPT where this build has it, SLSQP where IPOPT fails), slsqp (NLopt, "
+                   "the paper's method on its single shooting) or ipopt (sparse multiple shooting)")
       ->capture_default_str();
   optimize->add_option("--ipopt-option", opt.ipopt_options,
-                       "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
+                       "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver auto or ipopt)");
   optimize->add_option("-o,--output", opt.output, "Write the gait file (JSON) here");
   optimize->add_flag("-q,--quiet", opt.quiet, "Print nothing on success");
   optimize->add_flag("--simulate", opt.simulate, "Replay the optimised gait in MuJoCo and print the check");

@@ -31,7 +31,7 @@ constexpr double kEvenGridCorrectionFraction = 5e-2;
 constexpr double kFlat = 1e-9;
 // A peak force this close to F_max (relative) lies on it: IPOPT's interior point stops short of an
 // active bound, by 1.4e-6 at (1.1, 1.6).
-constexpr double kForceBoundTolerance = 1e-5;
+constexpr double kBoundTolerance = 1e-5;
 
 std::string Format(const char* format, double a) {
   char text[64];
@@ -198,12 +198,14 @@ CostAnswer AnswerCost(double finest_cost, std::optional<double> cost_extrapolate
 }
 
 bool ForceBoundActive(const OptimizeResult& r) {
-  return r.status == SolveStatus::kConverged && r.features.peak_force >= (1 - kForceBoundTolerance) * r.problem.force_max;
+  return r.status == SolveStatus::kConverged && r.features.peak_force >= (1 - kBoundTolerance) * r.problem.force_max;
 }
 
 bool StanceBoundActive(const OptimizeResult& r) {
+  // The same relative tolerance as the force bound's: IPOPT's interior point stops 1.8e-6 (relative)
+  // above epsilon at (1.5, 0.5).
   return r.status == SolveStatus::kConverged &&
-         std::abs(r.trajectory.stance_time - r.problem.min_stance) <= 1e-9;
+         std::abs(r.trajectory.stance_time - r.problem.min_stance) <= kBoundTolerance * r.problem.min_stance;
 }
 
 namespace {

@@ -89,7 +89,15 @@ void MultiGrid::ReportFinest() {
     out.best_per_grid = out.basins[out.basin].per_grid;
     final_index = out.best_per_grid.back();
   } else {
+    // No basin reached the finest grid: each grid's cheapest converged solve, as a record.
     out.best_per_grid.assign(grids.size(), -1);
+    for (size_t i = 0; i < out.solves.size(); ++i) {
+      const SolveRecord& s = out.solves[i];
+      const auto g = std::find(grids.begin(), grids.end(), s.intervals) - grids.begin();
+      if (s.status != SolveStatus::kConverged || g == static_cast<long>(grids.size())) continue;
+      int& best = out.best_per_grid[g];
+      if (best < 0 || s.cost < out.solves[best].cost) best = static_cast<int>(i);
+    }
   }
   if (final_index < 0) {
     for (size_t i = 0; i < out.solves.size(); ++i) {

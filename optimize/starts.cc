@@ -75,11 +75,13 @@ StartPoint WalkingStart(const GaitProblem& p) {
 }
 
 StartPoint PendularStart(const GaitProblem& p) {
-  // Half a walk's arc, -phi/2 to +phi/2, entered at V and lasting about phi / V, then a flight
-  // over the rest of the period: a guess between the walk and the bounce that knows nothing of the
-  // collisional pendular run's angle.
+  // Half a walk's arc, from -phi with phi = asin(D/2) / 2, entered as the walking start is, fast
+  // enough to pass the top at about V, for about 2 phi / V (at most half the period), then a flight
+  // over the rest: a guess between the walk and the bounce that knows nothing of the collisional
+  // pendular run's angle.
   const double phi = 0.5 * std::asin(0.5 * p.step_length);
-  return ArcStart(p, phi, p.speed, std::min(2.0 * phi / p.speed, 0.5 * p.step_time()));
+  const double speed = std::sqrt(p.speed * p.speed + 2.0 * (1.0 - std::cos(phi)));
+  return ArcStart(p, phi, speed, std::min(2.0 * phi / p.speed, 0.5 * p.step_time()));
 }
 
 Eigen::VectorXd RunningStart(const GaitProblem& p) {

@@ -1,6 +1,7 @@
 // The command layer without the binary: arguments -> options -> problem (OptimizeSetup and the
 // shared builder), the map's ranges, the thread count, the error types and where each is thrown.
 #include "app/commands.h"
+#include "app/solver.h"
 
 #include <gtest/gtest.h>
 
@@ -48,7 +49,7 @@ TEST(OptimizeSetupTest, TheDefaultsReachTheProblemAndTheOptions) {
   EXPECT_EQ(p.speed, 0.5);
   EXPECT_EQ(p.step_length, 0.5);
   EXPECT_EQ(p.intervals, 32);  // the finest of --knots
-  EXPECT_EQ(p.force_max, 1000.0);
+  EXPECT_EQ(p.force_max, 1e5);
   EXPECT_EQ(p.force_min, 0.0);
   EXPECT_EQ(p.min_stance, 1e-3);
   EXPECT_EQ(p.smoothing, GaitProblem{}.smoothing);
@@ -60,11 +61,17 @@ TEST(OptimizeSetupTest, TheDefaultsReachTheProblemAndTheOptions) {
   EXPECT_EQ(o.starts, 4);
   EXPECT_EQ(o.seed, 1u);
   EXPECT_EQ(o.max_evaluations, 0);
-  EXPECT_EQ(o.refine_tol, 2.5e-4);
-  EXPECT_EQ(o.max_intervals, 64);
-  EXPECT_EQ(o.jobs, 0);          // all cores, for Optimize
-  EXPECT_EQ(o.solver, nullptr);  // the paper's SLSQP
-  EXPECT_TRUE(o.starts_on_every_grid);
+  EXPECT_EQ(o.refine_tol, 2e-5);
+  EXPECT_EQ(o.max_intervals, 256);
+  EXPECT_EQ(o.jobs, 0);  // all cores, for Optimize
+  // --solver auto: IPOPT (SLSQP where it fails) where this build has it, else the paper's SLSQP.
+  if (cli::IpoptVersion().empty()) {
+    EXPECT_EQ(o.solver, nullptr);
+  } else {
+    ASSERT_NE(o.solver, nullptr);
+    EXPECT_EQ(o.solver->name, "ipopt");
+  }
+  EXPECT_FALSE(o.starts_on_every_grid);
 }
 
 TEST(OptimizeSetupTest, TheSlopeAndTheWorkWeightsReachTheProblem) {
@@ -121,8 +128,11 @@ TEST(OptimizeSetupTest, EachCheckNamesItsFlag) {
             "--jobs = 5000: must lie in 0..1024 (0: all cores)");
   EXPECT_EQ(message([](OptimizeArgs& a) { a.solver = "snopt"; }).rfind("--solver snopt: unknown solver", 0),
             0u);
-  EXPECT_EQ(message([](OptimizeArgs& a) { a.ipopt_options = {"max_iter=2"}; }),
-            "--ipopt-option max_iter=2: needs --solver ipopt");
+  EXPECT_EQ(message([](OptimizeArgs& a) {
+              a.solver = "slsqp";
+              a.ipopt_options = {"max_iter=2"};
+            }),
+            "--ipopt-option max_iter=2: needs --solver ipopt or auto");
 }
 
 // Of two bad flags, the one checked first is named: the grids before the problem, the problem

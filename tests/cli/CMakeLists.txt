@@ -61,7 +61,7 @@ gaitopt_cli_test(version 0 "^gaitopt [0-9]+[.][0-9]+[.][0-9]+ [(]git " --version
 gaitopt_cli_test(unwritable_output 2 "does not exist" optimize --speed 1 --step 0.5 -o missing/dir/gait.json)
 gaitopt_cli_test(help 0 "--speed" optimize --help)
 # optimize refines as the map does by default (issue 11), on every core.
-gaitopt_cli_test(optimize_defaults 0 "--refine FLOAT=0.00025 .*--max-knots INT=64 .*--jobs INT=0 " optimize --help)
+gaitopt_cli_test(optimize_defaults 0 "--force-max FLOAT=100000 .*--refine FLOAT=2e-05 .*--max-knots INT=256 .*--jobs INT=0 .*--solver TEXT=auto " optimize --help)
 set(GAITOPT_EXPECT_FILE gait.json)
 # C at N = 6 on the end-refined grid: 0.0242311, as the multiple-shooting transcription of the
 # same problem gives it from the walking-, running- and pendular-like starts with 2, 3 and 6
@@ -96,16 +96,24 @@ if(GAITOPT_HAVE_IPOPT)
                    run --solver ipopt --ipopt-option mu_strategy=fast --out out)
   gaitopt_cli_test(ipopt_option_no_value 2 "--ipopt-option max_iter: expected NAME=VALUE"
                    optimize --speed 0.5 ${ok} --solver ipopt --ipopt-option max_iter)
-  gaitopt_cli_test(ipopt_option_without_ipopt 2 "--ipopt-option max_iter=2: needs --solver ipopt"
-                   optimize --speed 0.5 ${ok} --ipopt-option max_iter=2)
+  gaitopt_cli_test(ipopt_option_without_ipopt 2 "--ipopt-option max_iter=2: needs --solver ipopt or auto"
+                   optimize --speed 0.5 ${ok} --solver slsqp --ipopt-option max_iter=2)
   # An option that takes effect: two iterations are not enough, and SLSQP's fallback reaches
   # SLSQP's C at N = 6.
   gaitopt_cli_test(ipopt_option_max_iter 0 "status +converged +\\(slsqp: .*cost C +0\\.02423[01] "
                    optimize --speed 0.5 --step 0.5 --knots 6 --starts 1 --solver ipopt --ipopt-option max_iter=2)
   # Every IPOPT solve fails at one iteration and SLSQP takes over: the summary says so in a sentence
   # (the gait file's warnings too: tests/app/exit_codes_test.sh).
-  gaitopt_cli_test(ipopt_fallback_said 0 "status +converged +\\(slsqp: .*\n  solver fallback +ipopt failed on 3 of its solves and SLSQP took over 3 \\(N = 6, 12\\), a grid's best among them; SLSQP's solve is reported"
+  gaitopt_cli_test(ipopt_fallback_said 0 "status +converged +\\(slsqp: .*\n  solver fallback +ipopt failed on 2 of its solves and SLSQP took over 2 \\(N = 6, 12\\), a grid's best among them; SLSQP's solve is reported"
                    optimize --speed 0.5 --step 0.5 --knots 6,12 --starts 1 --refine 0 --solver ipopt --ipopt-option max_iter=1)
+  # A single default optimize finds the global optimum to 1e-4 near the pendular/impulsive boundary
+  # and in the slow corner, within its own error bar (default_optimum_test.py). With IPOPT only:
+  # without it, auto is SLSQP, which ends in impulsive running at (1.02, 1.5).
+  gaitopt_test_dir(default_optimum_work default_optimum)
+  add_test(NAME cli.default_optimum
+           COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/default_optimum_test.py $<TARGET_FILE:gaitopt>
+                   ${default_optimum_work})
+  set_tests_properties(cli.default_optimum PROPERTIES LABELS slow PROCESSORS 2)
 else()
   gaitopt_cli_test(ipopt_missing 2 "--solver ipopt: this build has no IPOPT" optimize --speed 0.5 ${ok} --solver ipopt)
 endif()

@@ -61,7 +61,7 @@ PY
 # 3. A solver failure: two objective evaluations per solve end every solve at maxeval_reached,
 #    exit 4, no cost, no answer, no gait file.
 status=0
-"$gaitopt" optimize --speed 0.5 --step 0.5 --knots 6 --starts 1 --max-evaluations 2 -o failed.json > failed.out 2> failed.err ||
+"$gaitopt" optimize --speed 0.5 --step 0.5 --knots 6 --starts 1 --max-evaluations 2 --solver slsqp -o failed.json > failed.out 2> failed.err ||
   status=$?
 [ "$status" -eq 4 ] || fail "a failed solve exited $status, expected 4"
 grep -Eq "status +failed" failed.out || fail "no failed status: $(cat failed.out)"

@@ -276,7 +276,7 @@ TEST(AnswerTest, TheBoundsAreReadOffTheReportedGait) {
   EXPECT_TRUE(ForceBoundActive(r));
   EXPECT_TRUE(StanceBoundActive(r));
   r.features.peak_force = 2 * (1 - 1e-4);
-  r.trajectory.stance_time = r.problem.min_stance + 1e-8;
+  r.trajectory.stance_time = r.problem.min_stance + 1e-7;  // 1e-4 of epsilon: off it
   EXPECT_FALSE(ForceBoundActive(r));
   EXPECT_FALSE(StanceBoundActive(r));
 }

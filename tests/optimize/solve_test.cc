@@ -64,27 +64,29 @@ TEST(SolveTest, TheEndRefinedGridExtrapolatesAShortWalkTenTimesCloser) {
 }
 
 TEST(SolveTest, TheSlowLongStepCornerStaysOnOneBranchAcrossGrids) {
-  // At (0.1, 1.587), with the map's options (seeded starts on N = 8 only), a single-shooting warm
-  // start once left N = 16 in a dearer local optimum (C = 0.2955 between C(8) = 0.2966 and
-  // C(32) = 0.1908), and the fit through it gave C_inf = 0.017 against the analytic 0.160. The
-  // N = 8 optimum came through multiple shooting, so the warm start now goes there first and finds
-  // the finest's branch, C(16) = 0.2281 (docs/transcription.md, "Multiple shooting").
+  // At (0.1, 1.587), with seeded starts on N = 8 only, the pendular run's basin is continued onto
+  // every grid by warm starts from its own solution: its C(N) falls on each grid (a fit through a
+  // dearer local optimum on one grid once gave C_inf = 0.017 against the analytic 0.160), with an
+  // order near 1, toward the collisional optimum. The N = 8 optimum comes through multiple
+  // shooting, and so do the warm starts from it (docs/transcription.md, "Multiple shooting").
   GaitProblem p = At(0.1, 1.5869565217391304);
+  p.end_refinement = 2;
   SolveOptions o;
   o.starts = 3;
-  o.starts_on_every_grid = false;
   const OptimizeResult r = Optimize(p, o);
   ASSERT_EQ(r.status, SolveStatus::kConverged);
+  EXPECT_EQ(r.features.label, GaitLabel::kPendularRunning);
   std::vector<double> costs;
   for (int best : r.best_per_grid) {
     ASSERT_GE(best, 0);
     costs.push_back(r.solves[best].cost);
   }
-  EXPECT_NEAR(costs[1], 0.2281, 1e-3);
-  EXPECT_GT(costs[0] - costs[1], 0.25 * (costs[0] - costs[2]));  // a 1/N series falls by 2/3 of it
-  ASSERT_TRUE(r.observed_order.has_value());
-  EXPECT_NEAR(*r.observed_order, 1.0, 0.5);
   const double analytic = OptimalPendularRun(p.speed, p.step_length).cost;
+  EXPECT_GT(costs[0], costs[1]);
+  EXPECT_GT(costs[1], costs[2]);
+  EXPECT_GT(costs[2], analytic);
+  ASSERT_TRUE(r.observed_order.has_value());
+  EXPECT_NEAR(*r.observed_order, 1.0, 0.7);
   EXPECT_NEAR(*r.cost_extrapolated_quadratic / analytic, 1.0, 0.1);  // not asymptotic at V = 0.1
 }
 

@@ -238,8 +238,9 @@ def test_bad_gaits_and_replay_arguments_raise_value_error(walk, cli_walk, tmp_pa
 
 def test_a_failed_solve_is_a_gait_without_a_cost(tmp_path):
     # 40 evaluations cannot converge at N = 8 (300 + 40 N is the default): NLopt's maxeval.
-    failed = gaitopt.optimize(0.5, 0.5, knots=(8,), starts=1, max_evaluations=40)
-    done = cli("optimize", *WALK_FLAGS, "--knots", 8, "--starts", 1, "--max-evaluations", 40, check=False)
+    failed = gaitopt.optimize(0.5, 0.5, knots=(8,), starts=1, max_evaluations=40, solver="slsqp")
+    done = cli("optimize", *WALK_FLAGS, "--knots", 8, "--starts", 1, "--max-evaluations", 40, "--solver", "slsqp",
+               check=False)
     assert done.returncode == 4 and "cost C            none" in done.stdout
     assert failed.status == "failed" and not failed.converged
     assert failed.cost is None and failed.cost_extrapolated is None and failed.answer is None

@@ -89,8 +89,8 @@ def test_an_interrupted_map_raises_keyboard_interrupt_and_resumes(tmp_path, how,
 def test_an_interrupted_optimize_raises_keyboard_interrupt():
     sent = interrupt_after(1.0, "signal")
     with pytest.raises(KeyboardInterrupt):
-        # The pendular run refined to N = 64: several seconds.
-        gaitopt.optimize(0.7, 1.0, knots=(8, 16, 32, 64), jobs=1)
+        # A slow pendular run on N = 8 to 128 by SLSQP (the paper's method): about half a minute.
+        gaitopt.optimize(0.15, 1.2, knots=(8, 16, 32, 64, 128), jobs=1, solver="slsqp")
     assert time.monotonic() - sent["at"] < LATENCY_BOUND
     # The package is usable afterwards.
     assert gaitopt.optimize(0.5, 0.5, knots=(6,), starts=1).converged

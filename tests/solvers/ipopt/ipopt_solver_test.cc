@@ -249,6 +249,7 @@ TEST(IpoptContinuationTest, ReachesTheDirectSolvesOptimum) {
     p.speed = 0.1;
     IpoptOptions direct;
     direct.smoothing_continuation_ratio = 0;
+    direct.max_iter = 3000;  // the direct solve is the slow way (hundreds of iterations), not wrong
     const IpoptRecord a = SolveWithIpopt(p, WalkingStart(p), direct);
     const IpoptRecord b = SolveWithIpopt(p, WalkingStart(p));
     ASSERT_EQ(a.status, SolveStatus::kConverged) << a.ipopt_status << ", N = " << n;

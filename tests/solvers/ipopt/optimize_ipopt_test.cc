@@ -177,6 +177,7 @@ TEST(IpoptOptimizeTest, SlsqpSolvesWhatIpoptDoesNot) {
   SolveOptions o;
   o.intervals = {8, 16};
   o.starts = 1;
+  o.starts_on_every_grid = true;
   o.slsqp_fallback_max_intervals = 8;
   IpoptOptions two_iterations;
   two_iterations.max_iter = 2;
