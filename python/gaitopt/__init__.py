@@ -162,16 +162,16 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
              solver=_OPTIMIZE.solver, ipopt_options=None, jobs=None, quiet=False):
     """The least-positive-work periodic gait at speed V and step length D (`gaitopt optimize`).
 
-    speed, step: V and D along the ground (D in (0, 2)). knots: the grids N solved, coarse to fine,
-    each warm-started from the last; starts: seeded starts on every grid (walking-, running-,
-    pendular-like, then random from `seed`). force_max, force_min: bounds on the leg force [body
+    speed, step: V and D along the ground (D in (0, 2)). knots: the grids N solved, coarse to fine;
+    starts: seeded starts on the coarsest (walking-, running-, pendular-like, then random from
+    `seed`), each optimum they find (a basin) warm-started onto every finer grid. force_max, force_min: bounds on the leg force [body
     weights]; min_stance: the shortest stance. end_refinement: m of (T11), the grid intervals at
     each end of the stance halved toward it (0: the paper's even grid). smoothing, smoothing_speed:
     c and V_s of the smoothed positive work (T4). slope: G [rad], positive uphill. work_weights:
     B1, B2 of C_w = (B1 W+ + B2 |W-|)/D. refine: grids 2N are added, up to max_knots, while the
     linear and quadratic C_inf differ by more than this (0: off). max_evaluations: per solve (0:
-    300 + 40 N). solver: "slsqp" (NLopt, the paper's single shooting) or "ipopt" (sparse multiple
-    shooting), with ipopt_options by IPOPT's names ({name: value}, or ["name=value", ...]).
+    300 + 40 N). solver: "auto" (IPOPT where the build has it, SLSQP where IPOPT fails), "slsqp"
+    (NLopt, the paper's single shooting) or "ipopt" (sparse multiple shooting), with ipopt_options by IPOPT's names ({name: value}, or ["name=value", ...]).
     jobs: threads (None: all cores); the result does not depend on it. quiet: the CLI's -q;
     optimize prints nothing either way (no summary; the warnings are RuntimeWarnings).
 
