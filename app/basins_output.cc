@@ -76,8 +76,9 @@ void PrintBasins(const OptimizeResult& r, std::ostream& os) {
   }
   const Basin& best = r.basins[r.basin];
   char line[256];
-  std::snprintf(line, sizeof line, "  basins            %d; the reported one (%s) holds %zu of the %zu converged starts",
-                found, GaitLabelName(best.gait), best.landed.size(), seeded);
+  std::snprintf(line, sizeof line,
+                "  basins            %d; the reported one (%s) holds %zu of the %zu converged starts", found,
+                GaitLabelName(best.gait), best.landed.size(), seeded);
   os << line << "\n";
   const int second = SecondBasin(r);
   if (second < 0) return;

@@ -59,10 +59,11 @@ std::string BoundSentence(const AnswerInputs::ActiveBound& b, const char* what, 
   if (b.effect && b.effect->resolved) {
     const double change = std::abs(b.effect->cost_change);
     if (error) *error += change;
-    std::snprintf(text, sizeof text,
-                  "the gait lies on its %s (%s %g, %s %.6g): relaxing it to %g changes C by %.2g, added to the "
-                  "answer's estimated error; raise or lower %s if that bound is not meant",
-                  what, b.flag, b.bound, reached_name, b.reached, b.effect->relaxed, b.effect->cost_change, b.flag);
+    std::snprintf(
+        text, sizeof text,
+        "the gait lies on its %s (%s %g, %s %.6g): relaxing it to %g changes C by %.2g, added to the "
+        "answer's estimated error; raise or lower %s if that bound is not meant",
+        what, b.flag, b.bound, reached_name, b.reached, b.effect->relaxed, b.effect->cost_change, b.flag);
   } else {
     std::snprintf(text, sizeof text,
                   "the gait lies on its %s (%s %g, %s %.6g): its effect on C is not estimated and not in the "
@@ -74,24 +75,24 @@ std::string BoundSentence(const AnswerInputs::ActiveBound& b, const char* what, 
 
 }  // namespace
 
-CostAnswer AnswerFromSeries(const AnswerInputs& in) {
-  CostAnswer a;
+namespace {
+
+// The answer of fewer than three converged grids (a.value and a.source start as the finest C's).
+void AnswerFewGrids(const AnswerInputs& in, CostAnswer& a) {
   const std::vector<double>& n = in.sizes;
   const std::vector<double>& c = in.costs;
   const size_t k = c.size();
   const double finest = in.finest_cost;
   const double flat = kFlat * std::abs(finest);
   char text[512];
-  a.value = finest;
-  a.source = kFinest;
   if (k < 2) {
-    std::snprintf(text, sizeof text,
-                  "grid too coarse to extrapolate: %s", k == 1 ? "only one grid converged (N = " : "no grid converged");
+    std::snprintf(text, sizeof text, "grid too coarse to extrapolate: %s",
+                  k == 1 ? "only one grid converged (N = " : "no grid converged");
     std::string s = text;
     if (k == 1) s += GridList(in, 0) + ")";
     s += ", so the answer is the finest grid's " + std::string(in.quantity) +
-         " with no estimated error (it is not C_inf, typically above it by C/N); add coarser and finer grids to "
-         "--knots, e.g. 8,16,32";
+         " with no estimated error (it is not C_inf, typically above it by C/N); add coarser and "
+         "finer grids to --knots, e.g. 8,16,32";
     a.fallbacks.push_back(s);
   } else if (k == 2) {
     const double linear = ExtrapolateCost(n, c, 1);
@@ -100,78 +101,106 @@ CostAnswer AnswerFromSeries(const AnswerInputs& in) {
       a.estimated_error = std::abs(step);
     } else if (step < 0) {
       a.estimated_error = std::abs(step);
-      std::snprintf(text, sizeof text,
-                    "%s(N) is not monotone: it rises from %.6f (N = %g) to %.6f (N = %g), so a grid is on another "
-                    "branch and no extrapolation is made; the answer is the finest grid's %s with their "
-                    "difference as its error; add grids to --knots",
-                    in.quantity, c[0], GridName(in, 0), c[1], GridName(in, 1), in.quantity);
+      std::snprintf(
+          text, sizeof text,
+          "%s(N) is not monotone: it rises from %.6f (N = %g) to %.6f (N = %g), so a grid is on another "
+          "branch and no extrapolation is made; the answer is the finest grid's %s with their "
+          "difference as its error; add grids to --knots",
+          in.quantity, c[0], GridName(in, 0), c[1], GridName(in, 1), in.quantity);
       a.fallbacks.emplace_back(text);
     } else {
       a.value = linear;
       a.source = kLinear;
       a.estimated_error = std::abs(finest - linear);
-      std::snprintf(text, sizeof text,
-                    "only two grids converged (N = %s): the order of convergence is not observed, so the answer is "
-                    "the linear C_inf with the whole extrapolation %.2g as its error; add a third grid to --knots",
-                    GridList(in, 0).c_str(), std::abs(finest - linear));
+      std::snprintf(
+          text, sizeof text,
+          "only two grids converged (N = %s): the order of convergence is not observed, so the answer is "
+          "the linear C_inf with the whole extrapolation %.2g as its error; add a third grid to --knots",
+          GridList(in, 0).c_str(), std::abs(finest - linear));
       a.fallbacks.emplace_back(text);
-    }
-  } else {
-    const double linear = ExtrapolateCost(n, c, 1);
-    const double quadratic = ExtrapolateCost(n, c, 2);
-    const double c1 = c[k - 3], c2 = c[k - 2], c3 = c[k - 1];
-    const std::string grids = GridList(in, k - 3);
-    if (LastThreeAreFlat(c) || (c1 - c2 > flat && std::abs(c2 - c3) <= flat)) {
-      // Exact at any N (impulsive running), or from the second finest grid on (a bound reached, as
-      // uphill at the slope's lower bound): nothing to extrapolate; the three's spread as the error.
-      a.estimated_error = std::max({std::abs(c1 - finest), std::abs(c2 - finest), std::abs(c3 - finest)});
-    } else if (!(c1 - c2 > flat && c2 - c3 > flat)) {
-      // The series turns: one grid is stuck on a worse local optimum or another branch. The limit
-      // lies below the cheapest of the three (finer grids contain coarser ones' forces) by about
-      // one more step of a first-order series: the finest C's excess over the cheapest plus the
-      // largest step.
-      const double cheapest = std::min({c1, c2, c3});
-      a.estimated_error = (finest - cheapest) + std::max(std::abs(c1 - c2), std::abs(c2 - c3));
-      std::snprintf(text, sizeof text,
-                    "%s(N) is not monotone on N = %s (%.6f, %.6f, %.6f): a grid is on another branch or a worse "
-                    "local optimum, so no extrapolation is made; the answer is the finest grid's %s with its excess "
-                    "over the cheapest grid plus the largest step as its error; add starts (--starts) or grids (--knots) until it decreases",
-                    in.quantity, grids.c_str(), c1, c2, c3, in.quantity);
-      a.fallbacks.emplace_back(text);
-    } else {
-      const std::optional<double> order = ObservedOrder(n, c);
-      const std::string order_text = order ? Format("%.3g", *order) : std::string("undefined");
-      if (quadratic > finest || linear > finest) {
-        a.estimated_error = std::max(std::abs(quadratic - finest), std::abs(linear - finest));
-        std::snprintf(text, sizeof text,
-                      "the extrapolation on N = %s (observed order %s) lies above the finest grid's %s (%.6f), "
-                      "which a decreasing series does not allow: the answer is the finest %s with that excess as "
-                      "its error; add finer grids (--knots, --max-knots)",
-                      grids.c_str(), order_text.c_str(), in.quantity, finest, in.quantity);
-        a.fallbacks.emplace_back(text);
-      } else if (!order || *order < 0.5 || *order > 2) {
-        a.value = linear;
-        a.source = kLinear;
-        a.estimated_error = std::max(std::abs(finest - linear), std::abs(quadratic - linear));
-        std::snprintf(text, sizeof text,
-                      "the observed order of convergence on N = %s is %s, outside [0.5, 2]: the grids are not "
-                      "asymptotic, so the answer is the linear C_inf with the whole extrapolation as its error; "
-                      "add finer grids (--knots, --max-knots)",
-                      grids.c_str(), order_text.c_str());
-        a.fallbacks.emplace_back(text);
-      } else {
-        a.value = quadratic;
-        a.source = kQuadratic;
-        const double fraction = in.even_grid ? kEvenGridCorrectionFraction : kCorrectionFraction;
-        double error = std::max(std::abs(quadratic - linear), fraction * std::abs(finest - quadratic));
-        if (k >= 4) {
-          const std::vector<double> n_prev(n.begin(), n.end() - 1), c_prev(c.begin(), c.end() - 1);
-          error = std::max(error, std::abs(quadratic - ExtrapolateCost(n_prev, c_prev, 2)));
-        }
-        a.estimated_error = error;
-      }
     }
   }
+}
+
+// The answer of three or more converged grids: flat, turned, above the finest C, of an order out
+// of range, or the quadratic C_inf with its error (docs/optimizing.md, "The answer and its error").
+void AnswerThreeOrMore(const AnswerInputs& in, CostAnswer& a) {
+  const std::vector<double>& n = in.sizes;
+  const std::vector<double>& c = in.costs;
+  const size_t k = c.size();
+  const double finest = in.finest_cost;
+  const double flat = kFlat * std::abs(finest);
+  char text[512];
+  const double linear = ExtrapolateCost(n, c, 1);
+  const double quadratic = ExtrapolateCost(n, c, 2);
+  const double c1 = c[k - 3], c2 = c[k - 2], c3 = c[k - 1];
+  const std::string grids = GridList(in, k - 3);
+  if (LastThreeAreFlat(c) || (c1 - c2 > flat && std::abs(c2 - c3) <= flat)) {
+    // Exact at any N (impulsive running), or from the second finest grid on (a bound reached, as
+    // uphill at the slope's lower bound): nothing to extrapolate; the three's spread as the error.
+    a.estimated_error = std::max({std::abs(c1 - finest), std::abs(c2 - finest), std::abs(c3 - finest)});
+  } else if (!(c1 - c2 > flat && c2 - c3 > flat)) {
+    // The series turns: one grid is stuck on a worse local optimum or another branch. The limit
+    // lies below the cheapest of the three (finer grids contain coarser ones' forces) by about
+    // one more step of a first-order series: the finest C's excess over the cheapest plus the
+    // largest step.
+    const double cheapest = std::min({c1, c2, c3});
+    a.estimated_error = (finest - cheapest) + std::max(std::abs(c1 - c2), std::abs(c2 - c3));
+    std::snprintf(
+        text, sizeof text,
+        "%s(N) is not monotone on N = %s (%.6f, %.6f, %.6f): a grid is on another branch or a worse "
+        "local optimum, so no extrapolation is made; the answer is the finest grid's %s with its excess "
+        "over the cheapest grid plus the largest step as its error; add starts (--starts) or grids "
+        "(--knots) until it decreases",
+        in.quantity, grids.c_str(), c1, c2, c3, in.quantity);
+    a.fallbacks.emplace_back(text);
+  } else {
+    const std::optional<double> order = ObservedOrder(n, c);
+    const std::string order_text = order ? Format("%.3g", *order) : std::string("undefined");
+    if (quadratic > finest || linear > finest) {
+      a.estimated_error = std::max(std::abs(quadratic - finest), std::abs(linear - finest));
+      std::snprintf(
+          text, sizeof text,
+          "the extrapolation on N = %s (observed order %s) lies above the finest grid's %s (%.6f), "
+          "which a decreasing series does not allow: the answer is the finest %s with that excess as "
+          "its error; add finer grids (--knots, --max-knots)",
+          grids.c_str(), order_text.c_str(), in.quantity, finest, in.quantity);
+      a.fallbacks.emplace_back(text);
+    } else if (!order || *order < 0.5 || *order > 2) {
+      a.value = linear;
+      a.source = kLinear;
+      a.estimated_error = std::max(std::abs(finest - linear), std::abs(quadratic - linear));
+      std::snprintf(
+          text, sizeof text,
+          "the observed order of convergence on N = %s is %s, outside [0.5, 2]: the grids are not "
+          "asymptotic, so the answer is the linear C_inf with the whole extrapolation as its error; "
+          "add finer grids (--knots, --max-knots)",
+          grids.c_str(), order_text.c_str());
+      a.fallbacks.emplace_back(text);
+    } else {
+      a.value = quadratic;
+      a.source = kQuadratic;
+      const double fraction = in.even_grid ? kEvenGridCorrectionFraction : kCorrectionFraction;
+      double error = std::max(std::abs(quadratic - linear), fraction * std::abs(finest - quadratic));
+      if (k >= 4) {
+        const std::vector<double> n_prev(n.begin(), n.end() - 1), c_prev(c.begin(), c.end() - 1);
+        error = std::max(error, std::abs(quadratic - ExtrapolateCost(n_prev, c_prev, 2)));
+      }
+      a.estimated_error = error;
+    }
+  }
+}
+
+}  // namespace
+
+CostAnswer AnswerFromSeries(const AnswerInputs& in) {
+  CostAnswer a;
+  a.value = in.finest_cost;
+  a.source = kFinest;
+  if (in.costs.size() < 3)
+    AnswerFewGrids(in, a);
+  else
+    AnswerThreeOrMore(in, a);
   if (in.force_bound)
     a.fallbacks.push_back(BoundSentence(*in.force_bound, "force bound", "peak force", a.estimated_error));
   if (in.stance_bound)
@@ -198,7 +227,8 @@ CostAnswer AnswerCost(double finest_cost, std::optional<double> cost_extrapolate
 }
 
 bool ForceBoundActive(const OptimizeResult& r) {
-  return r.status == SolveStatus::kConverged && r.features.peak_force >= (1 - kBoundTolerance) * r.problem.force_max;
+  return r.status == SolveStatus::kConverged &&
+         r.features.peak_force >= (1 - kBoundTolerance) * r.problem.force_max;
 }
 
 bool StanceBoundActive(const OptimizeResult& r) {
@@ -216,8 +246,8 @@ AnswerInputs InputsOf(const OptimizeResult& r, bool weighted) {
   in.quantity = weighted ? "C_w" : "C";
   in.finest_cost = weighted ? r.trajectory.cost_weighted : r.trajectory.cost;
   in.even_grid = r.problem.end_refinement == 0;
-  const bool finest_converged = r.status == SolveStatus::kConverged && !r.best_per_grid.empty() &&
-                                r.best_per_grid.back() >= 0;
+  const bool finest_converged =
+      r.status == SolveStatus::kConverged && !r.best_per_grid.empty() && r.best_per_grid.back() >= 0;
   if (finest_converged && r.best_per_grid.size() == r.options.intervals.size()) {
     for (size_t g = 0; g < r.best_per_grid.size(); ++g) {
       if (r.best_per_grid[g] < 0) continue;
@@ -231,11 +261,11 @@ AnswerInputs InputsOf(const OptimizeResult& r, bool weighted) {
     in.costs.back() = in.finest_cost;  // the reported gait's, evaluated alike
   }
   if (ForceBoundActive(r))
-    in.force_bound = AnswerInputs::ActiveBound{"--force-max", r.problem.force_max, r.features.peak_force,
-                                               r.force_bound};
+    in.force_bound =
+        AnswerInputs::ActiveBound{"--force-max", r.problem.force_max, r.features.peak_force, r.force_bound};
   if (StanceBoundActive(r))
-    in.stance_bound = AnswerInputs::ActiveBound{"--min-stance", r.problem.min_stance, r.trajectory.stance_time,
-                                                r.stance_bound};
+    in.stance_bound = AnswerInputs::ActiveBound{"--min-stance", r.problem.min_stance,
+                                                r.trajectory.stance_time, r.stance_bound};
   return in;
 }
 
@@ -243,9 +273,10 @@ CostAnswer Decide(const OptimizeResult& r, bool weighted) {
   AnswerInputs in = InputsOf(r, weighted);
   if (in.costs.empty() && r.status == SolveStatus::kConverged) {
     // No series (a result assembled from its fits alone): the three-number answer, and the bounds.
-    CostAnswer a = weighted ? AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
-                                         r.cost_weighted_extrapolated_quadratic)
-                            : AnswerCost(r.trajectory.cost, r.cost_extrapolated, r.cost_extrapolated_quadratic);
+    CostAnswer a = weighted
+                       ? AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
+                                    r.cost_weighted_extrapolated_quadratic)
+                       : AnswerCost(r.trajectory.cost, r.cost_extrapolated, r.cost_extrapolated_quadratic);
     AnswerInputs bounds_only;
     bounds_only.force_bound = in.force_bound;
     bounds_only.stance_bound = in.stance_bound;
@@ -269,7 +300,9 @@ void DecideAnswer(OptimizeResult& r) {
   r.answer_weighted = r.problem.unweighted() ? *r.answer : Decide(r, true);
 }
 
-CostAnswer AnswerCost(const OptimizeResult& r) { return r.answer ? *r.answer : Decide(r, false); }
+CostAnswer AnswerCost(const OptimizeResult& r) {
+  return r.answer ? *r.answer : Decide(r, false);
+}
 
 CostAnswer AnswerCostWeighted(const OptimizeResult& r) {
   if (r.answer_weighted) return *r.answer_weighted;
@@ -297,11 +330,12 @@ std::optional<std::string> SolverFallbackSentence(const OptimizeResult& r) {
   for (const int n : grids) list += (list.empty() ? "" : ", ") + std::to_string(n);
   const bool reported = r.solve_index >= 0 && r.solves[r.solve_index].solver != name;
   char text[512];
-  std::snprintf(text, sizeof text,
-                "%s failed on %d of its solves and SLSQP took over %d (N = %s), a grid's best among them; %s; "
-                "check the --ipopt-option settings, or use --solver slsqp",
-                name.c_str(), failed, taken_over, list.c_str(),
-                reported ? "SLSQP's solve is reported" : ("the reported solve is " + name + "'s").c_str());
+  std::snprintf(
+      text, sizeof text,
+      "%s failed on %d of its solves and SLSQP took over %d (N = %s), a grid's best among them; %s; "
+      "check the --ipopt-option settings, or use --solver slsqp",
+      name.c_str(), failed, taken_over, list.c_str(),
+      reported ? "SLSQP's solve is reported" : ("the reported solve is " + name + "'s").c_str());
   return std::string(text);
 }
 

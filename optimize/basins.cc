@@ -39,14 +39,18 @@ std::pair<std::vector<double>, std::vector<double>> MultiGrid::Series(const Basi
   return {sizes, costs};
 }
 
-void MultiGrid::SolveGrid(size_t g) {
-  const GaitProblem p = OnGrid(grids[g]);
-  for (Basin& b : out.basins) b.per_grid.resize(grids.size(), -1);
-  bool any_live = false;
-  for (const Basin& b : out.basins) any_live |= b.live;
+namespace {
+
+// The tasks of grid g: the seeded starts where the grid gets them (the coarsest, every grid of
+// `intervals` with starts_on_every_grid, or any grid no basin reached), and each live basin's warm
+// start from its own solution on the grid before.
+std::vector<GridTask> TasksOn(const MultiGrid& m, size_t g, const GaitProblem& p) {
+  const SolveOptions& o = m.options;
+  const std::vector<Basin>& basins = m.out.basins;
+  const bool any_live = std::any_of(basins.begin(), basins.end(), [](const Basin& b) { return b.live; });
   std::vector<GridTask> tasks;
-  if (options.starts_on_every_grid || g == 0 || !any_live) {
-    for (int k = 0; k < options.starts; ++k) {
+  if (o.starts_on_every_grid || g == 0 || !any_live) {
+    for (int k = 0; k < o.starts; ++k) {
       if (k == 0)
         tasks.push_back({StartKind::kWalking, WalkingStart(p)});
       else if (k == 1)
@@ -54,82 +58,102 @@ void MultiGrid::SolveGrid(size_t g) {
       else if (k == 2)
         tasks.push_back({StartKind::kPendular, PendularStart(p)});
       else
-        tasks.push_back({StartKind::kRandom, StartPoint{RandomStart(p, options.seed, k), {}}});
+        tasks.push_back({StartKind::kRandom, StartPoint{RandomStart(p, o.seed, k), {}}});
     }
-    for (const StartPoint& extra : options.extra_starts)
+    for (const StartPoint& extra : o.extra_starts)
       tasks.push_back({StartKind::kNeighbour, ResampleStart(extra, p)});
   }
-  for (size_t b = 0; b < out.basins.size(); ++b) {
-    const Basin& basin = out.basins[b];
-    if (!basin.live || g == 0 || basin.per_grid[g - 1] < 0) continue;
-    const SolveRecord& from = out.solves[basin.per_grid[g - 1]];
+  for (size_t b = 0; b < basins.size(); ++b) {
+    if (!basins[b].live || g == 0 || basins[b].per_grid[g - 1] < 0) continue;
+    const SolveRecord& from = m.out.solves[basins[b].per_grid[g - 1]];
     tasks.push_back(
-        {StartKind::kWarm, ResampleStart(FromSolve(OnGrid(from.intervals), from), p), static_cast<int>(b)});
+        {StartKind::kWarm, ResampleStart(FromSolve(m.OnGrid(from.intervals), from), p), static_cast<int>(b)});
   }
-  // Every task in parallel, recorded in task order with its label, so that the basins and the
-  // result do not depend on the thread count.
-  const int count = static_cast<int>(tasks.size());
-  std::vector<std::vector<SolveRecord>> records(count);
-  std::vector<GaitLabel> labels(count, GaitLabel::kOther);
-  std::vector<char> converged(count, 0);
-  ParallelFor(count, options.jobs, [&](int k) {
-    const SolveOptions& o = tasks[k].kind == StartKind::kWarm ? continuation : options;
-    converged[k] = SolveAndRecord(p, tasks[k].start, tasks[k].kind, k, count + k, o, records[k]);
-    if (converged[k]) {
-      const SolveRecord& r = records[k].back();
-      labels[k] = ClassifyGait(p, EvaluateGait(p, r.z, r.segment_starts)).label;
-    }
-  });
-  std::vector<int> last(count, -1);
-  for (int k = 0; k < count; ++k) {
-    for (SolveRecord& r : records[k]) out.solves.push_back(std::move(r));
-    last[k] = static_cast<int>(out.solves.size()) - 1;
-  }
+  return tasks;
+}
+
+// Each task's last record (an index into out.solves) and, where it converged, its label.
+struct TaskOutcome {
+  int last = -1;
+  bool converged = false;
+  GaitLabel label = GaitLabel::kOther;
+};
+
+// Sorts grid g's converged solves into basins: each warm start continues its own basin; then each
+// seeded start joins the basin of its label and cost (kSameBasin), keeping the cheaper, or founds one.
+void SortIntoBasins(OptimizeResult& out, size_t grids, size_t g, const std::vector<GridTask>& tasks,
+                    const std::vector<TaskOutcome>& outcomes) {
   std::vector<GaitLabel> basin_label(out.basins.size(), GaitLabel::kOther);
-  // Warm starts first: each continues its own basin.
-  for (int k = 0; k < count; ++k) {
-    if (tasks[k].basin < 0 || !converged[k]) continue;
-    out.basins[tasks[k].basin].per_grid[g] = last[k];
-    basin_label[tasks[k].basin] = labels[k];
+  for (size_t k = 0; k < tasks.size(); ++k) {
+    if (tasks[k].basin < 0 || !outcomes[k].converged) continue;
+    out.basins[tasks[k].basin].per_grid[g] = outcomes[k].last;
+    basin_label[tasks[k].basin] = outcomes[k].label;
   }
-  // Then each seeded start joins the basin it converged into, or founds one.
-  for (int k = 0; k < count; ++k) {
-    if (tasks[k].basin >= 0 || !converged[k]) continue;
-    const double cost = out.solves[last[k]].cost;
+  for (size_t k = 0; k < tasks.size(); ++k) {
+    if (tasks[k].basin >= 0 || !outcomes[k].converged) continue;
+    const double cost = out.solves[outcomes[k].last].cost;
     int joined = -1;
     for (size_t b = 0; b < out.basins.size() && joined < 0; ++b) {
       const int here = out.basins[b].per_grid[g];
-      if (here >= 0 && basin_label[b] == labels[k] &&
+      if (here >= 0 && basin_label[b] == outcomes[k].label &&
           std::abs(out.solves[here].cost - cost) <= kSameBasin * std::abs(cost))
         joined = static_cast<int>(b);
     }
     if (joined < 0) {
       Basin fresh;
-      fresh.per_grid.assign(grids.size(), -1);
+      fresh.per_grid.assign(grids, -1);
+      fresh.per_grid[g] = outcomes[k].last;
       out.basins.push_back(fresh);
-      basin_label.push_back(labels[k]);
+      basin_label.push_back(outcomes[k].label);
       joined = static_cast<int>(out.basins.size()) - 1;
-      out.basins[joined].per_grid[g] = last[k];
     } else if (cost < out.solves[out.basins[joined].per_grid[g]].cost) {
-      out.basins[joined].per_grid[g] = last[k];
+      out.basins[joined].per_grid[g] = outcomes[k].last;
     }
-    out.basins[joined].landed.push_back(last[k]);
+    out.basins[joined].landed.push_back(outcomes[k].last);
   }
-  // Keep the basins within basin_margin of this grid's cheapest, at most max_basins of them.
+}
+
+// Keeps live the basins converged on grid g within basin_margin of its cheapest C, at most
+// max_basins of them.
+void KeepCheapest(OptimizeResult& out, size_t g, const SolveOptions& o) {
   std::vector<int> order;
   for (size_t b = 0; b < out.basins.size(); ++b) {
     out.basins[b].live = out.basins[b].per_grid[g] >= 0;
     if (out.basins[b].live) order.push_back(static_cast<int>(b));
   }
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return out.solves[out.basins[a].per_grid[g]].cost < out.solves[out.basins[b].per_grid[g]].cost;
-  });
+  const auto cost = [&](int b) { return out.solves[out.basins[b].per_grid[g]].cost; };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost(a) < cost(b); });
   for (size_t i = 0; i < order.size(); ++i) {
-    const double cost = out.solves[out.basins[order[i]].per_grid[g]].cost;
-    const double cheapest = out.solves[out.basins[order[0]].per_grid[g]].cost;
-    if (static_cast<int>(i) >= options.max_basins || cost > (1 + options.basin_margin) * cheapest)
+    if (static_cast<int>(i) >= o.max_basins || cost(order[i]) > (1 + o.basin_margin) * cost(order[0]))
       out.basins[order[i]].live = false;
   }
+}
+
+}  // namespace
+
+void MultiGrid::SolveGrid(size_t g) {
+  const GaitProblem p = OnGrid(grids[g]);
+  for (Basin& b : out.basins) b.per_grid.resize(grids.size(), -1);
+  const std::vector<GridTask> tasks = TasksOn(*this, g, p);
+  // Every task in parallel, recorded in task order with its label, so that the basins and the
+  // result do not depend on the thread count.
+  const int count = static_cast<int>(tasks.size());
+  std::vector<std::vector<SolveRecord>> records(count);
+  std::vector<TaskOutcome> outcomes(count);
+  ParallelFor(count, options.jobs, [&](int k) {
+    const SolveOptions& o = tasks[k].kind == StartKind::kWarm ? continuation : options;
+    outcomes[k].converged = SolveAndRecord(p, tasks[k].start, tasks[k].kind, k, count + k, o, records[k]);
+    if (outcomes[k].converged) {
+      const SolveRecord& r = records[k].back();
+      outcomes[k].label = ClassifyGait(p, EvaluateGait(p, r.z, r.segment_starts)).label;
+    }
+  });
+  for (int k = 0; k < count; ++k) {
+    for (SolveRecord& r : records[k]) out.solves.push_back(std::move(r));
+    outcomes[k].last = static_cast<int>(out.solves.size()) - 1;
+  }
+  SortIntoBasins(out, grids.size(), g, tasks, outcomes);
+  KeepCheapest(out, g, options);
 }
 
 void MultiGrid::RankBasins() {
@@ -158,7 +182,8 @@ void MultiGrid::RankBasins() {
 std::vector<int> MultiGrid::Contenders() const {
   double least_finest = INFINITY;
   for (const Basin& b : out.basins) {
-    if (b.live && b.per_grid.back() >= 0) least_finest = std::min(least_finest, out.solves[b.per_grid.back()].cost);
+    if (b.live && b.per_grid.back() >= 0)
+      least_finest = std::min(least_finest, out.solves[b.per_grid.back()].cost);
   }
   std::vector<int> contenders;
   for (size_t b = 0; b < out.basins.size(); ++b) {

@@ -148,8 +148,8 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   const std::vector<int>& n = options.intervals;
   for (size_t g = 1; g < n.size(); ++g) {
     if (n[g] <= n[g - 1])
-      throw std::invalid_argument("knots: N = " + std::to_string(n[g]) + " after N = " + std::to_string(n[g - 1]) +
-                                  ": the grids must increase, each once");
+      throw std::invalid_argument("knots: N = " + std::to_string(n[g]) + " after N = " +
+                                  std::to_string(n[g - 1]) + ": the grids must increase, each once");
   }
   MultiGrid m(base, options);
   for (const int intervals : n) ValidateProblem(m.OnGrid(intervals));

@@ -122,7 +122,7 @@ struct AnswerInputs {
   // The paper's even grid (end refinement 0), whose C(N) is not a polynomial in 1/N: the
   // quadratic C_inf's error there reaches a larger part of the extrapolation.
   bool even_grid = false;
-  double finest_cost = 0;     // the reported gait's C: costs.back() where the finest converged
+  double finest_cost = 0;  // the reported gait's C: costs.back() where the finest converged
   // The bounds found active on the reported gait, and their effect where it was estimated.
   struct ActiveBound {
     const char* flag = "";  // "--force-max" or "--min-stance"

@@ -98,8 +98,8 @@ void MultiGrid::ResolveCoarserFromFinest() {
   std::vector<char> converged(coarser, 0);
   ParallelFor(coarser, options.jobs, [&](int g) {
     const GaitProblem p = OnGrid(grids[g]);
-    converged[g] = SolveAndRecord(p, ResampleStart(from_finest, p), StartKind::kFinest, 0, 1, continuation,
-                                  per_grid[g]);
+    converged[g] =
+        SolveAndRecord(p, ResampleStart(from_finest, p), StartKind::kFinest, 0, 1, continuation, per_grid[g]);
   });
   for (int g = 0; g < coarser; ++g) {
     for (SolveRecord& r : per_grid[g]) out.solves.push_back(std::move(r));

@@ -1,7 +1,6 @@
 // The command layer without the binary: arguments -> options -> problem (OptimizeSetup and the
 // shared builder), the map's ranges, the thread count, the error types and where each is thrown.
 #include "app/commands.h"
-#include "app/solver.h"
 
 #include <gtest/gtest.h>
 
@@ -14,6 +13,7 @@
 #include <type_traits>
 
 #include "app/internal.h"
+#include "app/solver.h"
 #include "map/sweep.h"
 #include "util/interrupt.h"
 
