@@ -82,8 +82,7 @@ void AnswerFewGrids(const AnswerInputs& in, CostAnswer& a) {
   const std::vector<double>& n = in.sizes;
   const std::vector<double>& c = in.costs;
   const size_t k = c.size();
-  const double finest = in.finest_cost;
-  const double flat = kFlat * std::abs(finest);
+  const double finest = in.finest_cost, flat = kFlat * std::abs(finest);
   char text[512];
   if (k < 2) {
     std::snprintf(text, sizeof text, "grid too coarse to extrapolate: %s",
@@ -128,8 +127,7 @@ void AnswerThreeOrMore(const AnswerInputs& in, CostAnswer& a) {
   const std::vector<double>& n = in.sizes;
   const std::vector<double>& c = in.costs;
   const size_t k = c.size();
-  const double finest = in.finest_cost;
-  const double flat = kFlat * std::abs(finest);
+  const double finest = in.finest_cost, flat = kFlat * std::abs(finest);
   char text[512];
   const double linear = ExtrapolateCost(n, c, 1);
   const double quadratic = ExtrapolateCost(n, c, 2);
