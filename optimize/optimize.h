@@ -1,5 +1,5 @@
-// The paper's Methods around the solver: seeded starts, multi-start over a sequence of grids,
-// refinement, Richardson extrapolation in 1/n, the answer and its warnings.
+// The paper's Methods around the solver: seeded starts, their basins continued over a sequence of
+// grids, refinement, Richardson extrapolation in 1/n, the answer and its warnings.
 // Thread safety: Optimize is reentrant; it runs its independent solves on options.jobs threads.
 #ifndef GAITOPT_OPTIMIZE_OPTIMIZE_H_
 #define GAITOPT_OPTIMIZE_OPTIMIZE_H_
@@ -105,8 +105,11 @@ StartPoint ResampleStart(const StartPoint& start, const GaitProblem& problem);
 StartPoint SolvedStart(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
                        const std::vector<MassState>& segment_starts = {});
 
-// Multi-start on each grid of options.intervals, each grid also warm-started from the previous
-// grid's best, then Richardson extrapolation in 1/N. `base` gives V, D and the bounds.
+// Seeded starts on the coarsest grid of options.intervals (on each, with starts_on_every_grid),
+// each basin they reach continued onto the finer grids by warm starts from its own solution, the
+// contending basins refined, the least answer's basin reported with its Richardson extrapolation in
+// 1/n, an active bound's effect estimated, and the answer decided (docs/optimizing.md, "Basins").
+// `base` gives V, D and the bounds. Throws std::invalid_argument for grids that do not increase.
 OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options);
 
 // Richardson extrapolation of C(n) to 1/n -> 0, fitting C_inf + sum_k a_k n^-k through the last
