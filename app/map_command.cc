@@ -271,6 +271,10 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
                              " failed; it needs python3-matplotlib");
     if (!args.quiet) std::printf("     wrote %s/{fig3_map.png, fig4_costs.png}\n", args.out_dir.c_str());
   }
+  // The summary is out before RunMap returns, not whenever stdio's buffer fills: a caller (Python,
+  // whose own output goes through other buffers) reads it in order, on a pipe or a file as on a
+  // terminal.
+  std::fflush(stdout);
   return kExitOk;
 }
 
