@@ -182,17 +182,19 @@ struct MapArgs {
   std::string steps = "0.1:1.9:24";
   std::string curve_steps = "0.5,1.0";  // Fig. 4: cost against V at these D
   std::vector<int> knots = {8, 16, 32};
-  int starts = 3;          // walking-, running- and pendular-like
-  double refine = 2.5e-4;  // SolveOptions::refine_tol; 0: the grids of --knots only
-  int max_knots = 64;      // SolveOptions::max_intervals
+  int starts = 3;                             // walking-, running- and pendular-like
+  double refine = 2e-5;                       // SolveOptions::refine_tol; 0: the grids of --knots only
+  int max_knots = 256;                        // SolveOptions::max_intervals
+  double force_max = 1e5;                     // as optimize's
+  double force_min = 0.0, min_stance = 1e-3;  // no flags: the paper's
   double smoothing = GaitProblem{}.smoothing;
   double smoothing_speed = GaitProblem{}.smoothing_speed;
   int end_refinement = 2;  // m of (T11); 0: the paper's even grid
   double slope = 0;        // G [rad], positive uphill
   std::uint64_t seed = 1;
-  int piece_length = 0;          // SweepSpec::piece_length; 0: whole chains
-  int jobs = 0;                  // 0: all cores
-  std::string solver = "slsqp";  // SetSolver (app/solver.h)
+  int piece_length = 0;         // SweepSpec::piece_length; 0: whole chains
+  int jobs = 0;                 // 0: all cores
+  std::string solver = "auto";  // SetSolver (app/solver.h)
   std::vector<std::string> ipopt_options;
   std::string out_dir = "gaitopt-map";
   bool figures = true;
@@ -211,10 +213,10 @@ struct RunArgs {
   std::vector<int> knots = {8, 16, 32};
   int starts = 4;
   std::uint64_t seed = 1;
-  int end_refinement = 2;        // m of (T11)
-  double refine = 2.5e-4;        // SolveOptions::refine_tol of the canonical gaits, as optimize's
-  int max_knots = 64;            // SolveOptions::max_intervals
-  std::string solver = "slsqp";  // of the canonical gaits and the map (app/solver.h)
+  int end_refinement = 2;       // m of (T11)
+  double refine = 2e-5;         // SolveOptions::refine_tol of the canonical gaits, as optimize's
+  int max_knots = 256;          // SolveOptions::max_intervals
+  std::string solver = "auto";  // of the canonical gaits and the map (app/solver.h)
   std::vector<std::string> ipopt_options;
   std::string map_speeds = "0.2:1.8:9";  // the coarse map of the main job
   std::string map_steps = "0.2:1.8:9";
@@ -234,11 +236,11 @@ struct SlopesArgs {
   std::vector<int> knots = {8, 16, 32};
   int starts = 4;
   std::uint64_t seed = 1;
-  double refine = 2.5e-4;
-  int max_knots = 64;
+  double refine = 2e-5;
+  int max_knots = 256;
   int end_refinement = 2;
   int jobs = 0;  // slopes solved side by side; 0: all cores
-  std::string solver = "slsqp";
+  std::string solver = "auto";
   std::vector<std::string> ipopt_options;
   std::string out_dir = "gaitopt-slopes";
   bool figures = true;

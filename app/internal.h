@@ -50,16 +50,16 @@ struct ProblemArgs {
   std::vector<int> knots = {8, 16, 32};
   int starts = 4;
   std::uint64_t seed = 1;
-  double refine = 2.5e-4;
-  int max_knots = 64;
-  double force_max = 1000.0, force_min = 0.0, min_stance = 1e-3;
+  double refine = 2e-5;
+  int max_knots = 256;
+  double force_max = 1e5, force_min = 0.0, min_stance = 1e-3;
   double smoothing = GaitProblem{}.smoothing;
   double smoothing_speed = GaitProblem{}.smoothing_speed;
   int end_refinement = 2;
   std::vector<double> work_weights = {1, 0};  // B1, B2
   int max_evaluations = 0;
   int jobs = 0;  // checked (Jobs) and passed on as SolveOptions::jobs
-  std::string solver = "slsqp";
+  std::string solver = "auto";
   std::vector<std::string> ipopt_options;
 };
 // The problems (one per point, N at the finest grid) and the solver's options: the grids, starts,

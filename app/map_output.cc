@@ -16,7 +16,7 @@ std::string MapCsv(const std::vector<SweepCell>& cells, const std::vector<Collis
          "cost,"
          "analytic_label,status,max_violation,iterations,seconds,observed_order,knots,analytic_at_lower_"
          "bound,"
-         "analytic_upper_bound_only\n";
+         "analytic_upper_bound_only,answer,answer_error\n";
   for (size_t k = 0; k < cells.size(); ++k) {
     const SweepCell& c = cells[k];
     const CollisionalGaits& a = analytic[k];
@@ -31,7 +31,8 @@ std::string MapCsv(const std::vector<SweepCell>& cells, const std::vector<Collis
         << Num(c.seconds) << "," << Num(ok ? c.observed_order : std::nullopt) << ",";
     for (size_t g = 0; g < c.knots.size(); ++g) csv << (g ? " " : "") << c.knots[g];
     csv << "," << (a.optimum_at_lower_bound ? "true" : "false") << ","
-        << (a.optimum_is_upper_bound ? "true" : "false") << "\n";
+        << (a.optimum_is_upper_bound ? "true" : "false") << "," << (ok ? Num(c.answer) : "") << ","
+        << Num(ok ? c.answer_error : std::nullopt) << "\n";
   }
   return csv.str();
 }
@@ -45,13 +46,13 @@ std::string Fig4CurvesCsv(const std::vector<std::string>& curve_rows) {
 
 std::string Fig4PointsCsv(const std::vector<SweepCell>& curve_cells) {
   std::ostringstream points;
-  points << "step,speed,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,status\n";
+  points << "step,speed,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,status,answer,answer_error\n";
   for (const SweepCell& c : curve_cells) {
     const bool ok = c.status == SolveStatus::kConverged;
     points << Num(c.step) << "," << Num(c.speed) << "," << (ok ? GaitLabelName(c.gait) : "") << ","
            << (ok ? Num(c.cost) : "") << "," << Num(ok ? c.cost_extrapolated : std::nullopt) << ","
            << Num(ok ? c.cost_extrapolated_quadratic : std::nullopt) << "," << SolveStatusName(c.status)
-           << "\n";
+           << "," << (ok ? Num(c.answer) : "") << "," << Num(ok ? c.answer_error : std::nullopt) << "\n";
   }
   return points.str();
 }
@@ -116,6 +117,19 @@ void PrintMapSummary(const MapSummary& stats, const nlohmann::json& cell_errors,
         stats.cost_tolerance, stats.within, stats.cost_cells_compared, stats.within_1e4,
         *stats.median_quadratic, stats.worst_linear, stats.worst_quadratic, *stats.worst_quadratic_speed,
         *stats.worst_quadratic_step);
+  }
+  if (stats.answer_compared > 0) {
+    std::printf(
+        "     the answer within 1e-4 of the analytic optimum on %d of %d walking/pendular cells (median "
+        "%.1e; worst %.2g, at V = %.3g, D = %.3g); its estimated error covers the real one on %d of %d\n",
+        stats.answer_within_1e4, stats.answer_compared, *stats.median_answer, stats.worst_answer,
+        *stats.worst_answer_speed, *stats.worst_answer_step, stats.error_covered, stats.answer_compared);
+  }
+  if (stats.impulsive_compared > 0) {
+    std::printf(
+        "     impulsive running: the answer within %.2g of the analytic cost on %d cells (the "
+        "stance bound's excess)\n",
+        stats.worst_impulsive_answer, stats.impulsive_compared);
   }
   if (!cell_errors.empty()) {
     std::printf("     %zu cells failed because the solver threw, the first at V = %.3g, D = %.3g: %s\n",

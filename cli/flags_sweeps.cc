@@ -28,6 +28,8 @@ CLI::App* AddMap(CLI::App& app, MapArgs& map) {
           "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; 0: off)")
       ->capture_default_str();
   map_cmd->add_option("--max-knots", map.max_knots, "Finest grid --refine may add")->capture_default_str();
+  map_cmd->add_option("--force-max", map.force_max, "Upper bound F_max on the leg force [body weights]")
+      ->capture_default_str();
   map_cmd->add_option("--smoothing", map.smoothing, "c of the smoothing width delta = c min(1, (V/V_s)^4) h")
       ->capture_default_str();
   map_cmd->add_option("--smoothing-speed", map.smoothing_speed, "V_s of the smoothing width (0: delta = c h)")
@@ -49,11 +51,12 @@ CLI::App* AddMap(CLI::App& app, MapArgs& map) {
   map_cmd->add_option("--jobs", map.jobs, "Worker threads (0: all cores)")->capture_default_str();
   map_cmd
       ->add_option("--solver", map.solver,
-                   "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse "
-                   "multiple shooting)")
+                   "NLP solver: auto (IPOPT where this build has it, SLSQP where IPOPT fails), slsqp (NLopt, "
+                   "the paper's method on its single shooting) or ipopt (sparse multiple shooting)")
       ->capture_default_str();
-  map_cmd->add_option("--ipopt-option", map.ipopt_options,
-                      "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
+  map_cmd->add_option(
+      "--ipopt-option", map.ipopt_options,
+      "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver auto or ipopt)");
   map_cmd->add_option("--out", map.out_dir, "Output directory; an unfinished map there is resumed")
       ->capture_default_str();
   map_cmd->add_flag("!--no-figures", map.figures, "Skip the PNG figures");
@@ -86,11 +89,12 @@ CLI::App* AddRun(CLI::App& app, RunArgs& run) {
   run_cmd->add_option("--max-knots", run.max_knots, "Finest grid --refine may add")->capture_default_str();
   run_cmd
       ->add_option("--solver", run.solver,
-                   "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse "
-                   "multiple shooting)")
+                   "NLP solver: auto (IPOPT where this build has it, SLSQP where IPOPT fails), slsqp (NLopt, "
+                   "the paper's method on its single shooting) or ipopt (sparse multiple shooting)")
       ->capture_default_str();
-  run_cmd->add_option("--ipopt-option", run.ipopt_options,
-                      "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
+  run_cmd->add_option(
+      "--ipopt-option", run.ipopt_options,
+      "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver auto or ipopt)");
   run_cmd->add_option("--map-speeds", run.map_speeds, "Speeds of the coarse map")->capture_default_str();
   run_cmd->add_option("--map-steps", run.map_steps, "Step lengths of the coarse map")->capture_default_str();
   run_cmd->add_flag("!--no-map", run.map, "Skip the map and Fig. 3 and 4");
@@ -157,11 +161,12 @@ CLI::App* AddSlopes(CLI::App& app, SlopesArgs& slopes) {
       ->capture_default_str();
   slopes_cmd
       ->add_option("--solver", slopes.solver,
-                   "NLP solver: slsqp (NLopt, the paper's method on its single shooting) or ipopt (sparse "
-                   "multiple shooting)")
+                   "NLP solver: auto (IPOPT where this build has it, SLSQP where IPOPT fails), slsqp (NLopt, "
+                   "the paper's method on its single shooting) or ipopt (sparse multiple shooting)")
       ->capture_default_str();
-  slopes_cmd->add_option("--ipopt-option", slopes.ipopt_options,
-                         "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver ipopt)");
+  slopes_cmd->add_option(
+      "--ipopt-option", slopes.ipopt_options,
+      "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver auto or ipopt)");
   slopes_cmd->add_option("--out", slopes.out_dir, "Output directory (created if missing)")
       ->capture_default_str();
   slopes_cmd->add_flag("!--no-figures", slopes.figures, "Skip fig5_slope.png");

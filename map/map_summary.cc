@@ -11,6 +11,41 @@
 
 namespace gaitopt {
 
+namespace {
+
+std::optional<double> Median(std::vector<double> values) {
+  if (values.empty()) return std::nullopt;
+  std::sort(values.begin(), values.end());
+  const size_t middle = values.size() / 2;
+  return values.size() % 2 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+}
+
+// The answer of a cell labelled as the analytic optimum against its cost: relative (to
+// max(C_opt, |sin G|) on a slope), and whether the answer's error covers it.
+void CompareAnswer(const SweepCell& c, const CollisionalGaits& a, double slope, MapSummary& s,
+                   std::vector<double>& answer_errors) {
+  const double truth = a.optimal_cost;
+  const double scale = slope == 0 ? std::abs(truth) : CostErrorScale(truth, slope);
+  const double error = std::abs(c.answer - truth) / scale;
+  if (a.optimal == GaitLabel::kImpulsiveRunning) {
+    ++s.impulsive_compared;
+    s.worst_impulsive_answer = std::max(s.worst_impulsive_answer, error);
+    return;
+  }
+  if (a.optimal != GaitLabel::kWalking && a.optimal != GaitLabel::kPendularRunning) return;
+  ++s.answer_compared;
+  s.answer_within_1e4 += error <= 1e-4;
+  s.error_covered += c.answer_error && std::abs(c.answer - truth) <= *c.answer_error;
+  if (error >= s.worst_answer) {
+    s.worst_answer = error;
+    s.worst_answer_speed = c.speed;
+    s.worst_answer_step = c.step;
+  }
+  answer_errors.push_back(error);
+}
+
+}  // namespace
+
 MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<CollisionalGaits>& analytic,
                         double cost_tolerance, double slope) {
   if (cells.size() != analytic.size())
@@ -23,7 +58,7 @@ MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<C
   MapSummary s;
   s.cells = static_cast<int>(cells.size());
   s.cost_tolerance = cost_tolerance;
-  std::vector<double> quadratic_errors;
+  std::vector<double> quadratic_errors, answer_errors;
   for (size_t k = 0; k < cells.size(); ++k) {
     const SweepCell& c = cells[k];
     const CollisionalGaits& a = analytic[k];
@@ -47,6 +82,7 @@ MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<C
     }
     if (ok && c.gait == a.optimal) {
       ++s.agree;
+      CompareAnswer(c, a, slope, s, answer_errors);
       if ((a.optimal == GaitLabel::kWalking || a.optimal == GaitLabel::kPendularRunning) &&
           c.cost_extrapolated && c.cost_extrapolated_quadratic) {
         const double truth = a.optimal_cost;
@@ -94,13 +130,8 @@ MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<C
   s.label_agreement = determined ? static_cast<double>(s.agree) / determined : 0.0;
   std::sort(s.by_speed.begin(), s.by_speed.end(),
             [](const MapSummary::SpeedRow& a, const MapSummary::SpeedRow& b) { return a.speed < b.speed; });
-  if (!quadratic_errors.empty()) {
-    std::sort(quadratic_errors.begin(), quadratic_errors.end());
-    const size_t middle = quadratic_errors.size() / 2;
-    s.median_quadratic = quadratic_errors.size() % 2
-                             ? quadratic_errors[middle]
-                             : 0.5 * (quadratic_errors[middle - 1] + quadratic_errors[middle]);
-  }
+  s.median_quadratic = Median(quadratic_errors);
+  s.median_answer = Median(answer_errors);
   return s;
 }
 
@@ -124,27 +155,37 @@ nlohmann::json MapSummaryJson(const MapSummary& s) {
                         {"within_1e-4", r.within_1e4},
                         {"worst_relative_cost_error_quadratic", r.worst_quadratic}});
   }
-  return {{"cells", s.cells},
-          {"converged", s.converged},
-          {"label_agreement", s.label_agreement},
-          {"labels_undetermined", s.labels_undetermined},
-          {"cells_at_lower_bound", s.at_lower_bound},
-          {"cells_at_lower_bound_converged", s.at_lower_bound_converged},
-          {"cells_at_lower_bound_within_tolerance", s.at_lower_bound_within},
-          {"cells_analytic_upper_bound_only", s.upper_bound_only},
-          {"disagreements_not_next_to_boundary", s.disagreements_not_next_to_boundary},
-          {"disagreements", disagreements},
-          {"cost_cells_compared", s.cost_cells_compared},
-          {"worst_relative_cost_error_linear", s.worst_linear},
-          {"worst_relative_cost_error_quadratic", s.worst_quadratic},
-          {"worst_cell_quadratic",
-           s.worst_quadratic_speed
-               ? nlohmann::json{{"speed", *s.worst_quadratic_speed}, {"step", *s.worst_quadratic_step}}
-               : nlohmann::json(nullptr)},
-          {"median_relative_cost_error_quadratic", optional(s.median_quadratic)},
-          {"cost_cells_within_1e-3_quadratic", s.within},
-          {"cost_cells_within_1e-4_quadratic", s.within_1e4},
-          {"cost_by_speed", by_speed}};
+  return {
+      {"cells", s.cells},
+      {"converged", s.converged},
+      {"label_agreement", s.label_agreement},
+      {"labels_undetermined", s.labels_undetermined},
+      {"cells_at_lower_bound", s.at_lower_bound},
+      {"cells_at_lower_bound_converged", s.at_lower_bound_converged},
+      {"cells_at_lower_bound_within_tolerance", s.at_lower_bound_within},
+      {"cells_analytic_upper_bound_only", s.upper_bound_only},
+      {"disagreements_not_next_to_boundary", s.disagreements_not_next_to_boundary},
+      {"disagreements", disagreements},
+      {"cost_cells_compared", s.cost_cells_compared},
+      {"worst_relative_cost_error_linear", s.worst_linear},
+      {"worst_relative_cost_error_quadratic", s.worst_quadratic},
+      {"worst_cell_quadratic", s.worst_quadratic_speed ? nlohmann::json{{"speed", *s.worst_quadratic_speed},
+                                                                        {"step", *s.worst_quadratic_step}}
+                                                       : nlohmann::json(nullptr)},
+      {"median_relative_cost_error_quadratic", optional(s.median_quadratic)},
+      {"cost_cells_within_1e-3_quadratic", s.within},
+      {"cost_cells_within_1e-4_quadratic", s.within_1e4},
+      {"cost_by_speed", by_speed},
+      {"answer_cells_compared", s.answer_compared},
+      {"answer_cells_within_1e-4", s.answer_within_1e4},
+      {"answer_cells_error_covered", s.error_covered},
+      {"worst_relative_answer_error", s.worst_answer},
+      {"worst_cell_answer",
+       s.worst_answer_speed ? nlohmann::json{{"speed", *s.worst_answer_speed}, {"step", *s.worst_answer_step}}
+                            : nlohmann::json(nullptr)},
+      {"median_relative_answer_error", optional(s.median_answer)},
+      {"impulsive_cells_compared", s.impulsive_compared},
+      {"worst_relative_answer_error_impulsive", s.worst_impulsive_answer}};
 }
 
 }  // namespace gaitopt

@@ -50,6 +50,15 @@ struct MapSummary {
   int within = 0;  // compared cells whose quadratic error is at most cost_tolerance
   double cost_tolerance = 1e-3;
   int within_1e4 = 0;  // compared cells whose quadratic error is at most 1e-4
+  // The answer (SweepCell::answer) on the same cells, and whether its estimated error covers its
+  // real one, |answer - C_opt| <= answer_error (error_covered; a cell with no error is not).
+  int answer_compared = 0, answer_within_1e4 = 0, error_covered = 0;
+  double worst_answer = 0;
+  std::optional<double> worst_answer_speed, worst_answer_step, median_answer;
+  // The answer on the agreeing impulsive-running cells: its relative error, the stance bound's
+  // excess (docs/collisional.md), at worst.
+  int impulsive_compared = 0;
+  double worst_impulsive_answer = 0;
   // The comparison row by row in V, slowest first: where the slow corner's error lies.
   struct SpeedRow {
     double speed = 0;

@@ -99,6 +99,9 @@ json CellJson(const SweepCell& c) {
             {"cost_extrapolated", OptionalJson(c.cost_extrapolated)},
             {"cost_extrapolated_quadratic", OptionalJson(c.cost_extrapolated_quadratic)},
             {"observed_order", OptionalJson(c.observed_order)},
+            {"answer", c.answer},
+            {"answer_source", c.answer_source},
+            {"answer_error", OptionalJson(c.answer_error)},
             {"knots", c.knots},
             {"grid_costs", GridCostsJson(c.grid_costs)},
             {"max_violation", c.max_violation},
@@ -123,6 +126,10 @@ SweepCell CellFrom(const json& j) {
   c.cost_extrapolated = OptionalFrom(j.at("cost_extrapolated"));
   c.cost_extrapolated_quadratic = OptionalFrom(j.at("cost_extrapolated_quadratic"));
   c.observed_order = OptionalFrom(j.value("observed_order", json()));
+  // Files of before the answer: the rule of AnswerCost, with no error.
+  c.answer = j.value("answer", AnswerCost(c.cost, c.cost_extrapolated, c.cost_extrapolated_quadratic).value);
+  c.answer_source = j.value("answer_source", "");
+  c.answer_error = OptionalFrom(j.value("answer_error", json()));
   c.knots = j.at("knots").get<std::vector<int>>();
   for (const json& g : j.at("grid_costs")) c.grid_costs.push_back(OptionalFrom(g));
   c.max_violation = j.at("max_violation").get<double>();
@@ -239,6 +246,11 @@ SweepCell SolveCell(const SweepSpec& spec, int chain, int speed_index,
   cell.cost_extrapolated = r.cost_extrapolated;
   cell.cost_extrapolated_quadratic = r.cost_extrapolated_quadratic;
   cell.observed_order = r.observed_order;
+  if (r.answer) {
+    cell.answer = r.answer->value;
+    cell.answer_source = r.answer->source;
+    cell.answer_error = r.answer->estimated_error;
+  }
   cell.knots = r.options.intervals;
   for (const int best : r.best_per_grid)
     cell.grid_costs.push_back(best >= 0 ? std::optional<double>(r.solves[best].cost) : std::nullopt);

@@ -51,6 +51,11 @@ struct SweepCell {
   std::optional<double> cost_extrapolated;
   std::optional<double> cost_extrapolated_quadratic;
   std::optional<double> observed_order;
+  // The answer (OptimizeResult::answer, docs/optimizing.md, "The answer and its error"): its
+  // value, which fit or grid gave it, and its estimated error (empty where it has none).
+  double answer = 0;
+  std::string answer_source;
+  std::optional<double> answer_error;
   std::vector<int> knots;  // the grids solved: the sweep's, and any added by refinement
   std::vector<std::optional<double>> grid_costs;  // exact C of the best converged solve per grid
   double max_violation = 0;

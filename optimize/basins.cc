@@ -79,8 +79,42 @@ struct TaskOutcome {
   GaitLabel label = GaitLabel::kOther;
 };
 
-// Sorts grid g's converged solves into basins: each warm start continues its own basin; then each
-// seeded start joins the basin of its label and cost (kSameBasin), keeping the cheaper, or founds one.
+// Whether solves i and j of one grid, of labels a and b, lie in one basin.
+bool SameBasin(const OptimizeResult& out, int i, GaitLabel a, int j, GaitLabel b) {
+  const double ci = out.solves[i].cost, cj = out.solves[j].cost;
+  return a == b && std::abs(ci - cj) <= kSameBasin * std::abs(ci);
+}
+
+// Basins whose warm starts reached one optimum of grid g are one basin from there on (two coarse
+// optima that differ only by how far a solver went, such as an SLSQP fallback's, meet on the next
+// grid): the later joins the earlier, which keeps on each grid the cheaper of the two optima and
+// every start that landed in either.
+void MergeCoincident(OptimizeResult& out, size_t g, std::vector<GaitLabel>& basin_label) {
+  for (size_t b = 1; b < out.basins.size(); ++b) {
+    const int here = out.basins[b].per_grid[g];
+    if (here < 0) continue;
+    for (size_t a = 0; a < b; ++a) {
+      Basin& into = out.basins[a];
+      if (into.per_grid[g] < 0 || !SameBasin(out, into.per_grid[g], basin_label[a], here, basin_label[b]))
+        continue;
+      const Basin& from = out.basins[b];
+      for (size_t k = 0; k < into.per_grid.size(); ++k) {
+        const int x = into.per_grid[k], y = from.per_grid[k];
+        if (x < 0 || (y >= 0 && out.solves[y].cost < out.solves[x].cost)) into.per_grid[k] = y;
+      }
+      into.landed.insert(into.landed.end(), from.landed.begin(), from.landed.end());
+      std::sort(into.landed.begin(), into.landed.end());
+      out.basins.erase(out.basins.begin() + b);
+      basin_label.erase(basin_label.begin() + b);
+      --b;
+      break;
+    }
+  }
+}
+
+// Sorts grid g's converged solves into basins: each warm start continues its own basin, and basins
+// that met are merged; then each seeded start joins the basin of its label and cost (kSameBasin),
+// keeping the cheaper, or founds one.
 void SortIntoBasins(OptimizeResult& out, size_t grids, size_t g, const std::vector<GridTask>& tasks,
                     const std::vector<TaskOutcome>& outcomes) {
   std::vector<GaitLabel> basin_label(out.basins.size(), GaitLabel::kOther);
@@ -89,14 +123,14 @@ void SortIntoBasins(OptimizeResult& out, size_t grids, size_t g, const std::vect
     out.basins[tasks[k].basin].per_grid[g] = outcomes[k].last;
     basin_label[tasks[k].basin] = outcomes[k].label;
   }
+  MergeCoincident(out, g, basin_label);
   for (size_t k = 0; k < tasks.size(); ++k) {
     if (tasks[k].basin >= 0 || !outcomes[k].converged) continue;
     const double cost = out.solves[outcomes[k].last].cost;
     int joined = -1;
     for (size_t b = 0; b < out.basins.size() && joined < 0; ++b) {
       const int here = out.basins[b].per_grid[g];
-      if (here >= 0 && basin_label[b] == outcomes[k].label &&
-          std::abs(out.solves[here].cost - cost) <= kSameBasin * std::abs(cost))
+      if (here >= 0 && SameBasin(out, here, basin_label[b], outcomes[k].last, outcomes[k].label))
         joined = static_cast<int>(b);
     }
     if (joined < 0) {

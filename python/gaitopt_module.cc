@@ -270,6 +270,7 @@ void BindMapArgs(py::module_& m) {
       .def_readwrite("starts", &cli::MapArgs::starts)
       .def_readwrite("refine", &cli::MapArgs::refine)
       .def_readwrite("max_knots", &cli::MapArgs::max_knots)
+      .def_readwrite("force_max", &cli::MapArgs::force_max)
       .def_readwrite("smoothing", &cli::MapArgs::smoothing)
       .def_readwrite("smoothing_speed", &cli::MapArgs::smoothing_speed)
       .def_readwrite("end_refinement", &cli::MapArgs::end_refinement)

@@ -272,7 +272,7 @@ def boundaries(steps, slope=0.0, jobs=None):
 
 
 def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.refine,
-        max_knots=_MAP.max_knots, smoothing=_MAP.smoothing, smoothing_speed=_MAP.smoothing_speed,
+        max_knots=_MAP.max_knots, force_max=_MAP.force_max, smoothing=_MAP.smoothing, smoothing_speed=_MAP.smoothing_speed,
         end_refinement=_MAP.end_refinement, slope=_MAP.slope, seed=_MAP.seed, curve_steps=(),
         piece_length=_MAP.piece_length, solver=_MAP.solver, ipopt_options=None, figures=False, out=None,
         jobs=None, quiet=False):
@@ -299,6 +299,7 @@ def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.
     a.curve_steps = "" if no_curves else _values("curve_steps", curve_steps)
     a.knots, a.starts = _sequence("knots", knots, _integer), _integer("starts", starts)
     a.refine, a.max_knots = _number("refine", refine), _integer("max_knots", max_knots)
+    a.force_max = _number("force_max", force_max)
     a.smoothing = _number("smoothing", smoothing)
     a.smoothing_speed = _number("smoothing_speed", smoothing_speed)
     a.end_refinement, a.slope = _integer("end_refinement", end_refinement), _number("slope", slope)
@@ -306,8 +307,9 @@ def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.
     a.solver, a.ipopt_options = str(solver), _ipopt_options(ipopt_options)
     a.figures, a.jobs, a.quiet = bool(figures), _jobs(jobs), bool(quiet)
     called = dict(speeds=a.speeds, steps=a.steps, knots=tuple(a.knots), starts=a.starts, refine=a.refine,
-                  max_knots=a.max_knots, smoothing=a.smoothing, smoothing_speed=a.smoothing_speed,
-                  end_refinement=a.end_refinement, slope=a.slope, seed=a.seed, curve_steps=a.curve_steps,
+                  max_knots=a.max_knots, force_max=a.force_max, smoothing=a.smoothing,
+                  smoothing_speed=a.smoothing_speed, end_refinement=a.end_refinement, slope=a.slope,
+                  seed=a.seed, curve_steps=a.curve_steps,
                   piece_length=a.piece_length, solver=a.solver, ipopt_options=a.ipopt_options,
                   figures=a.figures, out=out, jobs=jobs, quiet=bool(quiet))
     if out is not None:

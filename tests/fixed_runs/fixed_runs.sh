@@ -52,8 +52,12 @@ done
 "$gaitopt" collisional --speed 0.5 --step 0.5 --slope -0.1 >collisional_slope.txt
 "$gaitopt" boundaries --step-lengths 0.2,0.5,0.95,1.4 -o boundaries.csv >boundaries.txt
 "$gaitopt" boundaries --step-lengths 0.5,1.0 --slope 0.1 -o boundaries_slope.csv >boundaries_slope.txt
+# The map and slopes at the paper's method and the settings they had when the record was taken
+# (their defaults since are optimize's).
+old=(--solver slsqp --refine 2.5e-4 --max-knots 64)
 "$gaitopt" map --speeds 0.3:1.5:5 --step-lengths 0.4:1.4:3 --curve-steps 0.8 --piece-length 2 \
-  --jobs 2 --no-figures --out map >map.txt 2>map.err
-"$gaitopt" slopes --speed 0.5 --step 0.6 --slopes -0.1:0.1:3 --jobs 2 --no-figures --out slopes >slopes.txt
+  "${old[@]}" --force-max 1000 --jobs 2 --no-figures --out map >map.txt 2>map.err
+"$gaitopt" slopes --speed 0.5 --step 0.6 --slopes -0.1:0.1:3 "${old[@]}" --jobs 2 --no-figures \
+  --out slopes >slopes.txt
 
 "$python" "$here/normalize.py" . >manifest.sha256
