@@ -70,11 +70,10 @@ MapSummary SummarizeMap(const std::vector<SweepCell>& cells, const std::vector<C
       if (a.optimum_at_lower_bound) {
         ++s.at_lower_bound;
         s.at_lower_bound_converged += ok;
-        // The answer as `optimize` gives it: the quadratic C_inf, else the linear, else C (at the
-        // bound the grids' costs can coincide, and the quadratic fit is then not made).
-        s.at_lower_bound_within +=
-            ok && std::abs(AnswerCost(c.cost, c.cost_extrapolated, c.cost_extrapolated_quadratic).value -
-                           a.optimal_cost) <= cost_tolerance * CostErrorScale(a.optimal_cost, slope);
+        // The answer as `optimize` gives it (at the bound the grids' costs can coincide, and the
+        // answer is then the finest C).
+        s.at_lower_bound_within += ok && std::abs(c.answer - a.optimal_cost) <=
+                                             cost_tolerance * CostErrorScale(a.optimal_cost, slope);
       } else {
         ++s.upper_bound_only;
       }

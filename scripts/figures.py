@@ -138,8 +138,9 @@ def build_fig4(curves, points, slope=0.0):
                 label="optimal collisional gait")
         for g in ["walking", "pendular_running", "impulsive_running", "other"]:
             pts = [p for p in points if float(p["step"]) == d and p["gait"] == g]
-            cost = [number(p["cost_extrapolated_quadratic"]) or number(p["cost_extrapolated"]) or number(p["cost"])
-                    for p in pts]
+            # The answer (docs/optimizing.md, "The answer and its error"); files of before it: the fits.
+            cost = [number(p.get("answer", "")) or number(p["cost_extrapolated_quadratic"])
+                    or number(p["cost_extrapolated"]) or number(p["cost"]) for p in pts]
             if pts:
                 ax.plot([float(p["speed"]) for p in pts], cost, "o", ms=5, mfc=COLOURS[g], mec="black", mew=0.6,
                         label="optimised: " + NAMES[g])
@@ -156,7 +157,7 @@ def build_fig4(curves, points, slope=0.0):
             handles.setdefault(label, h)
     axes[0][-1].legend(handles.values(), handles.keys(), fontsize=8, loc="upper left", bbox_to_anchor=(1.03, 1.0),
                        borderaxespad=0.0)
-    fig.suptitle("Fig. 4: cost against speed (lines: analytic; markers: direct optimisation, extrapolated)"
+    fig.suptitle("Fig. 4: cost against speed (lines: analytic; markers: direct optimisation, the answer)"
                  + slope_text(slope), fontsize=9)
     return fig
 

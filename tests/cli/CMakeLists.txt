@@ -114,6 +114,12 @@ if(GAITOPT_HAVE_IPOPT)
            COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/default_optimum_test.py $<TARGET_FILE:gaitopt>
                    ${default_optimum_work})
   set_tests_properties(cli.default_optimum PROPERTIES LABELS slow PROCESSORS 2)
+  # A default map cut into pieces of 2 is as right as whole chains (map_pieces_test.py).
+  gaitopt_test_dir(map_pieces_work map_pieces)
+  add_test(NAME cli.map_pieces
+           COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/map_pieces_test.py $<TARGET_FILE:gaitopt>
+                   ${map_pieces_work})
+  set_tests_properties(cli.map_pieces PROPERTIES LABELS slow PROCESSORS 2)
 else()
   gaitopt_cli_test(ipopt_missing 2 "--solver ipopt: this build has no IPOPT" optimize --speed 0.5 ${ok} --solver ipopt)
 endif()

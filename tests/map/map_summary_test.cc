@@ -110,6 +110,60 @@ TEST(MapSummaryTest, CostsAreComparedWithTheOptimalCollisionalGait) {
   EXPECT_EQ(t.worst_quadratic_speed, 0.5);
 }
 
+TEST(MapSummaryTest, TheAnswerIsComparedAndItsErrorJudged) {
+  // A walk whose answer is 5e-5 high with an error of 1e-4 (covered), a pendular run 2e-4 high
+  // with 1e-4 (not covered, not within 1e-4), a walk 1e-6 low with no error (not covered), and an
+  // impulsive run 3e-6 high, whose excess is reported apart. The fits are left empty: the answer
+  // alone is judged.
+  const double walk = InvertedPendulumWalk(0.5, 0.5).cost;
+  const double pendular = PendularOptimumByScan(0.7, 1.0);
+  const double impulsive = ImpulsiveRunCost(1.5, 1.0);
+  std::vector<SweepCell> cells = {
+      Cell(0, 0, 0.5, 0.5, GaitLabel::kWalking, std::nullopt, std::nullopt),
+      Cell(1, 0, 0.7, 1.0, GaitLabel::kPendularRunning, std::nullopt, std::nullopt),
+      Cell(0, 1, 0.5, 0.5, GaitLabel::kWalking, std::nullopt, std::nullopt),
+      Cell(1, 1, 1.5, 1.0, GaitLabel::kImpulsiveRunning, std::nullopt, std::nullopt),
+  };
+  cells[0].answer = walk * (1 + 5e-5);
+  cells[0].answer_error = 1e-4 * walk;
+  cells[1].answer = pendular * (1 + 2e-4);
+  cells[1].answer_error = 1e-4 * pendular;
+  cells[2].answer = walk * (1 - 1e-6);
+  cells[3].answer = impulsive * (1 + 3e-6);
+  const std::vector<CollisionalGaits> analytic = {Collisional(0.5, 0.5), Collisional(0.7, 1.0),
+                                                  Collisional(0.5, 0.5), Collisional(1.5, 1.0)};
+  const MapSummary s = SummarizeMap(cells, analytic);
+  EXPECT_EQ(s.cost_cells_compared, 0);
+  EXPECT_EQ(s.answer_compared, 3);
+  EXPECT_EQ(s.answer_within_1e4, 2);
+  EXPECT_EQ(s.error_covered, 1);
+  EXPECT_NEAR(s.worst_answer, 2e-4, 1e-9);
+  EXPECT_EQ(s.worst_answer_speed, 0.7);
+  ASSERT_TRUE(s.median_answer.has_value());
+  EXPECT_NEAR(*s.median_answer, 5e-5, 1e-9);
+  EXPECT_EQ(s.impulsive_compared, 1);
+  EXPECT_NEAR(s.worst_impulsive_answer, 3e-6, 1e-9);
+}
+
+TEST(MapSummaryTest, ACellAtTheSlopesLowerBoundIsJudgedByItsAnswer) {
+  // Where the optimum is the lower bound max(0, sin G), the label is left out and the answer must
+  // lie within the tolerance of the bound, relative to max(C_opt, |sin G|).
+  const double slope = -0.1, bound = 0.0;
+  CollisionalGaits a;
+  a.optimal = GaitLabel::kWalking;
+  a.optimal_cost = bound;
+  a.optimum_at_lower_bound = true;
+  std::vector<SweepCell> cells = {Cell(0, 0, 0.3, 0.5, GaitLabel::kWalking, std::nullopt, std::nullopt),
+                                  Cell(0, 1, 0.4, 0.5, GaitLabel::kWalking, std::nullopt, std::nullopt)};
+  cells[0].answer = bound + 0.5e-3 * std::sin(0.1);
+  cells[1].answer = bound + 2e-3 * std::sin(0.1);
+  const MapSummary s = SummarizeMap(cells, {a, a}, 1e-3, slope);
+  EXPECT_EQ(s.labels_undetermined, 2);
+  EXPECT_EQ(s.at_lower_bound, 2);
+  EXPECT_EQ(s.at_lower_bound_converged, 2);
+  EXPECT_EQ(s.at_lower_bound_within, 1);
+}
+
 TEST(MapSummaryTest, DisagreementsAreNextToABoundaryWhenANeighbourHasAnotherAnalyticLabel) {
   // A 3 x 3 grid (chains = steps, speed indices) of hand-set analytic labels: walking everywhere
   // but the corner (2, 2). A disagreement in the middle (1, 1) touches the corner diagonally; one
