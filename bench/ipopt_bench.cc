@@ -16,13 +16,13 @@ namespace {
 
 using testing::Walk;
 
-// Arguments: N, end refinement m.
-void BM_IpoptWalking(benchmark::State& state) {
+// Arguments: N, end refinement m; `options` for the solve.
+void IpoptWalking(benchmark::State& state, const IpoptOptions& options) {
   const GaitProblem p = Walk(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const StartPoint start = WalkingStart(p);
   IpoptRecord r;
   for (auto _ : state) {
-    r = SolveWithIpopt(p, start);
+    r = SolveWithIpopt(p, start, options);
     if (r.status != SolveStatus::kConverged) state.SkipWithError("IPOPT did not converge");
   }
   state.counters["iterations"] = r.iterations;
@@ -51,7 +51,19 @@ void Grids(benchmark::internal::Benchmark* b) {
   }
   b->ArgNames({"N", "m"})->Unit(benchmark::kMillisecond);
 }
+void BM_IpoptWalking(benchmark::State& state) {
+  IpoptWalking(state, {});
+}
 BENCHMARK(BM_IpoptWalking)->Apply(Grids<512>);
+// The same with MUMPS's SCOTCH ordering (mumps_pivot_order 3) instead of IPOPT's default (7, which
+// picks METIS here): a different factor, so different iterates at the rounding level
+// (docs/performance.md, "The second solver").
+void BM_IpoptWalkingScotch(benchmark::State& state) {
+  IpoptOptions options;
+  options.extra = {{"mumps_pivot_order", "3"}};
+  IpoptWalking(state, options);
+}
+BENCHMARK(BM_IpoptWalkingScotch)->Apply(Grids<512>);
 
 // The warm chain N = 8 -> 16 -> ... -> finest from `p` (its N replaced), each grid from the
 // previous one's optimum resampled, with the warm-start pushes; `options` for every solve. Its
