@@ -20,6 +20,8 @@ constexpr double kPendularLegSpeed = 0.02;
 constexpr double kPendularFraction = 0.25;
 // A force pulse is a run of knots above this fraction of the peak force.
 constexpr double kPulseLevel = 0.05;
+// A leg in contact is unloaded below this force [m g].
+constexpr double kUnloaded = 0.05;
 
 }  // namespace
 
@@ -36,14 +38,25 @@ GaitFeatures ClassifyGait(const GaitProblem& problem, const GaitTrajectory& g) {
   }
   f.pendular_fraction = g.stance_time > 0 ? arc_time / g.stance_time : 0.0;
   f.peak_force = *std::max_element(g.leg_force.begin(), g.leg_force.end());
-  bool in_pulse = false;
-  for (double force : g.leg_force) {
-    const bool high = force > kPulseLevel * f.peak_force;
-    f.force_pulses += high && !in_pulse;
-    in_pulse = high;
+  const auto high = [&](int i) { return g.leg_force[i] > kPulseLevel * f.peak_force; };
+  double pulse_time = 0;     // of the intervals that touch a knot of a pulse
+  double between_force = 0;  // the largest force at a knot outside the pulses
+  for (int i = 0; i <= intervals; ++i) {
+    f.force_pulses += high(i) && (i == 0 || !high(i - 1));
+    if (i < intervals && (high(i) || high(i + 1))) pulse_time += g.time[i + 1] - g.time[i];
+    if (!high(i)) between_force = std::max(between_force, g.leg_force[i]);
   }
+  // One pulse as short as an impulsive stance, the leg unloaded for the rest of a stance that
+  // fills the period: the mass flies, the foot merely touching (at (1.01, 0.1) the optimum's
+  // "stance" is the whole period, its force below 0.005 m g outside one knot, and C is D / (8 V^2)
+  // to 1e-8). That is impulsive running; a walk's arc carries about the weight.
+  const bool unloaded_contact = f.force_pulses == 1 && between_force < kUnloaded &&
+                                (pulse_time <= kImpulsiveStanceFactor * problem.min_stance ||
+                                 pulse_time <= kImpulsiveStanceFraction * period);
 
-  if (f.flight_fraction < kNoFlight) {
+  if (unloaded_contact) {
+    f.label = GaitLabel::kImpulsiveRunning;
+  } else if (f.flight_fraction < kNoFlight) {
     f.label = GaitLabel::kWalking;
   } else if (g.stance_time <= kImpulsiveStanceFactor * problem.min_stance ||
              f.stance_fraction <= kImpulsiveStanceFraction) {

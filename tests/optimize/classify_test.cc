@@ -106,6 +106,29 @@ TEST(ClassifyTest, AQuarterOfTheStanceOnTheArcIsPendularRunning) {
   EXPECT_EQ(below.label, GaitLabel::kOther);
 }
 
+TEST(ClassifyTest, OneImpulseWithTheLegUnloadedElsewhereIsImpulsiveRunning) {
+  // No flight, but the leg is loaded only in one pulse whose intervals span at most 2 % of the
+  // period (or 2 epsilon): the foot touches while the mass flies. Period 1, 128 intervals of 1/128.
+  const GaitProblem p = Problem(1.0);
+  const std::vector<double> off_arc(129, 0.5);
+  std::vector<double> force(129, 0.0);
+  force[64] = 50;  // the two intervals touching it: 2/128 = 1.6 % of the period
+  EXPECT_EQ(ClassifyGait(p, Trajectory(p, 1.0, off_arc, force)).label, GaitLabel::kImpulsiveRunning);
+  // Loaded between at 0.049 m g it stays so; at 0.05 m g the leg carries the mass: a walk.
+  std::vector<double> loaded = force;
+  for (double& f : loaded) f = f > 0 ? f : 0.049;
+  EXPECT_EQ(ClassifyGait(p, Trajectory(p, 1.0, off_arc, loaded)).label, GaitLabel::kImpulsiveRunning);
+  for (double& f : loaded) f = f > 1 ? f : 0.05;
+  EXPECT_EQ(ClassifyGait(p, Trajectory(p, 1.0, off_arc, loaded)).label, GaitLabel::kWalking);
+  force[63] = force[65] = 40;  // four intervals: 3.1 %
+  EXPECT_EQ(ClassifyGait(p, Trajectory(p, 1.0, off_arc, force)).label, GaitLabel::kWalking);
+  // A walk's two short spikes, at heel strike and push-off, stay a walk.
+  std::vector<double> walk(129, 0.0);
+  walk[0] = 9;
+  walk[128] = 7;
+  EXPECT_EQ(ClassifyGait(p, Trajectory(p, 1.0, off_arc, walk)).label, GaitLabel::kWalking);
+}
+
 TEST(ClassifyTest, ForcePulsesAreRunsAboveFivePercentOfThePeak) {
   const GaitProblem p = Problem(1.0);
   // Peak 2: a dip to 0.099 (below 5 % of it) splits two pulses, a dip to 0.101 does not.
