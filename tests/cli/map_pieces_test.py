@@ -9,6 +9,7 @@ Usage: map_pieces_test.py GAITOPT WORKDIR
 """
 import csv
 import os
+import shutil
 import subprocess
 import sys
 
@@ -17,6 +18,7 @@ STEPS = "0.8,1.5"
 
 
 def run_map(gaitopt, out, extra):
+    shutil.rmtree(out, ignore_errors=True)  # a map left there would be resumed, not solved
     subprocess.run([gaitopt, "map", "--speeds", SPEEDS, "--step-lengths", STEPS, "--curve-steps", "",
                     "--no-figures", "--out", out] + extra, check=True, capture_output=True, text=True)
     with open(os.path.join(out, "map.csv")) as f:

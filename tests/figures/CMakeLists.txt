@@ -9,17 +9,21 @@ set(figures_impulsive_gait ${figures_work}/impulsive.json)
 add_test(NAME figures.make_impulsive_gait
          COMMAND $<TARGET_FILE:gaitopt> optimize --speed 1.5 --step 0.5 --knots 8,16 --starts 1 -q -o ${figures_impulsive_gait})
 set_tests_properties(figures.make_impulsive_gait PROPERTIES FIXTURES_SETUP figures_impulsive_gait)
+# The map and slopes below are made afresh each run: a folder left by an earlier build (of other
+# defaults) would be refused, or resumed instead of solved.
+add_test(NAME figures.clean_work COMMAND ${CMAKE_COMMAND} -E rm -rf ${figures_work}/map ${figures_work}/slopes)
+set_tests_properties(figures.clean_work PROPERTIES FIXTURES_SETUP figures_clean)
 # A 2 x 2 map with both Fig. 4 panels, without refinement (the figures need its CSV files, not accuracy).
 add_test(NAME figures.make_tiny_map
          COMMAND $<TARGET_FILE:gaitopt> map --speeds 0.5,1.5 --steps 0.5,1.0 --curve-steps 0.5,1.0 --knots 6
                  --starts 1 --refine 0 --no-figures --out ${figures_work}/map)
-set_tests_properties(figures.make_tiny_map PROPERTIES FIXTURES_SETUP tiny_map)
+set_tests_properties(figures.make_tiny_map PROPERTIES FIXTURES_SETUP tiny_map FIXTURES_REQUIRED figures_clean)
 
 # gaitopt slopes at its two default points on three slopes, one coarse grid (Fig. 5 needs its files).
 add_test(NAME figures.make_tiny_slopes
          COMMAND $<TARGET_FILE:gaitopt> slopes --slopes -0.2,0,0.2 --knots 6 --starts 1 --refine 0 --no-figures
                  --out ${figures_work}/slopes)
-set_tests_properties(figures.make_tiny_slopes PROPERTIES FIXTURES_SETUP tiny_slopes)
+set_tests_properties(figures.make_tiny_slopes PROPERTIES FIXTURES_SETUP tiny_slopes FIXTURES_REQUIRED figures_clean)
 
 add_test(NAME figures.layout
          COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.py --scripts
@@ -53,7 +57,7 @@ set_tests_properties(cli.plot_unwritable cli.plot_output_directory cli.plot_bad_
                      cli.plot_huge_height cli.plot_no_output PROPERTIES FIXTURES_REQUIRED gait_file)
 
 # The scripts' own interface: --help prints the usage and exits 0 (it once ended in a traceback).
-foreach(script figures fig2_profiles fig5_slope)
+foreach(script figures fig2_profiles fig5_slope answer_error_figure)
   add_test(NAME figures.${script}_help COMMAND ${GAITOPT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/${script}.py --help)
   set_tests_properties(figures.${script}_help PROPERTIES PASS_REGULAR_EXPRESSION "^usage: ${script}.py \\[-h\\]"
                        LABELS slow)
@@ -61,7 +65,7 @@ endforeach()
 
 # The tiers: figures.fig2_profiles_help (the figure scripts' interface) and a bad plot input are
 # quick, the rest slow. The map, slopes and the impulsive run's solves run on every core.
-set_tests_properties(figures.make_impulsive_gait figures.make_tiny_map figures.make_tiny_slopes figures.layout
-                     PROPERTIES LABELS slow)
+set_tests_properties(figures.clean_work figures.make_impulsive_gait figures.make_tiny_map figures.make_tiny_slopes
+                     figures.layout PROPERTIES LABELS slow)
 set_tests_properties(figures.make_impulsive_gait figures.make_tiny_map figures.make_tiny_slopes PROPERTIES PROCESSORS 2)
 set_tests_properties(figures.fig2_profiles_help cli.plot_missing_gait cli.plot_bad_extension PROPERTIES LABELS quick)

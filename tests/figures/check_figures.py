@@ -227,6 +227,7 @@ def main():
     args = parser.parse_args()
     sys.path.insert(0, args.scripts)
     global LAYOUT
+    import answer_error_figure
     import fig2_profiles
     import figure_layout as LAYOUT
     import fig5_slope
@@ -255,6 +256,26 @@ def main():
     expect_layout("Fig. 4", figures.build_fig4(tables["fig4_curves"], tables["fig4_points"]))
     one_panel = [c for c in tables["fig4_curves"] if c["step"] == tables["fig4_curves"][0]["step"]]
     expect_layout("Fig. 4 (one panel)", figures.build_fig4(one_panel, tables["fig4_points"]))
+
+    # The answer's error figure: each labelled-as-analytic cell with a stated error at (stated, real),
+    # relative to C_opt, an exact answer at the floor; a cell of another label or no error left out.
+    cells = [dict(status="converged", gait="walking", analytic_label="walking", analytic_cost="0.1",
+                  answer="0.10001", answer_error="2e-6"),
+             dict(status="converged", gait="impulsive_running", analytic_label="impulsive_running",
+                  analytic_cost="0.05", answer="0.05", answer_error="5e-8"),
+             dict(status="converged", gait="pendular_running", analytic_label="pendular_running",
+                  analytic_cost="0.2", answer="0.2", answer_error=""),
+             dict(status="converged", gait="walking", analytic_label="pendular_running", analytic_cost="0.2",
+                  answer="0.21", answer_error="1e-3")]
+    fig = answer_error_figure.build(cells)
+    drawn = sorted((round(x, 15), round(y, 15)) for ax in fig.axes for line in ax.get_lines()
+                   if line.get_marker() == "o" for x, y in zip(line.get_xdata(), line.get_ydata()))
+    expected = sorted([(round(2e-6 / 0.1, 15), round(1e-5 / 0.1, 15)), (round(1e-6, 15), 1e-10)])
+    expect(drawn == expected, f"answer error figure: drew {drawn}, expected {expected}")
+    expect("covers the real one on 1 of 2 cells" in fig.axes[0].get_title(),
+           f"answer error figure: title {fig.axes[0].get_title()!r}")
+    expect_layout("answer error figure", fig)
+    expect_layout("answer error figure (tiny map)", answer_error_figure.build(tables["map"]))
 
     gaits = []
     for path in args.gait:
