@@ -114,7 +114,8 @@ std::shared_ptr<const ExternalSolver> IpoptSolver(const IpoptOptions& options) {
                       {"stall_decrease_tol", options.stall_decrease_tol},
                       {"mumps_mem_percent", options.mumps_mem_percent},
                       {"warm_mu_init", options.warm_mu_init},
-                      {"warm_bound_push", options.warm_bound_push}};
+                      {"warm_bound_push", options.warm_bound_push},
+                      {"warm_force_scaling_below", options.warm_force_scaling_below}};
   solver->user_options = options.extra;
   solver->solve = [options](const GaitProblem& problem, const StartPoint& start, bool from_solved_gait,
                             const SolveOptions& solve_options) {

@@ -7,9 +7,11 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <utility>
 #include <vector>
 
 #include "model/trajectory.h"
@@ -41,6 +43,83 @@ class UnlockedWhileEvaluating {
   UnlockedWhileEvaluating& operator=(const UnlockedWhileEvaluating&) = delete;
 };
 
+// IPOPT's gradient-based scaling (its default nlp_scaling_method, with its default
+// nlp_scaling_max_gradient 100 and nlp_scaling_min_value 1e-8), computed as IPOPT would on the
+// problem in the scaled variables x~ = d x: the objective and each constraint row scaled down to a
+// largest gradient of 100 at the start, where it is larger. With d = 1 it is IPOPT's own. Called
+// from IPOPT under IpoptMutex(), which it releases while it integrates.
+void GradientBasedScaling(SparseNlp& nlp, const Eigen::VectorXd& start, const std::vector<double>& d,
+                          Number& obj_scaling, Index m, Number* g_scaling) {
+  static constexpr double kMaxGradient = 100, kMinValue = 1e-8;
+  const UnlockedWhileEvaluating unlocked;
+  const auto scale = [](double largest) {
+    return largest > kMaxGradient ? std::max(kMinValue, kMaxGradient / largest) : 1.0;
+  };
+  Eigen::VectorXd gradient(start.size());
+  nlp.CostGradient(start, gradient);
+  double largest = 0;
+  for (int i = 0; i < gradient.size(); ++i) largest = std::max(largest, std::abs(gradient[i] / d[i]));
+  obj_scaling = scale(largest);
+  std::vector<double> jacobian(nlp.jacobian_rows().size());
+  nlp.JacobianValues(start, jacobian.data());
+  std::vector<double> row_largest(m, 0.0);
+  for (size_t e = 0; e < jacobian.size(); ++e) {
+    double& r = row_largest[nlp.jacobian_rows()[e]];
+    r = std::max(r, std::abs(jacobian[e] / d[nlp.jacobian_cols()[e]]));
+  }
+  for (Index j = 0; j < m; ++j) g_scaling[j] = scale(row_largest[j]);
+}
+
+// The scaling of a warm start's force variables, for IPOPT's user-scaling: empty where IPOPT's own
+// scaling stands. A stance of tau_s carries the weight over the step period T = D/V with forces of
+// T/tau_s body weights on average, and an interval h_k moves the state by about h_k F: where the
+// stance is short (impulsive running at tau_s = epsilon, T/tau_s ~ 300 at (1.5, 0.5)), the forces
+// are numbers of 1e3-1e5 whose columns of the Jacobian and the Hessian are tiny beside the knot
+// states'. IPOPT's inertia correction adds delta I to the Hessian, which then dominates the force
+// block, and the corrected steps move the forces by their gradient over delta, 1e3-1e5 at a time
+// (docs/transcription.md, "Warm starts of impulsive gaits"). In units of their mean, F~ = F tau_s/T,
+// the forces are O(1) again. Applied where tau_s/T is below `below` (a stance shorter than that
+// fraction of the period).
+std::vector<double> ForceScaling(const GaitProblem& problem, const Eigen::VectorXd& w0, double below) {
+  const int n = problem.intervals;
+  const double fraction = w0[ShootingLayout::stance_time(n)] / problem.step_time();
+  if (!(fraction > 0 && fraction < below)) return {};
+  std::vector<double> d(w0.size(), 1.0);
+  for (int k = 0; k <= n; ++k) d[ShootingLayout::force(k)] = fraction;
+  return d;
+}
+
+// Gives IPOPT the force scaling (ForceScaling, not empty) of a warm start: user-scaling, and a
+// tolerance tol/d. IPOPT's test is on the scaled problem, where a force's dual infeasibility is
+// its unscaled one over d: tol asks of the forces d times what it asked unscaled, below the
+// integration's noise (at (1.8, 1.2), N = 64, the solve then stalled for 87 iterations at a point
+// it had reached in 7), and tol/d asks what it did. The knot states and tau_s are then held to
+// 1/d of their former tolerance only (unscaled stationarity ~1e-11/d, a few 1e-9), so that IPOPT's
+// success is judged by our own unscaled KKT residuals, as a stall is (SolveOnce); IPOPT's
+// unscaled complementarity is held to what that judge asks. Called after SetOptions: the tol it
+// divides is the user's where one was given, and the user's other options are set again last.
+void UseForceScaling(Ipopt::IpoptApplication& app, const std::vector<double>& scaling,
+                     const IpoptOptions& options) {
+  const double d = *std::min_element(scaling.begin(), scaling.end());
+  double tol = options.tol;
+  app.Options()->GetNumericValue("tol", tol, "");
+  app.Options()->SetStringValue("nlp_scaling_method", "user-scaling");
+  app.Options()->SetNumericValue("tol", tol / d);
+  app.Options()->SetNumericValue("compl_inf_tol", options.stall_complementarity_tol);
+  for (const auto& [name, value] : options.extra) {
+    if (name != "tol") SetOption(app, name, value, true);
+  }
+}
+
+// Undoes UseForceScaling for the restarts of a stalled solve, which start near the optimum: IPOPT's
+// own scaling, tol and compl_inf_tol (ours or the user's) again.
+void DropForceScaling(Ipopt::IpoptApplication& app, const IpoptOptions& options) {
+  app.Options()->SetStringValue("nlp_scaling_method", "gradient-based");
+  app.Options()->SetNumericValue("tol", options.tol);
+  app.Options()->SetNumericValue("compl_inf_tol", 1e-4);  // IPOPT's default
+  for (const auto& [name, value] : options.extra) SetOption(app, name, value, true);
+}
+
 class SparseNlpAdapter : public Ipopt::TNLP {
  public:
   SparseNlpAdapter(SparseNlp& nlp, const Eigen::VectorXd& start, const std::atomic<bool>* stop)
@@ -51,6 +130,23 @@ class SparseNlpAdapter : public Ipopt::TNLP {
                              Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     return !StopRequested(stop_);
+  }
+
+  // The variables' scaling for IPOPT's user-scaling (nlp_scaling_method user-scaling; see
+  // ForceScaling): x scaled by `variable_scaling`, and the objective and the constraints by
+  // IPOPT's own gradient-based rule, applied to the gradients in the scaled variables at the start.
+  void set_variable_scaling(std::vector<double> variable_scaling) {
+    variable_scaling_ = std::move(variable_scaling);
+  }
+
+  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
+                              bool& use_g_scaling, Index m, Number* g_scaling) override {
+    if (static_cast<Index>(variable_scaling_.size()) != n) return false;
+    GradientBasedScaling(nlp_, start_, variable_scaling_, obj_scaling, m, g_scaling);
+    for (Index i = 0; i < n; ++i) x_scaling[i] = variable_scaling_[i];
+    use_x_scaling = true;
+    use_g_scaling = true;
+    return true;
   }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
@@ -155,6 +251,7 @@ class SparseNlpAdapter : public Ipopt::TNLP {
   Eigen::VectorXd start_, solution_;
   const std::atomic<bool>* stop_;
   Eigen::VectorXd bound_multipliers_lower_, bound_multipliers_upper_, constraint_multipliers_;
+  std::vector<double> variable_scaling_;  // empty: IPOPT's own scaling
 };
 
 // The first-order optimality residuals of x with IPOPT's multipliers, in the unscaled problem:
@@ -217,6 +314,13 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
     Ipopt::SmartPtr<SparseNlpAdapter> adapter = new SparseNlpAdapter(nlp, w0, options.stop);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     SetOptions(*app, options);
+    const std::vector<double> scaling = options.warm_start
+                                            ? ForceScaling(problem, w0, options.warm_force_scaling_below)
+                                            : std::vector<double>{};
+    if (!scaling.empty()) {
+      adapter->set_variable_scaling(scaling);
+      UseForceScaling(*app, scaling, options);
+    }
     status = app->Initialize();
     if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(adapter);
     if (Ipopt::IsValid(app->Statistics())) record.iterations = app->Statistics()->IterationCount();
@@ -226,9 +330,13 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
     // integration (docs/transcription.md, "IPOPT's stalls at the noise floor"), and a point whose
     // residuals are within it is converged. Otherwise the solve is restarted from its last point
     // with the warm settings: a fresh filter and barrier, from a point near the optimum.
-    const auto stalled = [](Ipopt::ApplicationReturnStatus s) {
+    // With the forces scaled, IPOPT's success is at a tolerance 1/d looser in the other variables
+    // (UseForceScaling), so it is judged by our own residuals as a stall is.
+    bool scaled_run = !scaling.empty();
+    const auto stalled = [&scaled_run](Ipopt::ApplicationReturnStatus s) {
       return s == Ipopt::Restoration_Failed || s == Ipopt::Search_Direction_Becomes_Too_Small ||
-             s == Ipopt::Error_In_Step_Computation || s == Ipopt::Solved_To_Acceptable_Level;
+             s == Ipopt::Error_In_Step_Computation || s == Ipopt::Solved_To_Acceptable_Level ||
+             (scaled_run && s == Ipopt::Solve_Succeeded);
     };
     // Within the noise: stationary to stall_stationarity_tol, or, where the curvature of the spike
     // intervals makes the gradient's rounding floor higher (at V = 0.1, 7e-8 at a point no step
@@ -253,6 +361,16 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
                           !within_noise(record.kkt) && w.allFinite() && record.iterations < max_iter;
          ++restart) {
       Ipopt::SmartPtr<SparseNlpAdapter> again = new SparseNlpAdapter(nlp, w, options.stop);
+      // The restarts of a scaled solve are scaled (unscaled, a restart wanders as the first run
+      // would have), but for the last one after a scaled success that our residuals did not
+      // confirm: that point is at the optimum to within tol/d, and IPOPT's own unscaled solve
+      // finishes it (the even grid at (1.5, 0.5), F_max = 1000, N = 128: stationarity 3.6e-9,
+      // 2.2e-9, 1.5e-9, 1.0e-9 after three scaled runs, with no Newton decrease to judge by).
+      if (scaled_run && status == Ipopt::Solve_Succeeded && restart == options.restarts_when_stalled - 1) {
+        DropForceScaling(*app, options);
+        scaled_run = false;
+      }
+      if (scaled_run) again->set_variable_scaling(scaling);
       app->Options()->SetIntegerValue("max_iter", max_iter - record.iterations);
       app->Options()->SetNumericValue("mu_init", options.warm_mu_init);
       for (const char* push : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"}) {
@@ -266,6 +384,13 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
     }
     record.ipopt_status = ReturnStatusName(status);
     record.converged_within_noise = stalled(status) && within_noise(record.kkt);
+    record.force_scaled = !scaling.empty();
+    // A force-scaled success whose residuals are not within the noise, and that was not restarted
+    // (no iterations left), is not IPOPT's success.
+    record.success_not_trusted =
+        scaled_run && status == Ipopt::Solve_Succeeded && !record.converged_within_noise;
+    if (record.success_not_trusted)
+      record.ipopt_status += " at the force-scaled tolerance, KKT residuals above the noise";
   }
 
   record.smoothed_cost = nlp.Cost(w);
@@ -275,7 +400,8 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
   Transcription paper(problem);
   record.max_violation = paper.MaxViolation(record.z);
   record.cost = EvaluateGait(problem, record.z).cost;
-  const bool solved = status == Ipopt::Solve_Succeeded || record.converged_within_noise;
+  const bool solved =
+      (status == Ipopt::Solve_Succeeded && !record.success_not_trusted) || record.converged_within_noise;
   // IPOPT's verdict that the problem is infeasible ends the solve as SLSQP's converged endings do:
   // terminated, at the point it holds, which our recheck then finds infeasible.
   const bool terminated = solved || status == Ipopt::Infeasible_Problem_Detected;

@@ -46,6 +46,12 @@ struct IpoptOptions {
   bool warm_start = false;
   double warm_mu_init = 1e-9;
   double warm_bound_push = 1e-9;  // bound_push, bound_frac, slack_bound_push, slack_bound_frac
+  // Warm starts whose stance is shorter than this fraction of the step period (tau_s V/D) give
+  // IPOPT their forces in units of their mean over the stance, F tau_s V/D (user-scaling; the
+  // objective and constraints scaled by IPOPT's gradient rule as before): impulsive gaits, whose
+  // forces of 1e3-1e5 body weights otherwise let IPOPT's inertia correction take steps of that size
+  // (docs/transcription.md, "Warm starts of impulsive gaits"). 0: never.
+  double warm_force_scaling_below = 0.1;
   int print_level = 0;
   // Where IPOPT's line search stalls (Restoration_Failed, Search_Direction_Becomes_Too_Small,
   // Error_In_Step_Computation) or it stops at its loose "acceptable" level
@@ -103,6 +109,10 @@ struct IpoptRecord {
   KktResiduals kkt;                 // at IPOPT's last point
   // IPOPT stalled, but at a point whose KKT residuals are within the stall tolerances.
   bool converged_within_noise = false;
+  // A warm start solved with its forces scaled (IpoptOptions::warm_force_scaling_below), and
+  // whether it ended at a force-scaled success that our KKT residuals did not confirm.
+  bool force_scaled = false;
+  bool success_not_trusted = false;
   double seconds = 0;                  // of all those runs
   Eigen::VectorXd z;                   // the paper's decision vector (DecisionLayout)
   std::vector<MassState> knot_states;  // IPOPT's knot states u_0..u_N
