@@ -109,6 +109,42 @@ TEST(IpoptWarmStartTest, FromTheCoarserGridReachesSlsqpsCost) {
   }
 }
 
+// A warm start of the impulsive run (1.5, 0.5), N = 32 -> 64: with its forces scaled (the
+// default, stance 3e-3 of the period) IPOPT reaches the optimum it reaches unscaled, or a cheaper
+// one, in fewer than half the iterations (docs/transcription.md, "Warm starts of impulsive gaits":
+// 12 against 60 iterations), and only such warm starts are scaled.
+TEST(IpoptWarmStartTest, AnImpulsiveRunsForcesAreScaled) {
+  GaitProblem p;
+  p.speed = 1.5;
+  p.step_length = 0.5;
+  p.force_max = 1e5;
+  p.intervals = 32;
+  const IpoptRecord coarse = SolveWithIpopt(p, StartPoint{RunningStart(p), {}});
+  ASSERT_EQ(coarse.status, SolveStatus::kConverged) << coarse.ipopt_status;
+  ASSERT_LT(coarse.z[DecisionLayout::stance_time(32)], 0.1 * p.step_time());
+  GaitProblem fine = p;
+  fine.intervals = 64;
+  const StartPoint start = ResampleStart(SolvedStart(p, coarse.z), fine);
+  IpoptOptions scaled;
+  scaled.warm_start = true;
+  IpoptOptions unscaled = scaled;
+  unscaled.warm_force_scaling_below = 0;
+  const IpoptRecord a = SolveWithIpopt(fine, start, scaled);
+  const IpoptRecord b = SolveWithIpopt(fine, start, unscaled);
+  ASSERT_EQ(a.status, SolveStatus::kConverged) << a.ipopt_status;
+  ASSERT_EQ(b.status, SolveStatus::kConverged) << b.ipopt_status;
+  EXPECT_TRUE(a.force_scaled);
+  EXPECT_FALSE(b.force_scaled);
+  EXPECT_LE(a.cost, b.cost * (1 + 1e-9));
+  EXPECT_LT(2 * a.iterations, b.iterations) << a.iterations << " against " << b.iterations;
+  // A walk's stance fills the period: its warm starts keep IPOPT's own scaling.
+  const OptimizeResult& walk = Slsqp(2);
+  const SolveRecord& w = walk.solves.at(walk.best_per_grid.at(1));
+  const GaitProblem q = Walk(32, 2);
+  const IpoptRecord x = SolveWithIpopt(q, ResampleStart(SolvedStart(Walk(16, 2), w.z), q), scaled);
+  EXPECT_FALSE(x.force_scaled);
+}
+
 // F_max = 0.5 body weights cannot hold the mass up for a step (as cli.infeasible_bound): never
 // "converged", whatever IPOPT says, and the recheck's violation is reported.
 TEST(IpoptInfeasibleTest, TooWeakALegIsNotConverged) {
