@@ -7,12 +7,15 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <utility>
 #include <vector>
 
 #include "model/trajectory.h"
+#include "solvers/ipopt/force_scaling.h"
 #include "solvers/ipopt/ipopt_options.h"
 #include "solvers/ipopt/newton_decrease.h"
 #include "transcription/multiple_shooting.h"
@@ -51,6 +54,26 @@ class SparseNlpAdapter : public Ipopt::TNLP {
                              Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     return !StopRequested(stop_);
+  }
+
+  // The variables' scaling for IPOPT's user-scaling (nlp_scaling_method user-scaling; see
+  // ForceScaling): x scaled by `variable_scaling`, and the objective and the constraints by
+  // IPOPT's own gradient-based rule, applied to the gradients in the scaled variables at the start.
+  void set_variable_scaling(std::vector<double> variable_scaling) {
+    variable_scaling_ = std::move(variable_scaling);
+  }
+
+  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
+                              bool& use_g_scaling, Index m, Number* g_scaling) override {
+    if (static_cast<Index>(variable_scaling_.size()) != n) return false;
+    {
+      const UnlockedWhileEvaluating unlocked;
+      GradientBasedScaling(nlp_, start_, variable_scaling_, obj_scaling, m, g_scaling);
+    }
+    for (Index i = 0; i < n; ++i) x_scaling[i] = variable_scaling_[i];
+    use_x_scaling = true;
+    use_g_scaling = true;
+    return true;
   }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
@@ -155,6 +178,7 @@ class SparseNlpAdapter : public Ipopt::TNLP {
   Eigen::VectorXd start_, solution_;
   const std::atomic<bool>* stop_;
   Eigen::VectorXd bound_multipliers_lower_, bound_multipliers_upper_, constraint_multipliers_;
+  std::vector<double> variable_scaling_;  // empty: IPOPT's own scaling
 };
 
 // The first-order optimality residuals of x with IPOPT's multipliers, in the unscaled problem:
@@ -217,6 +241,13 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
     Ipopt::SmartPtr<SparseNlpAdapter> adapter = new SparseNlpAdapter(nlp, w0, options.stop);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     SetOptions(*app, options);
+    const std::vector<double> scaling = options.warm_start
+                                            ? ForceScaling(problem, w0, options.warm_force_scaling_below)
+                                            : std::vector<double>{};
+    if (!scaling.empty()) {
+      adapter->set_variable_scaling(scaling);
+      UseForceScaling(*app, scaling, options);
+    }
     status = app->Initialize();
     if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(adapter);
     if (Ipopt::IsValid(app->Statistics())) record.iterations = app->Statistics()->IterationCount();
@@ -226,9 +257,13 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
     // integration (docs/transcription.md, "IPOPT's stalls at the noise floor"), and a point whose
     // residuals are within it is converged. Otherwise the solve is restarted from its last point
     // with the warm settings: a fresh filter and barrier, from a point near the optimum.
-    const auto stalled = [](Ipopt::ApplicationReturnStatus s) {
+    // With the forces scaled, IPOPT's success is at a tolerance 1/d looser in the other variables
+    // (UseForceScaling), so it is judged by our own residuals as a stall is.
+    bool scaled_run = !scaling.empty();
+    const auto stalled = [&scaled_run](Ipopt::ApplicationReturnStatus s) {
       return s == Ipopt::Restoration_Failed || s == Ipopt::Search_Direction_Becomes_Too_Small ||
-             s == Ipopt::Error_In_Step_Computation || s == Ipopt::Solved_To_Acceptable_Level;
+             s == Ipopt::Error_In_Step_Computation || s == Ipopt::Solved_To_Acceptable_Level ||
+             (scaled_run && s == Ipopt::Solve_Succeeded);
     };
     // Within the noise: stationary to stall_stationarity_tol, or, where the curvature of the spike
     // intervals makes the gradient's rounding floor higher (at V = 0.1, 7e-8 at a point no step
@@ -253,6 +288,16 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
                           !within_noise(record.kkt) && w.allFinite() && record.iterations < max_iter;
          ++restart) {
       Ipopt::SmartPtr<SparseNlpAdapter> again = new SparseNlpAdapter(nlp, w, options.stop);
+      // The restarts of a scaled solve are scaled (unscaled, a restart wanders as the first run
+      // would have), but for the last one after a scaled success that our residuals did not
+      // confirm: that point is at the optimum to within tol/d, and IPOPT's own unscaled solve
+      // finishes it (the even grid at (1.5, 0.5), F_max = 1000, N = 128: stationarity 3.6e-9,
+      // 2.2e-9, 1.5e-9, 1.0e-9 after three scaled runs, with no Newton decrease to judge by).
+      if (scaled_run && status == Ipopt::Solve_Succeeded && restart == options.restarts_when_stalled - 1) {
+        DropForceScaling(*app, options);
+        scaled_run = false;
+      }
+      if (scaled_run) again->set_variable_scaling(scaling);
       app->Options()->SetIntegerValue("max_iter", max_iter - record.iterations);
       app->Options()->SetNumericValue("mu_init", options.warm_mu_init);
       for (const char* push : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"}) {
@@ -266,6 +311,13 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
     }
     record.ipopt_status = ReturnStatusName(status);
     record.converged_within_noise = stalled(status) && within_noise(record.kkt);
+    record.force_scaled = !scaling.empty();
+    // A force-scaled success whose residuals are not within the noise, and that was not restarted
+    // (no iterations left), is not IPOPT's success.
+    record.success_not_trusted =
+        scaled_run && status == Ipopt::Solve_Succeeded && !record.converged_within_noise;
+    if (record.success_not_trusted)
+      record.ipopt_status += " at the force-scaled tolerance, KKT residuals above the noise";
   }
 
   record.smoothed_cost = nlp.Cost(w);
@@ -275,7 +327,8 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
   Transcription paper(problem);
   record.max_violation = paper.MaxViolation(record.z);
   record.cost = EvaluateGait(problem, record.z).cost;
-  const bool solved = status == Ipopt::Solve_Succeeded || record.converged_within_noise;
+  const bool solved =
+      (status == Ipopt::Solve_Succeeded && !record.success_not_trusted) || record.converged_within_noise;
   // IPOPT's verdict that the problem is infeasible ends the solve as SLSQP's converged endings do:
   // terminated, at the point it holds, which our recheck then finds infeasible.
   const bool terminated = solved || status == Ipopt::Infeasible_Problem_Detected;
