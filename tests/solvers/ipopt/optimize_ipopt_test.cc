@@ -2,12 +2,15 @@
 // the same multi-grid continuation from the same starts must reach the same optimum on every grid.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <ostream>
+#include <string>
 #include <thread>
 #include <tuple>
+#include <vector>
 
 #include "io/gait_file.h"
 #include "model/trajectory.h"
@@ -198,9 +201,10 @@ TEST(IpoptOptimizeTest, SlsqpSolvesWhatIpoptDoesNot) {
   // Said in a sentence, among the warnings (the gait file's and stderr's) even of a failed solve.
   const std::optional<std::string> said = SolverFallbackSentence(r);
   ASSERT_TRUE(said.has_value());
-  EXPECT_EQ(*said,
-            "ipopt failed on 3 of its solves and SLSQP took over 1 (N = 8), a grid's best among them; the reported "
-            "solve is ipopt's; check the --ipopt-option settings, or use --solver slsqp");
+  EXPECT_EQ(
+      *said,
+      "ipopt failed on 3 of its solves and SLSQP took over 1 (N = 8), a grid's best among them; the reported "
+      "solve is ipopt's; check the --ipopt-option settings, or use --solver slsqp");
   const std::vector<std::string> warnings = OptimizeWarnings(r);
   ASSERT_FALSE(warnings.empty());
   EXPECT_EQ(warnings.front(), *said);
@@ -209,6 +213,35 @@ TEST(IpoptOptimizeTest, SlsqpSolvesWhatIpoptDoesNot) {
   SolveOptions slsqp = o;
   slsqp.solver = nullptr;
   EXPECT_EQ(r.solves[1].z, SolveFrom(p, WalkingStart(p).z, slsqp).z);
+}
+
+// At (1.2, 1.5) two seeded starts fail in IPOPT and are SLSQP's, which stops 1e-4 above the
+// optimum of N = 8 (ftol): three basins there, one impulsive run. Their warm starts meet on N = 16
+// (to 1e-8), and from there they are one basin, holding every start, on each grid the cheapest of
+// the three's optima (docs/optimizing.md, "Basins").
+TEST(IpoptOptimizeTest, BasinsThatMeetAreMerged) {
+  GaitProblem base;
+  base.speed = 1.2;
+  base.step_length = 1.5;
+  base.force_max = 1e5;
+  SolveOptions o;
+  o.solver = IpoptSolver(IpoptOptions{});
+  const OptimizeResult r = Optimize(base, o);
+  ASSERT_EQ(r.status, SolveStatus::kConverged);
+  ASSERT_EQ(r.basins.size(), 1u);
+  const Basin& b = r.basins[0];
+  EXPECT_EQ(b.landed.size(), 4u);
+  std::vector<std::string> solvers;
+  for (const int s : b.landed) solvers.push_back(r.solves[s].solver);
+  EXPECT_NE(std::find(solvers.begin(), solvers.end(), "slsqp"), solvers.end());
+  for (size_t g = 0; g < b.per_grid.size(); ++g) {
+    ASSERT_GE(b.per_grid[g], 0);
+    for (const SolveRecord& s : r.solves) {
+      if (s.intervals == r.solves[b.per_grid[g]].intervals && s.status == SolveStatus::kConverged &&
+          s.start != StartKind::kRelaxedBound)
+        EXPECT_LE(r.solves[b.per_grid[g]].cost, s.cost * (1 + 1e-6)) << "N = " << s.intervals;
+    }
+  }
 }
 
 // At (0.1, 1.5) the stance lasts most of a step period of 15: IPOPT closes the continuity of its
