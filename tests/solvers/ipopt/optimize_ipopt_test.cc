@@ -238,8 +238,9 @@ TEST(IpoptOptimizeTest, BasinsThatMeetAreMerged) {
     ASSERT_GE(b.per_grid[g], 0);
     for (const SolveRecord& s : r.solves) {
       if (s.intervals == r.solves[b.per_grid[g]].intervals && s.status == SolveStatus::kConverged &&
-          s.start != StartKind::kRelaxedBound)
+          s.start != StartKind::kRelaxedBound) {
         EXPECT_LE(r.solves[b.per_grid[g]].cost, s.cost * (1 + 1e-6)) << "N = " << s.intervals;
+      }
     }
   }
 }
