@@ -44,6 +44,9 @@ void ExpectSameCell(const SweepCell& a, const SweepCell& b) {
   EXPECT_EQ(a.iterations, b.iterations);
   EXPECT_EQ(a.error, b.error);
   EXPECT_EQ(a.decision, b.decision);
+  EXPECT_EQ(a.answer, b.answer);
+  EXPECT_EQ(a.answer_source, b.answer_source);
+  EXPECT_EQ(a.answer_error, b.answer_error);
 }
 
 TEST(SweepTest, PiecesCoverEveryCellOnceSlowestSpeedsFirst) {
@@ -74,6 +77,15 @@ TEST(SweepTest, ASolverExceptionIsAFailedCellAndTheChainGoesOn) {
   EXPECT_NE(cells[1].error.find("speed = -1"), std::string::npos) << cells[1].error;
   ASSERT_EQ(cells[2].status, SolveStatus::kConverged);
   ExpectSameCell(cells[2], SolveCell(spec, 0, 2, cells[0]));
+  // The answer is the optimiser's (one grid: its C, with no error), and survives the cells file
+  // exactly, as the rest of a cell, an error too.
+  EXPECT_EQ(cells[2].answer_source, std::string("C (finest grid)"));
+  EXPECT_EQ(cells[2].answer, cells[2].cost);
+  EXPECT_FALSE(cells[2].answer_error.has_value());
+  SweepCell with_error = cells[2];
+  with_error.answer_error = 1.25e-7;
+  ExpectSameCell(SweepCellFromJson(SweepCellJson(with_error)), with_error);
+  ExpectSameCell(SweepCellFromJson(SweepCellJson(cells[2])), cells[2]);
   // The error survives the cells file, so a resumed map reports it too.
   const SweepCell back = SweepCellFromJson(SweepCellJson(cells[1]));
   EXPECT_EQ(back.error, cells[1].error);
