@@ -118,14 +118,15 @@ void WriteGaitRow(std::ostream& md, const std::string& name, const OptimizeResul
 
 // The map's paragraph and its figures.
 void WriteMap(std::ostream& md, const RunArgs& args, const nlohmann::json& map_summary) {
-  const int compared = map_summary.value("cost_cells_compared", 0);
-  char costs[160] = "extrapolated costs not compared (that needs three grids)";
+  const int compared = map_summary.value("answer_cells_compared", 0);
+  char costs[200] = "no walking or pendular cell of the analytic optimum's label to compare";
   if (compared > 0) {
     std::snprintf(costs, sizeof costs,
-                  "quadratic C∞ within 1e-3 of the analytic optimum on %d of %d walking and pendular cells, "
-                  "worst %.2g",
-                  map_summary.value("cost_cells_within_1e-3_quadratic", 0), compared,
-                  map_summary.value("worst_relative_cost_error_quadratic", 0.0));
+                  "the answer within 1e-4 of the analytic optimum on %d of %d walking and pendular cells "
+                  "(worst %.2g), its estimated error covering the real one on %d",
+                  map_summary.value("answer_cells_within_1e-4", 0), compared,
+                  map_summary.value("worst_relative_answer_error", 0.0),
+                  map_summary.value("answer_cells_error_covered", 0));
   }
   char buf[512];
   std::snprintf(buf, sizeof buf,

@@ -294,6 +294,17 @@ def report(work):
         check(int(m.group(1)) == len(cells) == 4, f"map cells {m.group(1)}")
         near(float(m.group(2)), 100.0 * agree / 4, 0.05, "map label agreement in report.md against the reference labels")
         near(float(m.group(2)), 100.0, 0.05, "map label agreement (every cell of the tiny map)")
+    # The map's answers, as its summary.json counts them.
+    with open(os.path.join(work, "map", "summary.json")) as f:
+        summary = json.load(f)
+    a = re.search(r"the answer within 1e-4 of the analytic optimum on (\d+) of (\d+) walking and pendular cells "
+                  r"\(worst ([0-9.e+-]+)\), its estimated error covering the real one on (\d+)", text)
+    if summary["answer_cells_compared"] > 0:
+        check(a is not None, "the map's answer clause of report.md")
+        if a:
+            check((int(a.group(1)), int(a.group(2)), int(a.group(4))) ==
+                  (summary["answer_cells_within_1e-4"], summary["answer_cells_compared"],
+                   summary["answer_cells_error_covered"]), f"the map's answer counts in report.md: {a.groups()}")
 
 
 def default_map(out):
