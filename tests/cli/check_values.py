@@ -309,38 +309,42 @@ def report(work):
 
 def default_map(out):
     """The numbers of the default map in docs/maps-and-mpi.md, "The default map" ("576 cells ...
-    99.5 % ... 3 disagreements, all next to a boundary ... within 1e-3 of the analytic optimum on
-    all 279 walking and pendular cells (median 2.2e-5, worst 9.3e-4 at V = 0.1; 228 within 1e-4),
-    the paper's linear one on 263"): summary.json, and the same statistics recomputed from map.csv,
-    whose analytic_cost is checked against the reference on every 48th cell."""
+    99.7 % ... both disagreements are next to a boundary ... the answer is within 1e-4 of the
+    analytic optimum on all 280 walking and pendular cells (median 4.9e-7, worst 2.8e-5 at
+    (0.1, 1.12)), and its stated error covers the real one on all 280; the impulsive cells are
+    within 4.3e-5"): summary.json, and the same statistics recomputed from map.csv, whose
+    analytic_cost is checked against the reference on every 48th cell."""
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
     with open(os.path.join(out, "map.csv")) as f:
         rows = list(csv.DictReader(f))
     check(summary["cells"] == len(rows) == 576 and summary["converged"] == 576, "576 cells, all converged")
-    near(summary["label_agreement"], 573 / 576, 1e-12, "label agreement 99.5 % (573 of 576)")
-    check(len(summary["disagreements"]) == 3 and summary["disagreements_not_next_to_boundary"] == 0,
-          "3 disagreements, all next to a boundary")
-    check(summary["cost_cells_compared"] == 279 and summary["cost_cells_within_1e-3_quadratic"] == 279,
-          "quadratic within 1e-3 on all 279 walking and pendular cells")
-    near(summary["median_relative_cost_error_quadratic"], 2.2e-5, 0.05e-5, "median 2.2e-5")
-    near(summary["worst_relative_cost_error_quadratic"], 9.3e-4, 0.05e-4, "worst 9.3e-4")
-    check(summary["worst_cell_quadratic"]["speed"] == 0.1, "worst at V = 0.1")
-    quadratic, linear = [], []
+    near(summary["label_agreement"], 574 / 576, 1e-12, "label agreement 99.7 % (574 of 576)")
+    check(len(summary["disagreements"]) == 2 and summary["disagreements_not_next_to_boundary"] == 0,
+          "2 disagreements, both next to a boundary")
+    check(summary["answer_cells_compared"] == 280 and summary["answer_cells_within_1e-4"] == 280,
+          "the answer within 1e-4 on all 280 walking and pendular cells")
+    check(summary["answer_cells_error_covered"] == 280, "the stated error covers the real one on all 280")
+    near(summary["median_relative_answer_error"], 4.9e-7, 0.05e-7, "median 4.9e-7")
+    near(summary["worst_relative_answer_error"], 2.8e-5, 0.05e-5, "worst 2.8e-5")
+    check(summary["worst_cell_answer"]["speed"] == 0.1, "worst at V = 0.1")
+    check(summary["impulsive_cells_compared"] == 294 and summary["worst_relative_answer_error_impulsive"] <= 4.35e-5,
+          "the impulsive cells within 4.3e-5")
+    answers, covered = [], 0
     for k, r in enumerate(rows):
         v, d = float(r["speed"]), float(r["step"])
         if k % 48 == 0:
             label, optimum = ref.optimal(v, d)
             near(float(r["analytic_cost"]), optimum, 1e-8, f"analytic_cost at ({v}, {d})", True)
             check(r["analytic_label"] == label, f"analytic_label at ({v}, {d}): {r['analytic_label']}, reference {label}")
-        if r["gait"] == r["analytic_label"] in ("walking", "pendular_running") and r["cost_extrapolated_quadratic"]:
+        if r["gait"] == r["analytic_label"] in ("walking", "pendular_running"):
             truth = float(r["analytic_cost"])
-            quadratic.append(abs(float(r["cost_extrapolated_quadratic"]) / truth - 1))
-            linear.append(abs(float(r["cost_extrapolated"]) / truth - 1))
-    check(len(quadratic) == 279, f"{len(quadratic)} cells compared in map.csv")
-    check(sum(e <= 1e-4 for e in quadratic) == 228, "228 within 1e-4")
-    check(sum(e <= 1e-3 for e in linear) == 263, "the linear fit within 1e-3 on 263")
-    near(max(quadratic), summary["worst_relative_cost_error_quadratic"], 1e-8, "worst recomputed from map.csv (10 digits)")
+            answers.append(abs(float(r["answer"]) / truth - 1))
+            covered += abs(float(r["answer"]) - truth) <= float(r["answer_error"])
+    check(len(answers) == 280, f"{len(answers)} cells compared in map.csv")
+    check(sum(e <= 1e-4 for e in answers) == 280, "280 within 1e-4")
+    check(covered == 280, "the stated error covers the real one on 280, from map.csv")
+    near(max(answers), summary["worst_relative_answer_error"], 1e-8, "worst recomputed from map.csv (10 digits)")
 
 
 SLOPES_ARGS = ["slopes", "--speed", "0.5", "--step", "0.5", "--slopes", "-0.1,0,0.1", "--starts", "2",
