@@ -41,7 +41,7 @@ def main(gaitopt, work):
         if abs(error) > bar + 1e-9 * optimum["cost"]:
             failures.append(line + ": the error is outside the answer's estimated error")
     # The canonical impulsive run lies on its stance bound: one more solve at epsilon / 2 says what the
-    # bound costs (5.5e-7 here), which the answer's estimated error includes.
+    # bound costs (1.1e-6 here, N = 64), which the answer's estimated error includes.
     path = os.path.join(work, "impulsive.json")
     subprocess.run([gaitopt, "optimize", "--speed", "1.5", "--step", "0.5", "-q", "-o", path], check=True,
                    capture_output=True)
