@@ -112,9 +112,9 @@ TEST(MapSummaryTest, CostsAreComparedWithTheOptimalCollisionalGait) {
 
 TEST(MapSummaryTest, TheAnswerIsComparedAndItsErrorJudged) {
   // A walk whose answer is 5e-5 high with an error of 1e-4 (covered), a pendular run 2e-4 high
-  // with 1e-4 (not covered, not within 1e-4), a walk 1e-6 low with no error (not covered), and an
-  // impulsive run 3e-6 high, whose excess is reported apart. The fits are left empty: the answer
-  // alone is judged.
+  // with 1e-4 (not covered, not within 1e-4), a walk 1e-6 low with 1e-5 (covered), an exact walk
+  // with no error (not covered: no error to cover it), and an impulsive run 3e-6 high, whose excess
+  // is reported apart. The fits are left empty: the answer alone is judged.
   const double walk = InvertedPendulumWalk(0.5, 0.5).cost;
   const double pendular = PendularOptimumByScan(0.7, 1.0);
   const double impulsive = ImpulsiveRunCost(1.5, 1.0);
@@ -122,6 +122,7 @@ TEST(MapSummaryTest, TheAnswerIsComparedAndItsErrorJudged) {
       Cell(0, 0, 0.5, 0.5, GaitLabel::kWalking, std::nullopt, std::nullopt),
       Cell(1, 0, 0.7, 1.0, GaitLabel::kPendularRunning, std::nullopt, std::nullopt),
       Cell(0, 1, 0.5, 0.5, GaitLabel::kWalking, std::nullopt, std::nullopt),
+      Cell(2, 0, 0.5, 0.5, GaitLabel::kWalking, std::nullopt, std::nullopt),
       Cell(1, 1, 1.5, 1.0, GaitLabel::kImpulsiveRunning, std::nullopt, std::nullopt),
   };
   cells[0].answer = walk * (1 + 5e-5);
@@ -129,18 +130,21 @@ TEST(MapSummaryTest, TheAnswerIsComparedAndItsErrorJudged) {
   cells[1].answer = pendular * (1 + 2e-4);
   cells[1].answer_error = 1e-4 * pendular;
   cells[2].answer = walk * (1 - 1e-6);
-  cells[3].answer = impulsive * (1 + 3e-6);
+  cells[2].answer_error = 1e-5 * walk;
+  cells[3].answer = walk;
+  cells[4].answer = impulsive * (1 + 3e-6);
   const std::vector<CollisionalGaits> analytic = {Collisional(0.5, 0.5), Collisional(0.7, 1.0),
-                                                  Collisional(0.5, 0.5), Collisional(1.5, 1.0)};
+                                                  Collisional(0.5, 0.5), Collisional(0.5, 0.5),
+                                                  Collisional(1.5, 1.0)};
   const MapSummary s = SummarizeMap(cells, analytic);
   EXPECT_EQ(s.cost_cells_compared, 0);
-  EXPECT_EQ(s.answer_compared, 3);
-  EXPECT_EQ(s.answer_within_1e4, 2);
-  EXPECT_EQ(s.error_covered, 1);
+  EXPECT_EQ(s.answer_compared, 4);
+  EXPECT_EQ(s.answer_within_1e4, 3);
+  EXPECT_EQ(s.error_covered, 2);
   EXPECT_NEAR(s.worst_answer, 2e-4, 1e-9);
   EXPECT_EQ(s.worst_answer_speed, 0.7);
   ASSERT_TRUE(s.median_answer.has_value());
-  EXPECT_NEAR(*s.median_answer, 5e-5, 1e-9);
+  EXPECT_NEAR(*s.median_answer, 0.5 * (1e-6 + 5e-5), 1e-9);  // of 0, 1e-6, 5e-5, 2e-4
   EXPECT_EQ(s.impulsive_compared, 1);
   EXPECT_NEAR(s.worst_impulsive_answer, 3e-6, 1e-9);
 }
