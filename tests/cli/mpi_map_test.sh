@@ -23,7 +23,8 @@ for bad in "map --bogus 1" "optimize --speed 0.5 --step 0.5"; do
   lines=$(grep -c "^gaitopt: error" bad.err || true)
   [ "$status" -eq 2 ] && [ "$lines" -eq 1 ] || { echo "FAIL: mpirun -np 2 gaitopt $bad: exit $status, $lines error lines"; cat bad.err; exit 1; }
 done
-args=(--speeds 0.4:1.3:10 --steps 0.3:1.2:4 --knots 8,16 --starts 1 --curve-steps 0.5 --no-figures)
+# The grids of --knots only: what is tested is how the ranks share a map, not its refinement.
+args=(--speeds 0.4:1.3:10 --steps 0.3:1.2:4 --knots 8,16 --refine 0 --starts 1 --curve-steps 0.5 --no-figures)
 "$gaitopt" map "${args[@]}" --out a > a.log 2>&1 || { cat a.log; exit 1; }
 same() {  # every column but seconds (the 18th), Fig. 4's points and the analytic side shared by the ranks
   diff <(cut -d, -f1-17,19- a/map.csv) <(cut -d, -f1-17,19- "$1/map.csv") &&
@@ -43,7 +44,7 @@ diff <(cut -d, -f1-17,19- p/map.csv) <(cut -d, -f1-17,19- np3p/map.csv) ||
 
 # Any rank killed part way ends the whole job (no rank is left waiting), and the job resumes with
 # another K. Slower cells (three grids, two starts) so that the kill lands inside the map.
-slow=(--speeds 0.4:1.3:10 --steps 0.3:1.2:4 --knots 8,16,32 --starts 2 --curve-steps 0.5 --no-figures)
+slow=(--speeds 0.4:1.3:10 --steps 0.3:1.2:4 --knots 8,16,32 --max-knots 64 --starts 2 --curve-steps 0.5 --no-figures)
 "$gaitopt" map "${slow[@]}" --out b > b.log 2>&1 || { cat b.log; exit 1; }
 rank_pid() {  # the pid of rank $2 among mpirun $1's children, from /proc (no procps on a minimal system)
   local d ppid
