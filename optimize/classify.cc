@@ -46,8 +46,8 @@ GaitFeatures ClassifyGait(const GaitProblem& problem, const GaitTrajectory& g) {
     if (i < intervals && (high(i) || high(i + 1))) pulse_time += g.time[i + 1] - g.time[i];
     if (!high(i)) between_force = std::max(between_force, g.leg_force[i]);
   }
-  // One pulse as short as an impulsive stance, the leg unloaded for the rest of a stance that
-  // fills the period: the mass flies, the foot merely touching (at (1.01, 0.1) the optimum's
+  // One pulse as short as an impulsive stance, the leg unloaded for the rest of the stance however
+  // long: the mass flies, the foot merely touching (at (1.01, 0.1) the optimum's
   // "stance" is the whole period, its force below 0.005 m g outside one knot, and C is D / (8 V^2)
   // to 1e-8). That is impulsive running; a walk's arc carries about the weight.
   const bool unloaded_contact = f.force_pulses == 1 && between_force < kUnloaded &&
