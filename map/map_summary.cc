@@ -146,6 +146,10 @@ nlohmann::json MapSummaryJson(const MapSummary& s) {
   const auto optional = [](const std::optional<double>& v) {
     return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
   };
+  // A worst cell's (V, D), or null where no cell was compared.
+  const auto cell = [](const std::optional<double>& speed, const std::optional<double>& step) {
+    return speed ? nlohmann::json{{"speed", *speed}, {"step", *step}} : nlohmann::json(nullptr);
+  };
   nlohmann::json by_speed = nlohmann::json::array();
   for (const MapSummary::SpeedRow& r : s.by_speed) {
     by_speed.push_back({{"speed", r.speed},
@@ -154,37 +158,32 @@ nlohmann::json MapSummaryJson(const MapSummary& s) {
                         {"within_1e-4", r.within_1e4},
                         {"worst_relative_cost_error_quadratic", r.worst_quadratic}});
   }
-  return {
-      {"cells", s.cells},
-      {"converged", s.converged},
-      {"label_agreement", s.label_agreement},
-      {"labels_undetermined", s.labels_undetermined},
-      {"cells_at_lower_bound", s.at_lower_bound},
-      {"cells_at_lower_bound_converged", s.at_lower_bound_converged},
-      {"cells_at_lower_bound_within_tolerance", s.at_lower_bound_within},
-      {"cells_analytic_upper_bound_only", s.upper_bound_only},
-      {"disagreements_not_next_to_boundary", s.disagreements_not_next_to_boundary},
-      {"disagreements", disagreements},
-      {"cost_cells_compared", s.cost_cells_compared},
-      {"worst_relative_cost_error_linear", s.worst_linear},
-      {"worst_relative_cost_error_quadratic", s.worst_quadratic},
-      {"worst_cell_quadratic", s.worst_quadratic_speed ? nlohmann::json{{"speed", *s.worst_quadratic_speed},
-                                                                        {"step", *s.worst_quadratic_step}}
-                                                       : nlohmann::json(nullptr)},
-      {"median_relative_cost_error_quadratic", optional(s.median_quadratic)},
-      {"cost_cells_within_1e-3_quadratic", s.within},
-      {"cost_cells_within_1e-4_quadratic", s.within_1e4},
-      {"cost_by_speed", by_speed},
-      {"answer_cells_compared", s.answer_compared},
-      {"answer_cells_within_1e-4", s.answer_within_1e4},
-      {"answer_cells_error_covered", s.error_covered},
-      {"worst_relative_answer_error", s.worst_answer},
-      {"worst_cell_answer",
-       s.worst_answer_speed ? nlohmann::json{{"speed", *s.worst_answer_speed}, {"step", *s.worst_answer_step}}
-                            : nlohmann::json(nullptr)},
-      {"median_relative_answer_error", optional(s.median_answer)},
-      {"impulsive_cells_compared", s.impulsive_compared},
-      {"worst_relative_answer_error_impulsive", s.worst_impulsive_answer}};
+  return {{"cells", s.cells},
+          {"converged", s.converged},
+          {"label_agreement", s.label_agreement},
+          {"labels_undetermined", s.labels_undetermined},
+          {"cells_at_lower_bound", s.at_lower_bound},
+          {"cells_at_lower_bound_converged", s.at_lower_bound_converged},
+          {"cells_at_lower_bound_within_tolerance", s.at_lower_bound_within},
+          {"cells_analytic_upper_bound_only", s.upper_bound_only},
+          {"disagreements_not_next_to_boundary", s.disagreements_not_next_to_boundary},
+          {"disagreements", disagreements},
+          {"cost_cells_compared", s.cost_cells_compared},
+          {"worst_relative_cost_error_linear", s.worst_linear},
+          {"worst_relative_cost_error_quadratic", s.worst_quadratic},
+          {"worst_cell_quadratic", cell(s.worst_quadratic_speed, s.worst_quadratic_step)},
+          {"median_relative_cost_error_quadratic", optional(s.median_quadratic)},
+          {"cost_cells_within_1e-3_quadratic", s.within},
+          {"cost_cells_within_1e-4_quadratic", s.within_1e4},
+          {"cost_by_speed", by_speed},
+          {"answer_cells_compared", s.answer_compared},
+          {"answer_cells_within_1e-4", s.answer_within_1e4},
+          {"answer_cells_error_covered", s.error_covered},
+          {"worst_relative_answer_error", s.worst_answer},
+          {"worst_cell_answer", cell(s.worst_answer_speed, s.worst_answer_step)},
+          {"median_relative_answer_error", optional(s.median_answer)},
+          {"impulsive_cells_compared", s.impulsive_compared},
+          {"worst_relative_answer_error_impulsive", s.worst_impulsive_answer}};
 }
 
 }  // namespace gaitopt
