@@ -21,6 +21,7 @@
 #include "app/subprocess.h"
 #include "io/gait_file.h"
 #include "map/map_summary.h"
+#include "map/process_sweep.h"
 #include "map/sweep.h"
 #ifdef GAITOPT_HAVE_MPI
 #include "map/mpi/mpi_sweep.h"
@@ -84,22 +85,28 @@ std::vector<std::vector<SweepCell>> RunSweeps(const MapSweeps& plan, bool quiet,
       std::vector<std::function<void(const SweepProgress&)>> printers;
       if (root)
         for (const char* name : names) printers.push_back(Progress(name, quiet));
-      std::vector<std::vector<mpi::RankLoad>> loads;
+      std::vector<std::vector<WorkerLoad>> loads;
       results = mpi::RunSweepsOnRanks(sweeps, printers, &loads);
       if (root) {
         rank_loads = nlohmann::json::array();
         for (size_t s = 0; s < loads.size(); ++s)
-          for (const mpi::RankLoad& l : loads[s])
+          for (const WorkerLoad& l : loads[s])
             rank_loads.push_back({{"sweep", names[s]},
-                                  {"rank", l.rank},
+                                  {"rank", l.worker},
                                   {"cells", l.cells},
                                   {"core_seconds", l.core_seconds}});
       }
     }
 #endif
-    if (!Distributed())
+    if (!Distributed() && plan.jobs > 1 && CanForkWorkers()) {
+      // Worker processes, not threads: IPOPT's solves on threads take turns (map/process_sweep.h).
+      std::vector<std::function<void(const SweepProgress&)>> printers;
+      for (const char* name : names) printers.push_back(Progress(name, quiet));
+      results = RunSweepsOnProcesses(sweeps, printers, plan.jobs, nullptr);
+    } else if (!Distributed()) {
       for (size_t s = 0; s < sweeps.size(); ++s)
         results.push_back(RunSweep(sweeps[s], Progress(names[s], quiet)));
+    }
   } catch (const std::runtime_error& e) {
     // The cells files were checked before (CheckMapFolder): a cells file that cannot be written,
     // or MPI failing. (Interrupted passes: the finished cells are on file for a resume.)

@@ -6,15 +6,13 @@
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
-#include <deque>
 #include <exception>
 #include <functional>
-#include <map>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
 
+#include "map/schedule.h"
 #include "util/parallel.h"
 
 namespace gaitopt::mpi {
@@ -48,19 +46,6 @@ std::string Receive(int from, int tag, MPI_Status* status) {
   return text;
 }
 
-// Solves a piece of work as rank 0 described it, passing each new cell to `on_cell`.
-void SolveWork(const std::vector<SweepSpec>& sweeps, const json& work,
-               const std::function<void(const SweepCell&)>& on_cell) {
-  const SweepPiece piece{work["piece"][0].get<int>(), work["piece"][1].get<int>(),
-                         work["piece"][2].get<int>()};
-  std::map<int, SweepCell> finished;
-  for (const json& c : work["finished"]) {
-    SweepCell cell = SweepCellFromJson(c);
-    finished.emplace(cell.speed_index, std::move(cell));
-  }
-  SolvePiece(sweeps.at(work["sweep"].get<size_t>()), piece, finished, on_cell);
-}
-
 // One solving thread on any rank but 0: pieces from rank 0 until it says done.
 void Solver(const std::vector<SweepSpec>& sweeps, int thread) {
   while (true) {
@@ -73,82 +58,8 @@ void Solver(const std::vector<SweepSpec>& sweeps, int thread) {
   }
 }
 
-// Rank 0's schedule of all sweeps together: a ledger per sweep (what a previous run of any K
-// finished, the file open for appending, the progress), the pieces still to solve, and each rank's
-// load. Shared, under its lock, by rank 0's own solvers (in process: MPI messages to oneself can
-// stall a threaded Open MPI) and the other ranks' (through the thread that serves them).
-class Schedule {
- public:
-  using Progress = std::vector<std::function<void(const SweepProgress&)>>;
-
-  Schedule(const std::vector<SweepSpec>& sweeps, int size, const Progress& progress)
-      : progress_(progress), loads_(sweeps.size(), std::vector<RankLoad>(size)) {
-    std::vector<Work> todo;
-    for (size_t s = 0; s < sweeps.size(); ++s) {
-      ledgers_.emplace_back(sweeps[s]);
-      for (const SweepPiece& piece : ledgers_[s].PendingPieces()) todo.push_back({s, piece});
-      for (int r = 0; r < size; ++r) loads_[s][r].rank = r;
-    }
-    // Slowest speeds first across the sweeps too (SweepPieces orders each one so); stable, so
-    // within a speed the sweeps keep their order.
-    std::stable_sort(todo.begin(), todo.end(),
-                     [](const Work& a, const Work& b) { return a.piece.first < b.piece.first; });
-    pending_.assign(todo.begin(), todo.end());
-  }
-
-  // The next piece as its message to a solver, or {"done": true}.
-  json NextWork() {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (pending_.empty()) return {{"done", true}};
-    const Work work = pending_.front();
-    pending_.pop_front();
-    const SweepPiece& piece = work.piece;
-    json finished = json::array();
-    for (const auto& [index, cell] : ledgers_[work.sweep].Finished(piece))
-      finished.push_back(SweepCellJson(cell));
-    return {{"sweep", work.sweep}, {"piece", {piece.chain, piece.first, piece.end}}, {"finished", finished}};
-  }
-
-  // A cell of sweep s, solved on rank `source`, as its cells-file line.
-  void AddCell(size_t s, const json& line, int source) {
-    const SweepCell cell = SweepCellFromJson(line);
-    const std::string text = line.dump();
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const SweepProgress& state = ledgers_.at(s).Add(cell, text);
-    ++loads_[s][source].cells;
-    loads_[s][source].core_seconds += cell.core_seconds;
-    if (s < progress_.size() && progress_[s]) progress_[s](state);
-  }
-
-  // Keeps the first of the solvers' errors.
-  void Fail(std::exception_ptr error) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (!error_) error_ = error;
-  }
-  std::exception_ptr error() const { return error_; }
-
-  const std::vector<std::vector<RankLoad>>& loads() const { return loads_; }
-  std::vector<std::vector<SweepCell>> TakeCells() {
-    std::vector<std::vector<SweepCell>> cells;
-    for (SweepLedger& ledger : ledgers_) cells.push_back(ledger.TakeCells());
-    return cells;
-  }
-
- private:
-  struct Work {
-    size_t sweep;
-    SweepPiece piece;
-  };
-  std::mutex mutex_;
-  const Progress& progress_;
-  std::deque<SweepLedger> ledgers_;
-  std::vector<std::vector<RankLoad>> loads_;
-  std::deque<Work> pending_;
-  std::exception_ptr error_;
-};
-
 // One solving thread on rank 0: pieces from the schedule, in process, until it is empty.
-void RootSolver(const std::vector<SweepSpec>& sweeps, Schedule& schedule) {
+void RootSolver(const std::vector<SweepSpec>& sweeps, SweepSchedule& schedule) {
   try {
     for (json work = schedule.NextWork(); !work.contains("done"); work = schedule.NextWork()) {
       const size_t s = work["sweep"].get<size_t>();
@@ -162,7 +73,7 @@ void RootSolver(const std::vector<SweepSpec>& sweeps, Schedule& schedule) {
 
 // Rank 0's thread for the other ranks: answers each request with the next piece and records each
 // cell, until every solving thread of theirs has been told done.
-void ServeRanks(Schedule& schedule, int solving_threads) {
+void ServeRanks(SweepSchedule& schedule, int solving_threads) {
   int finished_threads = 0;
   while (finished_threads < solving_threads) {
     MPI_Status status;
@@ -227,7 +138,7 @@ void Session::Abort(int status) {
 std::vector<std::vector<SweepCell>> RunSweepsOnRanks(
     const std::vector<SweepSpec>& sweeps,
     const std::vector<std::function<void(const SweepProgress&)>>& progress,
-    std::vector<std::vector<RankLoad>>* load) {
+    std::vector<std::vector<WorkerLoad>>* load) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
@@ -238,7 +149,7 @@ std::vector<std::vector<SweepCell>> RunSweepsOnRanks(
     for (std::thread& t : solvers) t.join();
     return {};
   }
-  Schedule schedule(sweeps, size, progress);
+  SweepSchedule schedule(sweeps, size, progress);
   for (int t = 0; t < threads_per_rank; ++t)
     solvers.emplace_back(RootSolver, std::cref(sweeps), std::ref(schedule));
   ServeRanks(schedule, (size - 1) * threads_per_rank);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "map/schedule.h"
 #include "map/sweep.h"
 
 namespace gaitopt::mpi {
@@ -36,25 +37,18 @@ class Session {
 int Rank();
 int Size();
 
-// What each rank solved in a sweep: cells, and the CPU seconds those cells' solves took.
-struct RankLoad {
-  int rank = 0;
-  int cells = 0;
-  double core_seconds = 0;
-};
-
 // RunSweep over all ranks of MPI_COMM_WORLD for several sweeps at once (the map and Fig. 4's
 // curves), spec.jobs solving threads on each rank (the first sweep's). Rank 0 reads and appends
 // each sweep's cells_path (resuming whatever K wrote it), hands out the pieces of all sweeps, in
 // one list slowest speeds first (SweepPieces), one at a time as threads ask for them (fast and
 // slow pieces balance, and the second sweep fills the first one's tail), calls progress[s] as
 // sweep s's cells arrive, and returns every sweep's cells, ordered as RunSweep's, and each rank's
-// load per sweep. Other ranks write nothing and return an empty list. Every rank must call it
-// with the same sweeps.
+// load per sweep (WorkerLoad::worker is the rank). Other ranks write nothing and return an empty
+// list. Every rank must call it with the same sweeps.
 std::vector<std::vector<SweepCell>> RunSweepsOnRanks(
     const std::vector<SweepSpec>& sweeps,
     const std::vector<std::function<void(const SweepProgress&)>>& progress,
-    std::vector<std::vector<RankLoad>>* load);
+    std::vector<std::vector<WorkerLoad>>* load);
 
 // Calls task(k) for every k in [0, count) spread over all ranks (rank r takes k = r, r + K, ...),
 // on `jobs` threads per rank, and returns the results on rank 0 in order of k; other ranks get an

@@ -36,7 +36,7 @@ TEST(MpiSweepTest, SameCellsAsTheThreadedSweepAndAThrowingCellFails) {
   const SweepSpec spec = SmallSweep("ranks");
   SweepSpec second = SmallSweep("ranks_second");
   second.steps = {0.6};
-  std::vector<std::vector<RankLoad>> load;
+  std::vector<std::vector<WorkerLoad>> load;
   const std::vector<std::vector<SweepCell>> both = RunSweepsOnRanks({spec, second}, {}, &load);
   if (Rank() != 0) {
     EXPECT_TRUE(both.empty());
@@ -46,7 +46,7 @@ TEST(MpiSweepTest, SameCellsAsTheThreadedSweepAndAThrowingCellFails) {
   ASSERT_EQ(load.size(), 2u);
   ASSERT_EQ(load[0].size(), static_cast<size_t>(Size()));
   int solved = 0;
-  for (const RankLoad& l : load[0]) solved += l.cells;
+  for (const WorkerLoad& l : load[0]) solved += l.cells;
   EXPECT_EQ(solved, 15);
   // The second sweep, scheduled with the first, is its own threaded sweep.
   const SweepSpec second_threaded = [&] {
