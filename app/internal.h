@@ -183,10 +183,11 @@ std::string MapCsv(const std::vector<SweepCell>& cells, const std::vector<Collis
 // Fig. 4's analytic curves (rows made by the analytic side) and the optimiser's points.
 std::string Fig4CurvesCsv(const std::vector<std::string>& curve_rows);
 std::string Fig4PointsCsv(const std::vector<SweepCell>& curve_cells);
-// summary.json: the statistics, the cells whose solver threw, the ranks' loads and the provenance.
+// summary.json: the statistics, the cells whose solver threw, the workers' loads (`loads`, keys
+// "ranks" and "worker_processes" as RunSweeps fills them) and the provenance.
 nlohmann::json MapSummaryFile(const MapSummary& stats, const MapSweeps& sweeps,
                               const std::vector<SweepCell>& cells, const std::vector<SweepCell>& curve_cells,
-                              const nlohmann::json& rank_loads, const MapArgs& args,
+                              const nlohmann::json& loads, const MapArgs& args,
                               const std::string& command_line);
 // The lines `map` prints about the statistics and the files written in `out_dir`.
 void PrintMapSummary(const MapSummary& stats, const nlohmann::json& cell_errors, const std::string& out_dir);

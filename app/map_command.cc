@@ -72,40 +72,43 @@ std::function<void(const SweepProgress&)> Progress(const char* name, bool quiet)
   return ProgressPrinter(name);
 }
 
-// The sweeps' cells (rank 0's; the other ranks get none), and under MPI each rank's load.
-std::vector<std::vector<SweepCell>> RunSweeps(const MapSweeps& plan, bool quiet, nlohmann::json& rank_loads) {
+// Each worker's share of a run's cells per sweep, for summary.json: `key` names the worker (an MPI
+// rank, a worker process).
+nlohmann::json LoadsJson(const std::vector<std::vector<WorkerLoad>>& loads,
+                         const std::vector<const char*>& names, const char* key) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (size_t s = 0; s < loads.size(); ++s)
+    for (const WorkerLoad& l : loads[s])
+      rows.push_back(
+          {{"sweep", names[s]}, {key, l.worker}, {"cells", l.cells}, {"core_seconds", l.core_seconds}});
+  return rows;
+}
+
+// The sweeps' cells (rank 0's; the other ranks get none), and the workers' loads: under MPI each
+// rank's (`ranks`), on worker processes each process's (`worker_processes`).
+std::vector<std::vector<SweepCell>> RunSweeps(const MapSweeps& plan, bool quiet, nlohmann::json& loads_json) {
   std::vector<std::vector<SweepCell>> results;
   [[maybe_unused]] const bool root = Root();
   const std::vector<SweepSpec>& sweeps = plan.specs;
   const std::vector<const char*>& names = plan.names;
+  std::vector<std::function<void(const SweepProgress&)>> printers;
+  if (root)
+    for (const char* name : names) printers.push_back(Progress(name, quiet));
+  std::vector<std::vector<WorkerLoad>> loads;
   try {
 #ifdef GAITOPT_HAVE_MPI
     if (Distributed()) {
       // One schedule for both sweeps: Fig. 4's pieces fill the map's tail on many ranks.
-      std::vector<std::function<void(const SweepProgress&)>> printers;
-      if (root)
-        for (const char* name : names) printers.push_back(Progress(name, quiet));
-      std::vector<std::vector<WorkerLoad>> loads;
       results = mpi::RunSweepsOnRanks(sweeps, printers, &loads);
-      if (root) {
-        rank_loads = nlohmann::json::array();
-        for (size_t s = 0; s < loads.size(); ++s)
-          for (const WorkerLoad& l : loads[s])
-            rank_loads.push_back({{"sweep", names[s]},
-                                  {"rank", l.worker},
-                                  {"cells", l.cells},
-                                  {"core_seconds", l.core_seconds}});
-      }
+      if (root) loads_json["ranks"] = LoadsJson(loads, names, "rank");
     }
 #endif
     if (!Distributed() && plan.jobs > 1 && CanForkWorkers()) {
       // Worker processes, not threads: IPOPT's solves on threads take turns (map/process_sweep.h).
-      std::vector<std::function<void(const SweepProgress&)>> printers;
-      for (const char* name : names) printers.push_back(Progress(name, quiet));
-      results = RunSweepsOnProcesses(sweeps, printers, plan.jobs, nullptr);
+      results = RunSweepsOnProcesses(sweeps, printers, plan.jobs, &loads);
+      loads_json["worker_processes"] = LoadsJson(loads, names, "worker");
     } else if (!Distributed()) {
-      for (size_t s = 0; s < sweeps.size(); ++s)
-        results.push_back(RunSweep(sweeps[s], Progress(names[s], quiet)));
+      for (size_t s = 0; s < sweeps.size(); ++s) results.push_back(RunSweep(sweeps[s], printers[s]));
     }
   } catch (const std::runtime_error& e) {
     // The cells files were checked before (CheckMapFolder): a cells file that cannot be written,
@@ -244,8 +247,8 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   // Before any work: a folder of another sweep is bad input, and what RunSweep throws afterwards
   // is then the environment's.
   if (Root()) CheckMapFolder(plan, kMapFlags);
-  nlohmann::json rank_loads = nullptr;
-  std::vector<std::vector<SweepCell>> results = RunSweeps(plan, args.quiet, rank_loads);
+  nlohmann::json loads = {{"ranks", nullptr}, {"worker_processes", nullptr}};
+  std::vector<std::vector<SweepCell>> results = RunSweeps(plan, args.quiet, loads);
   std::vector<SweepCell> cells, curve_cells;  // rank 0's; the other ranks have none
   if (Root()) {
     cells = std::move(results[0]);
@@ -268,8 +271,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   WriteOutput(PathIn(args, "fig4_curves.csv"), Fig4CurvesCsv(side.curve_rows));
   WriteOutput(PathIn(args, "fig4_points.csv"), Fig4PointsCsv(curve_cells));
 
-  const nlohmann::json summary =
-      MapSummaryFile(stats, plan, cells, curve_cells, rank_loads, args, command_line);
+  const nlohmann::json summary = MapSummaryFile(stats, plan, cells, curve_cells, loads, args, command_line);
   WriteOutput(PathIn(args, "summary.json"), summary.dump(1) + "\n");
   if (!args.quiet) PrintMapSummary(stats, summary["cell_errors"], args.out_dir);
 

@@ -59,7 +59,7 @@ std::string Fig4PointsCsv(const std::vector<SweepCell>& curve_cells) {
 
 nlohmann::json MapSummaryFile(const MapSummary& stats, const MapSweeps& sweeps,
                               const std::vector<SweepCell>& cells, const std::vector<SweepCell>& curve_cells,
-                              const nlohmann::json& rank_loads, const MapArgs& args,
+                              const nlohmann::json& loads, const MapArgs& args,
                               const std::string& command_line) {
   const std::vector<double>& speeds = sweeps.speeds;
   const std::vector<double>& steps = sweeps.steps;
@@ -75,8 +75,10 @@ nlohmann::json MapSummaryFile(const MapSummary& stats, const MapSweeps& sweeps,
                                {"step", c.step},
                                {"error", c.error}});
   summary["cell_errors"] = cell_errors;
-  // Under MPI: each rank's share of the cells solved in this run, and their solves' core-seconds.
-  summary["ranks"] = rank_loads;
+  // Under MPI each rank's, on worker processes each process's share of the cells solved in this
+  // run, and their solves' core-seconds (null where neither ran).
+  summary["ranks"] = loads["ranks"];
+  summary["worker_processes"] = loads["worker_processes"];
   summary["provenance"] = MakeProvenance(command_line, {{"speeds", speeds},
                                                         {"steps", steps},
                                                         {"curve_steps", curve_steps},

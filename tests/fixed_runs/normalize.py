@@ -1,13 +1,13 @@
 """Hashes every output of fixed_runs.sh less what legitimately differs between two runs of the same
 code: provenance (git revision, command, versions), wall-clock and CPU seconds, and the lines that
-print them. Prints `sha256  path` for each file, sorted."""
+print them, and which worker solved what (ranks, worker processes). Prints `sha256  path` for each file, sorted."""
 import hashlib
 import json
 import os
 import re
 import sys
 
-DROP_KEYS = {"provenance", "seconds", "core_seconds", "ranks"}
+DROP_KEYS = {"provenance", "seconds", "core_seconds", "ranks", "worker_processes"}
 TIME_LINE = re.compile(r"^\s*(time|iterations .*time)\s", re.I)
 SECONDS = re.compile(r"\b\d+(\.\d+)?\s*(s|ms|min)\b")
 
