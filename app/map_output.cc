@@ -98,10 +98,11 @@ nlohmann::json MapSummaryFile(const MapSummary& stats, const MapSweeps& sweeps,
 
 void PrintMapSummary(const MapSummary& stats, const nlohmann::json& cell_errors, const std::string& out_dir) {
   std::printf(
-      "map: %d cells, %d converged; labels agree with the analytic map on %.1f%% (%d disagreements, %d "
+      "map: %d cells, %d converged; labels agree with the analytic map on %.1f%% (%d disagreement%s, %d "
       "not next to a boundary)\n",
       stats.cells, stats.converged, 100.0 * stats.label_agreement,
-      static_cast<int>(stats.disagreements.size()), stats.disagreements_not_next_to_boundary);
+      static_cast<int>(stats.disagreements.size()), stats.disagreements.size() == 1 ? "" : "s",
+      stats.disagreements_not_next_to_boundary);
   if (stats.labels_undetermined > 0) {
     std::printf(
         "     %d cells without a determined label: %d where the optimum is the lower bound max(0, sin G) "

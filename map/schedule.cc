@@ -21,6 +21,7 @@ SweepSchedule::SweepSchedule(const std::vector<SweepSpec>& sweeps, int workers, 
   std::stable_sort(todo.begin(), todo.end(),
                    [](const Work& a, const Work& b) { return a.piece.first < b.piece.first; });
   pending_.assign(todo.begin(), todo.end());
+  started_.assign(sweeps.size(), 0);
 }
 
 json SweepSchedule::NextWork() {
@@ -28,6 +29,8 @@ json SweepSchedule::NextWork() {
   if (pending_.empty()) return {{"done", true}};
   const Work work = pending_.front();
   pending_.pop_front();
+  if (!started_[work.sweep]) ledgers_[work.sweep].RestartClock();
+  started_[work.sweep] = 1;
   const SweepPiece& piece = work.piece;
   json finished = json::array();
   for (const auto& [index, cell] : ledgers_[work.sweep].Finished(piece))

@@ -58,6 +58,7 @@ class SweepSchedule {
   std::deque<SweepLedger> ledgers_;
   std::vector<std::vector<WorkerLoad>> loads_;
   std::deque<Work> pending_;
+  std::vector<char> started_;  // per sweep: a piece of it handed out (its clock restarted then)
   std::exception_ptr error_;
 };
 

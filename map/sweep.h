@@ -128,6 +128,9 @@ class SweepLedger {
   // Returns the progress after it.
   const SweepProgress& Add(const SweepCell& cell, const std::string& line);
   const SweepProgress& progress() const { return progress_; }
+  // Starts the progress's clock again: for a sweep whose first piece is handed out after another
+  // sweep's (SweepSchedule), so that its pace, and the ETA from it, are its own.
+  void RestartClock() { start_ = std::chrono::steady_clock::now(); }
   // Every cell, ordered by chain then speed; the ledger is empty afterwards.
   std::vector<SweepCell> TakeCells();
 

@@ -183,6 +183,16 @@ void AnswerThreeOrMore(const AnswerInputs& in, CostAnswer& a) {
       if (k >= 4) {
         const std::vector<double> n_prev(n.begin(), n.end() - 1), c_prev(c.begin(), c.end() - 1);
         error = std::max(error, std::abs(quadratic - ExtrapolateCost(n_prev, c_prev, 2)));
+      } else if (in.late_series) {
+        // Three grids of a basin found late: neither a fourth grid nor the calibration checks the
+        // fit (at (1.009, 0.65), N = 64, 128, 256, it errs by 0.2 of the extrapolation).
+        error = std::max(error, std::abs(finest - quadratic));
+        std::snprintf(text, sizeof text,
+                      "the basin was found first on N = %g, so only N = %s converged into it and no "
+                      "coarser grid checks the quadratic fit: the whole extrapolation is its error; add "
+                      "finer grids (--max-knots)",
+                      GridName(in, 0), GridList(in, 0).c_str());
+        a.fallbacks.emplace_back(text);
       }
       a.estimated_error = error;
     }
@@ -257,6 +267,7 @@ AnswerInputs InputsOf(const OptimizeResult& r, bool weighted) {
       in.costs.push_back(weighted ? EvaluateGait(p, best.z, best.segment_starts).cost_weighted : best.cost);
     }
     in.costs.back() = in.finest_cost;  // the reported gait's, evaluated alike
+    in.late_series = r.best_per_grid.front() < 0;
   }
   if (ForceBoundActive(r))
     in.force_bound =

@@ -44,24 +44,25 @@ namespace {
 // The tasks of grid g: the seeded starts where the grid gets them (the coarsest, every grid of
 // `intervals` with starts_on_every_grid, or any grid no basin reached), and each live basin's warm
 // start from its own solution on the grid before.
+// Seeded start k of grid p: walking-, running-, pendular-like, then random.
+GridTask SeededTask(int k, const GaitProblem& p, const SolveOptions& o) {
+  if (k == 0) return {StartKind::kWalking, WalkingStart(p)};
+  if (k == 1) return {StartKind::kRunning, StartPoint{RunningStart(p), {}}};
+  if (k == 2) return {StartKind::kPendular, PendularStart(p)};
+  return {StartKind::kRandom, StartPoint{RandomStart(p, o.seed, k), {}}};
+}
+
 std::vector<GridTask> TasksOn(const MultiGrid& m, size_t g, const GaitProblem& p) {
   const SolveOptions& o = m.options;
   const std::vector<Basin>& basins = m.out.basins;
   const bool any_live = std::any_of(basins.begin(), basins.end(), [](const Basin& b) { return b.live; });
   std::vector<GridTask> tasks;
   if (o.starts_on_every_grid || g == 0 || !any_live) {
-    for (int k = 0; k < o.starts; ++k) {
-      if (k == 0)
-        tasks.push_back({StartKind::kWalking, WalkingStart(p)});
-      else if (k == 1)
-        tasks.push_back({StartKind::kRunning, StartPoint{RunningStart(p), {}}});
-      else if (k == 2)
-        tasks.push_back({StartKind::kPendular, PendularStart(p)});
-      else
-        tasks.push_back({StartKind::kRandom, StartPoint{RandomStart(p, o.seed, k), {}}});
-    }
+    for (int k = 0; k < o.starts; ++k) tasks.push_back(SeededTask(k, p, o));
     for (const StartPoint& extra : o.extra_starts)
       tasks.push_back({StartKind::kNeighbour, ResampleStart(extra, p)});
+  } else if (g == m.retry_grid) {
+    for (const int k : m.failed_starts) tasks.push_back(SeededTask(k, p, o));
   }
   for (size_t b = 0; b < basins.size(); ++b) {
     if (!basins[b].live || g == 0 || basins[b].per_grid[g - 1] < 0) continue;
@@ -174,8 +175,13 @@ void MultiGrid::SolveGrid(size_t g) {
   const int count = static_cast<int>(tasks.size());
   std::vector<std::vector<SolveRecord>> records(count);
   std::vector<TaskOutcome> outcomes(count);
+  // A retried start is the external solver's alone: SLSQP's fallback from it lands where the
+  // coarse grids' did, at the cost of a dense solve on this finer grid.
+  SolveOptions retry = options;
+  retry.slsqp_fallback_max_intervals = 0;
   ParallelFor(count, options.jobs, [&](int k) {
-    const SolveOptions& o = tasks[k].kind == StartKind::kWarm ? continuation : options;
+    const SolveOptions& o =
+        tasks[k].kind == StartKind::kWarm ? continuation : (g == retry_grid ? retry : options);
     outcomes[k].converged = SolveAndRecord(p, tasks[k].start, tasks[k].kind, k, count + k, o, records[k]);
     if (outcomes[k].converged) {
       const SolveRecord& r = records[k].back();
@@ -183,11 +189,35 @@ void MultiGrid::SolveGrid(size_t g) {
     }
   });
   for (int k = 0; k < count; ++k) {
+    // The pendular start where the external solver stalled on it on the coarsest grid (RetryFailedStarts).
+    const bool seeded = k < options.starts && tasks[k].basin < 0 && tasks[k].kind != StartKind::kNeighbour;
+    if (g == 0 && seeded && tasks[k].kind == StartKind::kPendular && options.solver && !records[k].empty() &&
+        records[k].front().status != SolveStatus::kConverged)
+      failed_starts.push_back(k);
     for (SolveRecord& r : records[k]) out.solves.push_back(std::move(r));
     outcomes[k].last = static_cast<int>(out.solves.size()) - 1;
   }
   SortIntoBasins(out, grids.size(), g, tasks, outcomes);
   KeepCheapest(out, g, options);
+}
+
+void MultiGrid::RetryFailedStarts() {
+  // Only where refinement will run (three grids or more, Refine) and may reach the grid.
+  if (failed_starts.empty() || options.refine_tol <= 0 || grids.size() < 3 ||
+      2 * grids.back() > options.max_intervals)
+    return;
+  std::vector<char> live;
+  for (const Basin& b : out.basins) live.push_back(b.live);
+  grids.push_back(2 * grids.back());
+  retry_grid = grids.size() - 1;
+  SolveGrid(retry_grid);
+  // A grid on which nothing converged is not kept (as in Refine); the basins stay as they were.
+  if (std::any_of(out.basins.begin(), out.basins.end(),
+                  [&](const Basin& b) { return b.per_grid.back() >= 0; }))
+    return;
+  grids.pop_back();
+  for (Basin& b : out.basins) b.per_grid.pop_back();
+  for (size_t b = 0; b < live.size(); ++b) out.basins[b].live = live[b];
 }
 
 void MultiGrid::RankBasins() {

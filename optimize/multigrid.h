@@ -28,6 +28,10 @@ struct MultiGrid {
   SolveOptions continuation;  // for the solves that continue from a solved gait of the same (V, D)
   OptimizeResult out;
   std::vector<int> grids;  // solved so far, increasing: those of options.intervals, then refinement's
+  // The seeded starts (their index k) to solve again (RetryFailedStarts), and the grid (an index
+  // into grids) on which they were; none: -1.
+  std::vector<int> failed_starts;
+  size_t retry_grid = static_cast<size_t>(-1);
 
   MultiGrid(const GaitProblem& b, const SolveOptions& o) : base(b), options(o), continuation(o) {
     continuation.equilibrate_forces = true;
@@ -41,6 +45,14 @@ struct MultiGrid {
   // basins.cc: grid g's starts (seeded, and each live basin's warm start), solved in parallel and
   // sorted into basins; then the basins that can no longer be the cheapest are dropped.
   void SolveGrid(size_t g);
+  // Near the pendular/impulsive boundary the pendular run is a basin only where its
+  // discretisation error is below its small gap to the impulsive run (3.6e-3 at (1.01, 0.65):
+  // N = 64), and on the coarser grids the cold solves from the pendular start stall. So where the
+  // external solver did not converge from the pendular start on the coarsest grid, and refinement
+  // may go so far, the grid twice the finest is added before refinement, with that start solved
+  // again on it (by the external solver alone) beside the basins' warm starts; a basin it founds
+  // is refined like any other (docs/optimizing.md, "Basins").
+  void RetryFailedStarts();
   // The converged grids of basin b, their grid sizes tau_s / h and costs.
   std::pair<std::vector<double>, std::vector<double>> Series(const Basin& b) const;
   // Each basin's finest solve, label, cost and ranking answer; out.basin the cheapest answer's.

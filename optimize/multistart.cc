@@ -60,6 +60,10 @@ bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kin
     const bool from_solved_gait =
         kind == StartKind::kWarm || kind == StartKind::kFinest || kind == StartKind::kRelaxedBound;
     if (record(options.solver->solve(p, start, from_solved_gait, options), index)) return true;
+    // A warm start's settings (a barrier and bound pushes of 1e-9) leave no room to move far: where
+    // the solved gait lies farther from this grid's optimum (a basin first found on this grid's
+    // coarser neighbour by a cold solve), the cold settings from the same point are tried once.
+    if (from_solved_gait && record(options.solver->solve(p, start, false, options), index)) return true;
     if (p.intervals > options.slsqp_fallback_max_intervals) return false;
   }
   if (!(start.single_shot_misses && shooting) && record(SolveFrom(p, start.z, options), index)) return true;
@@ -158,6 +162,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     m.grids.push_back(options.intervals[g]);
     m.SolveGrid(g);
   }
+  m.RetryFailedStarts();
   m.RankBasins();
   m.Refine();
   m.ResolveCoarserFromFinest();

@@ -126,6 +126,9 @@ struct AnswerInputs {
   // quadratic C_inf's error there reaches a larger part of the extrapolation.
   bool even_grid = false;
   double finest_cost = 0;  // the reported gait's C: costs.back() where the finest converged
+  // The series begins after the coarsest grid solved (a basin found late, Optimize's retried
+  // pendular start): kCorrectionFraction was measured on series from the coarsest grid on.
+  bool late_series = false;
   // The bounds found active on the reported gait, and their effect where it was estimated.
   struct ActiveBound {
     const char* flag = "";  // "--force-max" or "--min-stance"

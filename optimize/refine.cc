@@ -41,12 +41,18 @@ void MultiGrid::Refine() {
   while (options.refine_tol > 0 && 2 * grids.back() <= options.max_intervals) {
     RankBasins();
     if (out.basin < 0) return;
-    const auto [sizes, costs] = Series(out.basins[out.basin]);
-    if (costs.size() < 3 || out.basins[out.basin].per_grid.back() < 0) return;
+    const Basin& reported = out.basins[out.basin];
+    const auto [sizes, costs] = Series(reported);
+    // A series of fewer than three grids is refined only where its basin was found late (by
+    // RetryFailedStarts): else the grids given were too few, and the answer says so.
+    const bool born_late = reported.per_grid.front() < 0;
+    if ((costs.size() < 3 && !born_late) || reported.per_grid.back() < 0) return;
     std::vector<int> contenders = Contenders();
     if (std::find(contenders.begin(), contenders.end(), out.basin) == contenders.end())
       contenders.push_back(out.basin);
-    if (contenders.size() == 1 && RefinedEnough(sizes, costs, options.refine_tol, base.slope)) return;
+    if (contenders.size() == 1 && costs.size() >= 3 &&
+        RefinedEnough(sizes, costs, options.refine_tol, base.slope))
+      return;
     const GaitProblem p = OnGrid(2 * grids.back());
     const int count = static_cast<int>(contenders.size());
     std::vector<std::vector<SolveRecord>> records(count);

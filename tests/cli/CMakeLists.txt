@@ -104,7 +104,7 @@ if(GAITOPT_HAVE_IPOPT)
                    optimize --speed 0.5 --step 0.5 --knots 6 --starts 1 --solver ipopt --ipopt-option max_iter=2)
   # Every IPOPT solve fails at one iteration and SLSQP takes over: the summary says so in a sentence
   # (the gait file's warnings too: tests/app/exit_codes_test.sh).
-  gaitopt_cli_test(ipopt_fallback_said 0 "status +converged +\\(slsqp: .*\n  solver fallback +ipopt failed on 2 of its solves and SLSQP took over 2 \\(N = 6, 12\\), a grid's best among them; SLSQP's solve is reported"
+  gaitopt_cli_test(ipopt_fallback_said 0 "status +converged +\\(slsqp: .*\n  solver fallback +ipopt failed on 3 of its solves and SLSQP took over 2 \\(N = 6, 12\\), a grid's best among them; SLSQP's solve is reported"
                    optimize --speed 0.5 --step 0.5 --knots 6,12 --starts 1 --refine 0 --solver ipopt --ipopt-option max_iter=1)
   # A single default optimize finds the global optimum to 1e-4 near the pendular/impulsive boundary
   # and in the slow corner, within its own error bar (default_optimum_test.py). With IPOPT only:

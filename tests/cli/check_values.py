@@ -309,9 +309,9 @@ def report(work):
 
 def default_map(out):
     """The numbers of the default map in docs/maps-and-mpi.md, "The default map" ("576 cells ...
-    99.7 % ... both disagreements are next to a boundary ... the answer is within 1e-4 of the
-    analytic optimum on all 280 walking and pendular cells (median 4.9e-7, worst 2.8e-5 at
-    (0.1, 1.12)), and its stated error covers the real one on all 280; the impulsive cells are
+    99.8 % ... the one disagreement is next to a boundary ... the answer is within 1e-4 of the
+    analytic optimum on all 281 walking and pendular cells (median 4.9e-7, worst 2.8e-5 at
+    (0.1, 1.12)), and its stated error covers the real one on all 281; the impulsive cells are
     within 4.3e-5"): summary.json, and the same statistics recomputed from map.csv, whose
     analytic_cost is checked against the reference on every 48th cell."""
     with open(os.path.join(out, "summary.json")) as f:
@@ -319,12 +319,12 @@ def default_map(out):
     with open(os.path.join(out, "map.csv")) as f:
         rows = list(csv.DictReader(f))
     check(summary["cells"] == len(rows) == 576 and summary["converged"] == 576, "576 cells, all converged")
-    near(summary["label_agreement"], 574 / 576, 1e-12, "label agreement 99.7 % (574 of 576)")
-    check(len(summary["disagreements"]) == 2 and summary["disagreements_not_next_to_boundary"] == 0,
-          "2 disagreements, both next to a boundary")
-    check(summary["answer_cells_compared"] == 280 and summary["answer_cells_within_1e-4"] == 280,
-          "the answer within 1e-4 on all 280 walking and pendular cells")
-    check(summary["answer_cells_error_covered"] == 280, "the stated error covers the real one on all 280")
+    near(summary["label_agreement"], 575 / 576, 1e-12, "label agreement 99.8 % (575 of 576)")
+    check(len(summary["disagreements"]) == 1 and summary["disagreements_not_next_to_boundary"] == 0,
+          "1 disagreement, next to a boundary")
+    check(summary["answer_cells_compared"] == 281 and summary["answer_cells_within_1e-4"] == 281,
+          "the answer within 1e-4 on all 281 walking and pendular cells")
+    check(summary["answer_cells_error_covered"] == 281, "the stated error covers the real one on all 281")
     near(summary["median_relative_answer_error"], 4.9e-7, 0.05e-7, "median 4.9e-7")
     near(summary["worst_relative_answer_error"], 2.8e-5, 0.05e-5, "worst 2.8e-5")
     check(summary["worst_cell_answer"]["speed"] == 0.1, "worst at V = 0.1")
@@ -341,9 +341,9 @@ def default_map(out):
             truth = float(r["analytic_cost"])
             answers.append(abs(float(r["answer"]) / truth - 1))
             covered += abs(float(r["answer"]) - truth) <= float(r["answer_error"])
-    check(len(answers) == 280, f"{len(answers)} cells compared in map.csv")
-    check(sum(e <= 1e-4 for e in answers) == 280, "280 within 1e-4")
-    check(covered == 280, "the stated error covers the real one on 280, from map.csv")
+    check(len(answers) == 281, f"{len(answers)} cells compared in map.csv")
+    check(sum(e <= 1e-4 for e in answers) == 281, "281 within 1e-4")
+    check(covered == 281, "the stated error covers the real one on 281, from map.csv")
     near(max(answers), summary["worst_relative_answer_error"], 1e-8, "worst recomputed from map.csv (10 digits)")
 
 

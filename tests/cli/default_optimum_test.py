@@ -12,8 +12,11 @@ import subprocess
 import sys
 
 # (V, D): long steps near V = 1, where SLSQP alone ends in impulsive running 5 % above the pendular
-# optimum; the slow corner, where the default stopped 5.8e-4 above it at N = 64; a canonical walk.
-POINTS = [(1.02, 1.5), (0.95, 1.7), (0.9, 1.3), (0.12, 0.8), (0.15, 1.2), (0.25, 0.1), (0.5, 0.5)]
+# optimum; next to the pendular/impulsive boundary, where the pendular run is a basin from N = 64 on
+# only (the pendular start's retry, docs/optimizing.md, "Basins"); the slow corner, where the
+# default stopped 5.8e-4 above it at N = 64; a canonical walk.
+POINTS = [(1.02, 1.5), (0.95, 1.7), (0.9, 1.3), (1.009, 0.648), (0.12, 0.8), (0.15, 1.2), (0.25, 0.1),
+          (0.5, 0.5)]
 
 
 def main(gaitopt, work):

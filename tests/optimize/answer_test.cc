@@ -171,6 +171,27 @@ TEST(AnswerTest, AMonotoneFirstOrderSeriesGivesTheQuadraticLimit) {
               std::max(std::abs(a.value - linear), 5e-2 * (c.back() - a.value)), 1e-15);
 }
 
+// A basin found late (its series begins after the coarsest grid): three grids and no coarser one
+// to check the fit, so the whole extrapolation C(256) - Q is the error, and a sentence says why.
+TEST(AnswerTest, ALateBasinsThreeGridsHaveTheWholeExtrapolationAsTheirError) {
+  std::vector<double> c;
+  for (double n : {64.0, 128.0, 256.0}) c.push_back(0.08 + 0.3 / n - 0.7 / (n * n));
+  AnswerInputs in = Series({64, 128, 256}, c);
+  in.knots = {64, 128, 256};
+  const double plain = *AnswerFromSeries(in).estimated_error;
+  in.late_series = true;
+  const CostAnswer a = AnswerFromSeries(in);
+  ASSERT_STREQ(a.source, "C_inf (quadratic)");
+  EXPECT_NEAR(*a.estimated_error, c.back() - a.value, 1e-15);
+  EXPECT_GT(*a.estimated_error, 10 * plain);
+  EXPECT_TRUE(Mentions(a, "the basin was found first on N = 64, so only N = 64, 128, 256 converged"));
+  // A fourth grid checks the fit as for any series.
+  c.push_back(0.08 + 0.3 / 512 - 0.7 / (512.0 * 512));
+  AnswerInputs four = Series({64, 128, 256, 512}, c);
+  four.late_series = true;
+  EXPECT_TRUE(AnswerFromSeries(four).fallbacks.empty());
+}
+
 TEST(AnswerTest, AFourthGridAddsTheChangeOfTheQuadraticLimit) {
   // A cubic term: the quadratic C_inf of 8, 16, 32 and of 16, 32, 64 differ; the error covers it.
   const std::vector<double> n = {8, 16, 32, 64};
@@ -182,9 +203,10 @@ TEST(AnswerTest, AFourthGridAddsTheChangeOfTheQuadraticLimit) {
   EXPECT_GE(*a.estimated_error, std::abs(a.value - previous));
   EXPECT_GE(*a.estimated_error, std::abs(a.value - 0.02));  // and it bounds the true error here
   const double linear = ExtrapolateCost(n, c, 1);
-  EXPECT_NEAR(*a.estimated_error,
-              std::max({std::abs(a.value - linear), std::abs(a.value - previous), 5e-3 * (c.back() - a.value)}),
-              1e-15);
+  EXPECT_NEAR(
+      *a.estimated_error,
+      std::max({std::abs(a.value - linear), std::abs(a.value - previous), 5e-3 * (c.back() - a.value)}),
+      1e-15);
 }
 
 TEST(AnswerTest, ATurnedSeriesFallsBackToTheFinestCost) {
@@ -254,8 +276,10 @@ TEST(AnswerTest, AnActiveBoundIsNamedAndItsEffectAddedToTheError) {
   const CostAnswer a = AnswerFromSeries(in);
   EXPECT_NEAR(*a.estimated_error, plain + 0.004, 1e-15);
   ASSERT_EQ(a.fallbacks.size(), 1u);
-  EXPECT_NE(a.fallbacks[0].find("force bound (--force-max 3, peak force 3)"), std::string::npos) << a.fallbacks[0];
-  EXPECT_NE(a.fallbacks[0].find("added to the answer's estimated error"), std::string::npos) << a.fallbacks[0];
+  EXPECT_NE(a.fallbacks[0].find("force bound (--force-max 3, peak force 3)"), std::string::npos)
+      << a.fallbacks[0];
+  EXPECT_NE(a.fallbacks[0].find("added to the answer's estimated error"), std::string::npos)
+      << a.fallbacks[0];
   // Without an estimate of its effect: said so, nothing added.
   in.force_bound->effect.reset();
   in.stance_bound = AnswerInputs::ActiveBound{"--min-stance", 0.001, 0.001, std::nullopt};

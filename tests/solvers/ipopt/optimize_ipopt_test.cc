@@ -186,24 +186,27 @@ TEST(IpoptOptimizeTest, SlsqpSolvesWhatIpoptDoesNot) {
   two_iterations.max_iter = 2;
   o.solver = IpoptSolver(two_iterations);
   const OptimizeResult r = Optimize(base, o);
-  // N = 8: IPOPT, then SLSQP; N = 16: IPOPT alone, from the walking start and warm from N = 8.
-  ASSERT_EQ(r.solves.size(), 4u);
+  // N = 8: IPOPT, then SLSQP; N = 16: IPOPT alone, from the walking start, and warm from N = 8 with
+  // the warm settings, then with the cold ones.
+  ASSERT_EQ(r.solves.size(), 5u);
   EXPECT_EQ(r.solves[0].solver, "ipopt");
   EXPECT_EQ(r.solves[0].solver_result, "Maximum_Iterations_Exceeded");
   EXPECT_NE(r.solves[0].status, SolveStatus::kConverged);
   EXPECT_EQ(r.solves[1].solver, "slsqp");
   EXPECT_EQ(r.solves[1].status, SolveStatus::kConverged);
-  for (const int i : {2, 3}) {
+  for (const int i : {2, 3, 4}) {
     EXPECT_EQ(r.solves[i].solver, "ipopt");
     EXPECT_EQ(r.solves[i].intervals, 16);
   }
+  EXPECT_EQ(r.solves[3].start, StartKind::kWarm);
+  EXPECT_EQ(r.solves[4].start, StartKind::kWarm);
   EXPECT_NE(r.status, SolveStatus::kConverged);
   // Said in a sentence, among the warnings (the gait file's and stderr's) even of a failed solve.
   const std::optional<std::string> said = SolverFallbackSentence(r);
   ASSERT_TRUE(said.has_value());
   EXPECT_EQ(
       *said,
-      "ipopt failed on 3 of its solves and SLSQP took over 1 (N = 8), a grid's best among them; the reported "
+      "ipopt failed on 4 of its solves and SLSQP took over 1 (N = 8), a grid's best among them; the reported "
       "solve is ipopt's; check the --ipopt-option settings, or use --solver slsqp");
   const std::vector<std::string> warnings = OptimizeWarnings(r);
   ASSERT_FALSE(warnings.empty());
