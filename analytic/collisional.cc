@@ -2,7 +2,6 @@
 #include "analytic/collisional.h"
 
 #include <algorithm>
-#include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
 #include <cstdint>
@@ -10,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "analytic/minimize.h"
 #include "model/problem.h"
 
 namespace gaitopt {
@@ -119,18 +119,7 @@ PendularRun OptimalPendularRun(double speed, double step_length) {
     return r.feasible ? r.cost : std::numeric_limits<double>::infinity();
   };
   // Sample, then refine the best sample between its neighbours with Brent's method.
-  int best = 0;
-  double best_cost = cost(0.0);
-  for (int i = 1; i <= kAngleSamples; ++i) {
-    const double c = cost(phi_max * i / kAngleSamples);
-    if (c < best_cost) best = i, best_cost = c;
-  }
-  double phi = phi_max * best / kAngleSamples;
-  const double lo = phi_max * std::max(best - 1, 0) / kAngleSamples;
-  const double hi = phi_max * std::min(best + 1, kAngleSamples) / kAngleSamples;
-  std::uintmax_t iterations = 200;
-  const auto refined = boost::math::tools::brent_find_minima(cost, lo, hi, 50, iterations);
-  if (refined.second < best_cost) phi = refined.first;
+  double phi = MinimizeOnGrid(cost, 0.0, phi_max, kAngleSamples, 50).first;
   // Ends within the refinement's resolution are the ends: walking or impulsive running exactly.
   if (phi < 1e-9 * phi_max) phi = 0.0;
   if (phi > phi_max * (1.0 - 1e-9)) phi = phi_max;

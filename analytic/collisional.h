@@ -186,6 +186,29 @@ struct WalkAndRun {
 };
 WalkAndRun AnalyticWalkAndRun(double speed, double step_length, double slope);
 
+// The step length a walker would choose at speed V with a leg-swing cost (docs/swing-cost.md): the
+// minimum over D in [step_lo, step_hi] of C*(V, D; G) + C_swing(V, D), C* the optimal collisional
+// cost (AnalyticOptimum) and C_swing = c V^(k-1) / D^k (SwingCostPerDistance); and the same minimum
+// for each collisional gait alone, over the D where it is feasible. The sum is piecewise smooth in D
+// (a kink where the optimal gait changes): a grid of spacing at most 0.01 finds the piece, Brent's
+// method its minimum. Throws std::invalid_argument for a range outside (0, 2), a reversed one, c < 0
+// or k <= 0.
+struct FreeStepChoice {
+  double step_length = 0;  // D*
+  double cost = 0;         // C* + C_swing at D*, the minimum
+  double cost_work = 0;    // C* (or the gait's C) at D*
+  double cost_swing = 0;   // C_swing at D*
+  GaitLabel gait = GaitLabel::kOther;
+  bool at_lower_bound = false, at_upper_bound = false;  // D* at step_lo or step_hi (within 1e-6)
+};
+struct FreeStepGaits {
+  FreeStepChoice optimum;
+  // None where the gait is feasible nowhere in the range.
+  std::optional<FreeStepChoice> walking, impulsive_running, pendular_running;
+};
+FreeStepGaits FreeStepCollisional(double speed, double slope, double swing_cost, double swing_exponent,
+                                  double step_lo, double step_hi);
+
 // Boundaries of the analytic gait map at one step length, as speeds V; empty where none exists
 // in the speed range searched (docs/gait-map.md, "Analytic boundaries").
 struct GaitBoundaries {

@@ -4,7 +4,6 @@
 // the ground's normal is at psi = theta - G.
 #include <algorithm>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
-#include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
 #include <cstdint>
@@ -15,6 +14,7 @@
 #include <vector>
 
 #include "analytic/collisional.h"
+#include "analytic/minimize.h"
 #include "analytic/slope_arc.h"
 #include "model/cost.h"
 #include "model/problem.h"
@@ -258,23 +258,10 @@ WeightedSlopeMinimum LeastWeightedCostOverSlopes(double speed, double step_lengt
   // C_w* is piecewise smooth in G (a kink where the optimal family changes); the grid finds the
   // right piece, Brent's method its minimum (the reference, S21, a ternary search).
   const int intervals = std::max(1, static_cast<int>(std::ceil((slope_hi - slope_lo) / 0.01)));
-  WeightedSlopeMinimum best = at(slope_lo);
-  int best_index = 0;
-  for (int i = 1; i <= intervals; ++i) {
-    const WeightedSlopeMinimum m = at(slope_lo + (slope_hi - slope_lo) * i / intervals);
-    if (m.cost_weighted < best.cost_weighted) {
-      best = m;
-      best_index = i;
-    }
-  }
-  const double lo = slope_lo + (slope_hi - slope_lo) * std::max(best_index - 1, 0) / intervals;
-  const double hi = slope_lo + (slope_hi - slope_lo) * std::min(best_index + 1, intervals) / intervals;
-  std::uintmax_t iterations = 200;
-  const auto [slope, cost_weighted] =
-      boost::math::tools::brent_find_minima([&](double g) { return at(g).cost_weighted; }, lo, hi,
-                                            std::numeric_limits<double>::digits / 2, iterations);
-  if (cost_weighted < best.cost_weighted) best = at(slope);
-  return best;
+  const double slope = MinimizeOnGrid([&](double g) { return at(g).cost_weighted; }, slope_lo, slope_hi,
+                                      intervals, std::numeric_limits<double>::digits / 2)
+                           .first;
+  return at(slope);
 }
 
 }  // namespace gaitopt

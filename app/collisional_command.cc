@@ -3,12 +3,14 @@
 #include <cmath>
 #include <initializer_list>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "app/commands.h"
 #include "app/internal.h"
+#include "app/ranges.h"
 
 namespace gaitopt::cli {
 namespace {
@@ -144,21 +146,77 @@ Json SlopeCollisionalJson(double speed, double step, double slope) {
                 gaits.optimal, gaits.optimal_cost);
 }
 
+// c and k of --swing-cost c[,k], checked.
+std::pair<double, double> SwingCostOf(const std::vector<double>& swing) {
+  if (swing.empty() || swing.size() > 2)
+    throw UsageError("--swing-cost: expected c or c,k, got " + std::to_string(swing.size()) + " numbers");
+  const double c = swing[0], k = swing.size() == 2 ? swing[1] : GaitProblem{}.swing_exponent;
+  if (!(std::isfinite(c) && c >= 0))
+    throw UsageError("--swing-cost c = " + Num(c) + ": must be finite and >= 0");
+  if (!(std::isfinite(k) && k > 0))
+    throw UsageError("--swing-cost k = " + Num(k) + ": must be finite and positive");
+  return {c, k};
+}
+
+Json ChoiceJson(const std::optional<FreeStepChoice>& choice) {
+  if (!choice) return nullptr;
+  return {{"step", choice->step_length},
+          {"gait", GaitLabelName(choice->gait)},
+          {"cost", choice->cost},
+          {"cost_work", choice->cost_work},
+          {"cost_swing", choice->cost_swing},
+          {"at_lower_bound", choice->at_lower_bound},
+          {"at_upper_bound", choice->at_upper_bound}};
+}
+
+// The step length each gait would choose at (V, G) with the swing cost (docs/swing-cost.md).
+Json FreeStepJson(const CollisionalArgs& args, double c, double k) {
+  if (args.step != 0) throw UsageError("--free-step: the step length is what it finds; leave out --step");
+  const auto [lo, hi] = ParseStepRange("--free-step", args.free_step_range);
+  const FreeStepGaits g = FreeStepCollisional(args.speed, args.slope, c, k, lo, hi);
+  Json report = {{"speed", args.speed},
+                 {"slope", args.slope},
+                 {"swing_cost", {{"c", c}, {"k", k}}},
+                 {"step_range", {lo, hi}},
+                 {"optimum", ChoiceJson(g.optimum)},
+                 {"walking", ChoiceJson(g.walking)},
+                 {"impulsive_running", ChoiceJson(g.impulsive_running)},
+                 {"pendular_running", ChoiceJson(g.pendular_running)}};
+  // Without a swing cost (or with too small a one) the work alone falls with D: no step is best.
+  report["note"] = g.optimum.at_lower_bound
+                       ? Json(
+                             "D* is the range's lower bound: the work alone falls as the steps shorten, and "
+                             "the swing cost (c = " +
+                             Num(c) + ") does not stop it within the range")
+                       : Json();
+  return report;
+}
+
 }  // namespace
 
 nlohmann::json CollisionalReport(const CollisionalArgs& args) {
   if (!(std::isfinite(args.speed) && args.speed > 0))
     throw UsageError("--speed = " + Num(args.speed) + ": must be finite and positive");
+  const auto [c, k] = SwingCostOf(args.swing_cost);
+  if (!(std::isfinite(args.slope) && std::abs(args.slope) < 0.5))
+    throw UsageError("--slope = " + Num(args.slope) + ": must lie in (-0.5, 0.5) radians");
+  if (args.free_step) return FreeStepJson(args, c, k);
+  if (args.step == 0) throw UsageError("--step: required (or --free-step)");
   if (!(args.step > 0 && args.step < 2))
     throw UsageError("--step = " + Num(args.step) + ": must lie in (0, 2)");
   if (args.speed < args.step / 25) throw UsageError("--speed: the arc-time solution needs V > D/25");
   // Beyond it the arc's top speed squared overflows the solve's range and the costs come out null.
   if (args.speed > 1e3)
     throw UsageError("--speed = " + Num(args.speed) + ": the arc-time solution needs V <= 1000");
-  if (!(std::isfinite(args.slope) && std::abs(args.slope) < 0.5))
-    throw UsageError("--slope = " + Num(args.slope) + ": must lie in (-0.5, 0.5) radians");
-  if (args.slope != 0) return SlopeCollisionalJson(args.speed, args.step, args.slope);
-  return LevelCollisionalJson(args.speed, args.step);
+  Json report = args.slope != 0 ? SlopeCollisionalJson(args.speed, args.step, args.slope)
+                                : LevelCollisionalJson(args.speed, args.step);
+  // The same swing cost for every gait of (V, D): it moves no optimum at a fixed D.
+  const double swing = SwingCostPerDistance(args.speed, args.step, c, k);
+  report["swing_cost"] = {{"c", c},
+                          {"k", k},
+                          {"cost", swing},
+                          {"optimal_cost_with_swing", report["optimal_cost"].get<double>() + swing}};
+  return report;
 }
 
 int RunCollisional(const CollisionalArgs& args) {

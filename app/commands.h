@@ -97,6 +97,7 @@ struct OptimizeArgs {
   int end_refinement = 2;                                  // m of (T11); 0: the paper's even grid
   double slope = 0;                                        // G [rad], positive uphill
   std::vector<double> work_weights = {1, 0};               // B1, B2 of C_w (S2c)
+  std::vector<double> swing_cost = {0};                    // c[, k] of C_swing (docs/swing-cost.md)
   int max_evaluations = 0;                                 // per solve; 0: 300 + 40 N
   double refine = 2e-5;                                    // SolveOptions::refine_tol
   int max_knots = 256;                                     // SolveOptions::max_intervals
@@ -158,12 +159,18 @@ std::string RenderGait(const RenderArgs& args, const GaitFile& gait);
 
 struct CollisionalArgs {
   double speed = 0;
-  double step = 0;
-  double slope = 0;  // G [rad], positive uphill
+  double step = 0;                       // 0 (not given) with free_step
+  double slope = 0;                      // G [rad], positive uphill
+  std::vector<double> swing_cost = {0};  // c[, k] of C_swing (docs/swing-cost.md)
+  // The free step (FreeStepCollisional) over the range A:B instead of one D; where the flag is given
+  // without a range, the default.
+  bool free_step = false;
+  std::string free_step_range = "0.05:1.9";
 };
 int RunCollisional(const CollisionalArgs& args);
-// What `collisional` prints: every collisional gait's cost at (V, D, G) (docs/collisional.md),
-// after its checks (UsageError).
+// What `collisional` prints: every collisional gait's cost at (V, D, G) (docs/collisional.md), each
+// with the swing cost where c > 0; or with free_step the step length each would choose at (V, G)
+// (docs/swing-cost.md); after its checks (UsageError).
 nlohmann::json CollisionalReport(const CollisionalArgs& args);
 
 struct BoundariesArgs {
@@ -191,6 +198,9 @@ struct MapArgs {
   double smoothing_speed = GaitProblem{}.smoothing_speed;
   int end_refinement = 2;  // m of (T11); 0: the paper's even grid
   double slope = 0;        // G [rad], positive uphill
+  // c[, k] of C_swing (docs/swing-cost.md): the same for every gait of a cell, so no cell's solve
+  // or label depends on it; map.csv adds it to each cell.
+  std::vector<double> swing_cost = {0};
   std::uint64_t seed = 1;
   int piece_length = 0;         // SweepSpec::piece_length; 0: whole chains
   int jobs = 0;                 // 0: all cores
@@ -224,6 +234,7 @@ struct RunArgs {
   double slope = 0;          // G [rad] of the canonical gaits and the map
   double slope_gaits = 0.1;  // the walk at (0.5, 0.5) also uphill at +G and downhill at -G; 0: not
   std::vector<double> work_weights = {1, 0};  // B1, B2 of C_w (S2c), of every gait
+  std::vector<double> swing_cost = {0};       // c[, k] of C_swing (docs/swing-cost.md), of every gait
   int width = 640, height = 480, fps = 30;
   int video_steps = 3;
 };
@@ -233,6 +244,7 @@ struct SlopesArgs {
   std::optional<double> speed, step;   // both or neither; neither: a walking and a running point
   std::string slopes = "-0.3:0.3:25";  // G [rad], start:stop:count or a,b,c
   std::vector<double> work_weights = {4.0, 1.0 / 1.2};  // Margaria's efficiencies (S21)
+  std::vector<double> swing_cost = {0};                 // c[, k] of C_swing (docs/swing-cost.md)
   std::vector<int> knots = {8, 16, 32};
   int starts = 4;
   std::uint64_t seed = 1;

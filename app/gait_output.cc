@@ -90,6 +90,13 @@ void PrintCosts(const OptimizeResult& r, LinePrinter& out) {
     if (r.cost_weighted_extrapolated_quadratic)
       out("  C_w,inf           %.6f  (1/n, 1/n2)", *r.cost_weighted_extrapolated_quadratic);
   }
+  if (p.swing_cost > 0) {
+    // The same for every gait of (V, D): it moves no optimum at a fixed D (docs/swing-cost.md).
+    const double swing = p.swing_cost_per_distance();
+    out("  swing cost        %.6f  (c f^k / V, c = %g, k = %g, f = V/D = %.4f)", swing, p.swing_cost,
+        p.swing_exponent, p.speed / p.step_length);
+    out("  objective         %.6f  (C_w + C_swing)", r.trajectory.cost_weighted + swing);
+  }
   if (p.slope != 0) {
     // The periodic gait is raised by D sin G per step, all of it by the leg (docs/collisional.md, S2a).
     out("  net leg work      %.6f  (W+ + W-; D sin G = %.6f: the lift per step)",
@@ -242,7 +249,9 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
       {"cost", answer.value},
       {"source", answer.source},
       {"estimated_error", answer.estimated_error ? nlohmann::json(*answer.estimated_error) : nullptr},
-      {"optimal_collisional", optimum}};
+      {"optimal_collisional", optimum},
+      // The answer of the whole objective: C_w's by the same rules, plus the swing cost, exact.
+      {"objective", AnswerCostWeighted(r).value + r.problem.swing_cost_per_distance()}};
   j["basins"] = BasinsJson(r);
   j["basin_gap"] = BasinGapJson(r);
   j["active_bounds"] = ActiveBoundsJson(r);

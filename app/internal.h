@@ -57,6 +57,7 @@ struct ProblemArgs {
   double smoothing_speed = GaitProblem{}.smoothing_speed;
   int end_refinement = 2;
   std::vector<double> work_weights = {1, 0};  // B1, B2
+  std::vector<double> swing_cost = {0};       // c, or c, k (k = 4 where not given)
   int max_evaluations = 0;
   int jobs = 0;  // checked (Jobs) and passed on as SolveOptions::jobs
   std::string solver = "auto";
@@ -75,7 +76,8 @@ struct OwnChecks {
   std::function<void()> before_solver;  // after the problems, before --max-evaluations, --jobs, --solver
 };
 // Checks, in this order: --knots and --starts, --refine and --max-knots, own.after_grids,
-// --work-weights' count, each problem (ValidateProblem: "--" and its message), own.before_solver,
+// --work-weights' and --swing-cost's counts, each problem (ValidateProblem: "--" and its message),
+// own.before_solver,
 // --max-evaluations, --jobs, --solver and --ipopt-option. UsageError naming the flag.
 ProblemSetup BuildProblems(const ProblemArgs& args, const OwnChecks& own = {});
 // The shared flags of a subcommand's arguments (OptimizeArgs, MapArgs, RunArgs, SlopesArgs) at
@@ -178,8 +180,10 @@ extern const MapFlagNames kMapFlags;  // map's own flags
 // (other than in a last line cut short by a kill, which it cuts as a resume would). Writes nothing
 // else.
 void CheckMapFolder(const MapSweeps& plan, const MapFlagNames& flags);
-// map.csv of the sweep's cells and their analytic columns, in the same order.
-std::string MapCsv(const std::vector<SweepCell>& cells, const std::vector<CollisionalGaits>& analytic);
+// map.csv of the sweep's cells and their analytic columns, in the same order, and each cell's swing
+// cost by base's c and k (the same for every gait of the cell: it changes no other column).
+std::string MapCsv(const std::vector<SweepCell>& cells, const std::vector<CollisionalGaits>& analytic,
+                   const GaitProblem& base);
 // Fig. 4's analytic curves (rows made by the analytic side) and the optimiser's points.
 std::string Fig4CurvesCsv(const std::vector<std::string>& curve_rows);
 std::string Fig4PointsCsv(const std::vector<SweepCell>& curve_cells);

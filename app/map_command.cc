@@ -262,7 +262,7 @@ int RunMap(const MapArgs& args, const std::string& command_line) {
   for (const std::string& text : side.cells)
     analytic.push_back(MapAnalyticFromJson(nlohmann::json::parse(text)));
   const MapSummary stats = SummarizeMap(cells, analytic, 1e-3, args.slope);
-  WriteOutput(PathIn(args, "map.csv"), MapCsv(cells, analytic));
+  WriteOutput(PathIn(args, "map.csv"), MapCsv(cells, analytic, plan.specs.front().base));
 
   std::string boundaries = kBoundariesHeader;
   for (const std::string& row : side.boundary_rows) boundaries += row;

@@ -9,14 +9,15 @@
 
 namespace gaitopt::cli {
 
-std::string MapCsv(const std::vector<SweepCell>& cells, const std::vector<CollisionalGaits>& analytic) {
+std::string MapCsv(const std::vector<SweepCell>& cells, const std::vector<CollisionalGaits>& analytic,
+                   const GaitProblem& base) {
   std::ostringstream csv;
   csv << "speed,step,gait,cost,cost_extrapolated,cost_extrapolated_quadratic,walking_cost,walking_feasible,"
          "impulsive_running_cost,pendular_running_cost,pendular_running_angle,flat_walking_cost,analytic_"
          "cost,"
          "analytic_label,status,max_violation,iterations,seconds,observed_order,knots,analytic_at_lower_"
          "bound,"
-         "analytic_upper_bound_only,answer,answer_error\n";
+         "analytic_upper_bound_only,answer,answer_error,cost_swing\n";
   for (size_t k = 0; k < cells.size(); ++k) {
     const SweepCell& c = cells[k];
     const CollisionalGaits& a = analytic[k];
@@ -32,7 +33,8 @@ std::string MapCsv(const std::vector<SweepCell>& cells, const std::vector<Collis
     for (size_t g = 0; g < c.knots.size(); ++g) csv << (g ? " " : "") << c.knots[g];
     csv << "," << (a.optimum_at_lower_bound ? "true" : "false") << ","
         << (a.optimum_is_upper_bound ? "true" : "false") << "," << (ok ? Num(c.answer) : "") << ","
-        << Num(ok ? c.answer_error : std::nullopt) << "\n";
+        << Num(ok ? c.answer_error : std::nullopt) << ","
+        << Num(SwingCostPerDistance(c.speed, c.step, base.swing_cost, base.swing_exponent)) << "\n";
   }
   return csv.str();
 }
@@ -91,6 +93,7 @@ nlohmann::json MapSummaryFile(const MapSummary& stats, const MapSweeps& sweeps,
                                                         {"smoothing_speed", args.smoothing_speed},
                                                         {"end_refinement", args.end_refinement},
                                                         {"slope", args.slope},
+                                                        {"swing_cost", args.swing_cost},
                                                         {"piece_length", args.piece_length},
                                                         {"solver", args.solver}});
   return summary;

@@ -47,6 +47,10 @@ ProblemSetup BuildProblems(const ProblemArgs& args, const OwnChecks& own) {
     throw UsageError("--work-weights: expected two numbers B1,B2, got " +
                      std::to_string(args.work_weights.size()));
   }
+  if (args.swing_cost.empty() || args.swing_cost.size() > 2) {
+    throw UsageError("--swing-cost: expected c or c,k, got " + std::to_string(args.swing_cost.size()) +
+                     " numbers");
+  }
   ProblemSetup setup;
   for (const ProblemPoint& point : args.points) {
     GaitProblem p;
@@ -61,6 +65,8 @@ ProblemSetup BuildProblems(const ProblemArgs& args, const OwnChecks& own) {
     p.end_refinement = args.end_refinement;
     p.positive_work_weight = args.work_weights[0];
     p.negative_work_weight = args.work_weights[1];
+    p.swing_cost = args.swing_cost[0];
+    if (args.swing_cost.size() == 2) p.swing_exponent = args.swing_cost[1];
     // Checked on every grid (the end refinement needs N >= 2 m); N is left at the finest.
     try {
       for (int n : args.knots) {
@@ -99,6 +105,7 @@ ProblemArgs ProblemArgsOf(const Args& a, std::vector<ProblemPoint> points) {
   p.end_refinement = a.end_refinement;
   p.solver = a.solver;
   p.ipopt_options = a.ipopt_options;
+  p.swing_cost = a.swing_cost;
   if constexpr (HasForceBounds<Args>::value) {
     p.force_max = a.force_max;
     p.force_min = a.force_min;

@@ -70,4 +70,14 @@ std::vector<double> ParseIncreasing(const std::string& name, const std::string& 
   return values;
 }
 
+std::pair<double, double> ParseStepRange(const std::string& name, const std::string& text) {
+  const std::vector<std::string> parts = Split(text, ':');
+  if (parts.size() != 2) throw UsageError(name + ": '" + text + "' is not A:B");
+  const double lo = Number(name, parts[0]), hi = Number(name, parts[1]);
+  if (!(lo > 0 && lo < hi && hi < 2))
+    throw UsageError(name + ": '" + text +
+                     "' must satisfy 0 < A < B < 2 (a leg of length 1 spans at most 2)");
+  return {lo, hi};
+}
+
 }  // namespace gaitopt::cli

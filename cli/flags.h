@@ -9,6 +9,9 @@
 
 namespace gaitopt::cli {
 
+// --swing-cost c[,k], shared by the optimising subcommands and `collisional` (flags_gait.cc).
+void AddSwingCostFlag(CLI::App* subcommand, std::vector<double>& swing_cost);
+
 // One gait: optimise it, replay it, render it, plot it (flags_gait.cc).
 CLI::App* AddOptimize(CLI::App& app, OptimizeArgs& opt);
 CLI::App* AddSimulate(CLI::App& app, SimulateArgs& sim);

@@ -7,10 +7,18 @@ CLI::App* AddCollisional(CLI::App& app, CollisionalArgs& col) {
   CLI::App* collisional =
       app.add_subcommand("collisional", "Analytic costs of the collisional gaits at (V, D), as JSON");
   collisional->add_option("--speed", col.speed, "Dimensionless speed V")->required();
-  collisional->add_option("--step", col.step, "Dimensionless step length D, in (0, 2)")->required();
+  collisional->add_option("--step", col.step,
+                          "Dimensionless step length D, in (0, 2) (not with --free-step)");
   collisional
       ->add_option("--slope", col.slope,
                    "Ground angle G [rad], positive uphill, |G| < 0.5 (V and D along the ground)")
+      ->capture_default_str();
+  AddSwingCostFlag(collisional, col.swing_cost);
+  collisional
+      ->add_option("--free-step", col.free_step_range,
+                   "[A:B]: the step length D in A:B each gait would choose with the swing cost, instead of "
+                   "--step")
+      ->expected(0, 1)
       ->capture_default_str();
   return collisional;
 }

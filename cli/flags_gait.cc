@@ -3,6 +3,16 @@
 
 namespace gaitopt::cli {
 
+void AddSwingCostFlag(CLI::App* subcommand, std::vector<double>& swing_cost) {
+  subcommand
+      ->add_option("--swing-cost", swing_cost,
+                   "c[,k]: a leg-swing power c f^k per unit weight at the step frequency f = V/D, C_swing = "
+                   "c f^k / V added to the objective (k = 4 where not given; 0: the paper's)")
+      ->delimiter(',')
+      ->expected(1, 2)
+      ->capture_default_str();
+}
+
 CLI::App* AddOptimize(CLI::App& app, OptimizeArgs& opt) {
   CLI::App* optimize =
       app.add_subcommand("optimize", "Find the least-work periodic gait at speed V and step length D");
@@ -42,6 +52,7 @@ CLI::App* AddOptimize(CLI::App& app, OptimizeArgs& opt) {
                    "B1,B2: the objective C_w = (B1 W+ + B2 |W-|)/D (1,0: the paper's C; Margaria's 4,0.8333)")
       ->delimiter(',')
       ->capture_default_str();
+  AddSwingCostFlag(optimize, opt.swing_cost);
   optimize
       ->add_option("--refine", opt.refine,
                    "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; "
@@ -61,8 +72,9 @@ CLI::App* AddOptimize(CLI::App& app, OptimizeArgs& opt) {
                    "NLP solver: auto (IPOPT where this build has it, SLSQP where IPOPT fails), slsqp (NLopt, "
                    "the paper's method on its single shooting) or ipopt (sparse multiple shooting)")
       ->capture_default_str();
-  optimize->add_option("--ipopt-option", opt.ipopt_options,
-                       "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver auto or ipopt)");
+  optimize->add_option(
+      "--ipopt-option", opt.ipopt_options,
+      "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver auto or ipopt)");
   optimize->add_option("-o,--output", opt.output, "Write the gait file (JSON) here");
   optimize->add_flag("-q,--quiet", opt.quiet, "Print nothing on success");
   optimize->add_flag("--simulate", opt.simulate, "Replay the optimised gait in MuJoCo and print the check");

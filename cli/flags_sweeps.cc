@@ -43,6 +43,7 @@ CLI::App* AddMap(CLI::App& app, MapArgs& map) {
       ->add_option("--slope", map.slope,
                    "Ground angle G [rad], positive uphill, |G| < 0.5 (V and D along the ground)")
       ->capture_default_str();
+  AddSwingCostFlag(map_cmd, map.swing_cost);
   map_cmd
       ->add_option("--piece-length", map.piece_length,
                    "Cut each D's chain in V into pieces of this many speeds, solved independently, for more "
@@ -111,6 +112,7 @@ CLI::App* AddRun(CLI::App& app, RunArgs& run) {
                    "B1,B2: every gait's objective C_w = (B1 W+ + B2 |W-|)/D (1,0: the paper's C)")
       ->delimiter(',')
       ->capture_default_str();
+  AddSwingCostFlag(run_cmd, run.swing_cost);
   run_cmd->add_option("--width", run.width, "Video width [pixels, even]")->capture_default_str();
   run_cmd->add_option("--height", run.height, "Video height [pixels, even]")->capture_default_str();
   run_cmd->add_option("--fps", run.fps, "Video frames per second")->capture_default_str();
@@ -135,6 +137,7 @@ CLI::App* AddSlopes(CLI::App& app, SlopesArgs& slopes) {
                    "paper's C)")
       ->delimiter(',')
       ->capture_default_str();
+  AddSwingCostFlag(slopes_cmd, slopes.swing_cost);
   slopes_cmd->add_option("--knots", slopes.knots, "Grid sizes N, comma separated")
       ->delimiter(',')
       ->capture_default_str();

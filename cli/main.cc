@@ -110,7 +110,10 @@ int main(int argc, char** argv) {
     if (*optimize) return RunOptimize(opt, command_line);
     if (*simulate) return RunSimulate(sim, command_line);
     if (*render) return RunRender(ren);
-    if (*collisional) return RunCollisional(col);
+    if (*collisional) {
+      col.free_step = collisional->get_option("--free-step")->count() > 0;
+      return RunCollisional(col);
+    }
     if (*boundaries) return RunBoundaries(bounds);
     if (*map_cmd) return finish(RunMap(map, command_line));
     if (*run_cmd) return RunMainJob(run, command_line);

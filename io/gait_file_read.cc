@@ -42,6 +42,12 @@ void ReadProblem(const json& j, GaitFile& g) {
     g.problem.positive_work_weight = b[0];
     g.problem.negative_work_weight = b[1];
   }
+  // Absent in files written before the swing cost: the paper's, none.
+  if (problem.contains("swing_cost")) {
+    const std::vector<double> swing = Numbers(problem, "swing_cost", "problem.", 2);
+    g.problem.swing_cost = swing[0];
+    g.problem.swing_exponent = swing[1];
+  }
   // Absent in files written before the end refinement, whose grid was the paper's even one.
   if (problem.contains("end_refinement")) {
     const double m = Number(problem, "end_refinement", "problem.");
@@ -149,6 +155,10 @@ void CheckRecomputedNumbers(const json& j, const GaitFile& g) {
     CheckRecomputed("cost_negative", Number(j, "cost_negative"), t.cost_negative);
   if (j.contains("cost_weighted"))
     CheckRecomputed("cost_weighted", Number(j, "cost_weighted"), t.cost_weighted);
+  // Absent in files written before the swing cost.
+  const double swing = g.problem.swing_cost_per_distance();
+  if (j.contains("cost_swing")) CheckRecomputed("cost_swing", Number(j, "cost_swing"), swing);
+  if (j.contains("objective")) CheckRecomputed("objective", Number(j, "objective"), t.cost_weighted + swing);
   if (j.contains("features")) {
     const json& f = j["features"];
     CheckRecomputed("features.flight_fraction", Number(f, "flight_fraction", "features."),

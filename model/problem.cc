@@ -43,6 +43,10 @@ void ValidateProblem(const GaitProblem& p) {
           p.negative_work_weight, "must be finite and >= 0");
   Require(p.positive_work_weight + p.negative_work_weight > 0, "work-weights B1 + B2",
           p.positive_work_weight + p.negative_work_weight, "must be positive");
+  Require(std::isfinite(p.swing_cost) && p.swing_cost >= 0, "swing-cost c", p.swing_cost,
+          "must be finite and >= 0");
+  Require(std::isfinite(p.swing_exponent) && p.swing_exponent > 0, "swing-cost k", p.swing_exponent,
+          "must be finite and positive");
   Require(std::isfinite(p.force_max) && p.force_max > 0, "force-max", p.force_max,
           "must be finite and positive");
   Require(std::isfinite(p.force_min) && p.force_min < p.force_max, "force-min", p.force_min,
@@ -61,6 +65,15 @@ void ValidateProblem(const GaitProblem& p) {
           "must be finite and non-negative");
   Require(std::isfinite(p.smoothing_speed) && p.smoothing_speed >= 0, "smoothing-speed", p.smoothing_speed,
           "must be finite and non-negative");
+}
+
+double SwingCostPerDistance(double speed, double step_length, double c, double k) {
+  if (c == 0) return 0;
+  return c * std::pow(speed / step_length, k) / speed;
+}
+
+double GaitProblem::swing_cost_per_distance() const {
+  return SwingCostPerDistance(speed, step_length, swing_cost, swing_exponent);
 }
 
 double GaitProblem::smoothing_per_h() const {

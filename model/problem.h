@@ -42,7 +42,14 @@ struct GaitProblem {
   // S2c); (1, 0) is the paper's C. Margaria's efficiencies give (4, 1/1.2). B1, B2 >= 0, B1 + B2 > 0.
   double positive_work_weight = 1;
   double negative_work_weight = 0;
+  // c, k of the leg-swing cost (beyond the paper, which lists it first among what it neglects;
+  // docs/swing-cost.md): a swing power c f^k per unit weight at the step frequency f = V / D.
+  // c = 0 is the paper; c >= 0, k > 0 (Doke, Donelan & Kuo 2005 measured k of about 4).
+  double swing_cost = 0;
+  double swing_exponent = 4;
 
+  // C_swing = c f^k / V, the swing cost per distance (SwingCostPerDistance).
+  double swing_cost_per_distance() const;
   // Step period D / V, the upper bound of tau_s (no flight).
   double step_time() const { return step_length / speed; }
   // d delta / d h = c min(1, (V / V_s)^4).
@@ -68,6 +75,11 @@ struct GaitProblem {
 // the lift per distance |sin G| that W+ or |W-| must supply (a passive downhill walk has C = 0;
 // docs/collisional.md, S2b). |C| on level ground.
 double CostErrorScale(double cost, double slope);
+
+// The leg-swing cost per distance [m g]: a swing power c f^k at the step frequency f = V / D spent
+// over the step's distance D in its period D / V, C_swing = c f^k / V = c V^(k-1) / D^k
+// (docs/swing-cost.md). The same for every gait of (V, D); 0 at c = 0.
+double SwingCostPerDistance(double speed, double step_length, double c, double k);
 
 // Throws std::invalid_argument, naming the field and its value, if `problem` is not well posed.
 void ValidateProblem(const GaitProblem& problem);

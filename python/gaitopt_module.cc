@@ -218,6 +218,7 @@ void BindOptimizeArgs(py::module_& m) {
       .def_readwrite("end_refinement", &cli::OptimizeArgs::end_refinement)
       .def_readwrite("slope", &cli::OptimizeArgs::slope)
       .def_readwrite("work_weights", &cli::OptimizeArgs::work_weights)
+      .def_readwrite("swing_cost", &cli::OptimizeArgs::swing_cost)
       .def_readwrite("max_evaluations", &cli::OptimizeArgs::max_evaluations)
       .def_readwrite("refine", &cli::OptimizeArgs::refine)
       .def_readwrite("max_knots", &cli::OptimizeArgs::max_knots)
@@ -251,7 +252,10 @@ void BindAnalyticArgs(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("speed", &cli::CollisionalArgs::speed)
       .def_readwrite("step", &cli::CollisionalArgs::step)
-      .def_readwrite("slope", &cli::CollisionalArgs::slope);
+      .def_readwrite("slope", &cli::CollisionalArgs::slope)
+      .def_readwrite("swing_cost", &cli::CollisionalArgs::swing_cost)
+      .def_readwrite("free_step", &cli::CollisionalArgs::free_step)
+      .def_readwrite("free_step_range", &cli::CollisionalArgs::free_step_range);
 
   py::class_<cli::BoundariesArgs>(m, "BoundariesArgs")
       .def(py::init<>())
@@ -275,6 +279,7 @@ void BindMapArgs(py::module_& m) {
       .def_readwrite("smoothing_speed", &cli::MapArgs::smoothing_speed)
       .def_readwrite("end_refinement", &cli::MapArgs::end_refinement)
       .def_readwrite("slope", &cli::MapArgs::slope)
+      .def_readwrite("swing_cost", &cli::MapArgs::swing_cost)
       .def_readwrite("seed", &cli::MapArgs::seed)
       .def_readwrite("piece_length", &cli::MapArgs::piece_length)
       .def_readwrite("jobs", &cli::MapArgs::jobs)

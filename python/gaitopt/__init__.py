@@ -157,8 +157,8 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
              force_max=_OPTIMIZE.force_max, force_min=_OPTIMIZE.force_min, min_stance=_OPTIMIZE.min_stance,
              end_refinement=_OPTIMIZE.end_refinement, smoothing=_OPTIMIZE.smoothing,
              smoothing_speed=_OPTIMIZE.smoothing_speed, slope=_OPTIMIZE.slope,
-             work_weights=tuple(_OPTIMIZE.work_weights), refine=_OPTIMIZE.refine,
-             max_knots=_OPTIMIZE.max_knots, max_evaluations=_OPTIMIZE.max_evaluations,
+             work_weights=tuple(_OPTIMIZE.work_weights), swing_cost=tuple(_OPTIMIZE.swing_cost),
+             refine=_OPTIMIZE.refine, max_knots=_OPTIMIZE.max_knots, max_evaluations=_OPTIMIZE.max_evaluations,
              solver=_OPTIMIZE.solver, ipopt_options=None, jobs=None, quiet=False):
     """The least-positive-work periodic gait at speed V and step length D (`gaitopt optimize`).
 
@@ -168,7 +168,8 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
     weights]; min_stance: the shortest stance. end_refinement: m of (T11), the grid intervals at
     each end of the stance halved toward it (0: the paper's even grid). smoothing, smoothing_speed:
     c and V_s of the smoothed positive work (T4). slope: G [rad], positive uphill. work_weights:
-    B1, B2 of C_w = (B1 W+ + B2 |W-|)/D. refine: grids 2N are added, up to max_knots, while the
+    B1, B2 of C_w = (B1 W+ + B2 |W-|)/D. swing_cost: (c,) or (c, k) of the leg-swing cost
+    C_swing = c (V/D)^k / V (k = 4 where not given; docs/swing-cost.md). refine: grids 2N are added, up to max_knots, while the
     linear and quadratic C_inf differ by more than this (0: off). max_evaluations: per solve (0:
     300 + 40 N). solver: "auto" (IPOPT where the build has it, SLSQP where IPOPT fails), "slsqp"
     (NLopt, the paper's single shooting) or "ipopt" (sparse multiple shooting), with ipopt_options by IPOPT's names ({name: value}, or ["name=value", ...]).
@@ -191,13 +192,15 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
     a.smoothing = _number("smoothing", smoothing)
     a.smoothing_speed = _number("smoothing_speed", smoothing_speed)
     a.slope, a.work_weights = _number("slope", slope), _sequence("work_weights", work_weights, _number)
+    a.swing_cost = _sequence("swing_cost", swing_cost, _number)
     a.refine, a.max_knots = _number("refine", refine), _integer("max_knots", max_knots)
     a.max_evaluations = _integer("max_evaluations", max_evaluations)
     a.solver, a.ipopt_options, a.jobs = str(solver), _ipopt_options(ipopt_options), _jobs(jobs)
     called = dict(speed=a.speed, step=a.step, knots=tuple(a.knots), starts=a.starts, seed=a.seed,
                   force_max=a.force_max, force_min=a.force_min, min_stance=a.min_stance,
                   end_refinement=a.end_refinement, smoothing=a.smoothing, smoothing_speed=a.smoothing_speed,
-                  slope=a.slope, work_weights=tuple(a.work_weights), refine=a.refine, max_knots=a.max_knots,
+                  slope=a.slope, work_weights=tuple(a.work_weights), swing_cost=tuple(a.swing_cost),
+                  refine=a.refine, max_knots=a.max_knots,
                   max_evaluations=a.max_evaluations, solver=a.solver, ipopt_options=a.ipopt_options,
                   jobs=jobs, quiet=bool(quiet))
     gait = Gait(json.loads(_call("optimize", a, _command("optimize", called))))
@@ -248,14 +251,24 @@ def render(gait, path, steps=_RENDER.steps, width=_RENDER.width, height=_RENDER.
     return _call("render", a, _gait_text(gait))
 
 
-def collisional(speed, step, slope=0.0):
+def collisional(speed, step=None, slope=0.0, swing_cost=(0.0,), free_step=None):
     """The collisional gaits' costs at (V, D) on slope G (`gaitopt collisional`, docs/collisional.md).
 
     A dict: walking, impulsive_running, pendular_running (cost, feasibility and geometry each),
-    flat_walking, passive_walking, optimal (the cheapest gait's label) and more on a slope.
+    flat_walking, passive_walking, optimal (the cheapest gait's label), swing_cost (c, k, C_swing
+    and the optimum with it) and more on a slope. swing_cost: (c,) or (c, k). free_step: instead of
+    step, a range (A, B) or "A:B" (True: the default 0.05:1.9), and the dict is the step length each
+    gait would choose there with the swing cost (docs/swing-cost.md).
     """
     a = _gaitopt.CollisionalArgs()
-    a.speed, a.step, a.slope = _number("speed", speed), _number("step", step), _number("slope", slope)
+    a.speed, a.slope = _number("speed", speed), _number("slope", slope)
+    a.step = 0.0 if step is None else _number("step", step)
+    a.swing_cost = _sequence("swing_cost", swing_cost, _number)
+    if free_step is not None and free_step is not False:
+        a.free_step = True
+        if free_step is not True:
+            a.free_step_range = free_step if isinstance(free_step, str) else ":".join(
+                repr(_number("free_step", x)) for x in free_step)
     return json.loads(_call("collisional", a))
 
 
@@ -273,7 +286,8 @@ def boundaries(steps, slope=0.0, jobs=None):
 
 def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.refine,
         max_knots=_MAP.max_knots, force_max=_MAP.force_max, smoothing=_MAP.smoothing, smoothing_speed=_MAP.smoothing_speed,
-        end_refinement=_MAP.end_refinement, slope=_MAP.slope, seed=_MAP.seed, curve_steps=(),
+        end_refinement=_MAP.end_refinement, slope=_MAP.slope, swing_cost=tuple(_MAP.swing_cost), seed=_MAP.seed,
+        curve_steps=(),
         piece_length=_MAP.piece_length, solver=_MAP.solver, ipopt_options=None, figures=False, out=None,
         jobs=None, quiet=False):
     """The optimiser's gait map over (V, D) next to the analytic one (`gaitopt map`).
@@ -303,13 +317,14 @@ def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.
     a.smoothing = _number("smoothing", smoothing)
     a.smoothing_speed = _number("smoothing_speed", smoothing_speed)
     a.end_refinement, a.slope = _integer("end_refinement", end_refinement), _number("slope", slope)
+    a.swing_cost = _sequence("swing_cost", swing_cost, _number)
     a.seed, a.piece_length = _seed(seed), _integer("piece_length", piece_length)
     a.solver, a.ipopt_options = str(solver), _ipopt_options(ipopt_options)
     a.figures, a.jobs, a.quiet = bool(figures), _jobs(jobs), bool(quiet)
     called = dict(speeds=a.speeds, steps=a.steps, knots=tuple(a.knots), starts=a.starts, refine=a.refine,
                   max_knots=a.max_knots, force_max=a.force_max, smoothing=a.smoothing,
                   smoothing_speed=a.smoothing_speed, end_refinement=a.end_refinement, slope=a.slope,
-                  seed=a.seed, curve_steps=a.curve_steps,
+                  swing_cost=tuple(a.swing_cost), seed=a.seed, curve_steps=a.curve_steps,
                   piece_length=a.piece_length, solver=a.solver, ipopt_options=a.ipopt_options,
                   figures=a.figures, out=out, jobs=jobs, quiet=bool(quiet))
     if out is not None:

@@ -124,6 +124,23 @@ else()
   gaitopt_cli_test(ipopt_missing 2 "--solver ipopt: this build has no IPOPT" optimize --speed 0.5 ${ok} --solver ipopt)
 endif()
 
+# The swing cost at a fixed D changes no cell of a map and is recorded and rechecked (swing_cost_test.py).
+gaitopt_test_dir(swing_cost_work swing_cost)
+add_test(NAME cli.swing_cost
+         COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/swing_cost_test.py $<TARGET_FILE:gaitopt>
+                 ${swing_cost_work})
+set_tests_properties(cli.swing_cost PROPERTIES LABELS slow PROCESSORS 2)
+# Bad swing costs and free-step ranges: one line, exit 2.
+gaitopt_cli_test(swing_cost_negative 2 "--swing-cost c = -1: must be finite and >= 0"
+                 optimize --speed 0.5 ${ok} --swing-cost -1)
+gaitopt_cli_test(swing_cost_exponent 2 "--swing-cost k = 0: must be finite and positive"
+                 map --swing-cost 0.1,0 --out unused)
+gaitopt_cli_test(swing_cost_three 2 "--swing-cost: At Most 2 required" slopes --swing-cost 1,2,3)
+gaitopt_cli_test(free_step_with_step 2 "--free-step: the step length is what it finds; leave out --step"
+                 collisional --speed 0.5 --step 0.5 --free-step --swing-cost 0.01)
+gaitopt_cli_test(free_step_reversed 2 "--free-step: '1:0.5' must satisfy 0 < A < B < 2"
+                 collisional --speed 0.5 --free-step 1:0.5 --swing-cost 0.01)
+
 # Values against known answers with stated tolerances (tests/cli/check_values.py; the analytic side
 # from docs/collisional.md evaluated independently in tests/analytic/collisional_ref.py).
 set(check_values ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_values.py)

@@ -104,6 +104,16 @@ def test_collisional_gives_the_clis_json():
         assert gaitopt.collisional(speed, step, slope=slope) == expected
 
 
+def test_collisional_swing_cost_and_free_step_give_the_clis_json():
+    expected = json.loads(cli("collisional", "--speed", 0.7, "--step", 1.0, "--swing-cost", "0.05,3").stdout)
+    assert gaitopt.collisional(0.7, 1.0, swing_cost=(0.05, 3)) == expected
+    expected = json.loads(cli("collisional", "--speed", 1.5, "--free-step", "0.2:1.8", "--swing-cost", "0.01").stdout)
+    assert gaitopt.collisional(1.5, free_step=(0.2, 1.8), swing_cost=(0.01,)) == expected
+    assert gaitopt.collisional(1.5, free_step="0.2:1.8", swing_cost=(0.01,)) == expected
+    with pytest.raises(ValueError, match="free_step: the step length is what it finds; leave out step"):
+        gaitopt.collisional(1.5, 1.0, free_step=True, swing_cost=(0.01,))
+
+
 def test_boundaries_give_the_clis_csv():
     steps = [0.2, 0.5, 0.95, 1.0, 1.4]
     printed = cli("boundaries", "--step-lengths", "0.2,0.5,0.95,1.0,1.4").stdout

@@ -1,0 +1,86 @@
+// The free step length with a leg-swing cost (docs/swing-cost.md): the analytic gaits' cost plus
+// C_swing, minimised over D at a fixed speed.
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "analytic/collisional.h"
+#include "analytic/minimize.h"
+#include "model/problem.h"
+
+namespace gaitopt {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Which cost of the collisional gaits at (V, D, G) is minimised: the optimum's, or one gait's.
+enum class Which { kOptimum, kWalking, kImpulsiveRunning, kPendularRunning };
+
+// That cost at D, +infinity where the gait is infeasible or not defined (the walk below V ~ D/30).
+double WorkCost(double speed, double step, double slope, Which which, GaitLabel* label) {
+  try {
+    const CollisionalGaits g = AnalyticOptimum(speed, step, slope);
+    switch (which) {
+      case Which::kOptimum:
+        if (label) *label = g.optimal;
+        return g.optimal_cost;
+      case Which::kWalking: return g.walking.feasible ? g.walking.cost : kInfinity;
+      case Which::kImpulsiveRunning: return g.impulsive_running;
+      case Which::kPendularRunning: return g.pendular_running.feasible ? g.pendular_running.cost : kInfinity;
+    }
+  } catch (const std::invalid_argument&) {
+  }
+  return kInfinity;
+}
+
+std::optional<FreeStepChoice> Choose(double speed, double slope, double c, double k, double lo, double hi,
+                                     Which which) {
+  const auto total = [&](double d) {
+    return WorkCost(speed, d, slope, which, nullptr) + SwingCostPerDistance(speed, d, c, k);
+  };
+  const int samples = std::max(1, static_cast<int>(std::ceil((hi - lo) / 0.01)));
+  const auto [step, cost] = MinimizeOnGrid(total, lo, hi, samples, std::numeric_limits<double>::digits / 2);
+  if (!std::isfinite(cost)) return std::nullopt;
+  FreeStepChoice choice;
+  choice.step_length = step;
+  choice.cost_swing = SwingCostPerDistance(speed, step, c, k);
+  choice.cost_work = WorkCost(speed, step, slope, which, &choice.gait);
+  choice.cost = choice.cost_work + choice.cost_swing;
+  if (which == Which::kWalking) choice.gait = GaitLabel::kWalking;
+  if (which == Which::kImpulsiveRunning) choice.gait = GaitLabel::kImpulsiveRunning;
+  if (which == Which::kPendularRunning) choice.gait = GaitLabel::kPendularRunning;
+  choice.at_lower_bound = step - lo <= 1e-6;
+  choice.at_upper_bound = hi - step <= 1e-6;
+  return choice;
+}
+
+}  // namespace
+
+FreeStepGaits FreeStepCollisional(double speed, double slope, double swing_cost, double swing_exponent,
+                                  double step_lo, double step_hi) {
+  if (!(std::isfinite(speed) && speed > 0))
+    throw std::invalid_argument("free step: speed = " + std::to_string(speed) + " must be positive");
+  if (!(step_lo > 0 && step_lo < step_hi && step_hi < 2))
+    throw std::invalid_argument("free step: the step range " + std::to_string(step_lo) + ":" +
+                                std::to_string(step_hi) + " must be increasing within (0, 2)");
+  if (!(std::isfinite(swing_cost) && swing_cost >= 0))
+    throw std::invalid_argument("free step: swing cost c = " + std::to_string(swing_cost) + " must be >= 0");
+  if (!(std::isfinite(swing_exponent) && swing_exponent > 0))
+    throw std::invalid_argument("free step: swing exponent k = " + std::to_string(swing_exponent) +
+                                " must be positive");
+  const auto choose = [&](Which which) {
+    return Choose(speed, slope, swing_cost, swing_exponent, step_lo, step_hi, which);
+  };
+  FreeStepGaits g;
+  const std::optional<FreeStepChoice> optimum = choose(Which::kOptimum);
+  if (!optimum) throw std::invalid_argument("free step: no collisional gait at V = " + std::to_string(speed));
+  g.optimum = *optimum;
+  g.walking = choose(Which::kWalking);
+  g.impulsive_running = choose(Which::kImpulsiveRunning);
+  g.pendular_running = choose(Which::kPendularRunning);
+  return g;
+}
+
+}  // namespace gaitopt
