@@ -14,40 +14,22 @@
 #include <string>
 #include <thread>
 
+#include "tests/map/small_sweep.h"
+
 namespace gaitopt {
 namespace {
 
-namespace fs = std::filesystem;
-
-// A sweep of small cells (N = 8, one seeded start, no refinement: ~10 ms each), pieces of 2.
+// A small sweep (small_sweep.h) in pieces of 2.
 SweepSpec SmallSweep(const std::string& name, std::vector<double> speeds, std::vector<double> steps) {
-  SweepSpec spec;
-  spec.speeds = std::move(speeds);
-  spec.steps = std::move(steps);
-  spec.solve.intervals = {8};
-  spec.solve.starts = 1;
-  spec.solve.starts_on_every_grid = false;
+  SweepSpec spec =
+      gaitopt::SmallSweep("gaitopt_process_sweep_test", name, std::move(speeds), std::move(steps));
   spec.piece_length = 2;
-  const fs::path dir = fs::path(testing::TempDir()) / "gaitopt_process_sweep_test";
-  fs::create_directories(dir);
-  spec.cells_path = (dir / (name + ".jsonl")).string();
-  fs::remove(spec.cells_path);
   return spec;
 }
 
 void ExpectSameCells(const std::vector<SweepCell>& a, const std::vector<SweepCell>& b) {
   ASSERT_EQ(a.size(), b.size());
-  for (size_t k = 0; k < a.size(); ++k) {
-    SCOPED_TRACE("cell " + std::to_string(k));
-    EXPECT_EQ(a[k].chain, b[k].chain);
-    EXPECT_EQ(a[k].speed_index, b[k].speed_index);
-    EXPECT_EQ(a[k].gait, b[k].gait);
-    EXPECT_EQ(a[k].status, b[k].status);
-    EXPECT_EQ(a[k].cost, b[k].cost);
-    EXPECT_EQ(a[k].iterations, b[k].iterations);
-    EXPECT_EQ(a[k].decision, b[k].decision);
-    EXPECT_EQ(a[k].answer, b[k].answer);
-  }
+  for (size_t k = 0; k < a.size(); ++k) ExpectSameCell(a[k], b[k]);
 }
 
 // The first child process of this thread, from /proc (0 where there is none).

@@ -10,43 +10,14 @@
 #include <fstream>
 #include <string>
 
+#include "tests/map/small_sweep.h"
+
 namespace gaitopt {
 namespace {
 
-namespace fs = std::filesystem;
-
-// A sweep of small cells (N = 8, one seeded start, no refinement: ~10 ms each).
+// A small sweep (small_sweep.h) in this test's folder.
 SweepSpec SmallSweep(const std::string& name, std::vector<double> speeds, std::vector<double> steps) {
-  SweepSpec spec;
-  spec.speeds = std::move(speeds);
-  spec.steps = std::move(steps);
-  spec.solve.intervals = {8};
-  spec.solve.starts = 1;
-  spec.solve.starts_on_every_grid = false;
-  const fs::path dir = fs::path(testing::TempDir()) / "gaitopt_sweep_test";
-  fs::create_directories(dir);
-  spec.cells_path = (dir / (name + ".jsonl")).string();
-  fs::remove(spec.cells_path);
-  return spec;
-}
-
-// Everything of a cell but its seconds, exactly.
-void ExpectSameCell(const SweepCell& a, const SweepCell& b) {
-  SCOPED_TRACE("cell (" + std::to_string(a.chain) + ", " + std::to_string(a.speed_index) + ")");
-  EXPECT_EQ(a.chain, b.chain);
-  EXPECT_EQ(a.speed_index, b.speed_index);
-  EXPECT_EQ(a.gait, b.gait);
-  EXPECT_EQ(a.status, b.status);
-  EXPECT_EQ(a.cost, b.cost);
-  EXPECT_EQ(a.knots, b.knots);
-  EXPECT_EQ(a.grid_costs, b.grid_costs);
-  EXPECT_EQ(a.max_violation, b.max_violation);
-  EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_EQ(a.error, b.error);
-  EXPECT_EQ(a.decision, b.decision);
-  EXPECT_EQ(a.answer, b.answer);
-  EXPECT_EQ(a.answer_source, b.answer_source);
-  EXPECT_EQ(a.answer_error, b.answer_error);
+  return gaitopt::SmallSweep("gaitopt_sweep_test", name, std::move(speeds), std::move(steps));
 }
 
 TEST(SweepTest, PiecesCoverEveryCellOnceSlowestSpeedsFirst) {
