@@ -104,7 +104,7 @@ RunPlan PlanRun(const RunArgs& args) {
   CheckFfmpeg();
   CheckOutputDir(args.out_dir, (fs::path(args.out_dir) / "report.md").string());
   // Last: a DIR/map that holds another sweep's cells (a run with other flags) would be refused
-  // at stage 5, after minutes of work, leaving DIR half old, half new.
+  // at stage 3, after minutes of work, leaving DIR half old, half new.
   if (args.map) CheckMapFolder(PlanMap(CoarseMap(args), false), kRunMapFlags);
   return plan;
 }
@@ -154,7 +154,7 @@ std::vector<std::optional<sim::ReplayReport>> ReplayGaits(const RunArgs& args, c
   return replays;
 }
 
-// Stage 3: a video and a still of each converged gait.
+// Stage 4: a video and a still of each converged gait.
 void RenderGaits(const RunArgs& args, const RunPlan& plan, const std::vector<OptimizeResult>& results,
                  const sim::Model& model) {
   render::VideoOptions video;
@@ -182,7 +182,7 @@ void RenderGaits(const RunArgs& args, const RunPlan& plan, const std::vector<Opt
   }
 }
 
-// Stage 5: the coarse map in DIR/map; its summary, or null where it was skipped. Sets `status`
+// Stage 3: the coarse map in DIR/map; its summary, or null where it was skipped. Sets `status`
 // to the map's where it failed.
 nlohmann::json RunCoarseMap(const RunArgs& args, const std::string& command_line, int& status) {
   if (!args.map) return nullptr;
@@ -220,18 +220,20 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
   const std::vector<std::optional<sim::ReplayReport>> replays =
       ReplayGaits(args, plan, results, *model, command_line);
 
-  stage(3, "rendering videos and stills");
+  // The map before the videos: OSMesa's renderer leaves threads running, and a map forks its
+  // worker processes only from a process with one thread (map/process_sweep.h).
+  stage(3, args.map ? "the coarse gait map, Fig. 3 and Fig. 4" : "the map is skipped (--no-map)");
+  int map_status = kExitOk;
+  const nlohmann::json map_summary = RunCoarseMap(args, command_line, map_status);
+
+  stage(4, "rendering videos and stills");
   RenderGaits(args, plan, results, *model);
 
-  stage(4, "the Fig. 2 force and length profiles");
+  stage(5, "the Fig. 2 force and length profiles");
   const std::string fig2 = DataPath("scripts/fig2_profiles.py");
   if (RunProgram({GAITOPT_PYTHON, fig2, "--", PathIn(args, "fig2_profiles.png"), PathIn(args, "walking.json"),
                   PathIn(args, "impulsive_running.json"), PathIn(args, "pendular_running.json")}) != 0)
     throw EnvironmentError("the Fig. 2 script " + fig2 + " failed; it needs python3-matplotlib");
-
-  stage(5, args.map ? "the coarse gait map, Fig. 3 and Fig. 4" : "the map is skipped (--no-map)");
-  int map_status = kExitOk;
-  const nlohmann::json map_summary = RunCoarseMap(args, command_line, map_status);
   if (map_status != kExitOk) return map_status;
 
   stage(6, "writing the report");
