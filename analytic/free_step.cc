@@ -1,5 +1,6 @@
 // The free step length with a leg-swing cost (docs/swing-cost.md): the analytic gaits' cost plus
 // C_swing, minimised over D at a fixed speed.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -75,7 +76,9 @@ FreeStepGaits FreeStepCollisional(double speed, double slope, double swing_cost,
   };
   FreeStepGaits g;
   const std::optional<FreeStepChoice> optimum = choose(Which::kOptimum);
-  if (!optimum) throw std::invalid_argument("free step: no collisional gait at V = " + std::to_string(speed));
+  if (!optimum)
+    throw std::invalid_argument("no collisional gait at V = " + std::to_string(speed) + " for any step in " +
+                                std::to_string(step_lo) + ":" + std::to_string(step_hi));
   g.optimum = *optimum;
   g.walking = choose(Which::kWalking);
   g.impulsive_running = choose(Which::kImpulsiveRunning);

@@ -173,7 +173,12 @@ Json ChoiceJson(const std::optional<FreeStepChoice>& choice) {
 Json FreeStepJson(const CollisionalArgs& args, double c, double k) {
   if (args.step != 0) throw UsageError("--free-step: the step length is what it finds; leave out --step");
   const auto [lo, hi] = ParseStepRange("--free-step", args.free_step_range);
-  const FreeStepGaits g = FreeStepCollisional(args.speed, args.slope, c, k, lo, hi);
+  FreeStepGaits g;
+  try {
+    g = FreeStepCollisional(args.speed, args.slope, c, k, lo, hi);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--free-step: ") + e.what());  // no gait in the range (V below D/30 there)
+  }
   Json report = {{"speed", args.speed},
                  {"slope", args.slope},
                  {"swing_cost", {{"c", c}, {"k", k}}},
@@ -200,14 +205,14 @@ nlohmann::json CollisionalReport(const CollisionalArgs& args) {
   const auto [c, k] = SwingCostOf(args.swing_cost);
   if (!(std::isfinite(args.slope) && std::abs(args.slope) < 0.5))
     throw UsageError("--slope = " + Num(args.slope) + ": must lie in (-0.5, 0.5) radians");
+  // Beyond it the arc's top speed squared overflows the solve's range and the costs come out null.
+  if (args.speed > 1e3)
+    throw UsageError("--speed = " + Num(args.speed) + ": the arc-time solution needs V <= 1000");
   if (args.free_step) return FreeStepJson(args, c, k);
   if (args.step == 0) throw UsageError("--step: required (or --free-step)");
   if (!(args.step > 0 && args.step < 2))
     throw UsageError("--step = " + Num(args.step) + ": must lie in (0, 2)");
   if (args.speed < args.step / 25) throw UsageError("--speed: the arc-time solution needs V > D/25");
-  // Beyond it the arc's top speed squared overflows the solve's range and the costs come out null.
-  if (args.speed > 1e3)
-    throw UsageError("--speed = " + Num(args.speed) + ": the arc-time solution needs V <= 1000");
   Json report = args.slope != 0 ? SlopeCollisionalJson(args.speed, args.step, args.slope)
                                 : LevelCollisionalJson(args.speed, args.step);
   // The same swing cost for every gait of (V, D): it moves no optimum at a fixed D.

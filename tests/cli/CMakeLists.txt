@@ -138,6 +138,10 @@ gaitopt_cli_test(swing_cost_exponent 2 "--swing-cost k = 0: must be finite and p
 gaitopt_cli_test(swing_cost_three 2 "--swing-cost: At Most 2 required" slopes --swing-cost 1,2,3)
 gaitopt_cli_test(free_step_with_step 2 "--free-step: the step length is what it finds; leave out --step"
                  collisional --speed 0.5 --step 0.5 --free-step --swing-cost 0.01)
+gaitopt_cli_test(free_step_too_fast 2 "--speed = 5000: the arc-time solution needs V <= 1000"
+                 collisional --speed 5000 --free-step --swing-cost 0.01)
+gaitopt_cli_test(free_step_too_slow 2 "--free-step: no collisional gait at V = 0.001000 for any step in"
+                 collisional --speed 0.001 --free-step --swing-cost 0.01)
 gaitopt_cli_test(free_step_reversed 2 "--free-step: '1:0.5' must satisfy 0 < A < B < 2"
                  collisional --speed 0.5 --free-step 1:0.5 --swing-cost 0.01)
 
