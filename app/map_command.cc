@@ -88,7 +88,7 @@ nlohmann::json LoadsJson(const std::vector<std::vector<WorkerLoad>>& loads,
 // rank's (`ranks`), on worker processes each process's (`worker_processes`).
 std::vector<std::vector<SweepCell>> RunSweeps(const MapSweeps& plan, bool quiet, nlohmann::json& loads_json) {
   std::vector<std::vector<SweepCell>> results;
-  [[maybe_unused]] const bool root = Root();
+  const bool root = Root();
   const std::vector<SweepSpec>& sweeps = plan.specs;
   const std::vector<const char*>& names = plan.names;
   std::vector<std::function<void(const SweepProgress&)>> printers;
