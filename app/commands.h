@@ -98,6 +98,9 @@ struct OptimizeArgs {
   double slope = 0;                                        // G [rad], positive uphill
   std::vector<double> work_weights = {1, 0};               // B1, B2 of C_w (S2c)
   std::vector<double> swing_cost = {0};                    // c[, k] of C_swing (docs/swing-cost.md)
+  // --free-step [A:B]: D a decision variable in A:B instead of `step` (docs/swing-cost.md).
+  bool free_step = false;
+  std::string free_step_range = "0.05:1.9";
   int max_evaluations = 0;                                 // per solve; 0: 300 + 40 N
   double refine = 2e-5;                                    // SolveOptions::refine_tol
   int max_knots = 256;                                     // SolveOptions::max_intervals

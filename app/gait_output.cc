@@ -214,6 +214,7 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
                     (answer.value - *slope_optimum) / CostErrorScale(*slope_optimum, p.slope));
     }
     out("  answer            %s %.6f%s%s", answer.source, answer.value, error, versus);
+    if (p.free_step) PrintFreeStep(r, os);
     PrintBasins(r, os);
   }
   out("  iterations        %d  (%s, all solves)", iterations,
@@ -251,7 +252,8 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
       {"estimated_error", answer.estimated_error ? nlohmann::json(*answer.estimated_error) : nullptr},
       {"optimal_collisional", optimum},
       // The answer of the whole objective: C_w's by the same rules, plus the swing cost, exact.
-      {"objective", AnswerCostWeighted(r).value + r.problem.swing_cost_per_distance()}};
+      {"objective", AnswerObjective(r)}};
+  if (r.problem.free_step) j["free_step"] = FreeStepJson(r);
   j["basins"] = BasinsJson(r);
   j["basin_gap"] = BasinGapJson(r);
   j["active_bounds"] = ActiveBoundsJson(r);

@@ -58,6 +58,9 @@ struct ProblemArgs {
   int end_refinement = 2;
   std::vector<double> work_weights = {1, 0};  // B1, B2
   std::vector<double> swing_cost = {0};       // c, or c, k (k = 4 where not given)
+  // D free in free_step_range ("A:B") instead of each point's step, which must then be 0.
+  bool free_step = false;
+  std::string free_step_range = "0.05:1.9";
   int max_evaluations = 0;
   int jobs = 0;  // checked (Jobs) and passed on as SolveOptions::jobs
   std::string solver = "auto";
@@ -106,6 +109,10 @@ void PrintBasins(const OptimizeResult& r, std::ostream& os);
 int ExitStatus(SolveStatus s);
 // What `optimize` prints of a result: the solve, the costs and the analytic gaits beside them.
 void PrintSummary(const OptimizeResult& r, std::ostream& os);
+// With the free step (app/free_step_output.cc): the D found against the analytic free step's and
+// the objective's answer, printed, and as the gait file's "free_step" block.
+void PrintFreeStep(const OptimizeResult& r, std::ostream& os);
+nlohmann::json FreeStepJson(const OptimizeResult& r);
 // Writes each warning to stderr as one line, after `what`.
 void PrintWarnings(const std::vector<std::string>& warnings, const char* what);
 

@@ -14,6 +14,7 @@ std::pair<GaitProblem, SolveOptions> OptimizeSetup(const OptimizeArgs& args) {
 }
 
 int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
+  if (!args.free_step && args.step == 0) throw UsageError("--step: required (or --free-step)");
   // The problem's flags, then the files, then the solver's.
   std::unique_ptr<sim::Model> model;
   OwnChecks files;

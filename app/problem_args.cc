@@ -1,12 +1,14 @@
 // The problem and the solver's options from the flags the optimising subcommands share (optimize,
 // map, slopes, run): built here once, with every check and its message.
 #include <stdexcept>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "app/commands.h"
 #include "app/internal.h"
+#include "app/ranges.h"
 #include "app/solver.h"
 
 namespace gaitopt::cli {
@@ -33,6 +35,10 @@ template <class A>
 struct HasMaxEvaluations<A, std::void_t<decltype(std::declval<const A&>().max_evaluations)>>
     : std::true_type {};
 template <class A, class = void>
+struct HasFreeStep : std::false_type {};
+template <class A>
+struct HasFreeStep<A, std::void_t<decltype(std::declval<const A&>().free_step)>> : std::true_type {};
+template <class A, class = void>
 struct HasJobs : std::false_type {};
 template <class A>
 struct HasJobs<A, std::void_t<decltype(std::declval<const A&>().jobs)>> : std::true_type {};
@@ -51,11 +57,20 @@ ProblemSetup BuildProblems(const ProblemArgs& args, const OwnChecks& own) {
     throw UsageError("--swing-cost: expected c or c,k, got " + std::to_string(args.swing_cost.size()) +
                      " numbers");
   }
+  std::pair<double, double> free_range;
+  if (args.free_step) free_range = ParseStepRange("--free-step", args.free_step_range);
   ProblemSetup setup;
   for (const ProblemPoint& point : args.points) {
     GaitProblem p;
     p.speed = point.speed;
     p.step_length = point.step;
+    if (args.free_step) {
+      if (point.step != 0) throw UsageError("--free-step: the step length is what it finds; leave out --step");
+      // D is the solve's; the seeded starts take each gait's analytic best D (docs/swing-cost.md).
+      p.free_step = true;
+      std::tie(p.step_min, p.step_max) = free_range;
+      p.step_length = 0.5 * (p.step_min + p.step_max);
+    }
     p.slope = point.slope;
     p.force_max = args.force_max;
     p.force_min = args.force_min;
@@ -118,6 +133,10 @@ ProblemArgs ProblemArgsOf(const Args& a, std::vector<ProblemPoint> points) {
   if constexpr (HasWorkWeights<Args>::value) p.work_weights = a.work_weights;
   if constexpr (HasMaxEvaluations<Args>::value) p.max_evaluations = a.max_evaluations;
   if constexpr (HasJobs<Args>::value) p.jobs = a.jobs;
+  if constexpr (HasFreeStep<Args>::value) {
+    p.free_step = a.free_step;
+    p.free_step_range = a.free_step_range;
+  }
   return p;
 }
 

@@ -17,7 +17,14 @@ CLI::App* AddOptimize(CLI::App& app, OptimizeArgs& opt) {
   CLI::App* optimize =
       app.add_subcommand("optimize", "Find the least-work periodic gait at speed V and step length D");
   optimize->add_option("--speed", opt.speed, "Dimensionless speed V = v / sqrt(g l_max)")->required();
-  optimize->add_option("--step", opt.step, "Dimensionless step length D = d / l_max, in (0, 2)")->required();
+  optimize->add_option("--step", opt.step,
+                       "Dimensionless step length D = d / l_max, in (0, 2) (required, or --free-step)");
+  optimize
+      ->add_option("--free-step", opt.free_step_range,
+                   "[A:B]: D a decision variable in A:B instead of --step, the objective with --swing-cost "
+                   "choosing it")
+      ->expected(0, 1)
+      ->capture_default_str();
   optimize->add_option("--knots", opt.knots, "Grid sizes N, comma separated, solved coarse to fine")
       ->delimiter(',')
       ->capture_default_str();

@@ -107,7 +107,10 @@ int main(int argc, char** argv) {
   const auto finish = [](int status) { return status; };
 #endif
   try {
-    if (*optimize) return RunOptimize(opt, command_line);
+    if (*optimize) {
+      opt.free_step = optimize->get_option("--free-step")->count() > 0;
+      return RunOptimize(opt, command_line);
+    }
     if (*simulate) return RunSimulate(sim, command_line);
     if (*render) return RunRender(ren);
     if (*collisional) {

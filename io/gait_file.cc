@@ -49,6 +49,11 @@ GaitFile MakeGaitFile(const OptimizeResult& result, json provenance) {
                   {"violation", r.max_violation},
                   {"iterations", r.evaluations},
                   {"seconds", r.seconds}};
+    // With the free step each solve found its own D, and ranks by the objective.
+    if (result.problem.free_step) {
+      solve["step"] = r.step_length;
+      solve["objective"] = r.objective;
+    }
     // The key of files before the second solver, kept for the scripts that read it.
     if (r.solver == "slsqp") solve["nlopt_result"] = r.solver_result;
     g.solves.push_back(std::move(solve));
@@ -58,6 +63,7 @@ GaitFile MakeGaitFile(const OptimizeResult& result, json provenance) {
     const SolveRecord& r = result.solves[result.best_per_grid[k]];
     GaitProblem p = result.problem;
     p.intervals = r.intervals;
+    if (r.step_length > 0) p.step_length = r.step_length;
     const GaitTrajectory t = EvaluateGait(p, r.z, r.segment_starts);
     g.grid_solutions.push_back({{"knots", r.intervals},
                                 {"cost", t.cost},
@@ -67,6 +73,10 @@ GaitFile MakeGaitFile(const OptimizeResult& result, json provenance) {
                                 {"F", t.leg_force},
                                 {"leg_length", t.leg_length},
                                 {"leg_speed", t.leg_speed}});
+    if (p.free_step) {
+      g.grid_solutions.back()["step"] = p.step_length;
+      g.grid_solutions.back()["objective"] = t.cost_weighted + p.swing_cost_per_distance();
+    }
   }
   g.provenance = std::move(provenance);
   return g;
@@ -97,7 +107,7 @@ json GaitFileToJson(const GaitFile& g) {
   }
   const double running = gaits.impulsive_running;
   const json analytic = {{"walking", walking}, {"impulsive_running", {{"cost", running}}}};
-  return {
+  json out = {
       {"schema", kGaitSchema},
       {"speed", p.speed},
       {"step", p.step_length},
@@ -144,6 +154,9 @@ json GaitFileToJson(const GaitFile& g) {
       {"grid_solutions", g.grid_solutions},
       {"provenance", g.provenance},
   };
+  // D was the solve's, in these bounds; "step" is the D it found (docs/swing-cost.md).
+  if (p.free_step) out["problem"]["free_step"] = {p.step_min, p.step_max};
+  return out;
 }
 
 GaitFile ReadGaitFile(const std::string& path) {

@@ -48,6 +48,13 @@ void ReadProblem(const json& j, GaitFile& g) {
     g.problem.swing_cost = swing[0];
     g.problem.swing_exponent = swing[1];
   }
+  // Only in files of a free-step solve: D's bounds; 'step' is the D it found.
+  if (problem.contains("free_step")) {
+    const std::vector<double> bounds = Numbers(problem, "free_step", "problem.", 2);
+    g.problem.free_step = true;
+    g.problem.step_min = bounds[0];
+    g.problem.step_max = bounds[1];
+  }
   // Absent in files written before the end refinement, whose grid was the paper's even one.
   if (problem.contains("end_refinement")) {
     const double m = Number(problem, "end_refinement", "problem.");

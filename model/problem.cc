@@ -47,6 +47,16 @@ void ValidateProblem(const GaitProblem& p) {
           "must be finite and >= 0");
   Require(std::isfinite(p.swing_exponent) && p.swing_exponent > 0, "swing-cost k", p.swing_exponent,
           "must be finite and positive");
+  if (p.free_step) {
+    Require(std::isfinite(p.step_min) && p.step_min > 0 && p.step_min < 2, "free-step A", p.step_min,
+            "must lie in (0, 2)");
+    Require(std::isfinite(p.step_max) && p.step_max > p.step_min && p.step_max < 2, "free-step B",
+            p.step_max, "must lie in (A, 2)");
+    Require(p.step_length >= p.step_min && p.step_length <= p.step_max, "step", p.step_length,
+            "must lie within the free step's bounds");
+    Require(p.longest_step_time() <= kMaxStepTime, "speed", p.speed,
+            "gives a step period D_max/V above 1000 time units");
+  }
   Require(std::isfinite(p.force_max) && p.force_max > 0, "force-max", p.force_max,
           "must be finite and positive");
   Require(std::isfinite(p.force_min) && p.force_min < p.force_max, "force-min", p.force_min,
@@ -70,6 +80,21 @@ void ValidateProblem(const GaitProblem& p) {
 double SwingCostPerDistance(double speed, double step_length, double c, double k) {
   if (c == 0) return 0;
   return c * std::pow(speed / step_length, k) / speed;
+}
+
+double SwingCostSlope(double speed, double step_length, double c, double k) {
+  return -k * SwingCostPerDistance(speed, step_length, c, k) / step_length;
+}
+
+double SwingCostCurvature(double speed, double step_length, double c, double k) {
+  return k * (k + 1) * SwingCostPerDistance(speed, step_length, c, k) / (step_length * step_length);
+}
+
+GaitProblem AtStepLength(const GaitProblem& problem, double step_length) {
+  GaitProblem p = problem;
+  p.step_length = step_length;
+  p.free_step = false;
+  return p;
 }
 
 double GaitProblem::swing_cost_per_distance() const {

@@ -47,11 +47,19 @@ struct GaitProblem {
   // c = 0 is the paper; c >= 0, k > 0 (Doke, Donelan & Kuo 2005 measured k of about 4).
   double swing_cost = 0;
   double swing_exponent = 4;
+  // The free step (beyond the paper; docs/swing-cost.md, "The free step"): D becomes a decision
+  // variable in [step_min, step_max], the last entry of the transcriptions' vectors, and
+  // step_length is its value (a start's guess, a solve's result). false: D is fixed, the paper's.
+  bool free_step = false;
+  double step_min = 0.05;
+  double step_max = 1.9;
 
   // C_swing = c f^k / V, the swing cost per distance (SwingCostPerDistance).
   double swing_cost_per_distance() const;
   // Step period D / V, the upper bound of tau_s (no flight).
   double step_time() const { return step_length / speed; }
+  // The longest step period the problem allows: D / V, or D_max / V with the free step.
+  double longest_step_time() const { return (free_step ? step_max : step_length) / speed; }
   // d delta / d h = c min(1, (V / V_s)^4).
   double smoothing_per_h() const;
   // Gravity in the ground's frame [g]: (-sin G, -cos G); exactly (0, -1) at G = 0.
@@ -80,6 +88,14 @@ double CostErrorScale(double cost, double slope);
 // over the step's distance D in its period D / V, C_swing = c f^k / V = c V^(k-1) / D^k
 // (docs/swing-cost.md). The same for every gait of (V, D); 0 at c = 0.
 double SwingCostPerDistance(double speed, double step_length, double c, double k);
+
+// d C_swing / d D and d^2 C_swing / d D^2 at (V, D): -k C_swing / D and k (k + 1) C_swing / D^2.
+double SwingCostSlope(double speed, double step_length, double c, double k);
+double SwingCostCurvature(double speed, double step_length, double c, double k);
+
+// `problem` with D = step_length: the gait a free-step solve found, as the fixed-step problem that
+// every reader of a gait (the exact integration, the classifier, the replay) takes.
+GaitProblem AtStepLength(const GaitProblem& problem, double step_length);
 
 // Throws std::invalid_argument, naming the field and its value, if `problem` is not well posed.
 void ValidateProblem(const GaitProblem& problem);

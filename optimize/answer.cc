@@ -234,6 +234,14 @@ CostAnswer AnswerCost(double finest_cost, std::optional<double> cost_extrapolate
   return a;
 }
 
+bool StepOnLowerBound(const GaitProblem& p) {
+  return p.free_step && p.step_length <= p.step_min * (1 + kBoundTolerance / 10);
+}
+
+bool StepOnUpperBound(const GaitProblem& p) {
+  return p.free_step && p.step_length >= p.step_max * (1 - kBoundTolerance / 10);
+}
+
 bool ForceBoundActive(const OptimizeResult& r) {
   return r.status == SolveStatus::kConverged &&
          r.features.peak_force >= (1 - kBoundTolerance) * r.problem.force_max;
@@ -248,11 +256,17 @@ bool StanceBoundActive(const OptimizeResult& r) {
 
 namespace {
 
-// The inputs of the answer of C (weighted = false) or C_w of `r`.
-AnswerInputs InputsOf(const OptimizeResult& r, bool weighted) {
+// Which series an answer is of: C, C_w, or the free step's objective C_w + C_swing.
+enum class Quantity { kCost, kWeighted, kObjective };
+
+// The inputs of the answer of `quantity` of `r`.
+AnswerInputs InputsOf(const OptimizeResult& r, Quantity quantity) {
+  const bool weighted = quantity == Quantity::kWeighted;
   AnswerInputs in;
-  in.quantity = weighted ? "C_w" : "C";
-  in.finest_cost = weighted ? r.trajectory.cost_weighted : r.trajectory.cost;
+  in.quantity = quantity == Quantity::kCost ? "C" : weighted ? "C_w" : "C_w + C_swing";
+  in.finest_cost = quantity == Quantity::kCost ? r.trajectory.cost
+                   : weighted ? r.trajectory.cost_weighted
+                              : r.trajectory.cost_weighted + r.problem.swing_cost_per_distance();
   in.even_grid = r.problem.end_refinement == 0;
   const bool finest_converged =
       r.status == SolveStatus::kConverged && !r.best_per_grid.empty() && r.best_per_grid.back() >= 0;
@@ -262,9 +276,12 @@ AnswerInputs InputsOf(const OptimizeResult& r, bool weighted) {
       GaitProblem p = r.problem;
       p.intervals = r.options.intervals[g];
       const SolveRecord& best = r.solves[r.best_per_grid[g]];
+      if (best.step_length > 0) p.step_length = best.step_length;  // each grid's own D (free step)
       in.sizes.push_back(p.grid_size());
       in.knots.push_back(p.intervals);
-      in.costs.push_back(weighted ? EvaluateGait(p, best.z, best.segment_starts).cost_weighted : best.cost);
+      in.costs.push_back(quantity == Quantity::kCost ? best.cost
+                         : weighted ? EvaluateGait(p, best.z, best.segment_starts).cost_weighted
+                                    : best.objective);
     }
     in.costs.back() = in.finest_cost;  // the reported gait's, evaluated alike
     in.late_series = r.best_per_grid.front() < 0;
@@ -278,9 +295,10 @@ AnswerInputs InputsOf(const OptimizeResult& r, bool weighted) {
   return in;
 }
 
-CostAnswer Decide(const OptimizeResult& r, bool weighted) {
-  AnswerInputs in = InputsOf(r, weighted);
-  if (in.costs.empty() && r.status == SolveStatus::kConverged) {
+CostAnswer Decide(const OptimizeResult& r, Quantity quantity) {
+  const bool weighted = quantity != Quantity::kCost;
+  AnswerInputs in = InputsOf(r, quantity);
+  if (in.costs.empty() && r.status == SolveStatus::kConverged && quantity != Quantity::kObjective) {
     // No series (a result assembled from its fits alone): the three-number answer, and the bounds.
     CostAnswer a = weighted
                        ? AnswerCost(r.trajectory.cost_weighted, r.cost_weighted_extrapolated,
@@ -305,17 +323,25 @@ CostAnswer Decide(const OptimizeResult& r, bool weighted) {
 void DecideAnswer(OptimizeResult& r) {
   r.answer.reset();
   r.answer_weighted.reset();
-  r.answer = Decide(r, false);
-  r.answer_weighted = r.problem.unweighted() ? *r.answer : Decide(r, true);
+  r.answer_objective.reset();
+  r.answer = Decide(r, Quantity::kCost);
+  r.answer_weighted = r.problem.unweighted() ? *r.answer : Decide(r, Quantity::kWeighted);
+  if (r.problem.free_step) r.answer_objective = Decide(r, Quantity::kObjective);
 }
 
 CostAnswer AnswerCost(const OptimizeResult& r) {
-  return r.answer ? *r.answer : Decide(r, false);
+  return r.answer ? *r.answer : Decide(r, Quantity::kCost);
 }
 
 CostAnswer AnswerCostWeighted(const OptimizeResult& r) {
   if (r.answer_weighted) return *r.answer_weighted;
-  return r.problem.unweighted() ? AnswerCost(r) : Decide(r, true);
+  return r.problem.unweighted() ? AnswerCost(r) : Decide(r, Quantity::kWeighted);
+}
+
+double AnswerObjective(const OptimizeResult& r) {
+  if (r.answer_objective) return r.answer_objective->value;
+  if (r.problem.free_step) return Decide(r, Quantity::kObjective).value;
+  return AnswerCostWeighted(r).value + r.problem.swing_cost_per_distance();
 }
 
 std::optional<std::string> SolverFallbackSentence(const OptimizeResult& r) {
@@ -353,13 +379,19 @@ std::vector<std::string> OptimizeWarnings(const OptimizeResult& result) {
   const GaitProblem& p = result.problem;
   if (std::optional<std::string> fallback = SolverFallbackSentence(result)) warnings.push_back(*fallback);
   if (result.status != SolveStatus::kConverged) return warnings;
-  const CostAnswer answer = AnswerCost(result);
+  // With the free step, the objective's answer: what the solve minimised, whose lower bound is the
+  // analytic free step's optimum (compression only, level ground, as the fixed step's).
+  const CostAnswer answer = p.free_step ? *result.answer_objective : AnswerCost(result);
   for (const std::string& s : answer.fallbacks) warnings.push_back(s);
   const double error = answer.estimated_error.value_or(0.0);
-  const std::optional<CollisionalGaits> analytic = LeastWorkLimit(p);
-  const double optimum = analytic ? analytic->optimal_cost : 0.0;
+  std::optional<CollisionalGaits> analytic;
+  if (!p.free_step) analytic = LeastWorkLimit(p);
+  std::optional<FreeStepGaits> free_step;
+  if (p.free_step && p.force_min >= 0 && p.slope == 0) free_step = FreeStepLimit(p);
+  const double optimum = analytic ? analytic->optimal_cost : free_step ? free_step->optimum.cost : 0.0;
+  const GaitLabel optimal = analytic ? analytic->optimal : free_step ? free_step->optimum.gait : GaitLabel::kOther;
   const double below = optimum - answer.value;
-  if (analytic && below > error + 1e-9 * optimum) {
+  if ((analytic || free_step) && below > error + 1e-9 * optimum) {
     char estimate[64] = "none (fewer than two grids converged)";
     if (answer.estimated_error) std::snprintf(estimate, sizeof estimate, "%.2g (relative)", error / optimum);
     char text[512];
@@ -367,8 +399,21 @@ std::vector<std::string> OptimizeWarnings(const OptimizeResult& result) {
                   "%s %.6f lies %.2g (relative) below the optimal collisional gait (%s, %.6f), more than its "
                   "estimated error %s: the grids are not yet asymptotic; refine them (--refine, --max-knots) "
                   "before trusting it",
-                  answer.source, answer.value, below / optimum, GaitLabelName(analytic->optimal), optimum,
-                  estimate);
+                  answer.source, answer.value, below / optimum, GaitLabelName(optimal), optimum, estimate);
+    warnings.emplace_back(text);
+  }
+  // The free step on a bound: the swing cost did not choose D, the bound did.
+  if (StepOnLowerBound(p) || StepOnUpperBound(p)) {
+    const bool lower = StepOnLowerBound(p);
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "the step length found, D = %.6g, lies on the free step's %s bound %g: the swing cost "
+                  "(c = %g, k = %g) %s; %s",
+                  p.step_length, lower ? "lower" : "upper", lower ? p.step_min : p.step_max, p.swing_cost,
+                  p.swing_exponent,
+                  lower ? "is too small to choose a step, the work alone falling with D"
+                        : "makes longer steps cheaper still",
+                  lower ? "raise c or lower A in --free-step A:B" : "raise B in --free-step A:B (below 2)");
     warnings.emplace_back(text);
   }
   // Refinement asked for, but stopped before the answer's error came under the tolerance.

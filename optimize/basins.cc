@@ -29,12 +29,13 @@ constexpr double kSameBasin = 1e-6;
 
 }  // namespace
 
-std::pair<std::vector<double>, std::vector<double>> MultiGrid::Series(const Basin& b) const {
+std::pair<std::vector<double>, std::vector<double>> MultiGrid::Series(const Basin& b, bool cost) const {
   std::vector<double> sizes, costs;
   for (size_t g = 0; g < b.per_grid.size(); ++g) {
     if (b.per_grid[g] < 0) continue;
     sizes.push_back(OnGrid(grids[g]).grid_size());
-    costs.push_back(out.solves[b.per_grid[g]].cost);
+    const SolveRecord& s = out.solves[b.per_grid[g]];
+    costs.push_back(cost ? s.cost : Ranked(base, s));
   }
   return {sizes, costs};
 }
@@ -44,12 +45,24 @@ namespace {
 // The tasks of grid g: the seeded starts where the grid gets them (the coarsest, every grid of
 // `intervals` with starts_on_every_grid, or any grid no basin reached), and each live basin's warm
 // start from its own solution on the grid before.
-// Seeded start k of grid p: walking-, running-, pendular-like, then random.
-GridTask SeededTask(int k, const GaitProblem& p, const SolveOptions& o) {
-  if (k == 0) return {StartKind::kWalking, WalkingStart(p)};
-  if (k == 1) return {StartKind::kRunning, StartPoint{RunningStart(p), {}}};
-  if (k == 2) return {StartKind::kPendular, PendularStart(p)};
-  return {StartKind::kRandom, StartPoint{RandomStart(p, o.seed, k), {}}};
+// Seeded start k of grid p: walking-, running-, pendular-like, then random. With the free step each
+// is built at its own gait's analytic best D (the random ones at the optimum's), so that each
+// family starts near its own optimum.
+GridTask SeededTask(int k, const GaitProblem& grid, const MultiGrid& m) {
+  GaitProblem p = grid;
+  if (m.step_guesses) {
+    const FreeStepGaits& g = *m.step_guesses;
+    const std::optional<FreeStepChoice>& own =
+        k == 0 ? g.walking : k == 1 ? g.impulsive_running : k == 2 ? g.pendular_running : std::nullopt;
+    p.step_length = own ? own->step_length : g.optimum.step_length;
+  }
+  GridTask task;
+  if (k == 0) task = {StartKind::kWalking, WalkingStart(p)};
+  else if (k == 1) task = {StartKind::kRunning, StartPoint{RunningStart(p), {}}};
+  else if (k == 2) task = {StartKind::kPendular, PendularStart(p)};
+  else task = {StartKind::kRandom, StartPoint{RandomStart(p, m.options.seed, k), {}}};
+  if (p.free_step) task.start.step_length = p.step_length;
+  return task;
 }
 
 std::vector<GridTask> TasksOn(const MultiGrid& m, size_t g, const GaitProblem& p) {
@@ -58,11 +71,11 @@ std::vector<GridTask> TasksOn(const MultiGrid& m, size_t g, const GaitProblem& p
   const bool any_live = std::any_of(basins.begin(), basins.end(), [](const Basin& b) { return b.live; });
   std::vector<GridTask> tasks;
   if (o.starts_on_every_grid || g == 0 || !any_live) {
-    for (int k = 0; k < o.starts; ++k) tasks.push_back(SeededTask(k, p, o));
+    for (int k = 0; k < o.starts; ++k) tasks.push_back(SeededTask(k, p, m));
     for (const StartPoint& extra : o.extra_starts)
       tasks.push_back({StartKind::kNeighbour, ResampleStart(extra, p)});
   } else if (g == m.retry_grid) {
-    for (const int k : m.failed_starts) tasks.push_back(SeededTask(k, p, o));
+    for (const int k : m.failed_starts) tasks.push_back(SeededTask(k, p, m));
   }
   for (size_t b = 0; b < basins.size(); ++b) {
     if (!basins[b].live || g == 0 || basins[b].per_grid[g - 1] < 0) continue;
@@ -82,7 +95,7 @@ struct TaskOutcome {
 
 // Whether solves i and j of one grid, of labels a and b, lie in one basin.
 bool SameBasin(const OptimizeResult& out, int i, GaitLabel a, int j, GaitLabel b) {
-  const double ci = out.solves[i].cost, cj = out.solves[j].cost;
+  const double ci = Ranked(out.problem, out.solves[i]), cj = Ranked(out.problem, out.solves[j]);
   return a == b && std::abs(ci - cj) <= kSameBasin * std::abs(ci);
 }
 
@@ -101,7 +114,8 @@ void MergeCoincident(OptimizeResult& out, size_t g, std::vector<GaitLabel>& basi
       const Basin& from = out.basins[b];
       for (size_t k = 0; k < into.per_grid.size(); ++k) {
         const int x = into.per_grid[k], y = from.per_grid[k];
-        if (x < 0 || (y >= 0 && out.solves[y].cost < out.solves[x].cost)) into.per_grid[k] = y;
+        if (x < 0 || (y >= 0 && Ranked(out.problem, out.solves[y]) < Ranked(out.problem, out.solves[x])))
+          into.per_grid[k] = y;
       }
       into.landed.insert(into.landed.end(), from.landed.begin(), from.landed.end());
       std::sort(into.landed.begin(), into.landed.end());
@@ -127,7 +141,7 @@ void SortIntoBasins(OptimizeResult& out, size_t grids, size_t g, const std::vect
   MergeCoincident(out, g, basin_label);
   for (size_t k = 0; k < tasks.size(); ++k) {
     if (tasks[k].basin >= 0 || !outcomes[k].converged) continue;
-    const double cost = out.solves[outcomes[k].last].cost;
+    const double cost = Ranked(out.problem, out.solves[outcomes[k].last]);
     int joined = -1;
     for (size_t b = 0; b < out.basins.size() && joined < 0; ++b) {
       const int here = out.basins[b].per_grid[g];
@@ -141,7 +155,7 @@ void SortIntoBasins(OptimizeResult& out, size_t grids, size_t g, const std::vect
       out.basins.push_back(fresh);
       basin_label.push_back(outcomes[k].label);
       joined = static_cast<int>(out.basins.size()) - 1;
-    } else if (cost < out.solves[out.basins[joined].per_grid[g]].cost) {
+    } else if (cost < Ranked(out.problem, out.solves[out.basins[joined].per_grid[g]])) {
       out.basins[joined].per_grid[g] = outcomes[k].last;
     }
     out.basins[joined].landed.push_back(outcomes[k].last);
@@ -156,7 +170,7 @@ void KeepCheapest(OptimizeResult& out, size_t g, const SolveOptions& o) {
     out.basins[b].live = out.basins[b].per_grid[g] >= 0;
     if (out.basins[b].live) order.push_back(static_cast<int>(b));
   }
-  const auto cost = [&](int b) { return out.solves[out.basins[b].per_grid[g]].cost; };
+  const auto cost = [&](int b) { return Ranked(out.problem, out.solves[out.basins[b].per_grid[g]]); };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost(a) < cost(b); });
   for (size_t i = 0; i < order.size(); ++i) {
     if (static_cast<int>(i) >= o.max_basins || cost(order[i]) > (1 + o.basin_margin) * cost(order[0]))
@@ -185,7 +199,8 @@ void MultiGrid::SolveGrid(size_t g) {
     outcomes[k].converged = SolveAndRecord(p, tasks[k].start, tasks[k].kind, k, count + k, o, records[k]);
     if (outcomes[k].converged) {
       const SolveRecord& r = records[k].back();
-      outcomes[k].label = ClassifyGait(p, EvaluateGait(p, r.z, r.segment_starts)).label;
+      const GaitProblem at = AtSolve(p, r);
+      outcomes[k].label = ClassifyGait(at, EvaluateGait(at, r.z, r.segment_starts)).label;
     }
   });
   for (int k = 0; k < count; ++k) {
@@ -229,9 +244,9 @@ void MultiGrid::RankBasins() {
     for (const int s : basin.per_grid) basin.finest = s >= 0 ? s : basin.finest;
     if (basin.finest < 0) continue;
     const SolveRecord& finest = out.solves[basin.finest];
-    GaitProblem p = OnGrid(finest.intervals);
+    const GaitProblem p = AtSolve(base, finest);
     basin.gait = ClassifyGait(p, EvaluateGait(p, finest.z, finest.segment_starts)).label;
-    basin.cost = finest.cost;
+    basin.cost = Ranked(base, finest);
     const auto [sizes, costs] = Series(basin);
     std::optional<double> linear, quadratic;
     if (costs.size() >= 2) linear = ExtrapolateCost(sizes, costs, 1);
@@ -247,7 +262,7 @@ std::vector<int> MultiGrid::Contenders() const {
   double least_finest = INFINITY;
   for (const Basin& b : out.basins) {
     if (b.live && b.per_grid.back() >= 0)
-      least_finest = std::min(least_finest, out.solves[b.per_grid.back()].cost);
+      least_finest = std::min(least_finest, Ranked(base, out.solves[b.per_grid.back()]));
   }
   std::vector<int> contenders;
   for (size_t b = 0; b < out.basins.size(); ++b) {

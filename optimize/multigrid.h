@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "analytic/collisional.h"
 #include "optimize/optimize.h"
 
 namespace gaitopt {
@@ -19,8 +20,13 @@ bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kin
                     const SolveOptions& options, std::vector<SolveRecord>& solves);
 
 // A solved gait of `problem` as a start (SolvedStart), solved from by multiple shooting straight
-// away where it came through multiple shooting.
+// away where it came through multiple shooting; with the free step, at the D it found.
 StartPoint FromSolve(const GaitProblem& problem, const SolveRecord& solve);
+// `problem` on the solve's grid at the solve's D (the free step's as found), for its gait.
+GaitProblem AtSolve(const GaitProblem& problem, const SolveRecord& solve);
+// What basins are ranked and compared by: C, or with the free step the objective C_w + C_swing(D)
+// (at a fixed D the two order gaits alike).
+double Ranked(const GaitProblem& problem, const SolveRecord& solve);
 
 struct MultiGrid {
   const GaitProblem& base;
@@ -32,9 +38,12 @@ struct MultiGrid {
   // into grids) on which they were; none: -1.
   std::vector<int> failed_starts;
   size_t retry_grid = static_cast<size_t>(-1);
+  // With the free step, each collisional gait's analytic best D at (V, G): the seeded starts' D.
+  std::optional<FreeStepGaits> step_guesses;
 
   MultiGrid(const GaitProblem& b, const SolveOptions& o) : base(b), options(o), continuation(o) {
     continuation.equilibrate_forces = true;
+    out.problem = b;  // until ReportFinest: what the basins' comparisons read the free step from
   }
   GaitProblem OnGrid(int intervals) const {
     GaitProblem p = base;
@@ -53,8 +62,9 @@ struct MultiGrid {
   // again on it (by the external solver alone) beside the basins' warm starts; a basin it founds
   // is refined like any other (docs/optimizing.md, "Basins").
   void RetryFailedStarts();
-  // The converged grids of basin b, their grid sizes tau_s / h and costs.
-  std::pair<std::vector<double>, std::vector<double>> Series(const Basin& b) const;
+  // The converged grids of basin b, their grid sizes tau_s / h and what it is ranked by (Ranked);
+  // with `cost`, their C whatever the step.
+  std::pair<std::vector<double>, std::vector<double>> Series(const Basin& b, bool cost = false) const;
   // Each basin's finest solve, label, cost and ranking answer; out.basin the cheapest answer's.
   void RankBasins();
   // The basins still worth a finer grid: live, converged on the finest grid, and with an answer

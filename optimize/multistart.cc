@@ -37,15 +37,28 @@ int ShootingSegments(const GaitProblem& p, const SolveOptions& options) {
 // One that came through multiple shooting is solved from by multiple shooting straight away: its
 // single shot failed, and on another grid it would again, after the whole evaluation budget.
 StartPoint FromSolve(const GaitProblem& problem, const SolveRecord& solve) {
-  StartPoint start = SolvedStart(problem, solve.z, solve.segment_starts);
+  StartPoint start = SolvedStart(AtSolve(problem, solve), solve.z, solve.segment_starts);
   start.single_shot_misses |= solve.segments > 1;
+  if (problem.free_step) start.step_length = solve.step_length;
   return start;
+}
+
+GaitProblem AtSolve(const GaitProblem& problem, const SolveRecord& solve) {
+  GaitProblem p = problem;
+  p.intervals = solve.intervals > 0 ? solve.intervals : p.intervals;
+  if (solve.step_length > 0) p.step_length = solve.step_length;
+  return p;
+}
+
+double Ranked(const GaitProblem& problem, const SolveRecord& solve) {
+  return problem.free_step ? solve.objective : solve.cost;
 }
 
 // The paper's single shooting is an ill-conditioned shot over a long stance near the top of the
 // inverted pendulum; multiple shooting is its retry.
-bool SolveAndRecord(const GaitProblem& p, const StartPoint& start, StartKind kind, int index, int retry_index,
-                    const SolveOptions& options, std::vector<SolveRecord>& solves) {
+bool SolveAndRecord(const GaitProblem& grid, const StartPoint& start, StartKind kind, int index,
+                    int retry_index, const SolveOptions& options, std::vector<SolveRecord>& solves) {
+  const GaitProblem p = AtStart(grid, start);  // the start's D, with the free step
   const bool shooting = options.shooting_segments > 1;
   if (StopRequested(options.stop)) throw Interrupted();
   const auto record = [&](SolveRecord r, int start_index) {
@@ -84,6 +97,28 @@ std::optional<CollisionalGaits> LeastWorkLimit(const GaitProblem& p) {
   }
 }
 
+std::optional<FreeStepGaits> FreeStepLimit(const GaitProblem& p) {
+  if (!p.free_step) return std::nullopt;
+  const double b1 = p.positive_work_weight, b2 = p.negative_work_weight;
+  FreeStepGaits gaits;
+  try {
+    gaits = FreeStepCollisional(p.speed, p.slope, p.swing_cost / (b1 + b2), p.swing_exponent, p.step_min,
+                                p.step_max);
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+  // C + C_swing / (B1 + B2) at D* is the objective over B1 + B2, less the constant B2 sin G.
+  const auto objective = [&](FreeStepChoice& c) {
+    c.cost_swing = SwingCostPerDistance(p.speed, c.step_length, p.swing_cost, p.swing_exponent);
+    c.cost = (b1 + b2) * c.cost_work - b2 * std::sin(p.slope) + c.cost_swing;
+  };
+  objective(gaits.optimum);
+  for (auto* g : {&gaits.walking, &gaits.impulsive_running, &gaits.pendular_running}) {
+    if (*g) objective(**g);
+  }
+  return gaits;
+}
+
 // The reported basin's finest solve decides the result; where no basin converged on the finest
 // grid, that grid's least violating solve.
 void MultiGrid::ReportFinest() {
@@ -100,7 +135,7 @@ void MultiGrid::ReportFinest() {
       const auto g = std::find(grids.begin(), grids.end(), s.intervals) - grids.begin();
       if (s.status != SolveStatus::kConverged || g == static_cast<long>(grids.size())) continue;
       int& best = out.best_per_grid[g];
-      if (best < 0 || s.cost < out.solves[best].cost) best = static_cast<int>(i);
+      if (best < 0 || Ranked(base, s) < Ranked(base, out.solves[best])) best = static_cast<int>(i);
     }
   }
   if (final_index < 0) {
@@ -111,7 +146,8 @@ void MultiGrid::ReportFinest() {
     }
   }
   const SolveRecord& final_solve = out.solves[final_index];
-  out.problem = OnGrid(grids.back());
+  out.problem = AtSolve(base, final_solve);
+  out.problem.intervals = grids.back();
   out.solve_index = final_index;
   out.status = final_solve.status;
   out.z = final_solve.z;
@@ -125,7 +161,7 @@ void MultiGrid::ReportFinest() {
 // series.
 void MultiGrid::Extrapolate() {
   if (out.status != SolveStatus::kConverged || out.basin < 0) return;
-  const auto [sizes, costs] = Series(out.basins[out.basin]);
+  const auto [sizes, costs] = Series(out.basins[out.basin], true);
   if (costs.size() >= 2) out.cost_extrapolated = ExtrapolateCost(sizes, costs, 1);
   if (costs.size() >= 3) {
     out.cost_extrapolated_quadratic = ExtrapolateCost(sizes, costs, 2);
@@ -138,7 +174,7 @@ void MultiGrid::Extrapolate() {
   for (size_t g = 0; g < grids.size(); ++g) {
     if (out.best_per_grid[g] < 0) continue;
     const SolveRecord& best = out.solves[out.best_per_grid[g]];
-    weighted.push_back(EvaluateGait(OnGrid(grids[g]), best.z, best.segment_starts).cost_weighted);
+    weighted.push_back(EvaluateGait(AtSolve(OnGrid(grids[g]), best), best.z, best.segment_starts).cost_weighted);
   }
   if (weighted.size() >= 2) out.cost_weighted_extrapolated = ExtrapolateCost(sizes, weighted, 1);
   if (weighted.size() >= 3) out.cost_weighted_extrapolated_quadratic = ExtrapolateCost(sizes, weighted, 2);
@@ -157,6 +193,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   }
   MultiGrid m(base, options);
   for (const int intervals : n) ValidateProblem(m.OnGrid(intervals));
+  m.step_guesses = FreeStepLimit(base);
   m.out.options = options;
   for (size_t g = 0; g < options.intervals.size(); ++g) {
     m.grids.push_back(options.intervals[g]);

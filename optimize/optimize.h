@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "analytic/collisional.h"
 #include "model/problem.h"
 #include "model/trajectory.h"
 #include "optimize/classify.h"
@@ -85,6 +86,9 @@ struct OptimizeResult {
   std::optional<BoundEffect> force_bound, stance_bound;
   // The answer and its error, decided once (DecideAnswer); empty until then.
   std::optional<CostAnswer> answer, answer_weighted;
+  // With the free step, the answer of the objective C_w + C_swing by the same rules, through the
+  // same grids, each at the D it found (the quantity the basins are ranked by); else empty.
+  std::optional<CostAnswer> answer_objective;
   double seconds = 0;
 };
 
@@ -152,6 +156,9 @@ CostAnswer AnswerCost(double finest_cost, std::optional<double> cost_extrapolate
 CostAnswer AnswerCost(const OptimizeResult& result);
 // The same for C_w (S2c) through the same grids; AnswerCost where the problem is unweighted.
 CostAnswer AnswerCostWeighted(const OptimizeResult& result);
+// The answer of the objective C_w + C_swing: with the free step its own series' (answer_objective),
+// else C_w's answer plus the swing cost of the fixed D, exact.
+double AnswerObjective(const OptimizeResult& result);
 // Decides result.answer and result.answer_weighted from its series and bounds (Optimize's last
 // stage; callable again after force_bound or stance_bound are filled).
 void DecideAnswer(OptimizeResult& result);
@@ -159,6 +166,17 @@ void DecideAnswer(OptimizeResult& result);
 // or its stance bound (tau_s within 1e-9 of epsilon).
 bool ForceBoundActive(const OptimizeResult& result);
 bool StanceBoundActive(const OptimizeResult& result);
+// With the free step, each collisional gait's best D and its objective at p's V, G, weights and
+// swing cost in p's step bounds (FreeStepCollisional with c / (B1 + B2), since
+// C_w = (B1 + B2) C - B2 sin G): each choice's `cost` is the objective C_w + C_swing, its
+// `cost_work` C. None without the free step, or where no gait lies in the step range.
+std::optional<FreeStepGaits> FreeStepLimit(const GaitProblem& p);
+
+// With the free step, whether the D of p (a result's) lies on its lower or upper bound (within 1e-6,
+// relative): a swing cost too small (or large) to choose a step inside the range.
+bool StepOnLowerBound(const GaitProblem& p);
+bool StepOnUpperBound(const GaitProblem& p);
+
 // The requested external solver's (IPOPT's) failures that SLSQP took over: one sentence naming the
 // grids and the count of solves that fell back, and whether the reported solve is SLSQP's; empty
 // where no grid's best solve nor the reported one is SLSQP's.

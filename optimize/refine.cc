@@ -111,7 +111,7 @@ void MultiGrid::ResolveCoarserFromFinest() {
     for (SolveRecord& r : per_grid[g]) out.solves.push_back(std::move(r));
     if (!converged[g]) continue;
     const int best = basin.per_grid[g];
-    if (best < 0 || out.solves.back().cost < out.solves[best].cost)
+    if (best < 0 || Ranked(base, out.solves.back()) < Ranked(base, out.solves[best]))
       basin.per_grid[g] = static_cast<int>(out.solves.size()) - 1;
   }
 }
@@ -150,7 +150,8 @@ void MultiGrid::EstimateBoundEffects() {
     for (SolveRecord& r : records[k]) out.solves.push_back(std::move(r));
     if (!converged[k]) continue;
     BoundEffect& e = **relaxed[k].first;
-    e.cost_change = out.trajectory.cost - out.solves.back().cost;
+    e.cost_change = base.free_step ? out.solves[out.solve_index].objective - out.solves.back().objective
+                                  : out.trajectory.cost - out.solves.back().cost;
     e.resolved = true;
   }
 }

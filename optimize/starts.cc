@@ -164,7 +164,7 @@ Eigen::VectorXd ResampleDecision(const Eigen::Ref<const Eigen::VectorXd>& z, con
 }
 
 StartPoint ResampleStart(const StartPoint& start, const GaitProblem& p) {
-  StartPoint out{ResampleDecision(start.z, p), {}, start.single_shot_misses};
+  StartPoint out{ResampleDecision(start.z, p), {}, start.single_shot_misses, start.step_length};
   if (start.knot_states.empty()) return out;
   const int from = static_cast<int>(start.z.size()) - 6;
   if (static_cast<int>(start.knot_states.size()) != from + 1)

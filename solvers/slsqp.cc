@@ -163,7 +163,7 @@ NlpOutcome RunSlsqp(Transcription& transcription, const Eigen::Ref<const Eigen::
   opt.set_min_objective(&Callbacks::Objective, &callbacks);
   opt.add_equality_mconstraint(&Callbacks::Equality, &callbacks, std::vector<double>(equalities, 1e-10));
   opt.add_inequality_mconstraint(&Callbacks::Inequality, &callbacks,
-                                 std::vector<double>(problem.intervals + 1, 1e-10));
+                                 std::vector<double>(transcription.num_inequalities(), 1e-10));
   opt.set_ftol_rel(options.ftol_rel);
   opt.set_xtol_rel(options.xtol_rel);
   // On a slope four times the level budget: a downhill bounce's positive work is a few per cent of
@@ -193,17 +193,32 @@ NlpOutcome RunSlsqp(Transcription& transcription, const Eigen::Ref<const Eigen::
   return out;
 }
 
+// The paper's decision vector of a transcription's x (any segments dropped), with D appended where
+// the step is free: the single-shooting vector of the same gait.
+Eigen::VectorXd SingleShot(const GaitProblem& problem, const Eigen::VectorXd& x) {
+  const int n0 = L::size(problem.intervals);
+  if (!problem.free_step) return x.head(n0);
+  Eigen::VectorXd single(n0 + 1);
+  single << x.head(n0), x[x.size() - 1];
+  return single;
+}
+
 // Judges a point of the paper's (single-shooting) transcription, whatever produced it.
 void Judge(const GaitProblem& problem, const NlpOutcome& nlp, const SolveOptions& options,
            SolveRecord& record) {
   Transcription transcription(problem);
+  const Eigen::VectorXd single = SingleShot(problem, nlp.x);
   record.intervals = problem.intervals;
-  record.z = nlp.x.head(DecisionLayout::size(problem.intervals));
+  record.z = single.head(L::size(problem.intervals));
+  record.step_length = problem.free_step ? single[single.size() - 1] : problem.step_length;
   record.solver_result = nlp.result_name;
   record.evaluations += nlp.evaluations;
-  record.smoothed_cost = transcription.Evaluate(record.z).cost;
-  record.max_violation = transcription.MaxViolation(record.z);
-  record.cost = EvaluateGait(problem, record.z).cost;
+  record.smoothed_cost = transcription.Evaluate(single).cost;
+  record.max_violation = transcription.MaxViolation(single);
+  const GaitProblem found = AtStepLength(problem, record.step_length);
+  const GaitTrajectory gait = EvaluateGait(found, record.z);
+  record.cost = gait.cost;
+  record.objective = gait.cost_weighted + found.swing_cost_per_distance();
   // NLopt 2.7.1 can report success at an infeasible point: judge feasibility ourselves.
   record.status =
       JudgeSolve(Terminated(nlp.result), record.cost, record.max_violation, options.feasibility_tol);
@@ -217,14 +232,22 @@ SolveRecord Finished(SolveRecord record, std::chrono::steady_clock::time_point t
 
 }  // namespace
 
+GaitProblem AtStart(const GaitProblem& problem, const StartPoint& start) {
+  GaitProblem p = problem;
+  if (p.free_step && start.step_length > 0) p.step_length = std::clamp(start.step_length, p.step_min, p.step_max);
+  return p;
+}
+
 SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z0,
                       const SolveOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   Transcription transcription(problem);
-  if (z0.size() != transcription.num_variables())
-    throw std::invalid_argument("start point size does not match N");
+  if (z0.size() != L::size(problem.intervals)) throw std::invalid_argument("start point size does not match N");
+  Eigen::VectorXd x0(transcription.num_variables());
+  x0.head(z0.size()) = z0;
+  if (problem.free_step) x0[transcription.step_index()] = problem.step_length;
   SolveRecord record;
-  Judge(problem, RunSlsqp(transcription, z0, options), options, record);
+  Judge(problem, RunSlsqp(transcription, x0, options), options, record);
   return Finished(std::move(record), t0);
 }
 
@@ -248,13 +271,14 @@ SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const StartPoi
     const MassState& s = states[j * per_segment];
     x0.segment<4>(n0 + 4 * (j - 1)) << s.x, s.y, s.xdot, s.ydot;
   }
+  if (problem.free_step) x0[shooting.step_index()] = problem.step_length;
   for (int i = 0; i < x0.size(); ++i) {
     if (!std::isfinite(x0[i])) x0[i] = 0.0;
   }
   const NlpOutcome coarse = RunSlsqp(shooting, x0, options);
   // Then the paper's transcription from there, so that the result is its optimum.
   Transcription single(problem);
-  const NlpOutcome polished = RunSlsqp(single, coarse.x.head(n0), options);
+  const NlpOutcome polished = RunSlsqp(single, SingleShot(problem, coarse.x), options);
   SolveRecord record;
   record.segments = segments;
   record.evaluations = coarse.evaluations;
@@ -282,7 +306,10 @@ SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const StartPoi
     }
     kept.smoothed_cost = shooting.Evaluate(coarse.x).cost;
     kept.max_violation = shooting_violation;
-    kept.cost = EvaluateGait(problem, kept.z, kept.segment_starts).cost;
+    const GaitProblem found = AtStepLength(problem, kept.step_length);
+    const GaitTrajectory gait = EvaluateGait(found, kept.z, kept.segment_starts);
+    kept.cost = gait.cost;
+    kept.objective = gait.cost_weighted + found.swing_cost_per_distance();
     kept.status = JudgeSolve(true, kept.cost, kept.max_violation, options.feasibility_tol);
     kept.solver_result = "multiple shooting " + coarse.result_name + ", judged on its continuity (" + miss +
                          "; polish " + polished.result_name + ")";
@@ -293,8 +320,9 @@ SolveRecord SolveFromMultipleShooting(const GaitProblem& problem, const StartPoi
   // The polish stands unless it failed where the multiple-shooting point converged, or raised
   // the cost above it.
   const bool kept_converged = kept.status == SolveStatus::kConverged;
+  const auto ranked = [&](const SolveRecord& r) { return problem.free_step ? r.objective : r.cost; };
   const bool polish_stands = record.status == SolveStatus::kConverged
-                                 ? !kept_converged || record.cost <= kept.cost * (1 + 1e-8)
+                                 ? !kept_converged || ranked(record) <= ranked(kept) * (1 + 1e-8)
                                  : !kept_converged;
   return Finished(std::move(polish_stands ? record : kept), t0);
 }

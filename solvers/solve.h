@@ -41,7 +41,12 @@ struct StartPoint {
   // multiple shooting: its single shot misses the tolerance, so Optimize solves from it by multiple
   // shooting straight away.
   bool single_shot_misses = false;
+  // With the free step, D of the start (0: the problem's step_length).
+  double step_length = 0;
 };
+
+// `problem` with the start's D as its step_length where the step is free and the start has one.
+GaitProblem AtStart(const GaitProblem& problem, const StartPoint& start);
 
 struct SolveOptions;
 struct SolveRecord;
@@ -125,6 +130,10 @@ struct SolveRecord {
   std::string solver = "slsqp";  // "slsqp", or the ExternalSolver's name
   std::string solver_result;     // the solver's own result code, or the exception text
   double cost = 0;               // exact C at the returned point
+  // D of the gait: the problem's, or, with the free step, the solver's.
+  double step_length = 0;
+  // Exact C_w + C_swing(D) at the returned point: the objective; what a free-step solve ranks by.
+  double objective = 0;
   double smoothed_cost = 0;      // the objective NLopt minimised
   double max_violation = 0;
   // SLSQP: objective evaluations (iterations plus line-search trials); IPOPT: its iterations.

@@ -27,7 +27,8 @@ constexpr int kPaperState[4] = {P::kX0, P::kY0, P::kXdot0, P::kYdot0};
 
 }  // namespace
 
-MultipleShooting::MultipleShooting(const GaitProblem& problem) : problem_(problem) {
+MultipleShooting::MultipleShooting(const GaitProblem& problem)
+    : problem_(problem), free_(problem.free_step ? 1 : 0) {
   ValidateProblem(problem);
   const int n = problem.intervals;
   for (int k = 0; k < n; ++k) weights_.push_back(problem.knot_fraction(k + 1) - problem.knot_fraction(k));
@@ -37,6 +38,7 @@ MultipleShooting::MultipleShooting(const GaitProblem& problem) : problem_(proble
   steps_.resize(n);
   for (auto& steps : steps_) steps.reserve(256);
   cached_z_.resize(num_variables());
+  gradient_.resize(num_variables());
   BuildJacobianPattern();
   BuildHessianPattern();
 }
@@ -70,12 +72,23 @@ void MultipleShooting::BuildJacobianPattern() {
       jacobian_rows_.push_back(4 * n + i);
       jacobian_cols_.push_back(S::state(0) + j);
     }
+    if (free_) {
+      jacobian_rows_.push_back(4 * n + i);
+      jacobian_cols_.push_back(S::step_length(n));
+    }
   }
   // Leg length row 4N + 4 + k: on x_k, y_k.
   for (int k = 0; k <= n; ++k) {
     for (int j = 0; j < 2; ++j) {
       jacobian_rows_.push_back(4 * n + 4 + k);
       jacobian_cols_.push_back(S::state(k) + j);
+    }
+  }
+  // The flight time's row 5N + 5: on tau_s and D.
+  if (free_) {
+    for (const int col : {it, S::step_length(n)}) {
+      jacobian_rows_.push_back(5 * n + 5);
+      jacobian_cols_.push_back(col);
     }
   }
 }
@@ -119,6 +132,10 @@ void MultipleShooting::BuildHessianPattern() {
       energy_entries_[2 + i] = entry(S::state(n) + 2 + i, S::state(n) + 2 + i);
     }
   }
+  // D's row is dense: the cost's 1/D couples D with every variable the work depends on.
+  if (free_) {
+    for (int j = 0; j <= S::step_length(n); ++j) step_entries_.push_back(entry(S::step_length(n), j));
+  }
 }
 
 void MultipleShooting::Bounds(Eigen::VectorXd& z_lower, Eigen::VectorXd& z_upper, Eigen::VectorXd& g_lower,
@@ -140,9 +157,13 @@ void MultipleShooting::Bounds(Eigen::VectorXd& z_lower, Eigen::VectorXd& z_upper
   }
   z_lower[S::stance_time(n)] = lower[P::stance_time(n)];
   z_upper[S::stance_time(n)] = upper[P::stance_time(n)];
+  if (free_) {
+    z_lower[S::step_length(n)] = problem_.step_min;
+    z_upper[S::step_length(n)] = problem_.step_max;
+  }
   g_lower.setZero(num_constraints());
   g_upper.setZero(num_constraints());
-  g_lower.tail(n + 1).setConstant(-std::numeric_limits<double>::infinity());
+  g_lower.tail(n + 1 + free_).setConstant(-std::numeric_limits<double>::infinity());
 }
 
 stance::IntervalParams MultipleShooting::Params(int k, const double* q) const {
@@ -174,10 +195,17 @@ void MultipleShooting::Update(const Eigen::Ref<const Eigen::VectorXd>& z) {
 }
 
 double MultipleShooting::Cost(const Eigen::Ref<const Eigen::VectorXd>& z) {
+  const double work_cost = WorkCost(z);
+  if (!free_) return work_cost;
+  return work_cost + SwingCostPerDistance(problem_.speed, StepLength(z), problem_.swing_cost,
+                                          problem_.swing_exponent);
+}
+
+double MultipleShooting::WorkCost(const Eigen::Ref<const Eigen::VectorXd>& z) {
   Update(z);
   double work = 0;
   for (const auto& ode : intervals_) work += ode[4];
-  if (problem_.unweighted()) return work / problem_.step_length;
+  if (problem_.unweighted()) return work / StepLength(z);
   // C_w (S2c) as in transcription/single_shooting.cc, with the net work of the stance the energy change
   // between the knot states u_0 and u_N (equal to the integrated one where continuity holds).
   const int n = problem_.intervals;
@@ -186,7 +214,7 @@ double MultipleShooting::Cost(const Eigen::Ref<const Eigen::VectorXd>& z) {
   const double net =
       problem_.energy(un[0], un[1], un[2], un[3]) - problem_.energy(u0[0], u0[1], u0[2], u0[3]);
   const double b1 = problem_.positive_work_weight, b2 = problem_.negative_work_weight;
-  return WeightedCostFromNetWork(b1, b2, work, net, problem_.step_length);
+  return WeightedCostFromNetWork(b1, b2, work, net, StepLength(z));
 }
 
 void MultipleShooting::CostGradient(const Eigen::Ref<const Eigen::VectorXd>& z,
@@ -195,7 +223,13 @@ void MultipleShooting::CostGradient(const Eigen::Ref<const Eigen::VectorXd>& z,
   const int n = problem_.intervals;
   gradient.setZero();
   const double b1 = problem_.positive_work_weight, b2 = problem_.negative_work_weight;
-  const double scale = (b1 + b2) / problem_.step_length;
+  const double d = StepLength(z);
+  const double scale = (b1 + b2) / d;
+  if (free_) {
+    // The work part scales as 1/D: d/dD = -C_w/D; and the swing cost's slope.
+    gradient[S::step_length(n)] = -WorkCost(z) / d + SwingCostSlope(problem_.speed, d, problem_.swing_cost,
+                                                                    problem_.swing_exponent);
+  }
   for (int k = 0; k < n; ++k) {
     const double* s_w = &intervals_[k][5 + 4 * stance::kColumns];
     for (int j = 0; j < 4; ++j) gradient[S::state(k) + j] += scale * s_w[j];
@@ -205,7 +239,7 @@ void MultipleShooting::CostGradient(const Eigen::Ref<const Eigen::VectorXd>& z,
   }
   if (b2 == 0) return;
   // -B2/D dE(u_N) + B2/D dE(u_0), dE/du = (-g_x, -g_y, xdot, ydot).
-  const double c = b2 / problem_.step_length;
+  const double c = b2 / d;
   const double gx = problem_.gravity_x(), gy = problem_.gravity_y();
   for (const auto& [knot, sign] : {std::pair{n, -1.0}, std::pair{0, 1.0}}) {
     const int i = S::state(knot);
@@ -226,12 +260,14 @@ void MultipleShooting::Constraints(const Eigen::Ref<const Eigen::VectorXd>& z,
   // Ballistic flight (eq. 2, gravity (g_x, g_y) = (-sin G, -cos G)) for t_f = D/V - tau_s, then
   // periodicity.
   const double* u = z.data() + S::state(n);
-  const double tf = problem_.step_time() - z[S::stance_time(n)];
+  const double d = StepLength(z);
+  const double tf = d / problem_.speed - z[S::stance_time(n)];
   const double gx = problem_.gravity_x(), gy = problem_.gravity_y();
   const std::array<double, 4> landing = BallisticFlight(u, tf, gx, gy);
-  g[4 * n + 0] = landing[0] - z[S::state(0)] - problem_.step_length;
+  g[4 * n + 0] = landing[0] - z[S::state(0)] - d;
   for (int i = 1; i < 4; ++i) g[4 * n + i] = landing[i] - z[S::state(0) + i];
   for (int k = 0; k <= n; ++k) g[4 * n + 4 + k] = std::hypot(z[S::state(k)], z[S::state(k) + 1]) - 1.0;
+  if (free_) g[5 * n + 5] = -tf;  // the flight time's tau_s - D/V <= 0
 }
 
 void MultipleShooting::JacobianValues(const Eigen::Ref<const Eigen::VectorXd>& z, double* values) {
@@ -248,22 +284,30 @@ void MultipleShooting::JacobianValues(const Eigen::Ref<const Eigen::VectorXd>& z
       values[v++] = -1.0;
     }
   }
-  // d(periodicity)/d(u_N, tau_s, u_0); dt_f/dtau_s = -1.
+  // d(periodicity)/d(u_N, tau_s, u_0) with dt_f/dtau_s = -1, then, with the free step, d/dD with
+  // dt_f/dD = 1/V (and the -D of x's row).
   const double* u = z.data() + S::state(n);
-  const double tf = problem_.step_time() - z[S::stance_time(n)];
+  const double per_v = 1 / problem_.speed;
+  const double tf = StepLength(z) * per_v - z[S::stance_time(n)];
   const double gx = problem_.gravity_x(), gy = problem_.gravity_y();
   const double rows[4][9] = {{1, 0, tf, 0, -(u[2] + gx * tf), -1, 0, 0, 0},
                              {0, 1, 0, tf, -(u[3] + gy * tf), 0, -1, 0, 0},
                              {0, 0, 1, 0, -gx, 0, 0, -1, 0},
                              {0, 0, 0, 1, -gy, 0, 0, 0, -1}};
-  for (const auto& row : rows) {
-    for (const double entry : row) values[v++] = entry;
+  const double by_step[4] = {(u[2] + gx * tf) * per_v - 1, (u[3] + gy * tf) * per_v, gx * per_v, gy * per_v};
+  for (int i = 0; i < 4; ++i) {
+    for (const double entry : rows[i]) values[v++] = entry;
+    if (free_) values[v++] = by_step[i];
   }
   for (int k = 0; k <= n; ++k) {
     const double x = z[S::state(k)], y = z[S::state(k) + 1];
     const double leg = std::hypot(x, y);
     values[v++] = x / leg;
     values[v++] = y / leg;
+  }
+  if (free_) {
+    values[v++] = 1;
+    values[v++] = -per_v;
   }
 }
 
@@ -276,6 +320,7 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
   const double tau_s = z[S::stance_time(n)];
   std::fill(values, values + hessian_rows_.size(), 0.0);
   const double b1 = problem_.positive_work_weight, b2 = problem_.negative_work_weight;
+  const double d = StepLength(z);
   for (int k = 0; k < n; ++k) {
     const double q[7] = {z[S::state(k)],
                          z[S::state(k) + 1],
@@ -285,7 +330,7 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
                          z[S::force(k + 1)],
                          tau_s};
     Eigen::Matrix<double, 7, 7> block = interval_hessian::LagrangianHessian(
-        Params(k, q), intervals_[k], sigma * (b1 + b2) / problem_.step_length, lambda.data() + 4 * k);
+        Params(k, q), intervals_[k], sigma * (b1 + b2) / d, lambda.data() + 4 * k);
     // The local variable is tau_s, not h_k = w_k tau_s (T11).
     block.row(6) *= weights_[k];
     block.col(6) *= weights_[k];
@@ -297,7 +342,7 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
   // The weighted cost's energy term: -B2/D E(u_N) + B2/D E(u_0), E's Hessian the unit matrix on the
   // velocities.
   if (!problem_.unweighted()) {
-    const double c = sigma * b2 / problem_.step_length;
+    const double c = sigma * b2 / d;
     values[energy_entries_[0]] += c;
     values[energy_entries_[1]] += c;
     values[energy_entries_[2]] -= c;
@@ -320,6 +365,30 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
     values[leg_entries_[k][1]] += mu * (-ex * ey) / leg;
     values[leg_entries_[k][2]] += mu * (1 - ey * ey) / leg;
   }
+  if (free_) StepHessian(z, sigma, lambda, values);
+}
+
+void MultipleShooting::StepHessian(const Eigen::Ref<const Eigen::VectorXd>& z, double sigma,
+                                   const Eigen::Ref<const Eigen::VectorXd>& lambda, double* values) {
+  const int n = problem_.intervals;
+  const int step = S::step_length(n);
+  const double d = StepLength(z), per_v = 1 / problem_.speed;
+  // The cost C_w(z) + C_swing(D) with C_w = A(z)/D: d2/dD dz_j = -(dC_w/dz_j)/D, and
+  // d2/dD2 = 2 C_w/D^2 + C_swing''.
+  CostGradient(z, gradient_);
+  const double work_cost = WorkCost(z);
+  for (int j = 0; j < step; ++j) values[step_entries_[j]] += -sigma * gradient_[j] / d;
+  values[step_entries_[step]] +=
+      sigma * (2 * work_cost / (d * d) +
+               SwingCostCurvature(problem_.speed, d, problem_.swing_cost, problem_.swing_exponent));
+  // The flight's t_f = D/V - tau_s in x_f = x_N + xdot_N t_f + g_x t_f^2/2 (and y's): d2/dxdot_N dD
+  // = 1/V, d2/dD2 = g_x/V^2, d2/dD dtau_s = -g_x/V.
+  const double* lambda_flight = lambda.data() + 4 * n;
+  const double pull = lambda_flight[0] * problem_.gravity_x() + lambda_flight[1] * problem_.gravity_y();
+  values[step_entries_[S::state(n) + 2]] += lambda_flight[0] * per_v;
+  values[step_entries_[S::state(n) + 3]] += lambda_flight[1] * per_v;
+  values[step_entries_[S::stance_time(n)]] -= pull * per_v;
+  values[step_entries_[step]] += pull * per_v * per_v;
 }
 
 Eigen::VectorXd ToMultipleShooting(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
@@ -337,12 +406,20 @@ Eigen::VectorXd ToMultipleShooting(const GaitProblem& problem, const Eigen::Ref<
   // u_0 is z's own initial state, whatever the knot states say.
   for (int i = 0; i < 4; ++i) w[S::state(0) + i] = z[kPaperState[i]];
   w[S::stance_time(n)] = z[P::stance_time(n)];
-  return w;
+  if (!problem.free_step) return w;
+  Eigen::VectorXd with_step(S::size(n) + 1);
+  with_step << w, problem.step_length;
+  return with_step;
+}
+
+double StepLengthOf(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& w) {
+  return problem.free_step ? w[S::step_length(problem.intervals)] : problem.step_length;
 }
 
 Eigen::VectorXd ToPaperDecision(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& w) {
   const int n = problem.intervals;
-  if (w.size() != S::size(n)) throw std::invalid_argument("multiple-shooting vector size does not match N");
+  if (w.size() != S::size(n) + (problem.free_step ? 1 : 0))
+    throw std::invalid_argument("multiple-shooting vector size does not match N");
   Eigen::VectorXd z(P::size(n));
   for (int i = 0; i < 4; ++i) z[kPaperState[i]] = w[S::state(0) + i];
   for (int k = 0; k <= n; ++k) z[P::kForce0 + k] = w[S::force(k)];

@@ -15,18 +15,22 @@
 
 namespace gaitopt {
 
-// z = (u_0, F_0, u_1, F_1, ..., u_N, F_N, tau_s) with u_k = (x, y, xdot, ydot) at knot k.
+// z = (u_0, F_0, u_1, F_1, ..., u_N, F_N, tau_s) with u_k = (x, y, xdot, ydot) at knot k, and D
+// after them with the free step.
 struct ShootingLayout {
   static int state(int knot) { return 5 * knot; }
   static int force(int knot) { return 5 * knot + 4; }
   static int stance_time(int intervals) { return 5 * (intervals + 1); }
   static int size(int intervals) { return 5 * (intervals + 1) + 1; }
+  static int step_length(int intervals) { return size(intervals); }  // with the free step
 };
 
 // Constraints, in this order: continuity Phi_k(u_k, F_k, F_k+1, h_k) - u_k+1 = 0 (4 N rows, k = 0..N-1),
 // periodicity after the closed-form flight (eq. 2) x_f - x_0 - D, y_f - y_0, xdot_f - xdot_0,
-// ydot_f - ydot_0 (4 rows), leg length L_k - 1 <= 0 at every knot (N + 1 rows).
-// Cost: the smoothed positive work / D, the sum of the intervals' works. One instance per thread.
+// ydot_f - ydot_0 (4 rows), leg length L_k - 1 <= 0 at every knot (N + 1 rows), and with the free
+// step the flight time's tau_s - D/V <= 0 (1 row).
+// Cost: the smoothed positive work / D, the sum of the intervals' works (C_w with the work weights),
+// plus C_swing(D) with the free step. One instance per thread.
 class MultipleShooting : public SparseNlp {
  public:
   explicit MultipleShooting(const GaitProblem& problem);
@@ -34,8 +38,8 @@ class MultipleShooting : public SparseNlp {
   const GaitProblem& problem() const { return problem_; }
   // How many interval integrations adapted a new step sequence so far (the rest replayed theirs).
   long adaptations() const { return adaptations_; }
-  int num_variables() const override { return ShootingLayout::size(problem_.intervals); }
-  int num_constraints() const override { return 5 * problem_.intervals + 5; }
+  int num_variables() const override { return ShootingLayout::size(problem_.intervals) + free_; }
+  int num_constraints() const override { return 5 * problem_.intervals + 5 + free_; }
   void Bounds(Eigen::VectorXd& z_lower, Eigen::VectorXd& z_upper, Eigen::VectorXd& g_lower,
               Eigen::VectorXd& g_upper) const override;
   const std::vector<int>& jacobian_rows() const override { return jacobian_rows_; }
@@ -60,12 +64,22 @@ class MultipleShooting : public SparseNlp {
   void Update(const Eigen::Ref<const Eigen::VectorXd>& z);
   // The stance parameters of interval k at local variables q = (u_k, F_k, F_k+1, tau_s).
   stance::IntervalParams Params(int k, const double* q) const;
+  // D: z's with the free step, else the problem's.
+  double StepLength(const Eigen::Ref<const Eigen::VectorXd>& z) const {
+    return free_ ? z[ShootingLayout::step_length(problem_.intervals)] : problem_.step_length;
+  }
+  // The work part of the cost, C_w (C at the paper's weights), without the swing cost.
+  double WorkCost(const Eigen::Ref<const Eigen::VectorXd>& z);
+  // With the free step: D's row of the Hessian (the cost's 1/D and C_swing, the flight's t_f).
+  void StepHessian(const Eigen::Ref<const Eigen::VectorXd>& z, double sigma,
+                   const Eigen::Ref<const Eigen::VectorXd>& lambda, double* values);
   // The constant sparsity patterns, once, in the constructor: the Jacobian's triplets, and the
   // Hessian's lower triangle with the entries' indices of each block.
   void BuildJacobianPattern();
   void BuildHessianPattern();
 
   GaitProblem problem_;
+  int free_ = 0;                 // 1 with the free step: D is the last variable
   std::vector<double> weights_;  // h_k / tau_s
   std::vector<stance::SensitivityState> intervals_;
   std::vector<stance::StepSequence> steps_;  // each interval's kept step sequence
@@ -80,14 +94,20 @@ class MultipleShooting : public SparseNlp {
   int flight_xdot_entry_ = 0, flight_ydot_entry_ = 0, flight_tau_entry_ = 0;
   // With muscle-work weights, the cost's energy term: (xdot xdot), (ydot ydot) of knots 0 and N.
   std::array<int, 4> energy_entries_{};
+  // With the free step, the entries (D, j) of D's row, j = 0..D, and the cost gradient's room.
+  std::vector<int> step_entries_;
+  Eigen::VectorXd gradient_;
 };
 
 // The paper's decision vector z (DecisionLayout) with the mass states at its N + 1 knots (empty:
-// the single shot of z) as a multiple-shooting vector.
+// the single shot of z) as a multiple-shooting vector; with the free step, problem.step_length
+// is appended as D.
 Eigen::VectorXd ToMultipleShooting(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
                                    const std::vector<MassState>& knot_states = {});
 // The paper's decision vector of a multiple-shooting vector (u_0, the forces and tau_s).
 Eigen::VectorXd ToPaperDecision(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& w);
+// D of a multiple-shooting vector: its last entry with the free step, else the problem's.
+double StepLengthOf(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& w);
 // The knot states u_0..u_N of a multiple-shooting vector.
 std::vector<MassState> KnotStates(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& w);
 

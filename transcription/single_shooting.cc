@@ -21,7 +21,7 @@ using L = DecisionLayout;
 constexpr double kPositionBox = 1.0;
 constexpr double kMaxStepTime = 1000.0;
 double VelocityBox(const GaitProblem& p) {
-  return 10.0 * (1.0 + p.speed + p.step_time());
+  return 10.0 * (1.0 + p.speed + p.longest_step_time());
 }
 
 }  // namespace
@@ -30,6 +30,7 @@ struct Transcription::Impl {
   GaitProblem problem;
   int segments = 1;
   int n = 0;
+  int step_index = -1;  // of D in z with the free step (the last entry), else -1
   Eigen::VectorXd cached_z;
   bool cached = false;
   TranscriptionValues values;
@@ -49,15 +50,37 @@ struct Transcription::Impl {
   void WeightCost(const Eigen::Ref<const Eigen::VectorXd>& z, const double u[4], double work);
   // The ballistic flight from liftoff u, then the periodicity rows.
   void Periodicity(const Eigen::Ref<const Eigen::VectorXd>& z, const double u[4]);
+  // With the free step: the swing cost and D's column of the cost, and the flight-time row.
+  void FreeStep(const Eigen::Ref<const Eigen::VectorXd>& z);
+  // D: the decision variable with the free step, else the problem's.
+  double StepLength(const Eigen::Ref<const Eigen::VectorXd>& z) const {
+    return step_index >= 0 ? z[step_index] : problem.step_length;
+  }
 };
 
 void Transcription::Impl::Compute(const Eigen::Ref<const Eigen::VectorXd>& z) {
   double u[4] = {z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]};
   const double work = IntegrateStance(z, u);
-  values.cost = work / problem.step_length;
-  values.cost_gradient = work_gradient / problem.step_length;
+  const double d = StepLength(z);
+  values.cost = work / d;
+  values.cost_gradient = work_gradient / d;
   if (!problem.unweighted()) WeightCost(z, u, work);
   Periodicity(z, u);
+  if (step_index >= 0) FreeStep(z);
+}
+
+void Transcription::Impl::FreeStep(const Eigen::Ref<const Eigen::VectorXd>& z) {
+  // The objective C_w + C_swing(D): the work part scales as 1/D, so its D derivative is -C_w/D.
+  const double d = z[step_index], v = problem.speed;
+  const double c = problem.swing_cost, k = problem.swing_exponent;
+  values.cost_gradient[step_index] = -values.cost / d + SwingCostSlope(v, d, c, k);
+  values.cost += SwingCostPerDistance(v, d, c, k);
+  // The flight lasts t_f = D/V - tau_s >= 0: tau_s - D/V <= 0 (the fixed step's bound on tau_s).
+  const int row = problem.intervals + 1;
+  values.inequality[row] = z[L::stance_time(problem.intervals)] - d / v;
+  values.inequality_jacobian.row(row).setZero();
+  values.inequality_jacobian(row, L::stance_time(problem.intervals)) = 1;
+  values.inequality_jacobian(row, step_index) = -1 / v;
 }
 
 double Transcription::Impl::IntegrateStance(const Eigen::Ref<const Eigen::VectorXd>& z, double u[4]) {
@@ -137,10 +160,10 @@ void Transcription::Impl::WeightCost(const Eigen::Ref<const Eigen::VectorXd>& z,
   const double gx = problem.gravity_x(), gy = problem.gravity_y();
   const double net = problem.energy(u[0], u[1], u[2], u[3]) -
                      problem.energy(z[L::kX0], z[L::kY0], z[L::kXdot0], z[L::kYdot0]);
-  values.cost = WeightedCostFromNetWork(b1, b2, work, net, problem.step_length);
+  const double d = StepLength(z);
+  values.cost = WeightedCostFromNetWork(b1, b2, work, net, d);
   // dE/du = (-g_x, -g_y, xdot, ydot), at u_N through its sensitivities, at u_0 directly.
   const Eigen::RowVector4d energy_gradient(-gx, -gy, u[2], u[3]);
-  const double d = problem.step_length;
   values.cost_gradient.noalias() =
       ((b1 + b2) / d) * work_gradient - (b2 / d) * (energy_gradient * state_jacobian);
   values.cost_gradient[L::kX0] -= b2 / d * gx;
@@ -153,11 +176,12 @@ void Transcription::Impl::Periodicity(const Eigen::Ref<const Eigen::VectorXd>& z
   const int it = L::stance_time(problem.intervals);
   const double stance_time = z[it];
   // Ballistic flight (eq. 2, gravity (g_x, g_y) = (-sin G, -cos G)) for t_f = D/V - tau_s, then
-  // periodicity; dt_f/dtau_s = -1.
-  const double tf = problem.step_time() - stance_time;
+  // periodicity; dt_f/dtau_s = -1 (and dt_f/dD = 1/V with the free step).
+  const double d = StepLength(z);
+  const double tf = d / problem.speed - stance_time;
   const double gx = problem.gravity_x(), gy = problem.gravity_y();
   const auto [x_f, y_f, xdot_f, ydot_f] = BallisticFlight(u, tf, gx, gy);
-  values.equality.head<4>() << x_f - z[L::kX0] - problem.step_length, y_f - z[L::kY0], xdot_f - z[L::kXdot0],
+  values.equality.head<4>() << x_f - z[L::kX0] - d, y_f - z[L::kY0], xdot_f - z[L::kXdot0],
       ydot_f - z[L::kYdot0];
   auto& jac = values.equality_jacobian;
   jac.row(0) = state_jacobian.row(0) + tf * state_jacobian.row(2);
@@ -172,6 +196,12 @@ void Transcription::Impl::Periodicity(const Eigen::Ref<const Eigen::VectorXd>& z
   jac.row(3) = state_jacobian.row(3);
   jac(3, it) -= gy;
   jac(3, L::kYdot0) -= 1;
+  if (step_index < 0) return;
+  const double per_v = 1 / problem.speed;
+  jac(0, step_index) += xdot_f * per_v - 1;
+  jac(1, step_index) += ydot_f * per_v;
+  jac(2, step_index) += gx * per_v;
+  jac(3, step_index) += gy * per_v;
 }
 
 Transcription::Transcription(const GaitProblem& problem, int segments) : impl_(std::make_unique<Impl>()) {
@@ -183,13 +213,15 @@ Transcription::Transcription(const GaitProblem& problem, int segments) : impl_(s
   Impl& m = *impl_;
   m.problem = problem;
   m.segments = segments;
-  m.n = L::size(problem.intervals) + 4 * (segments - 1);
+  m.n = L::size(problem.intervals) + 4 * (segments - 1) + (problem.free_step ? 1 : 0);
+  if (problem.free_step) m.step_index = m.n - 1;
   m.cached_z.resize(m.n);
   m.values.cost_gradient.resize(m.n);
   m.values.equality.resize(4 * segments);
   m.values.equality_jacobian.resize(4 * segments, m.n);
-  m.values.inequality.resize(problem.intervals + 1);
-  m.values.inequality_jacobian.resize(problem.intervals + 1, m.n);
+  const int inequalities = problem.intervals + 1 + (problem.free_step ? 1 : 0);
+  m.values.inequality.resize(inequalities);
+  m.values.inequality_jacobian.resize(inequalities, m.n);
   m.state_jacobian.resize(4, m.n);
   m.next_jacobian.resize(4, m.n);
   m.work_gradient.resize(m.n);
@@ -207,6 +239,12 @@ int Transcription::segments() const {
 int Transcription::num_variables() const {
   return impl_->n;
 }
+int Transcription::step_index() const {
+  return impl_->step_index;
+}
+int Transcription::num_inequalities() const {
+  return static_cast<int>(impl_->values.inequality.size());
+}
 
 Eigen::VectorXd Transcription::lower_bounds() const {
   const GaitProblem& p = impl_->problem;
@@ -220,6 +258,7 @@ Eigen::VectorXd Transcription::lower_bounds() const {
   for (int j = 1; j < impl_->segments; ++j) {
     lb.segment<4>(L::size(p.intervals) + 4 * (j - 1)) << -kPositionBox, 0.0, -VelocityBox(p), -VelocityBox(p);
   }
+  if (impl_->step_index >= 0) lb[impl_->step_index] = p.step_min;
   return lb;
 }
 
@@ -231,11 +270,12 @@ Eigen::VectorXd Transcription::upper_bounds() const {
   ub[L::kXdot0] = VelocityBox(p);
   ub[L::kYdot0] = VelocityBox(p);
   ub.segment(L::kForce0, p.intervals + 1).setConstant(p.force_max);
-  ub[L::stance_time(p.intervals)] = p.step_time();
+  ub[L::stance_time(p.intervals)] = p.longest_step_time();
   for (int j = 1; j < impl_->segments; ++j) {
     ub.segment<4>(L::size(p.intervals) + 4 * (j - 1)) << kPositionBox, kPositionBox, VelocityBox(p),
         VelocityBox(p);
   }
+  if (impl_->step_index >= 0) ub[impl_->step_index] = p.step_max;
   return ub;
 }
 

@@ -14,7 +14,10 @@ namespace gaitopt {
 // Smoothed cost, constraints and their exact gradients at one decision vector.
 // Equalities (4 M): periodicity x_f - x_0 - D, y_f - y_0, xdot_f - xdot_0, ydot_f - ydot_0, then
 // with M > 1 shooting segments the continuity u(tau_kj) - s_j of each segment start j = 1..M-1.
-// Inequalities (N + 1): leg length L(tau_i) - 1 <= 0 at every knot.
+// Inequalities (N + 1): leg length L(tau_i) - 1 <= 0 at every knot; with the free step one more,
+// the flight time's tau_s - D/V <= 0.
+// With the free step (GaitProblem::free_step) D is z's last entry and the cost is the objective
+// C_w + C_swing(D) (docs/swing-cost.md, "The free step").
 struct TranscriptionValues {
   double cost = 0;                      // smoothed C
   Eigen::RowVectorXd cost_gradient;     // dC/dz
@@ -39,8 +42,12 @@ class Transcription {
   const GaitProblem& problem() const;
   int segments() const;
   int num_variables() const;
+  // Index of D in z with the free step; -1 where D is fixed.
+  int step_index() const;
+  int num_inequalities() const;
   // Simple bounds on z: the paper's epsilon <= tau_s <= D/V and F_min <= F_i <= F_max, plus a box
-  // on the initial state wide enough never to bind at an optimum (docs/transcription.md).
+  // on the initial state wide enough never to bind at an optimum (docs/transcription.md); with the
+  // free step D_min <= D <= D_max and tau_s <= D_max/V.
   Eigen::VectorXd lower_bounds() const;
   Eigen::VectorXd upper_bounds() const;
 

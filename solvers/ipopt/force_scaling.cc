@@ -49,7 +49,7 @@ void GradientBasedScaling(SparseNlp& nlp, const Eigen::VectorXd& start, const st
 // fraction of the period).
 std::vector<double> ForceScaling(const GaitProblem& problem, const Eigen::VectorXd& w0, double below) {
   const int n = problem.intervals;
-  const double fraction = w0[ShootingLayout::stance_time(n)] / problem.step_time();
+  const double fraction = w0[ShootingLayout::stance_time(n)] / (StepLengthOf(problem, w0) / problem.speed);
   if (!(fraction > 0 && fraction < below)) return {};
   std::vector<double> d(w0.size(), 1.0);
   for (int k = 0; k <= n; ++k) d[ShootingLayout::force(k)] = fraction;

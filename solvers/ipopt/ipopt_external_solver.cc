@@ -48,6 +48,7 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
     record.status = SolveStatus::kFailed;
     record.solver_result = std::string("exception: ") + e.what();
     record.z = start.z;
+    record.step_length = AtStart(problem, start).step_length;
     return record;
   }
   record.solver_result = ipopt.ipopt_status;
@@ -73,6 +74,8 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
   record.evaluations = ipopt.iterations;
   record.smoothed_cost = ipopt.smoothed_cost;
   record.cost = ipopt.cost;
+  record.step_length = ipopt.step_length;
+  record.objective = ipopt.objective;
   record.max_violation = ipopt.max_violation;
   record.seconds = ipopt.seconds;
   record.z = ipopt.z;
@@ -82,8 +85,10 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
   // IPOPT solved the multiple-shooting form, but the single shot of z alone amplifies the
   // integration error past the tolerance (long slow stances, docs/transcription.md): the gait is
   // z restarted from its knot states, judged on their continuity.
-  const Eigen::VectorXd w = ToMultipleShooting(problem, ipopt.z, ipopt.knot_states);
-  const double violation = ShootingViolation(problem, w);
+  GaitProblem at = problem;
+  at.step_length = ipopt.step_length;
+  const Eigen::VectorXd w = ToMultipleShooting(at, ipopt.z, ipopt.knot_states);
+  const double violation = ShootingViolation(at, w);
   if (violation > options.feasibility_tol) return record;
   char miss[96];
   std::snprintf(miss, sizeof miss, ", judged on its continuity (the single shot of z alone misses by %.1e)",
@@ -92,7 +97,10 @@ SolveRecord SolveByIpopt(const GaitProblem& problem, const StartPoint& start, bo
   record.segments = problem.intervals;
   record.segment_starts.assign(ipopt.knot_states.begin() + 1, ipopt.knot_states.end() - 1);
   record.max_violation = violation;
-  record.cost = EvaluateGait(problem, record.z, record.segment_starts).cost;
+  const GaitProblem found = AtStepLength(problem, record.step_length);
+  const GaitTrajectory gait = EvaluateGait(found, record.z, record.segment_starts);
+  record.cost = gait.cost;
+  record.objective = gait.cost_weighted + found.swing_cost_per_distance();
   record.status = JudgeSolve(true, record.cost, record.max_violation, options.feasibility_tol);
   return record;
 }

@@ -232,7 +232,7 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
   const auto begin = std::chrono::steady_clock::now();
   IpoptRecord record;
   MultipleShooting nlp(problem);
-  const Eigen::VectorXd w0 = ToMultipleShooting(problem, start.z, start.knot_states);
+  const Eigen::VectorXd w0 = ToMultipleShooting(AtStart(problem, start), start.z, start.knot_states);
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   Eigen::VectorXd w;
   {
@@ -323,10 +323,14 @@ IpoptRecord SolveOnce(const GaitProblem& problem, const StartPoint& start, const
   record.smoothed_cost = nlp.Cost(w);
   record.z = ToPaperDecision(problem, w);
   record.knot_states = KnotStates(problem, w);
-  // Our own recheck: the paper's transcription and exact integration of z alone.
-  Transcription paper(problem);
+  record.step_length = StepLengthOf(problem, w);
+  // Our own recheck: the paper's transcription and exact integration of z alone, at the D found.
+  const GaitProblem found = AtStepLength(problem, record.step_length);
+  Transcription paper(found);
   record.max_violation = paper.MaxViolation(record.z);
-  record.cost = EvaluateGait(problem, record.z).cost;
+  const GaitTrajectory gait = EvaluateGait(found, record.z);
+  record.cost = gait.cost;
+  record.objective = gait.cost_weighted + found.swing_cost_per_distance();
   const bool solved =
       (status == Ipopt::Solve_Succeeded && !record.success_not_trusted) || record.converged_within_noise;
   // IPOPT's verdict that the problem is infeasible ends the solve as SLSQP's converged endings do:
@@ -367,7 +371,8 @@ IpoptRecord SolveWithIpopt(const GaitProblem& problem, const StartPoint& start, 
     if (SolvedByIpopt(first)) {
       IpoptOptions warm = options;
       warm.warm_start = true;
-      IpoptRecord record = SolveOnce(problem, StartPoint{first.z, first.knot_states, false}, warm);
+      IpoptRecord record =
+          SolveOnce(problem, StartPoint{first.z, first.knot_states, false, first.step_length}, warm);
       record.continuation_iterations = first.iterations;
       record.iterations += first.iterations;
       record.seconds += first.seconds;

@@ -105,6 +105,8 @@ struct IpoptRecord {
   int continuation_iterations = 0;  // of the first solve at delta = c h, where there was one
   double smoothed_cost = 0;         // the objective IPOPT minimised (unscaled)
   double cost = 0;                  // exact C of EvaluateGait at z
+  double step_length = 0;           // D: the problem's, or IPOPT's with the free step
+  double objective = 0;             // exact C_w + C_swing(D) at z
   double max_violation = 0;         // Transcription::MaxViolation of z, the paper's single shot
   KktResiduals kkt;                 // at IPOPT's last point
   // IPOPT stalled, but at a point whose KKT residuals are within the stall tolerances.
