@@ -8,13 +8,23 @@
 
 namespace gaitopt::cli {
 
+namespace {
+
+// --step is required unless D is free (then it is refused, by BuildProblems).
+void CheckStep(const OptimizeArgs& args) {
+  if (!args.free_step && args.step == 0) throw UsageError("--step: required (or --free-step)");
+}
+
+}  // namespace
+
 std::pair<GaitProblem, SolveOptions> OptimizeSetup(const OptimizeArgs& args) {
+  CheckStep(args);
   ProblemSetup setup = BuildProblems(ProblemArgsOf(args, {{args.speed, args.step, args.slope}}));
   return {std::move(setup.problems.front()), std::move(setup.options)};
 }
 
 int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
-  if (!args.free_step && args.step == 0) throw UsageError("--step: required (or --free-step)");
+  CheckStep(args);
   // The problem's flags, then the files, then the solver's.
   std::unique_ptr<sim::Model> model;
   OwnChecks files;

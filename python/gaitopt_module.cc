@@ -219,6 +219,8 @@ void BindOptimizeArgs(py::module_& m) {
       .def_readwrite("slope", &cli::OptimizeArgs::slope)
       .def_readwrite("work_weights", &cli::OptimizeArgs::work_weights)
       .def_readwrite("swing_cost", &cli::OptimizeArgs::swing_cost)
+      .def_readwrite("free_step", &cli::OptimizeArgs::free_step)
+      .def_readwrite("free_step_range", &cli::OptimizeArgs::free_step_range)
       .def_readwrite("max_evaluations", &cli::OptimizeArgs::max_evaluations)
       .def_readwrite("refine", &cli::OptimizeArgs::refine)
       .def_readwrite("max_knots", &cli::OptimizeArgs::max_knots)

@@ -153,16 +153,18 @@ def _path(name, path, optional=False):
     return os.fspath(path)
 
 
-def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts, seed=_OPTIMIZE.seed,
+def optimize(speed, step=None, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts, seed=_OPTIMIZE.seed,
              force_max=_OPTIMIZE.force_max, force_min=_OPTIMIZE.force_min, min_stance=_OPTIMIZE.min_stance,
              end_refinement=_OPTIMIZE.end_refinement, smoothing=_OPTIMIZE.smoothing,
              smoothing_speed=_OPTIMIZE.smoothing_speed, slope=_OPTIMIZE.slope,
              work_weights=tuple(_OPTIMIZE.work_weights), swing_cost=tuple(_OPTIMIZE.swing_cost),
              refine=_OPTIMIZE.refine, max_knots=_OPTIMIZE.max_knots, max_evaluations=_OPTIMIZE.max_evaluations,
-             solver=_OPTIMIZE.solver, ipopt_options=None, jobs=None, quiet=False):
+             solver=_OPTIMIZE.solver, ipopt_options=None, jobs=None, quiet=False, free_step=None):
     """The least-positive-work periodic gait at speed V and step length D (`gaitopt optimize`).
 
-    speed, step: V and D along the ground (D in (0, 2)). knots: the grids N solved, coarse to fine;
+    speed, step: V and D along the ground (D in (0, 2)). free_step: instead of step, D a decision
+    variable in (A, B) or "A:B" (True: 0.05:1.9), chosen by the objective with swing_cost
+    (docs/swing-cost.md, "The free step"); the Gait's step is the D found. knots: the grids N solved, coarse to fine;
     starts: seeded starts on the coarsest (walking-, running-, pendular-like, then random from
     `seed`), each optimum they find (a basin) warm-started onto every finer grid. force_max, force_min: bounds on the leg force [body
     weights]; min_stance: the shortest stance. end_refinement: m of (T11), the grid intervals at
@@ -183,7 +185,9 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
     keywords (Gait.warnings keeps the file's text).
     """
     a = _gaitopt.OptimizeArgs()
-    a.speed, a.step = _number("speed", speed), _number("step", step)
+    a.speed = _number("speed", speed)
+    a.step = 0.0 if step is None else _number("step", step)
+    _free_step_args(a, free_step)
     a.knots, a.starts = _sequence("knots", knots, _integer), _integer("starts", starts)
     a.seed = _seed(seed)
     a.force_max, a.force_min = _number("force_max", force_max), _number("force_min", force_min)
@@ -203,10 +207,22 @@ def optimize(speed, step, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.starts,
                   refine=a.refine, max_knots=a.max_knots,
                   max_evaluations=a.max_evaluations, solver=a.solver, ipopt_options=a.ipopt_options,
                   jobs=jobs, quiet=bool(quiet))
+    if a.free_step:
+        called.pop("step")
+        called["free_step"] = a.free_step_range
     gait = Gait(json.loads(_call("optimize", a, _command("optimize", called))))
     for w in gait.warnings:
         _warnings.warn(_python_names(w, "optimize"), RuntimeWarning, stacklevel=2)
     return gait
+
+
+def _free_step_args(a, free_step):
+    # free_step: None or False (D fixed), True (the default range), (A, B) or "A:B".
+    if free_step is not None and free_step is not False:
+        a.free_step = True
+        if free_step is not True:
+            a.free_step_range = free_step if isinstance(free_step, str) else ":".join(
+                repr(_number("free_step", x)) for x in free_step)
 
 
 def _gait_text(gait):
@@ -264,11 +280,7 @@ def collisional(speed, step=None, slope=0.0, swing_cost=(0.0,), free_step=None):
     a.speed, a.slope = _number("speed", speed), _number("slope", slope)
     a.step = 0.0 if step is None else _number("step", step)
     a.swing_cost = _sequence("swing_cost", swing_cost, _number)
-    if free_step is not None and free_step is not False:
-        a.free_step = True
-        if free_step is not True:
-            a.free_step_range = free_step if isinstance(free_step, str) else ":".join(
-                repr(_number("free_step", x)) for x in free_step)
+    _free_step_args(a, free_step)
     return json.loads(_call("collisional", a))
 
 
