@@ -384,3 +384,20 @@ set_tests_properties(cli.make_fixture_gait cli.make_fixture_unstable_gait cli.ma
                      docs.slurm_script cli.map_resume cli.map_tiny_with_figures cli.slopes_small cli.render_files
                      cli.run_tiny_report cli.optimize_answer_warnings_failure_jobs PROPERTIES PROCESSORS 2)
 set_tests_properties(cli.map_mpi PROPERTIES PROCESSORS 3)
+
+# optimize --free-step against the analytic free step, the fixed steps and its readers (free_step_test.py).
+gaitopt_test_dir(free_step_work free_step)
+add_test(NAME cli.free_step
+         COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/free_step_test.py $<TARGET_FILE:gaitopt>
+                 ${free_step_work})
+set_tests_properties(cli.free_step PROPERTIES LABELS slow PROCESSORS 2)
+# Bad free steps for optimize: one line, exit 2, nothing written.
+gaitopt_cli_test(optimize_free_step_with_step 2 "--free-step: the step length is what it finds; leave out --step"
+                 optimize --speed 0.5 --step 0.5 --free-step --swing-cost 0.01)
+gaitopt_cli_test(optimize_free_step_reversed 2 "--free-step: '1.5:0.5' must satisfy 0 < A < B < 2"
+                 optimize --speed 0.5 --free-step 1.5:0.5 --swing-cost 0.01)
+gaitopt_cli_test(optimize_free_step_outside 2 "--free-step: '0.5:2.5' must satisfy 0 < A < B < 2"
+                 optimize --speed 0.5 --free-step 0.5:2.5 --swing-cost 0.01)
+gaitopt_cli_test(optimize_free_step_word 2 "--free-step"
+                 optimize --speed 0.5 --free-step long --swing-cost 0.01)
+gaitopt_cli_test(optimize_no_step 2 "--step: required .or --free-step." optimize --speed 0.5)
