@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "analytic/collisional.h"
 #include "analytic/minimize.h"
@@ -19,41 +20,62 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Which cost of the collisional gaits at (V, D, G) is minimised: the optimum's, or one gait's.
 enum class Which { kOptimum, kWalking, kImpulsiveRunning, kPendularRunning };
 
-// That cost at D, +infinity where the gait is infeasible or not defined (the walk below V ~ D/30).
-double WorkCost(double speed, double step, double slope, Which which, GaitLabel* label) {
+// The collisional gaits at (V, D, G); none where they are not defined (the walk below V ~ D/30).
+std::optional<CollisionalGaits> GaitsAt(double speed, double step, double slope) {
   try {
-    const CollisionalGaits g = AnalyticOptimum(speed, step, slope);
-    switch (which) {
-      case Which::kOptimum:
-        if (label) *label = g.optimal;
-        return g.optimal_cost;
-      case Which::kWalking: return g.walking.feasible ? g.walking.cost : kInfinity;
-      case Which::kImpulsiveRunning: return g.impulsive_running;
-      case Which::kPendularRunning: return g.pendular_running.feasible ? g.pendular_running.cost : kInfinity;
-    }
+    return AnalyticOptimum(speed, step, slope);
   } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+}
+
+// The cost minimised of gaits `g`: the optimum's, or one gait's; +infinity where it is infeasible.
+double WorkCost(const std::optional<CollisionalGaits>& g, Which which, GaitLabel* label) {
+  if (!g) return kInfinity;
+  switch (which) {
+    case Which::kOptimum:
+      if (label) *label = g->optimal;
+      return g->optimal_cost;
+    case Which::kWalking: return g->walking.feasible ? g->walking.cost : kInfinity;
+    case Which::kImpulsiveRunning: return g->impulsive_running;
+    case Which::kPendularRunning: return g->pendular_running.feasible ? g->pendular_running.cost : kInfinity;
   }
   return kInfinity;
 }
 
-std::optional<FreeStepChoice> Choose(double speed, double slope, double c, double k, double lo, double hi,
+// The analytic gaits on the grid of D of every search (spacing at most 0.01), evaluated once for the
+// four costs minimised over it.
+struct StepGrid {
+  double lo = 0, hi = 0;
+  int samples = 0;
+  std::vector<std::optional<CollisionalGaits>> gaits;  // at lo + (hi - lo) i / samples, i = 0..samples
+};
+
+std::optional<FreeStepChoice> Choose(double speed, double slope, double c, double k, const StepGrid& grid,
                                      Which which) {
   const auto total = [&](double d) {
-    return WorkCost(speed, d, slope, which, nullptr) + SwingCostPerDistance(speed, d, c, k);
+    return WorkCost(GaitsAt(speed, d, slope), which, nullptr) + SwingCostPerDistance(speed, d, c, k);
   };
-  const int samples = std::max(1, static_cast<int>(std::ceil((hi - lo) / 0.01)));
-  const auto [step, cost] = MinimizeOnGrid(total, lo, hi, samples, std::numeric_limits<double>::digits / 2);
+  const auto at = [&](int i) { return grid.lo + (grid.hi - grid.lo) * i / grid.samples; };
+  int best = 0;
+  double best_value = kInfinity;
+  for (int i = 0; i <= grid.samples; ++i) {
+    const double value = WorkCost(grid.gaits[i], which, nullptr) + SwingCostPerDistance(speed, at(i), c, k);
+    if (i == 0 || value < best_value) best = i, best_value = value;
+  }
+  const auto [step, cost] = RefineGridMinimum(total, grid.lo, grid.hi, grid.samples, best, best_value,
+                                              std::numeric_limits<double>::digits / 2);
   if (!std::isfinite(cost)) return std::nullopt;
   FreeStepChoice choice;
   choice.step_length = step;
   choice.cost_swing = SwingCostPerDistance(speed, step, c, k);
-  choice.cost_work = WorkCost(speed, step, slope, which, &choice.gait);
+  choice.cost_work = WorkCost(GaitsAt(speed, step, slope), which, &choice.gait);
   choice.cost = choice.cost_work + choice.cost_swing;
   if (which == Which::kWalking) choice.gait = GaitLabel::kWalking;
   if (which == Which::kImpulsiveRunning) choice.gait = GaitLabel::kImpulsiveRunning;
   if (which == Which::kPendularRunning) choice.gait = GaitLabel::kPendularRunning;
-  choice.at_lower_bound = step - lo <= 1e-6;
-  choice.at_upper_bound = hi - step <= 1e-6;
+  choice.at_lower_bound = step - grid.lo <= 1e-6;
+  choice.at_upper_bound = grid.hi - step <= 1e-6;
   return choice;
 }
 
@@ -71,9 +93,10 @@ FreeStepGaits FreeStepCollisional(double speed, double slope, double swing_cost,
   if (!(std::isfinite(swing_exponent) && swing_exponent > 0))
     throw std::invalid_argument("free step: swing exponent k = " + std::to_string(swing_exponent) +
                                 " must be positive");
-  const auto choose = [&](Which which) {
-    return Choose(speed, slope, swing_cost, swing_exponent, step_lo, step_hi, which);
-  };
+  StepGrid grid{step_lo, step_hi, std::max(1, static_cast<int>(std::ceil((step_hi - step_lo) / 0.01))), {}};
+  for (int i = 0; i <= grid.samples; ++i)
+    grid.gaits.push_back(GaitsAt(speed, step_lo + (step_hi - step_lo) * i / grid.samples, slope));
+  const auto choose = [&](Which which) { return Choose(speed, slope, swing_cost, swing_exponent, grid, which); };
   FreeStepGaits g;
   const std::optional<FreeStepChoice> optimum = choose(Which::kOptimum);
   if (!optimum)

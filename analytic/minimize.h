@@ -11,6 +11,20 @@
 
 namespace gaitopt {
 
+// MinimizeOnGrid's second half, for a caller that sampled the grid itself (several functions of one
+// expensive evaluation): Brent's method to `bits` bits between sample `best`'s neighbours, and
+// (x, f(x)) where it is lower than best_value, else that sample.
+template <class F>
+std::pair<double, double> RefineGridMinimum(const F& f, double lo, double hi, int samples, int best,
+                                            double best_value, int bits) {
+  const auto at = [&](int i) { return lo + (hi - lo) * i / samples; };
+  std::uintmax_t iterations = 200;
+  const auto refined = boost::math::tools::brent_find_minima(
+      f, at(std::max(best - 1, 0)), at(std::min(best + 1, samples)), bits, iterations);
+  if (refined.second < best_value) return refined;
+  return {at(best), best_value};
+}
+
 // The least of f over [lo, hi]: f at lo + (hi - lo) i / samples for i = 0..samples, then Brent's
 // method to `bits` bits between the least sample's neighbours (the grid finds the right smooth
 // piece, Brent's method its minimum). Returns (x, f(x)): Brent's point where it is lower than the
@@ -24,11 +38,7 @@ std::pair<double, double> MinimizeOnGrid(const F& f, double lo, double hi, int s
     const double value = f(at(i));
     if (value < best_value) best = i, best_value = value;
   }
-  std::uintmax_t iterations = 200;
-  const auto refined = boost::math::tools::brent_find_minima(
-      f, at(std::max(best - 1, 0)), at(std::min(best + 1, samples)), bits, iterations);
-  if (refined.second < best_value) return refined;
-  return {at(best), best_value};
+  return RefineGridMinimum(f, lo, hi, samples, best, best_value, bits);
 }
 
 }  // namespace gaitopt

@@ -7,7 +7,7 @@ add_library(gaitopt_app STATIC
   map_command.cc run_command.cc slopes_command.cc plot_command.cc
   # What several share: argument checks, the problem from the flags, what is written and printed.
   checks.cc problem_args.cc gait_output.cc replay_output.cc video.cc map_analytic.cc map_output.cc
-  run_report.cc basins_output.cc free_step_output.cc
+  run_report.cc basins_output.cc free_step_output.cc choose_command.cc choose_summary.cc
   progress.cc provenance.cc ranges.cc resources.cc solver.cc subprocess.cc)
 set_target_properties(gaitopt_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_dependencies(gaitopt_app gaitopt_build_info)

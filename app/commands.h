@@ -264,6 +264,30 @@ struct SlopesArgs {
 // DIR/slopes.csv, slopes_analytic.csv, slopes.json, gaits/, fig5_slope.png.
 int RunSlopes(const SlopesArgs& args, const std::string& command_line);
 
+struct ChooseArgs {
+  std::string speeds = "0.1:2.0:40";       // V, start:stop:count or a,b,c
+  std::vector<double> swing_cost;          // c[, k] of C_swing (docs/swing-cost.md); required
+  bool free_step = true;                   // always: the step is what `choose` finds
+  std::string free_step_range = "0.05:1.9";  // A:B, the bounds of D
+  double slope = 0;                        // G [rad], positive uphill
+  std::vector<double> work_weights = {1, 0};  // B1, B2 of C_w (S2c)
+  std::vector<int> knots = {8, 16, 32};
+  int starts = 4;
+  std::uint64_t seed = 1;
+  double refine = 2e-5;
+  int max_knots = 256;
+  int end_refinement = 2;
+  int jobs = 0;  // speeds solved side by side; 0: all cores
+  std::string solver = "auto";
+  std::vector<std::string> ipopt_options;
+  std::string out_dir = "gaitopt-choose";
+  bool figures = true;
+};
+// The gait a biped would choose at each speed: the free-step optimum with the swing cost
+// (docs/swing-cost.md, "The chosen gait"): DIR/choose.csv, choose_analytic.csv, choose.json,
+// gaits/, fig6_choose.png.
+int RunChoose(const ChooseArgs& args, const std::string& command_line);
+
 struct PlotArgs {
   std::string gait_file;
   std::string output;              // PNG, SVG or PDF

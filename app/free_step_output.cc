@@ -9,7 +9,7 @@
 namespace gaitopt::cli {
 void PrintFreeStep(const OptimizeResult& r, std::ostream& os) {
   const GaitProblem& p = r.problem;
-  const std::optional<FreeStepGaits> analytic = FreeStepLimit(p);
+  const std::optional<FreeStepGaits>& analytic = r.free_step_analytic;
   char line[512];
   char versus[160] = "";
   if (analytic) {
@@ -47,7 +47,7 @@ nlohmann::json FreeStepJson(const OptimizeResult& r) {
                    {"source", a.source},
                    {"estimated_error", a.estimated_error ? nlohmann::json(*a.estimated_error) : nullptr}};
   }
-  const std::optional<FreeStepGaits> analytic = FreeStepLimit(p);
+  const std::optional<FreeStepGaits>& analytic = r.free_step_analytic;
   j["analytic"] = nullptr;
   if (analytic) {
     const auto choice = [](const FreeStepChoice& c) {

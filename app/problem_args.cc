@@ -144,5 +144,6 @@ template ProblemArgs ProblemArgsOf(const OptimizeArgs&, std::vector<ProblemPoint
 template ProblemArgs ProblemArgsOf(const MapArgs&, std::vector<ProblemPoint>);
 template ProblemArgs ProblemArgsOf(const RunArgs&, std::vector<ProblemPoint>);
 template ProblemArgs ProblemArgsOf(const SlopesArgs&, std::vector<ProblemPoint>);
+template ProblemArgs ProblemArgsOf(const ChooseArgs&, std::vector<ProblemPoint>);
 
 }  // namespace gaitopt::cli

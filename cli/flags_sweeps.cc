@@ -138,42 +138,35 @@ CLI::App* AddSlopes(CLI::App& app, SlopesArgs& slopes) {
       ->delimiter(',')
       ->capture_default_str();
   AddSwingCostFlag(slopes_cmd, slopes.swing_cost);
-  slopes_cmd->add_option("--knots", slopes.knots, "Grid sizes N, comma separated")
-      ->delimiter(',')
-      ->capture_default_str();
-  slopes_cmd
-      ->add_option("--starts", slopes.starts,
-                   "Seeded starts per grid: walking-, running-, pendular-like, then random")
-      ->capture_default_str();
-  slopes_cmd->add_option("--seed", slopes.seed, "Seed of the random starts")->capture_default_str();
-  slopes_cmd
-      ->add_option(
-          "--refine", slopes.refine,
-          "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; 0: off)")
-      ->capture_default_str();
-  slopes_cmd->add_option("--max-knots", slopes.max_knots, "Finest grid --refine may add")
-      ->capture_default_str();
-  slopes_cmd
-      ->add_option(
-          "--end-refinement", slopes.end_refinement,
-          "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
-      ->capture_default_str();
-  slopes_cmd
-      ->add_option("--jobs", slopes.jobs,
-                   "Slopes solved side by side (0: all cores); the result does not depend on it")
-      ->capture_default_str();
-  slopes_cmd
-      ->add_option("--solver", slopes.solver,
-                   "NLP solver: auto (IPOPT where this build has it, SLSQP where IPOPT fails), slsqp (NLopt, "
-                   "the paper's method on its single shooting) or ipopt (sparse multiple shooting)")
-      ->capture_default_str();
-  slopes_cmd->add_option(
-      "--ipopt-option", slopes.ipopt_options,
-      "IPOPT option NAME=VALUE, by IPOPT's own names (repeatable; with --solver auto or ipopt)");
+  AddSweepSolveFlags(slopes_cmd, slopes, "Slopes");
   slopes_cmd->add_option("--out", slopes.out_dir, "Output directory (created if missing)")
       ->capture_default_str();
   slopes_cmd->add_flag("!--no-figures", slopes.figures, "Skip fig5_slope.png");
   return slopes_cmd;
+}
+
+CLI::App* AddChoose(CLI::App& app, ChooseArgs& choose) {
+  CLI::App* cmd = app.add_subcommand(
+      "choose", "The gait a biped would choose at each speed: the free step with the swing cost, with Fig. 6 "
+                "(choose.csv, choose.json, fig6_choose.png)");
+  cmd->add_option("--speeds", choose.speeds, "Speeds V: start:stop:count or a,b,c")->capture_default_str();
+  cmd->add_option("--swing-cost", choose.swing_cost,
+                  "c[,k]: a leg-swing power c f^k per unit weight at the step frequency f = V/D, C_swing = "
+                  "c f^k / V added to the objective (k = 4 where not given)")
+      ->delimiter(',')
+      ->expected(1, 2)
+      ->required();
+  cmd->add_option("--free-step", choose.free_step_range, "A:B, the bounds of the step length D")
+      ->capture_default_str();
+  cmd->add_option("--slope", choose.slope, "Ground angle G [rad], positive uphill, |G| < 0.5")->capture_default_str();
+  cmd->add_option("--work-weights", choose.work_weights,
+                  "B1,B2 of C_w = (B1 W+ + B2 |W-|)/D (1,0: the paper's C; Margaria's 4,0.8333)")
+      ->delimiter(',')
+      ->capture_default_str();
+  AddSweepSolveFlags(cmd, choose, "Speeds");
+  cmd->add_option("--out", choose.out_dir, "Output directory (created if missing)")->capture_default_str();
+  cmd->add_flag("!--no-figures", choose.figures, "Skip fig6_choose.png");
+  return cmd;
 }
 
 }  // namespace gaitopt::cli

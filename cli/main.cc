@@ -62,6 +62,8 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = AddRun(app, run);
   SlopesArgs slopes;
   CLI::App* slopes_cmd = AddSlopes(app, slopes);
+  ChooseArgs choose;
+  CLI::App* choose_cmd = AddChoose(app, choose);
   PlotArgs plot;
   CLI::App* plot_cmd = AddPlot(app, plot);
 #ifdef GAITOPT_HAVE_MPI
@@ -122,6 +124,7 @@ int main(int argc, char** argv) {
     if (*run_cmd) return RunMainJob(run, command_line);
     if (*plot_cmd) return RunPlot(plot);
     if (*slopes_cmd) return RunSlopes(slopes, command_line);
+    if (*choose_cmd) return RunChoose(choose, command_line);
   } catch (const UsageError& e) {
     if (speaks) std::cerr << "gaitopt: error: " << e.what() << "\n";
     return finish(kExitUsage);

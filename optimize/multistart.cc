@@ -194,6 +194,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   MultiGrid m(base, options);
   for (const int intervals : n) ValidateProblem(m.OnGrid(intervals));
   m.step_guesses = FreeStepLimit(base);
+  m.out.free_step_analytic = m.step_guesses;
   m.out.options = options;
   for (size_t g = 0; g < options.intervals.size(); ++g) {
     m.grids.push_back(options.intervals[g]);

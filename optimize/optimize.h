@@ -89,6 +89,8 @@ struct OptimizeResult {
   // With the free step, the answer of the objective C_w + C_swing by the same rules, through the
   // same grids, each at the D it found (the quantity the basins are ranked by); else empty.
   std::optional<CostAnswer> answer_objective;
+  // With the free step, FreeStepLimit of the problem (the seeded starts' D, the answer's check).
+  std::optional<FreeStepGaits> free_step_analytic;
   double seconds = 0;
 };
 
