@@ -401,3 +401,14 @@ gaitopt_cli_test(optimize_free_step_outside 2 "--free-step: '0.5:2.5' must satis
 gaitopt_cli_test(optimize_free_step_word 2 "--free-step"
                  optimize --speed 0.5 --free-step long --swing-cost 0.01)
 gaitopt_cli_test(optimize_no_step 2 "--step: required .or --free-step." optimize --speed 0.5)
+
+# gaitopt choose against the analytic free step, its gait changes, exponent, files and figure (choose_test.py).
+gaitopt_test_dir(choose_work choose)
+add_test(NAME cli.choose
+         COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/choose_test.py $<TARGET_FILE:gaitopt> ${choose_work})
+set_tests_properties(cli.choose PROPERTIES LABELS slow PROCESSORS 2)
+gaitopt_cli_test(choose_no_swing_cost 2 "--swing-cost is required" choose --out unused)
+gaitopt_cli_test(choose_reversed 2 "--free-step: '1.5:0.5' must satisfy 0 < A < B < 2"
+                 choose --swing-cost 0.01 --free-step 1.5:0.5 --out unused)
+gaitopt_cli_test(choose_bad_speed 2 "--speed = -0.5: must be finite and positive"
+                 choose --swing-cost 0.01 --speeds -0.5,0.5 --out unused)

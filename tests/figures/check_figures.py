@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The figures keep the layout rules of scripts/figure_layout.py, and the plot draws the gait's numbers.
 
-Usage: check_figures.py --scripts DIR --map MAPDIR --gait GAIT.json [--gait ...] --slopes SLOPESDIR
+Usage: check_figures.py --scripts DIR --map MAPDIR --gait GAIT.json [--gait ...] --slopes SLOPESDIR --choose CHOOSEDIR
 Draws Fig. 3 and Fig. 4 from a `gaitopt map` directory and from a 24 x 24 map labelled from its
 analytic boundaries (the default map's grid), Fig. 2 and the `gaitopt plot` figure from the gait
 files, and checks: no legend covers data and every text lies inside the figure (check_layout); a
@@ -224,6 +224,7 @@ def main():
     parser.add_argument("--map", required=True, help="output directory of 'gaitopt map'")
     parser.add_argument("--gait", action="append", required=True, help="gait file (repeat)")
     parser.add_argument("--slopes", required=True, help="output directory of 'gaitopt slopes' (two points)")
+    parser.add_argument("--choose", required=True, help="output directory of 'gaitopt choose'")
     args = parser.parse_args()
     sys.path.insert(0, args.scripts)
     global LAYOUT
@@ -231,6 +232,7 @@ def main():
     import fig2_profiles
     import figure_layout as LAYOUT
     import fig5_slope
+    import fig6_choose
     import figures
 
     self_test()
@@ -245,6 +247,15 @@ def main():
     expect_layout("Fig. 5 (two points)", fig)
     one = dict(summary, points=summary["points"][:1])
     expect_layout("Fig. 5 (one point)", fig5_slope.build_fig5(rows, analytic, one))
+    rows, analytic, summary = fig6_choose.read_choose(args.choose)
+    fig = fig6_choose.build_fig6(rows, analytic, summary)
+    # Every optimised D* and objective is drawn where choose.csv puts it.
+    drawn = sorted((round(x, 12), round(y, 12)) for ax in fig.axes for line in ax.get_lines()
+                   if line.get_marker() == "o" for x, y in zip(line.get_xdata(), line.get_ydata()))
+    expected = sorted((round(float(r["speed"]), 12), round(float(r[key]), 12)) for r in rows
+                      for key in ("step", "answer_objective") if r[key])
+    expect(drawn == expected, f"Fig. 6: the optimised points drawn {drawn} are not choose.csv's {expected}")
+    expect_layout("Fig. 6", fig)
     tables = figures.read_map(args.map)
     expect_layout("Fig. 3 (tiny map)", figures.build_fig3(tables["map"], tables["boundaries"]))
     expect_layout("Fig. 3 (24 x 24 map)", figures.build_fig3(synthetic_map(tables), tables["boundaries"]))
