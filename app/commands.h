@@ -238,6 +238,10 @@ struct RunArgs {
   double slope_gaits = 0.1;  // the walk at (0.5, 0.5) also uphill at +G and downhill at -G; 0: not
   std::vector<double> work_weights = {1, 0};  // B1, B2 of C_w (S2c), of every gait
   std::vector<double> swing_cost = {0};       // c[, k] of C_swing (docs/swing-cost.md), of every gait
+  // The chosen gait: the free-step optimum at this V with this swing cost (docs/swing-cost.md,
+  // "The chosen gait"); 0: none.
+  double chosen_speed = 0.5;
+  std::vector<double> chosen_swing_cost = {0.01};
   int width = 640, height = 480, fps = 30;
   int video_steps = 3;
 };

@@ -88,6 +88,16 @@ RunPlan PlanRun(const RunArgs& args) {
   };
   ProblemSetup setup = BuildProblems(shared, own);  // UsageError on a bad slope, weights or grid
   plan.problems = std::move(setup.problems);
+  if (!(std::isfinite(args.chosen_speed) && args.chosen_speed >= 0))
+    throw UsageError("--chosen-speed = " + std::to_string(args.chosen_speed) + ": must be finite and >= 0");
+  if (args.chosen_speed > 0) {
+    // The chosen gait: run's problem at V with D free and the chosen swing cost.
+    ProblemArgs chosen = ProblemArgsOf(args, {{args.chosen_speed, 0.0, args.slope}});
+    chosen.free_step = true;
+    chosen.swing_cost = args.chosen_swing_cost;
+    plan.problems.push_back(BuildProblems(chosen).problems.front());
+    plan.gaits.push_back({"chosen_gait", args.chosen_speed, 0.0, args.slope});
+  }
   // The same refinement as `optimize` and the map; each gait's independent solves on every core
   // (the gaits run side by side, and the pendular run lasts longest).
   plan.options = std::move(setup.options);
@@ -209,9 +219,10 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
     std::fflush(stdout);
   };
 
-  stage(1, args.slope_gaits != 0
-               ? "optimising the walk, the pendular run and the impulsive run; the walk uphill and downhill"
-               : "optimising the walk, the pendular run and the impulsive run");
+  std::string gaits = "optimising the walk, the pendular run and the impulsive run";
+  if (args.slope_gaits != 0) gaits += "; the walk uphill and downhill";
+  if (args.chosen_speed > 0) gaits += "; the chosen gait";
+  stage(1, gaits);
   int status = kExitOk;
   const std::vector<OptimizeResult> results = OptimizeGaits(args, plan, command_line, status);
 

@@ -116,6 +116,31 @@ void WriteGaitRow(std::ostream& md, const std::string& name, const OptimizeResul
      << " | [gait](" << name << ".json), [replay](" << name << ".replay.json) |\n";
 }
 
+// The chosen gait's paragraph: the free step's D and objective against the analytic free step's.
+void WriteChosenGait(std::ostream& md, const std::string& name, const OptimizeResult& r,
+                     const std::optional<sim::ReplayReport>& replay) {
+  const GaitProblem& p = r.problem;
+  md << "\n## The chosen gait\n\n"
+     << Fmt("At V = %g with the step free in ", p.speed) << Fmt("[%g, ", p.step_min) << Fmt("%g] and a leg-swing ", p.step_max)
+     << Fmt("cost c = %g, ", p.swing_cost) << Fmt("k = %g (docs/swing-cost.md): ", p.swing_exponent);
+  if (r.status != SolveStatus::kConverged || !r.answer_objective) {
+    md << "the solve " << SolveStatusName(r.status) << ".\n";
+    return;
+  }
+  const CostAnswer& a = *r.answer_objective;
+  md << GaitLabelName(r.features.label) << Fmt(" at D = %.6f", p.step_length)
+     << Fmt(", objective C_w + C_swing = %.6f", a.value)
+     << (a.estimated_error ? Fmt(" ± %.1e", *a.estimated_error) : std::string(" (no estimated error)"));
+  if (r.free_step_analytic) {
+    const FreeStepChoice& c = r.free_step_analytic->optimum;
+    md << "; the analytic free step chooses " << GaitLabelName(c.gait) << Fmt(" at D* = %.6f", c.step_length)
+       << Fmt(" with %.6f", c.cost) << Fmt(" (%+.1e relative)", (a.value - c.cost) / CostErrorScale(c.cost, p.slope));
+  }
+  md << (replay ? Fmt("; MuJoCo's periodicity residual %.1e", replay->periodicity_residual) : std::string())
+     << ". [mp4](" << name << ".mp4), ![](" << name << ".png), [gait](" << name << ".json), [replay](" << name
+     << ".replay.json)\n";
+}
+
 // The map's paragraph and its figures.
 void WriteMap(std::ostream& md, const RunArgs& args, const nlohmann::json& map_summary) {
   const int compared = map_summary.value("answer_cells_compared", 0);
@@ -148,8 +173,12 @@ std::string RunReport(const RunArgs& args, const std::string& command_line, cons
   WriteIntroduction(md, args, command_line, options);
   const bool weighted = args.work_weights != std::vector<double>{1, 0};
   WriteTableHeader(md, weighted);
-  for (size_t i = 0; i < results.size(); ++i)
-    WriteGaitRow(md, gaits[i].name, results[i], replays[i], weighted);
+  for (size_t i = 0; i < results.size(); ++i) {
+    if (!results[i].problem.free_step) WriteGaitRow(md, gaits[i].name, results[i], replays[i], weighted);
+  }
+  for (size_t i = 0; i < results.size(); ++i) {
+    if (results[i].problem.free_step) WriteChosenGait(md, gaits[i].name, results[i], replays[i]);
+  }
   md << "\n## Figures\n\n![Fig. 2: force and leg length](fig2_profiles.png)\n\n";
   if (args.map) WriteMap(md, args, map_summary);
   return md.str();

@@ -113,6 +113,16 @@ CLI::App* AddRun(CLI::App& app, RunArgs& run) {
       ->delimiter(',')
       ->capture_default_str();
   AddSwingCostFlag(run_cmd, run.swing_cost);
+  run_cmd
+      ->add_option("--chosen-speed", run.chosen_speed,
+                   "Also the gait a biped would choose at this V, its step free (0: not)")
+      ->capture_default_str();
+  run_cmd
+      ->add_option("--chosen-swing-cost", run.chosen_swing_cost,
+                   "c[,k] of the swing cost that chooses that gait's step (k = 4 where not given)")
+      ->delimiter(',')
+      ->expected(1, 2)
+      ->capture_default_str();
   run_cmd->add_option("--width", run.width, "Video width [pixels, even]")->capture_default_str();
   run_cmd->add_option("--height", run.height, "Video height [pixels, even]")->capture_default_str();
   run_cmd->add_option("--fps", run.fps, "Video frames per second")->capture_default_str();
