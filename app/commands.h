@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -83,7 +84,7 @@ std::pair<std::vector<double>, std::vector<double>> MapRanges(const std::string&
 
 struct OptimizeArgs {
   double speed = 0;
-  double step = 0;
+  double step = std::numeric_limits<double>::quiet_NaN();  // NaN: not given (required unless free_step)
   std::vector<int> knots = {8, 16, 32};
   int starts = 4;
   std::uint64_t seed = 1;

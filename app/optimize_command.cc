@@ -10,16 +10,23 @@ namespace gaitopt::cli {
 
 namespace {
 
-// --step is required unless D is free (then it is refused, by BuildProblems).
+// --step is required unless D is free, and then refused.
 void CheckStep(const OptimizeArgs& args) {
-  if (!args.free_step && args.step == 0) throw UsageError("--step: required (or --free-step)");
+  if (args.free_step && !std::isnan(args.step))
+    throw UsageError("--free-step: the step length is what it finds; leave out --step");
+  if (!args.free_step && std::isnan(args.step)) throw UsageError("--step: required (or --free-step)");
+}
+
+// The problem's point: D is the solve's with the free step.
+ProblemPoint PointOf(const OptimizeArgs& args) {
+  return {args.speed, args.free_step ? 0.0 : args.step, args.slope};
 }
 
 }  // namespace
 
 std::pair<GaitProblem, SolveOptions> OptimizeSetup(const OptimizeArgs& args) {
   CheckStep(args);
-  ProblemSetup setup = BuildProblems(ProblemArgsOf(args, {{args.speed, args.step, args.slope}}));
+  ProblemSetup setup = BuildProblems(ProblemArgsOf(args, {PointOf(args)}));
   return {std::move(setup.problems.front()), std::move(setup.options)};
 }
 
@@ -34,7 +41,7 @@ int RunOptimize(const OptimizeArgs& args, const std::string& command_line) {
     CheckWritable(args.report);
     if (args.simulate) model = LoadModel("");
   };
-  const ProblemSetup setup = BuildProblems(ProblemArgsOf(args, {{args.speed, args.step, args.slope}}), files);
+  const ProblemSetup setup = BuildProblems(ProblemArgsOf(args, {PointOf(args)}), files);
   const GaitProblem& problem = setup.problems.front();
   const SolveOptions& options = setup.options;
 

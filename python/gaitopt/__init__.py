@@ -186,7 +186,7 @@ def optimize(speed, step=None, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.st
     """
     a = _gaitopt.OptimizeArgs()
     a.speed = _number("speed", speed)
-    a.step = 0.0 if step is None else _number("step", step)
+    a.step = float("nan") if step is None else _number("step", step)
     _free_step_args(a, free_step)
     a.knots, a.starts = _sequence("knots", knots, _integer), _integer("starts", starts)
     a.seed = _seed(seed)

@@ -14,7 +14,8 @@ import re
 import subprocess
 import sys
 
-SUBCOMMANDS = ["optimize", "simulate", "render", "plot", "collisional", "boundaries", "map", "run", "slopes"]
+SUBCOMMANDS = ["optimize", "simulate", "render", "plot", "collisional", "boundaries", "map", "run", "slopes",
+               "choose"]
 
 
 def help_options(gaitopt, sub):
