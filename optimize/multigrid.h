@@ -62,6 +62,12 @@ struct MultiGrid {
   // again on it (by the external solver alone) beside the basins' warm starts; a basin it founds
   // is refined like any other (docs/optimizing.md, "Basins").
   void RetryFailedStarts();
+  // free_step.cc. With the free step, where no basin on the finest grid has the analytic free
+  // step's optimal gait (near a gait boundary, where the gaits' objectives lie close and the coarse
+  // grids' discretisation error moves one basin past the other): the fixed-step multi-grid solve at
+  // the analytic D*, and from its gait on each grid a free-step solve; the grids on which that keeps
+  // the gait found a basin, refined like any other.
+  void SeedFromFixedStep();
   // The converged grids of basin b, their grid sizes tau_s / h and what it is ranked by (Ranked);
   // with `cost`, their C whatever the step.
   std::pair<std::vector<double>, std::vector<double>> Series(const Basin& b, bool cost = false) const;

@@ -71,7 +71,8 @@ bool SolveAndRecord(const GaitProblem& grid, const StartPoint& start, StartKind 
   };
   if (options.solver) {
     const bool from_solved_gait =
-        kind == StartKind::kWarm || kind == StartKind::kFinest || kind == StartKind::kRelaxedBound;
+        kind == StartKind::kWarm || kind == StartKind::kFinest || kind == StartKind::kRelaxedBound ||
+        kind == StartKind::kFixedStep;
     if (record(options.solver->solve(p, start, from_solved_gait, options), index)) return true;
     // A warm start's settings (a barrier and bound pushes of 1e-9) leave no room to move far: where
     // the solved gait lies farther from this grid's optimum (a basin first found on this grid's
@@ -95,28 +96,6 @@ std::optional<CollisionalGaits> LeastWorkLimit(const GaitProblem& p) {
   } catch (const std::invalid_argument&) {
     return std::nullopt;
   }
-}
-
-std::optional<FreeStepGaits> FreeStepLimit(const GaitProblem& p) {
-  if (!p.free_step) return std::nullopt;
-  const double b1 = p.positive_work_weight, b2 = p.negative_work_weight;
-  FreeStepGaits gaits;
-  try {
-    gaits = FreeStepCollisional(p.speed, p.slope, p.swing_cost / (b1 + b2), p.swing_exponent, p.step_min,
-                                p.step_max);
-  } catch (const std::invalid_argument&) {
-    return std::nullopt;
-  }
-  // C + C_swing / (B1 + B2) at D* is the objective over B1 + B2, less the constant B2 sin G.
-  const auto objective = [&](FreeStepChoice& c) {
-    c.cost_swing = SwingCostPerDistance(p.speed, c.step_length, p.swing_cost, p.swing_exponent);
-    c.cost = (b1 + b2) * c.cost_work - b2 * std::sin(p.slope) + c.cost_swing;
-  };
-  objective(gaits.optimum);
-  for (auto* g : {&gaits.walking, &gaits.impulsive_running, &gaits.pendular_running}) {
-    if (*g) objective(**g);
-  }
-  return gaits;
 }
 
 // The reported basin's finest solve decides the result; where no basin converged on the finest
@@ -201,6 +180,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
     m.SolveGrid(g);
   }
   m.RetryFailedStarts();
+  m.SeedFromFixedStep();
   m.RankBasins();
   m.Refine();
   m.ResolveCoarserFromFinest();

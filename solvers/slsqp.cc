@@ -122,6 +122,7 @@ const char* StartKindName(StartKind kind) {
     case StartKind::kNeighbour: return "neighbour";
     case StartKind::kFinest: return "finest";
     case StartKind::kRelaxedBound: return "relaxed_bound";
+    case StartKind::kFixedStep: return "fixed_step";
   }
   return "random";
 }

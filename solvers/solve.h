@@ -27,7 +27,8 @@ std::optional<SolveStatus> ParseSolveStatus(const std::string& name);
 
 // kFinest: a coarser grid solved again from the finest grid's solution (Optimize).
 // kRelaxedBound: the finest grid solved again with an active bound relaxed, from its solution.
-enum class StartKind { kWalking, kRunning, kPendular, kRandom, kWarm, kNeighbour, kFinest, kRelaxedBound };
+// kFixedStep: with the free step, the fixed step's optimum at the analytic D* (SeedFromFixedStep).
+enum class StartKind { kWalking, kRunning, kPendular, kRandom, kWarm, kNeighbour, kFinest, kRelaxedBound, kFixedStep };
 const char* StartKindName(StartKind kind);
 
 // A start point z on some grid of N intervals and, where it comes from a known motion (a pendulum
