@@ -2,8 +2,9 @@
 solvers, against the analytic free step at a speed in each gait region (D* to 1e-2, the
 objective's answer to 1e-3 relative, the same gait); at each D of a grid the free step is no dearer
 than the fixed step plus its swing cost; a swing cost too small for a step puts D on its lower bound
-and says so; the gait file's D is what every reader takes (the reader's rechecks, the MuJoCo
-replay, Python's load).
+and says so; near the pendular/impulsive boundary the fixed step's optimum at the analytic D* gives
+the free step the gait its seeded starts miss; the gait file's D is what every reader takes (the
+reader's rechecks, the MuJoCo replay, the plot).
 
 Usage: free_step_test.py GAITOPT WORKDIR
 """
@@ -49,6 +50,21 @@ def check_against_analytic(gaitopt, work, failures):
                 failures.append(f"{where}: answer.objective is not the free step's")
             if j["problem"]["free_step"] != [0.05, 1.9]:
                 failures.append(f"{where}: problem.free_step {j['problem'].get('free_step')}")
+
+
+def check_near_a_gait_boundary(gaitopt, work, failures):
+    # At V = 1.0256, c = 0.05 the pendular run's objective lies 0.85 % below the impulsive run's,
+    # and every seeded start ends in the impulsive run: the fixed step's optimum at the analytic D*,
+    # continued into the free step, finds the pendular run.
+    j, _ = optimize(gaitopt, os.path.join(work, "boundary.json"), "--speed", 1.0256410256410258, "--free-step",
+                    "--swing-cost", 0.05)
+    analytic = j["free_step"]["analytic"]
+    error = abs(j["free_step"]["answer"]["objective"] / analytic["objective"] - 1)
+    if j["gait"] != "pendular_running" or error > 1e-3 or abs(j["step"] - analytic["step"]) > 1e-2:
+        failures.append(f"V = 1.0256, c = 0.05: {j['gait']} at D = {j['step']}, objective "
+                        f"{j['free_step']['answer']['objective']} ({error:.1e} from the analytic pendular run)")
+    if not any(s["start"] == "fixed_step" for s in j["solves"]):
+        failures.append("V = 1.0256, c = 0.05: no solve started from the fixed step")
 
 
 def check_no_dearer_than_fixed(gaitopt, work, failures):
@@ -113,6 +129,7 @@ def main(gaitopt, work):
     failures = []
     check_against_analytic(gaitopt, work, failures)
     check_no_dearer_than_fixed(gaitopt, work, failures)
+    check_near_a_gait_boundary(gaitopt, work, failures)
     check_lower_bound(gaitopt, work, failures)
     check_readers(gaitopt, work, failures)
     for f in failures:
