@@ -1,7 +1,7 @@
 """gaitopt choose (docs/swing-cost.md, "The chosen gait"): at a walking, pendular and impulsive speed
 the chosen D* and objective agree with the analytic free step (D* to 1e-2, the objective to 1e-3
 relative) and so does the gait; each gait change lies between the speeds around it, with the
-analytic change between them too; the walking exponent fitted to the optimised D* agrees with the
+analytic change between them too, and collisional --free-step changing its gait there; the walking exponent fitted to the optimised D* agrees with the
 analytic one to 0.02; every row's gait file is written and reads back with its D; the figure is
 drawn.
 
@@ -51,6 +51,15 @@ def main(gaitopt, work):
         if not t["analytic_within"]:
             failures.append(f"{t['from']} -> {t['to']}: the analytic change {t['analytic_speed']} is not between "
                             f"V = {t['speed_below']} and {t['speed_above']}")
+    # Each analytic change is where `collisional --free-step` changes its optimum: the gait before it
+    # 1e-3 below, the one after 1e-3 above.
+    for t in summary["transitions"]["analytic"]:
+        for offset, gait in ((-1e-3, t["from"]), (1e-3, t["to"])):
+            p = subprocess.run([gaitopt, "collisional", "--speed", repr(t["speed"] + offset), "--free-step",
+                                "--swing-cost", "0.01"], capture_output=True, text=True)
+            if p.returncode != 0 or json.loads(p.stdout)["optimum"]["gait"] != gait:
+                failures.append(f"the analytic change {t['from']} -> {t['to']} at V = {t['speed']}: at "
+                                f"{offset:+g} collisional chooses {p.stdout[-200:]!r}, expected {gait}")
     walk = summary["walking_exponent"]
     if walk["optimised"] is None or walk["analytic"] is None or walk["optimised"]["points"] != 3 or \
             abs(walk["optimised"]["exponent"] - walk["analytic"]["exponent"]) > 0.02:

@@ -67,6 +67,21 @@ def check_near_a_gait_boundary(gaitopt, work, failures):
         failures.append("V = 1.0256, c = 0.05: no solve started from the fixed step")
 
 
+def check_weighted(gaitopt, work, failures):
+    # With Margaria's weights the objective is (B1 + B2) C - B2 sin G + C_swing: on level ground the
+    # analytic free step of c / (B1 + B2), scaled. Each grid's C_w is at its own D.
+    j, _ = optimize(gaitopt, os.path.join(work, "weighted.json"), "--speed", 0.9, "--free-step", "--swing-cost", C,
+                    "--work-weights", "4,0.8333333333333334")
+    analytic = j["free_step"]["analytic"]
+    error = abs(j["free_step"]["answer"]["objective"] / analytic["objective"] - 1)
+    if error > 1e-3 or abs(j["step"] - analytic["step"]) > 1e-2 or j["gait"] != analytic["gait"]:
+        failures.append(f"weighted, V = 0.9: {j['gait']} at D = {j['step']} (analytic {analytic['step']}), objective "
+                        f"{j['free_step']['answer']['objective']} against {analytic['objective']}")
+    weighted = j["answer"]["objective"]
+    if abs(weighted / j["free_step"]["answer"]["objective"] - 1) > 0:
+        failures.append("weighted: answer.objective is not the free step's")
+
+
 def check_no_dearer_than_fixed(gaitopt, work, failures):
     # The free step minimises over D what the fixed step evaluates at one D: its answer may exceed
     # none of theirs by more than the two estimated errors.
@@ -130,6 +145,7 @@ def main(gaitopt, work):
     check_against_analytic(gaitopt, work, failures)
     check_no_dearer_than_fixed(gaitopt, work, failures)
     check_near_a_gait_boundary(gaitopt, work, failures)
+    check_weighted(gaitopt, work, failures)
     check_lower_bound(gaitopt, work, failures)
     check_readers(gaitopt, work, failures)
     for f in failures:
