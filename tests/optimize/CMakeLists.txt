@@ -20,3 +20,5 @@ list(JOIN _quick : _quick)
 gaitopt_gtest_tests(optimize_solve_test quick FILTER ${_quick})
 gaitopt_gtest_tests(optimize_solve_test slow PROCESSORS 2 FILTER ${_threaded})
 gaitopt_gtest_tests(optimize_solve_test slow FILTER -${_quick}:${_threaded})
+# The free step's multi-grid solve (two SLSQP solves of a few seconds).
+gaitopt_gtest(optimize_free_step_test free_step_test.cc LIBS gaitopt_optimize LABEL slow)
