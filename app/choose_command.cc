@@ -45,11 +45,7 @@ ChoosePlan PlanChoose(const ChooseArgs& args) {
   plan.options = std::move(setup.options);
   plan.jobs = Jobs(args.jobs);
   plan.options.jobs = 1;  // the speeds run side by side instead
-  std::error_code ec;
-  fs::create_directories(fs::path(args.out_dir) / "gaits", ec);
-  if (ec || !fs::is_directory(fs::path(args.out_dir) / "gaits"))
-    throw UsageError(args.out_dir + ": cannot create output directory");
-  CheckWritable((fs::path(args.out_dir) / "choose.csv").string());
+  CheckOutputDir((fs::path(args.out_dir) / "gaits").string(), (fs::path(args.out_dir) / "choose.csv").string());
   return plan;
 }
 

@@ -147,11 +147,7 @@ SlopesPlan PlanSlopes(const SlopesArgs& args) {
   plan.jobs = Jobs(args.jobs);
   plan.options = std::move(setup.options);
   plan.options.jobs = 1;  // the slopes run side by side instead
-  std::error_code ec;
-  fs::create_directories(fs::path(args.out_dir) / "gaits", ec);
-  if (ec || !fs::is_directory(fs::path(args.out_dir) / "gaits"))
-    throw UsageError(args.out_dir + ": cannot create output directory");
-  CheckWritable((fs::path(args.out_dir) / "slopes.csv").string());
+  CheckOutputDir((fs::path(args.out_dir) / "gaits").string(), (fs::path(args.out_dir) / "slopes.csv").string());
   return plan;
 }
 

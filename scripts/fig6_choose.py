@@ -13,7 +13,6 @@ around it; analytic: bisected) and the speed V = sqrt(0.5) of the human walk-run
 returns the Figure so that a test can check them.
 """
 import argparse
-import csv
 import json
 import math
 import os
@@ -25,6 +24,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fig5_slope import number, read_csv  # noqa: E402
 from figure_layout import COLOURS, NAMES, save  # noqa: E402
 
 DPI = 100
@@ -32,15 +32,6 @@ DPI = 100
 HUMAN_LEG = 0.9
 HUMAN_SPEED = 1.25 / math.sqrt(9.81 * HUMAN_LEG)
 HUMAN_STEP = 0.7 / HUMAN_LEG
-
-
-def number(text):
-    return float(text) if text not in ("", None) else None
-
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
 
 
 def read_choose(directory):

@@ -9,6 +9,7 @@
 #include "model/trajectory.h"
 #include "optimize/optimize.h"
 #include "tests/transcription/finite_differences.h"
+#include "tests/transcription/sparse_values.h"
 #include "transcription/multiple_shooting.h"
 #include "transcription/single_shooting.h"
 
@@ -113,26 +114,7 @@ TEST_P(FreeStepTest, MultipleShootingSegmentsCarryD) {
   testing::ExpectRowsAgree(exact, fd, kGradientTolerance, 1.0, "two segments");
 }
 
-// The sparse form's (cost, constraints) and its dense Jacobian from the triplets.
-Eigen::VectorXd SparseValues(MultipleShooting& t, const Eigen::VectorXd& w) {
-  Eigen::VectorXd out(1 + t.num_constraints());
-  out[0] = t.Cost(w);
-  Eigen::VectorXd g(t.num_constraints());
-  t.Constraints(w, g);
-  out.tail(t.num_constraints()) = g;
-  return out;
-}
 
-Eigen::MatrixXd SparseJacobian(MultipleShooting& t, const Eigen::VectorXd& w) {
-  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(1 + t.num_constraints(), t.num_variables());
-  Eigen::VectorXd gradient(t.num_variables());
-  t.CostGradient(w, gradient);
-  j.row(0) = gradient.transpose();
-  std::vector<double> values(t.jacobian_rows().size());
-  t.JacobianValues(w, values.data());
-  for (size_t e = 0; e < values.size(); ++e) j(1 + t.jacobian_rows()[e], t.jacobian_cols()[e]) += values[e];
-  return j;
-}
 
 // The knot states of the start moved off its single shot, so that continuity is not 0.
 Eigen::VectorXd SparseStart(const GaitProblem& p) {
@@ -153,8 +135,8 @@ TEST_P(FreeStepTest, SparseJacobianMatchesCentralDifferences) {
   ASSERT_EQ(w.size(), t.num_variables());
   EXPECT_EQ(StepLengthOf(p, w), p.step_length);
   const Eigen::MatrixXd fd = testing::CentralDifferences(
-      [&](const Eigen::VectorXd& x) { return SparseValues(t, x); }, w, [](Eigen::Index) { return 2e-7; });
-  testing::ExpectRowsAgree(SparseJacobian(t, w), fd, kGradientTolerance, 1.0, "sparse");
+      [&](const Eigen::VectorXd& x) { return testing::SparseValues(t, x); }, w, [](Eigen::Index) { return 2e-7; });
+  testing::ExpectRowsAgree(testing::SparseJacobian(t, w), fd, kGradientTolerance, 1.0, "sparse");
 }
 
 TEST_P(FreeStepTest, SparseHessianMatchesDifferencesOfTheLagrangianGradient) {
@@ -169,20 +151,12 @@ TEST_P(FreeStepTest, SparseHessianMatchesDifferencesOfTheLagrangianGradient) {
   for (int i = 0; i < lambda.size(); ++i) lambda[i] = unit(rng);
   const double sigma = 0.7;
   const auto lagrangian_gradient = [&](const Eigen::VectorXd& x) {
-    const Eigen::MatrixXd j = SparseJacobian(t, x);
+    const Eigen::MatrixXd j = testing::SparseJacobian(t, x);
     return Eigen::VectorXd(sigma * j.row(0).transpose() + j.bottomRows(t.num_constraints()).transpose() * lambda);
   };
   const Eigen::MatrixXd fd = testing::CentralDifferences(
       lagrangian_gradient, w, [&w](Eigen::Index j) { return 3e-6 * (1 + std::abs(w[j])); });
-  std::vector<double> values(t.hessian_rows().size());
-  t.HessianValues(w, sigma, lambda, values.data());
-  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(w.size(), w.size());
-  for (size_t e = 0; e < values.size(); ++e) {
-    const int r = t.hessian_rows()[e], c = t.hessian_cols()[e];
-    ASSERT_GE(r, c);
-    h(r, c) += values[e];
-    if (r != c) h(c, r) += values[e];
-  }
+  const Eigen::MatrixXd h = testing::SparseHessian(t, w, sigma, lambda);
   const Eigen::MatrixXd symmetric = 0.5 * (fd + fd.transpose());
   testing::ExpectRowsAgree(h, symmetric, kHessianTolerance, 1e-8 * symmetric.cwiseAbs().maxCoeff(), "sparse");
 }

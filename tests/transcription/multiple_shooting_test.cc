@@ -11,6 +11,7 @@
 #include "model/trajectory.h"
 #include "optimize/optimize.h"
 #include "tests/transcription/finite_differences.h"
+#include "tests/transcription/sparse_values.h"
 #include "transcription/single_shooting.h"
 
 namespace gaitopt {
@@ -52,26 +53,7 @@ Eigen::VectorXd PerturbedStart(const GaitProblem& p, unsigned seed) {
   return w;
 }
 
-// The dense Jacobian of (cost, constraints) from the sparse triplets.
-Eigen::MatrixXd SparseJacobian(MultipleShooting& t, const Eigen::VectorXd& w) {
-  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(1 + t.num_constraints(), t.num_variables());
-  Eigen::VectorXd gradient(t.num_variables());
-  t.CostGradient(w, gradient);
-  j.row(0) = gradient.transpose();
-  std::vector<double> values(t.jacobian_rows().size());
-  t.JacobianValues(w, values.data());
-  for (size_t e = 0; e < values.size(); ++e) j(1 + t.jacobian_rows()[e], t.jacobian_cols()[e]) += values[e];
-  return j;
-}
 
-Eigen::VectorXd Values(MultipleShooting& t, const Eigen::VectorXd& w) {
-  Eigen::VectorXd out(1 + t.num_constraints());
-  out[0] = t.Cost(w);
-  Eigen::VectorXd g(t.num_constraints());
-  t.Constraints(w, g);
-  out.tail(t.num_constraints()) = g;
-  return out;
-}
 
 // Parameters: the end refinement m, and the slope G (gravity (-sin G, -cos G) in the ground frame).
 class SparseDerivativeTest : public ::testing::TestWithParam<std::tuple<int, double>> {};
@@ -81,9 +63,9 @@ TEST_P(SparseDerivativeTest, JacobianMatchesCentralDifferences) {
   const double step = p.end_refinement == 0 ? 1e-6 : 2e-7;
   MultipleShooting t(p);
   const Eigen::VectorXd w = PerturbedStart(p, 11);
-  const Eigen::MatrixXd exact = SparseJacobian(t, w);
+  const Eigen::MatrixXd exact = testing::SparseJacobian(t, w);
   const Eigen::MatrixXd fd = testing::CentralDifferences(
-      [&](const Eigen::VectorXd& x) { return Values(t, x); }, w, [step](Eigen::Index) { return step; });
+      [&](const Eigen::VectorXd& x) { return testing::SparseValues(t, x); }, w, [step](Eigen::Index) { return step; });
   testing::ExpectRowsAgree(exact, fd, kRelativeTolerance, 1.0, "m = " + std::to_string(p.end_refinement));
 }
 
@@ -102,21 +84,13 @@ TEST_P(SparseDerivativeTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
   for (int i = 0; i < lambda.size(); ++i) lambda[i] = unit(rng);
   const double sigma = 1;
   const auto lagrangian_gradient = [&](const Eigen::VectorXd& x) {
-    const Eigen::MatrixXd j = SparseJacobian(t, x);
+    const Eigen::MatrixXd j = testing::SparseJacobian(t, x);
     return Eigen::VectorXd(sigma * j.row(0).transpose() +
                            j.bottomRows(t.num_constraints()).transpose() * lambda);
   };
   const Eigen::MatrixXd fd = testing::CentralDifferences(
       lagrangian_gradient, w, [&w](Eigen::Index j) { return 3e-6 * (1 + std::abs(w[j])); });
-  std::vector<double> values(t.hessian_rows().size());
-  t.HessianValues(w, sigma, lambda, values.data());
-  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(w.size(), w.size());
-  for (size_t e = 0; e < values.size(); ++e) {
-    const int r = t.hessian_rows()[e], c = t.hessian_cols()[e];
-    ASSERT_GE(r, c);
-    h(r, c) += values[e];
-    if (r != c) h(c, r) += values[e];
-  }
+  const Eigen::MatrixXd h = testing::SparseHessian(t, w, sigma, lambda);
   const Eigen::MatrixXd symmetric = 0.5 * (fd + fd.transpose());
   // Row by row, so that a wrong entry in a row of small second derivatives (the flight's, the leg
   // lengths') is not hidden by the large ones of the stance.
