@@ -14,7 +14,6 @@
 #include "app/progress.h"
 #include "app/provenance.h"
 #include "app/ranges.h"
-#include "app/resources.h"
 #include "app/solver.h"
 #include "app/subprocess.h"
 #include "optimize/optimize.h"
@@ -159,12 +158,7 @@ int RunChoose(const ChooseArgs& args, const std::string& command_line) {
   WriteOutput(path("choose_analytic.csv"), AnalyticCsv(rows));
   WriteOutput(path("choose.json"), summary.dump(1) + "\n");
   PrintChoose(summary, args.out_dir);
-  if (args.figures) {
-    const std::string script = DataPath("scripts/fig6_choose.py");
-    if (RunProgram({GAITOPT_PYTHON, script, "--", args.out_dir}) != 0)
-      throw EnvironmentError("the figure script " + script + " failed; it needs python3-matplotlib");
-    std::printf("  wrote %s/fig6_choose.png\n", args.out_dir.c_str());
-  }
+  if (args.figures) DrawFigure("fig6_choose.py", args.out_dir, "fig6_choose.png");
   return kExitOk;
 }
 

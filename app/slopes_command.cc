@@ -16,7 +16,6 @@
 #include "app/progress.h"
 #include "app/provenance.h"
 #include "app/ranges.h"
-#include "app/resources.h"
 #include "app/solver.h"
 #include "app/subprocess.h"
 #include "build_info.h"
@@ -360,12 +359,7 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line) {
               b2);
   PrintSlopes(point_summaries);
   std::printf("  wrote %s/{slopes.csv, slopes_analytic.csv, slopes.json, gaits/}\n", args.out_dir.c_str());
-  if (args.figures) {
-    const std::string script = DataPath("scripts/fig5_slope.py");
-    if (RunProgram({GAITOPT_PYTHON, script, "--", args.out_dir}) != 0)
-      throw EnvironmentError("the figure script " + script + " failed; it needs python3-matplotlib");
-    std::printf("  wrote %s/fig5_slope.png\n", args.out_dir.c_str());
-  }
+  if (args.figures) DrawFigure("fig5_slope.py", args.out_dir, "fig5_slope.png");
   return kExitOk;
 }
 

@@ -4,10 +4,12 @@
 #include <sys/wait.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
 #include "app/commands.h"
+#include "app/resources.h"
 
 extern char** environ;
 
@@ -25,6 +27,13 @@ int RunProgram(const std::vector<std::string>& argv) {
     if (errno != EINTR) throw EnvironmentError(std::string("waitpid: ") + std::strerror(errno));
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+void DrawFigure(const std::string& script, const std::string& dir, const std::string& figure) {
+  const std::string path = DataPath("scripts/" + script);
+  if (RunProgram({GAITOPT_PYTHON, path, "--", dir}) != 0)
+    throw EnvironmentError("the figure script " + path + " failed; it needs python3-matplotlib");
+  std::printf("  wrote %s/%s\n", dir.c_str(), figure.c_str());
 }
 
 }  // namespace gaitopt::cli

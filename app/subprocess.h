@@ -12,6 +12,10 @@ namespace gaitopt::cli {
 // "--" before names that may start with '-'). Throws EnvironmentError if the program cannot be started.
 int RunProgram(const std::vector<std::string>& argv);
 
+// Runs the shipped figure script scripts/`script` (DataPath) on the output folder `dir` with
+// Debian's python3 and says so ("  wrote DIR/FIGURE"); EnvironmentError where it fails.
+void DrawFigure(const std::string& script, const std::string& dir, const std::string& figure);
+
 }  // namespace gaitopt::cli
 
 #endif  // GAITOPT_APP_SUBPROCESS_H_
