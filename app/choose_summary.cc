@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "app/choose.h"
 #include "app/provenance.h"
@@ -22,23 +23,38 @@ std::optional<GaitLabel> AnalyticGait(const GaitProblem& base, double speed) {
   return a->optimum.gait;
 }
 
-// Speeds where the analytic chosen gait changes between neighbouring speeds of `rows`.
+// Speeds where the analytic chosen gait changes between neighbouring speeds of `rows`: each change
+// bisected from the gait before it, and the search continued past it where the gait it changed to
+// is not yet the later speed's (two changes between two speeds).
 nlohmann::json AnalyticTransitions(const std::vector<ChooseRow>& rows, const GaitProblem& base) {
   nlohmann::json out = nlohmann::json::array();
   for (size_t i = 1; i < rows.size(); ++i) {
     const auto& a = rows[i - 1].analytic;
     const auto& b = rows[i].analytic;
-    if (!a || !b || a->optimum.gait == b->optimum.gait) continue;
-    double left = rows[i - 1].speed, right = rows[i].speed;
-    for (int k = 0; k < kBisections; ++k) {
-      const double mid = 0.5 * (left + right);
-      const std::optional<GaitLabel> gm = AnalyticGait(base, mid);
-      (gm && *gm == a->optimum.gait ? left : right) = mid;
+    if (!a || !b) continue;
+    double from_speed = rows[i - 1].speed;
+    GaitLabel from = a->optimum.gait;
+    for (int change = 0; change < 3 && from != b->optimum.gait; ++change) {
+      double left = from_speed, right = rows[i].speed;
+      std::optional<GaitLabel> to = b->optimum.gait;
+      for (int k = 0; k < kBisections; ++k) {
+        const double mid = 0.5 * (left + right);
+        const std::optional<GaitLabel> gm = AnalyticGait(base, mid);
+        if (gm && *gm == from) {
+          left = mid;
+        } else {
+          right = mid;
+          to = gm;
+        }
+      }
+      if (!to) break;
+      out.push_back({{"from", GaitLabelName(from)},
+                     {"to", GaitLabelName(*to)},
+                     {"speed", 0.5 * (left + right)},
+                     {"bracket", std::abs(right - left)}});
+      from = *to;
+      from_speed = right;
     }
-    out.push_back({{"from", GaitLabelName(a->optimum.gait)},
-                   {"to", GaitLabelName(b->optimum.gait)},
-                   {"speed", 0.5 * (left + right)},
-                   {"bracket", std::abs(right - left)}});
   }
   return out;
 }
@@ -144,6 +160,14 @@ void PrintChoose(const nlohmann::json& s, const std::string& out_dir) {
                 t["to"].get<std::string>().c_str(), t["speed_below"].get<double>(), t["speed_above"].get<double>(),
                 analytic);
   }
+  std::string analytic = "  analytic changes:";
+  for (const nlohmann::json& t : s["transitions"]["analytic"]) {
+    char change[160];
+    std::snprintf(change, sizeof change, " %s -> %s at V = %.4f;", t["from"].get<std::string>().c_str(),
+                  t["to"].get<std::string>().c_str(), t["speed"].get<double>());
+    analytic += change;
+  }
+  if (!s["transitions"]["analytic"].empty()) std::printf("%s\n", analytic.substr(0, analytic.size() - 1).c_str());
   const nlohmann::json& w = s["walking_exponent"];
   if (!w["optimised"].is_null()) {
     char analytic[32] = "none";
