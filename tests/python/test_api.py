@@ -114,6 +114,21 @@ def test_collisional_swing_cost_and_free_step_give_the_clis_json():
         gaitopt.collisional(1.5, 1.0, free_step=True, swing_cost=(0.01,))
 
 
+def test_optimize_free_step_finds_the_step_the_cli_finds(tmp_path):
+    # D a decision variable: the D of the CLI's gait file, bit for bit.
+    gait = gaitopt.optimize(0.5, free_step=True, swing_cost=(0.01,), knots=(8, 16), refine=0, solver="slsqp")
+    cli("optimize", "--speed", 0.5, "--free-step", "--swing-cost", 0.01, "--knots", "8,16", "--refine", 0,
+        "--solver", "slsqp", "-o", tmp_path / "free.json", "-q")
+    printed = json.loads((tmp_path / "free.json").read_text())
+    assert gait.step == printed["step"] and gait.data["free_step"]["step"] == printed["step"]
+    assert abs(gait.step - gait.data["free_step"]["analytic"]["step"]) < 1e-2
+    assert gait.data["problem"]["free_step"] == [0.05, 1.9]
+    with pytest.raises(ValueError, match="free_step: the step length is what it finds; leave out step"):
+        gaitopt.optimize(0.5, 0.5, free_step=True, swing_cost=(0.01,))
+    with pytest.raises(ValueError, match="step: required .or free_step."):
+        gaitopt.optimize(0.5)
+
+
 def test_boundaries_give_the_clis_csv():
     steps = [0.2, 0.5, 0.95, 1.0, 1.4]
     printed = cli("boundaries", "--step-lengths", "0.2,0.5,0.95,1.0,1.4").stdout
