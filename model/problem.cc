@@ -57,6 +57,8 @@ void ValidateProblem(const GaitProblem& p) {
     Require(p.longest_step_time() <= kMaxStepTime, "speed", p.speed,
             "gives a step period D_max/V above 1000 time units");
   }
+  Require(!std::isnan(p.tendon_stiffness) && p.tendon_stiffness > 0, "tendon-stiffness", p.tendon_stiffness,
+          "must be positive (inf: a rigid leg, the paper's)");
   Require(std::isfinite(p.force_max) && p.force_max > 0, "force-max", p.force_max,
           "must be finite and positive");
   Require(std::isfinite(p.force_min) && p.force_min < p.force_max, "force-min", p.force_min,

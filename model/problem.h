@@ -16,6 +16,7 @@
 #define GAITOPT_MODEL_PROBLEM_H_
 
 #include <Eigen/Core>
+#include <limits>
 
 namespace gaitopt {
 
@@ -53,6 +54,11 @@ struct GaitProblem {
   bool free_step = false;
   double step_min = 0.05;
   double step_max = 1.9;
+  // k, the stiffness of a linear tendon in series with the muscle, k l_max / (m g) (beyond the
+  // paper, which lists series elasticity among what it neglects; docs/transcription.md, "The series
+  // tendon"). The mass moves as with the rigid leg; the muscle's power is F (l' + F'/k). Infinity
+  // (the default) is the paper's rigid leg.
+  double tendon_stiffness = std::numeric_limits<double>::infinity();
 
   // C_swing = c f^k / V, the swing cost per distance (SwingCostPerDistance).
   double swing_cost_per_distance() const;

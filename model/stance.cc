@@ -65,12 +65,16 @@ struct SensitivityRhs {
   }
 };
 
-// Unsmoothed state and net work: (x, y, xdot, ydot, w) with w' = h F l'.
+// Unsmoothed state and net work: (x, y, xdot, ydot, w) with w' = h F l' (h F (l' + F'/k) with a
+// series tendon).
 using ExactState = std::array<double, 5>;
 
 struct ExactRhs {
   double force_a, force_b, h;
   Gravity gravity;
+  // F'/k of a series tendon of stiffness k: the muscle's length changes at l' + F'/k, and its power
+  // is F (l' + F'/k); 0 for the paper's rigid leg, whose numbers it leaves bit for bit.
+  double muscle_speed = 0;
 
   void operator()(const ExactState& y, ExactState& dy, double sigma) const {
     const double force = force_a * (1.0 - sigma) + force_b * sigma;
@@ -80,12 +84,18 @@ struct ExactRhs {
     dy[2] = h * force * y[0] / l + h * gravity.x;  // as on level ground, bit for bit, at G = 0
     dy[3] = h * (gravity.y + force * y[1] / l);
     dy[4] = h * force * (y[0] * y[2] + y[1] * y[3]) / l;
+    if (muscle_speed != 0) dy[4] += h * force * muscle_speed;
   }
 };
 
 // Leg speed l' = (x xdot + y ydot) / l.
 double LegSpeed(const ExactState& y) {
   return (y[0] * y[2] + y[1] * y[3]) / std::hypot(y[0], y[1]);
+}
+
+// The speed whose sign, with F's, is the power's: l', or the muscle's l' + F'/k.
+double PowerSpeed(const ExactRhs& rhs, const ExactState& y) {
+  return rhs.muscle_speed == 0 ? LegSpeed(y) : LegSpeed(y) + rhs.muscle_speed;
 }
 
 int Sign(double v) {
@@ -152,13 +162,13 @@ void IntegratePiece(const ExactRhs& rhs, int force_sign, double from, double to,
   const auto add = [&work](double w, int sign) { (sign >= 0 ? work.positive : work.negative) += w; };
   auto stepper = odeint::make_controlled(kTolerance, kTolerance, odeint::runge_kutta_dopri5<ExactState>());
   double sigma = from, dsigma = std::min(kFirstStep, to - from);
-  double leg_speed = LegSpeed(y);
+  double leg_speed = PowerSpeed(rhs, y);
   while (sigma < to) {
     dsigma = std::min(dsigma, to - sigma);
     const ExactState start = y;
     const double sigma_start = sigma;
     if (stepper.try_step(rhs, y, sigma, dsigma) != odeint::success) continue;
-    const double leg_speed_end = LegSpeed(y);
+    const double leg_speed_end = PowerSpeed(rhs, y);
     const auto state_at = [&](double s) {
       ExactState ys = start;
       if (s > sigma_start) IntegrateTo(rhs, ys, sigma_start, s);
@@ -171,7 +181,7 @@ void IntegratePiece(const ExactRhs& rhs, int force_sign, double from, double to,
           f, a, b, fa, fb, boost::math::tools::eps_tolerance<double>(40), iterations);
       return 0.5 * (bracket.first + bracket.second);
     };
-    const auto leg_speed_at = [&](double s) { return LegSpeed(state_at(s)); };
+    const auto leg_speed_at = [&](double s) { return PowerSpeed(rhs, state_at(s)); };
     std::array<double, 2> zeros{};
     std::array<int, 3> signs{};
     int count = 0;
@@ -261,9 +271,11 @@ bool IntegrateSmooth(const IntervalParams& params, SensitivityState& y, StepSequ
   return true;
 }
 
-ExactWork IntegrateExact(double force_a, double force_b, double h, Gravity gravity,
-                         std::array<double, 4>& u) {
-  const ExactRhs rhs{force_a, force_b, h, gravity};
+ExactWork IntegrateExact(double force_a, double force_b, double h, Gravity gravity, std::array<double, 4>& u,
+                         double tendon_stiffness) {
+  // The muscle's speed offset F'/k, F' = (F_b - F_a)/h on the interval; 0 for a rigid tendon.
+  const double muscle_speed = std::isinf(tendon_stiffness) ? 0.0 : (force_b - force_a) / (h * tendon_stiffness);
+  const ExactRhs rhs{force_a, force_b, h, gravity, muscle_speed};
   ExactState y = {u[0], u[1], u[2], u[3], 0.0};
   ExactWork work;
   // The power F l' vanishes where F does, which can be a step end (F_k = 0 at a knot, as at the

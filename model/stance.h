@@ -7,6 +7,7 @@
 #define GAITOPT_MODEL_STANCE_H_
 
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace gaitopt::stance {
@@ -74,12 +75,16 @@ double ReplayWithSensitivities(const IntervalParams& params, const StepSequence&
 bool IntegrateSmooth(const IntervalParams& params, SensitivityState& y, StepSequence& steps);
 
 // Exact (unsmoothed) integration of one interval: u is advanced in place, and the leg work is
-// split at every zero of the leg power F l' into its positive and negative parts.
+// split at every zero of the leg power F l' into its positive and negative parts. With a finite
+// tendon stiffness k the work is the muscle's instead, of power F (l' + F'/k) (a muscle in series
+// with a linear spring, F' = (F_b - F_a)/h; docs/transcription.md, "The series tendon"), split at
+// its zeros; the motion is the same.
 struct ExactWork {
   double positive = 0;
   double negative = 0;
 };
-ExactWork IntegrateExact(double force_a, double force_b, double h, Gravity gravity, std::array<double, 4>& u);
+ExactWork IntegrateExact(double force_a, double force_b, double h, Gravity gravity, std::array<double, 4>& u,
+                         double tendon_stiffness = std::numeric_limits<double>::infinity());
 
 }  // namespace gaitopt::stance
 

@@ -42,8 +42,16 @@ GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const E
   const stance::Gravity gravity{problem.gravity_x(), problem.gravity_y()};
   for (int k = 0; k < intervals; ++k) {
     const double h = g.stance_time * (problem.knot_fraction(k + 1) - problem.knot_fraction(k));
-    const stance::ExactWork w =
-        stance::IntegrateExact(z[L::kForce0 + k], z[L::kForce0 + k + 1], h, gravity, u);
+    const double force_a = z[L::kForce0 + k], force_b = z[L::kForce0 + k + 1];
+    if (!std::isinf(problem.tendon_stiffness)) {
+      // The same motion from the same state: only the work's integrand differs.
+      std::array<double, 4> muscle = u;
+      const stance::ExactWork m =
+          stance::IntegrateExact(force_a, force_b, h, gravity, muscle, problem.tendon_stiffness);
+      g.muscle_positive_work += m.positive;
+      g.muscle_negative_work += m.negative;
+    }
+    const stance::ExactWork w = stance::IntegrateExact(force_a, force_b, h, gravity, u);
     g.positive_work += w.positive;
     g.negative_work += w.negative;
     if ((k + 1) % per_segment == 0 && k + 1 < intervals) {
@@ -56,6 +64,17 @@ GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const E
   const double tf = g.flight_time;
   const auto [x, y, xdot, ydot] = BallisticFlight(u.data(), tf, gravity.x, gravity.y);
   g.touchdown_next = {x, y, xdot, ydot};
+  if (std::isinf(problem.tendon_stiffness)) {
+    g.muscle_positive_work = g.positive_work;
+    g.muscle_negative_work = g.negative_work;
+  } else {
+    // The force jumps from 0 to F_0 at touchdown and from F_N to 0 at liftoff: the muscle loads the
+    // spring, then lets it unload, each at the spring's energy F^2/(2k).
+    const double k = problem.tendon_stiffness;
+    const double f0 = z[L::kForce0], fn = z[L::kForce0 + intervals];
+    g.muscle_positive_work += f0 * f0 / (2 * k);
+    g.muscle_negative_work -= fn * fn / (2 * k);
+  }
   g.cost = g.positive_work / problem.step_length;
   g.cost_negative = -g.negative_work / problem.step_length;
   g.cost_weighted = problem.unweighted() ? g.cost : WeightedCost(problem, g.cost, g.cost_negative);

@@ -27,6 +27,12 @@ struct GaitTrajectory {
   double cost = 0;                 // C = positive_work / D
   double cost_negative = 0;        // |W-| / D = C - sin G on a periodic gait (S2a)
   double cost_weighted = 0;        // C_w = (B1 W+ + B2 |W-|) / D (S2c); C at the paper's weights
+  // The muscle's works with a series tendon of stiffness k (GaitProblem::tendon_stiffness): the
+  // integrals of [F (l' + F'/k)]^+ and ^- over the stance, plus the spring's loading at touchdown,
+  // +F_0^2/(2k), and its unloading at liftoff, -F_N^2/(2k). The leg's works where k is infinite.
+  // Their sum is the leg's net work: the spring starts and ends the step unloaded.
+  double muscle_positive_work = 0;
+  double muscle_negative_work = 0;
 };
 
 // Integrates the gait z of `problem` exactly (tolerance 1e-12 per interval). With M - 1 segment
