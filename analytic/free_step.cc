@@ -96,7 +96,9 @@ FreeStepGaits FreeStepCollisional(double speed, double slope, double swing_cost,
   StepGrid grid{step_lo, step_hi, std::max(1, static_cast<int>(std::ceil((step_hi - step_lo) / 0.01))), {}};
   for (int i = 0; i <= grid.samples; ++i)
     grid.gaits.push_back(GaitsAt(speed, step_lo + (step_hi - step_lo) * i / grid.samples, slope));
-  const auto choose = [&](Which which) { return Choose(speed, slope, swing_cost, swing_exponent, grid, which); };
+  const auto choose = [&](Which which) {
+    return Choose(speed, slope, swing_cost, swing_exponent, grid, which);
+  };
   FreeStepGaits g;
   const std::optional<FreeStepChoice> optimum = choose(Which::kOptimum);
   if (!optimum)

@@ -30,8 +30,9 @@ constexpr double kHumanTransitionSpeed = 0.70710678118654752;  // sqrt(0.5)
 // choose.json: the transitions of the chosen gait (optimised: between the neighbouring speeds where
 // the label changes; analytic: bisected between the neighbouring speeds where the analytic choice
 // changes), the walking exponent fitted to the optimised and the analytic D*, and the provenance.
-nlohmann::json ChooseSummary(const std::vector<ChooseRow>& rows, const GaitProblem& base, const ChooseArgs& args,
-                             const std::string& solver, const std::string& command_line);
+nlohmann::json ChooseSummary(const std::vector<ChooseRow>& rows, const GaitProblem& base,
+                             const ChooseArgs& args, const std::string& solver,
+                             const std::string& command_line);
 // The summary's lines on stdout.
 void PrintChoose(const nlohmann::json& summary, const std::string& out_dir);
 

@@ -44,7 +44,8 @@ ChoosePlan PlanChoose(const ChooseArgs& args) {
   plan.options = std::move(setup.options);
   plan.jobs = Jobs(args.jobs);
   plan.options.jobs = 1;  // the speeds run side by side instead
-  CheckOutputDir((fs::path(args.out_dir) / "gaits").string(), (fs::path(args.out_dir) / "choose.csv").string());
+  CheckOutputDir((fs::path(args.out_dir) / "gaits").string(),
+                 (fs::path(args.out_dir) / "choose.csv").string());
   return plan;
 }
 
@@ -138,8 +139,9 @@ std::string AnalyticCsv(const std::vector<ChooseRow>& rows) {
     for (const auto* g : {&a.walking, &a.pendular_running, &a.impulsive_running}) {
       if (!*g) continue;
       const FreeStepChoice& c = **g;
-      csv << Precise(row.speed) << "," << GaitLabelName(c.gait) << "," << (c.gait == a.optimum.gait ? "true" : "false")
-          << "," << Precise(c.step_length) << "," << Precise(c.cost_work) << "," << Precise(c.cost) << "\n";
+      csv << Precise(row.speed) << "," << GaitLabelName(c.gait) << ","
+          << (c.gait == a.optimum.gait ? "true" : "false") << "," << Precise(c.step_length) << ","
+          << Precise(c.cost_work) << "," << Precise(c.cost) << "\n";
     }
   }
   return csv.str();

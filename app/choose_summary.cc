@@ -111,18 +111,20 @@ nlohmann::json WalkingExponent(const std::vector<ChooseRow>& rows) {
     if (r.status != SolveStatus::kConverged || r.features.label != GaitLabel::kWalking) continue;
     if (StepOnLowerBound(r.problem) || StepOnUpperBound(r.problem)) continue;
     optimised.emplace_back(row.speed, r.problem.step_length);
-    if (row.analytic && row.analytic->walking) analytic.emplace_back(row.speed, row.analytic->walking->step_length);
+    if (row.analytic && row.analytic->walking)
+      analytic.emplace_back(row.speed, row.analytic->walking->step_length);
   }
-  nlohmann::json j = {{"optimised", PowerLaw(optimised)}, {"analytic", PowerLaw(analytic)},
-                      {"human", kHumanStepExponent}};
+  nlohmann::json j = {
+      {"optimised", PowerLaw(optimised)}, {"analytic", PowerLaw(analytic)}, {"human", kHumanStepExponent}};
   if (!optimised.empty()) j["speeds"] = {optimised.front().first, optimised.back().first};
   return j;
 }
 
 }  // namespace
 
-nlohmann::json ChooseSummary(const std::vector<ChooseRow>& rows, const GaitProblem& base, const ChooseArgs& args,
-                             const std::string& solver, const std::string& command_line) {
+nlohmann::json ChooseSummary(const std::vector<ChooseRow>& rows, const GaitProblem& base,
+                             const ChooseArgs& args, const std::string& solver,
+                             const std::string& command_line) {
   int converged = 0;
   for (const ChooseRow& row : rows) converged += row.result.status == SolveStatus::kConverged;
   const nlohmann::json analytic = AnalyticTransitions(rows, base);
@@ -155,10 +157,11 @@ void PrintChoose(const nlohmann::json& s, const std::string& out_dir) {
               s["speeds"].get<int>(), s["swing_cost"][0].get<double>(), s["swing_cost"][1].get<double>());
   for (const nlohmann::json& t : s["transitions"]["optimised"]) {
     char analytic[64] = "none";
-    if (!t["analytic_speed"].is_null()) std::snprintf(analytic, sizeof analytic, "%.4f", t["analytic_speed"].get<double>());
+    if (!t["analytic_speed"].is_null())
+      std::snprintf(analytic, sizeof analytic, "%.4f", t["analytic_speed"].get<double>());
     std::printf("  %s -> %s between V = %g and %g (analytic %s)\n", t["from"].get<std::string>().c_str(),
-                t["to"].get<std::string>().c_str(), t["speed_below"].get<double>(), t["speed_above"].get<double>(),
-                analytic);
+                t["to"].get<std::string>().c_str(), t["speed_below"].get<double>(),
+                t["speed_above"].get<double>(), analytic);
   }
   std::string analytic = "  analytic changes:";
   for (const nlohmann::json& t : s["transitions"]["analytic"]) {
@@ -167,14 +170,16 @@ void PrintChoose(const nlohmann::json& s, const std::string& out_dir) {
                   t["to"].get<std::string>().c_str(), t["speed"].get<double>());
     analytic += change;
   }
-  if (!s["transitions"]["analytic"].empty()) std::printf("%s\n", analytic.substr(0, analytic.size() - 1).c_str());
+  if (!s["transitions"]["analytic"].empty())
+    std::printf("%s\n", analytic.substr(0, analytic.size() - 1).c_str());
   const nlohmann::json& w = s["walking_exponent"];
   if (!w["optimised"].is_null()) {
     char analytic[32] = "none";
-    if (!w["analytic"].is_null()) std::snprintf(analytic, sizeof analytic, "%.3f", w["analytic"]["exponent"].get<double>());
+    if (!w["analytic"].is_null())
+      std::snprintf(analytic, sizeof analytic, "%.3f", w["analytic"]["exponent"].get<double>());
     std::printf("  walking step D* ~ V^%.3f over V = %g..%g (analytic %s; humans %.2f)\n",
-                w["optimised"]["exponent"].get<double>(), w["speeds"][0].get<double>(), w["speeds"][1].get<double>(),
-                analytic, w["human"].get<double>());
+                w["optimised"]["exponent"].get<double>(), w["speeds"][0].get<double>(),
+                w["speeds"][1].get<double>(), analytic, w["human"].get<double>());
   }
   std::printf("  wrote %s/{choose.csv, choose_analytic.csv, choose.json, gaits/}\n", out_dir.c_str());
 }

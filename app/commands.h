@@ -22,9 +22,9 @@
 
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -102,13 +102,13 @@ struct OptimizeArgs {
   // --free-step [A:B]: D a decision variable in A:B instead of `step` (docs/swing-cost.md).
   bool free_step = false;
   std::string free_step_range = "0.05:1.9";
-  int max_evaluations = 0;                                 // per solve; 0: 300 + 40 N
-  double refine = 2e-5;                                    // SolveOptions::refine_tol
-  int max_knots = 256;                                     // SolveOptions::max_intervals
-  int jobs = 0;                                            // SolveOptions::jobs; 0: all cores
-  std::string solver = "auto";                             // SetSolver (app/solver.h)
-  std::vector<std::string> ipopt_options;                  // NAME=VALUE, with --solver ipopt
-  std::string output;                                      // empty: no file
+  int max_evaluations = 0;                 // per solve; 0: 300 + 40 N
+  double refine = 2e-5;                    // SolveOptions::refine_tol
+  int max_knots = 256;                     // SolveOptions::max_intervals
+  int jobs = 0;                            // SolveOptions::jobs; 0: all cores
+  std::string solver = "auto";             // SetSolver (app/solver.h)
+  std::vector<std::string> ipopt_options;  // NAME=VALUE, with --solver ipopt
+  std::string output;                      // empty: no file
   bool quiet = false;
   bool simulate = false;  // replay the result in MuJoCo straight away
   std::string report;     // with simulate: write the replay report here
@@ -270,11 +270,11 @@ struct SlopesArgs {
 int RunSlopes(const SlopesArgs& args, const std::string& command_line);
 
 struct ChooseArgs {
-  std::string speeds = "0.1:2.0:40";       // V, start:stop:count or a,b,c
-  std::vector<double> swing_cost;          // c[, k] of C_swing (docs/swing-cost.md); required
-  bool free_step = true;                   // always: the step is what `choose` finds
-  std::string free_step_range = "0.05:1.9";  // A:B, the bounds of D
-  double slope = 0;                        // G [rad], positive uphill
+  std::string speeds = "0.1:2.0:40";          // V, start:stop:count or a,b,c
+  std::vector<double> swing_cost;             // c[, k] of C_swing (docs/swing-cost.md); required
+  bool free_step = true;                      // always: the step is what `choose` finds
+  std::string free_step_range = "0.05:1.9";   // A:B, the bounds of D
+  double slope = 0;                           // G [rad], positive uphill
   std::vector<double> work_weights = {1, 0};  // B1, B2 of C_w (S2c)
   std::vector<int> knots = {8, 16, 32};
   int starts = 4;

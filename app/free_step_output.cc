@@ -16,8 +16,8 @@ void PrintFreeStep(const OptimizeResult& r, std::ostream& os) {
     std::snprintf(versus, sizeof versus, "; analytic D* %.6f, %s", analytic->optimum.step_length,
                   GaitLabelName(analytic->optimum.gait));
   }
-  std::snprintf(line, sizeof line, "  free step         D = %.6f in [%g, %g]%s%s\n", p.step_length, p.step_min,
-                p.step_max, versus,
+  std::snprintf(line, sizeof line, "  free step         D = %.6f in [%g, %g]%s%s\n", p.step_length,
+                p.step_min, p.step_max, versus,
                 StepOnLowerBound(p)   ? " (on the lower bound)"
                 : StepOnUpperBound(p) ? " (on the upper bound)"
                                       : "");
@@ -51,8 +51,10 @@ nlohmann::json FreeStepJson(const OptimizeResult& r) {
   j["analytic"] = nullptr;
   if (analytic) {
     const auto choice = [](const FreeStepChoice& c) {
-      return nlohmann::json{{"gait", GaitLabelName(c.gait)},  {"step", c.step_length},
-                            {"objective", c.cost},            {"cost", c.cost_work},
+      return nlohmann::json{{"gait", GaitLabelName(c.gait)},
+                            {"step", c.step_length},
+                            {"objective", c.cost},
+                            {"cost", c.cost_work},
                             {"cost_swing", c.cost_swing}};
     };
     j["analytic"] = choice(analytic->optimum);

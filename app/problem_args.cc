@@ -65,7 +65,8 @@ ProblemSetup BuildProblems(const ProblemArgs& args, const OwnChecks& own) {
     p.speed = point.speed;
     p.step_length = point.step;
     if (args.free_step) {
-      if (point.step != 0) throw UsageError("--free-step: the step length is what it finds; leave out --step");
+      if (point.step != 0)
+        throw UsageError("--free-step: the step length is what it finds; leave out --step");
       // D is the solve's; the seeded starts take each gait's analytic best D (docs/swing-cost.md).
       p.free_step = true;
       std::tie(p.step_min, p.step_max) = free_range;

@@ -121,8 +121,9 @@ void WriteChosenGait(std::ostream& md, const std::string& name, const OptimizeRe
                      const std::optional<sim::ReplayReport>& replay) {
   const GaitProblem& p = r.problem;
   md << "\n## The chosen gait\n\n"
-     << Fmt("At V = %g with the step free in ", p.speed) << Fmt("[%g, ", p.step_min) << Fmt("%g] and a leg-swing ", p.step_max)
-     << Fmt("cost c = %g, ", p.swing_cost) << Fmt("k = %g (docs/swing-cost.md): ", p.swing_exponent);
+     << Fmt("At V = %g with the step free in ", p.speed) << Fmt("[%g, ", p.step_min)
+     << Fmt("%g] and a leg-swing ", p.step_max) << Fmt("cost c = %g, ", p.swing_cost)
+     << Fmt("k = %g (docs/swing-cost.md): ", p.swing_exponent);
   if (r.status != SolveStatus::kConverged || !r.answer_objective) {
     md << "the solve " << SolveStatusName(r.status) << ".\n";
     return;
@@ -134,7 +135,8 @@ void WriteChosenGait(std::ostream& md, const std::string& name, const OptimizeRe
   if (r.free_step_analytic) {
     const FreeStepChoice& c = r.free_step_analytic->optimum;
     md << "; the analytic free step chooses " << GaitLabelName(c.gait) << Fmt(" at D* = %.6f", c.step_length)
-       << Fmt(" with %.6f", c.cost) << Fmt(" (%+.1e relative)", (a.value - c.cost) / CostErrorScale(c.cost, p.slope));
+       << Fmt(" with %.6f", c.cost)
+       << Fmt(" (%+.1e relative)", (a.value - c.cost) / CostErrorScale(c.cost, p.slope));
   }
   md << (replay ? Fmt("; MuJoCo's periodicity residual %.1e", replay->periodicity_residual) : std::string())
      << ". [mp4](" << name << ".mp4), ![](" << name << ".png), [gait](" << name << ".json), [replay](" << name

@@ -146,7 +146,8 @@ SlopesPlan PlanSlopes(const SlopesArgs& args) {
   plan.jobs = Jobs(args.jobs);
   plan.options = std::move(setup.options);
   plan.options.jobs = 1;  // the slopes run side by side instead
-  CheckOutputDir((fs::path(args.out_dir) / "gaits").string(), (fs::path(args.out_dir) / "slopes.csv").string());
+  CheckOutputDir((fs::path(args.out_dir) / "gaits").string(),
+                 (fs::path(args.out_dir) / "slopes.csv").string());
   return plan;
 }
 

@@ -34,17 +34,21 @@ CLI::App* AddChoose(CLI::App& app, ChooseArgs& choose);
 template <class Args>
 void AddSweepSolveFlags(CLI::App* cmd, Args& a, const std::string& what) {
   cmd->add_option("--knots", a.knots, "Grid sizes N, comma separated")->delimiter(',')->capture_default_str();
-  cmd->add_option("--starts", a.starts, "Seeded starts per grid: walking-, running-, pendular-like, then random")
+  cmd->add_option("--starts", a.starts,
+                  "Seeded starts per grid: walking-, running-, pendular-like, then random")
       ->capture_default_str();
   cmd->add_option("--seed", a.seed, "Seed of the random starts")->capture_default_str();
-  cmd->add_option("--refine", a.refine,
-                  "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; 0: off)")
+  cmd->add_option(
+         "--refine", a.refine,
+         "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; 0: off)")
       ->capture_default_str();
   cmd->add_option("--max-knots", a.max_knots, "Finest grid --refine may add")->capture_default_str();
-  cmd->add_option("--end-refinement", a.end_refinement,
-                  "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
+  cmd->add_option(
+         "--end-refinement", a.end_refinement,
+         "m: the m grid intervals at each end of the stance halve toward it (0: the paper's even grid)")
       ->capture_default_str();
-  cmd->add_option("--jobs", a.jobs, what + " solved side by side (0: all cores); the result does not depend on it")
+  cmd->add_option("--jobs", a.jobs,
+                  what + " solved side by side (0: all cores); the result does not depend on it")
       ->capture_default_str();
   cmd->add_option("--solver", a.solver,
                   "NLP solver: auto (IPOPT where this build has it, SLSQP where IPOPT fails), slsqp (NLopt, "

@@ -157,8 +157,9 @@ CLI::App* AddSlopes(CLI::App& app, SlopesArgs& slopes) {
 
 CLI::App* AddChoose(CLI::App& app, ChooseArgs& choose) {
   CLI::App* cmd = app.add_subcommand(
-      "choose", "The gait a biped would choose at each speed: the free step with the swing cost, with Fig. 6 "
-                "(choose.csv, choose.json, fig6_choose.png)");
+      "choose",
+      "The gait a biped would choose at each speed: the free step with the swing cost, with Fig. 6 "
+      "(choose.csv, choose.json, fig6_choose.png)");
   cmd->add_option("--speeds", choose.speeds, "Speeds V: start:stop:count or a,b,c")->capture_default_str();
   cmd->add_option("--swing-cost", choose.swing_cost,
                   "c[,k]: a leg-swing power c f^k per unit weight at the step frequency f = V/D, C_swing = "
@@ -168,7 +169,8 @@ CLI::App* AddChoose(CLI::App& app, ChooseArgs& choose) {
       ->required();
   cmd->add_option("--free-step", choose.free_step_range, "A:B, the bounds of the step length D")
       ->capture_default_str();
-  cmd->add_option("--slope", choose.slope, "Ground angle G [rad], positive uphill, |G| < 0.5")->capture_default_str();
+  cmd->add_option("--slope", choose.slope, "Ground angle G [rad], positive uphill, |G| < 0.5")
+      ->capture_default_str();
   cmd->add_option("--work-weights", choose.work_weights,
                   "B1,B2 of C_w = (B1 W+ + B2 |W-|)/D (1,0: the paper's C; Margaria's 4,0.8333)")
       ->delimiter(',')

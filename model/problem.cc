@@ -50,8 +50,8 @@ void ValidateProblem(const GaitProblem& p) {
   if (p.free_step) {
     Require(std::isfinite(p.step_min) && p.step_min > 0 && p.step_min < 2, "free-step A", p.step_min,
             "must lie in (0, 2)");
-    Require(std::isfinite(p.step_max) && p.step_max > p.step_min && p.step_max < 2, "free-step B",
-            p.step_max, "must lie in (A, 2)");
+    Require(std::isfinite(p.step_max) && p.step_max > p.step_min && p.step_max < 2, "free-step B", p.step_max,
+            "must lie in (A, 2)");
     Require(p.step_length >= p.step_min && p.step_length <= p.step_max, "step", p.step_length,
             "must lie within the free step's bounds");
     Require(p.longest_step_time() <= kMaxStepTime, "speed", p.speed,

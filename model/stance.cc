@@ -274,7 +274,8 @@ bool IntegrateSmooth(const IntervalParams& params, SensitivityState& y, StepSequ
 ExactWork IntegrateExact(double force_a, double force_b, double h, Gravity gravity, std::array<double, 4>& u,
                          double tendon_stiffness) {
   // The muscle's speed offset F'/k, F' = (F_b - F_a)/h on the interval; 0 for a rigid tendon.
-  const double muscle_speed = std::isinf(tendon_stiffness) ? 0.0 : (force_b - force_a) / (h * tendon_stiffness);
+  const double muscle_speed =
+      std::isinf(tendon_stiffness) ? 0.0 : (force_b - force_a) / (h * tendon_stiffness);
   const ExactRhs rhs{force_a, force_b, h, gravity, muscle_speed};
   ExactState y = {u[0], u[1], u[2], u[3], 0.0};
   ExactWork work;

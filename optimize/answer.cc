@@ -256,7 +256,7 @@ AnswerInputs InputsOf(const OptimizeResult& r, Quantity quantity) {
   AnswerInputs in;
   in.quantity = quantity == Quantity::kCost ? "C" : weighted ? "C_w" : "C_w + C_swing";
   in.finest_cost = quantity == Quantity::kCost ? r.trajectory.cost
-                   : weighted ? r.trajectory.cost_weighted
+                   : weighted                  ? r.trajectory.cost_weighted
                               : r.trajectory.cost_weighted + r.problem.swing_cost_per_distance();
   in.even_grid = r.problem.end_refinement == 0;
   const bool finest_converged =

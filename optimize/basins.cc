@@ -52,15 +52,21 @@ GridTask SeededTask(int k, const GaitProblem& grid, const MultiGrid& m) {
   GaitProblem p = grid;
   if (m.step_guesses) {
     const FreeStepGaits& g = *m.step_guesses;
-    const std::optional<FreeStepChoice>& own =
-        k == 0 ? g.walking : k == 1 ? g.impulsive_running : k == 2 ? g.pendular_running : std::nullopt;
+    const std::optional<FreeStepChoice>& own = k == 0   ? g.walking
+                                               : k == 1 ? g.impulsive_running
+                                               : k == 2 ? g.pendular_running
+                                                        : std::nullopt;
     p.step_length = own ? own->step_length : g.optimum.step_length;
   }
   GridTask task;
-  if (k == 0) task = {StartKind::kWalking, WalkingStart(p)};
-  else if (k == 1) task = {StartKind::kRunning, StartPoint{RunningStart(p), {}}};
-  else if (k == 2) task = {StartKind::kPendular, PendularStart(p)};
-  else task = {StartKind::kRandom, StartPoint{RandomStart(p, m.options.seed, k), {}}};
+  if (k == 0)
+    task = {StartKind::kWalking, WalkingStart(p)};
+  else if (k == 1)
+    task = {StartKind::kRunning, StartPoint{RunningStart(p), {}}};
+  else if (k == 2)
+    task = {StartKind::kPendular, PendularStart(p)};
+  else
+    task = {StartKind::kRandom, StartPoint{RandomStart(p, m.options.seed, k), {}}};
   if (p.free_step) task.start.step_length = p.step_length;
   return task;
 }

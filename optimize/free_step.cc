@@ -52,7 +52,8 @@ void MultiGrid::SeedFromFixedStep() {
   std::vector<int> from(grids.size(), -1);
   for (size_t g = 0; g < grids.size(); ++g) {
     for (size_t k = 0; k < fixed.best_per_grid.size(); ++k) {
-      if (fixed.options.intervals[k] == grids[g] && fixed.best_per_grid[k] >= 0) from[g] = fixed.best_per_grid[k];
+      if (fixed.options.intervals[k] == grids[g] && fixed.best_per_grid[k] >= 0)
+        from[g] = fixed.best_per_grid[k];
     }
   }
   const int count = static_cast<int>(grids.size());
@@ -63,7 +64,8 @@ void MultiGrid::SeedFromFixedStep() {
     const SolveRecord& solve = fixed.solves[from[g]];
     StartPoint start = FromSolve(AtSolve(fixed_base, solve), solve);
     start.step_length = target.step_length;
-    converged[g] = SolveAndRecord(OnGrid(grids[g]), start, StartKind::kFixedStep, 0, 1, continuation, records[g]);
+    converged[g] =
+        SolveAndRecord(OnGrid(grids[g]), start, StartKind::kFixedStep, 0, 1, continuation, records[g]);
   });
   // A basin of the target's gait on the grids where the continuation kept it.
   Basin fresh;

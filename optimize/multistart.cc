@@ -70,9 +70,8 @@ bool SolveAndRecord(const GaitProblem& grid, const StartPoint& start, StartKind 
     return solves.back().status == SolveStatus::kConverged;
   };
   if (options.solver) {
-    const bool from_solved_gait =
-        kind == StartKind::kWarm || kind == StartKind::kFinest || kind == StartKind::kRelaxedBound ||
-        kind == StartKind::kFixedStep;
+    const bool from_solved_gait = kind == StartKind::kWarm || kind == StartKind::kFinest ||
+                                  kind == StartKind::kRelaxedBound || kind == StartKind::kFixedStep;
     if (record(options.solver->solve(p, start, from_solved_gait, options), index)) return true;
     // A warm start's settings (a barrier and bound pushes of 1e-9) leave no room to move far: where
     // the solved gait lies farther from this grid's optimum (a basin first found on this grid's
@@ -153,7 +152,8 @@ void MultiGrid::Extrapolate() {
   for (size_t g = 0; g < grids.size(); ++g) {
     if (out.best_per_grid[g] < 0) continue;
     const SolveRecord& best = out.solves[out.best_per_grid[g]];
-    weighted.push_back(EvaluateGait(AtSolve(OnGrid(grids[g]), best), best.z, best.segment_starts).cost_weighted);
+    weighted.push_back(
+        EvaluateGait(AtSolve(OnGrid(grids[g]), best), best.z, best.segment_starts).cost_weighted);
   }
   if (weighted.size() >= 2) out.cost_weighted_extrapolated = ExtrapolateCost(sizes, weighted, 1);
   if (weighted.size() >= 3) out.cost_weighted_extrapolated_quadratic = ExtrapolateCost(sizes, weighted, 2);

@@ -151,7 +151,7 @@ void MultiGrid::EstimateBoundEffects() {
     if (!converged[k]) continue;
     BoundEffect& e = **relaxed[k].first;
     e.cost_change = base.free_step ? out.solves[out.solve_index].objective - out.solves.back().objective
-                                  : out.trajectory.cost - out.solves.back().cost;
+                                   : out.trajectory.cost - out.solves.back().cost;
     e.resolved = true;
   }
 }

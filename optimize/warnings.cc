@@ -73,7 +73,9 @@ std::vector<std::string> OptimizeWarnings(const OptimizeResult& result) {
   std::optional<FreeStepGaits> free_step;
   if (p.free_step && p.force_min >= 0 && p.slope == 0) free_step = result.free_step_analytic;
   const double optimum = analytic ? analytic->optimal_cost : free_step ? free_step->optimum.cost : 0.0;
-  const GaitLabel optimal = analytic ? analytic->optimal : free_step ? free_step->optimum.gait : GaitLabel::kOther;
+  const GaitLabel optimal = analytic    ? analytic->optimal
+                            : free_step ? free_step->optimum.gait
+                                        : GaitLabel::kOther;
   const double below = optimum - answer.value;
   if ((analytic || free_step) && below > error + 1e-9 * optimum) {
     char estimate[64] = "none (fewer than two grids converged)";

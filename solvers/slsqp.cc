@@ -235,7 +235,8 @@ SolveRecord Finished(SolveRecord record, std::chrono::steady_clock::time_point t
 
 GaitProblem AtStart(const GaitProblem& problem, const StartPoint& start) {
   GaitProblem p = problem;
-  if (p.free_step && start.step_length > 0) p.step_length = std::clamp(start.step_length, p.step_min, p.step_max);
+  if (p.free_step && start.step_length > 0)
+    p.step_length = std::clamp(start.step_length, p.step_min, p.step_max);
   return p;
 }
 
@@ -243,7 +244,8 @@ SolveRecord SolveFrom(const GaitProblem& problem, const Eigen::Ref<const Eigen::
                       const SolveOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   Transcription transcription(problem);
-  if (z0.size() != L::size(problem.intervals)) throw std::invalid_argument("start point size does not match N");
+  if (z0.size() != L::size(problem.intervals))
+    throw std::invalid_argument("start point size does not match N");
   Eigen::VectorXd x0(transcription.num_variables());
   x0.head(z0.size()) = z0;
   if (problem.free_step) x0[transcription.step_index()] = problem.step_length;

@@ -28,7 +28,17 @@ std::optional<SolveStatus> ParseSolveStatus(const std::string& name);
 // kFinest: a coarser grid solved again from the finest grid's solution (Optimize).
 // kRelaxedBound: the finest grid solved again with an active bound relaxed, from its solution.
 // kFixedStep: with the free step, the fixed step's optimum at the analytic D* (SeedFromFixedStep).
-enum class StartKind { kWalking, kRunning, kPendular, kRandom, kWarm, kNeighbour, kFinest, kRelaxedBound, kFixedStep };
+enum class StartKind {
+  kWalking,
+  kRunning,
+  kPendular,
+  kRandom,
+  kWarm,
+  kNeighbour,
+  kFinest,
+  kRelaxedBound,
+  kFixedStep
+};
 const char* StartKindName(StartKind kind);
 
 // A start point z on some grid of N intervals and, where it comes from a known motion (a pendulum
@@ -135,7 +145,7 @@ struct SolveRecord {
   double step_length = 0;
   // Exact C_w + C_swing(D) at the returned point: the objective; what a free-step solve ranks by.
   double objective = 0;
-  double smoothed_cost = 0;      // the objective NLopt minimised
+  double smoothed_cost = 0;  // the objective NLopt minimised
   double max_violation = 0;
   // SLSQP: objective evaluations (iterations plus line-search trials); IPOPT: its iterations.
   int evaluations = 0;

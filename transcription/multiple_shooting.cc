@@ -12,7 +12,6 @@
 
 #include "model/cost.h"
 #include "model/flight.h"
-#include "model/trajectory.h"
 #include "transcription/interval_hessian.h"
 #include "transcription/single_shooting.h"
 
@@ -21,9 +20,6 @@ namespace {
 
 using S = ShootingLayout;
 using P = DecisionLayout;
-
-// Order of x, y, xdot, ydot in DecisionLayout.
-constexpr int kPaperState[4] = {P::kX0, P::kY0, P::kXdot0, P::kYdot0};
 
 }  // namespace
 
@@ -149,8 +145,8 @@ void MultipleShooting::Bounds(Eigen::VectorXd& z_lower, Eigen::VectorXd& z_upper
   z_upper.resize(num_variables());
   for (int k = 0; k <= n; ++k) {
     for (int i = 0; i < 4; ++i) {
-      z_lower[S::state(k) + i] = lower[kPaperState[i]];
-      z_upper[S::state(k) + i] = upper[kPaperState[i]];
+      z_lower[S::state(k) + i] = lower[S::paper_state(i)];
+      z_upper[S::state(k) + i] = upper[S::paper_state(i)];
     }
     z_lower[S::force(k)] = lower[P::kForce0 + k];
     z_upper[S::force(k)] = upper[P::kForce0 + k];
@@ -197,8 +193,8 @@ void MultipleShooting::Update(const Eigen::Ref<const Eigen::VectorXd>& z) {
 double MultipleShooting::Cost(const Eigen::Ref<const Eigen::VectorXd>& z) {
   const double work_cost = WorkCost(z);
   if (!free_) return work_cost;
-  return work_cost + SwingCostPerDistance(problem_.speed, StepLength(z), problem_.swing_cost,
-                                          problem_.swing_exponent);
+  return work_cost +
+         SwingCostPerDistance(problem_.speed, StepLength(z), problem_.swing_cost, problem_.swing_exponent);
 }
 
 double MultipleShooting::WorkCost(const Eigen::Ref<const Eigen::VectorXd>& z) {
@@ -227,8 +223,8 @@ void MultipleShooting::CostGradient(const Eigen::Ref<const Eigen::VectorXd>& z,
   const double scale = (b1 + b2) / d;
   if (free_) {
     // The work part scales as 1/D: d/dD = -C_w/D; and the swing cost's slope.
-    gradient[S::step_length(n)] = -WorkCost(z) / d + SwingCostSlope(problem_.speed, d, problem_.swing_cost,
-                                                                    problem_.swing_exponent);
+    gradient[S::step_length(n)] =
+        -WorkCost(z) / d + SwingCostSlope(problem_.speed, d, problem_.swing_cost, problem_.swing_exponent);
   }
   for (int k = 0; k < n; ++k) {
     const double* s_w = &intervals_[k][5 + 4 * stance::kColumns];
@@ -389,50 +385,6 @@ void MultipleShooting::StepHessian(const Eigen::Ref<const Eigen::VectorXd>& z, d
   values[step_entries_[S::state(n) + 3]] += lambda_flight[1] * per_v;
   values[step_entries_[S::stance_time(n)]] -= pull * per_v;
   values[step_entries_[step]] += pull * per_v * per_v;
-}
-
-Eigen::VectorXd ToMultipleShooting(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& z,
-                                   const std::vector<MassState>& knot_states) {
-  const int n = problem.intervals;
-  if (z.size() != P::size(n)) throw std::invalid_argument("decision vector size does not match N");
-  std::vector<MassState> states = knot_states;
-  if (states.empty()) states = EvaluateGait(problem, z).knots;
-  if (static_cast<int>(states.size()) != n + 1) throw std::invalid_argument("knot states do not match N + 1");
-  Eigen::VectorXd w(S::size(n));
-  for (int k = 0; k <= n; ++k) {
-    w.segment<4>(S::state(k)) << states[k].x, states[k].y, states[k].xdot, states[k].ydot;
-    w[S::force(k)] = z[P::kForce0 + k];
-  }
-  // u_0 is z's own initial state, whatever the knot states say.
-  for (int i = 0; i < 4; ++i) w[S::state(0) + i] = z[kPaperState[i]];
-  w[S::stance_time(n)] = z[P::stance_time(n)];
-  if (!problem.free_step) return w;
-  Eigen::VectorXd with_step(S::size(n) + 1);
-  with_step << w, problem.step_length;
-  return with_step;
-}
-
-double StepLengthOf(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& w) {
-  return problem.free_step ? w[S::step_length(problem.intervals)] : problem.step_length;
-}
-
-Eigen::VectorXd ToPaperDecision(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& w) {
-  const int n = problem.intervals;
-  if (w.size() != S::size(n) + (problem.free_step ? 1 : 0))
-    throw std::invalid_argument("multiple-shooting vector size does not match N");
-  Eigen::VectorXd z(P::size(n));
-  for (int i = 0; i < 4; ++i) z[kPaperState[i]] = w[S::state(0) + i];
-  for (int k = 0; k <= n; ++k) z[P::kForce0 + k] = w[S::force(k)];
-  z[P::stance_time(n)] = w[S::stance_time(n)];
-  return z;
-}
-
-std::vector<MassState> KnotStates(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorXd>& w) {
-  std::vector<MassState> states;
-  for (int k = 0; k <= problem.intervals; ++k) {
-    states.push_back({w[S::state(k)], w[S::state(k) + 1], w[S::state(k) + 2], w[S::state(k) + 3]});
-  }
-  return states;
 }
 
 }  // namespace gaitopt

@@ -23,6 +23,12 @@ struct ShootingLayout {
   static int stance_time(int intervals) { return 5 * (intervals + 1); }
   static int size(int intervals) { return 5 * (intervals + 1) + 1; }
   static int step_length(int intervals) { return size(intervals); }  // with the free step
+  // DecisionLayout's index of a knot state's component i = 0..3 (x, y, xdot, ydot).
+  static int paper_state(int i) {
+    constexpr int index[4] = {DecisionLayout::kX0, DecisionLayout::kY0, DecisionLayout::kXdot0,
+                              DecisionLayout::kYdot0};
+    return index[i];
+  }
 };
 
 // Constraints, in this order: continuity Phi_k(u_k, F_k, F_k+1, h_k) - u_k+1 = 0 (4 N rows, k = 0..N-1),

@@ -114,8 +114,6 @@ TEST_P(FreeStepTest, MultipleShootingSegmentsCarryD) {
   testing::ExpectRowsAgree(exact, fd, kGradientTolerance, 1.0, "two segments");
 }
 
-
-
 // The knot states of the start moved off its single shot, so that continuity is not 0.
 Eigen::VectorXd SparseStart(const GaitProblem& p) {
   const Eigen::VectorXd z = FreeStart(p, 0);
@@ -134,8 +132,9 @@ TEST_P(FreeStepTest, SparseJacobianMatchesCentralDifferences) {
   const Eigen::VectorXd w = SparseStart(p);
   ASSERT_EQ(w.size(), t.num_variables());
   EXPECT_EQ(StepLengthOf(p, w), p.step_length);
-  const Eigen::MatrixXd fd = testing::CentralDifferences(
-      [&](const Eigen::VectorXd& x) { return testing::SparseValues(t, x); }, w, [](Eigen::Index) { return 2e-7; });
+  const Eigen::MatrixXd fd =
+      testing::CentralDifferences([&](const Eigen::VectorXd& x) { return testing::SparseValues(t, x); }, w,
+                                  [](Eigen::Index) { return 2e-7; });
   testing::ExpectRowsAgree(testing::SparseJacobian(t, w), fd, kGradientTolerance, 1.0, "sparse");
 }
 
@@ -152,7 +151,8 @@ TEST_P(FreeStepTest, SparseHessianMatchesDifferencesOfTheLagrangianGradient) {
   const double sigma = 0.7;
   const auto lagrangian_gradient = [&](const Eigen::VectorXd& x) {
     const Eigen::MatrixXd j = testing::SparseJacobian(t, x);
-    return Eigen::VectorXd(sigma * j.row(0).transpose() + j.bottomRows(t.num_constraints()).transpose() * lambda);
+    return Eigen::VectorXd(sigma * j.row(0).transpose() +
+                           j.bottomRows(t.num_constraints()).transpose() * lambda);
   };
   const Eigen::MatrixXd fd = testing::CentralDifferences(
       lagrangian_gradient, w, [&w](Eigen::Index j) { return 3e-6 * (1 + std::abs(w[j])); });

@@ -53,8 +53,6 @@ Eigen::VectorXd PerturbedStart(const GaitProblem& p, unsigned seed) {
   return w;
 }
 
-
-
 // Parameters: the end refinement m, and the slope G (gravity (-sin G, -cos G) in the ground frame).
 class SparseDerivativeTest : public ::testing::TestWithParam<std::tuple<int, double>> {};
 
@@ -64,8 +62,9 @@ TEST_P(SparseDerivativeTest, JacobianMatchesCentralDifferences) {
   MultipleShooting t(p);
   const Eigen::VectorXd w = PerturbedStart(p, 11);
   const Eigen::MatrixXd exact = testing::SparseJacobian(t, w);
-  const Eigen::MatrixXd fd = testing::CentralDifferences(
-      [&](const Eigen::VectorXd& x) { return testing::SparseValues(t, x); }, w, [step](Eigen::Index) { return step; });
+  const Eigen::MatrixXd fd =
+      testing::CentralDifferences([&](const Eigen::VectorXd& x) { return testing::SparseValues(t, x); }, w,
+                                  [step](Eigen::Index) { return step; });
   testing::ExpectRowsAgree(exact, fd, kRelativeTolerance, 1.0, "m = " + std::to_string(p.end_refinement));
 }
 
