@@ -25,6 +25,14 @@ std::string Num(double v) {
 std::string Num(const std::optional<double>& v) {
   return v ? Num(*v) : "";
 }
+std::string Precise(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return buf;
+}
+std::string Precise(const std::optional<double>& v) {
+  return v ? Precise(*v) : "";
+}
 
 void CheckSpeeds(const std::vector<double>& v, const char* name) {
   for (double x : v) {

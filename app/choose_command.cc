@@ -36,7 +36,8 @@ struct ChoosePlan {
 ChoosePlan PlanChoose(const ChooseArgs& args) {
   ChoosePlan plan;
   if (args.swing_cost.empty()) throw UsageError("--swing-cost: required (c or c,k)");
-  plan.speeds = ParseValues("--speeds", args.speeds);
+  // Increasing: the gait changes are read between neighbouring speeds.
+  plan.speeds = ParseIncreasing("--speeds", args.speeds);
   std::vector<ProblemPoint> points;
   for (const double v : plan.speeds) points.push_back({v, 0.0, args.slope});
   ProblemSetup setup = BuildProblems(ProblemArgsOf(args, std::move(points)));
@@ -70,14 +71,6 @@ std::vector<ChooseRow> SolveSpeeds(const ChoosePlan& plan) {
     progress(state);
   });
   return rows;
-}
-
-// 15 significant digits, empty for none.
-std::string Precise(std::optional<double> v) {
-  if (!v) return "";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.15g", *v);
-  return text;
 }
 
 // The gait file of each converged row (its name set in the row), and choose.csv.

@@ -30,6 +30,10 @@ namespace gaitopt::cli {
 // A number as the checks' messages and the map's files print it (%.10g).
 std::string Num(double v);
 std::string Num(const std::optional<double>& v);
+// 15 significant digits, as the slopes' and choose's CSV files print them (the identities of S2 can
+// be checked on a file to ~1e-14); empty for none.
+std::string Precise(double v);
+std::string Precise(const std::optional<double>& v);
 // Speeds positive; steps in (0, 2).
 void CheckSpeeds(const std::vector<double>& v, const char* name);
 void CheckSteps(const std::vector<double>& v, const char* name);

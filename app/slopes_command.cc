@@ -36,15 +36,6 @@ constexpr double kRunningPoint[2] = {1.1, 1.2};
 // Samples of the analytic curves over the slope range.
 constexpr int kAnalyticSamples = 241;
 
-// 15 significant digits: the identities of S2 can be checked on the file to ~1e-14.
-std::string Precise(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.15g", v);
-  return buf;
-}
-std::string Precise(const std::optional<double>& v) {
-  return v ? Precise(*v) : "";
-}
 nlohmann::json Json(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }

@@ -412,3 +412,5 @@ gaitopt_cli_test(choose_reversed 2 "--free-step: '1.5:0.5' must satisfy 0 < A < 
                  choose --swing-cost 0.01 --free-step 1.5:0.5 --out unused)
 gaitopt_cli_test(choose_bad_speed 2 "--speed = -0.5: must be finite and positive"
                  choose --swing-cost 0.01 --speeds -0.5,0.5 --out unused)
+gaitopt_cli_test(choose_speeds_out_of_order 2 "--speeds: 0.3 follows 1.5"
+                 choose --swing-cost 0.01 --speeds 1.5,0.3 --out unused)
