@@ -23,6 +23,13 @@ inline double WeightedCostFromNetWork(double positive_work_weight, double negati
          distance;
 }
 
+// The energy F^2/(2k) of a series tendon of compliance 1/k at force F (docs/transcription.md, "The
+// series tendon", T13): the muscle's work loading it from 0 at touchdown (positive) and unloading it at
+// liftoff (negative); 0 for the rigid leg. Its derivative in F is F/k.
+inline double TendonEnergy(double force, double compliance) {
+  return 0.5 * force * force * compliance;
+}
+
 }  // namespace gaitopt
 
 #endif  // GAITOPT_MODEL_COST_H_

@@ -16,6 +16,7 @@
 #define GAITOPT_MODEL_PROBLEM_H_
 
 #include <Eigen/Core>
+#include <cmath>
 #include <limits>
 
 namespace gaitopt {
@@ -59,6 +60,9 @@ struct GaitProblem {
   // tendon"). The mass moves as with the rigid leg; the muscle's power is F (l' + F'/k). Infinity
   // (the default) is the paper's rigid leg.
   double tendon_stiffness = std::numeric_limits<double>::infinity();
+  // 1/k: 0 for the rigid leg (1/inf), where every tendon term drops out exactly.
+  double tendon_compliance() const { return 1 / tendon_stiffness; }
+  bool rigid_tendon() const { return std::isinf(tendon_stiffness); }
 
   // C_swing = c f^k / V, the swing cost per distance (SwingCostPerDistance).
   double swing_cost_per_distance() const;

@@ -37,8 +37,12 @@ struct SensitivityRhs {
     const double ayx = axy, ayy = force * x * x * il3;
 
     // Leg power p = F l' and its smoothed positive part s = (p + sqrt(p^2 + delta^2) - delta) / 2.
+    // With a series tendon the muscle's, p = F (l' + c_t), c_t = F'/k = (F_b - F_a) / (h k) (T13).
     const double ldot = leg.speed;
-    const SmoothedPower smoothed = SmoothPositivePart(force * ldot, p.delta);
+    const bool tendon = p.inverse_stiffness != 0;
+    const double tendon_speed = tendon ? (p.force_b - p.force_a) * p.inverse_stiffness / h : 0.0;
+    const SmoothedPower smoothed =
+        SmoothPositivePart(tendon ? force * (ldot + tendon_speed) : force * ldot, p.delta);
     const double s = smoothed.value, s_p = smoothed.d_power, s_delta = smoothed.d_delta;
     // dp/du = F dl'/du; dp/dF = l'.
     const double dp[4] = {force * (vx * il - ldot * x * il * il), force * (vy * il - ldot * yy * il * il),
@@ -57,6 +61,15 @@ struct SensitivityRhs {
       dcol[3] = h * (ayx * col[0] + ayy * col[1] + ey * dforce[j]);
       const double dp_col = dp[0] * col[0] + dp[1] * col[1] + dp[2] * col[2] + dp[3] * col[3];
       dy[5 + 4 * kColumns + j] = h * s_p * (dp_col + ldot * dforce[j]);
+    }
+    if (tendon) {
+      // The tendon's share of dp: c_t dF, and c_t's own dependence on F_a, F_b (-+ 1/(h k)) and h
+      // (-c_t/h, the explicit term of the h column).
+      const double per_force = force * p.inverse_stiffness / h;
+      double* dw = &dy[5 + 4 * kColumns];
+      dw[4] += h * s_p * (tendon_speed * dforce[4] - per_force);
+      dw[5] += h * s_p * (tendon_speed * dforce[5] + per_force);
+      dw[6] -= s_p * force * tendon_speed;
     }
     // The explicit dependence on h: u' = h f and w' = h s(p, c h).
     double* dh = &dy[5 + 4 * 6];

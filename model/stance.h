@@ -30,10 +30,13 @@ struct IntervalParams {
   double delta = 0;        // smoothing width; delta = c h
   double delta_per_h = 0;  // c = d delta / d h
   Gravity gravity;         // constant: no column of the sensitivities
+  // 1/k of a series tendon of stiffness k: the work is the muscle's, of power F (l' + F'/k) with
+  // F' = (F_b - F_a)/h (docs/transcription.md, "The series tendon", T13); 0 is the paper's rigid leg.
+  double inverse_stiffness = 0;
 };
 
-// State u = (x, y, xdot, ydot), smoothed work w, sensitivities S = du/d(u0, q) (4 x 7, column
-// major) and s_w = dw/d(u0, q) (7). Columns: x0, y0, xdot0, ydot0, F_a, F_b, h.
+// State u = (x, y, xdot, ydot), smoothed work w (the muscle's with a series tendon), sensitivities S =
+// du/d(u0, q) (4 x 7, column major) and s_w = dw/d(u0, q) (7). Columns: x0, y0, xdot0, ydot0, F_a, F_b, h.
 constexpr int kColumns = 7;
 constexpr int kSensitivityState = 5 + 4 * kColumns + kColumns;
 using SensitivityState = std::array<double, kSensitivityState>;

@@ -70,13 +70,13 @@ GaitTrajectory EvaluateGait(const GaitProblem& problem, const Eigen::Ref<const E
   } else {
     // The force jumps from 0 to F_0 at touchdown and from F_N to 0 at liftoff: the muscle loads the
     // spring, then lets it unload, each at the spring's energy F^2/(2k).
-    const double k = problem.tendon_stiffness;
-    const double f0 = z[L::kForce0], fn = z[L::kForce0 + intervals];
-    g.muscle_positive_work += f0 * f0 / (2 * k);
-    g.muscle_negative_work -= fn * fn / (2 * k);
+    const double compliance = problem.tendon_compliance();
+    g.muscle_positive_work += TendonEnergy(z[L::kForce0], compliance);
+    g.muscle_negative_work -= TendonEnergy(z[L::kForce0 + intervals], compliance);
   }
-  g.cost = g.positive_work / problem.step_length;
-  g.cost_negative = -g.negative_work / problem.step_length;
+  // The cost is the actuator's: the muscle's works (the leg's for the rigid leg, bit for bit).
+  g.cost = g.muscle_positive_work / problem.step_length;
+  g.cost_negative = -g.muscle_negative_work / problem.step_length;
   g.cost_weighted = problem.unweighted() ? g.cost : WeightedCost(problem, g.cost, g.cost_negative);
   return g;
 }

@@ -24,8 +24,8 @@ struct GaitTrajectory {
   MassState touchdown_next;        // state after the flight, relative to the same foot
   double positive_work = 0;        // integral of [F l']^+
   double negative_work = 0;        // integral of [F l']^- (<= 0)
-  double cost = 0;                 // C = positive_work / D
-  double cost_negative = 0;        // |W-| / D = C - sin G on a periodic gait (S2a)
+  double cost = 0;                 // C = muscle_positive_work / D (positive_work / D when rigid)
+  double cost_negative = 0;        // |W-| / D = C - sin G on a periodic gait (S2a), the muscle's
   double cost_weighted = 0;        // C_w = (B1 W+ + B2 |W-|) / D (S2c); C at the paper's weights
   // The muscle's works with a series tendon of stiffness k (GaitProblem::tendon_stiffness): the
   // integrals of [F (l' + F'/k)]^+ and ^- over the stance, plus the spring's loading at touchdown,

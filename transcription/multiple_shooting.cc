@@ -166,6 +166,7 @@ stance::IntervalParams MultipleShooting::Params(int k, const double* q) const {
   stance::IntervalParams params;
   params.delta_per_h = problem_.smoothing_per_h();
   params.gravity = {problem_.gravity_x(), problem_.gravity_y()};
+  params.inverse_stiffness = problem_.tendon_compliance();
   params.h = weights_[k] * q[6];
   params.delta = params.delta_per_h * params.h;
   params.force_a = q[4];
@@ -201,6 +202,8 @@ double MultipleShooting::WorkCost(const Eigen::Ref<const Eigen::VectorXd>& z) {
   Update(z);
   double work = 0;
   for (const auto& ode : intervals_) work += ode[4];
+  // The muscle's loading of a series tendon at touchdown (T13), as in single_shooting.cc.
+  if (!problem_.rigid_tendon()) work += TendonEnergy(z[S::force(0)], problem_.tendon_compliance());
   if (problem_.unweighted()) return work / StepLength(z);
   // C_w (S2c) as in transcription/single_shooting.cc, with the net work of the stance the energy change
   // between the knot states u_0 and u_N (equal to the integrated one where continuity holds).
@@ -233,6 +236,8 @@ void MultipleShooting::CostGradient(const Eigen::Ref<const Eigen::VectorXd>& z,
     gradient[S::force(k + 1)] += scale * s_w[5];
     gradient[S::stance_time(n)] += scale * s_w[6] * weights_[k];
   }
+  if (!problem_.rigid_tendon())
+    gradient[S::force(0)] += scale * z[S::force(0)] * problem_.tendon_compliance();
   if (b2 == 0) return;
   // -B2/D dE(u_N) + B2/D dE(u_0), dE/du = (-g_x, -g_y, xdot, ydot).
   const double c = b2 / d;
@@ -335,6 +340,9 @@ void MultipleShooting::HessianValues(const Eigen::Ref<const Eigen::VectorXd>& z,
       for (int b = 0; b <= a; ++b) values[entries[7 * a + b]] += block(a, b);
     }
   }
+  // The tendon's loading F_0^2/(2k) at touchdown: 1/k on (F_0, F_0), in the block of interval 0.
+  if (!problem_.rigid_tendon())
+    values[interval_entries_[0][7 * 4 + 4]] += sigma * (b1 + b2) / d * problem_.tendon_compliance();
   // The weighted cost's energy term: -B2/D E(u_N) + B2/D E(u_0), E's Hessian the unit matrix on the
   // velocities.
   if (!problem_.unweighted()) {

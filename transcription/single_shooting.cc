@@ -107,6 +107,7 @@ double Transcription::Impl::IntegrateStance(const Eigen::Ref<const Eigen::Vector
   stance::IntervalParams params;
   params.delta_per_h = problem.smoothing_per_h();
   params.gravity = {problem.gravity_x(), problem.gravity_y()};
+  params.inverse_stiffness = problem.tendon_compliance();
   const int per_segment = intervals / segments;
   for (int k = 0; k < intervals; ++k) {
     if (k > 0 && k % per_segment == 0) {
@@ -147,6 +148,13 @@ double Transcription::Impl::IntegrateStance(const Eigen::Ref<const Eigen::Vector
     work += ode[4];
     for (int i = 0; i < 4; ++i) u[i] = ode[i];
     leg_length_row(k + 1);
+  }
+  if (!problem.rigid_tendon()) {
+    // The muscle loads the tendon to F_0 at touchdown: positive work F_0^2/(2k) (T13). Its unloading
+    // at liftoff is negative work, in the net work E(u_N) - E(u_0) of C_w.
+    const double f0 = z[L::kForce0];
+    work += TendonEnergy(f0, problem.tendon_compliance());
+    work_gradient[L::kForce0] += f0 * problem.tendon_compliance();
   }
   return work;
 }

@@ -66,18 +66,18 @@ Eigen::MatrixXd ExactHessian(const IntervalCase& c) {
 
 // Central differences of StanceGradient, symmetrised. Step 1e-5 (1 + |v_j|): the gradients are
 // integrated to 1e-9, so their noise is up to ~1e-4 of an entry; truncation is ~1e-10.
-Eigen::MatrixXd DifferencedHessian(const IntervalCase& c) {
+Eigen::MatrixXd DifferencedHessian(const IntervalCase& c, double step = 1e-5) {
   const Eigen::VectorXd v = Variables(c);
   const Eigen::MatrixXd fd = testing::CentralDifferences(
       [&c](const Eigen::VectorXd& x) { return StanceGradient(WithVariables(c, x)); }, v,
-      [&v](Eigen::Index j) { return 1e-5 * (1 + std::abs(v[j])); });
+      [&v, step](Eigen::Index j) { return step * (1 + std::abs(v[j])); });
   return 0.5 * (fd + fd.transpose());
 }
 
 // Every interval of an N = 8 grid at a perturbed walking start with a flight of a tenth of the
 // step period, random multipliers and cost weight sigma / D with sigma = 1000 (IPOPT's
-// obj_scaling_factor).
-std::vector<IntervalCase> GridCases(int end_refinement) {
+// obj_scaling_factor). With `compliance` 1/k > 0 the work is a series tendon's muscle's (T13).
+std::vector<IntervalCase> GridCases(int end_refinement, double compliance = 0) {
   GaitProblem p;
   p.speed = 0.5;
   p.step_length = 0.6;
@@ -95,6 +95,7 @@ std::vector<IntervalCase> GridCases(int end_refinement) {
     c.params.delta_per_h = p.smoothing_per_h();
     c.params.h = (p.knot_fraction(k + 1) - p.knot_fraction(k)) * tau_s;
     c.params.delta = c.params.delta_per_h * c.params.h;
+    c.params.inverse_stiffness = compliance;
     c.params.force_a = w[ShootingLayout::force(k)] + 0.1 * noise(rng);
     c.params.force_b = w[ShootingLayout::force(k + 1)] + 0.1 * noise(rng);
     for (int i = 0; i < 4; ++i) c.u0[i] = w[ShootingLayout::state(k) + i] + 0.02 * noise(rng);
@@ -105,17 +106,18 @@ std::vector<IntervalCase> GridCases(int end_refinement) {
   return cases;
 }
 
-void ExpectHessianAgrees(const IntervalCase& c, const std::string& context) {
+void ExpectHessianAgrees(const IntervalCase& c, const std::string& context, double step = 1e-5) {
   // Row by row against the row's largest entry (1e-8 of the largest overall as a floor). Measured:
   // at most 3e-5 on these cases, the differences' noise; asserted 2e-4.
-  const Eigen::MatrixXd fd = DifferencedHessian(c);
+  const Eigen::MatrixXd fd = DifferencedHessian(c, step);
   testing::ExpectRowsAgree(ExactHessian(c), fd, 2e-4, 1e-8 * fd.cwiseAbs().maxCoeff(), context);
 }
 
 TEST(IntervalHessianTest, FirstOrderSensitivitiesMatchTheStanceIntegration) {
-  // Same quantities (T5, T6), written differently: agreement to the 1e-9 error control.
+  // Same quantities (T5, T6), written differently: agreement to the 1e-9 error control; with
+  // and without a series tendon (k = 2, T13).
   for (const int m : {0, 2}) {
-    for (const IntervalCase& c : GridCases(m)) {
+    for (const IntervalCase& c : GridCases(m, m == 2 ? 0.5 : 0.0)) {
       ih::State y;
       ih::Integrate(c.params, c.u0, y);
       stance::SensitivityState s{};
@@ -182,6 +184,60 @@ TEST(IntervalHessianTest, AdjointAgreesWithForwardSecondOrderSensitivities) {
                                "m = " + std::to_string(m) + ", interval " + std::to_string(k));
     }
   }
+}
+
+// A series tendon (T13): the power F (l' + (F_b - F_a)/(h k)) adds the force difference g as a
+// direction of M and explicit F_a, F_b and h terms. Stiffnesses 2 (a soft tendon, where c_t is
+// as large as l') and 16 (Srinivasan's), both grids. The step is 1e-6: at k = 2 the work's third
+// derivative in the forces is large enough that 1e-5 leaves a truncation error of 3e-4 of a row
+// (measured; 1e-6 agrees to 3e-6).
+TEST(IntervalHessianTest, WithASeriesTendonMatchesDifferencesOfExactGradients) {
+  for (const double k : {2.0, 16.0}) {
+    for (const int m : {0, 2}) {
+      const std::vector<IntervalCase> cases = GridCases(m, 1 / k);
+      for (size_t i = 0; i < cases.size(); ++i)
+        ExpectHessianAgrees(
+            cases[i],
+            "k = " + std::to_string(k) + ", m = " + std::to_string(m) + ", interval " + std::to_string(i),
+            1e-6);
+    }
+  }
+}
+
+TEST(IntervalHessianTest, WithASeriesTendonAdjointAgreesWithForwardSecondOrderSensitivities) {
+  for (const double k : {2.0, 16.0}) {
+    const std::vector<IntervalCase> cases = GridCases(2, 1 / k);
+    for (size_t i = 0; i < cases.size(); ++i) {
+      const IntervalCase& c = cases[i];
+      const Eigen::MatrixXd forward =
+          ih::ForwardLagrangianHessian(c.params, c.u0, c.cost_weight, c.lambda.data());
+      testing::ExpectRowsAgree(ExactHessian(c), forward, 5e-5, 1e-8 * forward.cwiseAbs().maxCoeff(),
+                               "k = " + std::to_string(k) + ", interval " + std::to_string(i));
+    }
+  }
+}
+
+TEST(IntervalHessianTest, WithASeriesTendonTheWorkIsTheMuscles) {
+  // The smoothed work of each interval against the exact muscle work of stance.cc's IntegrateExact
+  // at a tiny smoothing (delta = 1e-9 h): the same integrand F (l' + c_t), to O(delta). And over
+  // the grid the tendon changes the work's force gradients (else the terms above are idle).
+  double moved = 0;
+  for (const IntervalCase& rigid : GridCases(0)) {
+    IntervalCase c = rigid;
+    c.params.inverse_stiffness = 1 / 4.0;
+    c.params.delta_per_h = 1e-9;
+    c.params.delta = 1e-9 * c.params.h;
+    stance::SensitivityState y{};
+    for (int i = 0; i < 4; ++i) y[i] = c.u0[i];
+    stance::IntegrateWithSensitivities(c.params, y);
+    std::array<double, 4> u = c.u0;
+    const stance::ExactWork exact =
+        stance::IntegrateExact(c.params.force_a, c.params.force_b, c.params.h, c.params.gravity, u, 4.0);
+    EXPECT_NEAR(y[4], exact.positive, 1e-9);
+    const Eigen::VectorXd with_tendon = StanceGradient(c), without = StanceGradient(rigid);
+    moved = std::max(moved, std::abs(with_tendon[5] - without[5]) / c.cost_weight);
+  }
+  EXPECT_GT(moved, 0.01);
 }
 
 }  // namespace
