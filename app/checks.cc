@@ -78,8 +78,10 @@ void CheckSolveArgs(const std::vector<int>& knots, int starts) {
   }
   for (size_t g = 1; g < knots.size(); ++g) {
     if (knots[g] <= knots[g - 1]) {
-      throw UsageError("--knots: N = " + std::to_string(knots[g]) + (knots[g] == knots[g - 1] ? " repeats" : " follows N = " + std::to_string(knots[g - 1])) +
-                       ": the grids must increase, each given once");
+      throw UsageError(
+          "--knots: N = " + std::to_string(knots[g]) +
+          (knots[g] == knots[g - 1] ? " repeats" : " follows N = " + std::to_string(knots[g - 1])) +
+          ": the grids must increase, each given once");
     }
   }
   if (starts < 1) throw UsageError("--starts = " + std::to_string(starts) + ": must be at least 1");
@@ -96,9 +98,10 @@ void CheckRefineArgs(double refine, int max_knots, const std::vector<int>& knots
   // Refinement adds grids above the finest of --knots up to --max-knots: one below it would stop
   // the refinement before it starts, unasked. Without refinement --max-knots is not used.
   if (refine > 0 && !knots.empty() && max_knots < knots.back()) {
-    throw UsageError("--max-knots = " + std::to_string(max_knots) + " is below the finest grid of --knots, N = " +
-                     std::to_string(knots.back()) + ": raise --max-knots to at least " +
-                     std::to_string(knots.back()) + ", or set --refine 0");
+    throw UsageError("--max-knots = " + std::to_string(max_knots) +
+                     " is below the finest grid of --knots, N = " + std::to_string(knots.back()) +
+                     ": raise --max-knots to at least " + std::to_string(knots.back()) +
+                     ", or set --refine 0");
   }
 }
 

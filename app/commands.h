@@ -99,6 +99,7 @@ struct OptimizeArgs {
   double slope = 0;                                        // G [rad], positive uphill
   std::vector<double> work_weights = {1, 0};               // B1, B2 of C_w (S2c)
   std::vector<double> swing_cost = {0};                    // c[, k] of C_swing (docs/swing-cost.md)
+  double tendon_stiffness = std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
   // --free-step [A:B]: D a decision variable in A:B instead of `step` (docs/swing-cost.md).
   bool free_step = false;
   std::string free_step_range = "0.05:1.9";
@@ -205,6 +206,7 @@ struct MapArgs {
   // c[, k] of C_swing (docs/swing-cost.md): the same for every gait of a cell, so no cell's solve
   // or label depends on it; map.csv adds it to each cell.
   std::vector<double> swing_cost = {0};
+  double tendon_stiffness = std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
   std::uint64_t seed = 1;
   int piece_length = 0;         // SweepSpec::piece_length; 0: whole chains
   int jobs = 0;                 // 0: all cores
@@ -239,6 +241,7 @@ struct RunArgs {
   double slope_gaits = 0.1;  // the walk at (0.5, 0.5) also uphill at +G and downhill at -G; 0: not
   std::vector<double> work_weights = {1, 0};  // B1, B2 of C_w (S2c), of every gait
   std::vector<double> swing_cost = {0};       // c[, k] of C_swing (docs/swing-cost.md), of every gait
+  double tendon_stiffness = std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
   // The chosen gait: the free-step optimum at this V with this swing cost (docs/swing-cost.md,
   // "The chosen gait"); 0: none.
   double chosen_speed = 0.5;
@@ -253,6 +256,7 @@ struct SlopesArgs {
   std::string slopes = "-0.3:0.3:25";  // G [rad], start:stop:count or a,b,c
   std::vector<double> work_weights = {4.0, 1.0 / 1.2};  // Margaria's efficiencies (S21)
   std::vector<double> swing_cost = {0};                 // c[, k] of C_swing (docs/swing-cost.md)
+  double tendon_stiffness = std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
   std::vector<int> knots = {8, 16, 32};
   int starts = 4;
   std::uint64_t seed = 1;
@@ -272,6 +276,7 @@ int RunSlopes(const SlopesArgs& args, const std::string& command_line);
 struct ChooseArgs {
   std::string speeds = "0.1:2.0:40";          // V, start:stop:count or a,b,c
   std::vector<double> swing_cost;             // c[, k] of C_swing (docs/swing-cost.md); required
+  double tendon_stiffness = std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
   bool free_step = true;                      // always: the step is what `choose` finds
   std::string free_step_range = "0.05:1.9";   // A:B, the bounds of D
   double slope = 0;                           // G [rad], positive uphill

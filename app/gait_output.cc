@@ -82,8 +82,16 @@ void PrintCosts(const OptimizeResult& r, LinePrinter& out) {
   out("  gait              %s  (flight %.3f, stance on arc %.3f, %d force pulse(s))",
       GaitLabelName(r.features.label), r.features.flight_fraction, r.features.pendular_fraction,
       r.features.force_pulses);
-  out("  cost C            %.6f  (positive work %.6f, negative work %.6f)", r.trajectory.cost,
-      r.trajectory.positive_work, r.trajectory.negative_work);
+  if (p.rigid_tendon()) {
+    out("  cost C            %.6f  (positive work %.6f, negative work %.6f)", r.trajectory.cost,
+        r.trajectory.positive_work, r.trajectory.negative_work);
+  } else {
+    // The muscle's works, the spring's loading and unloading included (T13); the leg's beside them.
+    out("  cost C            %.6f  (the muscle's: positive work %.6f, negative work %.6f)", r.trajectory.cost,
+        r.trajectory.muscle_positive_work, r.trajectory.muscle_negative_work);
+    out("  leg work          %.6f, %.6f  (positive, negative: the tendon, k = %g, does the difference)",
+        r.trajectory.positive_work, r.trajectory.negative_work, p.tendon_stiffness);
+  }
   if (!p.unweighted()) {
     out("  cost C_w          %.6f  (B1 C + B2 |W-|/D, B = %g, %g; |W-|/D = %.6f)", r.trajectory.cost_weighted,
         p.positive_work_weight, p.negative_work_weight, r.trajectory.cost_negative);
@@ -195,7 +203,13 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   } else {
     out("  cost C            none: the solve did not converge to a feasible gait");
   }
-  const AnalyticOptimum optimum = p.slope != 0 ? PrintSlopeAnalytic(p, out) : PrintLevelAnalytic(p, out);
+  AnalyticOptimum optimum = p.slope != 0 ? PrintSlopeAnalytic(p, out) : PrintLevelAnalytic(p, out);
+  if (!p.rigid_tendon()) {
+    // The collisional gaits above are the rigid leg's: no bound on, nor limit of, the muscle's cost.
+    out("                    (the rigid leg's; with the tendon the muscle's cost has none of them as its "
+        "limit)");
+    optimum = {};
+  }
   const std::optional<CollisionalGaits>& analytic = optimum.level;
   const std::optional<double>& slope_optimum = optimum.slope_cost;
   if (r.status == SolveStatus::kConverged) {
@@ -232,6 +246,8 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
   nlohmann::json optimum = nullptr;
   try {
     const GaitProblem& p = r.problem;
+    // The collisional gaits are the rigid leg's: not this model's optimum with a series tendon.
+    if (!p.rigid_tendon()) throw std::invalid_argument("series tendon");
     if (p.slope != 0) {
       const SlopeCollisionalGaits a = CollisionalOnSlope(p.speed, p.step_length, p.slope);
       optimum = {

@@ -62,6 +62,7 @@ struct ProblemArgs {
   int end_refinement = 2;
   std::vector<double> work_weights = {1, 0};  // B1, B2
   std::vector<double> swing_cost = {0};       // c, or c, k (k = 4 where not given)
+  double tendon_stiffness = std::numeric_limits<double>::infinity();  // k of a series tendon (T13)
   // D free in free_step_range ("A:B") instead of each point's step, which must then be 0.
   bool free_step = false;
   std::string free_step_range = "0.05:1.9";

@@ -83,6 +83,7 @@ ProblemSetup BuildProblems(const ProblemArgs& args, const OwnChecks& own) {
     p.negative_work_weight = args.work_weights[1];
     p.swing_cost = args.swing_cost[0];
     if (args.swing_cost.size() == 2) p.swing_exponent = args.swing_cost[1];
+    p.tendon_stiffness = args.tendon_stiffness;
     // Checked on every grid (the end refinement needs N >= 2 m); N is left at the finest.
     try {
       for (int n : args.knots) {
@@ -122,6 +123,7 @@ ProblemArgs ProblemArgsOf(const Args& a, std::vector<ProblemPoint> points) {
   p.solver = a.solver;
   p.ipopt_options = a.ipopt_options;
   p.swing_cost = a.swing_cost;
+  p.tendon_stiffness = a.tendon_stiffness;
   if constexpr (HasForceBounds<Args>::value) {
     p.force_max = a.force_max;
     p.force_min = a.force_min;

@@ -1,5 +1,6 @@
 // What the subcommands that replay a gait in MuJoCo write and print, and how they load the model
 // and read a gait file.
+#include <cmath>
 #include <complex>
 #include <cstdio>
 #include <memory>
@@ -31,6 +32,11 @@ nlohmann::json ReplayJson(const sim::ReplayReport& r, const sim::ReplayOptions& 
                      {"min_height", s.min_height},
                      {"touchdown", StateJson(s.touchdown)},
                      {"next_touchdown", StateJson(s.next_touchdown)}});
+    // Only with a series tendon (T13): the muscle's works, of which "cost" is the positive part.
+    if (!std::isinf(r.tendon_stiffness)) {
+      steps.back()["muscle_positive_work"] = s.muscle_positive_work;
+      steps.back()["muscle_negative_work"] = s.muscle_negative_work;
+    }
   }
   nlohmann::json multipliers = nlohmann::json::array(), monodromy = nlohmann::json::array();
   for (const auto& mu : r.floquet_multipliers) {
@@ -83,6 +89,12 @@ void PrintReplay(const sim::ReplayReport& r, std::ostream& os) {
       r.work_relative_error);
   out("  net leg work          %.9f  (W+ + W- per step; off the lift D sin G by %.2g)", r.net_work,
       r.net_work_residual);
+  if (!std::isinf(r.tendon_stiffness)) {
+    const sim::StepReport& first = r.steps.front();
+    out("  muscle work           %.9f, %.9f  (positive, negative, tendon k = %g; net off the leg's by %.2g)",
+        first.muscle_positive_work, first.muscle_negative_work, r.tendon_stiffness,
+        r.muscle_net_work_residual);
+  }
   out("  max leg length        %.9f", r.max_leg_length);
   out("  min leg force         %.6g", r.min_leg_force);
   std::string mu;

@@ -29,13 +29,16 @@ CostAnswer AnswerOfGaitFile(const GaitFile& gait) {
     in.knots.push_back(p.intervals);
     in.costs.push_back(g["cost"].get<double>());
   }
-  const bool series = !in.costs.empty() && gait.grid_solutions.back()["knots"].get<int>() == gait.problem.intervals;
+  const bool series =
+      !in.costs.empty() && gait.grid_solutions.back()["knots"].get<int>() == gait.problem.intervals;
   const GaitProblem& p = gait.problem;
   double peak = 0;
   for (const double f : gait.trajectory.leg_force) peak = std::max(peak, f);
-  if (peak >= (1 - 1e-5) * p.force_max) in.force_bound = AnswerInputs::ActiveBound{"--force-max", p.force_max, peak, {}};
+  if (peak >= (1 - 1e-5) * p.force_max)
+    in.force_bound = AnswerInputs::ActiveBound{"--force-max", p.force_max, peak, {}};
   if (std::abs(gait.trajectory.stance_time - p.min_stance) <= 1e-9)
-    in.stance_bound = AnswerInputs::ActiveBound{"--min-stance", p.min_stance, gait.trajectory.stance_time, {}};
+    in.stance_bound =
+        AnswerInputs::ActiveBound{"--min-stance", p.min_stance, gait.trajectory.stance_time, {}};
   if (series) return AnswerFromSeries(in);
   return AnswerCost(gait.cost, gait.cost_extrapolated, gait.cost_extrapolated_quadratic);
 }

@@ -11,6 +11,8 @@ namespace gaitopt::cli {
 
 // --swing-cost c[,k], shared by the optimising subcommands and `collisional` (flags_gait.cc).
 void AddSwingCostFlag(CLI::App* subcommand, std::vector<double>& swing_cost);
+// --tendon-stiffness k of the optimising subcommands (flags_gait.cc).
+void AddTendonStiffnessFlag(CLI::App* subcommand, double& tendon_stiffness);
 
 // One gait: optimise it, replay it, render it, plot it (flags_gait.cc).
 CLI::App* AddOptimize(CLI::App& app, OptimizeArgs& opt);

@@ -13,6 +13,14 @@ void AddSwingCostFlag(CLI::App* subcommand, std::vector<double>& swing_cost) {
       ->capture_default_str();
 }
 
+void AddTendonStiffnessFlag(CLI::App* subcommand, double& tendon_stiffness) {
+  subcommand
+      ->add_option("--tendon-stiffness", tendon_stiffness,
+                   "k: a linear tendon of stiffness k l_max/(m g) in series with the muscle, the cost the "
+                   "muscle's work (inf: the paper's rigid leg)")
+      ->capture_default_str();
+}
+
 CLI::App* AddOptimize(CLI::App& app, OptimizeArgs& opt) {
   CLI::App* optimize =
       app.add_subcommand("optimize", "Find the least-work periodic gait at speed V and step length D");
@@ -60,6 +68,7 @@ CLI::App* AddOptimize(CLI::App& app, OptimizeArgs& opt) {
       ->delimiter(',')
       ->capture_default_str();
   AddSwingCostFlag(optimize, opt.swing_cost);
+  AddTendonStiffnessFlag(optimize, opt.tendon_stiffness);
   optimize
       ->add_option("--refine", opt.refine,
                    "Add grids 2N while the linear and quadratic C_inf differ by more than this (relative; "

@@ -44,6 +44,7 @@ CLI::App* AddMap(CLI::App& app, MapArgs& map) {
                    "Ground angle G [rad], positive uphill, |G| < 0.5 (V and D along the ground)")
       ->capture_default_str();
   AddSwingCostFlag(map_cmd, map.swing_cost);
+  AddTendonStiffnessFlag(map_cmd, map.tendon_stiffness);
   map_cmd
       ->add_option("--piece-length", map.piece_length,
                    "Cut each D's chain in V into pieces of this many speeds, solved independently, for more "
@@ -113,6 +114,7 @@ CLI::App* AddRun(CLI::App& app, RunArgs& run) {
       ->delimiter(',')
       ->capture_default_str();
   AddSwingCostFlag(run_cmd, run.swing_cost);
+  AddTendonStiffnessFlag(run_cmd, run.tendon_stiffness);
   run_cmd
       ->add_option("--chosen-speed", run.chosen_speed,
                    "Also the gait a biped would choose at this V, its step free (0: not)")
@@ -148,6 +150,7 @@ CLI::App* AddSlopes(CLI::App& app, SlopesArgs& slopes) {
       ->delimiter(',')
       ->capture_default_str();
   AddSwingCostFlag(slopes_cmd, slopes.swing_cost);
+  AddTendonStiffnessFlag(slopes_cmd, slopes.tendon_stiffness);
   AddSweepSolveFlags(slopes_cmd, slopes, "Slopes");
   slopes_cmd->add_option("--out", slopes.out_dir, "Output directory (created if missing)")
       ->capture_default_str();
@@ -175,6 +178,7 @@ CLI::App* AddChoose(CLI::App& app, ChooseArgs& choose) {
                   "B1,B2 of C_w = (B1 W+ + B2 |W-|)/D (1,0: the paper's C; Margaria's 4,0.8333)")
       ->delimiter(',')
       ->capture_default_str();
+  AddTendonStiffnessFlag(cmd, choose.tendon_stiffness);
   AddSweepSolveFlags(cmd, choose, "Speeds");
   cmd->add_option("--out", choose.out_dir, "Output directory (created if missing)")->capture_default_str();
   cmd->add_flag("!--no-figures", choose.figures, "Skip fig6_choose.png");

@@ -156,6 +156,13 @@ json GaitFileToJson(const GaitFile& g) {
   };
   // D was the solve's, in these bounds; "step" is the D it found (docs/swing-cost.md).
   if (p.free_step) out["problem"]["free_step"] = {p.step_min, p.step_max};
+  // Only with a series tendon (JSON has no infinity; absent is the rigid leg): its stiffness and the
+  // muscle's works, of which "cost" is the positive part (docs/transcription.md, T13).
+  if (!p.rigid_tendon()) {
+    out["problem"]["tendon_stiffness"] = p.tendon_stiffness;
+    out["muscle_positive_work"] = t.muscle_positive_work;
+    out["muscle_negative_work"] = t.muscle_negative_work;
+  }
   return out;
 }
 

@@ -55,6 +55,9 @@ void ReadProblem(const json& j, GaitFile& g) {
     g.problem.step_min = bounds[0];
     g.problem.step_max = bounds[1];
   }
+  // Only in files of a series tendon: its stiffness k; absent, the rigid leg (k = infinity).
+  if (problem.contains("tendon_stiffness"))
+    g.problem.tendon_stiffness = Number(problem, "tendon_stiffness", "problem.");
   // Absent in files written before the end refinement, whose grid was the paper's even one.
   if (problem.contains("end_refinement")) {
     const double m = Number(problem, "end_refinement", "problem.");
@@ -157,6 +160,11 @@ void CheckRecomputedNumbers(const json& j, const GaitFile& g) {
     CheckRecomputed("positive_work", Number(j, "positive_work"), t.positive_work);
   if (j.contains("negative_work"))
     CheckRecomputed("negative_work", Number(j, "negative_work"), t.negative_work);
+  // Only in files of a series tendon.
+  if (j.contains("muscle_positive_work"))
+    CheckRecomputed("muscle_positive_work", Number(j, "muscle_positive_work"), t.muscle_positive_work);
+  if (j.contains("muscle_negative_work"))
+    CheckRecomputed("muscle_negative_work", Number(j, "muscle_negative_work"), t.muscle_negative_work);
   // Absent in files written before the work weights.
   if (j.contains("cost_negative"))
     CheckRecomputed("cost_negative", Number(j, "cost_negative"), t.cost_negative);

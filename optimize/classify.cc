@@ -22,6 +22,9 @@ constexpr double kPendularFraction = 0.25;
 constexpr double kPulseLevel = 0.05;
 // A leg in contact is unloaded below this force [m g].
 constexpr double kUnloaded = 0.05;
+// With a series tendon, a gait whose muscle does less than this fraction of the leg's positive work
+// is the spring's: a spring-mass gait (docs/tendon.md, "Labels").
+constexpr double kSpringMassShare = 0.5;
 
 }  // namespace
 
@@ -54,7 +57,9 @@ GaitFeatures ClassifyGait(const GaitProblem& problem, const GaitTrajectory& g) {
                                 (pulse_time <= kImpulsiveStanceFactor * problem.min_stance ||
                                  pulse_time <= kImpulsiveStanceFraction * period);
 
-  if (unloaded_contact) {
+  if (!problem.rigid_tendon() && g.muscle_positive_work < kSpringMassShare * g.positive_work) {
+    f.label = f.flight_fraction < kNoFlight ? GaitLabel::kGroundedRunning : GaitLabel::kSpringMassRunning;
+  } else if (unloaded_contact) {
     f.label = GaitLabel::kImpulsiveRunning;
   } else if (f.flight_fraction < kNoFlight) {
     f.label = GaitLabel::kWalking;

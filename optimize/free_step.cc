@@ -13,7 +13,8 @@
 namespace gaitopt {
 
 std::optional<FreeStepGaits> FreeStepLimit(const GaitProblem& p) {
-  if (!p.free_step) return std::nullopt;
+  // The rigid leg's collisional gaits: not the limit of a series tendon's muscle work.
+  if (!p.free_step || !p.rigid_tendon()) return std::nullopt;
   const double b1 = p.positive_work_weight, b2 = p.negative_work_weight;
   FreeStepGaits gaits;
   try {

@@ -86,10 +86,10 @@ bool SolveAndRecord(const GaitProblem& grid, const StartPoint& start, StartKind 
 
 // The collisional gaits of (V, D), whose least cost bounds every grid's C from below (the limit
 // F_max -> infinity of the paper's problem); none where tension is allowed, (V, D) has none, or on
-// a slope (the level-ground formulas). They judge (refinement's stop, the warnings); no start or
-// choice of basin reads them.
+// a slope (the level-ground formulas), or with a series tendon, whose muscle work they are not.
+// They judge (refinement's stop, the warnings); no start or choice of basin reads them.
 std::optional<CollisionalGaits> LeastWorkLimit(const GaitProblem& p) {
-  if (p.force_min < 0 || p.slope != 0) return std::nullopt;
+  if (p.force_min < 0 || p.slope != 0 || !p.rigid_tendon()) return std::nullopt;
   try {
     return Collisional(p.speed, p.step_length);
   } catch (const std::invalid_argument&) {

@@ -64,11 +64,18 @@ void Summarise(const GaitProblem& problem, const Eigen::Ref<const Eigen::VectorX
   report->periodicity_residual = first.periodicity_residual;
   report->cost_mujoco = first.cost;
   report->cost_optimizer = exact.cost;
-  // Relative to C, or on a slope to the lift sin G if larger (a passive walk has C = 0).
-  report->work_relative_error = std::abs(report->cost_mujoco - report->cost_optimizer) /
-                                std::max(CostErrorScale(report->cost_optimizer, problem.slope), 1e-300);
+  // Relative to C, or on a slope to the lift sin G if larger (a passive walk has C = 0); with a
+  // series tendon to the leg's W+ / D if larger, the work the muscle and the spring share (a
+  // spring-mass gait has a muscle cost near 0).
+  double scale = CostErrorScale(report->cost_optimizer, problem.slope);
+  if (!problem.rigid_tendon()) scale = std::max(scale, exact.positive_work / problem.step_length);
+  report->work_relative_error =
+      std::abs(report->cost_mujoco - report->cost_optimizer) / std::max(scale, 1e-300);
   // The leg's net work per step is the lift D sin G of a periodic gait (docs/collisional.md, S2a).
   report->net_work = first.positive_work + first.negative_work;
+  report->tendon_stiffness = problem.tendon_stiffness;
+  report->muscle_net_work_residual =
+      std::abs(first.muscle_positive_work + first.muscle_negative_work - report->net_work);
   report->net_work_residual = std::abs(report->net_work - problem.step_length * std::sin(problem.slope));
   report->max_leg_length = first.max_leg_length;
   report->min_leg_force = first.min_leg_force;

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <complex>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,13 @@ struct StepReport {
   double periodicity_residual = 0;  // max |next_touchdown - touchdown| over the four components
   double positive_work = 0;         // integral of [F l']^+: MuJoCo's net work split at power zeros
   double negative_work = 0;
-  double cost = 0;            // positive_work / D
+  // With a series tendon of stiffness k (GaitProblem::tendon_stiffness), the muscle's works: its
+  // power F (l' + F'/k) from MuJoCo's leg speed and the knot forces' slope, split at its zeros, and
+  // the spring's loading F_0^2/(2k) at touchdown and unloading -F_N^2/(2k) at liftoff
+  // (docs/transcription.md, T13). The leg's works for the rigid leg.
+  double muscle_positive_work = 0;
+  double muscle_negative_work = 0;
+  double cost = 0;            // muscle_positive_work / D (positive_work / D for the rigid leg)
   double max_leg_length = 0;  // over the stance, at every MuJoCo step
   double min_leg_force = 0;
   double min_height = 0;  // of the mass above the ground, over the whole step
@@ -74,6 +81,11 @@ struct ReplayReport {
   // First step: MuJoCo's W+ + W-, and its distance from the lift D sin G (S2a in docs/collisional.md).
   double net_work = 0;
   double net_work_residual = 0;
+  // The problem's tendon stiffness (infinity: the rigid leg, whose muscle is the leg), and with a
+  // tendon the first step's |muscle's net work - leg's net work|, 0 for a spring that starts and
+  // ends the step unloaded (T13).
+  double tendon_stiffness = std::numeric_limits<double>::infinity();
+  double muscle_net_work_residual = 0;
   double max_leg_length = 0;  // over all steps
   double min_leg_force = 0;   // over all steps
   double min_height = 0;      // over all steps

@@ -56,19 +56,23 @@ class WorkSplit {
  public:
   explicit WorkSplit(double power) : power_(power) {}
 
-  // After an RK4 step of dt with power `next_power` and net work `next_work` at its end.
-  void Add(double next_power, double next_work, double dt, StepReport& r) {
+  // After an RK4 step of dt with power `next_power` and net work `next_work` at its end; the
+  // parts go to `positive` and `negative`.
+  void Add(double next_power, double next_work, double dt, double& positive, double& negative) {
     const double dw = next_work - work_;
     work_ = next_work;
     if (power_ * next_power < 0) {
       const double before = HermiteWorkToZero(dw, power_ * dt, next_power * dt);
-      (power_ > 0 ? r.positive_work : r.negative_work) += before;
-      (next_power > 0 ? r.positive_work : r.negative_work) += dw - before;
+      (power_ > 0 ? positive : negative) += before;
+      (next_power > 0 ? positive : negative) += dw - before;
     } else {
-      (power_ + next_power >= 0 ? r.positive_work : r.negative_work) += dw;
+      (power_ + next_power >= 0 ? positive : negative) += dw;
     }
     power_ = next_power;
   }
+
+  // The power jumps where the interpolant does not: the muscle's F'/k at a knot of the force.
+  void Restart(double power) { power_ = power; }
 
  private:
   double power_, work_ = 0;
@@ -130,6 +134,15 @@ StepOutcome StepSimulator::Step(const MassState& touchdown, double foot_x, std::
   r.min_leg_force = z_[L::kForce0];
   r.min_height = touchdown.y;
   WorkSplit split(LegPower(w_, foot_x));
+  // The muscle's power F (l' + F'/k) and net work W + (F^2 - F_0^2)/(2k), the integral of F F'/k
+  // exact as F is linear on each interval (T13).
+  const bool tendon = !p_.rigid_tendon();
+  const double compliance = p_.tendon_compliance(), force0 = z_[L::kForce0];
+  const auto muscle_power = [&] { return LegPower(w_, foot_x) + d->act[l.force] * d->ctrl[0] * compliance; };
+  const auto muscle_work = [&] {
+    return d->act[l.work] + 0.5 * compliance * (d->act[l.force] * d->act[l.force] - force0 * force0);
+  };
+  WorkSplit muscle(0);
   const auto sample = [&](bool stance) {
     if (samples) {
       samples->push_back(
@@ -142,17 +155,29 @@ StepOutcome StepSimulator::Step(const MassState& touchdown, double foot_x, std::
     r.min_height = std::min(r.min_height, d->qpos[l.qy]);
     r.max_leg_length = std::max(r.max_leg_length, std::hypot(d->qpos[l.qx] - foot_x, d->qpos[l.qy]));
     r.min_leg_force = std::min(r.min_leg_force, d->act[l.force]);
-    split.Add(LegPower(w_, foot_x), d->act[l.work], m->opt.timestep, r);
+    split.Add(LegPower(w_, foot_x), d->act[l.work], m->opt.timestep, r.positive_work, r.negative_work);
+    if (tendon)
+      muscle.Add(muscle_power(), muscle_work(), m->opt.timestep, r.muscle_positive_work,
+                 r.muscle_negative_work);
   };
   if (knots) knots->assign(1, touchdown);
   for (int k = 0; k < n; ++k) {
     const double h = stance_time * (p_.knot_fraction(k + 1) - p_.knot_fraction(k));
     d->ctrl[0] = (z_[L::kForce0 + k + 1] - z_[L::kForce0 + k]) / h;
+    if (tendon) muscle.Restart(muscle_power());
     Advance(m, d, h, sub_steps_[k], track);
     out.timesteps += sub_steps_[k];
     if (knots) knots->push_back(Relative(w_, foot_x));
   }
-  r.cost = r.positive_work / p_.step_length;
+  if (tendon) {
+    // The spring loaded through the muscle at touchdown and unloaded at liftoff.
+    r.muscle_positive_work += 0.5 * compliance * force0 * force0;
+    r.muscle_negative_work -= 0.5 * compliance * d->act[l.force] * d->act[l.force];
+  } else {
+    r.muscle_positive_work = r.positive_work;
+    r.muscle_negative_work = r.negative_work;
+  }
+  r.cost = r.muscle_positive_work / p_.step_length;
   if (flight_time > 1e-12) {
     d->act[l.force] = 0;
     d->ctrl[0] = 0;

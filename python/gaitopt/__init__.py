@@ -159,7 +159,8 @@ def optimize(speed, step=None, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.st
              smoothing_speed=_OPTIMIZE.smoothing_speed, slope=_OPTIMIZE.slope,
              work_weights=tuple(_OPTIMIZE.work_weights), swing_cost=tuple(_OPTIMIZE.swing_cost),
              refine=_OPTIMIZE.refine, max_knots=_OPTIMIZE.max_knots, max_evaluations=_OPTIMIZE.max_evaluations,
-             solver=_OPTIMIZE.solver, ipopt_options=None, jobs=None, quiet=False, free_step=None):
+             solver=_OPTIMIZE.solver, ipopt_options=None, jobs=None, quiet=False, free_step=None,
+             tendon_stiffness=_OPTIMIZE.tendon_stiffness):
     """The least-positive-work periodic gait at speed V and step length D (`gaitopt optimize`).
 
     speed, step: V and D along the ground (D in (0, 2)). free_step: instead of step, D a decision
@@ -171,7 +172,9 @@ def optimize(speed, step=None, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.st
     each end of the stance halved toward it (0: the paper's even grid). smoothing, smoothing_speed:
     c and V_s of the smoothed positive work (T4). slope: G [rad], positive uphill. work_weights:
     B1, B2 of C_w = (B1 W+ + B2 |W-|)/D. swing_cost: (c,) or (c, k) of the leg-swing cost
-    C_swing = c (V/D)^k / V (k = 4 where not given; docs/swing-cost.md). refine: grids 2N are added, up to max_knots, while the
+    C_swing = c (V/D)^k / V (k = 4 where not given; docs/swing-cost.md). tendon_stiffness: k of a
+    linear tendon in series with the muscle, the cost the muscle's work (math.inf, the default: the
+    paper's rigid leg; docs/tendon.md). refine: grids 2N are added, up to max_knots, while the
     linear and quadratic C_inf differ by more than this (0: off). max_evaluations: per solve (0:
     300 + 40 N). solver: "auto" (IPOPT where the build has it, SLSQP where IPOPT fails), "slsqp"
     (NLopt, the paper's single shooting) or "ipopt" (sparse multiple shooting), with ipopt_options by IPOPT's names ({name: value}, or ["name=value", ...]).
@@ -197,6 +200,7 @@ def optimize(speed, step=None, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.st
     a.smoothing_speed = _number("smoothing_speed", smoothing_speed)
     a.slope, a.work_weights = _number("slope", slope), _sequence("work_weights", work_weights, _number)
     a.swing_cost = _sequence("swing_cost", swing_cost, _number)
+    a.tendon_stiffness = _number("tendon_stiffness", tendon_stiffness)
     a.refine, a.max_knots = _number("refine", refine), _integer("max_knots", max_knots)
     a.max_evaluations = _integer("max_evaluations", max_evaluations)
     a.solver, a.ipopt_options, a.jobs = str(solver), _ipopt_options(ipopt_options), _jobs(jobs)
@@ -210,6 +214,8 @@ def optimize(speed, step=None, knots=tuple(_OPTIMIZE.knots), starts=_OPTIMIZE.st
     if a.free_step:
         called.pop("step")
         called["free_step"] = a.free_step_range
+    if a.tendon_stiffness != float("inf"):
+        called["tendon_stiffness"] = a.tendon_stiffness
     gait = Gait(json.loads(_call("optimize", a, _command("optimize", called))))
     for w in gait.warnings:
         _warnings.warn(_python_names(w, "optimize"), RuntimeWarning, stacklevel=2)
@@ -301,13 +307,13 @@ def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.
         end_refinement=_MAP.end_refinement, slope=_MAP.slope, swing_cost=tuple(_MAP.swing_cost), seed=_MAP.seed,
         curve_steps=(),
         piece_length=_MAP.piece_length, solver=_MAP.solver, ipopt_options=None, figures=False, out=None,
-        jobs=None, quiet=False):
+        jobs=None, quiet=False, tendon_stiffness=_MAP.tendon_stiffness):
     """The optimiser's gait map over (V, D) next to the analytic one (`gaitopt map`).
 
     speeds, steps: lists, or "start:stop:count" as the CLI takes them. Each D's speeds are solved
     as a chain, each cell warm-started from its neighbour (piece_length > 0 cuts the chains).
     curve_steps: the D of Fig. 4's curves, solved too (the CLI's default is 0.5, 1.0; here none).
-    The other arguments are optimize's. figures: draw fig3_map.png and fig4_costs.png into out.
+    The other arguments are optimize's (tendon_stiffness: docs/tendon.md). figures: draw fig3_map.png and fig4_costs.png into out.
     quiet: print nothing (no progress, no summary: MapArgs.quiet, which the C++ map honours).
 
     out: the map's directory (cells.jsonl, map.csv, summary.json, ...; docs/gait-map.md). A map
@@ -330,6 +336,7 @@ def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.
     a.smoothing_speed = _number("smoothing_speed", smoothing_speed)
     a.end_refinement, a.slope = _integer("end_refinement", end_refinement), _number("slope", slope)
     a.swing_cost = _sequence("swing_cost", swing_cost, _number)
+    a.tendon_stiffness = _number("tendon_stiffness", tendon_stiffness)
     a.seed, a.piece_length = _seed(seed), _integer("piece_length", piece_length)
     a.solver, a.ipopt_options = str(solver), _ipopt_options(ipopt_options)
     a.figures, a.jobs, a.quiet = bool(figures), _jobs(jobs), bool(quiet)
@@ -339,6 +346,8 @@ def map(speeds, steps, knots=tuple(_MAP.knots), starts=_MAP.starts, refine=_MAP.
                   swing_cost=tuple(a.swing_cost), seed=a.seed, curve_steps=a.curve_steps,
                   piece_length=a.piece_length, solver=a.solver, ipopt_options=a.ipopt_options,
                   figures=a.figures, out=out, jobs=jobs, quiet=bool(quiet))
+    if a.tendon_stiffness != float("inf"):
+        called["tendon_stiffness"] = a.tendon_stiffness
     if out is not None:
         a.out_dir = _path("out", out)
         _call("map", a, _command("map", called))
