@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 
+#include "analytic/spring_mass.h"
 #include "app/commands.h"
 #include "app/internal.h"
 #include "app/provenance.h"
@@ -117,6 +118,20 @@ void PrintCosts(const OptimizeResult& r, LinePrinter& out) {
     out("  observed order    %.2f  (C - C_inf ~ n^-p on the three finest; 1 expected)", *r.observed_order);
 }
 
+// With a series tendon on level ground: the spring-mass running gait of (V, D, k), whose muscle
+// does no work, so that C = 0 is the optimum where it exists (docs/tendon.md); null where none does.
+nlohmann::json SpringMassJson(const GaitProblem& p) {
+  if (p.rigid_tendon() || p.slope != 0 || p.free_step) return nullptr;
+  const std::optional<SpringMassGait> g = SpringMassRunning(p.speed, p.step_length, p.tendon_stiffness);
+  if (!g) return nullptr;
+  return {{"rest_length", g->rest_length},
+          {"stance_time", g->stance_time},
+          {"flight_time", g->flight_time},
+          {"peak_force", g->peak_force},
+          {"leg_positive_work", g->leg_positive_work},
+          {"cost", 0.0}};
+}
+
 // The analytic optimum `answer` is compared with: the level ground's collisional gaits, or the
 // optimal cost on the slope.
 struct AnalyticOptimum {
@@ -209,6 +224,14 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     out("                    (the rigid leg's; with the tendon the muscle's cost has none of them as its "
         "limit)");
     optimum = {};
+    const nlohmann::json bounce = SpringMassJson(p);
+    if (bounce.is_null()) {
+      out("  spring-mass gait  none found at this (V, D, k) (level ground, fixed step)");
+    } else {
+      out("  spring-mass gait  C = 0  (L0 = %.3f, stance %.4f, flight %.4f, peak force %.3f: no muscle work)",
+          bounce["rest_length"].get<double>(), bounce["stance_time"].get<double>(),
+          bounce["flight_time"].get<double>(), bounce["peak_force"].get<double>());
+    }
   }
   const std::optional<CollisionalGaits>& analytic = optimum.level;
   const std::optional<double>& slope_optimum = optimum.slope_cost;
@@ -270,6 +293,7 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
       // The answer of the whole objective: C_w's by the same rules, plus the swing cost, exact.
       {"objective", AnswerObjective(r)}};
   if (r.problem.free_step) j["free_step"] = FreeStepJson(r);
+  if (!r.problem.rigid_tendon()) j["spring_mass"] = SpringMassJson(r.problem);
   j["basins"] = BasinsJson(r);
   j["basin_gap"] = BasinGapJson(r);
   j["active_bounds"] = ActiveBoundsJson(r);

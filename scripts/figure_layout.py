@@ -38,9 +38,10 @@ from matplotlib.text import Text
 from matplotlib.transforms import Bbox
 
 COLOURS = {"walking": "#4a7fc1", "pendular_running": "#9b6fc4", "impulsive_running": "#d9534f",
-           "other": "#b0b0b0", "": "#ffffff"}
+           "other": "#b0b0b0", "": "#ffffff", "spring_mass_running": "#3c9a5f", "grounded_running": "#e0a030"}
 NAMES = {"walking": "inverted-pendulum walking", "pendular_running": "pendular running",
-         "impulsive_running": "impulsive running", "other": "other", "": "not converged"}
+         "impulsive_running": "impulsive running", "other": "other", "": "not converged",
+         "spring_mass_running": "spring-mass running", "grounded_running": "grounded spring-mass running"}
 
 # Slack of the checks in display pixels: anti-aliasing, not layout.
 _SLACK = 0.5

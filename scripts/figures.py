@@ -23,7 +23,7 @@ from matplotlib.patches import Ellipse, Patch  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from figure_layout import COLOURS, NAMES, place_clear, save  # noqa: E402
 
-GAITS = ["walking", "pendular_running", "impulsive_running", "other", ""]
+GAITS = ["walking", "pendular_running", "impulsive_running", "other", "", "spring_mass_running", "grounded_running"]
 DPI = 150
 # The human walk-run transition the paper marks on Fig. 3: V ~ 0.65, D ~ 0.95 (Srinivasan & Ruina 2006).
 HUMAN_TRANSITION = (0.65, 0.95)

@@ -3,3 +3,4 @@
 # which tests/cli/check_values.py and collisional_slope_check.py import).
 gaitopt_gtest(analytic_collisional_test collisional_test.cc LIBS gaitopt_analytic Boost::headers LABEL quick)
 gaitopt_gtest(analytic_free_step_test free_step_test.cc LIBS gaitopt_analytic LABEL quick)
+gaitopt_gtest(analytic_spring_mass_test spring_mass_test.cc LIBS gaitopt_analytic LABEL quick)

@@ -414,3 +414,19 @@ gaitopt_cli_test(choose_bad_speed 2 "--speed = -0.5: must be finite and positive
                  choose --swing-cost 0.01 --speeds -0.5,0.5 --out unused)
 gaitopt_cli_test(choose_speeds_out_of_order 2 "--speeds: 0.3 follows 1.5"
                  choose --swing-cost 0.01 --speeds 1.5,0.3 --out unused)
+
+# The series tendon (docs/tendon.md): the zero-muscle-work gait at Srinivasan's case on both
+# solvers, the replay's own muscle work, the rechecks, a stiff tendon on one grid (tendon_test.py).
+gaitopt_test_dir(tendon_work tendon)
+add_test(NAME cli.tendon COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tendon_test.py $<TARGET_FILE:gaitopt>
+                                 ${tendon_work})
+set_tests_properties(cli.tendon PROPERTIES LABELS slow PROCESSORS 2)
+# Bad stiffnesses: one line, exit 2, on every subcommand that takes one.
+gaitopt_cli_test(tendon_zero 2 "--tendon-stiffness = 0: must be positive" optimize --speed 0.5 ${ok}
+                 --tendon-stiffness 0)
+gaitopt_cli_test(tendon_negative 2 "--tendon-stiffness = -3: must be positive" map --tendon-stiffness -3
+                 --out unused)
+gaitopt_cli_test(tendon_nan 2 "--tendon-stiffness = nan: must be positive" slopes --tendon-stiffness nan)
+gaitopt_cli_test(tendon_word 2 "Could not convert: --tendon-stiffness = stiff" choose --swing-cost 0.01
+                 --tendon-stiffness stiff)
+gaitopt_cli_test(tendon_run_zero 2 "--tendon-stiffness = 0: must be positive" run --tendon-stiffness 0)

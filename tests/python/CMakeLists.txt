@@ -15,7 +15,7 @@ endif()
 # python.api_quick: the calls that need no solve (the analytic gaits, the boundaries, bad
 # arguments), the quick tier's test of the package; python.api the rest of test_api.py.
 set(_api_quick "collisional_gives or boundaries_give or bad_arguments or wrong_types or every_cli_flag or errors_name or missing_gait_file")
-foreach(name api_quick api interrupt examples)
+foreach(name api_quick api interrupt tendon examples)
   if(NOT _python_skip)
     gaitopt_test_dir(_work python.${name})
     if(name STREQUAL "examples")
