@@ -150,10 +150,21 @@ void Renderer::Line(double x0, double y0, double x1, double y1, double pixels, c
   Connector(mjGEOM_LINE, x0, y0, x1, y1, std::max(1.0, pixels * viewport_.height / kReferenceHeight), rgba);
 }
 
-void Renderer::Leg(const sim::TrajectorySample& s, const float rgba[4]) {
+void Renderer::Leg(const sim::TrajectorySample& s, const float rgba[4], double compliance,
+                   const float tendon_rgba[4]) {
   if (!s.stance) return;
   const double share = std::clamp(s.leg_force / kForceScale, 0.0, 1.0);
-  Capsule(s.foot_x, 0, s.x, s.y, kLegWidthMin + share * (kLegWidthMax - kLegWidthMin), rgba);
+  const double width = kLegWidthMin + share * (kLegWidthMax - kLegWidthMin);
+  if (compliance == 0) {
+    Capsule(s.foot_x, 0, s.x, s.y, width, rgba);
+    return;
+  }
+  // The spring compresses by F/k along the leg; the muscle takes the rest of the leg's length.
+  const double length = std::hypot(s.x - s.foot_x, s.y);
+  const double spring = std::clamp(kSpringRestLength - s.leg_force * compliance, kShortestSpring, length);
+  const double split_x = s.foot_x + (s.x - s.foot_x) * spring / length, split_y = s.y * spring / length;
+  Capsule(s.foot_x, 0, split_x, split_y, width, tendon_rgba);
+  Capsule(split_x, split_y, s.x, s.y, width, rgba);
 }
 
 const std::vector<unsigned char>& Renderer::Read() {

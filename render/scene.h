@@ -15,6 +15,11 @@
 namespace gaitopt::render {
 
 constexpr float kLegRgba[4] = {0.20f, 0.35f, 0.70f, 1.0f};
+// A series tendon's spring, drawn from the foot (docs/tendon.md, "The video").
+constexpr float kTendonRgba[4] = {0.24f, 0.62f, 0.37f, 1.0f};
+// The spring's drawn rest length l_s0 [l_max]: the model fixes only its stiffness, so the picture
+// takes half the longest leg, and the spring's drawn length l_s0 - F/k (at least kShortestSpring).
+constexpr double kSpringRestLength = 0.5, kShortestSpring = 0.02;
 constexpr float kFootRgba[4] = {0.15f, 0.15f, 0.15f, 1.0f};
 constexpr float kTraceRgba[4] = {0.85f, 0.55f, 0.15f, 1.0f};
 // Lines are drawn unlit where shadows are on (the still): darker, to look like the lit trace.
@@ -66,8 +71,10 @@ class Renderer {
   // segments costs what one capsule does.
   void Line(double x0, double y0, double x1, double y1, double pixels, const float rgba[4]);
   // The leg in stance, its width growing with the leg force F from kLegWidthMin at 0 to
-  // kLegWidthMax at kForceScale and above.
-  void Leg(const sim::TrajectorySample& s, const float rgba[4]);
+  // kLegWidthMax at kForceScale and above. With a series tendon of compliance 1/k > 0 the leg is two
+  // tones: the spring from the foot, kSpringRestLength - F/k long (in `tendon_rgba`), then the muscle.
+  void Leg(const sim::TrajectorySample& s, const float rgba[4], double compliance = 0,
+           const float tendon_rgba[4] = kTendonRgba);
 
   void Render() { mjr_render(viewport_, &scene_, &context_); }
   // The frame, width x height, bottom row first.

@@ -40,7 +40,8 @@ void RenderStill(const sim::Model& model, const GaitProblem& problem,
     const float fade = 0.35f + 0.65f * k / (o.instances - 1);
     const float leg[4] = {kLegRgba[0], kLegRgba[1], kLegRgba[2], fade};
     const float mass[4] = {0.85f, 0.30f, 0.20f, fade};
-    renderer.Leg(s, leg);
+    const float tendon[4] = {kTendonRgba[0], kTendonRgba[1], kTendonRgba[2], fade};
+    renderer.Leg(s, leg, problem.tendon_compliance(), tendon);
     if (k + 1 < o.instances) renderer.Sphere(s.x, s.y, kGhostRadius, mass);
   }
   Encoder encoder(path, o.width, o.height, 1, true);

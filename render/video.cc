@@ -89,7 +89,7 @@ void DrawFrame(const Video& v, int f, Renderer& renderer, ForceInset& inset) {
   renderer.Pose(s, v.o.follow ? s.x : 0.5 * v.span, v.distance);
   // The leg first, then the most recent feet and trace, so that a long video never runs out of
   // scene geoms for what matters.
-  renderer.Leg(s, kLegRgba);
+  renderer.Leg(s, kLegRgba, v.problem.tendon_compliance());
   for (size_t i = frame.feet > kMaxFeet ? frame.feet - kMaxFeet : 0; i < frame.feet; ++i) {
     renderer.Sphere(v.feet[i], 0, kFootRadius, kFootRgba);
   }

@@ -421,6 +421,52 @@ TEST_F(RenderTest, LegIsThickerAtLargerForce) {
   EXPECT_GT(leg(0), 1.5 * leg(2));
 }
 
+// Pixels of a series tendon's spring: green (kTendonRgba), unlike the leg (blue), the sky, the
+// ground and overlay and the mass.
+int TendonPixels(const unsigned char* px, int pixels) {
+  int n = 0;
+  for (int i = 0; i < pixels; ++i) {
+    const int r = px[3 * i], g = px[3 * i + 1], b = px[3 * i + 2];
+    n += g > 90 && g > 1.4 * r && g > 1.3 * b;
+  }
+  return n;
+}
+
+TEST_F(RenderTest, ASeriesTendonIsDrawnAsASpringThatShortensWithTheForce) {
+  // The same motion with a tendon of k = 2: the spring from the foot is 0.5 - F/k long, 0.02 (its
+  // shortest) under the touchdown impulse F_0 > 2 and about 0.15 at mid-stance's F ~ 0.7 mg; the
+  // rigid leg has no spring at all.
+  VideoOptions o;
+  o.width = 320;
+  o.height = 240;
+  o.fps = 4;
+  o.slowmo = 1;
+  o.steps = 1;
+  o.overlay = false;
+  o.follow = false;
+  GaitProblem tendon = problem_;
+  tendon.tendon_stiffness = 2;
+  const int pixels = 320 * 240;
+  const auto frames = [&](const GaitProblem& p, const std::string& name) {
+    const std::string path = ::testing::TempDir() + name;
+    EXPECT_EQ(RenderVideo(*model_, p, *z_, {}, o, path), 5);
+    return DecodeRgb(path);
+  };
+  const std::string spring = frames(tendon, "render_tendon.mp4"),
+                    rigid = frames(problem_, "render_rigid.mp4");
+  ASSERT_EQ(spring.size(), 5u * pixels * 3);
+  ASSERT_EQ(rigid.size(), 5u * pixels * 3);
+  const auto green = [&](const std::string& raw, int f) {
+    return TendonPixels(reinterpret_cast<const unsigned char*>(raw.data()) + f * pixels * 3, pixels);
+  };
+  const double f_mid = (*z_)[DecisionLayout::kForce0 + 4];
+  ASSERT_LT(f_mid, 1.0);
+  // Measured at 320 x 240: 12, 30, 40, 29, 8 spring pixels over the five frames, none in the rigid leg's.
+  EXPECT_GT(green(spring, 2), 20);
+  EXPECT_GT(green(spring, 2), 2 * green(spring, 0));
+  for (int f = 0; f < 5; ++f) EXPECT_EQ(green(rigid, f), 0) << "frame " << f;
+}
+
 TEST(FindOnPathTest, FindsShellAndNotNonsense) {
   EXPECT_FALSE(FindOnPath("sh").empty());
   EXPECT_TRUE(FindOnPath("no-such-program-gaitopt").empty());
