@@ -99,7 +99,8 @@ struct OptimizeArgs {
   double slope = 0;                                        // G [rad], positive uphill
   std::vector<double> work_weights = {1, 0};               // B1, B2 of C_w (S2c)
   std::vector<double> swing_cost = {0};                    // c[, k] of C_swing (docs/swing-cost.md)
-  double tendon_stiffness = std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
+  double tendon_stiffness =
+      std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
   // --free-step [A:B]: D a decision variable in A:B instead of `step` (docs/swing-cost.md).
   bool free_step = false;
   std::string free_step_range = "0.05:1.9";
@@ -206,7 +207,8 @@ struct MapArgs {
   // c[, k] of C_swing (docs/swing-cost.md): the same for every gait of a cell, so no cell's solve
   // or label depends on it; map.csv adds it to each cell.
   std::vector<double> swing_cost = {0};
-  double tendon_stiffness = std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
+  double tendon_stiffness =
+      std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
   std::uint64_t seed = 1;
   int piece_length = 0;         // SweepSpec::piece_length; 0: whole chains
   int jobs = 0;                 // 0: all cores
@@ -241,11 +243,15 @@ struct RunArgs {
   double slope_gaits = 0.1;  // the walk at (0.5, 0.5) also uphill at +G and downhill at -G; 0: not
   std::vector<double> work_weights = {1, 0};  // B1, B2 of C_w (S2c), of every gait
   std::vector<double> swing_cost = {0};       // c[, k] of C_swing (docs/swing-cost.md), of every gait
-  double tendon_stiffness = std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
+  double tendon_stiffness =
+      std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
   // The chosen gait: the free-step optimum at this V with this swing cost (docs/swing-cost.md,
   // "The chosen gait"); 0: none.
   double chosen_speed = 0.5;
   std::vector<double> chosen_swing_cost = {0.01};
+  // The tendon gait: V, D and the stiffness k of a series tendon (docs/tendon.md), at Srinivasan
+  // (2011)'s point, where the spring does nearly all the leg's work; {0}: none.
+  std::vector<double> tendon_gait = {0.39, 1.38, 16};
   int width = 640, height = 480, fps = 30;
   int video_steps = 3;
 };
@@ -256,7 +262,8 @@ struct SlopesArgs {
   std::string slopes = "-0.3:0.3:25";  // G [rad], start:stop:count or a,b,c
   std::vector<double> work_weights = {4.0, 1.0 / 1.2};  // Margaria's efficiencies (S21)
   std::vector<double> swing_cost = {0};                 // c[, k] of C_swing (docs/swing-cost.md)
-  double tendon_stiffness = std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
+  double tendon_stiffness =
+      std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
   std::vector<int> knots = {8, 16, 32};
   int starts = 4;
   std::uint64_t seed = 1;
@@ -274,13 +281,14 @@ struct SlopesArgs {
 int RunSlopes(const SlopesArgs& args, const std::string& command_line);
 
 struct ChooseArgs {
-  std::string speeds = "0.1:2.0:40";          // V, start:stop:count or a,b,c
-  std::vector<double> swing_cost;             // c[, k] of C_swing (docs/swing-cost.md); required
-  double tendon_stiffness = std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
-  bool free_step = true;                      // always: the step is what `choose` finds
-  std::string free_step_range = "0.05:1.9";   // A:B, the bounds of D
-  double slope = 0;                           // G [rad], positive uphill
-  std::vector<double> work_weights = {1, 0};  // B1, B2 of C_w (S2c)
+  std::string speeds = "0.1:2.0:40";  // V, start:stop:count or a,b,c
+  std::vector<double> swing_cost;     // c[, k] of C_swing (docs/swing-cost.md); required
+  double tendon_stiffness =
+      std::numeric_limits<double>::infinity();  // k of a series tendon; inf: rigid (T13)
+  bool free_step = true;                        // always: the step is what `choose` finds
+  std::string free_step_range = "0.05:1.9";     // A:B, the bounds of D
+  double slope = 0;                             // G [rad], positive uphill
+  std::vector<double> work_weights = {1, 0};    // B1, B2 of C_w (S2c)
   std::vector<int> knots = {8, 16, 32};
   int starts = 4;
   std::uint64_t seed = 1;

@@ -118,20 +118,6 @@ void PrintCosts(const OptimizeResult& r, LinePrinter& out) {
     out("  observed order    %.2f  (C - C_inf ~ n^-p on the three finest; 1 expected)", *r.observed_order);
 }
 
-// With a series tendon on level ground: the spring-mass running gait of (V, D, k), whose muscle
-// does no work, so that C = 0 is the optimum where it exists (docs/tendon.md); null where none does.
-nlohmann::json SpringMassJson(const GaitProblem& p) {
-  if (p.rigid_tendon() || p.slope != 0 || p.free_step) return nullptr;
-  const std::optional<SpringMassGait> g = SpringMassRunning(p.speed, p.step_length, p.tendon_stiffness);
-  if (!g) return nullptr;
-  return {{"rest_length", g->rest_length},
-          {"stance_time", g->stance_time},
-          {"flight_time", g->flight_time},
-          {"peak_force", g->peak_force},
-          {"leg_positive_work", g->leg_positive_work},
-          {"cost", 0.0}};
-}
-
 // The analytic optimum `answer` is compared with: the level ground's collisional gaits, or the
 // optimal cost on the slope.
 struct AnalyticOptimum {
@@ -192,6 +178,19 @@ AnalyticOptimum PrintLevelAnalytic(const GaitProblem& p, LinePrinter& out) {
 }
 
 }  // namespace
+
+// Its muscle does no work, so that C = 0 is the optimum where it exists (docs/tendon.md).
+nlohmann::json SpringMassJson(const GaitProblem& p) {
+  if (p.rigid_tendon() || p.slope != 0 || p.free_step) return nullptr;
+  const std::optional<SpringMassGait> g = SpringMassRunning(p.speed, p.step_length, p.tendon_stiffness);
+  if (!g) return nullptr;
+  return {{"rest_length", g->rest_length},
+          {"stance_time", g->stance_time},
+          {"flight_time", g->flight_time},
+          {"peak_force", g->peak_force},
+          {"leg_positive_work", g->leg_positive_work},
+          {"cost", 0.0}};
+}
 
 void PrintSummary(const OptimizeResult& r, std::ostream& os) {
   const GaitProblem& p = r.problem;

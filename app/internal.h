@@ -60,8 +60,8 @@ struct ProblemArgs {
   double smoothing = GaitProblem{}.smoothing;
   double smoothing_speed = GaitProblem{}.smoothing_speed;
   int end_refinement = 2;
-  std::vector<double> work_weights = {1, 0};  // B1, B2
-  std::vector<double> swing_cost = {0};       // c, or c, k (k = 4 where not given)
+  std::vector<double> work_weights = {1, 0};                          // B1, B2
+  std::vector<double> swing_cost = {0};                               // c, or c, k (k = 4 where not given)
   double tendon_stiffness = std::numeric_limits<double>::infinity();  // k of a series tendon (T13)
   // D free in free_step_range ("A:B") instead of each point's step, which must then be 0.
   bool free_step = false;
@@ -97,6 +97,9 @@ ProblemArgs ProblemArgsOf(const Args& args, std::vector<ProblemPoint> points);
 // gait_output.cc: what the subcommands that optimise write and print about a result.
 // The problem's and the solver's options, as every output file's provenance records them.
 nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o);
+// With a series tendon on level ground at a fixed step: the spring-mass gait of zero muscle work at
+// (V, D, k) (analytic/spring_mass.h) as the gait file's `spring_mass` block; null where none is found.
+nlohmann::json SpringMassJson(const GaitProblem& p);
 // The gait file of `r` (docs/gait-file.md) with "the answer" (AnswerCost) next to the analytic
 // optimum (on level ground or the slope's), and `warnings` (OptimizeWarnings).
 nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,

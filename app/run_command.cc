@@ -98,6 +98,20 @@ RunPlan PlanRun(const RunArgs& args) {
     plan.problems.push_back(BuildProblems(chosen).problems.front());
     plan.gaits.push_back({"chosen_gait", args.chosen_speed, 0.0, args.slope});
   }
+  if (args.tendon_gait != std::vector<double>{0}) {
+    // The tendon gait: run's problem at (V, D) with the tendon's stiffness k.
+    if (args.tendon_gait.size() != 3)
+      throw UsageError("--tendon-gait: expected V,D,k (or 0 for none), got " +
+                       std::to_string(args.tendon_gait.size()) + " numbers");
+    ProblemArgs tendon = ProblemArgsOf(args, {{args.tendon_gait[0], args.tendon_gait[1], args.slope}});
+    tendon.tendon_stiffness = args.tendon_gait[2];
+    try {
+      plan.problems.push_back(BuildProblems(tendon).problems.front());
+    } catch (const UsageError& e) {
+      throw UsageError(std::string("--tendon-gait: ") + e.what());
+    }
+    plan.gaits.push_back({"tendon_gait", args.tendon_gait[0], args.tendon_gait[1], args.slope});
+  }
   // The same refinement as `optimize` and the map; each gait's independent solves on every core
   // (the gaits run side by side, and the pendular run lasts longest).
   plan.options = std::move(setup.options);

@@ -143,6 +143,40 @@ void WriteChosenGait(std::ostream& md, const std::string& name, const OptimizeRe
      << ".replay.json)\n";
 }
 
+// The tendon gait's paragraph: the muscle's answer, the spring's share of the leg's work, the
+// spring-mass gait of zero muscle work, MuJoCo's own muscle work (docs/tendon.md).
+void WriteTendonGait(std::ostream& md, const std::string& name, const OptimizeResult& r,
+                     const std::optional<sim::ReplayReport>& replay) {
+  const GaitProblem& p = r.problem;
+  md << "\n## The tendon gait\n\n"
+     << Fmt("At V = %g, ", p.speed) << Fmt("D = %g ", p.step_length)
+     << Fmt("with a tendon of stiffness k = %g ", p.tendon_stiffness)
+     << "in series with the muscle, the cost the muscle's work (docs/tendon.md): ";
+  if (r.status != SolveStatus::kConverged) {
+    md << "the solve " << SolveStatusName(r.status) << ".\n";
+    return;
+  }
+  const CostAnswer answer = AnswerCost(r);
+  const GaitTrajectory& t = r.trajectory;
+  md << GaitLabelName(r.features.label) << Fmt(", the muscle's C = %.6f", answer.value)
+     << (answer.estimated_error ? Fmt(" ± %.1e", *answer.estimated_error)
+                                : std::string(" (no estimated error)"))
+     << " (" << answer.source << ")"
+     << Fmt("; the spring does %.1f %% of the leg's positive work ",
+            100 * (1 - t.muscle_positive_work / t.positive_work))
+     << Fmt("(W+ = %.6f per step on N = ", t.positive_work) << p.intervals << ")";
+  const nlohmann::json bounce = SpringMassJson(p);
+  if (!bounce.is_null())
+    md << Fmt("; a spring-mass gait of no muscle work exists here (L0 = %.3f)",
+              bounce["rest_length"].get<double>());
+  if (replay)
+    md << Fmt("; MuJoCo's muscle cost %.6f", replay->cost_mujoco)
+       << Fmt(" (%.1e relative), periodicity residual ", replay->work_relative_error)
+       << Fmt("%.1e", replay->periodicity_residual);
+  md << ". [mp4](" << name << ".mp4), ![](" << name << ".png), [gait](" << name << ".json), [replay](" << name
+     << ".replay.json)\n";
+}
+
 // The map's paragraph and its figures.
 void WriteMap(std::ostream& md, const RunArgs& args, const nlohmann::json& map_summary) {
   const int compared = map_summary.value("answer_cells_compared", 0);
@@ -176,10 +210,14 @@ std::string RunReport(const RunArgs& args, const std::string& command_line, cons
   const bool weighted = args.work_weights != std::vector<double>{1, 0};
   WriteTableHeader(md, weighted);
   for (size_t i = 0; i < results.size(); ++i) {
-    if (!results[i].problem.free_step) WriteGaitRow(md, gaits[i].name, results[i], replays[i], weighted);
+    const GaitProblem& p = results[i].problem;
+    if (!p.free_step && p.rigid_tendon()) WriteGaitRow(md, gaits[i].name, results[i], replays[i], weighted);
   }
   for (size_t i = 0; i < results.size(); ++i) {
     if (results[i].problem.free_step) WriteChosenGait(md, gaits[i].name, results[i], replays[i]);
+  }
+  for (size_t i = 0; i < results.size(); ++i) {
+    if (!results[i].problem.rigid_tendon()) WriteTendonGait(md, gaits[i].name, results[i], replays[i]);
   }
   md << "\n## Figures\n\n![Fig. 2: force and leg length](fig2_profiles.png)\n\n";
   if (args.map) WriteMap(md, args, map_summary);

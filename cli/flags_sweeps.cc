@@ -125,6 +125,14 @@ CLI::App* AddRun(CLI::App& app, RunArgs& run) {
       ->delimiter(',')
       ->expected(1, 2)
       ->capture_default_str();
+  run_cmd
+      ->add_option(
+          "--tendon-gait", run.tendon_gait,
+          "V,D,k: also a gait with a series tendon of stiffness k at (V, D), the muscle's work its cost "
+          "(0: not)")
+      ->delimiter(',')
+      ->expected(1, 3)
+      ->capture_default_str();
   run_cmd->add_option("--width", run.width, "Video width [pixels, even]")->capture_default_str();
   run_cmd->add_option("--height", run.height, "Video height [pixels, even]")->capture_default_str();
   run_cmd->add_option("--fps", run.fps, "Video frames per second")->capture_default_str();

@@ -123,6 +123,7 @@ const char* StartKindName(StartKind kind) {
     case StartKind::kFinest: return "finest";
     case StartKind::kRelaxedBound: return "relaxed_bound";
     case StartKind::kFixedStep: return "fixed_step";
+    case StartKind::kSpringMass: return "spring_mass";
   }
   return "random";
 }

@@ -28,6 +28,7 @@ std::optional<SolveStatus> ParseSolveStatus(const std::string& name);
 // kFinest: a coarser grid solved again from the finest grid's solution (Optimize).
 // kRelaxedBound: the finest grid solved again with an active bound relaxed, from its solution.
 // kFixedStep: with the free step, the fixed step's optimum at the analytic D* (SeedFromFixedStep).
+// kSpringMass: with a series tendon, the spring-mass gait of zero muscle work (docs/tendon.md).
 enum class StartKind {
   kWalking,
   kRunning,
@@ -37,7 +38,8 @@ enum class StartKind {
   kNeighbour,
   kFinest,
   kRelaxedBound,
-  kFixedStep
+  kFixedStep,
+  kSpringMass
 };
 const char* StartKindName(StartKind kind);
 

@@ -430,3 +430,7 @@ gaitopt_cli_test(tendon_nan 2 "--tendon-stiffness = nan: must be positive" slope
 gaitopt_cli_test(tendon_word 2 "Could not convert: --tendon-stiffness = stiff" choose --swing-cost 0.01
                  --tendon-stiffness stiff)
 gaitopt_cli_test(tendon_run_zero 2 "--tendon-stiffness = 0: must be positive" run --tendon-stiffness 0)
+gaitopt_cli_test(run_tendon_gait_two 2 "--tendon-gait: expected V,D,k .or 0 for none., got 2 numbers" run
+                 --tendon-gait 0.5,1 --out out)
+gaitopt_cli_test(run_tendon_gait_stiffness 2 "--tendon-gait: --tendon-stiffness = -1: must be positive" run
+                 --tendon-gait 0.39,1.38,-1 --out out)

@@ -30,6 +30,12 @@ for row in "| 0.099833 (the collisional gaits tie at the lower bound sin G) |" \
            "| 0.000000 (the collisional gaits tie at the lower bound max(0, sin G) = 0) |"; do
   grep -Fq "$row" "$work/report.md" || { echo "FAIL: no '$row' in report.md"; grep walking_ "$work/report.md"; exit 1; }
 done
+# The tendon gait's paragraph (docs/tendon.md): its label, the spring's share of the leg's work, the
+# spring-mass gait at Srinivasan's point, MuJoCo's muscle cost. (At N = 6 no bounce is resolved: the
+# zero-work gait itself is cli.tendon's.)
+grep -Eq "^## The tendon gait" "$work/report.md" || { echo "FAIL: no tendon gait paragraph in report.md"; exit 1; }
+grep -Eq "the spring does [0-9.]+ % of the leg's positive work .*a spring-mass gait of no muscle work exists here .*MuJoCo's muscle cost" \
+  "$work/report.md" || { echo "FAIL: the tendon gait's paragraph"; grep -A2 "tendon gait" "$work/report.md"; exit 1; }
 echo "run: $count linked files present"
 # The numbers of the report's tables against the gait and replay files, MuJoCo and the analytic optimum.
 "${3:-python3}" "$(dirname "$0")/check_values.py" report "$work"
