@@ -1,5 +1,6 @@
 // What `gaitopt map` writes and prints: map.csv, boundaries.csv, Fig. 4's data, summary.json and
 // the lines about them.
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -81,21 +82,26 @@ nlohmann::json MapSummaryFile(const MapSummary& stats, const MapSweeps& sweeps,
   // run, and their solves' core-seconds (null where neither ran).
   summary["ranks"] = loads["ranks"];
   summary["worker_processes"] = loads["worker_processes"];
-  summary["provenance"] = MakeProvenance(command_line, {{"speeds", speeds},
-                                                        {"steps", steps},
-                                                        {"curve_steps", curve_steps},
-                                                        {"knots", args.knots},
-                                                        {"refine", args.refine},
-                                                        {"max_knots", args.max_knots},
-                                                        {"starts", args.starts},
-                                                        {"seed", args.seed},
-                                                        {"smoothing", args.smoothing},
-                                                        {"smoothing_speed", args.smoothing_speed},
-                                                        {"end_refinement", args.end_refinement},
-                                                        {"slope", args.slope},
-                                                        {"swing_cost", args.swing_cost},
-                                                        {"piece_length", args.piece_length},
-                                                        {"solver", args.solver}});
+  summary["provenance"] = MakeProvenance(
+      command_line,
+      {{"speeds", speeds},
+       {"steps", steps},
+       {"curve_steps", curve_steps},
+       {"knots", args.knots},
+       {"refine", args.refine},
+       {"max_knots", args.max_knots},
+       {"starts", args.starts},
+       {"seed", args.seed},
+       {"smoothing", args.smoothing},
+       {"smoothing_speed", args.smoothing_speed},
+       {"end_refinement", args.end_refinement},
+       {"slope", args.slope},
+       {"swing_cost", args.swing_cost},
+       // null for the rigid leg (JSON has no inf)
+       {"tendon_stiffness",
+        std::isinf(args.tendon_stiffness) ? nlohmann::json(nullptr) : nlohmann::json(args.tendon_stiffness)},
+       {"piece_length", args.piece_length},
+       {"solver", args.solver}});
   return summary;
 }
 

@@ -44,6 +44,7 @@ MapArgs CoarseMap(const RunArgs& args) {
   map.solver = args.solver;
   map.ipopt_options = args.ipopt_options;
   map.slope = args.slope;
+  map.tendon_stiffness = args.tendon_stiffness;
   map.out_dir = PathIn(args, "map");
   return map;
 }
@@ -58,6 +59,7 @@ const MapFlagNames kRunMapFlags = {{"speeds", "--map-speeds"},
                                    {"max_intervals", "--max-knots"},
                                    {"end_refinement", "--end-refinement"},
                                    {"slope", "--slope"},
+                                   {"tendon_stiffness", "--tendon-stiffness"},
                                    {"solver", "--solver"},
                                    {"solver_options", "--ipopt-option"}};
 

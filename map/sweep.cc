@@ -50,6 +50,8 @@ json SweepHeader(const SweepSpec& s) {
   if (s.piece_length > 0) header["piece_length"] = s.piece_length;
   // Only off level ground: files written before slopes resume.
   if (s.base.slope != 0) header["slope"] = s.base.slope;
+  // Only with a series tendon: files of the rigid leg (all before the tendon) resume.
+  if (!s.base.rigid_tendon()) header["tendon_stiffness"] = s.base.tendon_stiffness;
   // Only where it is not the paper's SLSQP: files written before the second solver resume.
   if (s.solve.solver) {
     header["solver"] = s.solve.solver->name;

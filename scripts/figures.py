@@ -52,7 +52,7 @@ def edges(values):
     return [2 * values[0] - mids[0]] + mids + [2 * values[-1] - mids[-1]]
 
 
-def build_fig3(cells, bounds, slope=0.0):
+def build_fig3(cells, bounds, slope=0.0, tendon=None):
     """Fig. 3: the optimiser's gait labels over (V, D) with the analytic boundaries; returns the Figure."""
     speeds = sorted({float(c["speed"]) for c in cells})
     steps = sorted({float(c["step"]) for c in cells})
@@ -92,7 +92,7 @@ def build_fig3(cells, bounds, slope=0.0):
     ax.set_xlabel(r"dimensionless speed $V = v/\sqrt{g\,l_{max}}$")
     ax.set_ylabel(r"dimensionless step length $D = d/l_{max}$")
     ax.set_title("Fig. 3: optimal gaits (colours: direct optimisation; lines: collisional analysis)"
-                 + slope_text(slope), fontsize=9)
+                 + slope_text(slope) + tendon_text(tendon), fontsize=9)
     # The human transition, where the map shows it: its label anchored in axes fractions on the
     # side away from the mark and running away from it, at the first place where it lies inside
     # the axes and on no boundary curve (rules 3 and 7), the arrow pointing at the mark.
@@ -114,7 +114,7 @@ def build_fig3(cells, bounds, slope=0.0):
     return fig
 
 
-def build_fig4(curves, points, slope=0.0):
+def build_fig4(curves, points, slope=0.0, tendon=None):
     """Fig. 4: analytic cost curves and optimised costs against V, one panel per D; returns the
     Figure, or None when the map has no curve steps."""
     steps = sorted({float(c["step"]) for c in curves})
@@ -136,7 +136,8 @@ def build_fig4(curves, points, slope=0.0):
             ax.plot(v, flat, color="#3c9a4a", lw=2, label="flat (level) walking")
         ax.plot(v, [float(c["pendular_running"]) for c in rows], color="#6a3d9a", lw=1.2, ls="--",
                 label="optimal collisional gait")
-        for g in ["walking", "pendular_running", "impulsive_running", "other"]:
+        for g in ["walking", "pendular_running", "impulsive_running", "other", "spring_mass_running",
+                  "grounded_running"]:
             pts = [p for p in points if float(p["step"]) == d and p["gait"] == g]
             # The answer (docs/optimizing.md, "The answer and its error"); files of before it: the fits.
             cost = [number(p.get("answer", "")) or number(p["cost_extrapolated_quadratic"])
@@ -158,13 +159,29 @@ def build_fig4(curves, points, slope=0.0):
     axes[0][-1].legend(handles.values(), handles.keys(), fontsize=8, loc="upper left", bbox_to_anchor=(1.03, 1.0),
                        borderaxespad=0.0)
     fig.suptitle("Fig. 4: cost against speed (lines: analytic; markers: direct optimisation, the answer)"
-                 + slope_text(slope), fontsize=9)
+                 + slope_text(slope) + tendon_text(tendon), fontsize=9)
     return fig
 
 
 def slope_text(slope):
     """The title's note of a map on a slope (gaitopt map --slope G), empty on level ground."""
     return "" if slope == 0 else f", on a slope G = {slope:g} rad ({'uphill' if slope > 0 else 'downhill'})"
+
+
+def tendon_text(stiffness):
+    """The title's note of a map with a series tendon (gaitopt map --tendon-stiffness k): its lines
+    are the rigid leg's collisional gaits, not the muscle's optimum (docs/tendon.md)."""
+    return "" if stiffness is None else f"; series tendon k = {stiffness:g}, lines the rigid leg's"
+
+
+def map_tendon(directory):
+    """k of the map in DIR from its summary.json; None for the rigid leg (or a map from before)."""
+    try:
+        with open(os.path.join(directory, "summary.json"), encoding="utf-8") as f:
+            k = json.load(f).get("provenance", {}).get("options", {}).get("tendon_stiffness")
+            return None if k is None else float(k)
+    except (OSError, ValueError):
+        return None
 
 
 def map_slope(directory):
@@ -191,8 +208,9 @@ def main(argv=None):
     try:
         tables = read_map(args.directory)
         slope = map_slope(args.directory)
-        fig3 = build_fig3(tables["map"], tables["boundaries"], slope)
-        fig4 = build_fig4(tables["fig4_curves"], tables["fig4_points"], slope)
+        tendon = map_tendon(args.directory)
+        fig3 = build_fig3(tables["map"], tables["boundaries"], slope, tendon)
+        fig4 = build_fig4(tables["fig4_curves"], tables["fig4_points"], slope, tendon)
     except OSError as e:
         parser.exit(2, f"figures.py: error: {e.filename}: {e.strerror}\n")
     except (KeyError, ValueError) as e:
