@@ -171,7 +171,7 @@ def slope_text(slope):
 def tendon_text(stiffness):
     """The title's note of a map with a series tendon (gaitopt map --tendon-stiffness k): its lines
     are the rigid leg's collisional gaits, not the muscle's optimum (docs/tendon.md)."""
-    return "" if stiffness is None else f"; series tendon k = {stiffness:g}, lines the rigid leg's"
+    return "" if stiffness is None else f"\nwith a series tendon k = {stiffness:g}; the lines are the rigid leg's"
 
 
 def map_tendon(directory):

@@ -12,7 +12,7 @@ set_tests_properties(figures.make_impulsive_gait PROPERTIES FIXTURES_SETUP figur
 # The map and slopes below are made afresh each run: a folder left by an earlier build (of other
 # defaults) would be refused, or resumed instead of solved.
 add_test(NAME figures.clean_work COMMAND ${CMAKE_COMMAND} -E rm -rf ${figures_work}/map ${figures_work}/slopes
-                                          ${figures_work}/choose)
+                                          ${figures_work}/choose ${figures_work}/tendon_map)
 set_tests_properties(figures.clean_work PROPERTIES FIXTURES_SETUP figures_clean)
 # A 2 x 2 map with both Fig. 4 panels, without refinement (the figures need its CSV files, not accuracy).
 add_test(NAME figures.make_tiny_map
@@ -32,11 +32,19 @@ add_test(NAME figures.make_tiny_choose
                  --no-figures --out ${figures_work}/choose)
 set_tests_properties(figures.make_tiny_choose PROPERTIES FIXTURES_SETUP tiny_choose FIXTURES_REQUIRED figures_clean)
 
+# A tendon map (k = 10) at D = 1 with its Fig. 4 panel, for Fig. 7 and the tendon's Fig. 3 and 4.
+add_test(NAME figures.make_tiny_tendon_map
+         COMMAND $<TARGET_FILE:gaitopt> map --tendon-stiffness 10 --speeds 0.5,1.5 --steps 1.0 --curve-steps 1.0
+                 --knots 6 --starts 1 --refine 0 --no-figures --out ${figures_work}/tendon_map)
+set_tests_properties(figures.make_tiny_tendon_map PROPERTIES FIXTURES_SETUP tiny_tendon_map
+                     FIXTURES_REQUIRED figures_clean LABELS slow PROCESSORS 2)
+
 add_test(NAME figures.layout
          COMMAND ${GAITOPT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.py --scripts
                  ${PROJECT_SOURCE_DIR}/scripts --map ${figures_work}/map --gait ${fixture_gait} --gait ${figures_impulsive_gait}
-                 --slopes ${figures_work}/slopes --choose ${figures_work}/choose)
-set_tests_properties(figures.layout PROPERTIES FIXTURES_REQUIRED "tiny_map;figures_impulsive_gait;gait_file;tiny_slopes;tiny_choose")
+                 --slopes ${figures_work}/slopes --choose ${figures_work}/choose --tendon-map ${figures_work}/tendon_map)
+set_tests_properties(figures.layout PROPERTIES FIXTURES_REQUIRED
+                     "tiny_map;figures_impulsive_gait;gait_file;tiny_slopes;tiny_choose;tiny_tendon_map")
 
 function(gaitopt_plot_test name width height)
   add_test(NAME cli.${name}
@@ -64,7 +72,7 @@ set_tests_properties(cli.plot_unwritable cli.plot_output_directory cli.plot_bad_
                      cli.plot_huge_height cli.plot_no_output PROPERTIES FIXTURES_REQUIRED gait_file)
 
 # The scripts' own interface: --help prints the usage and exits 0 (it once ended in a traceback).
-foreach(script figures fig2_profiles fig5_slope fig6_choose answer_error_figure)
+foreach(script figures fig2_profiles fig5_slope fig6_choose fig7_tendon answer_error_figure)
   add_test(NAME figures.${script}_help COMMAND ${GAITOPT_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/${script}.py --help)
   set_tests_properties(figures.${script}_help PROPERTIES PASS_REGULAR_EXPRESSION "^usage: ${script}.py \\[-h\\]"
                        LABELS slow)

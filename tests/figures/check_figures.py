@@ -2,6 +2,7 @@
 """The figures keep the layout rules of scripts/figure_layout.py, and the plot draws the gait's numbers.
 
 Usage: check_figures.py --scripts DIR --map MAPDIR --gait GAIT.json [--gait ...] --slopes SLOPESDIR --choose CHOOSEDIR
+    --tendon-map TENDONMAPDIR
 Draws Fig. 3 and Fig. 4 from a `gaitopt map` directory and from a 24 x 24 map labelled from its
 analytic boundaries (the default map's grid), Fig. 2 and the `gaitopt plot` figure from the gait
 files, and checks: no legend covers data and every text lies inside the figure (check_layout); a
@@ -225,6 +226,7 @@ def main():
     parser.add_argument("--gait", action="append", required=True, help="gait file (repeat)")
     parser.add_argument("--slopes", required=True, help="output directory of 'gaitopt slopes' (two points)")
     parser.add_argument("--choose", required=True, help="output directory of 'gaitopt choose'")
+    parser.add_argument("--tendon-map", required=True, help="output directory of 'gaitopt map --tendon-stiffness'")
     args = parser.parse_args()
     sys.path.insert(0, args.scripts)
     global LAYOUT
@@ -233,6 +235,7 @@ def main():
     import figure_layout as LAYOUT
     import fig5_slope
     import fig6_choose
+    import fig7_tendon
     import figures
 
     self_test()
@@ -256,6 +259,23 @@ def main():
                       for key in ("step", "answer_objective") if r[key])
     expect(drawn == expected, f"Fig. 6: the optimised points drawn {drawn} are not choose.csv's {expected}")
     expect_layout("Fig. 6", fig)
+    # Fig. 7 from the rigid map and the tendon map at D = 1: each map's answers drawn where map.csv
+    # puts them, and Fig. 3 and 4 of the tendon map, whose titles name it.
+    maps = [fig7_tendon.read_map(d, 1.0) for d in (args.map, args.tendon_map)]
+    fig = fig7_tendon.build_fig7(maps, 1.0)
+    drawn = sorted((round(x, 12), round(y, 12)) for ax in fig.axes for line in ax.get_lines()
+                   if line.get_marker() == "o" for x, y in zip(line.get_xdata(), line.get_ydata()))
+    expected = sorted((round(float(r["speed"]), 12), round(float(r["answer"]), 12)) for _, rows in maps
+                      for r in rows if r["status"] == "converged" and r["answer"])
+    expect(drawn == expected, f"Fig. 7: the optimised points drawn {drawn} are not map.csv's {expected}")
+    expect(maps[1][0] == 10 and maps[0][0] is None, f"Fig. 7: stiffnesses {maps[0][0]}, {maps[1][0]}")
+    expect_layout("Fig. 7", fig)
+    tendon = figures.read_map(args.tendon_map)
+    k = figures.map_tendon(args.tendon_map)
+    fig = figures.build_fig3(tendon["map"], tendon["boundaries"], 0.0, k)
+    expect("series tendon k = 10" in fig.axes[0].get_title(), "Fig. 3 of a tendon map: its title names no tendon")
+    expect_layout("Fig. 3 (tendon map)", fig)
+    expect_layout("Fig. 4 (tendon map)", figures.build_fig4(tendon["fig4_curves"], tendon["fig4_points"], 0.0, k))
     tables = figures.read_map(args.map)
     expect_layout("Fig. 3 (tiny map)", figures.build_fig3(tables["map"], tables["boundaries"]))
     expect_layout("Fig. 3 (24 x 24 map)", figures.build_fig3(synthetic_map(tables), tables["boundaries"]))
