@@ -134,6 +134,34 @@ TEST_F(ReplayTest, RandomPiecewiseLinearForcesAgreeWithTheOptimizerIntegrator) {
   }
 }
 
+TEST_F(ReplayTest, WithASeriesTendonMuJoCosMuscleWorkIsTheOptimizers) {
+  // The same random forces with tendons of k = 2, 8 and 50 (docs/tendon.md): MuJoCo's muscle works,
+  // from its own leg speed and the actuator's rate F', split by the Hermite rule, with the spring's
+  // loading at touchdown and unloading at liftoff, against EvaluateGait's exact split of
+  // F (l' + F'/k); their sum is the leg's net work (the spring starts and ends unloaded), and the
+  // cost is the muscle's.
+  for (const double k : {2.0, 8.0, 50.0}) {
+    GaitProblem p;
+    p.speed = 0.7;
+    p.step_length = 0.8;
+    p.intervals = 16;
+    p.end_refinement = 2;
+    p.tendon_stiffness = k;
+    const Eigen::VectorXd z = RandomStart(p, 7, static_cast<int>(k));
+    ASSERT_GT(z[L::kForce0], 0.05);
+    const ReplayReport r = Replay(*model_, p, z, Options());
+    const GaitTrajectory g = EvaluateGait(p, z);
+    const StepReport& s = r.steps[0];
+    EXPECT_NEAR(s.muscle_positive_work, g.muscle_positive_work, kAgreement) << "k = " << k;
+    EXPECT_NEAR(s.muscle_negative_work, g.muscle_negative_work, kAgreement) << "k = " << k;
+    EXPECT_NEAR(s.muscle_positive_work + s.muscle_negative_work, s.positive_work + s.negative_work, 1e-12);
+    EXPECT_NEAR(s.positive_work, g.positive_work, kAgreement) << "k = " << k;
+    EXPECT_GT(std::abs(s.muscle_positive_work - s.positive_work), 1e-3) << "k = " << k;
+    EXPECT_DOUBLE_EQ(r.cost_mujoco, s.muscle_positive_work / p.step_length);
+    EXPECT_LT(r.muscle_net_work_residual, 1e-12);
+  }
+}
+
 TEST_F(ReplayTest, OnASlopeRandomForcesAgreeWithTheOptimizerIntegratorAndGravityIsRestored) {
   // MuJoCo in the ground's frame with gravity (-sin G, 0, -cos G), against the optimizer's
   // integrator (itself checked against level ground turned by G), uphill and downhill; the slope's
