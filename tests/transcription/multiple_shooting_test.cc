@@ -77,24 +77,7 @@ TEST_P(SparseDerivativeTest, HessianMatchesDifferencesOfTheLagrangianGradient) {
   const GaitProblem p = Problem(8, std::get<0>(GetParam()), std::get<1>(GetParam()));
   MultipleShooting t(p);
   const Eigen::VectorXd w = PerturbedStart(p, 5);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> unit(-1, 1);
-  Eigen::VectorXd lambda(t.num_constraints());
-  for (int i = 0; i < lambda.size(); ++i) lambda[i] = unit(rng);
-  const double sigma = 1;
-  const auto lagrangian_gradient = [&](const Eigen::VectorXd& x) {
-    const Eigen::MatrixXd j = testing::SparseJacobian(t, x);
-    return Eigen::VectorXd(sigma * j.row(0).transpose() +
-                           j.bottomRows(t.num_constraints()).transpose() * lambda);
-  };
-  const Eigen::MatrixXd fd = testing::CentralDifferences(
-      lagrangian_gradient, w, [&w](Eigen::Index j) { return 3e-6 * (1 + std::abs(w[j])); });
-  const Eigen::MatrixXd h = testing::SparseHessian(t, w, sigma, lambda);
-  const Eigen::MatrixXd symmetric = 0.5 * (fd + fd.transpose());
-  // Row by row, so that a wrong entry in a row of small second derivatives (the flight's, the leg
-  // lengths') is not hidden by the large ones of the stance.
-  testing::ExpectRowsAgree(h, symmetric, 1e-4, 1e-8 * symmetric.cwiseAbs().maxCoeff(),
-                           "m = " + std::to_string(p.end_refinement));
+  testing::ExpectSparseHessianAgrees(t, w, 1, 7, 3e-6, 1e-4, "m = " + std::to_string(p.end_refinement));
 }
 
 INSTANTIATE_TEST_SUITE_P(Grids, SparseDerivativeTest,

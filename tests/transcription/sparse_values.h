@@ -6,8 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <cmath>
+#include <random>
+#include <string>
 #include <vector>
 
+#include "tests/transcription/finite_differences.h"
 #include "transcription/multiple_shooting.h"
 
 namespace gaitopt::testing {
@@ -47,6 +51,30 @@ inline Eigen::MatrixXd SparseHessian(MultipleShooting& t, const Eigen::VectorXd&
     if (r != c) h(c, r) += values[e];
   }
   return h;
+}
+
+// The sparse Hessian of sigma f + lambda^T g at w, multipliers uniform in [-1, 1] from a generator
+// seeded `seed`, against central differences (steps `step` (1 + |w_j|)) of sigma grad f + J^T lambda
+// assembled from the sparse Jacobian, symmetrised: row by row to `tolerance` of a row's largest
+// entry (1e-8 of the largest overall as a floor), so that a wrong entry in a row of small second
+// derivatives (the flight's, the leg lengths') is not hidden by the large ones of the stance.
+inline void ExpectSparseHessianAgrees(MultipleShooting& t, const Eigen::VectorXd& w, double sigma,
+                                      unsigned seed, double step, double tolerance,
+                                      const std::string& context) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  Eigen::VectorXd lambda(t.num_constraints());
+  for (int i = 0; i < lambda.size(); ++i) lambda[i] = unit(rng);
+  const auto lagrangian_gradient = [&](const Eigen::VectorXd& x) {
+    const Eigen::MatrixXd j = SparseJacobian(t, x);
+    return Eigen::VectorXd(sigma * j.row(0).transpose() +
+                           j.bottomRows(t.num_constraints()).transpose() * lambda);
+  };
+  const Eigen::MatrixXd fd = CentralDifferences(
+      lagrangian_gradient, w, [&w, step](Eigen::Index j) { return step * (1 + std::abs(w[j])); });
+  const Eigen::MatrixXd h = SparseHessian(t, w, sigma, lambda);
+  const Eigen::MatrixXd symmetric = 0.5 * (fd + fd.transpose());
+  ExpectRowsAgree(h, symmetric, tolerance, 1e-8 * symmetric.cwiseAbs().maxCoeff(), context);
 }
 
 }  // namespace gaitopt::testing

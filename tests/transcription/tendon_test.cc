@@ -122,21 +122,7 @@ TEST_P(TendonTranscriptionTest, SparseHessianMatchesDifferencesOfTheLagrangianGr
   const GaitProblem p = TendonProblem(GetParam());
   MultipleShooting t(p);
   const Eigen::VectorXd w = SparseStart(p);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> unit(-1, 1);
-  Eigen::VectorXd lambda(t.num_constraints());
-  for (int i = 0; i < lambda.size(); ++i) lambda[i] = unit(rng);
-  const double sigma = 0.7;
-  const auto lagrangian_gradient = [&](const Eigen::VectorXd& x) {
-    const Eigen::MatrixXd j = testing::SparseJacobian(t, x);
-    return Eigen::VectorXd(sigma * j.row(0).transpose() +
-                           j.bottomRows(t.num_constraints()).transpose() * lambda);
-  };
-  const Eigen::MatrixXd fd = testing::CentralDifferences(
-      lagrangian_gradient, w, [&w](Eigen::Index j) { return 1e-6 * (1 + std::abs(w[j])); });
-  const Eigen::MatrixXd h = testing::SparseHessian(t, w, sigma, lambda);
-  const Eigen::MatrixXd symmetric = 0.5 * (fd + fd.transpose());
-  testing::ExpectRowsAgree(h, symmetric, kHessianTolerance, 1e-8 * symmetric.cwiseAbs().maxCoeff(), "sparse");
+  testing::ExpectSparseHessianAgrees(t, w, 0.7, 11, 1e-6, kHessianTolerance, "sparse");
 }
 
 TEST_P(TendonTranscriptionTest, TheTwoTranscriptionsAgreeOnTheCost) {
