@@ -1,7 +1,8 @@
 """optimize --tendon-stiffness (docs/tendon.md): at Srinivasan (2011)'s case, k = 16, V = 0.39,
 D = 1.38, a spring-mass gait of zero muscle work exists (the file's spring_mass block, solved by
 analytic/spring_mass.cc), and both solvers' answers come out at C = 0 within their error bars
-(|C_inf| <= 2e-3, with its label spring_mass_running); the MuJoCo replay integrates the muscle's
+(|C_inf| <= 2e-3, with its label spring_mass_running); at (1, 1), k = 20 the optimum is that bounce
+itself; the MuJoCo replay integrates the muscle's
 work itself and agrees to 1e-6 with the muscle's net work equal to the leg's; the reader rechecks
 the muscle's works; on one grid a stiff tendon (k = 1e12) is the rigid leg to 1e-6.
 
@@ -46,6 +47,21 @@ def check_zero_muscle_work(gaitopt, work, failures):
             failures.append(f"{where}: muscle W+ {j['muscle_positive_work']} against the leg's {j['positive_work']}")
         if answer["optimal_collisional"] is not None:
             failures.append(f"{where}: the rigid leg's collisional optimum is given as this model's")
+
+
+def check_the_analytic_bounce(gaitopt, work, failures):
+    # At (1.0, 1.0), k = 20, the optimiser lands on the L0 = 1 bounce of analytic/spring_mass.cc
+    # itself (measured: flight 0.297 of the period against 0.2960, C_inf -0.000000 +- 3.1e-6).
+    j = optimize(gaitopt, os.path.join(work, "bounce.json"), "--speed", 1.0, "--step", 1.0, "--tendon-stiffness", 20)
+    bounce = j["spring_mass"]
+    if bounce is None:
+        failures.append("(1, 1), k = 20: no spring-mass gait in the file")
+        return
+    flight = bounce["flight_time"] / (bounce["stance_time"] + bounce["flight_time"])
+    if abs(j["features"]["flight_fraction"] - flight) > 1e-2 or abs(j["answer"]["cost"]) > 1e-4 or \
+            j["gait"] != "spring_mass_running":
+        failures.append(f"(1, 1), k = 20: {j['gait']}, flight {j['features']['flight_fraction']} against the "
+                        f"bounce's {flight} (1e-2), answer {j['answer']['cost']} (|C| <= 1e-4)")
 
 
 def check_replay(gaitopt, work, failures):
@@ -117,6 +133,7 @@ def check_stiff_is_rigid(gaitopt, work, failures):
 def main(gaitopt, work):
     failures = []
     check_zero_muscle_work(gaitopt, work, failures)
+    check_the_analytic_bounce(gaitopt, work, failures)
     check_replay(gaitopt, work, failures)
     check_replay_with_loaded_touchdown(gaitopt, work, failures)
     check_rechecks(gaitopt, work, failures)
