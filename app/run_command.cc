@@ -238,6 +238,7 @@ int RunMainJob(const RunArgs& args, const std::string& command_line) {
   std::string gaits = "optimising the walk, the pendular run and the impulsive run";
   if (args.slope_gaits != 0) gaits += "; the walk uphill and downhill";
   if (args.chosen_speed > 0) gaits += "; the chosen gait";
+  if (args.tendon_gait != std::vector<double>{0}) gaits += "; the tendon gait";
   stage(1, gaits);
   int status = kExitOk;
   const std::vector<OptimizeResult> results = OptimizeGaits(args, plan, command_line, status);
