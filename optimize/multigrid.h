@@ -49,6 +49,9 @@ struct MultiGrid {
     continuation.equilibrate_forces = true;
     out.problem = b;  // until ReportFinest: what the basins' comparisons read the free step from
   }
+  // With a series tendon the leg's W+ / D on b's finest grid, the refinement's floor of its error
+  // scale (a spring-mass gait's muscle cost is near 0); 0 for the rigid leg.
+  double LegWorkScale(const Basin& b) const;
   GaitProblem OnGrid(int intervals) const {
     GaitProblem p = base;
     p.intervals = intervals;

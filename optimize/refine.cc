@@ -21,11 +21,13 @@ namespace {
 // and the finest C is within half the limit of the quadratic fit. (Three grids can happen to lie
 // on one power of N that the finer grids leave, and then the two fits agree by chance: at
 // (0.27, 0.26) C(8), C(16), C(32) have p = 1.00005 and both fits are 2.3e-4 low.)
+// `floor` bounds the scale from below: with a series tendon the leg's W+ / D, the work the muscle and
+// the spring share, since a spring-mass gait's muscle cost is near 0 (docs/tendon.md); else 0.
 bool RefinedEnough(const std::vector<double>& sizes, const std::vector<double>& costs, double tol,
-                   double slope) {
+                   double slope, double floor) {
   const double linear = ExtrapolateCost(sizes, costs, 1);
   const double quadratic = ExtrapolateCost(sizes, costs, 2);
-  const double scale = CostErrorScale(quadratic, slope);
+  const double scale = std::max(CostErrorScale(quadratic, slope), floor);
   if (std::abs(quadratic - linear) > tol * scale || costs.back() - quadratic > 0.5 * scale) return false;
   if (costs.size() < 4) return false;
   const std::vector<double> s(sizes.begin(), sizes.end() - 1), c(costs.begin(), costs.end() - 1);
@@ -33,6 +35,13 @@ bool RefinedEnough(const std::vector<double>& sizes, const std::vector<double>& 
 }
 
 }  // namespace
+
+double MultiGrid::LegWorkScale(const Basin& b) const {
+  if (base.rigid_tendon() || b.per_grid.back() < 0) return 0.0;
+  const SolveRecord& s = out.solves[b.per_grid.back()];
+  const GaitProblem p = AtSolve(OnGrid(s.intervals), s);
+  return EvaluateGait(p, s.z, s.segment_starts).positive_work / p.step_length;
+}
 
 // A grid twice the finest, solved from each contending basin's finest solution, while the reported
 // basin's fits disagree or another basin could still be cheaper in the limit. A basin whose
@@ -51,7 +60,7 @@ void MultiGrid::Refine() {
     if (std::find(contenders.begin(), contenders.end(), out.basin) == contenders.end())
       contenders.push_back(out.basin);
     if (contenders.size() == 1 && costs.size() >= 3 &&
-        RefinedEnough(sizes, costs, options.refine_tol, base.slope))
+        RefinedEnough(sizes, costs, options.refine_tol, base.slope, LegWorkScale(reported)))
       return;
     const GaitProblem p = OnGrid(2 * grids.back());
     const int count = static_cast<int>(contenders.size());

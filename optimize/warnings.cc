@@ -110,15 +110,17 @@ std::vector<std::string> OptimizeWarnings(const OptimizeResult& result) {
     series_error -= std::abs(result.force_bound->cost_change);
   if (StanceBoundActive(result) && result.stance_bound && result.stance_bound->resolved)
     series_error -= std::abs(result.stance_bound->cost_change);
-  if (tol > 0 && answer.estimated_error && series_error > tol * CostErrorScale(answer.value, p.slope)) {
+  // With a series tendon the scale is at least the leg's W+ / D (a spring-mass gait's C is near 0).
+  double scale = CostErrorScale(answer.value, p.slope);
+  if (!p.rigid_tendon()) scale = std::max(scale, result.trajectory.positive_work / p.step_length);
+  if (tol > 0 && answer.estimated_error && series_error > tol * scale) {
     char text[512];
     std::snprintf(
         text, sizeof text,
         "the estimated error of %s, %.2g (relative), is above the refinement tolerance %.2g with the "
         "finest grid at N = %d (the finest allowed is %d; a finer grid may not have converged): raise "
         "--max-knots or add finer grids to --knots",
-        answer.source, series_error / CostErrorScale(answer.value, p.slope), tol, p.intervals,
-        result.options.max_intervals);
+        answer.source, series_error / scale, tol, p.intervals, result.options.max_intervals);
     warnings.emplace_back(text);
   }
   return warnings;
