@@ -1,5 +1,6 @@
 // What the gait file and the summary say of the basins of a multi-start (docs/optimizing.md,
 // "Basins"): how unique the reported optimum looks.
+#include <algorithm>
 #include <cstdio>
 #include <ostream>
 
@@ -47,13 +48,25 @@ nlohmann::json BasinsJson(const OptimizeResult& r) {
   return basins;
 }
 
+namespace {
+
+// The gap's scale: the best answer's (CostErrorScale), with a series tendon at least the leg's
+// W+ / D, since a spring-mass gait's muscle cost is near 0 (docs/tendon.md).
+double GapScale(const OptimizeResult& r, double best) {
+  const double scale = CostErrorScale(best, r.problem.slope);
+  if (r.problem.rigid_tendon()) return scale;
+  return std::max(scale, r.trajectory.positive_work / r.problem.step_length);
+}
+
+}  // namespace
+
 nlohmann::json BasinGapJson(const OptimizeResult& r) {
   const int second = SecondBasin(r);
   if (r.basin < 0 || second < 0) return nullptr;
   const double best = r.basins[r.basin].answer, next = r.basins[second].answer;
   return {{"gait", GaitLabelName(r.basins[second].gait)},
           {"absolute", next - best},
-          {"relative", (next - best) / CostErrorScale(best, r.problem.slope)}};
+          {"relative", (next - best) / GapScale(r, best)}};
 }
 
 nlohmann::json ActiveBoundsJson(const OptimizeResult& r) {
@@ -84,8 +97,7 @@ void PrintBasins(const OptimizeResult& r, std::ostream& os) {
   if (second < 0) return;
   const Basin& next = r.basins[second];
   std::snprintf(line, sizeof line, "  second basin      %s, answer %.6f (%+.1e relative; finest N = %d)",
-                GaitLabelName(next.gait), next.answer,
-                (next.answer - best.answer) / CostErrorScale(best.answer, r.problem.slope),
+                GaitLabelName(next.gait), next.answer, (next.answer - best.answer) / GapScale(r, best.answer),
                 r.solves[next.finest].intervals);
   os << line << "\n";
 }
