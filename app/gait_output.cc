@@ -180,9 +180,8 @@ AnalyticOptimum PrintLevelAnalytic(const GaitProblem& p, LinePrinter& out) {
 }  // namespace
 
 // Its muscle does no work, so that C = 0 is the optimum where it exists (docs/tendon.md).
-nlohmann::json SpringMassJson(const GaitProblem& p) {
-  if (p.rigid_tendon() || p.slope != 0 || p.free_step) return nullptr;
-  const std::optional<SpringMassGait> g = SpringMassRunning(p.speed, p.step_length, p.tendon_stiffness);
+nlohmann::json SpringMassJson(const OptimizeResult& r) {
+  const std::optional<SpringMassGait>& g = r.spring_mass;
   if (!g) return nullptr;
   return {{"rest_length", g->rest_length},
           {"stance_time", g->stance_time},
@@ -223,7 +222,7 @@ void PrintSummary(const OptimizeResult& r, std::ostream& os) {
     out("                    (the rigid leg's; with the tendon the muscle's cost has none of them as its "
         "limit)");
     optimum = {};
-    const nlohmann::json bounce = SpringMassJson(p);
+    const nlohmann::json bounce = SpringMassJson(r);
     if (bounce.is_null()) {
       out("  spring-mass gait  none found at this (V, D, k) (level ground, fixed step)");
     } else {
@@ -292,7 +291,7 @@ nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,
       // The answer of the whole objective: C_w's by the same rules, plus the swing cost, exact.
       {"objective", AnswerObjective(r)}};
   if (r.problem.free_step) j["free_step"] = FreeStepJson(r);
-  if (!r.problem.rigid_tendon()) j["spring_mass"] = SpringMassJson(r.problem);
+  if (!r.problem.rigid_tendon()) j["spring_mass"] = SpringMassJson(r);
   j["basins"] = BasinsJson(r);
   j["basin_gap"] = BasinGapJson(r);
   j["active_bounds"] = ActiveBoundsJson(r);

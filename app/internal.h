@@ -97,9 +97,10 @@ ProblemArgs ProblemArgsOf(const Args& args, std::vector<ProblemPoint> points);
 // gait_output.cc: what the subcommands that optimise write and print about a result.
 // The problem's and the solver's options, as every output file's provenance records them.
 nlohmann::json OptionsJson(const GaitProblem& p, const SolveOptions& o);
-// With a series tendon on level ground at a fixed step: the spring-mass gait of zero muscle work at
-// (V, D, k) (analytic/spring_mass.h) as the gait file's `spring_mass` block; null where none is found.
-nlohmann::json SpringMassJson(const GaitProblem& p);
+// With a series tendon on level ground at a fixed step: the solve's spring-mass gait of zero muscle
+// work at (V, D, k) (OptimizeResult::spring_mass) as the gait file's `spring_mass` block; null where
+// none was found.
+nlohmann::json SpringMassJson(const OptimizeResult& r);
 // The gait file of `r` (docs/gait-file.md) with "the answer" (AnswerCost) next to the analytic
 // optimum (on level ground or the slope's), and `warnings` (OptimizeWarnings).
 nlohmann::json GaitJson(const OptimizeResult& r, nlohmann::json provenance,

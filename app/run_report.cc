@@ -165,7 +165,7 @@ void WriteTendonGait(std::ostream& md, const std::string& name, const OptimizeRe
      << Fmt("; the spring does %.1f %% of the leg's positive work ",
             100 * (1 - t.muscle_positive_work / t.positive_work))
      << Fmt("(W+ = %.6f per step on N = ", t.positive_work) << p.intervals << ")";
-  const nlohmann::json bounce = SpringMassJson(p);
+  const nlohmann::json bounce = SpringMassJson(r);
   if (!bounce.is_null())
     md << Fmt("; a spring-mass gait of no muscle work exists here (L0 = %.3f)",
               bounce["rest_length"].get<double>());

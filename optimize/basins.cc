@@ -80,8 +80,8 @@ std::vector<GridTask> TasksOn(const MultiGrid& m, size_t g, const GaitProblem& p
     for (int k = 0; k < o.starts; ++k) tasks.push_back(SeededTask(k, p, m));
     for (const StartPoint& extra : o.extra_starts)
       tasks.push_back({StartKind::kNeighbour, ResampleStart(extra, p)});
-    if (m.spring_mass)
-      tasks.push_back({StartKind::kSpringMass, StartPoint{SpringMassDecision(p, *m.spring_mass), {}}});
+    if (m.out.spring_mass)
+      tasks.push_back({StartKind::kSpringMass, StartPoint{SpringMassDecision(p, *m.out.spring_mass), {}}});
   } else if (g == m.retry_grid) {
     for (const int k : m.failed_starts) tasks.push_back(SeededTask(k, p, m));
   }

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "analytic/collisional.h"
-#include "analytic/spring_mass.h"
 #include "optimize/optimize.h"
 
 namespace gaitopt {
@@ -41,9 +40,6 @@ struct MultiGrid {
   size_t retry_grid = static_cast<size_t>(-1);
   // With the free step, each collisional gait's analytic best D at (V, G): the seeded starts' D.
   std::optional<FreeStepGaits> step_guesses;
-  // With a series tendon (level ground, fixed step): the spring-mass gait of zero muscle work, one
-  // more seeded start where the others are (analytic/spring_mass.h); none where none is found.
-  std::optional<SpringMassGait> spring_mass;
 
   MultiGrid(const GaitProblem& b, const SolveOptions& o) : base(b), options(o), continuation(o) {
     continuation.equilibrate_forces = true;

@@ -175,7 +175,7 @@ OptimizeResult Optimize(const GaitProblem& base, const SolveOptions& options) {
   m.step_guesses = FreeStepLimit(base);
   m.out.free_step_analytic = m.step_guesses;
   if (!base.rigid_tendon() && !base.free_step && base.slope == 0)
-    m.spring_mass = SpringMassRunning(base.speed, base.step_length, base.tendon_stiffness);
+    m.out.spring_mass = SpringMassRunning(base.speed, base.step_length, base.tendon_stiffness);
   m.out.options = options;
   for (size_t g = 0; g < options.intervals.size(); ++g) {
     m.grids.push_back(options.intervals[g]);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "analytic/collisional.h"
+#include "analytic/spring_mass.h"
 #include "model/problem.h"
 #include "model/trajectory.h"
 #include "optimize/classify.h"
@@ -91,6 +92,9 @@ struct OptimizeResult {
   std::optional<CostAnswer> answer_objective;
   // With the free step, FreeStepLimit of the problem (the seeded starts' D, the answer's check).
   std::optional<FreeStepGaits> free_step_analytic;
+  // With a series tendon (level ground, fixed step): the spring-mass gait of zero muscle work at
+  // (V, D, k) (analytic/spring_mass.h), also one more seeded start; none where none is found.
+  std::optional<SpringMassGait> spring_mass;
   double seconds = 0;
 };
 
